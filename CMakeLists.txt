@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(hamr VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "health-aware multirotor control: airframe compiler and flight stack")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(HAMR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HAMR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HAMR_BUILD_EXAMPLES "Build the examples (generated airframe code)" ON)
+
+# --- Dependencies: Debian packages only, found by find_package -------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(CGAL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+include(cmake/HamrAirframe.cmake)
+
+add_subdirectory(frameworks)
+add_subdirectory(codegen)
+
+if(HAMR_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(HAMR_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(HAMR_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/benchmarks)
+endif()

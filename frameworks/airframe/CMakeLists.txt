@@ -1,0 +1,5 @@
+add_library(hamr_airframe src/airframe.cpp src/urdf_loader.cpp)
+add_library(hamr::airframe ALIAS hamr_airframe)
+target_include_directories(hamr_airframe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hamr_airframe PUBLIC hamr::core Eigen3::Eigen
+                      PRIVATE hamr::exact urdfdom::urdfdom_model tinyxml2::tinyxml2)

@@ -1,0 +1,4 @@
+add_library(hamr_controllability src/acai.cpp src/enumeration.cpp)
+add_library(hamr::controllability ALIAS hamr_controllability)
+target_include_directories(hamr_controllability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hamr_controllability PUBLIC hamr::airframe PRIVATE hamr::exact)

@@ -1,0 +1,47 @@
+#pragma once
+/// @file rbd.hpp
+/// The reliability block diagram of a structure function: its series modules
+/// ("meshes", paper Fig. 3 and Algorithm 2), the relaxed importance of
+/// Algorithm 2, and an automatic Graphviz drawing.
+///
+/// Meshes: Phi = AND over minimal cut sets of (OR of their rotors). Grouping
+/// the cut sets by the connected components of the graph "two rotors share a
+/// minimal cut set" (Boost.Graph) splits Phi into independent blocks in
+/// series; no finer series split exists, since every cut set of a series
+/// system lies inside one block. For the reference octorotor the meshes are
+/// {1,2,5,6} and {3,4,7,8}.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hamr/reliability/structure_function.hpp"
+
+namespace hamr::reliability {
+
+/// One series module of the RBD: its rotors and, inside it, the parallel of
+/// series chains (the path sets restricted to the mesh, minimal, lexicographic).
+struct Mesh {
+  RotorSet rotors = 0;
+  std::vector<RotorSet> chains;
+};
+
+/// The finest series decomposition of phi, meshes ordered by their smallest rotor.
+/// Rotors that appear in no path set (irrelevant) belong to no mesh.
+std::vector<Mesh> meshes(const StructureFunction& phi);
+
+/// Algorithm 2 ("I_B soft computing"): every mesh that holds a DOWN rotor
+/// (eq. (48): faulty or R_i <= R_th) has the reliabilities of all its rotors
+/// set to 1, then I_B is computed by (41). R, I_B have size n. down is the set
+/// of DOWN rotors. Allocation-free when scratch has size n.
+void relaxed_importance(const StructureFunction& phi, const std::vector<Mesh>& meshes,
+                        std::span<const double> R, RotorSet down, std::span<double> scratch,
+                        std::span<double> I_B);
+
+/// Graphviz DOT source of the RBD: a series of meshes, each a parallel of
+/// series chains (Fig. 3); with a single mesh this is the parallel of the
+/// path chains. `title` names the graph.
+std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshes,
+                    const std::string& title);
+
+}  // namespace hamr::reliability

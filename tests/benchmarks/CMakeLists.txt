@@ -1,0 +1,1 @@
+# benchmarks: one executable per module, added by each module
