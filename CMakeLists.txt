@@ -26,7 +26,7 @@ find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-include(cmake/HamrAirframe.cmake)
+include(codegen/cmake/HamrAirframe.cmake)
 
 add_subdirectory(frameworks)
 add_subdirectory(codegen)

@@ -1,3 +1,2 @@
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/generated_airframe/CMakeLists.txt)
-  add_subdirectory(generated_airframe)
-endif()
+add_subdirectory(generated_airframe)    # airframes linked by name through generated headers
+add_subdirectory(octorotor_reference)   # the reference mission's calibration tool

@@ -1,1 +1,2 @@
-# placeholder
+add_executable(hamr main.cpp compile_command.cpp mission_command.cpp)
+target_link_libraries(hamr PRIVATE hamr::codegen hamr::mission CLI11::CLI11)

@@ -1,4 +1,9 @@
-# Placeholder until the module lands: replace with the real library.
-add_library(hamr_allocation INTERFACE)
+add_library(hamr_allocation
+  src/generalized_inverse.cpp
+  src/algorithm1.cpp
+  src/policies.cpp
+  src/control_allocator.cpp)
 add_library(hamr::allocation ALIAS hamr_allocation)
-target_include_directories(hamr_allocation INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(hamr_allocation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hamr_allocation PUBLIC hamr::core Eigen3::Eigen)
+target_compile_features(hamr_allocation PUBLIC cxx_std_20)

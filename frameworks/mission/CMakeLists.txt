@@ -1,4 +1,7 @@
-# Placeholder until the module lands: replace with the real library.
-add_library(hamr_mission INTERFACE)
+add_library(hamr_mission src/yaml_reader.cpp src/mission_config.cpp src/run.cpp src/reports.cpp)
 add_library(hamr::mission ALIAS hamr_mission)
-target_include_directories(hamr_mission INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(hamr_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hamr_mission
+  PUBLIC hamr::compiler hamr::sim hamr::control hamr::allocation hamr::reliability nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)

@@ -1,4 +1,17 @@
-# Placeholder until the module lands: replace with the real library.
-add_library(hamr_sim INTERFACE)
+# hamr::sim -- the nonlinear multirotor plant (paper Section 2, eqs. (7)-(19)),
+# its fixed-step Boost.Odeint integration, fault injection and the FDD model
+# (Section 7.3), and the reference mission trajectory (Section 7.1).
+add_library(hamr_sim
+  src/multirotor_model.cpp
+  src/integrator.cpp
+  src/faults.cpp
+  src/trajectory.cpp)
 add_library(hamr::sim ALIAS hamr_sim)
-target_include_directories(hamr_sim INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(hamr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+if(TARGET Boost::headers)
+  set(_hamr_sim_boost Boost::headers)
+else()
+  set(_hamr_sim_boost Boost::boost)
+endif()
+target_link_libraries(hamr_sim PUBLIC hamr::airframe hamr::core Eigen3::Eigen
+                      PRIVATE ${_hamr_sim_boost})

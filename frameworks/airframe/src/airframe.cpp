@@ -1,5 +1,6 @@
 #include "hamr/airframe/airframe.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <string>
 

@@ -9,6 +9,36 @@
 /// composed through the kinematic tree into the base-link frame. Mass, centre
 /// of mass and inertia are the composite of all links. J_p is the rotor link's
 /// inertia about the rotor axis.
+///
+/// The model, precisely (frames as in airframe.hpp, NOTES.md):
+///  - Base frame = the URDF root link's frame. A joint places its child frame
+///    at T_parent * T(origin), T(origin) = (R, xyz), R = Rz(yaw) Ry(pitch)
+///    Rx(roll). Unrotated origins (rpy = 0 0 0) are composed by additions only,
+///    so symmetric decimal positions stay exactly symmetric.
+///  - Rotors are the joints named by a plugin whose filename contains
+///    "rotors_gazebo_motor_model" (never chosen by joint type). The joint must
+///    be `continuous` or `revolute` (a fixed joint has no spin axis) and must
+///    have an explicit `<axis>` (URDF's silent default 1 0 0 is refused).
+///    position = the joint frame origin in the base frame; axis = the joint
+///    axis rotated into the base frame, normalised. `linkName`, if given, must
+///    be the joint's child link.
+///  - u_max = motorConstant * maxRotVelocity^2 [N]; yaw_ratio = momentConstant;
+///    all three constants must be finite and > 0 (strict number syntax: the
+///    whole text must be one decimal number; nan, inf, 1e999 are rejected).
+///  - J_p = a^T I a, I the rotor child link's inertia about its CoM (the link
+///    must have an `<inertial>`), a the unit axis in the link frame.
+///  - Composite: M = sum m_i, c = sum m_i c_i / M and
+///    I = sum_i [R_i I_i R_i^T + m_i (|d_i|^2 E - d_i d_i^T)], d_i = c_i - c,
+///    over every link with an `<inertial>` (its origin composed into the base
+///    frame). The sums are exact (hamr::exact::exact_sum), rounded once.
+///  - Numbering: rotor number = motorNumber + 1 when every block has one
+///    (0..n-1, each once); file order of the plugin blocks when none has one.
+///  - At least 4 rotors, and the rotors must be able to lift the airframe:
+///    sum_i u_max,i a_z,i >= M g.
+///
+/// urdfdom's console_bridge output is captured while parsing (the handler is
+/// process-global: loads are serialised by a mutex and restore the previous
+/// handler and log level).
 
 #include <string>
 
@@ -17,7 +47,7 @@
 namespace hamr {
 
 struct LoadOptions {
-  double gravity = 9.81;   ///< [m/s^2], stored in Airframe::gravity
+  double gravity = 9.81;   ///< [m/s^2], stored in Airframe::gravity; must be > 0
 };
 
 /// Loads and validates an airframe. Throws hamr::InputError naming the file,
@@ -25,9 +55,11 @@ struct LoadOptions {
 /// a motor block naming a missing joint, duplicate rotors, missing, negative,
 /// NaN or infinite constants, unknown turningDirection, fewer than 4 rotors,
 /// an airframe whose rotors cannot lift it at full speed).
+/// Throws std::invalid_argument for a non-positive options.gravity.
 Airframe load_airframe(const std::string& path, const LoadOptions& options = {});
 
-/// The same from a string (path is used only in error messages).
+/// The same from a string (path is used only in error messages and stored in
+/// Airframe::source_file).
 Airframe load_airframe_from_string(const std::string& urdf_xml, const std::string& path,
                                    const LoadOptions& options = {});
 

@@ -12,6 +12,18 @@
 /// and beta_i multiplied by beta_factor (10) once R_i < R_th.
 /// The normalisation constants tau_u, tau_du and udot_ref are parameters.
 /// A rotor declared faulty has R_i = 0 from then on.
+///
+/// Discretisation (one step of length dt, thrust going linearly from the
+/// previous sample u_prev to u; on the first step u_prev = u, so du = 0):
+///   G_u  += (u_norm,prev + u_norm) / 2 * dt / tau_u               (exact)
+///   G_du += |u - u_prev| / (dt udot_ref) * dt / tau_du,  udot_ref = udot_ref_per_umax u_max
+///   lambda = lambda0 (1 + beta_eff G_u + gamma G_du),  beta_eff = beta (beta_factor beta if R_i < R_th)
+///   Lambda += (lambda_prev + lambda) / 2 * dt,  R_i = R_i^0 exp(-Lambda)
+/// The step in which R_i crosses R_th is split at the crossing (the root of
+/// the quadratic Lambda of the trapezoid model), which is the maintenance time
+/// t_m; the remainder of the step already uses beta_factor beta. For a constant
+/// thrust lambda is linear in t, and the scheme reproduces the closed form of
+/// (34)-(37) up to rounding, t_m included.
 
 #include <Eigen/Core>
 #include <vector>
@@ -32,20 +44,27 @@ struct ReliabilityParameters {
 /// State of the n component reliabilities, advanced at the control sample.
 class ComponentReliability {
  public:
+  /// n = R0.size() rotors. Throws std::invalid_argument unless n >= 1,
+  /// u_max.size() == n, every R0_i in [0, 1], every u_max_i > 0, lambda0, beta,
+  /// gamma >= 0, R_th in (0, 1], beta_factor, tau_u, tau_du, udot_ref_per_umax > 0.
+  /// A rotor with R0_i <= R_th has t_m = 0.
   ComponentReliability(const ReliabilityParameters& p, const Eigen::VectorXd& R0,
                        const Eigen::VectorXd& u_max);
 
-  /// Advances by dt with the thrusts u (size n) applied over the step:
-  /// trapezoidal integration of (36), then of lambda in (34).
+  /// Advances by dt > 0 with the thrusts u (size n, finite; expected in
+  /// [0, u_max], used as given) reached at the end of the step: trapezoidal
+  /// integration of (36), then of lambda in (34). Allocation-free; throws
+  /// std::invalid_argument for dt <= 0, a wrong size or a non-finite thrust.
   void step(double dt, const Eigen::VectorXd& u);
-  /// Rotor i is faulty (FDD): R_i = 0 from now on.
+  /// Rotor i (0-based) is faulty (FDD): R_i = 0 from now on; its lambda, load
+  /// integrals and t_m are frozen. Throws std::invalid_argument for i outside [0, n).
   void set_faulty(int i);
 
   const Eigen::VectorXd& R() const { return R_; }
   const Eigen::VectorXd& lambda() const { return lambda_; }
   double time() const { return t_; }
-  /// First time R_i reached R_th (linear interpolation inside the step), or
-  /// a negative value when it has not.
+  /// First time R_i reached R_th (located inside the step on the trapezoid
+  /// model), or a negative value when it has not.
   double maintenance_time(int i) const { return t_m_[static_cast<std::size_t>(i)]; }
   bool faulty(int i) const { return faulty_[static_cast<std::size_t>(i)]; }
 

@@ -9,7 +9,9 @@
 /// minimal cut set" (Boost.Graph) splits Phi into independent blocks in
 /// series; no finer series split exists, since every cut set of a series
 /// system lies inside one block. For the reference octorotor the meshes are
-/// {1,2,5,6} and {3,4,7,8}.
+/// {1,2,5,6} and {3,4,7,8}. Inside a mesh M the block is Phi_M, whose minimal
+/// path sets (the chains) are the minimal sets of {P intersect M : P minimal
+/// path}; Phi = prod_M Phi_M.
 
 #include <span>
 #include <string>
@@ -33,14 +35,21 @@ std::vector<Mesh> meshes(const StructureFunction& phi);
 /// Algorithm 2 ("I_B soft computing"): every mesh that holds a DOWN rotor
 /// (eq. (48): faulty or R_i <= R_th) has the reliabilities of all its rotors
 /// set to 1, then I_B is computed by (41). R, I_B have size n. down is the set
-/// of DOWN rotors. Allocation-free when scratch has size n.
+/// of DOWN rotors (bit i = rotor index i); a DOWN rotor in no mesh changes
+/// nothing. R is copied into scratch, which receives the relaxed
+/// reliabilities. Allocation-free. Throws std::invalid_argument when R,
+/// scratch or I_B do not have size n.
 void relaxed_importance(const StructureFunction& phi, const std::vector<Mesh>& meshes,
                         std::span<const double> R, RotorSet down, std::span<double> scratch,
                         std::span<double> I_B);
 
 /// Graphviz DOT source of the RBD: a series of meshes, each a parallel of
 /// series chains (Fig. 3); with a single mesh this is the parallel of the
-/// path chains. `title` names the graph.
+/// path chains. Terminals "in" and "out", meshes in series from left to right
+/// joined at junction points, one dashed cluster per mesh, one box labelled
+/// "r<number>" per rotor and chain (a rotor in several chains appears once per
+/// chain); rankdir=LR; `title` is the graph label. Deterministic. Throws
+/// std::invalid_argument for an empty mesh list or a mesh outside the structure.
 std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshes,
                     const std::string& title);
 

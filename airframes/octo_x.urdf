@@ -1,0 +1,235 @@
+<?xml version="1.0"?>
+<!--
+  octo_x: flat octorotor with alternating spins PNPNPNPN (rotor 1 'cw'), otherwise identical to the
+  reference octo_ppnnppnn (Salazar et al. 2020, Table 1): rotor 1 on +x, numbered clockwise seen from
+  above, 45 deg apart, arm 0.4 m, composite m = 8 kg, diag(0.15, 0.15, 0.4) kg m^2, J_p = 104e-6,
+  k_b = 54.2e-6 N s^2, momentConstant 0.015 m, maxRotVelocity 670 rad/s (u_max 24.33 N,
+  thrust-to-weight 2.480). The alternating layout is the common commercial octo;
+  it is here to compare its fault tolerance with the paper's PPNNPPNN layout on the same airframe.
+-->
+<robot name="octo_x">
+  <!-- body: composite mass minus the 8 rotor links; inertia about its CoM -->
+  <link name="base_link">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="7.6"/>
+      <inertia ixx="0.117584" ixy="0" ixz="0" iyy="0.117584" iyz="0" izz="0.335168"/>
+    </inertial>
+  </link>
+
+  <!-- rotor 1: P (cw), arm angle 0 deg -->
+  <joint name="rotor_1_joint" type="continuous">
+    <origin xyz="0.4 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <parent link="base_link"/>
+    <child link="rotor_1"/>
+  </joint>
+  <link name="rotor_1">
+    <!-- propeller + motor bell: thin disc, inertia about the spin axis J_p -->
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.05"/>
+      <inertia ixx="5.2e-05" ixy="0" ixz="0" iyy="5.2e-05" iyz="0" izz="0.000104"/>
+    </inertial>
+  </link>
+  <gazebo>
+    <plugin name="rotor_1_motor_model" filename="librotors_gazebo_motor_model.so">
+      <jointName>rotor_1_joint</jointName>
+      <linkName>rotor_1</linkName>
+      <turningDirection>cw</turningDirection>
+      <motorConstant>54.2e-6</motorConstant>
+      <momentConstant>0.015</momentConstant>
+      <maxRotVelocity>670</maxRotVelocity>
+      <motorNumber>0</motorNumber>
+    </plugin>
+  </gazebo>
+
+  <!-- rotor 2: N (ccw), arm angle -45 deg -->
+  <joint name="rotor_2_joint" type="continuous">
+    <origin xyz="0.28284271247461901 -0.28284271247461901 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <parent link="base_link"/>
+    <child link="rotor_2"/>
+  </joint>
+  <link name="rotor_2">
+    <!-- propeller + motor bell: thin disc, inertia about the spin axis J_p -->
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.05"/>
+      <inertia ixx="5.2e-05" ixy="0" ixz="0" iyy="5.2e-05" iyz="0" izz="0.000104"/>
+    </inertial>
+  </link>
+  <gazebo>
+    <plugin name="rotor_2_motor_model" filename="librotors_gazebo_motor_model.so">
+      <jointName>rotor_2_joint</jointName>
+      <linkName>rotor_2</linkName>
+      <turningDirection>ccw</turningDirection>
+      <motorConstant>54.2e-6</motorConstant>
+      <momentConstant>0.015</momentConstant>
+      <maxRotVelocity>670</maxRotVelocity>
+      <motorNumber>1</motorNumber>
+    </plugin>
+  </gazebo>
+
+  <!-- rotor 3: P (cw), arm angle -90 deg -->
+  <joint name="rotor_3_joint" type="continuous">
+    <origin xyz="0 -0.4 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <parent link="base_link"/>
+    <child link="rotor_3"/>
+  </joint>
+  <link name="rotor_3">
+    <!-- propeller + motor bell: thin disc, inertia about the spin axis J_p -->
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.05"/>
+      <inertia ixx="5.2e-05" ixy="0" ixz="0" iyy="5.2e-05" iyz="0" izz="0.000104"/>
+    </inertial>
+  </link>
+  <gazebo>
+    <plugin name="rotor_3_motor_model" filename="librotors_gazebo_motor_model.so">
+      <jointName>rotor_3_joint</jointName>
+      <linkName>rotor_3</linkName>
+      <turningDirection>cw</turningDirection>
+      <motorConstant>54.2e-6</motorConstant>
+      <momentConstant>0.015</momentConstant>
+      <maxRotVelocity>670</maxRotVelocity>
+      <motorNumber>2</motorNumber>
+    </plugin>
+  </gazebo>
+
+  <!-- rotor 4: N (ccw), arm angle -135 deg -->
+  <joint name="rotor_4_joint" type="continuous">
+    <origin xyz="-0.28284271247461901 -0.28284271247461901 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <parent link="base_link"/>
+    <child link="rotor_4"/>
+  </joint>
+  <link name="rotor_4">
+    <!-- propeller + motor bell: thin disc, inertia about the spin axis J_p -->
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.05"/>
+      <inertia ixx="5.2e-05" ixy="0" ixz="0" iyy="5.2e-05" iyz="0" izz="0.000104"/>
+    </inertial>
+  </link>
+  <gazebo>
+    <plugin name="rotor_4_motor_model" filename="librotors_gazebo_motor_model.so">
+      <jointName>rotor_4_joint</jointName>
+      <linkName>rotor_4</linkName>
+      <turningDirection>ccw</turningDirection>
+      <motorConstant>54.2e-6</motorConstant>
+      <momentConstant>0.015</momentConstant>
+      <maxRotVelocity>670</maxRotVelocity>
+      <motorNumber>3</motorNumber>
+    </plugin>
+  </gazebo>
+
+  <!-- rotor 5: P (cw), arm angle -180 deg -->
+  <joint name="rotor_5_joint" type="continuous">
+    <origin xyz="-0.4 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <parent link="base_link"/>
+    <child link="rotor_5"/>
+  </joint>
+  <link name="rotor_5">
+    <!-- propeller + motor bell: thin disc, inertia about the spin axis J_p -->
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.05"/>
+      <inertia ixx="5.2e-05" ixy="0" ixz="0" iyy="5.2e-05" iyz="0" izz="0.000104"/>
+    </inertial>
+  </link>
+  <gazebo>
+    <plugin name="rotor_5_motor_model" filename="librotors_gazebo_motor_model.so">
+      <jointName>rotor_5_joint</jointName>
+      <linkName>rotor_5</linkName>
+      <turningDirection>cw</turningDirection>
+      <motorConstant>54.2e-6</motorConstant>
+      <momentConstant>0.015</momentConstant>
+      <maxRotVelocity>670</maxRotVelocity>
+      <motorNumber>4</motorNumber>
+    </plugin>
+  </gazebo>
+
+  <!-- rotor 6: N (ccw), arm angle -225 deg -->
+  <joint name="rotor_6_joint" type="continuous">
+    <origin xyz="-0.28284271247461901 0.28284271247461901 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <parent link="base_link"/>
+    <child link="rotor_6"/>
+  </joint>
+  <link name="rotor_6">
+    <!-- propeller + motor bell: thin disc, inertia about the spin axis J_p -->
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.05"/>
+      <inertia ixx="5.2e-05" ixy="0" ixz="0" iyy="5.2e-05" iyz="0" izz="0.000104"/>
+    </inertial>
+  </link>
+  <gazebo>
+    <plugin name="rotor_6_motor_model" filename="librotors_gazebo_motor_model.so">
+      <jointName>rotor_6_joint</jointName>
+      <linkName>rotor_6</linkName>
+      <turningDirection>ccw</turningDirection>
+      <motorConstant>54.2e-6</motorConstant>
+      <momentConstant>0.015</momentConstant>
+      <maxRotVelocity>670</maxRotVelocity>
+      <motorNumber>5</motorNumber>
+    </plugin>
+  </gazebo>
+
+  <!-- rotor 7: P (cw), arm angle -270 deg -->
+  <joint name="rotor_7_joint" type="continuous">
+    <origin xyz="0 0.4 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <parent link="base_link"/>
+    <child link="rotor_7"/>
+  </joint>
+  <link name="rotor_7">
+    <!-- propeller + motor bell: thin disc, inertia about the spin axis J_p -->
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.05"/>
+      <inertia ixx="5.2e-05" ixy="0" ixz="0" iyy="5.2e-05" iyz="0" izz="0.000104"/>
+    </inertial>
+  </link>
+  <gazebo>
+    <plugin name="rotor_7_motor_model" filename="librotors_gazebo_motor_model.so">
+      <jointName>rotor_7_joint</jointName>
+      <linkName>rotor_7</linkName>
+      <turningDirection>cw</turningDirection>
+      <motorConstant>54.2e-6</motorConstant>
+      <momentConstant>0.015</momentConstant>
+      <maxRotVelocity>670</maxRotVelocity>
+      <motorNumber>6</motorNumber>
+    </plugin>
+  </gazebo>
+
+  <!-- rotor 8: N (ccw), arm angle -315 deg -->
+  <joint name="rotor_8_joint" type="continuous">
+    <origin xyz="0.28284271247461901 0.28284271247461901 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <parent link="base_link"/>
+    <child link="rotor_8"/>
+  </joint>
+  <link name="rotor_8">
+    <!-- propeller + motor bell: thin disc, inertia about the spin axis J_p -->
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="0.05"/>
+      <inertia ixx="5.2e-05" ixy="0" ixz="0" iyy="5.2e-05" iyz="0" izz="0.000104"/>
+    </inertial>
+  </link>
+  <gazebo>
+    <plugin name="rotor_8_motor_model" filename="librotors_gazebo_motor_model.so">
+      <jointName>rotor_8_joint</jointName>
+      <linkName>rotor_8</linkName>
+      <turningDirection>ccw</turningDirection>
+      <motorConstant>54.2e-6</motorConstant>
+      <momentConstant>0.015</momentConstant>
+      <maxRotVelocity>670</maxRotVelocity>
+      <motorNumber>7</motorNumber>
+    </plugin>
+  </gazebo>
+</robot>

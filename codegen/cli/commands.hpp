@@ -1,0 +1,15 @@
+#pragma once
+/// @file commands.hpp
+/// The subcommands of the `hamr` command-line tool.
+
+#include <CLI/CLI.hpp>
+
+namespace hamr::cli {
+
+/// `hamr compile FILE.urdf -o DIR`: the airframe compiler.
+void add_compile_command(CLI::App& app);
+
+/// `hamr mission MISSION.yaml -o DIR`: the reference mission runner.
+void add_mission_command(CLI::App& app);
+
+}  // namespace hamr::cli

@@ -1,0 +1,59 @@
+#pragma once
+/// @file compiled_airframe.hpp
+/// The airframe compiler: from an airframe (URDF) to everything the
+/// health-aware flight stack needs (paper Sections 2, 4 and 5):
+///   1. B_str (4 x n) and the 6 x n wrench map (eq. (29) for the reference);
+///   2. the ACAI of all rotors and after every single failure (Du et al. 2015);
+///   3. the controllable quadrotor subsets and the minimal path and cut sets of
+///      the controllability structure function, at the rated thrust limit and
+///      without an upper limit;
+///   4. the reliability block diagram of Section 5.1: path sets = controllable
+///      quadrotor subsets (eq. (38)), structure function (39) expanded into
+///      (40), its minimal cut sets and its meshes (series modules).
+/// Everything here is data: the compiled airframe never changes in flight.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hamr/airframe/airframe.hpp"
+#include "hamr/airframe/urdf_loader.hpp"
+#include "hamr/controllability/enumeration.hpp"
+#include "hamr/reliability/rbd.hpp"
+#include "hamr/reliability/structure_function.hpp"
+
+namespace hamr {
+
+/// Where the RBD path sets came from.
+enum class RbdSource {
+  ControllableQuadrotors,  ///< the paper's choice (Section 5.1): controllable 4-rotor subsets
+  MinimalPathSets,         ///< no controllable quadrotor: the rated minimal path sets instead
+  None,                    ///< nothing is controllable: no RBD (R_S = 0)
+};
+const char* to_string(RbdSource s);
+
+struct CompiledAirframe {
+  Airframe airframe;
+
+  controllability::Assessment healthy;                          ///< all rotors
+  std::vector<controllability::Assessment> single_failure;      ///< rotor i removed
+  std::vector<RotorSet> controllable_quadrotors;                ///< lexicographic
+  controllability::StructureSets rated;                         ///< u in [0, u_max]
+  controllability::StructureSets unbounded;                     ///< u in [0, inf)
+
+  RbdSource rbd_source = RbdSource::None;
+  std::optional<reliability::StructureFunction> structure;      ///< (39)-(40); empty when None
+  std::vector<reliability::Mesh> meshes;                        ///< series modules of the RBD
+
+  int rotor_count() const { return airframe.rotor_count(); }
+  /// R_S for component reliabilities R (0 when there is no RBD).
+  double system_reliability(std::span<const double> R) const;
+};
+
+/// Compiles a loaded airframe. Uncontrollable airframes are valid results.
+CompiledAirframe compile_airframe(Airframe airframe);
+
+/// Loads (hamr::load_airframe) and compiles; throws hamr::InputError on bad input.
+CompiledAirframe compile_airframe_file(const std::string& urdf_path, const LoadOptions& options = {});
+
+}  // namespace hamr

@@ -1,0 +1,262 @@
+#include "hamr/allocation/algorithm1.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "hamr/core/error.hpp"
+#include "hamr/core/rotor_set.hpp"
+
+namespace hamr::allocation {
+
+namespace {
+
+void check_bounds(const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                  const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index n,
+                  const char* who) {
+  if (n < 1 || n > kMaxRotors) {
+    throw std::invalid_argument(std::string(who) + ": rotor count " + std::to_string(n) +
+                                " outside [1, " + std::to_string(kMaxRotors) + "]");
+  }
+  if (u_min.size() != n || u_max.size() != n) {
+    throw std::invalid_argument(std::string(who) + ": u_min/u_max have " +
+                                std::to_string(u_min.size()) + "/" + std::to_string(u_max.size()) +
+                                " entries, B_CA has " + std::to_string(n) + " columns");
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!(u_min[i] <= 0.0 && u_max[i] >= 0.0 && u_min[i] < u_max[i] && std::isfinite(u_min[i]) &&
+          std::isfinite(u_max[i]))) {
+      throw std::invalid_argument(std::string(who) + ": bounds of rotor " + std::to_string(i + 1) +
+                                  " must be finite with u_min <= 0 <= u_max, u_min < u_max");
+    }
+  }
+}
+
+bool zero_column(const Eigen::Ref<const EffectivenessMatrix>& B, Eigen::Index i) {
+  return (B.col(i).array() == 0.0).all();
+}
+
+void clamp_into(Eigen::Ref<Eigen::VectorXd> u, const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                const Eigen::Ref<const Eigen::VectorXd>& u_max) {
+  for (Eigen::Index i = 0; i < u.size(); ++i) u[i] = std::clamp(u[i], u_min[i], u_max[i]);
+}
+
+/// B u without temporaries.
+Eigen::Vector4d apply(const Eigen::Ref<const EffectivenessMatrix>& B,
+                      const Eigen::Ref<const Eigen::VectorXd>& u) {
+  Eigen::Vector4d v = Eigen::Vector4d::Zero();
+  for (Eigen::Index i = 0; i < B.cols(); ++i) v += B.col(i) * u[i];
+  return v;
+}
+
+}  // namespace
+
+const char* to_string(AllocationStatus s) {
+  switch (s) {
+    case AllocationStatus::Exact: return "exact";
+    case AllocationStatus::RedefinedWeights: return "redefined-weights";
+    case AllocationStatus::Saturated: return "saturated";
+    case AllocationStatus::Singular: return "singular";
+  }
+  return "?";
+}
+
+const char* to_string(AllocationStage s) {
+  switch (s) {
+    case AllocationStage::PolicyWeights: return "policy-weights";
+    case AllocationStage::IdentityWeights: return "identity-weights";
+    case AllocationStage::Clamped: return "clamped";
+    case AllocationStage::Redistributed: return "redistributed";
+  }
+  return "?";
+}
+
+std::array<Eigen::Vector4d, 2> partition_thrust_torque(const Eigen::Vector4d& u_v) {
+  return {Eigen::Vector4d(u_v[0], 0.0, 0.0, 0.0), Eigen::Vector4d(0.0, u_v[1], u_v[2], u_v[3])};
+}
+
+bool within_bounds(const Eigen::Ref<const Eigen::VectorXd>& u_T,
+                   const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                   const Eigen::Ref<const Eigen::VectorXd>& u_max, double tol) {
+  for (Eigen::Index i = 0; i < u_T.size(); ++i) {
+    if (!(u_T[i] >= u_min[i] - tol && u_T[i] <= u_max[i] + tol)) return false;
+  }
+  return true;
+}
+
+Algorithm1Workspace::Algorithm1Workspace(int n) {
+  if (n < 1 || n > kMaxRotors) {
+    throw std::invalid_argument("Algorithm1Workspace: rotor count " + std::to_string(n) +
+                                " outside [1, " + std::to_string(kMaxRotors) + "]");
+  }
+  part = Eigen::VectorXd::Zero(n);
+  identity = Eigen::VectorXd::Ones(n);
+}
+
+int redistributed_pseudo_inverse(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
+                                 const Eigen::Vector4d& u_v,
+                                 const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                                 const Eigen::Ref<const Eigen::VectorXd>& u_max,
+                                 Eigen::Ref<Eigen::VectorXd> u_T, double rcond_threshold) {
+  const Eigen::Index n = B_CA.cols();
+  check_bounds(u_min, u_max, n, "redistributed pseudo-inverse");
+  if (u_T.size() != n) {
+    throw std::invalid_argument("redistributed pseudo-inverse: u_T has " +
+                                std::to_string(u_T.size()) + " entries, B_CA has " +
+                                std::to_string(n) + " columns");
+  }
+  if (!u_v.allFinite() || !B_CA.allFinite()) {
+    throw std::invalid_argument("redistributed pseudo-inverse: u_v or B_CA is not finite");
+  }
+  if (!(rcond_threshold > 0.0 && rcond_threshold < 1.0)) {
+    throw std::invalid_argument("redistributed pseudo-inverse: rcond_threshold must be in (0, 1)");
+  }
+
+  RotorSet free = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!zero_column(B_CA, i)) free |= RotorSet{1} << i;
+  }
+  u_T.setZero();
+  Eigen::Vector4d fixed_part = Eigen::Vector4d::Zero();  // B_fixed u_fixed
+  int solves = 0;
+  for (Eigen::Index iteration = 0; iteration < n && free != 0; ++iteration) {
+    Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!contains(free, static_cast<int>(i))) continue;
+      const Eigen::Vector4d b = B_CA.col(i);
+      M.noalias() += b * b.transpose();
+    }
+    // Minimum-norm least squares: lambda = M^+ r, u_free = B_free^T lambda.
+    const Eigen::Vector4d r = u_v - fixed_part;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(M);
+    Eigen::Vector4d lambda = Eigen::Vector4d::Zero();
+    if (eig.info() == Eigen::Success) {
+      const Eigen::Vector4d& ev = eig.eigenvalues();  // ascending
+      const double cutoff = rcond_threshold * ev[3];
+      for (int k = 0; k < 4; ++k) {
+        if (ev[k] > cutoff && ev[k] > 0.0) {
+          const Eigen::Vector4d v = eig.eigenvectors().col(k);
+          lambda += (v.dot(r) / ev[k]) * v;
+        }
+      }
+    }
+    ++solves;
+    RotorSet violators = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!contains(free, static_cast<int>(i))) continue;
+      const double u = B_CA.col(i).dot(lambda);
+      u_T[i] = std::isfinite(u) ? u : 0.0;
+      if (!(u_T[i] >= u_min[i] && u_T[i] <= u_max[i])) violators |= RotorSet{1} << i;
+    }
+    if (violators == 0) break;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!contains(violators, static_cast<int>(i))) continue;
+      u_T[i] = std::clamp(u_T[i], u_min[i], u_max[i]);
+      fixed_part += B_CA.col(i) * u_T[i];
+    }
+    free &= ~violators;
+  }
+  clamp_into(u_T, u_min, u_max);
+  return solves;
+}
+
+void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
+                std::span<const VirtualControlPart> parts,
+                const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                const Eigen::Ref<const Eigen::VectorXd>& u_max, const AllocationOptions& options,
+                Algorithm1Workspace& workspace, AllocationResult& out) {
+  const Eigen::Index n = B_CA.cols();
+  check_bounds(u_min, u_max, n, "Algorithm 1");
+  if (parts.empty()) throw std::invalid_argument("Algorithm 1: no sub-vectors u_v,i (30)");
+  if (workspace.rotor_count() != n) {
+    throw std::invalid_argument("Algorithm 1: workspace made for " +
+                                std::to_string(workspace.rotor_count()) + " rotors, B_CA has " +
+                                std::to_string(n));
+  }
+  if (!(options.bound_tolerance >= 0.0 && std::isfinite(options.bound_tolerance))) {
+    throw std::invalid_argument("Algorithm 1: bound_tolerance must be finite and >= 0");
+  }
+  if (!B_CA.allFinite()) throw std::invalid_argument("Algorithm 1: B_CA is not finite");
+  Eigen::Vector4d u_v = Eigen::Vector4d::Zero();
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    const auto& W = parts[p].W_inv;
+    if (W.size() != n) {
+      throw std::invalid_argument("Algorithm 1: W_" + std::to_string(p + 1) + "_inv has " +
+                                  std::to_string(W.size()) + " entries, expected " +
+                                  std::to_string(n));
+    }
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!(W[i] >= 0.0 && std::isfinite(W[i]))) {
+        throw std::invalid_argument("Algorithm 1: W_" + std::to_string(p + 1) + "_inv entry " +
+                                    std::to_string(i + 1) + " = " + std::to_string(W[i]) +
+                                    " is not a finite non-negative weight");
+      }
+    }
+    if (!parts[p].u_v.allFinite()) {
+      throw std::invalid_argument("Algorithm 1: u_v," + std::to_string(p + 1) + " is not finite");
+    }
+    u_v += parts[p].u_v;
+  }
+  if (out.u_T.size() != n) out.u_T.resize(n);
+  Eigen::Ref<Eigen::VectorXd> u = out.u_T;
+
+  const auto finish = [&](AllocationStatus status, AllocationStage stage) {
+    clamp_into(u, u_min, u_max);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (zero_column(B_CA, i)) u[i] = 0.0;
+    }
+    if (!u.allFinite()) {
+      throw NumericalError("Algorithm 1: non-finite thrust (internal error)");
+    }
+    out.status = status;
+    out.stage = stage;
+    out.unallocated = u_v - apply(B_CA, u);
+  };
+
+  // Stage 1: (31)-(32) with the policy weights.
+  out.policy_singular = false;
+  out.policy_rcond = std::numeric_limits<double>::infinity();
+  out.rpi_iterations = 0;
+  u.setZero();
+  for (const VirtualControlPart& part : parts) {
+    const InverseReport r = solve_generalized_inverse(B_CA, part.W_inv, part.u_v, workspace.part,
+                                                      options.rcond_threshold);
+    out.policy_rcond = std::min(out.policy_rcond, r.rcond);
+    if (r.status == InverseStatus::Singular) {
+      out.policy_singular = true;
+      break;
+    }
+    u += workspace.part;
+  }
+  if (!out.policy_singular && within_bounds(u, u_min, u_max, options.bound_tolerance)) {
+    finish(AllocationStatus::Exact, AllocationStage::PolicyWeights);
+    return;
+  }
+
+  bool last_singular = out.policy_singular;
+  if (options.redefine_on_bounds) {
+    // Stage 2: Algorithm 1's redefinition W_i_inv = I (sum of (31) = (27) of u_v).
+    const InverseReport r = solve_generalized_inverse(B_CA, workspace.identity, u_v, u,
+                                                      options.rcond_threshold);
+    last_singular = r.status == InverseStatus::Singular;
+    if (!last_singular && within_bounds(u, u_min, u_max, options.bound_tolerance)) {
+      finish(AllocationStatus::RedefinedWeights, AllocationStage::IdentityWeights);
+      return;
+    }
+  } else if (!out.policy_singular) {
+    // Stage 3: the generalized inverse limited by the rotors.
+    finish(AllocationStatus::Saturated, AllocationStage::Clamped);
+    return;
+  }
+
+  // Stage 4: redistributed pseudo-inverse.
+  out.rpi_iterations =
+      redistributed_pseudo_inverse(B_CA, u_v, u_min, u_max, u, options.rcond_threshold);
+  finish(last_singular ? AllocationStatus::Singular : AllocationStatus::Saturated,
+         AllocationStage::Redistributed);
+}
+
+}  // namespace hamr::allocation

@@ -1,0 +1,93 @@
+#pragma once
+/// @file mission_config.hpp
+/// A mission file (YAML): the airframe, the controller, the reference path,
+/// the reliability model, the fault scenarios and the allocation cases.
+/// See examples/octorotor_reference/mission.yaml for the reference mission of
+/// Salazar et al. 2020, Section 7, and README.md for every key.
+
+#include <string>
+#include <vector>
+
+#include "hamr/reliability/component_reliability.hpp"
+
+namespace hamr::mission {
+
+/// Controller of Section 3 (Table 3).
+struct ControllerConfig {
+  double inner_sample = 0.05;   ///< t_s_i [s]
+  double outer_sample = 0.25;   ///< t_s_o [s]
+  std::vector<double> Q_in{100.0, 820.7, 820.7, 131.3, 25.0, 8.2, 8.2, 3.6};
+  std::vector<double> R_in{1, 1, 1, 1};
+  std::vector<double> Q_o{1, 1, 1, 1};
+  std::vector<double> R_o{1, 1};
+  double max_tilt = 0.35;       ///< limit of the outer loop's attitude references [rad]
+};
+
+/// The lawnmower (grid) path over the field (NOTES.md "The trajectory").
+struct TrajectoryConfig {
+  double field_length = 60.0;   ///< along x [m]
+  double field_width = 50.0;    ///< along y [m]
+  double lane_spacing = 10.0;   ///< [m]
+  double altitude = 10.0;       ///< [m]
+  double duration = 684.0;      ///< t_f [s]
+  double max_acceleration = 0.5;  ///< [m/s^2]
+  double yaw_rate = 0.3;        ///< yaw turn rate at the corners [rad/s]
+  double climb_speed = 1.0;     ///< take-off and landing speed [m/s]
+  double hold = 2.0;            ///< hold after every turn [s]
+};
+
+/// Stated loss-of-control criterion: any of these ends the run.
+struct LossOfControlConfig {
+  double max_attitude = 1.0;            ///< |phi| or |theta| above this [rad]
+  double max_position_error = 10.0;     ///< |position - reference| above this [m]
+  double max_unallocated = 1.0;         ///< |unallocated virtual control| (N or N m) above this ...
+  double unallocated_duration = 2.0;    ///< ... for longer than this [s]
+};
+
+struct FaultConfig {
+  int rotor = 0;                 ///< 1-based rotor number
+  double time = 0.0;             ///< fault time [s]
+  double effectiveness = 0.0;    ///< remaining effectiveness xi (0 = blocked)
+};
+
+/// How one case allocates (paper Section 6, NOTES.md "Which allocation each case uses").
+struct CaseConfig {
+  std::string name;              ///< e.g. "A*2"
+  std::string policy;            ///< Nominal | A | A* | B | B*
+  bool algorithm2 = false;       ///< I_B by Algorithm 2 (relaxed meshes)
+  bool redefine_on_bounds = false;  ///< Algorithm 1's weight redefinition when (33) fails
+};
+
+struct ScenarioConfig {
+  std::string name;              ///< "fault_free", "faulty", ...
+  std::vector<FaultConfig> faults;
+  std::vector<std::string> cases;  ///< names of CaseConfig entries
+};
+
+struct MissionConfig {
+  std::string file;              ///< the mission file
+  std::string airframe;          ///< airframe URDF path, resolved relative to the mission file
+  double gravity = 9.81;
+  double integration_step = 0.005;  ///< RK4 step of the plant [s]
+  double output_sample = 0.25;   ///< CSV / plot sample [s]
+  double detection_delay = 1.0;  ///< FDD delay [s]
+  ControllerConfig controller;
+  TrajectoryConfig trajectory;
+  reliability::ReliabilityParameters reliability;
+  std::vector<double> initial_reliability;  ///< R_i^0, one per rotor
+  LossOfControlConfig loss_of_control;
+  std::vector<CaseConfig> cases;
+  std::vector<ScenarioConfig> scenarios;
+
+  const CaseConfig& case_named(const std::string& name) const;
+};
+
+/// Reads and validates a mission file. Rotor-count checks (initial
+/// reliabilities, fault rotors) need the airframe: call validate_for().
+/// Throws hamr::InputError naming the file, the key and the problem.
+MissionConfig load_mission(const std::string& path);
+
+/// Checks the parts that depend on the airframe's rotor count.
+void validate_for(const MissionConfig& m, int rotor_count);
+
+}  // namespace hamr::mission

@@ -1,0 +1,66 @@
+#pragma once
+/// @file run.hpp
+/// One closed-loop flight of a compiled airframe: trajectory -> cascade LQR
+/// (Section 3) -> health-aware allocation (Sections 4, 6, Algorithms 1 and 2)
+/// -> nonlinear plant (7)-(19) with faults -> prognostics (34)-(37), R_S (40).
+/// The data flows one way; the compiled airframe is read-only.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hamr/compiler/compiled_airframe.hpp"
+#include "hamr/mission/mission_config.hpp"
+#include "hamr/sim/multirotor_model.hpp"
+#include "hamr/sim/trajectory.hpp"
+
+namespace hamr::mission {
+
+/// One recorded sample (at MissionConfig::output_sample).
+struct Sample {
+  double t = 0.0;
+  sim::State x = sim::State::Zero();
+  Eigen::Vector3d position_ref = Eigen::Vector3d::Zero();
+  double yaw_ref = 0.0;
+  Eigen::VectorXd u;          ///< delivered rotor thrusts [N]
+  Eigen::VectorXd R;          ///< component reliabilities (34)
+  double R_S = 0.0;           ///< system reliability (40)
+  double position_error = 0.0;  ///< |position - reference| [m]
+  double unallocated = 0.0;   ///< |u_v - B_CA u_T| of the allocator
+};
+
+struct RunResult {
+  std::string scenario, case_name;
+  std::vector<Sample> samples;
+  double final_time = 0.0;              ///< t_f, or the loss-of-control time
+  double R_s_tf = 0.0;                  ///< R_S at the end of the run
+  std::vector<std::optional<double>> t_m;  ///< first R_i <= R_th; empty when after the end
+  RotorSet faulty = 0;                  ///< rotors declared faulty by the FDD
+  std::optional<double> lost_control_at;  ///< loss of control (criterion in reason)
+  std::string lost_control_reason;
+  double rms_position_error = 0.0, max_position_error = 0.0;   ///< [m], whole run
+  double rms_yaw_error = 0.0, max_yaw_error = 0.0;             ///< [rad]
+  std::optional<double> detection_time;  ///< first fault reported by the FDD
+  std::optional<double> recovered_at;    ///< from then on the position error stays < 1 m
+  int steps = 0, steps_redefined = 0, steps_saturated = 0, steps_singular = 0;  ///< allocator outcomes
+  double max_unallocated = 0.0;
+};
+
+/// Everything a run needs that does not change between cases.
+struct MissionContext {
+  const CompiledAirframe* airframe = nullptr;
+  const MissionConfig* config = nullptr;
+  sim::Trajectory trajectory;
+};
+
+/// Builds the trajectory of the mission file (throws InputError when infeasible).
+sim::Trajectory make_trajectory(const MissionConfig& m);
+
+/// Flies one case of one scenario. Never throws for a flight that goes wrong:
+/// divergence and loss of control are results (lost_control_at).
+/// `integration_step` overrides the mission's plant step when > 0.
+RunResult fly(const MissionContext& ctx, const ScenarioConfig& scenario, const CaseConfig& c,
+              double integration_step = 0.0);
+
+}  // namespace hamr::mission

@@ -1,0 +1,84 @@
+#pragma once
+/// @file faults.hpp
+/// Actuator faults and the fault detection and diagnosis (FDD) model
+/// (paper Section 7.3, NOTES.md "The fault").
+///
+/// A fault is a loss of effectiveness of one rotor from a given time on: the
+/// rotor delivers xi_i * u_i instead of u_i (the effectiveness matrix Xi of
+/// (28) is diag(xi)); xi_i = 0 is a blocked rotor. Faults are permanent. When
+/// several faults hit the same rotor, the most recent one (largest time <= t)
+/// sets its effectiveness, so a fault can escalate (0.5 at t1, then 0 at t2).
+///
+/// The FDD model is deterministic, as in the paper: a fault occurring at t0 is
+/// reported at t0 + delay (1 s in the paper) with its effectiveness estimated
+/// exactly. Before that the controller/allocator does not know (it keeps the
+/// previously reported value).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "hamr/core/rotor_set.hpp"
+
+namespace hamr::sim {
+
+/// One rotor fault.
+struct RotorFault {
+  int rotor = 0;              ///< rotor index, 0-based (rotor number rotor + 1)
+  double time = 0.0;          ///< occurrence time [s], >= 0
+  double effectiveness = 0.0; ///< remaining effectiveness xi in [0, 1]; 0 = blocked
+};
+
+/// The true faults of a run.
+class FaultInjector {
+ public:
+  /// Throws std::invalid_argument when rotor_count is not in [1, kMaxRotors],
+  /// a rotor index is outside [0, rotor_count), a time is negative or not
+  /// finite, an effectiveness is outside [0, 1] or not finite, or two faults
+  /// hit the same rotor at the same time.
+  FaultInjector(int rotor_count, std::vector<RotorFault> faults);
+  /// No faults.
+  explicit FaultInjector(int rotor_count) : FaultInjector(rotor_count, {}) {}
+
+  int rotor_count() const { return n_; }
+  /// Faults sorted by time (stable: equal times keep their input order).
+  const std::vector<RotorFault>& faults() const { return faults_; }
+
+  /// xi(t): 1 for healthy rotors, the effectiveness of the most recent fault
+  /// with time <= t otherwise. xi is resized to rotor_count() (no allocation
+  /// when it already has that size).
+  void true_effectiveness(double t, Eigen::VectorXd& xi) const;
+  /// Rotors with a fault active at t (time <= t).
+  RotorSet faulty(double t) const;
+
+ private:
+  int n_;
+  std::vector<RotorFault> faults_;
+};
+
+/// Deterministic FDD: reports each fault `delay` seconds after it occurs.
+class FaultDetector {
+ public:
+  /// Throws std::invalid_argument when delay is negative or not finite.
+  FaultDetector(const FaultInjector& injector, double delay);
+
+  int rotor_count() const { return injector_.rotor_count(); }
+  double delay() const { return delay_; }
+  const FaultInjector& injector() const { return injector_; }
+
+  /// Effectiveness the FDD reports at t: the true effectiveness at t - delay
+  /// (1 everywhere before the first detection). xi_hat is resized to
+  /// rotor_count() (no allocation when it already has that size).
+  void reported_effectiveness(double t, Eigen::VectorXd& xi_hat) const;
+  /// Rotors with at least one fault reported by t (detection time <= t).
+  RotorSet detected(double t) const;
+  /// Detection time of faults()[k] (= time + delay); std::out_of_range for bad k.
+  double detection_time(std::size_t k) const;
+  /// Detection times of all faults, in the order of injector().faults().
+  std::vector<double> detection_times() const;
+
+ private:
+  FaultInjector injector_;
+  double delay_;
+};
+
+}  // namespace hamr::sim

@@ -1,0 +1,56 @@
+#pragma once
+/// The reference PPNNPPNN octorotor of the paper (Table 1, NOTES.md), written
+/// out literally for the allocation tests.
+
+#include <Eigen/Core>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "hamr/allocation/generalized_inverse.hpp"
+
+namespace hamr::allocation::test {
+
+inline constexpr double kArm = 0.4;         // l [m]
+inline constexpr double kYawRatio = 0.015;  // k_d / k_b = 813e-9 / 54.2e-6 [m]
+inline constexpr double kMass = 8.0;        // [kg]
+inline constexpr double kGravity = 9.81;    // [m/s^2]
+inline constexpr double kUMax = 54.2e-6 * 670.0 * 670.0;  // k_b Omega_max^2 = 24.33 N
+inline constexpr int kRotors = 8;
+
+/// Eq. (29), printed in the paper as two 4x4 halves (columns 1-4, 5-8):
+/// column i = [1, y_i, -x_i, s_i k_d/k_b], rotor i at angle -(i-1) 45 deg,
+/// s = +1 for the P rotors 1, 2, 5, 6 and -1 for the N rotors 3, 4, 7, 8.
+inline EffectivenessMatrix reference_B_str() {
+  const double l = kArm, k = kYawRatio;
+  const double ls = l * std::sin(std::numbers::pi / 4.0), lc = l * std::cos(std::numbers::pi / 4.0);
+  EffectivenessMatrix B(4, 8);
+  // clang-format off
+  B << 1.0,  1.0, 1.0,  1.0, 1.0, 1.0, 1.0,  1.0,
+       0.0,  -ls,  -l,  -ls, 0.0,  ls,   l,   ls,
+        -l,  -lc, 0.0,  +lc,   l,  lc, 0.0,  -lc,
+        +k,   +k,  -k,   -k,  +k,  +k,  -k,   -k;
+  // clang-format on
+  return B;
+}
+
+/// Hover virtual control u_v = [m g, 0, 0, 0] (Table 3 feed-forward).
+inline Eigen::Vector4d hover() { return {kMass * kGravity, 0.0, 0.0, 0.0}; }
+
+/// Uniform random vector in [lo, hi]^n.
+inline Eigen::VectorXd uniform(std::mt19937& rng, int n, double lo, double hi) {
+  std::uniform_real_distribution<double> d(lo, hi);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = d(rng);
+  return v;
+}
+
+/// A feasible virtual control near hover: B_str (m g / 8 + delta), delta_i in
+/// [-2, 2] N, so that u* = m g / 8 + delta lies well inside [0, u_max].
+inline Eigen::Vector4d near_hover(std::mt19937& rng, const EffectivenessMatrix& B) {
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(B.cols(), kMass * kGravity / 8.0) +
+                            uniform(rng, static_cast<int>(B.cols()), -2.0, 2.0);
+  return B * u;
+}
+
+}  // namespace hamr::allocation::test
