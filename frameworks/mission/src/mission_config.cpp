@@ -1,6 +1,7 @@
 #include "hamr/mission/mission_config.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -127,6 +128,13 @@ MissionConfig load_mission(const std::string& path) {
   m.controller = read_controller(root.map("controller"));
   if (m.integration_step > m.controller.inner_sample) {
     root.fail("simulation.integration_step", "must not exceed controller.inner_sample");
+  }
+  {
+    // fly() records every output_sample / inner_sample inner steps.
+    const double ratio = m.output_sample / m.controller.inner_sample;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0) {
+      root.fail("simulation.output_sample", "must be a whole multiple of controller.inner_sample");
+    }
   }
   m.trajectory = read_trajectory(root.map("trajectory"));
   m.reliability = read_reliability(root.map("reliability"), m.initial_reliability);

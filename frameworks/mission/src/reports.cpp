@@ -270,13 +270,15 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
     }
     // Tracking errors per run.
     {
-      std::string g = header("tracking_errors_" + s, "tracking errors (RMS, max) per run, scenario " + s, "900,450");
-      g += "  set title 'Position tracking error (" + s + ")'; set style data histograms; set style fill solid 0.6\n"
-           "  set ylabel '[m]'; set yrange [0:*]\n  $data << EOD\n";
+      // A data block must be defined outside the do-loop of the header.
+      std::string g = "$data << EOD\n";
       for (const RunResult* r : rs) {
         g += "\"" + r->case_name + "\"," + fmt(r->rms_position_error) + "," + fmt(r->max_position_error) + "\n";
       }
-      g += "EOD\n  plot $data using 2:xtic(1) title 'RMS', '' using 3 title 'max'\n  set yrange [*:*]\n}\n";
+      g += "EOD\n" + header("tracking_errors_" + s, "tracking errors (RMS, max) per run, scenario " + s, "900,450");
+      g += "  set title 'Position tracking error (" + s + ")'; set style data histograms; set style fill solid 0.6\n"
+           "  set ylabel '[m]'; set yrange [0:*]\n"
+           "  plot $data using 2:xtic(1) title 'RMS', '' using 3 title 'max'\n  set yrange [*:*]\n}\n";
       out.emplace_back("tracking_errors_" + s + ".gp", g);
     }
   }

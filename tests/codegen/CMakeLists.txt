@@ -1,0 +1,31 @@
+# Tests of the airframe compiler: pipeline, report, write_outputs, the `hamr compile` command
+# (run as a process), and the generated headers linked by name.
+hamr_add_gtest(codegen_test
+  SOURCES report_test.cpp pipeline_test.cpp write_outputs_test.cpp cli_test.cpp
+  LIBS hamr::codegen)
+# test_urdf.hpp: the quadrotor template the bad-input cases are derived from.
+target_include_directories(codegen_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/airframe)
+add_dependencies(codegen_test hamr)  # cli_test runs ${HAMR_BINARY_DIR}/bin/hamr
+
+# Generated code: an uncontrollable airframe of our own (empty RBD arrays must compile), plus the
+# airframes of examples/generated_airframe when those targets exist (HAMR_BUILD_EXAMPLES).
+hamr_add_airframe(NAME same_spin_quad URDF data/same_spin_quad.urdf)
+if(TARGET hamr::airframe::octo_ppnnppnn)
+  set(generated_libs hamr::airframe::same_spin_quad hamr::airframe::octo_ppnnppnn)
+  set(generated_targets hamr_airframe_same_spin_quad hamr_airframe_octo_ppnnppnn)
+  set(generated_defs "")
+  foreach(name hexa_ppnnpn octoquad_x8 dodeca_y12 du2015_hexarotor quad_x)
+    if(TARGET hamr::airframe::${name})
+      list(APPEND generated_libs hamr::airframe::${name})
+      list(APPEND generated_targets hamr_airframe_${name})
+      list(APPEND generated_defs HAMR_HAVE_${name})
+    endif()
+  endforeach()
+  hamr_add_gtest(codegen_generated_test
+    SOURCES generated_code_test.cpp
+    LIBS hamr::codegen ${generated_libs})
+  target_compile_definitions(codegen_generated_test PRIVATE ${generated_defs})
+else()
+  message(STATUS "codegen_generated_test skipped: hamr::airframe::octo_ppnnppnn does not exist "
+                 "(HAMR_BUILD_EXAMPLES is OFF)")
+endif()

@@ -1,0 +1,186 @@
+/// The `hamr compile` command, run as a process: success prints the summary
+/// and writes the outputs; every bad input exits with status 2, one line
+/// "hamr: error: FILE: ELEMENT: PROBLEM" on stderr, and leaves the output
+/// directory untouched (not even created). An uncontrollable but valid
+/// airframe is not an error.
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "codegen_test_util.hpp"
+#include "hamr/codegen/generated_header.hpp"
+#include "hamr/codegen/report.hpp"
+#include "hamr/compiler/compiled_airframe.hpp"
+#include "test_urdf.hpp"
+
+namespace hamr {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+const std::string kHamr = HAMR_BINARY_DIR "/bin/hamr";
+const std::string kAirframeData = std::string(HAMR_SOURCE_DIR) + "/tests/airframe/data/";
+
+test::CommandResult hamr_cli(const std::vector<std::string>& args, const TempDir& scratch) {
+  std::vector<std::string> all = {kHamr};
+  all.insert(all.end(), args.begin(), args.end());
+  return test::run_command(all, scratch.path());
+}
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(CliCompile, SuccessPrintsSummaryAndWritesFiles) {
+  TempDir tmp;
+  const std::string urdf = test::airframe_path("octo_ppnnppnn");
+  const fs::path out = tmp / "out";
+  const auto r = hamr_cli({"compile", urdf, "-o", out.string(), "--no-svg"}, tmp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const CompiledAirframe c = compile_airframe_file(urdf);
+  EXPECT_EQ(r.out.rfind(codegen::summary(c), 0), 0u) << r.out;
+  for (const char* f : {"octo_ppnnppnn.json", "octo_ppnnppnn.hpp", "octo_ppnnppnn_rbd.dot"}) {
+    EXPECT_NE(r.out.find("wrote " + (out / f).string()), std::string::npos) << f << "\n" << r.out;
+  }
+  EXPECT_EQ(test::listing(out),
+            (std::vector<std::string>{"octo_ppnnppnn.hpp", "octo_ppnnppnn.json", "octo_ppnnppnn_rbd.dot"}));
+  // The files are the compiler's outputs for the same file.
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(out / "octo_ppnnppnn.json"));
+  EXPECT_EQ(j, codegen::report_json(c));
+  EXPECT_EQ(test::read_text(out / "octo_ppnnppnn.hpp"), codegen::generate_header(c));
+}
+
+TEST(CliCompile, QuietGravityAndSvg) {
+  TempDir tmp;
+  const auto r = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", tmp.path().string(), "-q", "-g", "9.5"}, tmp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(tmp / "quad_x.json"));
+  EXPECT_EQ(j.at("gravity").get<double>(), 9.5);
+  EXPECT_DOUBLE_EQ(j.at("hover_thrust").get<double>(), j.at("mass").get<double>() * 9.5);
+  if (std::system("command -v dot >/dev/null 2>&1") == 0) {
+    EXPECT_TRUE(fs::is_regular_file(tmp / "quad_x_rbd.svg"));
+  }
+}
+
+TEST(CliCompile, NonPositiveGravityIsRejectedBeforeWriting) {
+  TempDir tmp;
+  const fs::path out = tmp / "out";
+  const auto r = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "-g", "0"}, tmp);
+  EXPECT_NE(r.status, 0);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+struct BadInput {
+  std::string name;     ///< test label and file stem
+  std::string xml;      ///< file contents ("" with `path` set: use that file)
+  std::string path;     ///< an existing file to compile instead of xml
+  std::string problem;  ///< must appear in the message
+};
+
+std::string without_element(const std::string& xml, const std::string& tag, const std::string& after) {
+  const auto b = xml.find("<" + tag + ">", xml.find(after));
+  const auto e = xml.find("</" + tag + ">", b) + tag.size() + 3;
+  std::string out = xml;
+  return out.erase(b, e - b);
+}
+
+std::vector<BadInput> bad_inputs() {
+  using test::quad_urdf;
+  using test::with;
+  using test::with_all;
+  const std::string q = quad_urdf();
+  std::string three_rotors = q;
+  {
+    const auto b = three_rotors.find("  <gazebo>", three_rotors.find("rotor_3_joint"));
+    const auto e = three_rotors.find("</gazebo>\n", b) + 10;
+    three_rotors.erase(b, e - b);
+  }
+  return {
+      {"not_xml", "", kAirframeData + "not_xml.urdf", "not well-formed XML"},
+      {"not_urdf", "", kAirframeData + "not_urdf.sdf", "not a URDF"},
+      {"missing_joint", with(q, "<jointName>rotor_2_joint<", "<jointName>rotor_9_joint<"),
+       "", "jointName 'rotor_9_joint' names no joint"},
+      {"duplicate_rotor", with(q, "<jointName>rotor_3_joint<", "<jointName>rotor_1_joint<"), "",
+       "duplicate rotor"},
+      {"missing_constant", without_element(q, "motorConstant", "motor_1"), "", "missing required <motorConstant>"},
+      {"negative_constant", with(q, "<momentConstant>0.016<", "<momentConstant>-0.016<"), "", "must be positive"},
+      {"unknown_direction", with(q, "<turningDirection>ccw<", "<turningDirection>clockwise<"), "",
+       "unknown turningDirection 'clockwise'"},
+      {"nan_constant", with(q, "<motorConstant>1e-5<", "<motorConstant>nan<"), "", "is not a finite number"},
+      {"inf_constant", with(q, "<maxRotVelocity>1000<", "<maxRotVelocity>inf<"), "", "is not a finite number"},
+      {"three_rotors", three_rotors, "", "at least 4 are needed"},
+      {"cannot_hover", with_all(q, "<motorConstant>1e-5<", "<motorConstant>1e-7<"), "", "cannot hover"},
+      {"nonexistent", "", kAirframeData + "no_such_airframe.urdf", "cannot be opened"},
+  };
+}
+
+class CliBadInput : public testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, ExitTwoOneLineNoOutput) {
+  const BadInput& b = GetParam();
+  TempDir tmp;
+  std::string file = b.path;
+  if (file.empty()) {
+    file = (tmp / (b.name + ".urdf")).string();
+    test::write_text(file, b.xml);
+  }
+  // Output directory that does not exist: it must not be created.
+  const fs::path missing = tmp / "out_missing";
+  auto r = hamr_cli({"compile", file, "-o", missing.string()}, tmp);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.back(), '\n');
+  EXPECT_EQ(r.err.rfind("hamr: error: " + file + ": ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(b.problem), std::string::npos) << "'" << b.problem << "' not in: " << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(missing));
+
+  // Existing empty output directory: it stays empty.
+  const fs::path existing = tmp / "out_existing";
+  fs::create_directory(existing);
+  r = hamr_cli({"compile", file, "-o", existing.string(), "-q"}, tmp);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_TRUE(test::listing(existing).empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, CliBadInput, testing::ValuesIn(bad_inputs()),
+                         [](const testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+
+// The rotors all spin the same way: thrust for hover, no yaw authority. Valid input, no RBD.
+TEST(CliCompile, UncontrollableAirframeIsNotAnError) {
+  TempDir tmp;
+  const fs::path urdf = tmp / "same_spin.urdf";
+  test::write_text(urdf, test::with_all(test::quad_urdf(), "<turningDirection>ccw<", "<turningDirection>cw<"));
+  const fs::path out = tmp / "out";
+  const auto r = hamr_cli({"compile", urdf.string(), "-o", out.string(), "--no-svg"}, tmp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("NOT controllable"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(out / "test_quad.json"));
+  EXPECT_FALSE(j.at("acai").at("healthy_controllable").get<bool>());
+  EXPECT_LE(j.at("acai").at("healthy").get<double>(), 0.0);
+  EXPECT_EQ(j.at("rbd").at("source"), "none");
+  EXPECT_TRUE(j.at("rbd").at("path_sets").empty());
+  EXPECT_TRUE(j.at("controllable_quadrotors").empty());
+  EXPECT_TRUE(fs::is_regular_file(out / "test_quad.hpp"));
+  EXPECT_TRUE(fs::is_regular_file(out / "test_quad_rbd.dot"));
+}
+
+// Not bad input (the output cannot be written): a different status, still one line, no stdout.
+TEST(CliCompile, UnwritableOutputIsOneLineStatusOne) {
+  TempDir tmp;
+  test::write_text(tmp / "a_file", "x");
+  const auto r = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", (tmp / "a_file/sub").string()}, tmp);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("hamr: error: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+}  // namespace
+}  // namespace hamr

@@ -1,0 +1,130 @@
+// The `hamr mission` command (codegen/cli): exit status 2 and one line
+// "hamr: error: FILE: ELEMENT: PROBLEM" on bad input, no output written; a
+// good mission writes runs/*.csv, table2.md and table2.json.
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "mission_test_support.hpp"
+
+namespace hamr::mission::test {
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// Runs `hamr ARGS`, capturing stdout and stderr into files of `dir`.
+Outcome run_hamr(const TempDir& dir, const std::string& args) {
+  const fs::path out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";
+  const std::string cmd = quote(HAMR_CLI) + " " + args + " >" + quote(out.string()) + " 2>" + quote(err.string());
+  const int raw = std::system(cmd.c_str());
+  Outcome o;
+  o.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+  o.out = read_text(out);
+  o.err = read_text(err);
+  return o;
+}
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+/// Bad input: status 2, exactly one stderr line naming the file and the key,
+/// nothing on stdout, and no output directory.
+void expect_rejected(const TempDir& dir, const std::string& mission, const std::string& key) {
+  const fs::path out_dir = dir.path() / "out";
+  const Outcome o = run_hamr(dir, "mission " + quote(mission) + " -o " + quote(out_dir.string()) + " --no-plots");
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_EQ(count_lines(o.err), 1) << o.err;
+  EXPECT_EQ(o.err.rfind("hamr: error: " + mission + ": " + key + ": ", 0), 0u) << o.err;
+  EXPECT_TRUE(o.out.empty()) << o.out;
+  EXPECT_FALSE(fs::exists(out_dir)) << "no output may be written for a bad mission file";
+}
+
+TEST(Cli, UnknownKeyExitsWithStatus2) {
+  TempDir dir("cli");
+  const std::string p = write_variant(dir, "bad.yaml", [](YAML::Node& r) { r["controller"]["Qin"] = 1; });
+  expect_rejected(dir, p, "controller.Qin");
+}
+
+TEST(Cli, RotorOutsideTheAirframeExitsWithStatus2) {
+  // Caught only once the airframe is compiled (validate_for), still before writing.
+  TempDir dir("cli");
+  const std::string p = write_variant(dir, "bad.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 9; });
+  expect_rejected(dir, p, "scenarios.faulty.faults[0].rotor");
+}
+
+TEST(Cli, InfeasibleTrajectoryExitsWithStatus2) {
+  // The 684 s reference path cannot be flown in 130 s at the 5 m/s speed bound.
+  TempDir dir("cli");
+  const std::string p = write_variant(dir, "bad.yaml", [](YAML::Node& r) { r["trajectory"]["duration"] = 130; });
+  expect_rejected(dir, p, "trajectory");
+}
+
+TEST(Cli, MissingMissionFileExitsWithStatus2) {
+  TempDir dir("cli");
+  expect_rejected(dir, (dir.path() / "nope.yaml").string(), "file");
+}
+
+TEST(Cli, ShortMissionWritesTheReports) {
+  TempDir dir("cli");
+  const std::string mission = HAMR_MISSION_TEST_DATA "/short_mission.yaml";
+  const fs::path out_dir = dir.path() / "out";
+  const Outcome o = run_hamr(dir, "mission " + quote(mission) + " -o " + quote(out_dir.string()) + " --no-plots -q");
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_TRUE(o.err.empty()) << o.err;
+  EXPECT_TRUE(o.out.empty()) << "-q prints only errors: " << o.out;
+
+  const MissionConfig m = load_mission(mission);
+  int runs = 0;
+  for (const ScenarioConfig& s : m.scenarios) {
+    for (const std::string& c : s.cases) {
+      ++runs;
+      std::string stem = s.name + "_";
+      for (char ch : c) stem += (ch == '*') ? std::string("star") : std::string(1, ch);
+      const fs::path csv = out_dir / "runs" / (stem + ".csv");
+      ASSERT_TRUE(fs::exists(csv)) << csv;
+      const std::string text = read_text(csv);
+      // Header + one row per output sample: t_f / 0.25 s + the t = 0 sample (or fewer on loss of control).
+      const int rows = count_lines(text) - 1;
+      EXPECT_GT(rows, 1) << csv;
+      EXPECT_LE(rows, static_cast<int>(std::lround(m.trajectory.duration / m.output_sample)) + 1) << csv;
+      EXPECT_EQ(text.rfind("t,x,y,z,", 0), 0u) << csv;
+    }
+  }
+  EXPECT_EQ(runs, 11);
+  EXPECT_EQ(std::distance(fs::directory_iterator(out_dir / "runs"), fs::directory_iterator{}), runs);
+
+  ASSERT_TRUE(fs::exists(out_dir / "table2.md"));
+  EXPECT_NE(read_text(out_dir / "table2.md").find("## Scenario faulty"), std::string::npos);
+  ASSERT_TRUE(fs::exists(out_dir / "table2.json"));
+  const nlohmann::json j = nlohmann::json::parse(read_text(out_dir / "table2.json"));
+  EXPECT_EQ(j.at("fault_free").size(), 5u);
+  EXPECT_EQ(j.at("faulty").size(), 6u);
+  EXPECT_EQ(j.at("faulty").at("B").at("t_m").at(0), "faulty");
+  // The fault-free runs last the whole (short) mission.
+  EXPECT_DOUBLE_EQ(j.at("fault_free").at("Nominal").at("final_time").get<double>(), m.trajectory.duration);
+}
+
+TEST(Cli, ProgressLinesNameEveryRun) {
+  TempDir dir("cli");
+  const std::string mission = HAMR_MISSION_TEST_DATA "/short_mission.yaml";
+  const Outcome o = run_hamr(dir, "mission " + quote(mission) + " -o " + quote((dir.path() / "o").string()) + " --no-plots");
+  ASSERT_EQ(o.status, 0) << o.err;
+  // The header, one line per run, and the summary.
+  EXPECT_EQ(count_lines(o.out), 11 + 2) << o.out;
+  EXPECT_NE(o.out.find("[11/11]"), std::string::npos) << o.out;
+}
+
+}  // namespace
+}  // namespace hamr::mission::test

@@ -1,0 +1,169 @@
+#pragma once
+// Shared helpers of the hamr::mission tests: the reference mission and
+// airframe (paper Section 7, Tables 1 and 3), mission-file variants written
+// into a temporary directory, the reference runs flown once per test program,
+// and the paper's eq. (40) written out literally.
+
+#include <yaml-cpp/yaml.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "hamr/compiler/compiled_airframe.hpp"
+#include "hamr/core/error.hpp"
+#include "hamr/mission/mission_config.hpp"
+#include "hamr/mission/run.hpp"
+
+namespace hamr::mission::test {
+
+namespace fs = std::filesystem;
+
+inline const std::string kReferenceMission = HAMR_SOURCE_DIR "/examples/octorotor_reference/mission.yaml";
+inline const std::string kReferenceAirframe = HAMR_SOURCE_DIR "/airframes/octo_ppnnppnn.urdf";
+
+/// A fresh, empty, uniquely named directory under the system temp directory,
+/// removed by the destructor.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag) {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() /
+            ("hamr_missiontest_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+inline std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+/// The reference mission file as a YAML tree with the airframe replaced by
+/// its absolute path (so that variants can live in any directory).
+inline YAML::Node reference_yaml() {
+  YAML::Node root = YAML::LoadFile(kReferenceMission);
+  root["airframe"] = kReferenceAirframe;
+  return root;
+}
+
+inline std::string emit(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << n;
+  return std::string(e.c_str()) + "\n";
+}
+
+/// Writes `edit(reference_yaml())` as dir/name and returns its path.
+inline std::string write_variant(const TempDir& dir, const std::string& name,
+                                 const std::function<void(YAML::Node&)>& edit) {
+  YAML::Node root = reference_yaml();
+  edit(root);
+  const fs::path p = dir.path() / name;
+  write_text(p, emit(root));
+  return p.string();
+}
+
+/// Runs f, which must throw hamr::InputError, and returns the error.
+template <class F>
+InputError expect_input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected hamr::InputError, got another exception: " << e.what();
+    return InputError("", "", "");
+  }
+  ADD_FAILURE() << "expected hamr::InputError, nothing was thrown";
+  return InputError("", "", "");
+}
+
+/// The reference octorotor, compiled once per test program (Section 5.1: path
+/// sets (38), structure function (39)-(40), meshes {1,2,5,6} and {3,4,7,8}).
+inline const CompiledAirframe& reference_airframe() {
+  static const CompiledAirframe ca = [] {
+    LoadOptions o;
+    o.gravity = 9.81;
+    return compile_airframe_file(kReferenceAirframe, o);
+  }();
+  return ca;
+}
+
+inline const MissionConfig& reference_config() {
+  static const MissionConfig m = load_mission(kReferenceMission);
+  return m;
+}
+
+inline const ScenarioConfig& scenario_named(const MissionConfig& m, const std::string& name) {
+  for (const auto& s : m.scenarios) {
+    if (s.name == name) return s;
+  }
+  throw std::runtime_error("no scenario " + name);
+}
+
+/// All 11 runs of the reference mission (fault_free x 5, faulty x 6), flown
+/// once per test program, in file order.
+struct ReferenceRuns {
+  MissionContext ctx;
+  std::vector<RunResult> runs;
+  const RunResult& get(const std::string& scenario, const std::string& c) const {
+    for (const auto& r : runs) {
+      if (r.scenario == scenario && r.case_name == c) return r;
+    }
+    throw std::runtime_error("no run " + scenario + "/" + c);
+  }
+};
+
+inline const ReferenceRuns& reference_runs() {
+  static const ReferenceRuns rr = [] {
+    ReferenceRuns out;
+    const MissionConfig& m = reference_config();
+    out.ctx = MissionContext{&reference_airframe(), &m, make_trajectory(m)};
+    for (const auto& s : m.scenarios) {
+      for (const auto& c : s.cases) out.runs.push_back(fly(out.ctx, s, m.case_named(c)));
+    }
+    return out;
+  }();
+  return rr;
+}
+
+/// Eq. (40) of the paper written out literally (R indexed 1..8 as R[i-1]).
+inline double eq40_system_reliability(const Eigen::VectorXd& Rv) {
+  auto R = [&](int i) { return Rv(i - 1); };
+  return R(1) * R(3) * R(5) * R(7) + R(1) * R(4) * R(5) * R(8) + R(2) * R(3) * R(6) * R(7) +
+         R(2) * R(4) * R(6) * R(8) - R(1) * R(2) * R(3) * R(5) * R(6) * R(7) -
+         R(1) * R(2) * R(4) * R(5) * R(6) * R(8) - R(1) * R(3) * R(4) * R(5) * R(7) * R(8) -
+         R(2) * R(3) * R(4) * R(6) * R(7) * R(8) + R(1) * R(2) * R(3) * R(4) * R(5) * R(6) * R(7) * R(8);
+}
+
+/// Birnbaum importance (41) from the literal (40): I_B,i = R_S(1_i) - R_S(0_i).
+inline double eq41_birnbaum(const Eigen::VectorXd& R, int i0) {
+  Eigen::VectorXd hi = R, lo = R;
+  hi(i0) = 1.0;
+  lo(i0) = 0.0;
+  return eq40_system_reliability(hi) - eq40_system_reliability(lo);
+}
+
+}  // namespace hamr::mission::test
