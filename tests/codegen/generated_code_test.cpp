@@ -13,7 +13,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -107,7 +109,7 @@ static_assert([] {
 static_assert([] {
   octo::Reliabilities ib{};
   octo::I_B_relaxed(kTable3R0, 0x1u, ib);
-  return ib[0] == 0.0 && ib[2] > 0.0;
+  return cabs(ib[0]) < 1e-15 && ib[2] > 0.0;  // exact up to the rounding of cancelling terms
 }());
 
 // ------------------------------------------------------------ run-time checks against the library
@@ -185,6 +187,20 @@ Rel random_reliabilities(std::mt19937& rng) {
   return R;
 }
 
+/// sum_T |c_T| prod_{i in T} |R_i|: the scale of the rounding error of R_S(R).
+template <class G>
+double abs_sum(const typename G::Rel& R) {
+  double sum = 0.0;
+  for (const auto& t : G::kStructureTerms) {
+    double p = std::abs(static_cast<double>(t.coefficient));
+    for (int i = 0; i < G::n; ++i) {
+      if ((t.rotors >> i) & 1u) p *= std::abs(R[static_cast<std::size_t>(i)]);
+    }
+    sum += p;
+  }
+  return sum;
+}
+
 template <class G>
 void check_generated() {
   using Rel = typename G::Rel;
@@ -253,13 +269,16 @@ void check_generated() {
       one[i] = 1.0;
       zero[i] = 0.0;
       EXPECT_NEAR(ib[i], G::R_S(one) - G::R_S(zero), 1e-12) << "I_B," << i + 1;
-      // (41) as the derivative: central finite difference (R_S is multilinear, so only rounding
-      // error remains, ~ eps |terms| / h).
-      const double h = 1e-6;
+      // (41) as the derivative: central finite difference. R_S is multilinear, so the difference
+      // quotient has no truncation error; what remains is the rounding of the two evaluations,
+      // bounded by (terms + n) eps sum_T |c_T| prod_{j in T} (R_j + h) each, divided by 2h.
+      const double h = 1e-4;
       Rel plus = R, minus = R;
       plus[i] += h;
       minus[i] -= h;
-      EXPECT_NEAR(ib[i], (G::R_S(plus) - G::R_S(minus)) / (2.0 * h), 1e-8) << "I_B," << i + 1;
+      const double rounding = 2.0 * static_cast<double>(G::kStructureTerms.size() + n) *
+                              std::numeric_limits<double>::epsilon() * abs_sum<G>(plus) / (2.0 * h);
+      EXPECT_NEAR(ib[i], (G::R_S(plus) - G::R_S(minus)) / (2.0 * h), rounding) << "I_B," << i + 1;
     }
     // Algorithm 2 against the library's relaxed_importance, for a random DOWN set.
     const std::uint32_t down = down_dist(rng);

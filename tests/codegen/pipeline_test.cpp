@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "codegen_test_util.hpp"
+#include "hamr/codegen/report.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/reliability/rbd.hpp"
@@ -73,6 +74,9 @@ TEST(Pipeline, QuadrotorsTolerateNoSingleFailure) {
     for (const auto& f : c.single_failure) {
       EXPECT_FALSE(f.controllable);
       EXPECT_LE(f.acai, 0.0);
+    }
+    for (const auto& v : codegen::report_json(c).at("acai").at("single_failure_controllable")) {
+      EXPECT_FALSE(v.get<bool>());
     }
     ASSERT_EQ(c.controllable_quadrotors.size(), 1u);
     EXPECT_EQ(c.controllable_quadrotors[0], all_rotors(4));

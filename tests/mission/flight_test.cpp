@@ -22,6 +22,12 @@ using sim::idx::phi;
 using sim::idx::psi;
 using sim::idx::theta;
 
+std::string sci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
 /// A short flight of the reference airframe and controller along `traj`
 /// (mission time = the trajectory's duration), no faults.
 RunResult fly_short(const sim::Trajectory& traj, const std::string& case_name = "Nominal",
@@ -105,6 +111,8 @@ TEST(Flight, LateralMoveSettlesWithoutOvershoot) {
   EXPECT_GT(y_max, step - 0.01);                  // it got there ...
   EXPECT_LT(y_max - step, kMaxOvershoot * step);  // ... without overshooting
   EXPECT_LT(x_dev, 0.01);                         // and did not drift across
+  RecordProperty("lateral_overshoot_m", sci(y_max - step));
+  RecordProperty("lateral_cross_track_m", sci(x_dev));
 }
 
 TEST(Flight, YawTurnSettlesWithoutOvershoot) {
@@ -131,15 +139,10 @@ TEST(Flight, YawTurnSettlesWithoutOvershoot) {
   EXPECT_GE(settled, 20);
   EXPECT_GT(psi_max, turn - 1e-3);
   EXPECT_LT(psi_max - turn, kMaxOvershoot * turn);
+  RecordProperty("yaw_overshoot_rad", sci(psi_max - turn));
 }
 
 // ---- Convergence in the plant's integration step ----------------------------
-
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
 
 /// |a - b| / max(|a|, |b|) (0 when both are 0).
 double relative_difference(double a, double b) {

@@ -108,8 +108,14 @@ TEST(Reports, RunCsvHasHeaderAndOneRowPerSample) {
   const ReferenceRuns& rr = reference_runs();
   std::vector<std::string> expected = {"t",  "x",  "y",  "z",  "phi",   "theta", "psi",   "vx",   "vy",
                                        "vz", "p",  "q",  "r",  "x_ref", "y_ref", "z_ref", "psi_ref"};
-  for (int i = 1; i <= 8; ++i) expected.push_back("u" + std::to_string(i));
-  for (int i = 1; i <= 8; ++i) expected.push_back("R" + std::to_string(i));
+  // (built with += : GCC 12 warns falsely (-Wrestrict) on "u" + std::to_string(i))
+  for (const char* prefix : {"u", "R"}) {
+    for (int i = 1; i <= 8; ++i) {
+      std::string name = prefix;
+      name += std::to_string(i);
+      expected.push_back(name);
+    }
+  }
   for (const char* c : {"R_S", "position_error", "unallocated"}) expected.emplace_back(c);
   ASSERT_EQ(expected.size(), 36u);
 

@@ -156,7 +156,7 @@ std::string summary(const CompiledAirframe& c) {
 
 std::string rbd_dot(const CompiledAirframe& c) {
   if (c.structure) return reliability::rbd_dot(*c.structure, c.meshes, c.airframe.name);
-  return "digraph rbd {\n  label=\"" + c.airframe.name +
+  return "graph rbd {\n  label=\"" + c.airframe.name +
          ": no controllable rotor set, no reliability block diagram\";\n}\n";
 }
 

@@ -1,10 +1,19 @@
 #include "hamr/compiler/compiled_airframe.hpp"
 
+#include <string>
 #include <utility>
 
 #include "hamr/controllability/acai.hpp"
+#include "hamr/core/error.hpp"
 
 namespace hamr {
+namespace {
+
+/// enumerate_structure (hamr/controllability/enumeration.hpp) visits up to 2^n rotor subsets
+/// and accepts at most 20 rotors.
+constexpr int kMaxCompiledRotors = 20;
+
+}  // namespace
 
 const char* to_string(RbdSource s) {
   switch (s) {
@@ -25,6 +34,13 @@ CompiledAirframe compile_airframe(Airframe airframe) {
   c.airframe = std::move(airframe);
   const Airframe& a = c.airframe;
   const int n = a.rotor_count();
+  if (n > kMaxCompiledRotors) {
+    // A property of the input (the loader accepts any rotor count >= 4): report it as bad input
+    // naming the file, not as an internal std::invalid_argument from the enumeration.
+    throw InputError(a.source_file, "robot '" + a.name + "'",
+                     "has " + std::to_string(n) + " rotors; the airframe compiler handles at most " +
+                         std::to_string(kMaxCompiledRotors) + " (it enumerates rotor subsets)");
+  }
   const RotorSet all = all_rotors(n);
 
   c.healthy = controllability::assess(a, all, ThrustLimit::Rated);

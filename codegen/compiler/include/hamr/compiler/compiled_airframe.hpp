@@ -51,6 +51,8 @@ struct CompiledAirframe {
 };
 
 /// Compiles a loaded airframe. Uncontrollable airframes are valid results.
+/// Throws hamr::InputError (naming airframe.source_file) for more than 20 rotors:
+/// the path/cut-set enumeration visits up to 2^n rotor subsets.
 CompiledAirframe compile_airframe(Airframe airframe);
 
 /// Loads (hamr::load_airframe) and compiles; throws hamr::InputError on bad input.
