@@ -10,6 +10,9 @@ function(hamr_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# Shared test helpers (hamr_test_support), needed by the module tests below.
+add_subdirectory(support)
+
 foreach(dir core airframe exact controllability reliability control allocation sim mission codegen)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -5,52 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <stdexcept>
 
+#include "malloc_counter.hpp"
 #include "reference_octorotor.hpp"
-
-// --- heap allocation counter -----------------------------------------------
-// Counts operator new and (on glibc) malloc/calloc/realloc, which Eigen uses,
-// while g_count_allocations is set.
-namespace {
-std::atomic<bool> g_count_allocations{false};
-std::atomic<long> g_allocations{0};
-void note_allocation() {
-  if (g_count_allocations.load(std::memory_order_relaxed)) ++g_allocations;
-}
-}  // namespace
-
-#if defined(__GLIBC__)
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t n) noexcept {
-  note_allocation();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t m) noexcept {
-  note_allocation();
-  return __libc_calloc(n, m);
-}
-void* realloc(void* p, std::size_t n) noexcept {
-  note_allocation();
-  return __libc_realloc(p, n);
-}
-}
-#endif
-
-void* operator new(std::size_t n) {
-  note_allocation();
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace hamr::allocation {
 namespace {
@@ -203,16 +162,17 @@ TEST(ControlAllocator, FaultedRotorGetsZeroAndTheRestMeetsUv) {
 // allocate() with a result from make_result() performs no heap allocation in
 // any stage (exact, redefined, clamped, RPI, singular).
 TEST(ControlAllocator, AllocateDoesNoHeapAllocation) {
+  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc";
   // The counter itself works.
-  g_allocations = 0;
-  g_count_allocations = true;
+  long allocations = 0;
   {
+    hamr::test::MallocCounter counter;
     Eigen::VectorXd probe(64);
     probe.setZero();
     EXPECT_EQ(probe.sum(), 0.0);
+    allocations = counter.count();
   }
-  g_count_allocations = false;
-  ASSERT_GT(g_allocations.load(), 0);
+  ASSERT_GT(allocations, 0);
 
   const EffectivenessMatrix B = reference_B_str();
   ControlAllocator alloc(B, kUMax);
@@ -230,19 +190,22 @@ TEST(ControlAllocator, AllocateDoesNoHeapAllocation) {
   const Eigen::Vector4d far(10.0 * kUMax, 5.0, 5.0, 1.0);
   const Eigen::Vector4d pitch(kMass * kGravity, 0.0, 17.0, 0.0);
 
-  g_allocations = 0;
-  g_count_allocations = true;
-  alloc.allocate(near, xi, bstar, starred, r);
-  const AllocationStatus s1 = r.status;
-  alloc.allocate(far, xi, bstar, starred, r);
-  const AllocationStatus s2 = r.status;
-  alloc.allocate(far, xi, bstar, clamped, r);
-  const AllocationStage s3 = r.stage;
-  alloc.allocate(pitch, xi, zero, starred, r);
-  alloc.allocate(near, xi_mesh, zero, clamped, r);
-  const AllocationStatus s5 = r.status;
-  g_count_allocations = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  AllocationStatus s1{}, s2{}, s5{};
+  AllocationStage s3{};
+  {
+    hamr::test::MallocCounter counter;
+    alloc.allocate(near, xi, bstar, starred, r);
+    s1 = r.status;
+    alloc.allocate(far, xi, bstar, starred, r);
+    s2 = r.status;
+    alloc.allocate(far, xi, bstar, clamped, r);
+    s3 = r.stage;
+    alloc.allocate(pitch, xi, zero, starred, r);
+    alloc.allocate(near, xi_mesh, zero, clamped, r);
+    s5 = r.status;
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
   EXPECT_EQ(s1, AllocationStatus::Exact);
   EXPECT_EQ(s2, AllocationStatus::Saturated);
   EXPECT_EQ(s3, AllocationStage::Clamped);

@@ -1,3 +1,3 @@
 hamr_add_gtest(sim_test
-  SOURCES model_test.cpp integrator_test.cpp faults_test.cpp trajectory_test.cpp malloc_counter.cpp
-  LIBS hamr::sim)
+  SOURCES model_test.cpp integrator_test.cpp faults_test.cpp trajectory_test.cpp
+  LIBS hamr::sim hamr_test_support)

@@ -193,13 +193,13 @@ TEST(Integrator, ArrayAndEigenOdeintStatesAgree) {
 }
 
 TEST(Integrator, AdvanceDoesNotAllocate) {
-  if (!test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc";
+  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc";
   const MultirotorModel model(reference_octorotor());
   const Eigen::VectorXd u = unbalanced_thrust();
   State x = tumbling_state();
   long allocations = 0;
   {
-    test::MallocCounter counter;
+    hamr::test::MallocCounter counter;
     advance(model, x, u, 0.05, 0.005);
     allocations = counter.count();
   }

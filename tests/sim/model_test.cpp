@@ -291,7 +291,7 @@ TEST(MultirotorModel, DeliveredThrustClampsThenAppliesEffectiveness_Eq28) {
 }
 
 TEST(MultirotorModel, HotPathsDoNotAllocate) {
-  if (!test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc";
+  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc";
   const MultirotorModel model(reference_octorotor());
   std::mt19937 rng(11);
   const State x = random_state(rng);
@@ -301,7 +301,7 @@ TEST(MultirotorModel, HotPathsDoNotAllocate) {
   State d;
   long allocations = 0;
   {
-    test::MallocCounter counter;
+    hamr::test::MallocCounter counter;
     model.derivative(x, u, d);
     model.delivered_thrust(u, xi, out);
     model.rotor_speeds(u, W);
@@ -310,7 +310,7 @@ TEST(MultirotorModel, HotPathsDoNotAllocate) {
   EXPECT_EQ(allocations, 0);
   // The counter itself works: a VectorXd allocates.
   {
-    test::MallocCounter counter;
+    hamr::test::MallocCounter counter;
     Eigen::VectorXd v(100);
     v.setZero();
     allocations = counter.count();

@@ -1,0 +1,6 @@
+# hamr_test_support: helpers shared by the module test programs.
+# MallocCounter interposes glibc's malloc family, so link it only into test
+# executables (never into a framework library).
+add_library(hamr_test_support STATIC malloc_counter.cpp)
+target_include_directories(hamr_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(hamr_test_support PUBLIC cxx_std_20)
