@@ -9,3 +9,4 @@ add_subdirectory(control)         # hamr::control         DARE, LQR, cascade con
 add_subdirectory(allocation)      # hamr::allocation      generalized inverse, Algorithm 1, policies
 add_subdirectory(sim)             # hamr::sim             nonlinear model, faults, FDD
 add_subdirectory(mission)         # hamr::mission         mission files, runs, reports
+add_subdirectory(campaign)        # hamr::campaign        fault campaigns: plan, executor, results

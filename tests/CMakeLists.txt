@@ -10,7 +10,7 @@ function(hamr_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(dir core airframe exact controllability reliability control allocation sim mission codegen)
+foreach(dir core airframe exact controllability reliability control allocation sim mission campaign codegen)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

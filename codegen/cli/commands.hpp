@@ -12,4 +12,7 @@ void add_compile_command(CLI::App& app);
 /// `hamr mission MISSION.yaml -o DIR`: the reference mission runner.
 void add_mission_command(CLI::App& app);
 
+/// `hamr campaign CAMPAIGN.yaml -o DIR`: fault campaigns (prediction vs outcome).
+void add_campaign_command(CLI::App& app);
+
 }  // namespace hamr::cli

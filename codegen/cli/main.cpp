@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   hamr::cli::add_compile_command(app);
   hamr::cli::add_mission_command(app);
+  hamr::cli::add_campaign_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,4 +4,4 @@ target_include_directories(hamr_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hamr_mission
   PUBLIC hamr::compiler hamr::sim hamr::control hamr::allocation hamr::reliability nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp)
+         yaml-cpp)  # public: include/hamr/mission/yaml_reader.hpp (shared with hamr::campaign) includes it

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <set>
 
-#include "yaml_reader.hpp"
+#include "hamr/mission/yaml_reader.hpp"
 
 namespace hamr::mission {
 namespace {

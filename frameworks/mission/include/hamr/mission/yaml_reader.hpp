@@ -1,8 +1,10 @@
 #pragma once
 /// @file yaml_reader.hpp
-/// Strict reading of YAML mission files: every key must be known, every value
-/// of the right type and range; errors are hamr::InputError naming the file,
-/// the key path (e.g. "scenarios.faulty.faults[0].rotor") and the problem.
+/// Strict reading of YAML input files (mission files, campaign files): every
+/// key must be known, every value of the right type and range; errors are
+/// hamr::InputError naming the file, the key path (e.g.
+/// "scenarios.faulty.faults[0].rotor") and the problem. Shared by hamr::mission
+/// and hamr::campaign; not meant as a general YAML API (namespace detail).
 
 #include <yaml-cpp/yaml.h>
 
@@ -38,6 +40,9 @@ class YamlMap {
   YamlMap map(const std::string& key) const;
   /// A list of maps (missing -> empty).
   std::vector<YamlMap> map_list(const std::string& key) const;
+  /// The raw node of a key (marks it as read; a null node when missing), for
+  /// values whose shape the caller checks itself (e.g. a map or a list).
+  YAML::Node raw(const std::string& key) const { return get(key); }
   /// The keys of a nested map, in file order.
   std::vector<std::string> keys() const;
 

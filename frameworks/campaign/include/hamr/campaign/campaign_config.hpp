@@ -1,0 +1,57 @@
+#pragma once
+/// @file campaign_config.hpp
+/// A fault campaign file (YAML): which faults to inject into which mission,
+/// when, with which FDD delay, under which allocation cases, and from which
+/// initial reliabilities. The campaign flies the mission of
+/// `mission:` (airframe, controller, trajectory, reliability model and case
+/// definitions come from it; its scenarios are not used) once per point of
+///   fault sets x fault times x detection delays x R^0 samples x cases.
+/// Example: examples/octorotor_reference/campaign.yaml; README.md "Fault
+/// campaigns" lists every key.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hamr/mission/mission_config.hpp"
+
+namespace hamr::campaign {
+
+/// Random initial reliabilities R_i^0 ~ U[min, max], drawn per sample k from
+/// (seed, k) only (see initial_reliability_sample()). samples = 0 keeps the
+/// mission file's reliability.initial.
+struct RandomInitialReliability {
+  int samples = 0;
+  std::uint64_t seed = 1;
+  double min = 0.7;
+  double max = 1.0;
+};
+
+struct CampaignConfig {
+  std::string file;                     ///< the campaign file
+  std::string mission;                  ///< mission file, resolved relative to the campaign file
+  /// Fault sets: either every rotor subset of these sizes (`fault_sets:
+  /// {sizes: [1, 2]}`, the default) or the explicit list below.
+  std::vector<int> fault_set_sizes{1, 2};
+  std::vector<std::vector<int>> fault_sets;  ///< explicit sets, 1-based rotor numbers, file order
+  std::string fault_sets_key;           ///< key path of the explicit list ("fault_sets" or "fault_sets.sets")
+  std::vector<double> fault_times;      ///< every rotor of a set fails at this time [s]
+  std::vector<double> detection_delays; ///< FDD delays [s]; empty: the mission's fdd.detection_delay
+  double effectiveness = 0.0;           ///< remaining effectiveness of a failed rotor, in [0, 1)
+  std::vector<std::string> policies;    ///< case names of the mission; empty: all its cases
+  RandomInitialReliability random_initial_reliability;
+};
+
+/// Reads a campaign file and checks everything that does not need the
+/// mission or the airframe (types, unknown keys, ranges, duplicates). The
+/// mission path is resolved relative to the campaign file.
+/// Throws hamr::InputError naming the file, the key and the problem.
+CampaignConfig load_campaign_config(const std::string& path);
+
+/// Checks the parts that depend on the mission and the airframe: fault times
+/// inside the mission [0, t_f), fault-set sizes in [1, n], rotor numbers in
+/// [1, n], policies naming cases of the mission. Throws hamr::InputError
+/// naming the campaign file and the key.
+void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count);
+
+}  // namespace hamr::campaign

@@ -1,0 +1,93 @@
+#pragma once
+/// @file results.hpp
+/// The results of a fault campaign: one record per run (the plan's
+/// parameters, the compiler's prediction, the flight's outcome), its CSV line
+/// (stable column order, numbers in shortest round-trip form, so that a line
+/// read back and written again is byte-identical), and the summary: the
+/// confusion matrix prediction x outcome and the runs where they disagree.
+
+#include <array>
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hamr/campaign/run_plan.hpp"
+#include "hamr/core/rotor_set.hpp"
+
+namespace hamr::campaign {
+
+/// What happened to a run.
+enum class Outcome {
+  KeptControl,  ///< flew to t_f
+  LostControl,  ///< the mission's loss-of-control criterion ended the run
+  Error,        ///< the run threw (message in RunRecord::error)
+};
+const char* to_string(Outcome o);
+
+struct RunRecord {
+  // The run (from the plan).
+  std::size_t index = 0;
+  RotorSet fault_set = 0;
+  double fault_time = 0.0, detection_delay = 0.0, effectiveness = 0.0;
+  std::string case_name, policy;
+  bool algorithm2 = false;
+  std::size_t sample = 0;
+  std::vector<double> initial_reliability;  ///< R^0, one per rotor
+  Prediction prediction;
+  // The flight (blank in the CSV when outcome is Error).
+  Outcome outcome = Outcome::Error;
+  std::optional<double> lost_control_at;
+  std::string lost_control_reason;
+  std::optional<double> detection_time, recovered_at;
+  double final_time = 0.0;
+  double R_s_tf = 0.0;                      ///< R_S at the end of the run (40)
+  RotorSet declared_faulty = 0;             ///< rotors the FDD reported (t_m "F")
+  std::vector<std::optional<double>> t_m;   ///< maintenance times (R_i <= R_th), one per rotor
+  double rms_position_error = 0.0, max_position_error = 0.0, max_unallocated = 0.0;
+  int steps = 0, steps_saturated = 0, steps_singular = 0, steps_redefined = 0;
+  std::string error;                        ///< what() of the exception, Error only
+
+  /// Prediction and outcome agree: controllable and kept control, or
+  /// uncontrollable and lost control. False for Error.
+  bool agrees() const;
+};
+
+/// The CSV columns for n rotors, in their fixed order.
+std::vector<std::string> csv_columns(int rotor_count);
+/// The header line (no newline).
+std::string csv_header(int rotor_count);
+/// One CSV line (no newline). Fields with ',', '"' or line breaks are quoted;
+/// line breaks inside messages become spaces.
+std::string csv_line(const RunRecord& r);
+/// Parses a line written by csv_line for n rotors; nullopt when it is not one
+/// (wrong field count, malformed numbers or names, truncated).
+std::optional<RunRecord> parse_csv_line(const std::string& line, int rotor_count);
+
+/// Counts of prediction (rows: controllable, uncontrollable) x outcome
+/// (columns: kept control, lost control, error).
+struct ConfusionMatrix {
+  std::array<std::array<std::size_t, 3>, 2> counts{};
+  void add(const RunRecord& r);
+  std::size_t total() const;
+  std::size_t agreements() const { return counts[0][0] + counts[1][1]; }
+  std::size_t disagreements() const { return counts[0][1] + counts[1][0]; }
+  std::size_t errors() const { return counts[0][2] + counts[1][2]; }
+  /// {"controllable": {"kept_control", "lost_control", "error"}, "uncontrollable": {...}}
+  nlohmann::json to_json() const;
+};
+
+/// The summary of the finished runs (records sorted by index):
+/// {"runs", "kept_control", "lost_control", "errors", "agreements",
+///  "disagreements", "confusion_matrix", "by_case": {CASE: matrix},
+///  "by_fault_count": {"1": matrix, ...}, "disagreeing_runs": [...],
+///  "error_runs": [...]}.
+nlohmann::json summary_json(const std::vector<RunRecord>& records);
+
+/// A short description of a run for reports: {"index", "fault_set" (1-based
+/// list), "fault_time", "detection_delay", "case", "sample", "predicted",
+/// "acai", "outcome", "lost_control_at", "lost_control_reason", "R_s_tf", "error"}.
+nlohmann::json run_brief(const RunRecord& r);
+
+}  // namespace hamr::campaign

@@ -1,0 +1,94 @@
+#pragma once
+/// @file run_plan.hpp
+/// The run plan of a fault campaign: the Cartesian product
+///   fault sets x fault times x detection delays x R^0 samples x cases,
+/// enumerated in that order (the case varies fastest), run i = plan.runs[i].
+/// Beside every fault set, the compiler's prediction: are the remaining rotors
+/// controllable at the rated thrust limit (ACAI of Du et al. 2015 > 0 and
+/// rank 4, hamr::controllability::assess)? For the reference octorotor a
+/// double failure is predicted uncontrollable exactly when it contains a
+/// minimal cut set of eq. (47) (paper Section 5.1).
+/// The plan is a pure function of its inputs; its normalised text
+/// (canonical_text()) identifies it for resuming (RunPlan::fingerprint).
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hamr/campaign/campaign_config.hpp"
+#include "hamr/compiler/compiled_airframe.hpp"
+#include "hamr/core/rotor_set.hpp"
+#include "hamr/mission/mission_config.hpp"
+
+namespace hamr::campaign {
+
+/// The compiler's verdict on a fault set (controllability::Assessment at ThrustLimit::Rated).
+struct Prediction {
+  bool controllable = false;  ///< rank 4 and hover point strictly inside the attainable set
+  double acai = 0.0;          ///< > 0 iff controllable; 0 on the boundary
+  int rank = 0;               ///< rank of the effective columns of B_str
+  bool exact = false;         ///< exact (rational) arithmetic decided
+};
+
+/// Prediction for the rotors `failed` left with effectiveness e in [0, 1):
+/// e = 0 removes them (assess the complement); e > 0 keeps them with the
+/// thrust range [0, e u_max]. Throws std::invalid_argument for e outside [0, 1).
+Prediction predict(const CompiledAirframe& ca, RotorSet failed, double effectiveness);
+
+/// Every subset of the n rotors with `size` elements, in the reports'
+/// lexicographic order of their ascending rotor lists ({1,2} < {1,3} < ... < {7,8}).
+/// Requires 1 <= size <= n <= kMaxRotors (std::invalid_argument).
+std::vector<RotorSet> subsets_of_size(int n, int size);
+
+/// Binomial coefficient C(n, k) (0 for k outside [0, n]).
+std::uint64_t binomial(int n, int k);
+
+/// R^0 of sample k: R_i = min + (max - min) u_i, i = 1..n, with u_i in [0, 1)
+/// the top 53 bits of successive outputs of std::mt19937_64 seeded with
+/// splitmix64(splitmix64(seed) + k). The generator's output sequence is fixed
+/// by the C++ standard, so the draw depends only on (seed, k, n, min, max):
+/// not on the platform, the thread count or the other samples.
+std::vector<double> initial_reliability_sample(std::uint64_t seed, std::uint64_t k, int n, double min, double max);
+
+/// One run: indices into the plan's tables.
+struct PlannedRun {
+  std::size_t index = 0;      ///< position in RunPlan::runs
+  std::size_t fault_set = 0;  ///< into RunPlan::fault_sets (and predictions)
+  std::size_t fault_time = 0; ///< into RunPlan::fault_times
+  std::size_t delay = 0;      ///< into RunPlan::detection_delays
+  std::size_t sample = 0;     ///< into RunPlan::initial_reliabilities
+  std::size_t case_index = 0; ///< into RunPlan::cases
+};
+
+struct RunPlan {
+  int rotor_count = 0;
+  double effectiveness = 0.0;
+  std::vector<RotorSet> fault_sets;
+  std::vector<Prediction> predictions;         ///< one per fault set
+  std::vector<double> fault_times;
+  std::vector<double> detection_delays;
+  bool random_initial_reliability = false;     ///< false: the one sample is the mission's R^0
+  std::vector<std::vector<double>> initial_reliabilities;  ///< one R^0 per sample
+  std::vector<mission::CaseConfig> cases;
+  std::vector<PlannedRun> runs;
+
+  std::size_t size() const { return runs.size(); }
+};
+
+/// The largest campaign make_plan() accepts.
+inline constexpr std::uint64_t kMaxRuns = 10'000'000;
+
+/// Builds the plan. Requires validate_for(c, m, ca.rotor_count()) to have
+/// passed; throws hamr::InputError (key "fault_sets") when the campaign would
+/// have more than kMaxRuns runs.
+RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, const CompiledAirframe& ca);
+
+/// The normalised text of the plan: every table and every run, numbers in
+/// shortest round-trip form. Two plans fly the same runs iff their texts agree.
+std::string canonical_text(const RunPlan& plan);
+
+/// 64-bit FNV-1a hash as 16 lowercase hex digits.
+std::string fnv1a64_hex(const std::string& text);
+
+}  // namespace hamr::campaign

@@ -1,0 +1,148 @@
+#include "hamr/campaign/executor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace hamr::campaign {
+
+namespace {
+
+/// The plan's part of run `index`'s record (no flight yet).
+RunRecord planned_record(const Campaign& c, std::size_t index) {
+  const RunPlan& p = c.plan;
+  const PlannedRun& run = p.runs.at(index);
+  const mission::CaseConfig& cc = p.cases[run.case_index];
+  RunRecord r;
+  r.index = run.index;
+  r.fault_set = p.fault_sets[run.fault_set];
+  r.fault_time = p.fault_times[run.fault_time];
+  r.detection_delay = p.detection_delays[run.delay];
+  r.effectiveness = p.effectiveness;
+  r.case_name = cc.name;
+  r.policy = cc.policy;
+  r.algorithm2 = cc.algorithm2;
+  r.sample = run.sample;
+  r.initial_reliability = p.initial_reliabilities[run.sample];
+  r.prediction = p.predictions[run.fault_set];
+  return r;
+}
+
+}  // namespace
+
+RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight) {
+  RunRecord r = planned_record(c, index);
+  const mission::CaseConfig& cc = c.plan.cases[c.plan.runs[index].case_index];
+  try {
+    mission::MissionConfig m = c.mission;
+    m.detection_delay = r.detection_delay;
+    m.initial_reliability = r.initial_reliability;
+    // The campaign keeps no time series: record only the first sample.
+    const double dt = m.controller.inner_sample;
+    m.output_sample = dt * std::ceil(m.trajectory.duration / dt + 1.0);
+    mission::ScenarioConfig s;
+    s.name = "campaign";
+    s.cases = {cc.name};
+    for (int i : indices(r.fault_set)) s.faults.push_back({i + 1, r.fault_time, r.effectiveness});
+    const mission::MissionContext ctx{&c.airframe, &m, c.trajectory};
+    const mission::RunResult f = flight ? flight(ctx, s, cc) : mission::fly(ctx, s, cc);
+    r.outcome = f.lost_control_at ? Outcome::LostControl : Outcome::KeptControl;
+    r.lost_control_at = f.lost_control_at;
+    r.lost_control_reason = f.lost_control_reason;
+    r.detection_time = f.detection_time;
+    r.recovered_at = f.recovered_at;
+    r.final_time = f.final_time;
+    r.R_s_tf = f.R_s_tf;
+    r.declared_faulty = f.faulty;
+    r.t_m = f.t_m;
+    r.t_m.resize(r.initial_reliability.size());
+    r.rms_position_error = f.rms_position_error;
+    r.max_position_error = f.max_position_error;
+    r.max_unallocated = f.max_unallocated;
+    r.steps = f.steps;
+    r.steps_saturated = f.steps_saturated;
+    r.steps_singular = f.steps_singular;
+    r.steps_redefined = f.steps_redefined;
+  } catch (const std::exception& e) {
+    r.outcome = Outcome::Error;
+    r.error = e.what();
+  } catch (...) {
+    r.outcome = Outcome::Error;
+    r.error = "unknown exception";
+  }
+  if (r.outcome == Outcome::Error) {
+    // Nothing of a failed flight is reported.
+    r.lost_control_at.reset();
+    r.lost_control_reason.clear();
+    r.detection_time.reset();
+    r.recovered_at.reset();
+    r.t_m.clear();
+    r.declared_faulty = 0;
+  }
+  return r;
+}
+
+std::size_t execute(const Campaign& c, const std::vector<std::size_t>& indices, const ExecuteOptions& options,
+                    const std::function<void(RunRecord&&)>& on_finished) {
+  const std::size_t todo = options.max_runs ? std::min(options.max_runs, indices.size()) : indices.size();
+  if (todo == 0) return 0;
+  for (std::size_t k = 0; k < todo; ++k) {
+    if (indices[k] >= c.plan.size()) throw std::out_of_range("execute: the plan has no run " + std::to_string(indices[k]));
+  }
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, todo));
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  std::size_t handed = 0;
+  auto worker = [&] {
+    for (;;) {
+      if (stop.load() || (options.cancel && options.cancel->load())) return;
+      const std::size_t k = next.fetch_add(1);
+      if (k >= todo) return;
+      RunRecord r;
+      try {
+        r = fly_run(c, indices[k], options.flight);
+      } catch (const std::exception& e) {  // e.g. out of memory outside the flight: still a result
+        try {
+          r = planned_record(c, indices[k]);
+          r.outcome = Outcome::Error;
+          r.error = e.what();
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          if (!failure) failure = std::current_exception();
+          stop = true;
+          return;
+        }
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (failure) return;
+      try {
+        on_finished(std::move(r));
+        ++handed;
+      } catch (...) {
+        failure = std::current_exception();
+        stop = true;
+        return;
+      }
+    }
+  };
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<std::size_t>(threads));
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  return handed;
+}
+
+}  // namespace hamr::campaign

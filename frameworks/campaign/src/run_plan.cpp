@@ -1,0 +1,179 @@
+#include "hamr/campaign/run_plan.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+
+#include "hamr/controllability/acai.hpp"
+#include "hamr/core/error.hpp"
+#include "text.hpp"
+
+namespace hamr::campaign {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+Prediction predict(const CompiledAirframe& ca, RotorSet failed, double effectiveness) {
+  if (!(effectiveness >= 0.0 && effectiveness < 1.0)) {
+    throw std::invalid_argument("predict: effectiveness must lie in [0, 1)");
+  }
+  const Airframe& af = ca.airframe;
+  const int n = af.rotor_count();
+  controllability::Assessment a;
+  if (effectiveness == 0.0) {
+    a = controllability::assess(af, all_rotors(n) & ~failed, controllability::ThrustLimit::Rated);
+  } else {
+    Eigen::VectorXd u_max = af.u_max();
+    for (int i : indices(failed)) u_max(i) *= effectiveness;
+    a = controllability::assess(af.B_str, u_max, af.hover_point(), controllability::ThrustLimit::Rated);
+  }
+  return {a.controllable, a.acai, a.rank, a.exact};
+}
+
+std::uint64_t binomial(int n, int k) {
+  if (k < 0 || k > n) return 0;
+  std::uint64_t c = 1;
+  for (int j = 1; j <= k; ++j) c = c * static_cast<std::uint64_t>(n - k + j) / static_cast<std::uint64_t>(j);
+  return c;
+}
+
+std::vector<RotorSet> subsets_of_size(int n, int size) {
+  if (n < 1 || n > kMaxRotors || size < 1 || size > n) {
+    throw std::invalid_argument("subsets_of_size: need 1 <= size <= n <= " + std::to_string(kMaxRotors));
+  }
+  std::vector<RotorSet> out;
+  out.reserve(static_cast<std::size_t>(binomial(n, size)));
+  std::vector<int> idx(static_cast<std::size_t>(size));
+  for (int j = 0; j < size; ++j) idx[static_cast<std::size_t>(j)] = j;
+  for (;;) {
+    RotorSet s = 0;
+    for (int i : idx) s |= RotorSet{1} << i;
+    out.push_back(s);
+    // Next combination in lexicographic order: bump the last index that can move.
+    int j = size - 1;
+    while (j >= 0 && idx[static_cast<std::size_t>(j)] == n - size + j) --j;
+    if (j < 0) break;
+    ++idx[static_cast<std::size_t>(j)];
+    for (int l = j + 1; l < size; ++l) idx[static_cast<std::size_t>(l)] = idx[static_cast<std::size_t>(l - 1)] + 1;
+  }
+  return out;
+}
+
+std::vector<double> initial_reliability_sample(std::uint64_t seed, std::uint64_t k, int n, double min, double max) {
+  std::mt19937_64 gen(splitmix64(splitmix64(seed) + k));
+  std::vector<double> R(static_cast<std::size_t>(n));
+  for (double& r : R) {
+    const double u = static_cast<double>(gen() >> 11) * 0x1.0p-53;  // [0, 1)
+    r = min + (max - min) * u;
+  }
+  return R;
+}
+
+RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, const CompiledAirframe& ca) {
+  RunPlan p;
+  const int n = ca.rotor_count();
+  p.rotor_count = n;
+  p.effectiveness = c.effectiveness;
+
+  // Count first: never enumerate an absurd campaign.
+  std::uint64_t sets = c.fault_sets.size();
+  for (int s : c.fault_set_sizes) sets += binomial(n, s);
+  const std::uint64_t samples = static_cast<std::uint64_t>(std::max(1, c.random_initial_reliability.samples));
+  const std::uint64_t cases = c.policies.empty() ? m.cases.size() : c.policies.size();
+  const std::uint64_t delays = c.detection_delays.empty() ? 1 : c.detection_delays.size();
+  const long double total = static_cast<long double>(sets) * c.fault_times.size() * delays * samples * cases;
+  if (total > static_cast<long double>(kMaxRuns)) {
+    throw InputError(c.file, "fault_sets", "the campaign would have " + std::to_string(static_cast<double>(total)) +
+                                               " runs, more than the limit " + std::to_string(kMaxRuns));
+  }
+
+  for (int s : c.fault_set_sizes) {
+    const auto sub = subsets_of_size(n, s);
+    p.fault_sets.insert(p.fault_sets.end(), sub.begin(), sub.end());
+  }
+  for (const auto& set : c.fault_sets) p.fault_sets.push_back(from_numbers(set, n));
+  for (RotorSet s : p.fault_sets) p.predictions.push_back(predict(ca, s, c.effectiveness));
+
+  p.fault_times = c.fault_times;
+  p.detection_delays = c.detection_delays.empty() ? std::vector<double>{m.detection_delay} : c.detection_delays;
+  const RandomInitialReliability& rr = c.random_initial_reliability;
+  p.random_initial_reliability = rr.samples > 0;
+  if (p.random_initial_reliability) {
+    for (int k = 0; k < rr.samples; ++k) {
+      p.initial_reliabilities.push_back(initial_reliability_sample(rr.seed, static_cast<std::uint64_t>(k), n, rr.min, rr.max));
+    }
+  } else {
+    p.initial_reliabilities.push_back(m.initial_reliability);
+  }
+  if (c.policies.empty()) {
+    p.cases = m.cases;
+  } else {
+    for (const auto& name : c.policies) p.cases.push_back(m.case_named(name));
+  }
+
+  p.runs.reserve(static_cast<std::size_t>(total));
+  for (std::size_t f = 0; f < p.fault_sets.size(); ++f) {
+    for (std::size_t t = 0; t < p.fault_times.size(); ++t) {
+      for (std::size_t d = 0; d < p.detection_delays.size(); ++d) {
+        for (std::size_t s = 0; s < p.initial_reliabilities.size(); ++s) {
+          for (std::size_t k = 0; k < p.cases.size(); ++k) {
+            p.runs.push_back({p.runs.size(), f, t, d, s, k});
+          }
+        }
+      }
+    }
+  }
+  return p;
+}
+
+std::string canonical_text(const RunPlan& p) {
+  using detail::number;
+  std::string s = "hamr campaign plan v1\nrotors " + std::to_string(p.rotor_count) + "\neffectiveness " +
+                  number(p.effectiveness) + "\n";
+  for (std::size_t f = 0; f < p.fault_sets.size(); ++f) {
+    const Prediction& q = p.predictions[f];
+    s += "fault_set " + std::to_string(f) + " " + detail::rotor_list(p.fault_sets[f]) + " predicted " +
+         (q.controllable ? "1" : "0") + " " + number(q.acai) + " " + std::to_string(q.rank) + "\n";
+  }
+  for (double t : p.fault_times) s += "fault_time " + number(t) + "\n";
+  for (double d : p.detection_delays) s += "detection_delay " + number(d) + "\n";
+  s += std::string("random_initial_reliability ") + (p.random_initial_reliability ? "1" : "0") + "\n";
+  for (const auto& R : p.initial_reliabilities) {
+    s += "R0";
+    for (double r : R) {
+      s += ' ';
+      s += number(r);
+    }
+    s += "\n";
+  }
+  for (const auto& c : p.cases) {
+    s += "case " + c.name + " " + c.policy + " " + (c.algorithm2 ? "1" : "0") + " " + (c.redefine_on_bounds ? "1" : "0") +
+         "\n";
+  }
+  for (const PlannedRun& r : p.runs) {
+    s += "run " + std::to_string(r.index) + " " + std::to_string(r.fault_set) + " " + std::to_string(r.fault_time) + " " +
+         std::to_string(r.delay) + " " + std::to_string(r.sample) + " " + std::to_string(r.case_index) + "\n";
+  }
+  return s;
+}
+
+std::string fnv1a64_hex(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 0x100000001b3ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace hamr::campaign

@@ -1,0 +1,187 @@
+// Campaign files (hamr::campaign::load_campaign_config, validate_for,
+// load_campaign): defaults, the reference campaign, and every bad input is a
+// hamr::InputError naming the campaign file, the key and the problem.
+
+#include <string>
+#include <vector>
+
+#include "campaign_test_support.hpp"
+#include "hamr/campaign/campaign_config.hpp"
+#include "hamr/mission/mission_config.hpp"
+
+namespace hamr::campaign::test {
+namespace {
+
+const mission::MissionConfig& short_mission() {
+  static const mission::MissionConfig m = mission::load_mission(kShortMission);
+  return m;
+}
+
+/// Reads and validates a campaign against the short mission and the 8-rotor airframe.
+void load_and_validate(const std::string& path) {
+  const CampaignConfig c = load_campaign_config(path);
+  validate_for(c, short_mission(), 8);
+}
+
+TEST(CampaignConfig, ReferenceCampaignFile) {
+  const CampaignConfig c = load_campaign_config(kReferenceCampaign);
+  EXPECT_EQ(fs::path(c.mission), fs::path(kReferenceMission).lexically_normal());
+  EXPECT_EQ(c.fault_set_sizes, (std::vector<int>{1, 2}));
+  EXPECT_TRUE(c.fault_sets.empty());
+  EXPECT_EQ(c.fault_times, (std::vector<double>{120.0}));
+  EXPECT_EQ(c.detection_delays, (std::vector<double>{1.0}));
+  EXPECT_EQ(c.effectiveness, 0.0);
+  EXPECT_EQ(c.policies, (std::vector<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*"}));
+  EXPECT_EQ(c.random_initial_reliability.samples, 0);
+  const mission::MissionConfig m = mission::load_mission(c.mission);
+  EXPECT_NO_THROW(validate_for(c, m, 8));
+}
+
+TEST(CampaignConfig, DefaultsAndExplicitSets) {
+  TempDir dir("config");
+  const CampaignConfig d = load_campaign_config(write_campaign(dir, "d.yaml", "fault_times: [120]\n"));
+  EXPECT_EQ(d.fault_set_sizes, (std::vector<int>{1, 2}));  // every single and double failure
+  EXPECT_TRUE(d.detection_delays.empty());                  // the mission's fdd.detection_delay
+  EXPECT_TRUE(d.policies.empty());                          // every case of the mission
+  EXPECT_EQ(d.random_initial_reliability.samples, 0);       // the mission's R^0
+
+  const CampaignConfig a = load_campaign_config(write_campaign(dir, "a.yaml", "fault_times: [120]\nfault_sets: [[2, 1], [3]]\n"));
+  EXPECT_TRUE(a.fault_set_sizes.empty());
+  EXPECT_EQ(a.fault_sets, (std::vector<std::vector<int>>{{2, 1}, {3}}));
+  EXPECT_EQ(a.fault_sets_key, "fault_sets");
+  const CampaignConfig b = load_campaign_config(write_campaign(dir, "b.yaml", "fault_times: [120]\nfault_sets: {sets: [[4, 5]]}\n"));
+  EXPECT_EQ(b.fault_sets, (std::vector<std::vector<int>>{{4, 5}}));
+  EXPECT_EQ(b.fault_sets_key, "fault_sets.sets");
+  const CampaignConfig r = load_campaign_config(write_campaign(
+      dir, "r.yaml", "fault_times: [120]\nrandom_initial_reliability: {samples: 3, seed: 7, min: 0.8, max: 0.9}\n"));
+  EXPECT_EQ(r.random_initial_reliability.samples, 3);
+  EXPECT_EQ(r.random_initial_reliability.seed, 7u);
+  EXPECT_EQ(r.random_initial_reliability.min, 0.8);
+  EXPECT_EQ(r.random_initial_reliability.max, 0.9);
+}
+
+struct BadCase {
+  std::string body;  ///< after "mission: ..."
+  std::string key;   ///< the element the error must name
+  std::string problem_part;  ///< a part of the problem text
+};
+
+TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
+  const std::string t = "fault_times: [120]\n";
+  const std::vector<BadCase> cases = {
+      // unknown keys
+      {t + "fault_time: [120]\n", "fault_time", "unknown key"},
+      {t + "fault_sets: {sizes: [1], size: 2}\n", "fault_sets.size", "unknown key"},
+      {t + "random_initial_reliability: {samples: 1, sed: 3}\n", "random_initial_reliability.sed", "unknown key"},
+      // wrong types
+      {"fault_times: 120\n", "fault_times", "list of numbers"},
+      {"fault_times: [abc]\n", "fault_times[0]", "number"},
+      {t + "policies: Nominal\n", "policies", "list of strings"},
+      {t + "fault_sets: 3\n", "fault_sets", "map"},
+      {t + "fault_sets: [[1, x]]\n", "fault_sets[0][1]", "whole number"},
+      {t + "fault_sets: [1, 2]\n", "fault_sets[0]", "list of rotor numbers"},
+      {t + "fault_sets: {sizes: [1.5]}\n", "fault_sets.sizes[0]", "whole number"},
+      {t + "effectiveness: [0]\n", "effectiveness", "number"},
+      {t + "random_initial_reliability: 3\n", "random_initial_reliability", "map"},
+      {t + "random_initial_reliability: {samples: 2.5}\n", "random_initial_reliability.samples", "whole number"},
+      // missing or empty
+      {"fault_sets: {sizes: [1]}\n", "fault_times", "is missing"},
+      {"fault_times: []\n", "fault_times", "must not be empty"},
+      {t + "policies: []\n", "policies", "must not be empty"},
+      {t + "fault_sets: []\n", "fault_sets", "at least one"},
+      {t + "fault_sets: [[]]\n", "fault_sets[0]", "at least one rotor"},
+      {t + "fault_sets: {}\n", "fault_sets", "sizes"},
+      {t + "fault_sets: {sizes: [1], sets: [[1]]}\n", "fault_sets", "not both"},
+      // ranges (file only)
+      {"fault_times: [-1]\n", "fault_times[0]", "non-negative"},
+      {t + "detection_delays: [1, -0.5]\n", "detection_delays[1]", "non-negative"},
+      {t + "effectiveness: 1.0\n", "effectiveness", "[0, 1)"},
+      {t + "effectiveness: -0.1\n", "effectiveness", "[0, 1)"},
+      {t + "fault_sets: {sizes: [0]}\n", "fault_sets.sizes[0]", ">= 1"},
+      {t + "fault_sets: [[0]]\n", "fault_sets[0][0]", ">= 1"},
+      {t + "random_initial_reliability: {samples: -1}\n", "random_initial_reliability.samples", ">= 0"},
+      {t + "random_initial_reliability: {seed: -1}\n", "random_initial_reliability.seed", ">= 0"},
+      {t + "random_initial_reliability: {min: 0.9, max: 0.8}\n", "random_initial_reliability.min", "max"},
+      {t + "random_initial_reliability: {max: 1.2}\n", "random_initial_reliability.max", "[0, 1]"},
+      // repeats
+      {"fault_times: [120, 120]\n", "fault_times[1]", "repeats"},
+      {t + "fault_sets: {sizes: [1, 1]}\n", "fault_sets.sizes[1]", "repeats"},
+      {t + "fault_sets: {sets: [[1, 2], [2, 1]]}\n", "fault_sets.sets[1]", "repeats the rotor set of fault_sets.sets[0]"},
+      {t + "fault_sets: [[3, 3]]\n", "fault_sets[0][1]", "repeats rotor 3"},
+      {t + "policies: [A, A]\n", "policies[1]", "repeats"},
+      {t + "detection_delays: [1, 1]\n", "detection_delays[1]", "repeats"},
+      // against the mission (t_f = 150 s) and the airframe (8 rotors)
+      {"fault_times: [10, 150]\n", "fault_times[1]", "inside the mission [0, 150)"},
+      {t + "fault_sets: {sizes: [1, 9]}\n", "fault_sets.sizes[1]", "rotor count 8"},
+      {t + "fault_sets: {sets: [[1], [2, 9]]}\n", "fault_sets.sets[1][1]", "rotor 9 does not exist"},
+      {t + "fault_sets: [[9]]\n", "fault_sets[0][0]", "rotor 9 does not exist"},
+      {t + "policies: [Nominal, C]\n", "policies[1]", "no case named 'C'"},
+      {t + "policies: [a]\n", "policies[0]", "no case named 'a'"},  // names are case-sensitive
+  };
+  TempDir dir("config");
+  int k = 0;
+  for (const BadCase& bc : cases) {
+    SCOPED_TRACE(bc.body);
+    const std::string path = write_campaign(dir, "bad" + std::to_string(k++) + ".yaml", bc.body);
+    const InputError e = expect_input_error([&] { load_and_validate(path); });
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.element(), bc.key);
+    EXPECT_NE(e.problem().find(bc.problem_part), std::string::npos) << e.problem();
+  }
+}
+
+TEST(CampaignConfig, SyntaxErrorNamesTheLine) {
+  TempDir dir("config");
+  const std::string path = write_campaign(dir, "syntax.yaml", "fault_times: [120\npolicies: [A]\n");
+  const InputError e = expect_input_error([&] { load_campaign_config(path); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_EQ(e.element().rfind("line ", 0), 0u) << e.element();
+}
+
+TEST(CampaignConfig, MissionMustBeAString) {
+  TempDir dir("config");
+  const fs::path p = dir.path() / "m.yaml";
+  write_text(p, "mission: [a]\nfault_times: [120]\n");
+  const InputError e = expect_input_error([&] { load_campaign_config(p.string()); });
+  EXPECT_EQ(e.file(), p.string());
+  EXPECT_EQ(e.element(), "mission");
+  write_text(p, "fault_times: [120]\n");
+  EXPECT_EQ(expect_input_error([&] { load_campaign_config(p.string()); }).element(), "mission");
+}
+
+TEST(CampaignConfig, TopLevelMustBeAMap) {
+  TempDir dir("config");
+  const fs::path p = dir.path() / "list.yaml";
+  write_text(p, "- mission: x\n");
+  const InputError e = expect_input_error([&] { load_campaign_config(p.string()); });
+  EXPECT_EQ(e.file(), p.string());
+}
+
+// The whole loader: a missing mission file is named as such, and an error in
+// the mission file names the mission file and its key.
+TEST(CampaignConfig, LoadCampaignReportsMissionErrors) {
+  TempDir dir("config");
+  const std::string missing = (dir.path() / "nope.yaml").string();
+  const std::string p1 = write_campaign(dir, "c1.yaml", "fault_times: [120]\n", missing);
+  const InputError e1 = expect_input_error([&] { load_campaign(p1); });
+  EXPECT_EQ(e1.file(), missing);
+
+  const fs::path bad_mission = dir.path() / "mission.yaml";
+  std::string text = read_text(kShortMission);
+  text.replace(text.find("airframe: ../../../airframes/"), 29, "airframe: " HAMR_SOURCE_DIR "/airframes/");
+  text.replace(text.find("max_tilt: 0.35"), 14, "max_tilt: 2.0");
+  write_text(bad_mission, text);
+  const std::string p2 = write_campaign(dir, "c2.yaml", "fault_times: [120]\n", bad_mission.string());
+  const InputError e2 = expect_input_error([&] { load_campaign(p2); });
+  EXPECT_EQ(e2.file(), bad_mission.string());
+  EXPECT_EQ(e2.element(), "controller.max_tilt");
+
+  // Semantic errors surface through load_campaign too (the airframe is compiled there).
+  const std::string p3 = write_campaign(dir, "c3.yaml", "fault_times: [120]\nfault_sets: [[1, 9]]\n");
+  const InputError e3 = expect_input_error([&] { load_campaign(p3); });
+  EXPECT_EQ(e3.file(), p3);
+  EXPECT_EQ(e3.element(), "fault_sets[0][1]");
+}
+
+}  // namespace
+}  // namespace hamr::campaign::test

@@ -1,0 +1,81 @@
+#pragma once
+// Shared helpers of the hamr::campaign tests: temporary directories, campaign
+// files written from YAML text, the short test mission (tests/campaign/data/
+// short_mission.yaml: the reference octorotor and controller of Salazar et
+// al. 2020 on a 150 s path) and the reference campaign.
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "hamr/campaign/campaign.hpp"
+#include "hamr/core/error.hpp"
+
+namespace hamr::campaign::test {
+
+namespace fs = std::filesystem;
+
+inline const std::string kShortMission = HAMR_CAMPAIGN_TEST_DATA "/short_mission.yaml";
+inline const std::string kReferenceCampaign = HAMR_SOURCE_DIR "/examples/octorotor_reference/campaign.yaml";
+inline const std::string kReferenceMission = HAMR_SOURCE_DIR "/examples/octorotor_reference/mission.yaml";
+
+/// A fresh, uniquely named directory under the system temp directory, removed by the destructor.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag) {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() /
+            ("hamr_campaigntest_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+inline std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+/// Writes a campaign file dir/name: "mission: <mission>" followed by `body`.
+inline std::string write_campaign(const TempDir& dir, const std::string& name, const std::string& body,
+                                  const std::string& mission = kShortMission) {
+  const fs::path p = dir.path() / name;
+  write_text(p, "mission: " + mission + "\n" + body);
+  return p.string();
+}
+
+/// Runs f, which must throw hamr::InputError, and returns the error.
+template <class F>
+InputError expect_input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected hamr::InputError, got another exception: " << e.what();
+    return InputError("", "", "");
+  }
+  ADD_FAILURE() << "expected hamr::InputError, nothing was thrown";
+  return InputError("", "", "");
+}
+
+}  // namespace hamr::campaign::test

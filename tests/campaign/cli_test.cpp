@@ -1,0 +1,94 @@
+// The `hamr campaign` command (codegen/cli): bad input is exit status 2, one
+// line "hamr: error: FILE: KEY: PROBLEM" and no output; a campaign writes
+// results.csv and summary.json; --max-runs stops early and a second call
+// resumes to the same bytes as an uninterrupted call.
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "campaign_test_support.hpp"
+
+namespace hamr::campaign::test {
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+Outcome run_hamr(const TempDir& dir, const std::string& args) {
+  const fs::path out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";
+  const std::string cmd = quote(HAMR_CLI) + " " + args + " >" + quote(out.string()) + " 2>" + quote(err.string());
+  const int raw = std::system(cmd.c_str());
+  Outcome o;
+  o.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+  o.out = read_text(out);
+  o.err = read_text(err);
+  return o;
+}
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(CampaignCli, BadCampaignExitsWithStatus2AndWritesNothing) {
+  TempDir dir("cli");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"fault_times: [120]\npolicies: [Nominal, C]\n", "policies[1]"},
+      {"fault_times: [150]\n", "fault_times[0]"},
+      {"fault_times: [120]\nfault_sets: {sizes: [9]}\n", "fault_sets.sizes[0]"},
+      {"fault_times: [120]\nfault_sets: [[1, 9]]\n", "fault_sets[0][1]"},
+      {"fault_times: [120]\ncases: [A]\n", "cases"},
+  };
+  int k = 0;
+  for (const auto& [body, key] : cases) {
+    SCOPED_TRACE(body);
+    const std::string file = write_campaign(dir, "bad" + std::to_string(k++) + ".yaml", body);
+    const fs::path out_dir = dir.path() / "out";
+    const Outcome o = run_hamr(dir, "campaign " + quote(file) + " -o " + quote(out_dir.string()));
+    EXPECT_EQ(o.status, 2) << o.err;
+    EXPECT_EQ(count_lines(o.err), 1) << o.err;
+    EXPECT_EQ(o.err.rfind("hamr: error: " + file + ": " + key + ": ", 0), 0u) << o.err;
+    EXPECT_TRUE(o.out.empty()) << o.out;
+    EXPECT_FALSE(fs::exists(out_dir));
+  }
+}
+
+TEST(CampaignCli, MaxRunsThenResumeEqualsOneCall) {
+  TempDir dir("cli");
+  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1], [1, 2], [3]]\nfault_times: [120]\npolicies: [Nominal, A, B]\n");
+  const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
+
+  const Outcome one = run_hamr(dir, "campaign " + quote(file) + " -o " + quote(whole.string()) + " --threads 2");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.out.find("9 runs"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("confusion matrix"), std::string::npos) << one.out;
+  EXPECT_NE(one.err.find("[9/9]"), std::string::npos) << one.err;  // progress on stderr
+  const nlohmann::json s = nlohmann::json::parse(read_text(whole / "summary.json"));
+  EXPECT_EQ(s["runs"], 9);
+  EXPECT_EQ(s["plan"]["runs"], 9);
+  EXPECT_EQ(s["airframe"], "octo_ppnnppnn");
+
+  const Outcome a = run_hamr(dir, "campaign " + quote(file) + " -o " + quote(parts.string()) + " -q --max-runs 4");
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_TRUE(a.out.empty()) << a.out;
+  EXPECT_TRUE(a.err.empty()) << a.err;
+  EXPECT_TRUE(fs::exists(parts / "results.partial.csv"));
+  EXPECT_FALSE(fs::exists(parts / "results.csv"));
+  const Outcome b = run_hamr(dir, "campaign " + quote(file) + " -o " + quote(parts.string()) + " -j 1");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(b.out.find("4 resumed"), std::string::npos) << b.out;
+  EXPECT_EQ(read_text(parts / "results.csv"), read_text(whole / "results.csv"));
+  EXPECT_EQ(read_text(parts / "summary.json"), read_text(whole / "summary.json"));
+  EXPECT_FALSE(fs::exists(parts / "results.partial.csv"));
+}
+
+}  // namespace
+}  // namespace hamr::campaign::test

@@ -1,0 +1,315 @@
+// Flying campaigns (hamr::campaign::fly_run, execute, run_campaign): the
+// prediction beside the outcome on reference cases of the paper (Section
+// 7.3, cut sets (47)), determinism whatever the thread count or the split of
+// the run indices, resuming after an interruption, and runs that throw.
+
+#include <algorithm>
+#include <atomic>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "campaign_test_support.hpp"
+#include "hamr/campaign/campaign_runner.hpp"
+#include "hamr/campaign/executor.hpp"
+#include "hamr/mission/run.hpp"
+
+namespace hamr::campaign::test {
+namespace {
+
+/// Every single and double failure at 120 s of the short mission, two cases,
+/// one random R^0 sample: 36 x 2 = 72 runs of at most 150 s.
+const std::string kSmallCampaign =
+    "fault_sets: {sizes: [1, 2]}\n"
+    "fault_times: [120]\n"
+    "detection_delays: [1.0]\n"
+    "policies: [Nominal, B]\n"
+    "random_initial_reliability: {samples: 1, seed: 3, min: 0.8, max: 1.0}\n";
+
+/// The small campaign's file, shared by the tests of this program (the
+/// summary names the campaign file, so byte comparisons need the same path).
+const std::string& small_campaign() {
+  static const TempDir dir("small");
+  static const std::string path = write_campaign(dir, "small.yaml", kSmallCampaign);
+  return path;
+}
+
+struct Uninterrupted {
+  std::string results, summary;
+};
+
+/// The small campaign flown once without interruption on one thread.
+const Uninterrupted& uninterrupted() {
+  static const Uninterrupted u = [] {
+    TempDir dir("uninterrupted");
+    const Campaign c = load_campaign(small_campaign());
+    RunOptions o;
+    o.threads = 1;
+    const CampaignStatus st = run_campaign(c, dir.path() / "out", o);
+    EXPECT_TRUE(st.complete);
+    EXPECT_EQ(st.flown, 72u);
+    return Uninterrupted{read_text(dir.path() / "out" / "results.csv"), read_text(dir.path() / "out" / "summary.json")};
+  }();
+  return u;
+}
+
+const RunRecord& find(const std::vector<RunRecord>& rs, RotorSet s, const std::string& c) {
+  auto it = std::find_if(rs.begin(), rs.end(), [&](const RunRecord& r) { return r.fault_set == s && r.case_name == c; });
+  if (it == rs.end()) throw std::runtime_error("no run " + hamr::to_string(s) + " " + c);
+  return *it;
+}
+
+// Section 7.3 and eq. (47) on the short mission (fault at 120 s, reported at 121 s):
+//  - rotor 1 blocked: predicted controllable, and the Nominal allocation keeps control;
+//  - rotors {1,2} = C_1 of (47): predicted uncontrollable, and every case loses control;
+//  - rotor 1 under Case A: predicted controllable, yet control is lost after the
+//    report: weights (42) restrict rotor 2, the partner of rotor 1 in C_1 (the
+//    paper's Case A failure). The summary lists it as a disagreement.
+TEST(Executor, PredictionBesideOutcomeOnReferenceCases) {
+  TempDir dir("reference");
+  const Campaign c = load_campaign(write_campaign(dir, "ref.yaml", "fault_sets: [[1], [1, 2]]\nfault_times: [120]\npolicies: [Nominal, A, B]\n"));
+  std::vector<RunRecord> rs;
+  for (std::size_t i = 0; i < c.plan.size(); ++i) rs.push_back(fly_run(c, i));
+  const RotorSet one = from_numbers({1}, 8), c1 = from_numbers({1, 2}, 8);
+
+  const RunRecord& nominal = find(rs, one, "Nominal");
+  EXPECT_TRUE(nominal.prediction.controllable);
+  EXPECT_GT(nominal.prediction.acai, 0.0);
+  EXPECT_EQ(nominal.outcome, Outcome::KeptControl) << nominal.lost_control_reason;
+  EXPECT_TRUE(nominal.agrees());
+  ASSERT_TRUE(nominal.detection_time);
+  EXPECT_NEAR(*nominal.detection_time, 121.0, 1e-9);  // fault + detection delay
+  EXPECT_EQ(nominal.declared_faulty, one);
+  EXPECT_EQ(nominal.final_time, 150.0);
+  EXPECT_TRUE(nominal.recovered_at);
+
+  for (const char* name : {"Nominal", "A", "B"}) {
+    const RunRecord& r = find(rs, c1, name);
+    SCOPED_TRACE(name);
+    EXPECT_FALSE(r.prediction.controllable);
+    EXPECT_EQ(r.outcome, Outcome::LostControl);
+    ASSERT_TRUE(r.lost_control_at);
+    EXPECT_GT(*r.lost_control_at, 120.0);
+    EXPECT_LT(*r.lost_control_at, 150.0);
+    EXPECT_TRUE(r.agrees());
+  }
+
+  const RunRecord& a = find(rs, one, "A");
+  EXPECT_TRUE(a.prediction.controllable);
+  EXPECT_EQ(a.outcome, Outcome::LostControl);
+  ASSERT_TRUE(a.lost_control_at);
+  EXPECT_GT(*a.lost_control_at, 121.0);  // after the report, when the weights (42) apply
+  EXPECT_FALSE(a.agrees());
+  const nlohmann::json s = summary_json(rs);
+  bool listed = false;
+  for (const auto& d : s["disagreeing_runs"]) listed |= d["index"] == a.index;
+  EXPECT_TRUE(listed) << s.dump(1);
+}
+
+// fly_run is mission::fly on the scenario the plan describes: the same
+// flight flown by hand (faults, detection delay, R^0 of the sample) gives the
+// same numbers.
+TEST(Executor, RunIsTheMissionFlightOfItsScenario) {
+  TempDir dir("scenario");
+  const Campaign c = load_campaign(write_campaign(
+      dir, "s.yaml",
+      "fault_sets: [[3, 6]]\nfault_times: [110]\ndetection_delays: [0.5]\neffectiveness: 0.3\npolicies: [B*]\n"
+      "random_initial_reliability: {samples: 1, seed: 5}\n"));
+  ASSERT_EQ(c.plan.size(), 1u);
+  const RunRecord r = fly_run(c, 0);
+  ASSERT_EQ(r.outcome, Outcome::KeptControl) << r.lost_control_reason << r.error;
+  mission::MissionConfig m = c.mission;
+  m.detection_delay = 0.5;
+  m.initial_reliability = initial_reliability_sample(5, 0, 8, 0.7, 1.0);
+  mission::ScenarioConfig s{"by_hand", {{3, 110.0, 0.3}, {6, 110.0, 0.3}}, {"B*"}};
+  const mission::MissionContext ctx{&c.airframe, &m, c.trajectory};
+  const mission::RunResult f = mission::fly(ctx, s, m.case_named("B*"));
+  EXPECT_EQ(r.R_s_tf, f.R_s_tf);
+  EXPECT_EQ(r.lost_control_at, f.lost_control_at);
+  EXPECT_EQ(r.rms_position_error, f.rms_position_error);
+  EXPECT_EQ(r.max_unallocated, f.max_unallocated);
+  EXPECT_EQ(r.steps_saturated, f.steps_saturated);
+  EXPECT_EQ(r.detection_time, f.detection_time);
+  EXPECT_EQ(r.initial_reliability, m.initial_reliability);
+  EXPECT_EQ(r.effectiveness, 0.3);
+}
+
+TEST(Executor, ResultsAreIdenticalForOneAndTwoThreads) {
+  TempDir dir("threads");
+  const Campaign c = load_campaign(small_campaign());
+  RunOptions o;
+  o.threads = 2;
+  const CampaignStatus st = run_campaign(c, dir.path() / "two", o);
+  ASSERT_TRUE(st.complete);
+  EXPECT_EQ(st.flown, 72u);
+  EXPECT_TRUE(read_text(dir.path() / "two" / "results.csv") == uninterrupted().results);
+  EXPECT_TRUE(read_text(dir.path() / "two" / "summary.json") == uninterrupted().summary);
+  EXPECT_FALSE(fs::exists(dir.path() / "two" / "results.partial.csv"));
+  // One header line plus one line per run.
+  EXPECT_EQ(std::count(uninterrupted().results.begin(), uninterrupted().results.end(), '\n'), 73);
+}
+
+// Distributing run indices (over threads now, over processes later) changes
+// nothing: two disjoint halves flown separately give the same records.
+TEST(Executor, SplitIndicesGiveTheSameRecords) {
+  TempDir dir("split");
+  const Campaign c = load_campaign(small_campaign());
+  std::vector<std::size_t> even, odd, all;
+  for (std::size_t i = 0; i < c.plan.size(); ++i) (i % 2 ? odd : even).push_back(i);
+  std::vector<std::string> lines(c.plan.size());
+  ExecuteOptions eo;
+  eo.threads = 2;
+  std::size_t n = 0;
+  auto keep = [&](RunRecord&& r) {
+    lines[r.index] = csv_line(r);
+    ++n;
+  };
+  EXPECT_EQ(execute(c, odd, eo, keep), odd.size());
+  eo.threads = 1;
+  EXPECT_EQ(execute(c, even, eo, keep), even.size());
+  EXPECT_EQ(n, c.plan.size());
+  std::string text = csv_header(8) + "\n";
+  for (const auto& l : lines) text += l + "\n";
+  EXPECT_TRUE(text == uninterrupted().results);
+}
+
+TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
+  TempDir dir("resume");
+  const Campaign c = load_campaign(small_campaign());
+  const fs::path out = dir.path() / "out";
+  const fs::path partial = out / "results.partial.csv";
+  RunOptions first;
+  first.threads = 2;
+  first.max_runs = 10;  // "interrupted" after 10 runs
+  const CampaignStatus a = run_campaign(c, out, first);
+  EXPECT_FALSE(a.complete);
+  EXPECT_EQ(a.flown, 10u);
+  EXPECT_FALSE(fs::exists(out / "results.csv"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  std::string text = read_text(partial);
+  EXPECT_EQ(text.substr(0, text.find('\n')), partial_header(c));
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 12);  // tag, header, 10 runs
+
+  // A second interrupted session, then damage: a repeated line, a garbage
+  // line and a line cut off by a kill in the middle of writing it.
+  RunOptions second = first;
+  second.max_runs = 7;
+  const CampaignStatus b = run_campaign(c, out, second);
+  EXPECT_EQ(b.resumed, 10u);
+  EXPECT_EQ(b.flown, 7u);
+  text = read_text(partial);
+  const std::size_t third_line = text.find('\n', text.find('\n') + 1) + 1;
+  const std::string a_run_line = text.substr(third_line, text.find('\n', third_line) - third_line + 1);
+  text += a_run_line + "not,a,run\n" + a_run_line.substr(0, a_run_line.size() / 2);
+  write_text(partial, text);
+  EXPECT_EQ(read_partial(c, partial).size(), 17u);
+
+  RunOptions rest;
+  rest.threads = 2;
+  int progress_calls = 0;
+  std::size_t last_finished = 0;
+  rest.progress = [&](const Progress& p) {
+    ++progress_calls;
+    EXPECT_EQ(p.total, 72u);
+    EXPECT_EQ(p.resumed, 17u);
+    EXPECT_EQ(p.finished, p.resumed + p.flown);
+    EXPECT_GT(p.finished, last_finished);
+    last_finished = p.finished;
+  };
+  const CampaignStatus st = run_campaign(c, out, rest);
+  EXPECT_TRUE(st.complete);
+  EXPECT_EQ(st.resumed, 17u);
+  EXPECT_EQ(st.flown, 72u - 17u);
+  EXPECT_EQ(progress_calls, 55);
+  EXPECT_TRUE(read_text(out / "results.csv") == uninterrupted().results);
+  EXPECT_TRUE(read_text(out / "summary.json") == uninterrupted().summary);
+  EXPECT_FALSE(fs::exists(partial));
+
+  // Running a finished campaign again flies it again, with the same result.
+  rest.progress = nullptr;
+  EXPECT_EQ(run_campaign(c, out, rest).flown, 72u);
+  EXPECT_TRUE(read_text(out / "results.csv") == uninterrupted().results);
+}
+
+TEST(Executor, PartialFileOfAnotherCampaignIsRefused) {
+  TempDir dir("other");
+  const Campaign c = load_campaign(small_campaign());
+  const Campaign other = load_campaign(write_campaign(dir, "other.yaml", "fault_sets: [[1], [2], [3]]\nfault_times: [100]\npolicies: [B]\n"));
+  const fs::path out = dir.path() / "out";
+  RunOptions o;
+  o.max_runs = 1;
+  run_campaign(other, out, o);
+  const InputError e = expect_input_error([&] { run_campaign(c, out, o); });
+  EXPECT_EQ(e.file(), (out / "results.partial.csv").string());
+  EXPECT_EQ(e.element(), "line 1");
+  EXPECT_NE(e.problem().find("another campaign"), std::string::npos) << e.problem();
+  write_text(out / "results.partial.csv", "index,fault_set\n");
+  EXPECT_EQ(expect_input_error([&] { run_campaign(c, out, o); }).element(), "line 1");
+}
+
+TEST(Executor, ARunThatThrowsIsAResult) {
+  TempDir dir("throws");
+  const Campaign c = load_campaign(write_campaign(dir, "t.yaml", "fault_sets: [[1], [2], [3]]\nfault_times: [120]\npolicies: [Nominal, B]\n"));
+  RunOptions o;
+  o.threads = 2;
+  o.flight = [](const mission::MissionContext& ctx, const mission::ScenarioConfig& s, const mission::CaseConfig& cc) {
+    if (s.faults.at(0).rotor == 2) throw std::runtime_error("injected failure, rotor 2");
+    if (s.faults.at(0).rotor == 3 && cc.name == "B") throw 42;  // not even a std::exception
+    return mission::fly(ctx, s, cc);
+  };
+  const CampaignStatus st = run_campaign(c, dir.path() / "out", o);
+  ASSERT_TRUE(st.complete);
+  ASSERT_EQ(st.records.size(), 6u);
+  for (const RunRecord& r : st.records) {
+    const int rotor = numbers(r.fault_set)[0];
+    SCOPED_TRACE(r.index);
+    if (rotor == 2) {
+      EXPECT_EQ(r.outcome, Outcome::Error);
+      EXPECT_EQ(r.error, "injected failure, rotor 2");
+    } else if (rotor == 3 && r.case_name == "B") {
+      EXPECT_EQ(r.outcome, Outcome::Error);
+      EXPECT_EQ(r.error, "unknown exception");
+    } else {
+      EXPECT_NE(r.outcome, Outcome::Error);
+    }
+  }
+  EXPECT_EQ(st.summary["errors"], 3);
+  EXPECT_EQ(st.summary["error_runs"].size(), 3u);
+  const std::string csv = read_text(dir.path() / "out" / "results.csv");
+  EXPECT_NE(csv.find(",\"injected failure, rotor 2\"\n"), std::string::npos) << csv;
+  // The error lines read back like any other.
+  std::size_t pos = csv.find('\n') + 1, lines = 0;
+  while (pos < csv.size()) {
+    const std::size_t nl = csv.find('\n', pos);
+    EXPECT_TRUE(parse_csv_line(csv.substr(pos, nl - pos), 8));
+    pos = nl + 1;
+    ++lines;
+  }
+  EXPECT_EQ(lines, 6u);
+}
+
+TEST(Executor, SinkFailureStopsThePoolAndIsRethrown) {
+  TempDir dir("sink");
+  const Campaign c = load_campaign(write_campaign(dir, "s.yaml", "fault_sets: {sizes: [1]}\nfault_times: [120]\npolicies: [Nominal]\n"));
+  std::vector<std::size_t> all(c.plan.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  ExecuteOptions eo;
+  eo.threads = 2;
+  std::size_t calls = 0;
+  EXPECT_THROW(execute(c, all, eo,
+                       [&](RunRecord&&) {
+                         if (++calls == 3) throw std::runtime_error("disk full");
+                       }),
+               std::runtime_error);
+  EXPECT_EQ(calls, 3u);  // nothing is handed over after the failure
+
+  std::atomic<bool> cancel{true};
+  eo.cancel = &cancel;
+  EXPECT_EQ(execute(c, all, eo, [](RunRecord&&) {}), 0u);
+  eo.cancel = nullptr;
+  EXPECT_THROW(execute(c, {c.plan.size()}, eo, [](RunRecord&&) {}), std::out_of_range);
+  EXPECT_THROW(fly_run(c, c.plan.size()), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace hamr::campaign::test

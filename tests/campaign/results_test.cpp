@@ -1,0 +1,184 @@
+// Campaign results (hamr::campaign results.hpp): the CSV line of a run reads
+// back byte-identically, malformed lines are rejected, the column order is
+// fixed, and the summary's confusion matrix and disagreement list count the
+// records.
+
+#include <string>
+#include <vector>
+
+#include "campaign_test_support.hpp"
+#include "hamr/campaign/results.hpp"
+
+namespace hamr::campaign::test {
+namespace {
+
+RunRecord flown_record() {
+  RunRecord r;
+  r.index = 17;
+  r.fault_set = from_numbers({1, 3}, 3);
+  r.fault_time = 120.0;
+  r.detection_delay = 0.1 + 0.2;  // not a short decimal: must survive exactly
+  r.effectiveness = 0.0;
+  r.case_name = "A*2";
+  r.policy = "A*";
+  r.algorithm2 = true;
+  r.sample = 2;
+  r.initial_reliability = {0.83, 1.0 / 3.0, 0.72};
+  r.prediction = {true, 0.54432, 4, true};
+  r.outcome = Outcome::LostControl;
+  r.lost_control_at = 121.30000000000001;
+  r.lost_control_reason = "attitude limit exceeded, \"phi\"";
+  r.detection_time = 121.0;
+  r.final_time = 121.30000000000001;
+  r.R_s_tf = 0.8417;
+  r.declared_faulty = from_numbers({1, 3}, 3);
+  r.t_m = {std::nullopt, 459.75, std::nullopt};
+  r.rms_position_error = 0.13;
+  r.max_position_error = 2.5e-3;
+  r.max_unallocated = 31.1;
+  r.steps = 2426;
+  r.steps_saturated = 9;
+  r.steps_singular = 1;
+  r.steps_redefined = 3;
+  return r;
+}
+
+TEST(Results, ColumnsAreFixed) {
+  const std::vector<std::string> expected = {
+      "index", "fault_set", "fault_count", "fault_time", "detection_delay", "effectiveness", "case", "policy",
+      "algorithm2", "sample", "R0_1", "R0_2", "predicted", "acai", "rank", "exact", "outcome", "agrees",
+      "lost_control_at", "lost_control_reason", "detection_time", "recovered_at", "final_time", "R_s_tf", "t_m_1",
+      "t_m_2", "rms_position_error", "max_position_error", "max_unallocated", "steps", "steps_saturated",
+      "steps_singular", "steps_redefined", "error"};
+  EXPECT_EQ(csv_columns(2), expected);
+  std::string joined;
+  for (const auto& c : expected) joined += (joined.empty() ? std::string() : std::string(",")) + c;
+  EXPECT_EQ(csv_header(2), joined);
+}
+
+TEST(Results, LineReadsBackExactly) {
+  const RunRecord r = flown_record();
+  const std::string line = csv_line(r);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  const auto back = parse_csv_line(line, 3);
+  ASSERT_TRUE(back) << line;
+  EXPECT_EQ(csv_line(*back), line);
+  EXPECT_EQ(back->index, r.index);
+  EXPECT_EQ(back->fault_set, r.fault_set);
+  EXPECT_EQ(back->detection_delay, r.detection_delay);  // bit-exact
+  EXPECT_EQ(back->initial_reliability, r.initial_reliability);
+  EXPECT_EQ(back->prediction.acai, r.prediction.acai);
+  EXPECT_EQ(back->lost_control_at, r.lost_control_at);
+  EXPECT_EQ(back->lost_control_reason, r.lost_control_reason);
+  EXPECT_EQ(back->t_m, r.t_m);
+  EXPECT_EQ(back->declared_faulty, r.declared_faulty);
+  EXPECT_EQ(back->steps_redefined, r.steps_redefined);
+  EXPECT_FALSE(back->recovered_at);
+  // The quoted reason: commas and doubled quotes.
+  EXPECT_NE(line.find("\"attitude limit exceeded, \"\"phi\"\"\""), std::string::npos) << line;
+  EXPECT_NE(line.find(",1+3,2,120,"), std::string::npos) << line;
+  EXPECT_NE(line.find(",F,459.75,F,"), std::string::npos) << line;  // t_m: rotors 1 and 3 declared faulty
+}
+
+TEST(Results, ErrorRecordsKeepThePlanAndTheMessage) {
+  RunRecord r = flown_record();
+  r.outcome = Outcome::Error;
+  r.error = "boom: line 1\nline 2";
+  r.lost_control_at.reset();
+  r.lost_control_reason.clear();
+  r.detection_time.reset();
+  r.t_m.clear();
+  r.declared_faulty = 0;
+  const std::string line = csv_line(r);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  const auto back = parse_csv_line(line, 3);
+  ASSERT_TRUE(back) << line;
+  EXPECT_EQ(back->outcome, Outcome::Error);
+  EXPECT_EQ(back->error, "boom: line 1 line 2");
+  EXPECT_EQ(back->case_name, "A*2");
+  EXPECT_EQ(csv_line(*back), line);
+  EXPECT_FALSE(back->agrees());
+  // Flight columns are blank: R_s_tf is not 0 but empty.
+  const auto cols = csv_columns(3);
+  const auto at = std::find(cols.begin(), cols.end(), "R_s_tf") - cols.begin();
+  std::size_t pos = 0;
+  for (std::ptrdiff_t k = 0; k < at; ++k) pos = line.find(',', pos) + 1;
+  EXPECT_EQ(line[pos], ',');
+}
+
+TEST(Results, MalformedLinesAreRejected) {
+  const std::string line = csv_line(flown_record());
+  EXPECT_FALSE(parse_csv_line(line, 4));                       // another rotor count
+  EXPECT_FALSE(parse_csv_line(line.substr(0, line.rfind(',')), 3));  // a field short
+  EXPECT_FALSE(parse_csv_line(line + ",", 3));                 // a field too many
+  EXPECT_FALSE(parse_csv_line("", 3));
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = line;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  EXPECT_FALSE(parse_csv_line(replaced(",lost_control,", ",crashed,"), 3));
+  EXPECT_FALSE(parse_csv_line(replaced(",1+3,2,", ",1+3,1,"), 3));    // fault_count disagrees
+  EXPECT_FALSE(parse_csv_line(replaced(",1+3,2,", ",3+1,2,"), 3));    // not ascending
+  EXPECT_FALSE(parse_csv_line(replaced(",1+3,2,", ",1+4,2,"), 3));    // no rotor 4
+  EXPECT_FALSE(parse_csv_line(replaced(",120,", ",120.0,"), 3));      // not as written: not accepted
+  EXPECT_FALSE(parse_csv_line(replaced(",120,", ",12o,"), 3));
+  EXPECT_FALSE(parse_csv_line(replaced(",controllable,", ",maybe,"), 3));
+  EXPECT_FALSE(parse_csv_line(line.substr(0, line.size() / 2), 3));  // cut off
+  EXPECT_FALSE(parse_csv_line(replaced("\"attitude", "attitude"), 3));  // broken quoting
+}
+
+RunRecord simple(std::size_t index, int fault_count, const std::string& c, bool controllable, Outcome o) {
+  RunRecord r;
+  r.index = index;
+  r.fault_set = all_rotors(fault_count);
+  r.case_name = c;
+  r.policy = c;
+  r.initial_reliability = {1, 1, 1, 1};
+  r.prediction.controllable = controllable;
+  r.prediction.acai = controllable ? 1.0 : -1.0;
+  r.outcome = o;
+  if (o == Outcome::LostControl) {
+    r.lost_control_at = 3.0;
+    r.lost_control_reason = "attitude limit exceeded";
+  }
+  if (o == Outcome::Error) r.error = "boom";
+  return r;
+}
+
+TEST(Results, SummaryCountsPredictionAgainstOutcome) {
+  using O = Outcome;
+  const std::vector<RunRecord> rs = {
+      simple(0, 1, "A", true, O::KeptControl),    simple(1, 1, "B", true, O::LostControl),
+      simple(2, 2, "A", false, O::LostControl),   simple(3, 2, "B", false, O::KeptControl),
+      simple(4, 2, "A", true, O::Error),          simple(5, 1, "A", true, O::KeptControl),
+  };
+  const nlohmann::json s = summary_json(rs);
+  EXPECT_EQ(s["runs"], 6);
+  EXPECT_EQ(s["kept_control"], 3);
+  EXPECT_EQ(s["lost_control"], 2);
+  EXPECT_EQ(s["errors"], 1);
+  EXPECT_EQ(s["agreements"], 3);
+  EXPECT_EQ(s["disagreements"], 2);
+  const auto& m = s["confusion_matrix"];
+  EXPECT_EQ(m["controllable"]["kept_control"], 2);
+  EXPECT_EQ(m["controllable"]["lost_control"], 1);
+  EXPECT_EQ(m["controllable"]["error"], 1);
+  EXPECT_EQ(m["uncontrollable"]["kept_control"], 1);
+  EXPECT_EQ(m["uncontrollable"]["lost_control"], 1);
+  EXPECT_EQ(m["uncontrollable"]["error"], 0);
+  ASSERT_EQ(s["disagreeing_runs"].size(), 2u);
+  EXPECT_EQ(s["disagreeing_runs"][0]["index"], 1);
+  EXPECT_EQ(s["disagreeing_runs"][0]["lost_control_reason"], "attitude limit exceeded");
+  EXPECT_EQ(s["disagreeing_runs"][1]["index"], 3);
+  EXPECT_EQ(s["disagreeing_runs"][1]["fault_set"], nlohmann::json::array({1, 2}));
+  ASSERT_EQ(s["error_runs"].size(), 1u);
+  EXPECT_EQ(s["error_runs"][0]["error"], "boom");
+  EXPECT_EQ(s["by_case"]["A"]["controllable"]["kept_control"], 2);
+  EXPECT_EQ(s["by_case"]["B"]["uncontrollable"]["kept_control"], 1);
+  EXPECT_EQ(s["by_fault_count"]["1"]["controllable"]["lost_control"], 1);
+  EXPECT_EQ(s["by_fault_count"]["2"]["uncontrollable"]["lost_control"], 1);
+}
+
+}  // namespace
+}  // namespace hamr::campaign::test
