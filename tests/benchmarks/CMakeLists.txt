@@ -18,3 +18,6 @@ target_compile_definitions(bench_mission PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOUR
 add_executable(bench_compiler compiler_bench.cpp)
 target_link_libraries(bench_compiler PRIVATE hamr::codegen benchmark::benchmark_main)
 target_compile_definitions(bench_compiler PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_campaign campaign_bench.cpp)
+target_link_libraries(bench_campaign PRIVATE hamr::campaign benchmark::benchmark_main)
+target_compile_definitions(bench_campaign PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

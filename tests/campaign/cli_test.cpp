@@ -25,9 +25,10 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
-Outcome run_hamr(const TempDir& dir, const std::string& args) {
+/// Runs a shell command, capturing stdout and stderr into files of `dir`.
+Outcome run_shell(const TempDir& dir, const std::string& command) {
   const fs::path out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";
-  const std::string cmd = quote(HAMR_CLI) + " " + args + " >" + quote(out.string()) + " 2>" + quote(err.string());
+  const std::string cmd = "{ " + command + "; } >" + quote(out.string()) + " 2>" + quote(err.string());
   const int raw = std::system(cmd.c_str());
   Outcome o;
   o.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
@@ -35,6 +36,9 @@ Outcome run_hamr(const TempDir& dir, const std::string& args) {
   o.err = read_text(err);
   return o;
 }
+
+/// Runs `hamr ARGS`.
+Outcome run_hamr(const TempDir& dir, const std::string& args) { return run_shell(dir, quote(HAMR_CLI) + " " + args); }
 
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -88,6 +92,25 @@ TEST(CampaignCli, MaxRunsThenResumeEqualsOneCall) {
   EXPECT_EQ(read_text(parts / "results.csv"), read_text(whole / "results.csv"));
   EXPECT_EQ(read_text(parts / "summary.json"), read_text(whole / "summary.json"));
   EXPECT_FALSE(fs::exists(parts / "results.partial.csv"));
+}
+
+// A process killed (SIGKILL) at an arbitrary moment, possibly in the middle
+// of a line, then started again, ends with the bytes of an uninterrupted run:
+// whatever the moment of the kill (even before the first or after the last
+// run) the comparison must hold.
+TEST(CampaignCli, KilledThenRestartedEqualsOneCall) {
+  TempDir dir("kill");
+  const std::string file = write_campaign(dir, "c.yaml",
+                                          "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal, A*2]\n");
+  const fs::path whole = dir.path() / "whole", killed = dir.path() / "killed";
+  ASSERT_EQ(run_hamr(dir, "campaign " + quote(file) + " -o " + quote(whole.string()) + " -q -j 2").status, 0);
+  const Outcome k = run_shell(dir, "timeout -s KILL 0.5 " + quote(HAMR_CLI) + " campaign " + quote(file) + " -o " +
+                                       quote(killed.string()) + " -q -j 1");
+  EXPECT_TRUE(k.status == 0 || k.status == 137 || k.status == -1) << k.status;  // finished or killed
+  const Outcome r = run_hamr(dir, "campaign " + quote(file) + " -o " + quote(killed.string()) + " -q -j 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(read_text(killed / "results.csv") == read_text(whole / "results.csv"));
+  EXPECT_TRUE(read_text(killed / "summary.json") == read_text(whole / "summary.json"));
 }
 
 }  // namespace
