@@ -13,7 +13,7 @@ endfunction()
 # Shared test helpers (hamr_test_support), needed by the module tests below.
 add_subdirectory(support)
 
-foreach(dir core airframe exact controllability reliability control allocation sim mission campaign codegen)
+foreach(dir core airframe exact controllability reliability control allocation sim mission campaign codegen properties)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
