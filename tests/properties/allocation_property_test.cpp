@@ -89,6 +89,7 @@ struct Counterexample {
   std::uint64_t seed;
   int sample;  ///< -1 = hover point
   double residual;
+  double witness;  ///< residual of the independent bounded solution
 };
 
 /// Checks one allocation; returns the relative residual |B u_T - u_v| / |u_v|.
@@ -154,9 +155,9 @@ TEST(AllocationProperty, FeasibleVirtualControlsOnRandomAirframes_Eq26_27_33) {
         // Only the RPI fallback may leave a residual (algorithm1.hpp).
         EXPECT_EQ(bstar.stage, AllocationStage::Redistributed) << "B* " << what;
         // A real counterexample only if u_v is provably attainable.
-        EXPECT_LE(witness_residual(af.B_str, af.u_max(), u_v), kRelTol)
-            << "B* " << what << ": u_v inside 0.5 ACAI but no bounded solution found";
-        rpi_misses.push_back({seed, s, rel});
+        const double witness = witness_residual(af.B_str, af.u_max(), u_v);
+        EXPECT_LE(witness, kRelTol) << "B* " << what << ": u_v inside 0.5 ACAI but no bounded solution found";
+        rpi_misses.push_back({seed, s, rel, witness});
       }
     }
   }
@@ -171,7 +172,7 @@ TEST(AllocationProperty, FeasibleVirtualControlsOnRandomAirframes_Eq26_27_33) {
           " existing bounded solution): B* left a residual on "
        << rpi_misses.size() << " of " << starred_checked << " feasible u_v:";
     for (const auto& c : rpi_misses) {
-      os << " [seed " << c.seed << " sample " << c.sample << " rel " << c.residual << "]";
+      os << " [seed " << c.seed << " sample " << c.sample << " rel " << c.residual << ", witness " << c.witness << "]";
     }
     GTEST_SKIP() << os.str();
   }
