@@ -13,6 +13,21 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(HAMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HAMR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HAMR_BUILD_EXAMPLES "Build the examples (generated airframe code)" ON)
+option(HAMR_FUZZ "Build the libFuzzer targets (tests/fuzz); instruments the whole build with ASan+UBSan (clang only)" OFF)
+
+if(HAMR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HAMR_FUZZ=ON needs clang (libFuzzer); CMAKE_CXX_COMPILER_ID is "
+                        "'${CMAKE_CXX_COMPILER_ID}'. Configure a fresh build directory with "
+                        "CC=clang CXX=clang++ (see tests/fuzz/run.sh).")
+  endif()
+  # Coverage instrumentation + sanitizers for every translation unit; the fuzz
+  # executables add -fsanitize=fuzzer (libFuzzer's main) at link time. UBSan
+  # findings abort so that libFuzzer records them as crashes.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # --- Dependencies: Debian packages only, found by find_package -------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -45,4 +60,8 @@ endif()
 if(HAMR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(tests/benchmarks)
+endif()
+
+if(HAMR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
