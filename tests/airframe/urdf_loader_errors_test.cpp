@@ -300,5 +300,41 @@ TEST(LoaderErrors, InvertedRotorsCannotHover) {
   expect_input_error(xml, {"robot 'test_quad'", "cannot hover", "-40 N"});
 }
 
+// ------------------------------------------- fuzz regressions (tests/fuzz)
+
+const std::string kFuzzRegressions = std::string(HAMR_SOURCE_DIR) + "/tests/fuzz/regressions/fuzz_airframe/";
+
+/// Message of the InputError thrown by load_airframe(path); fails if none is thrown.
+std::string input_error_of(const std::string& path) {
+  try {
+    (void)load_airframe(path);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    return e.what();
+  }
+  ADD_FAILURE() << path << " loaded without an InputError";
+  return "";
+}
+
+TEST(LoaderErrors, FuzzJointWhoseChildIsItsParent) {
+  // Found by fuzz_airframe as a LeakSanitizer report: urdfdom linked the link
+  // into its own child list (a shared_ptr cycle) before rejecting the file.
+  const std::string msg = input_error_of(kFuzzRegressions + "joint_child_is_parent_leak.urdf");
+  EXPECT_NE(msg.find("joint 'i'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("connects link 'base_link' to itself"), std::string::npos) << msg;
+}
+
+TEST(LoaderErrors, FuzzLoopOfJoints) {
+  const std::string msg = input_error_of(kFuzzRegressions + "joint_loop_leak.urdf");
+  EXPECT_NE(msg.find("loop of joints"), std::string::npos) << msg;
+}
+
+TEST(LoaderErrors, LinkChildOfTwoJoints) {
+  const std::string xml = with(quad_urdf(), "</robot>",
+                               "<joint name=\"extra\" type=\"fixed\"><parent link=\"base_link\"/>"
+                               "<child link=\"rotor_1\"/></joint></robot>");
+  expect_input_error(xml, {"joint 'extra'", "child of a second joint"});
+}
+
 }  // namespace
 }  // namespace hamr

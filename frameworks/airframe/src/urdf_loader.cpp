@@ -147,6 +147,41 @@ void check_origin(const std::string& file, const std::string& element, const XML
   }
 }
 
+/// The joints' parent/child links must form a tree before urdfdom sees them:
+/// no joint whose child is its own parent, no link that is the child of two
+/// joints, no loop of joints. (urdfdom rejects such files too, but links the
+/// loop into shared_ptr cycles first and leaks the whole model.) Joints
+/// without both links are left to urdfdom's own error.
+void prevalidate_tree(const std::string& file, const XMLElement* robot) {
+  std::map<std::string, std::pair<std::string, const XMLElement*>> parent_of;  // child -> (parent, joint)
+  for (const XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const XMLElement* p = j->FirstChildElement("parent");
+    const XMLElement* c = j->FirstChildElement("child");
+    const char* parent = p ? p->Attribute("link") : nullptr;
+    const char* child = c ? c->Attribute("link") : nullptr;
+    if (!parent || !child) continue;
+    const std::string element = "joint '" + std::string(j->Attribute("name") ? j->Attribute("name") : "") + "'" + at_line(j);
+    if (std::string_view(parent) == child) {
+      throw InputError(file, element, "connects link '" + std::string(child) + "' to itself");
+    }
+    const auto [it, inserted] = parent_of.emplace(child, std::make_pair(std::string(parent), j));
+    if (!inserted) {
+      throw InputError(file, element, "makes link '" + std::string(child) + "' the child of a second joint (also the child of" +
+                                          at_line(it->second.second) + "); the links must form a tree");
+    }
+  }
+  for (const auto& [start, pj] : parent_of) {
+    std::string link = start;
+    for (std::size_t steps = 0; parent_of.count(link); ++steps) {
+      if (steps > parent_of.size()) {
+        throw InputError(file, "joint" + at_line(pj.second),
+                         "is part of a loop of joints through link '" + start + "'; the links must form a tree");
+      }
+      link = parent_of.at(link).first;
+    }
+  }
+}
+
 void prevalidate_numbers(const std::string& file, const XMLElement* robot) {
   for (const XMLElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
     const std::string name = "link '" + std::string(l->Attribute("name") ? l->Attribute("name") : "") + "'";
@@ -468,6 +503,7 @@ Airframe load_airframe_from_string(const std::string& urdf_xml, const std::strin
 
   // 2. + 3. Numbers, then urdfdom.
   prevalidate_numbers(file, robot);
+  prevalidate_tree(file, robot);
   const urdf::ModelInterfaceSharedPtr model = parse_with_urdfdom(urdf_xml, file, robot_element);
 
   std::unordered_map<std::string, const XMLElement*> joint_xml;
