@@ -15,6 +15,8 @@
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/core/error.hpp"
 
+#include "test_files.hpp"
+
 namespace hamr::campaign::test {
 
 namespace fs = std::filesystem;
@@ -23,37 +25,9 @@ inline const std::string kShortMission = HAMR_CAMPAIGN_TEST_DATA "/short_mission
 inline const std::string kReferenceCampaign = HAMR_SOURCE_DIR "/examples/octorotor_reference/campaign.yaml";
 inline const std::string kReferenceMission = HAMR_SOURCE_DIR "/examples/octorotor_reference/mission.yaml";
 
-/// A fresh, uniquely named directory under the system temp directory, removed by the destructor.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() /
-            ("hamr_campaigntest_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-inline std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-inline void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
+using hamr::test::read_text;
+using hamr::test::TempDir;
+using hamr::test::write_text;
 
 /// Writes a campaign file dir/name: "mission: <mission>" followed by `body`.
 inline std::string write_campaign(const TempDir& dir, const std::string& name, const std::string& body,

@@ -14,31 +14,14 @@
 namespace hamr::campaign::test {
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using Outcome = hamr::test::CommandResult;
+using hamr::test::shell_quote;
 
 /// Runs a shell command, capturing stdout and stderr into files of `dir`.
-Outcome run_shell(const TempDir& dir, const std::string& command) {
-  const fs::path out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";
-  const std::string cmd = "{ " + command + "; } >" + quote(out.string()) + " 2>" + quote(err.string());
-  const int raw = std::system(cmd.c_str());
-  Outcome o;
-  o.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-  o.out = read_text(out);
-  o.err = read_text(err);
-  return o;
-}
+Outcome run_shell(const TempDir& dir, const std::string& command) { return hamr::test::run_shell(command, dir.path()); }
 
 /// Runs `hamr ARGS`.
-Outcome run_hamr(const TempDir& dir, const std::string& args) { return run_shell(dir, quote(HAMR_CLI) + " " + args); }
+Outcome run_hamr(const TempDir& dir, const std::string& args) { return run_shell(dir, shell_quote(HAMR_CLI) + " " + args); }
 
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -56,7 +39,7 @@ TEST(CampaignCli, BadCampaignExitsWithStatus2AndWritesNothing) {
     SCOPED_TRACE(body);
     const std::string file = write_campaign(dir, "bad" + std::to_string(k++) + ".yaml", body);
     const fs::path out_dir = dir.path() / "out";
-    const Outcome o = run_hamr(dir, "campaign " + quote(file) + " -o " + quote(out_dir.string()));
+    const Outcome o = run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(out_dir.string()));
     EXPECT_EQ(o.status, 2) << o.err;
     EXPECT_EQ(count_lines(o.err), 1) << o.err;
     EXPECT_EQ(o.err.rfind("hamr: error: " + file + ": " + key + ": ", 0), 0u) << o.err;
@@ -70,7 +53,7 @@ TEST(CampaignCli, MaxRunsThenResumeEqualsOneCall) {
   const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1], [1, 2], [3]]\nfault_times: [120]\npolicies: [Nominal, A, B]\n");
   const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
 
-  const Outcome one = run_hamr(dir, "campaign " + quote(file) + " -o " + quote(whole.string()) + " --threads 2");
+  const Outcome one = run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(whole.string()) + " --threads 2");
   ASSERT_EQ(one.status, 0) << one.err;
   EXPECT_NE(one.out.find("9 runs"), std::string::npos) << one.out;
   EXPECT_NE(one.out.find("confusion matrix"), std::string::npos) << one.out;
@@ -80,13 +63,13 @@ TEST(CampaignCli, MaxRunsThenResumeEqualsOneCall) {
   EXPECT_EQ(s["plan"]["runs"], 9);
   EXPECT_EQ(s["airframe"], "octo_ppnnppnn");
 
-  const Outcome a = run_hamr(dir, "campaign " + quote(file) + " -o " + quote(parts.string()) + " -q --max-runs 4");
+  const Outcome a = run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(parts.string()) + " -q --max-runs 4");
   ASSERT_EQ(a.status, 0) << a.err;
   EXPECT_TRUE(a.out.empty()) << a.out;
   EXPECT_TRUE(a.err.empty()) << a.err;
   EXPECT_TRUE(fs::exists(parts / "results.partial.csv"));
   EXPECT_FALSE(fs::exists(parts / "results.csv"));
-  const Outcome b = run_hamr(dir, "campaign " + quote(file) + " -o " + quote(parts.string()) + " -j 1");
+  const Outcome b = run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(parts.string()) + " -j 1");
   ASSERT_EQ(b.status, 0) << b.err;
   EXPECT_NE(b.out.find("4 resumed"), std::string::npos) << b.out;
   EXPECT_EQ(read_text(parts / "results.csv"), read_text(whole / "results.csv"));
@@ -103,11 +86,11 @@ TEST(CampaignCli, KilledThenRestartedEqualsOneCall) {
   const std::string file = write_campaign(dir, "c.yaml",
                                           "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal, A*2]\n");
   const fs::path whole = dir.path() / "whole", killed = dir.path() / "killed";
-  ASSERT_EQ(run_hamr(dir, "campaign " + quote(file) + " -o " + quote(whole.string()) + " -q -j 2").status, 0);
-  const Outcome k = run_shell(dir, "timeout -s KILL 0.5 " + quote(HAMR_CLI) + " campaign " + quote(file) + " -o " +
-                                       quote(killed.string()) + " -q -j 1");
+  ASSERT_EQ(run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(whole.string()) + " -q -j 2").status, 0);
+  const Outcome k = run_shell(dir, "timeout -s KILL 0.5 " + shell_quote(HAMR_CLI) + " campaign " + shell_quote(file) + " -o " +
+                                       shell_quote(killed.string()) + " -q -j 1");
   EXPECT_TRUE(k.status == 0 || k.status == 137 || k.status == -1) << k.status;  // finished or killed
-  const Outcome r = run_hamr(dir, "campaign " + quote(file) + " -o " + quote(killed.string()) + " -q -j 2");
+  const Outcome r = run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(killed.string()) + " -q -j 2");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(read_text(killed / "results.csv") == read_text(whole / "results.csv"));
   EXPECT_TRUE(read_text(killed / "summary.json") == read_text(whole / "summary.json"));

@@ -2,7 +2,7 @@
 # (run as a process), and the generated headers linked by name.
 hamr_add_gtest(codegen_test
   SOURCES report_test.cpp pipeline_test.cpp write_outputs_test.cpp cli_test.cpp
-  LIBS hamr::codegen)
+  LIBS hamr::codegen hamr_test_files)
 # test_urdf.hpp: the quadrotor template the bad-input cases are derived from.
 target_include_directories(codegen_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/airframe)
 add_dependencies(codegen_test hamr)  # cli_test runs ${HAMR_BINARY_DIR}/bin/hamr
@@ -21,7 +21,7 @@ if(TARGET hamr::airframe::octo_ppnnppnn)
   endforeach()
   hamr_add_gtest(codegen_generated_test
     SOURCES generated_code_test.cpp
-    LIBS hamr::codegen ${generated_libs})
+    LIBS hamr::codegen hamr_test_files ${generated_libs})
   target_compile_definitions(codegen_generated_test PRIVATE ${generated_defs})
 else()
   message(STATUS "codegen_generated_test skipped: hamr::airframe::octo_ppnnppnn does not exist "

@@ -1,8 +1,8 @@
 #pragma once
 /// @file codegen_test_util.hpp
 /// Helpers shared by the compiler / report / CLI tests: airframe paths, a
-/// self-deleting temporary directory, file I/O, set-list checks on JSON
-/// reports and running a shell command with its stdout/stderr captured.
+/// set-list checks on JSON
+/// reports (files and processes: tests/support/test_files.hpp).
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -16,6 +16,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "test_files.hpp"  // TempDir, read_text, write_text, listing, run_command
 
 namespace hamr::test {
 
@@ -33,74 +35,6 @@ inline std::vector<fs::path> all_airframe_files() {
   }
   std::sort(files.begin(), files.end());
   return files;
-}
-
-/// A fresh empty directory under the system temp dir, removed with its contents on destruction.
-class TempDir {
- public:
-  TempDir() {
-    std::string templ = (fs::temp_directory_path() / "hamr-codegen-test-XXXXXX").string();
-    if (::mkdtemp(templ.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = templ;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& s) const { return path_ / s; }
-
- private:
-  fs::path path_;
-};
-
-inline std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-inline void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
-
-/// File names (not paths) of the regular files and directories in dir, sorted.
-inline std::vector<std::string> listing(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-inline std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char ch : s) out += (ch == '\'') ? std::string("'\\''") : std::string(1, ch);
-  return out + "'";
-}
-
-struct CommandResult {
-  int status = -1;  ///< exit status, -1 when the process did not exit normally
-  std::string out, err;
-};
-
-/// Runs `args` (each shell-quoted) with stdout and stderr captured into files in `scratch`.
-inline CommandResult run_command(const std::vector<std::string>& args, const fs::path& scratch) {
-  std::string cmd;
-  for (const auto& a : args) cmd += shell_quote(a) + " ";
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  cmd.append(">").append(shell_quote(out.string()));
-  cmd.append(" 2>").append(shell_quote(err.string()));
-  cmd.append(" </dev/null");
-  const int raw = std::system(cmd.c_str());
-  CommandResult r;
-  r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
 }
 
 /// A JSON rotor set: ascending rotor numbers, each in 1..n, no repeats.

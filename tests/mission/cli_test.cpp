@@ -14,27 +14,12 @@
 namespace hamr::mission::test {
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using Outcome = hamr::test::CommandResult;
+using hamr::test::shell_quote;
 
 /// Runs `hamr ARGS`, capturing stdout and stderr into files of `dir`.
 Outcome run_hamr(const TempDir& dir, const std::string& args) {
-  const fs::path out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";
-  const std::string cmd = quote(HAMR_CLI) + " " + args + " >" + quote(out.string()) + " 2>" + quote(err.string());
-  const int raw = std::system(cmd.c_str());
-  Outcome o;
-  o.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-  o.out = read_text(out);
-  o.err = read_text(err);
-  return o;
+  return hamr::test::run_shell(shell_quote(HAMR_CLI) + " " + args, dir.path());
 }
 
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
@@ -43,7 +28,7 @@ int count_lines(const std::string& s) { return static_cast<int>(std::count(s.beg
 /// nothing on stdout, and no output directory.
 void expect_rejected(const TempDir& dir, const std::string& mission, const std::string& key) {
   const fs::path out_dir = dir.path() / "out";
-  const Outcome o = run_hamr(dir, "mission " + quote(mission) + " -o " + quote(out_dir.string()) + " --no-plots");
+  const Outcome o = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out_dir.string()) + " --no-plots");
   EXPECT_EQ(o.status, 2) << o.err;
   EXPECT_EQ(count_lines(o.err), 1) << o.err;
   EXPECT_EQ(o.err.rfind("hamr: error: " + mission + ": " + key + ": ", 0), 0u) << o.err;
@@ -80,7 +65,7 @@ TEST(Cli, ShortMissionWritesTheReports) {
   TempDir dir("cli");
   const std::string mission = HAMR_MISSION_TEST_DATA "/short_mission.yaml";
   const fs::path out_dir = dir.path() / "out";
-  const Outcome o = run_hamr(dir, "mission " + quote(mission) + " -o " + quote(out_dir.string()) + " --no-plots -q");
+  const Outcome o = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out_dir.string()) + " --no-plots -q");
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_TRUE(o.err.empty()) << o.err;
   EXPECT_TRUE(o.out.empty()) << "-q prints only errors: " << o.out;
@@ -119,7 +104,7 @@ TEST(Cli, ShortMissionWritesTheReports) {
 TEST(Cli, ProgressLinesNameEveryRun) {
   TempDir dir("cli");
   const std::string mission = HAMR_MISSION_TEST_DATA "/short_mission.yaml";
-  const Outcome o = run_hamr(dir, "mission " + quote(mission) + " -o " + quote((dir.path() / "o").string()) + " --no-plots");
+  const Outcome o = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote((dir.path() / "o").string()) + " --no-plots");
   ASSERT_EQ(o.status, 0) << o.err;
   // The header, one line per run, and the summary.
   EXPECT_EQ(count_lines(o.out), 11 + 2) << o.out;

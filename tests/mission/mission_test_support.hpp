@@ -21,6 +21,8 @@
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/run.hpp"
 
+#include "test_files.hpp"
+
 namespace hamr::mission::test {
 
 namespace fs = std::filesystem;
@@ -28,38 +30,9 @@ namespace fs = std::filesystem;
 inline const std::string kReferenceMission = HAMR_SOURCE_DIR "/examples/octorotor_reference/mission.yaml";
 inline const std::string kReferenceAirframe = HAMR_SOURCE_DIR "/airframes/octo_ppnnppnn.urdf";
 
-/// A fresh, empty, uniquely named directory under the system temp directory,
-/// removed by the destructor.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag) {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() /
-            ("hamr_missiontest_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-inline std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-inline void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
+using hamr::test::read_text;
+using hamr::test::TempDir;
+using hamr::test::write_text;
 
 /// The reference mission file as a YAML tree with the airframe replaced by
 /// its absolute path (so that variants can live in any directory).

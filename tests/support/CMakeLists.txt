@@ -4,3 +4,8 @@
 add_library(hamr_test_support STATIC malloc_counter.cpp)
 target_include_directories(hamr_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(hamr_test_support PUBLIC cxx_std_20)
+
+# hamr_test_files: header-only temp directories, file I/O and command runner.
+add_library(hamr_test_files INTERFACE)
+target_include_directories(hamr_test_files INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(hamr_test_files INTERFACE cxx_std_20)
