@@ -15,6 +15,7 @@
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/core/error.hpp"
 
+#include "expect_input_error.hpp"
 #include "test_files.hpp"
 
 namespace hamr::campaign::test {
@@ -37,19 +38,6 @@ inline std::string write_campaign(const TempDir& dir, const std::string& name, c
   return p.string();
 }
 
-/// Runs f, which must throw hamr::InputError, and returns the error.
-template <class F>
-InputError expect_input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected hamr::InputError, got another exception: " << e.what();
-    return InputError("", "", "");
-  }
-  ADD_FAILURE() << "expected hamr::InputError, nothing was thrown";
-  return InputError("", "", "");
-}
+using hamr::test::expect_input_error;
 
 }  // namespace hamr::campaign::test

@@ -21,6 +21,7 @@
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/run.hpp"
 
+#include "expect_input_error.hpp"
 #include "test_files.hpp"
 
 namespace hamr::mission::test {
@@ -58,20 +59,7 @@ inline std::string write_variant(const TempDir& dir, const std::string& name,
   return p.string();
 }
 
-/// Runs f, which must throw hamr::InputError, and returns the error.
-template <class F>
-InputError expect_input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected hamr::InputError, got another exception: " << e.what();
-    return InputError("", "", "");
-  }
-  ADD_FAILURE() << "expected hamr::InputError, nothing was thrown";
-  return InputError("", "", "");
-}
+using hamr::test::expect_input_error;
 
 /// The reference octorotor, compiled once per test program (Section 5.1: path
 /// sets (38), structure function (39)-(40), meshes {1,2,5,6} and {3,4,7,8}).
