@@ -10,6 +10,7 @@ target_link_libraries(bench_airframe PRIVATE hamr::airframe benchmark::benchmark
 target_compile_definitions(bench_airframe PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(bench_controllability controllability_bench.cpp)
 target_link_libraries(bench_controllability PRIVATE hamr::controllability benchmark::benchmark_main)
+target_include_directories(bench_controllability PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # test_airframes.hpp
 add_executable(bench_control control_bench.cpp)
 target_link_libraries(bench_control PRIVATE hamr::control benchmark::benchmark_main)
 add_executable(bench_mission mission_bench.cpp)

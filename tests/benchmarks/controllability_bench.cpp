@@ -4,7 +4,7 @@
 // 12-rotor coaxial hexarotor < 2 s.
 #include <benchmark/benchmark.h>
 
-#include "../controllability/test_airframes.hpp"
+#include "test_airframes.hpp"
 #include "hamr/controllability/enumeration.hpp"
 
 namespace {

@@ -15,7 +15,7 @@
 namespace hamr::sim {
 namespace {
 
-using test::reference_octorotor;
+using hamr::test::reference_octorotor;
 
 TEST(Integrator, StepCount) {
   EXPECT_EQ(step_count(0.05, 0.01), 5);

@@ -19,7 +19,7 @@
 namespace hamr::sim {
 namespace {
 
-using test::reference_octorotor;
+using hamr::test::reference_octorotor;
 
 // ---------------------------------------------------------------------------
 // A literal transcription of eqs. (7)-(18) with Omega_p of (19), the Table 1
@@ -168,9 +168,9 @@ TEST(MultirotorModel, RotorSpeedsInvertThrustLaw) {
   Eigen::VectorXd u = model.u_max();
   u(3) = 0.0;
   const Eigen::VectorXd W = model.rotor_speeds(u);
-  EXPECT_NEAR(W(0), test::kOmegaMax, 1e-10);  // u_max = k_b * 670^2
+  EXPECT_NEAR(W(0), hamr::test::kOmegaMax, 1e-10);  // u_max = k_b * 670^2
   EXPECT_EQ(W(3), 0.0);
-  for (int i = 0; i < 8; ++i) EXPECT_NEAR(test::kKb * W(i) * W(i), u(i), 1e-12);
+  for (int i = 0; i < 8; ++i) EXPECT_NEAR(hamr::test::kKb * W(i) * W(i), u(i), 1e-12);
 }
 
 // Eq. (19): P rotors (cw seen from above) spin about -z, N rotors about +z;
@@ -184,7 +184,7 @@ TEST(MultirotorModel, RotorMomentumIsJpOmegaP_Eq19) {
   const Eigen::Vector3d h = model.rotor_momentum(u);
   EXPECT_NEAR(h.x(), 0.0, 1e-15);
   EXPECT_NEAR(h.y(), 0.0, 1e-15);
-  EXPECT_NEAR(h.z(), test::kJp * Wp, 1e-14);
+  EXPECT_NEAR(h.z(), hamr::test::kJp * Wp, 1e-14);
   // Only the N (ccw) rotors 3, 4, 7, 8 turning: angular momentum along +z.
   Eigen::VectorXd uN = Eigen::VectorXd::Zero(8);
   uN(2) = uN(3) = uN(6) = uN(7) = 10.0;
@@ -210,8 +210,8 @@ TEST(MultirotorModel, GyroscopicTermSign_Eqs16And17) {
   State d, d0;
   model.derivative(x, u, d);
   model0.derivative(x, u, d0);
-  EXPECT_NEAR(d(idx::p) - d0(idx::p), -test::kJp * 1.3 * Wp / 0.15, 1e-12);
-  EXPECT_NEAR(d(idx::q) - d0(idx::q), +test::kJp * 0.7 * Wp / 0.15, 1e-12);
+  EXPECT_NEAR(d(idx::p) - d0(idx::p), -hamr::test::kJp * 1.3 * Wp / 0.15, 1e-12);
+  EXPECT_NEAR(d(idx::q) - d0(idx::q), +hamr::test::kJp * 0.7 * Wp / 0.15, 1e-12);
   EXPECT_NEAR(d(idx::r) - d0(idx::r), 0.0, 1e-15);
   EXPECT_LT(d(idx::p) - d0(idx::p), 0.0);  // positive pitch rate with +z rotor momentum rolls negative
   EXPECT_EQ(d.head<9>(), d0.head<9>());

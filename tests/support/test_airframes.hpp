@@ -66,11 +66,18 @@ inline Airframe finalize_airframe(Airframe a) {
   return a;
 }
 
+/// Table 1 constants of the reference octorotor (and NOTES.md's 670 rad/s).
+inline constexpr double kArm = 0.4;          ///< l [m]
+inline constexpr double kKb = 54.2e-6;       ///< k_b [N s^2]
+inline constexpr double kKd = 813e-9;        ///< k_d [N m s^2]
+inline constexpr double kJp = 104e-6;        ///< J_p [kg m^2]
+inline constexpr double kOmegaMax = 670.0;   ///< maximum rotor speed [rad/s]
+
 /// Reference octorotor of Salazar et al. 2020, Table 1 / eq. (29): PPNNPPNN,
 /// m = 8 kg, g = 9.81, arm 0.4 m, k_b = 54.2e-6, k_d = 813e-9, rotor i at
 /// -(i-1)*45 deg (numbered clockwise seen from above, rotor 1 on +x), rated
 /// thrust k_b * 670^2 = 24.33 N unless u_max is given.
-inline Airframe reference_octorotor(double u_max = 54.2e-6 * 670.0 * 670.0) {
+inline Airframe reference_octorotor(double u_max = kKb * kOmegaMax * kOmegaMax) {
   Airframe a;
   a.name = "octo_ppnnppnn";
   a.mass = 8.0;
@@ -78,9 +85,9 @@ inline Airframe reference_octorotor(double u_max = 54.2e-6 * 670.0 * 670.0) {
   a.inertia = Eigen::Vector3d(0.15, 0.15, 0.4).asDiagonal();
   const std::string spins = "PPNNPPNN";
   for (int i = 0; i < 8; ++i) {
-    Rotor r = vertical_rotor(i + 1, 0.4, -45.0 * i, 0.0, spin_of(spins[static_cast<std::size_t>(i)]), 54.2e-6,
-                             813e-9 / 54.2e-6, u_max);
-    r.J_p = 104e-6;
+    Rotor r = vertical_rotor(i + 1, kArm, -45.0 * i, 0.0, spin_of(spins[static_cast<std::size_t>(i)]), kKb,
+                             kKd / kKb, u_max);
+    r.J_p = kJp;
     a.rotors.push_back(r);
   }
   return finalize_airframe(std::move(a));
