@@ -13,7 +13,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(HAMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HAMR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HAMR_BUILD_EXAMPLES "Build the examples (generated airframe code)" ON)
-option(HAMR_FUZZ "Build the libFuzzer targets (tests/fuzz); instruments the whole build with ASan+UBSan (clang only)" OFF)
+option(HAMR_SANITIZE "Instrument every target with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(HAMR_FUZZ "Build the libFuzzer targets (tests/fuzz); implies HAMR_SANITIZE (clang only)" OFF)
 
 if(HAMR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -21,11 +22,22 @@ if(HAMR_FUZZ)
                         "'${CMAKE_CXX_COMPILER_ID}'. Configure a fresh build directory with "
                         "CC=clang CXX=clang++ (see tests/fuzz/run.sh).")
   endif()
-  # Coverage instrumentation + sanitizers for every translation unit; the fuzz
-  # executables add -fsanitize=fuzzer (libFuzzer's main) at link time. UBSan
-  # findings abort so that libFuzzer records them as crashes.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+  set(HAMR_SANITIZE ON)
+endif()
+# hamr_fuzz_coverage(SOURCES...): libFuzzer's coverage instrumentation for the
+# sources that parse the fuzzed inputs (the loaders), called where their
+# library is defined. Only those: the flight code the test suite runs in the
+# same build stays free of the (slow) comparison tracing. The fuzz executables
+# add -fsanitize=fuzzer (libFuzzer's main) at link time.
+function(hamr_fuzz_coverage)
+  if(HAMR_FUZZ)
+    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  endif()
+endfunction()
+if(HAMR_SANITIZE)
+  # UBSan findings abort (a test or libFuzzer then fails instead of printing
+  # and going on).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

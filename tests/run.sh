@@ -1,9 +1,39 @@
 #!/usr/bin/env bash
-# Sets up a fresh Debian machine, builds hamr and runs the whole test suite.
-#   bash tests/run.sh            (from the repository root)
+# Sets up a fresh Debian machine, builds hamr and runs the whole test suite:
+#   bash tests/run.sh            (from anywhere)
+#  1. examples/setup-debian.sh: the Debian packages (apt-get update + install);
+#  2. the `release` preset (build/, GCC, Release): build everything, run ctest;
+#  3. the `asan` preset (build-asan/, clang -O1, AddressSanitizer +
+#     UndefinedBehaviorSanitizer, libFuzzer targets): build, run the same ctest
+#     suite instrumented;
+#  4. tests/fuzz/run.sh: the three libFuzzer targets (airframe, mission and
+#     campaign loaders), FUZZ_SECONDS each (default 60), side by side.
+# Any failing step fails the script. HAMR_QUICK=1 stops after step 2.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+jobs="$(nproc)"
+step() { printf '\n=== tests/run.sh: %s (%s)\n' "$1" "$(date -u +%H:%M:%S)"; }
+
+step "Debian packages"
 bash examples/setup-debian.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
-ctest --test-dir build --output-on-failure -j"$(nproc)"
+
+step "release build"
+cmake --preset release
+cmake --build --preset release -j"$jobs"
+step "release tests"
+ctest --preset release -j"$jobs"
+
+if [[ "${HAMR_QUICK:-0}" == "1" ]]; then
+  echo "HAMR_QUICK=1: sanitizer build and fuzzing skipped"
+  exit 0
+fi
+
+step "ASan + UBSan build"
+cmake --preset asan
+cmake --build --preset asan -j"$jobs"
+step "ASan + UBSan tests"
+ctest --preset asan -j"$jobs"
+
+step "fuzzing, ${FUZZ_SECONDS:-60} s per target"
+bash tests/fuzz/run.sh "${FUZZ_SECONDS:-60}"
+step "all passed"

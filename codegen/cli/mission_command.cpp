@@ -73,13 +73,13 @@ void add_mission_command(CLI::App& app) {
         ++k;
         if (!opt->quiet) {
           const double secs = std::chrono::duration<double>(clock::now() - t1).count();
+          char lost[160] = "";
+          if (r.lost_control_at) {
+            std::snprintf(lost, sizeof lost, "  LOST CONTROL at %.6g s (%s)", *r.lost_control_at,
+                          r.lost_control_reason.c_str());
+          }
           std::printf("[%2d/%d] %-10s %-8s R_S(t_f) %.3f  t_m%s  rms err %.3f m%s  (%.2f s)\n", k, total,
-                      s.name.c_str(), name.c_str(), r.R_s_tf, t_m_text(r).c_str(), r.rms_position_error,
-                      r.lost_control_at ? ("  LOST CONTROL at " + std::to_string(*r.lost_control_at) + " s (" +
-                                           r.lost_control_reason + ")")
-                                              .c_str()
-                                        : "",
-                      secs);
+                      s.name.c_str(), name.c_str(), r.R_s_tf, t_m_text(r).c_str(), r.rms_position_error, lost, secs);
           std::fflush(stdout);
         }
       }

@@ -1,5 +1,6 @@
 add_library(hamr_airframe src/airframe.cpp src/urdf_loader.cpp)
 add_library(hamr::airframe ALIAS hamr_airframe)
+hamr_fuzz_coverage(src/airframe.cpp src/urdf_loader.cpp)  # the loaders the fuzz targets drive (tests/fuzz)
 target_include_directories(hamr_airframe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # console_bridge is urdfdom's logger (a dependency of liburdfdom-dev); the
 # loader silences it and reports urdfdom's errors in its own one-line format.

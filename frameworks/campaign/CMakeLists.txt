@@ -1,7 +1,8 @@
 find_package(Threads REQUIRED)
-add_library(hamr_campaign src/campaign_config.cpp src/run_plan.cpp src/results.cpp src/executor.cpp src/campaign.cpp
+add_library(hamr_campaign src/campaign_config.cpp src/run_plan.cpp src/results.cpp src/disagreement.cpp src/executor.cpp src/campaign.cpp
                           src/campaign_runner.cpp)
 add_library(hamr::campaign ALIAS hamr_campaign)
+hamr_fuzz_coverage(src/campaign_config.cpp)  # the loaders the fuzz targets drive (tests/fuzz)
 target_include_directories(hamr_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hamr_campaign
   PUBLIC hamr::mission hamr::compiler hamr::controllability nlohmann_json::nlohmann_json

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <ostream>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -22,6 +23,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 /// What the header of each file states.
 struct Documented {
+  /// gtest prints the parameter by name (ctest lists the test names).
+  friend void PrintTo(const Documented& d, std::ostream* os) { *os << d.name; }
   std::string name;
   std::string spins;         ///< P = cw, N = ccw, rotor 1 first
   double arm;                ///< hub distance from the z axis [m]

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hamr/allocation/policies.hpp"
+#include "linalg.hpp"
 #include "reference_octorotor.hpp"
 
 namespace hamr::allocation {
@@ -134,10 +135,10 @@ TEST(Algorithm1, Eq33ViolationRedefinesTheWeightsToIdentity) {
   expect_in_bounds(c);
 }
 
-// Infeasible thrust T = 10 u_max: RPI saturates every rotor; since the
+// Infeasible thrust T = 10 u_max: stage 4 saturates every rotor; since the
 // columns of (29) sum to [8, 0, 0, 0], the unallocated part is exactly
 // [T - 8 u_max, 0, 0, 0].
-TEST(Algorithm1, RpiReportsTheUnallocatedThrust) {
+TEST(Algorithm1, BoundedLeastSquaresReportsTheUnallocatedThrust) {
   const EffectivenessMatrix B = reference_B_str();
   const Eigen::Vector4d u_v(10.0 * kUMax, 0.0, 0.0, 0.0);
   for (bool redefine : {true, false}) {
@@ -152,10 +153,10 @@ TEST(Algorithm1, RpiReportsTheUnallocatedThrust) {
 
 // A pitch torque tau_y = 17 N m at hover thrust: the W = I solution
 // m g / 8 - 0.625 tau_y is negative on rotor 1 (sum x_i^2 = 4 l^2 = 0.64), so
-// Algorithm 1's redefinition fails (33) and RPI fixes rotor 1 at 0 and
-// redistributes; the redistributed solution is exact here (a solution with a
-// rotor on its limit), unlike the plain clamp of the unstarred path.
-TEST(Algorithm1, RpiRedistributesAroundASaturatedRotor) {
+// Algorithm 1's redefinition fails (33) and stage 4 (bounded least squares)
+// fixes rotor 1 at 0 and meets u_v with the others (a solution with a rotor
+// on its limit exists), unlike the plain clamp of the unstarred path.
+TEST(Algorithm1, BoundedLeastSquaresMeetsUvAroundASaturatedRotor) {
   const EffectivenessMatrix B = reference_B_str();
   const Eigen::Vector4d u_v(kMass * kGravity, 0.0, 17.0, 0.0);
   const Eigen::VectorXd u_pinv = generalized_inverse(B, Eigen::VectorXd::Ones(8), u_v).u_T;
@@ -165,8 +166,9 @@ TEST(Algorithm1, RpiRedistributesAroundASaturatedRotor) {
 
   const AllocationResult r = run_single(B, u_v, Eigen::VectorXd::Ones(8), true);
   EXPECT_EQ(r.status, AllocationStatus::Saturated);
-  EXPECT_EQ(r.stage, AllocationStage::Redistributed);
-  EXPECT_GE(r.rpi_iterations, 2);
+  EXPECT_EQ(r.stage, AllocationStage::BoundedLeastSquares);
+  EXPECT_TRUE(r.bls_converged);
+  EXPECT_GE(r.bls_solves, 2);
   EXPECT_EQ(r.u_T[0], 0.0);
   EXPECT_LE(r.unallocated.cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LE((B * r.u_T - u_v).cwiseAbs().maxCoeff(), 1e-9);
@@ -174,7 +176,7 @@ TEST(Algorithm1, RpiRedistributesAroundASaturatedRotor) {
   // The free rotors carry the minimum-norm solution of the reduced problem.
   EffectivenessMatrix B_free = B.rightCols(7);
   const Eigen::VectorXd u_free =
-      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(Eigen::MatrixXd(B_free)).solve(u_v);
+      hamr::test::min_norm_least_squares(Eigen::MatrixXd(B_free), u_v);
   EXPECT_LE((r.u_T.tail(7) - u_free).cwiseAbs().maxCoeff(), 1e-9);
 
   const AllocationResult c = run_single(B, u_v, Eigen::VectorXd::Ones(8), false);
@@ -243,12 +245,13 @@ TEST(Algorithm1, Eq47CutSet12ClampedLosesControlRedefinitionRecovers) {
 }
 
 // All weights zero: M = 0 for every (31). Without redefinition -> Singular via
-// RPI (W = I: the nominal m g / 8 at hover); with it -> the identity stage.
+// bounded least squares (the nominal m g / 8 at hover, the minimum-norm
+// solution, inside the bounds); with it -> the identity stage.
 TEST(Algorithm1, AllWeightsZeroFallsBack) {
   const EffectivenessMatrix B = reference_B_str();
   const AllocationResult a = run_single(B, test::hover(), Eigen::VectorXd::Zero(8), false);
   EXPECT_EQ(a.status, AllocationStatus::Singular);
-  EXPECT_EQ(a.stage, AllocationStage::Redistributed);
+  EXPECT_EQ(a.stage, AllocationStage::BoundedLeastSquares);
   EXPECT_TRUE(a.policy_singular);
   expect_in_bounds(a);
   for (int i = 0; i < 8; ++i) EXPECT_NEAR(a.u_T[i], kMass * kGravity / 8.0, 1e-9);
@@ -261,7 +264,7 @@ TEST(Algorithm1, AllWeightsZeroFallsBack) {
 }
 
 // Only the N rotors {3, 4, 7, 8} effective (xi = 0 on the P mesh 1, 2, 5, 6):
-// rank(B_CA) = 3, every exact stage is singular. The output is RPI's
+// rank(B_CA) = 3, every exact stage is singular. The output is stage 4's
 // least-squares thrust, i.e. the minimum-norm least-squares solution of
 // B_CA u = u_v (compared with a complete orthogonal decomposition), which is
 // inside the bounds at hover; the unallocated part is mostly yaw.
@@ -272,14 +275,13 @@ TEST(Algorithm1, RankDeficientBcaGivesTheLeastSquaresThrust) {
   EffectivenessMatrix B_CA;
   effective_matrix(B_str, xi, B_CA);
   const Eigen::VectorXd u_ls =
-      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(Eigen::MatrixXd(B_CA))
-          .solve(test::hover());
+      hamr::test::min_norm_least_squares(Eigen::MatrixXd(B_CA), test::hover());
   ASSERT_GE(u_ls.minCoeff(), 0.0);
   ASSERT_LE(u_ls.maxCoeff(), kUMax);
   for (bool redefine : {true, false}) {
     const AllocationResult r = run_single(B_CA, test::hover(), Eigen::VectorXd::Ones(8), redefine);
     EXPECT_EQ(r.status, AllocationStatus::Singular);
-    EXPECT_EQ(r.stage, AllocationStage::Redistributed);
+    EXPECT_EQ(r.stage, AllocationStage::BoundedLeastSquares);
     expect_in_bounds(r);
     for (int i : {0, 1, 4, 5}) EXPECT_EQ(r.u_T[i], 0.0);
     EXPECT_LE((r.u_T - u_ls).cwiseAbs().maxCoeff(), 1e-9);

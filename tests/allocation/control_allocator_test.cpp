@@ -160,9 +160,9 @@ TEST(ControlAllocator, FaultedRotorGetsZeroAndTheRestMeetsUv) {
 }
 
 // allocate() with a result from make_result() performs no heap allocation in
-// any stage (exact, redefined, clamped, RPI, singular).
+// any stage (exact, redefined, clamped, bounded least squares, singular).
 TEST(ControlAllocator, AllocateDoesNoHeapAllocation) {
-  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc";
+  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc and no sanitizer";
   // The counter itself works.
   long allocations = 0;
   {

@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/LU>
-#include <Eigen/QR>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "linalg.hpp"
 #include "reference_octorotor.hpp"
 
 namespace hamr::allocation {
@@ -71,7 +70,7 @@ TEST(GeneralizedInverse, Eq27SatisfiesTheConstraintOf26) {
 TEST(GeneralizedInverse, Eq27IsTheMinimumOf26) {
   std::mt19937 rng(2602);
   const EffectivenessMatrix B = reference_B_str();
-  const Eigen::MatrixXd N = Eigen::FullPivLU<Eigen::MatrixXd>(Eigen::MatrixXd(B)).kernel();
+  const Eigen::MatrixXd N = hamr::test::null_space(Eigen::MatrixXd(B));
   ASSERT_EQ(N.cols(), 4);  // 8 rotors, rank 4
   ASSERT_LE((B * N).cwiseAbs().maxCoeff(), 1e-12);
   for (int trial = 0; trial < 100; ++trial) {
@@ -260,7 +259,7 @@ std::vector<std::array<int, 8>> dihedral_permutations() {
 TEST(GeneralizedInverse, Eq27LargerWeightAtSymmetricPositionGetsLargerShare) {
   const EffectivenessMatrix B = reference_B_str();
   const Eigen::MatrixXd B_pinv =
-      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(Eigen::MatrixXd(B)).pseudoInverse();
+      hamr::test::pseudo_inverse(Eigen::MatrixXd(B));
   std::vector<std::array<int, 8>> involutions;
   for (const auto& p : dihedral_permutations()) {
     EffectivenessMatrix BP(4, 8);

@@ -104,8 +104,8 @@ void BM_GeneralizedInverse(benchmark::State& state) {
 }
 BENCHMARK(BM_GeneralizedInverse);
 
-// Fallback path: infeasible u_v, redefinition fails, RPI (worst case).
-void BM_Algorithm1_RpiFallback(benchmark::State& state) {
+// Fallback path: infeasible u_v, redefinition fails, bounded least squares (worst case).
+void BM_Algorithm1_BoundedLeastSquaresFallback(benchmark::State& state) {
   ControlAllocator alloc(reference_B_str(), kUMax);
   const AllocationWeights w = policy_weights(Policy::BStar, Eigen::VectorXd::Zero(8), table3_R0());
   const AllocationOptions o = default_options(Policy::BStar);
@@ -117,8 +117,8 @@ void BM_Algorithm1_RpiFallback(benchmark::State& state) {
     benchmark::DoNotOptimize(r.u_T.data());
     benchmark::ClobberMemory();
   }
-  state.counters["rpi_solves"] = r.rpi_iterations;
+  state.counters["bls_solves"] = r.bls_solves;
 }
-BENCHMARK(BM_Algorithm1_RpiFallback);
+BENCHMARK(BM_Algorithm1_BoundedLeastSquaresFallback);
 
 }  // namespace

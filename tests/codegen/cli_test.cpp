@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,8 @@ struct BadInput {
   std::string xml;      ///< file contents ("" with `path` set: use that file)
   std::string path;     ///< an existing file to compile instead of xml
   std::string problem;  ///< must appear in the message
+  /// gtest prints the parameter by name (ctest lists the test names).
+  friend void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
 };
 
 std::string without_element(const std::string& xml, const std::string& tag, const std::string& after) {

@@ -75,7 +75,8 @@ TEST(Pipeline, QuadrotorsTolerateNoSingleFailure) {
       EXPECT_FALSE(f.controllable);
       EXPECT_LE(f.acai, 0.0);
     }
-    for (const auto& v : codegen::report_json(c).at("acai").at("single_failure_controllable")) {
+    const nlohmann::json report = codegen::report_json(c);  // the loop below must not iterate a temporary's member
+    for (const auto& v : report.at("acai").at("single_failure_controllable")) {
       EXPECT_FALSE(v.get<bool>());
     }
     ASSERT_EQ(c.controllable_quadrotors.size(), 1u);

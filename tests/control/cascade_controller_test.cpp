@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -15,6 +14,7 @@
 #include <string>
 
 #include "hamr/control/dare.hpp"
+#include "linalg.hpp"
 
 namespace hamr::control {
 namespace {
@@ -27,7 +27,7 @@ const Eigen::Vector3d kInertia(0.15, 0.15, 0.4);
 
 template <typename M>
 double spectral_radius(const M& m) {
-  return Eigen::EigenSolver<Eigen::MatrixXd>(Eigen::MatrixXd(m), false).eigenvalues().cwiseAbs().maxCoeff();
+  return hamr::test::spectral_radius(Eigen::MatrixXd(m));
 }
 
 // Linearised (10)-(11) at thrust T = m g and yaw psi: world horizontal acceleration.

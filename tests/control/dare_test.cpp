@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -16,20 +16,19 @@
 
 #include "hamr/control/cascade_controller.hpp"
 #include "hamr/control/discretize.hpp"
+#include "linalg.hpp"
 
 namespace hamr::control {
 namespace {
 
 using Eigen::MatrixXd;
+using hamr::test::spectral_radius;
 
 // Reference vehicle (paper Table 1).
 constexpr double kMass = 8.0;
 constexpr double kG = 9.81;
 const Eigen::Vector3d kInertia(0.15, 0.15, 0.4);
 
-double spectral_radius(const MatrixXd& M) {
-  return Eigen::EigenSolver<MatrixXd>(M, false).eigenvalues().cwiseAbs().maxCoeff();
-}
 
 // Solves the DARE and verifies everything that defines the stabilising
 // solution: symmetric, P >= 0, the equation holds (relative residual), and
@@ -39,7 +38,7 @@ MatrixXd solve_and_verify(const MatrixXd& A, const MatrixXd& B, const MatrixXd& 
   EXPECT_EQ(P.rows(), A.rows());
   EXPECT_EQ(P.cols(), A.rows());
   EXPECT_EQ((P - P.transpose()).cwiseAbs().maxCoeff(), 0.0) << "P must be exactly symmetric";
-  const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<MatrixXd>(P).eigenvalues();
+  const Eigen::VectorXd eig = hamr::test::symmetric_eigenvalues(P);
   EXPECT_GE(eig.minCoeff(), -1e-10 * std::max(1.0, eig.cwiseAbs().maxCoeff())) << "P must be >= 0";
 
   const MatrixXd AtPA = A.transpose() * P * A;

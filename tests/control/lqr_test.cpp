@@ -8,10 +8,11 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <random>
 #include <stdexcept>
+
+#include "linalg.hpp"
 
 namespace hamr::control {
 namespace {
@@ -52,7 +53,7 @@ TEST(Dlqr, BellmanIdentityAndStability) {
     const MatrixXd Acl = p.A - p.B * lqr.K;
     const MatrixXd lyap = p.Q + lqr.K.transpose() * p.R * lqr.K + Acl.transpose() * lqr.P * Acl - lqr.P;
     EXPECT_LE(lyap.norm(), 1e-11 * lqr.P.norm()) << "trial " << trial;
-    EXPECT_LT(Eigen::EigenSolver<MatrixXd>(Acl, false).eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+    EXPECT_LT(hamr::test::spectral_radius(Acl), 1.0);
   }
 }
 

@@ -15,7 +15,7 @@ namespace hamr::control {
 namespace {
 
 TEST(CascadeControllerNoAlloc, OuterAndInnerDoNotAllocate) {
-  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc";
+  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc and no sanitizer";
   const CascadeController c(8.0, 9.81, Eigen::Vector3d(0.15, 0.15, 0.4));
   CascadeController::State x = CascadeController::State::LinSpaced(12, -0.3, 0.4);
   const PositionReference pref{5.0, -3.0, 0.2, 0.1};

@@ -1,6 +1,7 @@
 # libFuzzer targets of the file loaders (added by the top-level CMakeLists.txt
 # only with -DHAMR_FUZZ=ON, which instruments the whole build with
-# -fsanitize=fuzzer-no-link,address,undefined). Run with tests/fuzz/run.sh.
+# ASan + UBSan, and libFuzzer coverage on the loader sources, see
+# hamr_fuzz_coverage in the top-level CMakeLists.txt). Run with tests/fuzz/run.sh.
 function(hamr_add_fuzzer name)
   cmake_parse_arguments(F "" "" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cpp)

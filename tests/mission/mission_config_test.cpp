@@ -399,6 +399,14 @@ TEST(MissionConfig, OutputSampleNotAMultipleOfInnerSample) {
   }
 }
 
+
+TEST(MissionConfig, DurationNotAMultipleOfInnerSample) {
+  TempDir dir("cfg");
+  // fly() flies round(duration / t_s_i) inner steps: 684.02 s would silently
+  // end at 684 s (inner sample 0.05 s).
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["trajectory"]["duration"] = 684.02; });
+  expect_names(load_error(p), p, "trajectory.duration", "multiple of controller.inner_sample");
+}
 TEST(MissionConfig, NegativeDetectionDelay) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["fdd"]["detection_delay"] = -0.5; });

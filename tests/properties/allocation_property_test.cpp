@@ -20,18 +20,18 @@
 ///    solution (27) satisfy (33); clamping then leaves a residual, which is
 ///    the documented behaviour of the unstarred cases.
 ///  - B* (partition (44), weights (43)/(46) from random R in [0.6, 1], and
-///    Algorithm 1's redefinition W = I when (33) is violated): the
-///    unallocated part must be ~0 (1e-8 |u_v|) for every feasible u_v. The
-///    paper (Section 4, after (33)) claims W = I gives a feasible solution
-///    whenever (26) has one; that claim is false in general (the minimum-norm
-///    solution of (26) may leave [0, u_max] although another solution stays
-///    inside), so the allocator falls back to RPI, which algorithm1.hpp
-///    documents as not guaranteed to find an existing exact solution ("may be
-///    zero for Redistributed"). Such cases are therefore not failures of the
-///    allocator's contract; they are collected with their seeds and reported
-///    through GTEST_SKIP at the end (after all other assertions ran), so they
-///    stay visible and are never silently accepted. Any non-zero residual
-///    with a status other than Redistributed fails the test.
+///    Algorithm 1's redefinition W = I when (33) is violated, then the
+///    bounded least-squares fallback): the unallocated part must be ~0
+///    (1e-8 |u_v|) for every feasible u_v, whatever the stage. The paper
+///    (Section 4, after (33)) claims W = I gives a feasible solution whenever
+///    (26) has one; that claim is false in general (the minimum-norm solution
+///    of (26) may leave [0, u_max] although another solution stays inside:
+///    seed 1223, n = 10, is such an airframe), which is why stage 4 is an
+///    exact bounded solver. The test counts how often stage 4 was needed and
+///    requires it at least once, so that the fallback is really exercised.
+///    A residual is cross-checked against an independent witness
+///    (alternating projections) so that a failure says whether u_v was
+///    attainable.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -39,7 +39,6 @@
 #include <cstdio>
 #include <cstdint>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -85,13 +84,6 @@ double witness_residual(const hamr::EffectivenessMatrix& B, const Eigen::VectorX
   return (u_v - B * u).norm() / u_v.norm();
 }
 
-struct Counterexample {
-  std::uint64_t seed;
-  int sample;  ///< -1 = hover point
-  double residual;
-  double witness;  ///< residual of the independent bounded solution
-};
-
 /// Checks one allocation; returns the relative residual |B u_T - u_v| / |u_v|.
 double check_allocation(const Airframe& af, const Eigen::Vector4d& u_v, const AllocationResult& r,
                         const std::string& what) {
@@ -112,11 +104,11 @@ double check_allocation(const Airframe& af, const Eigen::Vector4d& u_v, const Al
 }
 
 TEST(AllocationProperty, FeasibleVirtualControlsOnRandomAirframes_Eq26_27_33) {
-  std::vector<Counterexample> rpi_misses;
   int controllable = 0;
   int starred_checked = 0;
   int nominal_exact = 0;
   int stage_count[4] = {0, 0, 0, 0};
+  int stage4_with_bounds = 0;  ///< stage 4 was exact although W = I left the bounds
   for (std::uint64_t seed = 1000; seed < 1400; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const int n = hamr::test::random_rotor_count(seed, 4, 12);
@@ -151,31 +143,21 @@ TEST(AllocationProperty, FeasibleVirtualControlsOnRandomAirframes_Eq26_27_33) {
       const double rel = check_allocation(af, u_v, bstar, "B* " + what);
       ++starred_checked;
       ++stage_count[static_cast<int>(bstar.stage)];
-      if (rel > kRelTol) {
-        // Only the RPI fallback may leave a residual (algorithm1.hpp).
-        EXPECT_EQ(bstar.stage, AllocationStage::Redistributed) << "B* " << what;
-        // A real counterexample only if u_v is provably attainable.
-        const double witness = witness_residual(af.B_str, af.u_max(), u_v);
-        EXPECT_LE(witness, kRelTol) << "B* " << what << ": u_v inside 0.5 ACAI but no bounded solution found";
-        rpi_misses.push_back({seed, s, rel, witness});
+      if (bstar.stage == AllocationStage::BoundedLeastSquares) {
+        EXPECT_TRUE(bstar.bls_converged) << "B* " << what;
+        stage4_with_bounds += rel <= kRelTol;
       }
+      EXPECT_LE(rel, kRelTol) << "B* " << what << " stage " << to_string(bstar.stage)
+                              << ": u_v inside 0.5 ACAI left unallocated; independent witness residual "
+                              << witness_residual(af.B_str, af.u_max(), u_v);
     }
   }
-  std::printf("controllable %d, starred checks %d, nominal exact %d, B* stages %d/%d/%d/%d, misses %zu\n",
-              controllable, starred_checked, nominal_exact, stage_count[0], stage_count[1], stage_count[2],
-              stage_count[3], rpi_misses.size());
-  // Not vacuous: a reasonable share of the random airframes is controllable.
+  std::printf("controllable %d, starred checks %d, nominal exact %d, B* stages %d/%d/%d/%d\n", controllable,
+              starred_checked, nominal_exact, stage_count[0], stage_count[1], stage_count[2], stage_count[3]);
+  // Not vacuous: a reasonable share of the random airframes is controllable,
+  // and the exact bounded fallback was needed (W = I left the bounds).
   EXPECT_GE(controllable, 20) << "too few controllable random airframes";
-  if (!rpi_misses.empty()) {
-    std::ostringstream os;
-    os << "documented limitation (algorithm1.hpp: W = I and RPI are not guaranteed to find an"
-          " existing bounded solution): B* left a residual on "
-       << rpi_misses.size() << " of " << starred_checked << " feasible u_v:";
-    for (const auto& c : rpi_misses) {
-      os << " [seed " << c.seed << " sample " << c.sample << " rel " << c.residual << ", witness " << c.witness << "]";
-    }
-    GTEST_SKIP() << os.str();
-  }
+  EXPECT_GE(stage4_with_bounds, 1) << "the bounded least-squares stage was never exercised";
 }
 
 }  // namespace

@@ -10,16 +10,17 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <cstdint>
 #include <random>
 #include <string>
 
 #include "hamr/control/dare.hpp"
+#include "linalg.hpp"
 
 namespace {
 
 namespace ctl = hamr::control;
+using hamr::test::spectral_radius;
 
 Eigen::MatrixXd random_matrix(std::mt19937_64& rng, int r, int c) {
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -29,9 +30,6 @@ Eigen::MatrixXd random_matrix(std::mt19937_64& rng, int r, int c) {
   return M;
 }
 
-double spectral_radius(const Eigen::MatrixXd& M) {
-  return Eigen::EigenSolver<Eigen::MatrixXd>(M, false).eigenvalues().cwiseAbs().maxCoeff();
-}
 
 TEST(DareProperty, RandomStabilisableDetectableSystems) {
   int unstable_open_loop = 0;
@@ -62,7 +60,7 @@ TEST(DareProperty, RandomStabilisableDetectableSystems) {
     const double Pn = P.norm();
     EXPECT_LT(ctl::dare_residual(A, B, Q, R, P).norm() / Pn, 1e-9) << "n " << n << " m " << m;
     EXPECT_EQ((P - P.transpose()).norm(), 0.0);
-    EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(P).eigenvalues().minCoeff(), -1e-12 * Pn);
+    EXPECT_GE(hamr::test::symmetric_eigenvalues(P).minCoeff(), -1e-12 * Pn);
     const Eigen::MatrixXd S = R + B.transpose() * P * B;
     const Eigen::MatrixXd K = S.ldlt().solve(B.transpose() * P * A);
     EXPECT_LT(spectral_radius(A - B * K), 1.0) << "n " << n << " m " << m;

@@ -15,7 +15,7 @@ namespace hamr::reliability {
 namespace {
 
 TEST(HotPaths, NoHeapAllocation) {
-  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc";
+  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc and no sanitizer";
   const std::vector<RotorSet> paths = {from_numbers({1, 3, 5, 7}, 8), from_numbers({2, 4, 6, 8}, 8),
                                        from_numbers({2, 3, 6, 7}, 8), from_numbers({1, 4, 5, 8}, 8)};
   const auto phi = StructureFunction::from_path_sets(8, paths);

@@ -193,7 +193,7 @@ TEST(Integrator, ArrayAndEigenOdeintStatesAgree) {
 }
 
 TEST(Integrator, AdvanceDoesNotAllocate) {
-  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc";
+  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc and no sanitizer";
   const MultirotorModel model(reference_octorotor());
   const Eigen::VectorXd u = unbalanced_thrust();
   State x = tumbling_state();

@@ -291,7 +291,7 @@ TEST(MultirotorModel, DeliveredThrustClampsThenAppliesEffectiveness_Eq28) {
 }
 
 TEST(MultirotorModel, HotPathsDoNotAllocate) {
-  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc";
+  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc and no sanitizer";
   const MultirotorModel model(reference_octorotor());
   std::mt19937 rng(11);
   const State x = random_state(rng);

@@ -6,13 +6,17 @@
 namespace {
 std::atomic<long> g_count{0};
 std::atomic<bool> g_active{false};
+}  // namespace
 
+// Not under the sanitizers: they interpose malloc themselves (HAMR_SANITIZE is
+// set by tests/support/CMakeLists.txt when the build is instrumented).
+#if defined(__GLIBC__) && !defined(HAMR_SANITIZE)
+namespace {
 void note_allocation() {
   if (g_active.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);

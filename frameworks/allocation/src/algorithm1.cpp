@@ -1,6 +1,5 @@
 #include "hamr/allocation/algorithm1.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -69,7 +68,7 @@ const char* to_string(AllocationStage s) {
     case AllocationStage::PolicyWeights: return "policy-weights";
     case AllocationStage::IdentityWeights: return "identity-weights";
     case AllocationStage::Clamped: return "clamped";
-    case AllocationStage::Redistributed: return "redistributed";
+    case AllocationStage::BoundedLeastSquares: return "bounded-least-squares";
   }
   return "?";
 }
@@ -94,73 +93,6 @@ Algorithm1Workspace::Algorithm1Workspace(int n) {
   }
   part = Eigen::VectorXd::Zero(n);
   identity = Eigen::VectorXd::Ones(n);
-}
-
-int redistributed_pseudo_inverse(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
-                                 const Eigen::Vector4d& u_v,
-                                 const Eigen::Ref<const Eigen::VectorXd>& u_min,
-                                 const Eigen::Ref<const Eigen::VectorXd>& u_max,
-                                 Eigen::Ref<Eigen::VectorXd> u_T, double rcond_threshold) {
-  const Eigen::Index n = B_CA.cols();
-  check_bounds(u_min, u_max, n, "redistributed pseudo-inverse");
-  if (u_T.size() != n) {
-    throw std::invalid_argument("redistributed pseudo-inverse: u_T has " +
-                                std::to_string(u_T.size()) + " entries, B_CA has " +
-                                std::to_string(n) + " columns");
-  }
-  if (!u_v.allFinite() || !B_CA.allFinite()) {
-    throw std::invalid_argument("redistributed pseudo-inverse: u_v or B_CA is not finite");
-  }
-  if (!(rcond_threshold > 0.0 && rcond_threshold < 1.0)) {
-    throw std::invalid_argument("redistributed pseudo-inverse: rcond_threshold must be in (0, 1)");
-  }
-
-  RotorSet free = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!zero_column(B_CA, i)) free |= RotorSet{1} << i;
-  }
-  u_T.setZero();
-  Eigen::Vector4d fixed_part = Eigen::Vector4d::Zero();  // B_fixed u_fixed
-  int solves = 0;
-  for (Eigen::Index iteration = 0; iteration < n && free != 0; ++iteration) {
-    Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (!contains(free, static_cast<int>(i))) continue;
-      const Eigen::Vector4d b = B_CA.col(i);
-      M.noalias() += b * b.transpose();
-    }
-    // Minimum-norm least squares: lambda = M^+ r, u_free = B_free^T lambda.
-    const Eigen::Vector4d r = u_v - fixed_part;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(M);
-    Eigen::Vector4d lambda = Eigen::Vector4d::Zero();
-    if (eig.info() == Eigen::Success) {
-      const Eigen::Vector4d& ev = eig.eigenvalues();  // ascending
-      const double cutoff = rcond_threshold * ev[3];
-      for (int k = 0; k < 4; ++k) {
-        if (ev[k] > cutoff && ev[k] > 0.0) {
-          const Eigen::Vector4d v = eig.eigenvectors().col(k);
-          lambda += (v.dot(r) / ev[k]) * v;
-        }
-      }
-    }
-    ++solves;
-    RotorSet violators = 0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (!contains(free, static_cast<int>(i))) continue;
-      const double u = B_CA.col(i).dot(lambda);
-      u_T[i] = std::isfinite(u) ? u : 0.0;
-      if (!(u_T[i] >= u_min[i] && u_T[i] <= u_max[i])) violators |= RotorSet{1} << i;
-    }
-    if (violators == 0) break;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (!contains(violators, static_cast<int>(i))) continue;
-      u_T[i] = std::clamp(u_T[i], u_min[i], u_max[i]);
-      fixed_part += B_CA.col(i) * u_T[i];
-    }
-    free &= ~violators;
-  }
-  clamp_into(u_T, u_min, u_max);
-  return solves;
 }
 
 void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
@@ -219,7 +151,8 @@ void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
   // Stage 1: (31)-(32) with the policy weights.
   out.policy_singular = false;
   out.policy_rcond = std::numeric_limits<double>::infinity();
-  out.rpi_iterations = 0;
+  out.bls_solves = 0;
+  out.bls_converged = true;
   u.setZero();
   for (const VirtualControlPart& part : parts) {
     const InverseReport r = solve_generalized_inverse(B_CA, part.W_inv, part.u_v, workspace.part,
@@ -252,11 +185,13 @@ void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
     return;
   }
 
-  // Stage 4: redistributed pseudo-inverse.
-  out.rpi_iterations =
-      redistributed_pseudo_inverse(B_CA, u_v, u_min, u_max, u, options.rcond_threshold);
+  // Stage 4: bounded least squares (exact whenever (26) has a bounded solution).
+  const BoundedLeastSquaresReport bls =
+      bounded_least_squares(B_CA, u_v, u_min, u_max, u, options.rcond_threshold);
+  out.bls_solves = bls.solves;
+  out.bls_converged = bls.converged;
   finish(last_singular ? AllocationStatus::Singular : AllocationStatus::Saturated,
-         AllocationStage::Redistributed);
+         AllocationStage::BoundedLeastSquares);
 }
 
 }  // namespace hamr::allocation

@@ -1,5 +1,7 @@
 #include "hamr/campaign/results.hpp"
 
+#include "hamr/campaign/disagreement.hpp"
+
 #include <charconv>
 #include <limits>
 #include <map>
@@ -311,6 +313,13 @@ nlohmann::json summary_json(const std::vector<RunRecord>& records) {
   std::map<int, ConfusionMatrix> by_count;
   std::vector<std::string> case_order;
   nlohmann::json disagreeing = nlohmann::json::array(), errors = nlohmann::json::array();
+  const std::map<std::size_t, Explanation> explanations = explain_disagreements(records);
+  std::map<std::string, std::size_t> causes;
+  for (const DisagreementCause c : {DisagreementCause::KeptWhenUncontrollable, DisagreementCause::BlindInterval,
+                                    DisagreementCause::DetectionDelay, DisagreementCause::AllocationPolicy,
+                                    DisagreementCause::Unexplained}) {
+    causes[to_string(c)] = 0;
+  }
   std::size_t kept = 0, lost = 0;
   for (const RunRecord& r : records) {
     all.add(r);
@@ -322,7 +331,12 @@ nlohmann::json summary_json(const std::vector<RunRecord>& records) {
     if (r.outcome == Outcome::Error) {
       errors.push_back(run_brief(r));
     } else if (!r.agrees()) {
-      disagreeing.push_back(run_brief(r));
+      const Explanation& e = explanations.at(r.index);
+      nlohmann::json brief = run_brief(r);
+      brief["cause"] = to_string(e.cause);
+      brief["cause_detail"] = e.detail;
+      disagreeing.push_back(std::move(brief));
+      ++causes[to_string(e.cause)];
     }
   }
   nlohmann::json j;
@@ -338,6 +352,7 @@ nlohmann::json summary_json(const std::vector<RunRecord>& records) {
   for (const auto& [count, m] : by_count) bn[std::to_string(count)] = m.to_json();
   j["by_case"] = bc;
   j["by_fault_count"] = bn;
+  j["disagreement_causes"] = causes;
   j["disagreeing_runs"] = disagreeing;
   j["error_runs"] = errors;
   return j;

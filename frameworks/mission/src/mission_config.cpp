@@ -137,6 +137,13 @@ MissionConfig load_mission(const std::string& path) {
     }
   }
   m.trajectory = read_trajectory(root.map("trajectory"));
+  {
+    // fly() flies duration / inner_sample whole inner steps.
+    const double ratio = m.trajectory.duration / m.controller.inner_sample;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * std::max(1.0, ratio)) {
+      root.fail("trajectory.duration", "must be a whole multiple of controller.inner_sample");
+    }
+  }
   m.reliability = read_reliability(root.map("reliability"), m.initial_reliability);
   m.loss_of_control = root.has("loss_of_control") ? read_loss(root.map("loss_of_control")) : LossOfControlConfig{};
   {

@@ -14,6 +14,11 @@
 namespace hamr::mission {
 namespace {
 
+/// A time of the sample grid t = k dt as reported: k dt rounded to the
+/// nanosecond, so that 2467 x 0.05 s reads 123.35 and not
+/// 123.35000000000001. Reports only; the simulation uses k dt itself.
+double grid_time(double t) { return std::round(t * 1e9) / 1e9; }
+
 control::CascadeGains gains_of(const ControllerConfig& c) {
   control::CascadeGains g;
   g.Q_in = Eigen::Map<const Eigen::Matrix<double, 8, 1>>(c.Q_in.data()).asDiagonal();
@@ -108,7 +113,7 @@ RunResult fly(const MissionContext& ctx, const ScenarioConfig& scenario, const C
 
   auto record = [&](double t, const sim::Reference& ref, double e_pos, double unalloc) {
     Sample s;
-    s.t = t;
+    s.t = grid_time(t);
     s.x = x;
     s.position_ref = ref.position;
     s.yaw_ref = ref.yaw;
@@ -120,7 +125,7 @@ RunResult fly(const MissionContext& ctx, const ScenarioConfig& scenario, const C
     r.samples.push_back(std::move(s));
   };
   auto lose_control = [&](double t, std::string why) {
-    r.lost_control_at = t;
+    r.lost_control_at = grid_time(t);
     r.lost_control_reason = std::move(why);
   };
 
@@ -143,7 +148,7 @@ RunResult fly(const MissionContext& ctx, const ScenarioConfig& scenario, const C
     for (int i = 0; i < n; ++i) {
       if (contains(detected, i) && !contains(declared, i)) {
         health.set_faulty(i);
-        if (!r.detection_time) r.detection_time = t;
+        if (!r.detection_time) r.detection_time = grid_time(t);
       }
     }
     declared = detected;
@@ -227,7 +232,7 @@ RunResult fly(const MissionContext& ctx, const ScenarioConfig& scenario, const C
   r.rms_yaw_error = yaw_err.rms();
   r.max_yaw_error = yaw_err.max;
   if (r.detection_time && !r.lost_control_at) {
-    r.recovered_at = std::max(*r.detection_time, last_large_error);
+    r.recovered_at = std::max(*r.detection_time, grid_time(last_large_error));
   }
   return r;
 }

@@ -23,19 +23,17 @@
 ///     Clamped, the stage-1 thrusts clamped into [u_min, u_max] (status
 ///     Saturated). This is the plain generalized inverse (27) limited by the
 ///     rotors, the unstarred Cases Nominal/A/B.
-///  4. Otherwise Redistributed: the redistributed pseudo-inverse (RPI,
-///     Johansen and Fossen 2013) with W = I:
-///     free = rotors with a non-zero column of B_CA; repeat at most n times:
-///     solve the minimum-norm least-squares problem B_free u_free = u_v -
-///     B_fixed u_fixed (pseudo-inverse of the 4 x 4 B_free B_free^T through
-///     its eigen-decomposition, eigenvalues below rcond_threshold times the
-///     largest dropped, so that a rank-deficient B_CA gives the least-squares
-///     thrusts in the Euclidean norm of u_v's units, which favours T over the
-///     small yaw torques), clamp every free rotor outside its bounds to the
-///     violated bound and fix it; stop when no free rotor violates or none is
-///     left. A final clamp puts every thrust into [u_min, u_max]. Status
-///     Singular when the last exact stage tried (2 with redefinition, 1
-///     without) was singular, Saturated otherwise.
+///  4. Otherwise BoundedLeastSquares: the exact bounded fallback
+///     (bounded_least_squares.hpp): the thrusts in [u_min, u_max] that
+///     minimise |u_v - B_CA u_T| (the policy weights no longer enter).
+///     When (26) has any solution inside the bounds, this
+///     finds one (B_CA u_T = u_v up to rounding), even when the minimum-norm
+///     solution of stage 2 leaves the bounds (the paper's claim after (33),
+///     "W_i_inv = I provides a feasible solution", does not hold in general:
+///     tests/properties/allocation_property_test.cpp has airframes where
+///     it fails). Otherwise it gives the attainable virtual control closest
+///     to u_v. Status Singular when the last exact stage tried (2 with
+///     redefinition, 1 without) was singular, Saturated otherwise.
 ///
 /// Bounds test (33): the paper's strict inequalities are read as the closed
 /// bounds u_min - tol <= u_T <= u_max + tol, tol = bound_tolerance (default
@@ -46,8 +44,8 @@
 /// Guarantees for every stage: u_T finite and inside [u_min, u_max]; a rotor
 /// with a zero column of B_CA (xi_i = 0, complete failure) gets u_T,i = 0;
 /// unallocated = u_v - B_CA u_T (zero up to rounding for Exact and
-/// RedefinedWeights; may be zero for Redistributed when RPI found an exact
-/// solution with rotors on their limits).
+/// RedefinedWeights, and for BoundedLeastSquares whenever u_v is attainable
+/// with the bounds; for Clamped it is whatever the clamp leaves).
 ///
 /// Preconditions (checked, std::invalid_argument): u_min.size() == u_max.size()
 /// == n, u_min_i <= 0 <= u_max_i, u_min_i < u_max_i, each part's W_inv of size n
@@ -58,6 +56,7 @@
 #include <array>
 #include <span>
 
+#include "hamr/allocation/bounded_least_squares.hpp"
 #include "hamr/allocation/generalized_inverse.hpp"
 
 namespace hamr::allocation {
@@ -66,8 +65,8 @@ namespace hamr::allocation {
 enum class AllocationStatus {
   Exact,             ///< policy weights met (33); B_CA u_T = u_v
   RedefinedWeights,  ///< W_i_inv = I was needed and met (33); B_CA u_T = u_v
-  Saturated,         ///< bounded fallback (clamp or RPI); see unallocated
-  Singular,          ///< the last exact stage had a singular M; RPI fallback output
+  Saturated,         ///< bounded fallback (clamp or bounded least squares); see unallocated
+  Singular,          ///< the last exact stage had a singular M; bounded least-squares output
 };
 
 /// The stage that produced u_T.
@@ -75,7 +74,7 @@ enum class AllocationStage {
   PolicyWeights,    ///< (31)-(32) with the caller's weights
   IdentityWeights,  ///< (27) with W = I (Algorithm 1's redefinition)
   Clamped,          ///< policy-weight (27) clamped into the bounds
-  Redistributed,    ///< redistributed pseudo-inverse (RPI), then clamped
+  BoundedLeastSquares,  ///< bounded least squares (bounded_least_squares.hpp)
 };
 
 const char* to_string(AllocationStatus s);
@@ -85,7 +84,8 @@ const char* to_string(AllocationStage s);
 struct AllocationOptions {
   /// true: Algorithm 1's weight redefinition W_i_inv = I when (33) is violated
   /// (the starred Cases A*, B*); false: the generalized inverse clamped into
-  /// the bounds (Nominal, A, B). Both fall back to RPI when M is singular.
+  /// the bounds (Nominal, A, B). Both fall back to bounded least squares when
+  /// M is singular.
   bool redefine_on_bounds = true;
   double rcond_threshold = kDefaultRcondThreshold;  ///< see generalized_inverse.hpp
   double bound_tolerance = 1e-9;                    ///< [N], closed-bound tolerance of (33)
@@ -97,10 +97,11 @@ struct AllocationResult {
   Eigen::VectorXd u_T;                                  ///< rotor thrusts [N], in bounds
   Eigen::Vector4d unallocated = Eigen::Vector4d::Zero();  ///< u_v - B_CA u_T
   AllocationStatus status = AllocationStatus::Singular;
-  AllocationStage stage = AllocationStage::Redistributed;
+  AllocationStage stage = AllocationStage::BoundedLeastSquares;
   bool policy_singular = false;  ///< some (31) of stage 1 had a singular M
   double policy_rcond = 0.0;     ///< smallest rcond estimate over the (31) of stage 1
-  int rpi_iterations = 0;        ///< solves done by RPI (0 when not used)
+  int bls_solves = 0;            ///< least-squares steps of stage 4 (0 when not used)
+  bool bls_converged = true;     ///< stage 4 met its KKT conditions (true when not used)
 };
 
 /// One sub-vector u_v,i of the partition (30) with its weights W_i_inv (the
@@ -125,15 +126,6 @@ struct Algorithm1Workspace {
   Eigen::VectorXd part;      ///< u_T,i of one (31)
   Eigen::VectorXd identity;  ///< all-ones W_inv
 };
-
-/// Redistributed pseudo-inverse with W = I (stage 4 above) into u_T (size n).
-/// Returns the number of least-squares solves. No heap allocation.
-int redistributed_pseudo_inverse(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
-                                 const Eigen::Vector4d& u_v,
-                                 const Eigen::Ref<const Eigen::VectorXd>& u_min,
-                                 const Eigen::Ref<const Eigen::VectorXd>& u_max,
-                                 Eigen::Ref<Eigen::VectorXd> u_T,
-                                 double rcond_threshold = kDefaultRcondThreshold);
 
 /// Algorithm 1 with its fallbacks (stages 1-4 above) for the sub-vectors
 /// `parts` of (30), written into `out` (out.u_T resized to n if needed; no heap

@@ -81,8 +81,9 @@ struct ConfusionMatrix {
 /// The summary of the finished runs (records sorted by index):
 /// {"runs", "kept_control", "lost_control", "errors", "agreements",
 ///  "disagreements", "confusion_matrix", "by_case": {CASE: matrix},
-///  "by_fault_count": {"1": matrix, ...}, "disagreeing_runs": [...],
-///  "error_runs": [...]}.
+///  "by_fault_count": {"1": matrix, ...}, "disagreement_causes": {CAUSE:
+///  count}, "disagreeing_runs": [run_brief + "cause", "cause_detail"],
+///  "error_runs": [...]} (causes: disagreement.hpp).
 nlohmann::json summary_json(const std::vector<RunRecord>& records);
 
 /// A short description of a run for reports: {"index", "fault_set" (1-based
