@@ -37,7 +37,14 @@ endfunction()
 if(HAMR_SANITIZE)
   # UBSan findings abort (a test or libFuzzer then fails instead of printing
   # and going on).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  # Line tables (not full debug info) are enough for file:line in the reports
+  # and much cheaper to compile and link.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-gline-tables-only)
+  else()
+    add_compile_options(-g1)
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

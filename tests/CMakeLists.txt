@@ -1,13 +1,22 @@
-# hamr_add_gtest(NAME SOURCES src... LIBS lib...)
+# hamr_add_gtest(NAME SOURCES src... LIBS lib... [ONE_PROCESS])
 # One GoogleTest executable per module; tests are registered with CTest by
-# gtest_discover_tests. HAMR_SOURCE_DIR is available to the tests as a macro.
+# gtest_discover_tests (one process per test), or, with ONE_PROCESS, as one
+# CTest test running the whole executable: for programs whose tests share
+# process-wide fixtures that are expensive to build (the reference mission's
+# eleven flights, a campaign flown once), which one process per test would
+# rebuild for every test. HAMR_SOURCE_DIR is available to the tests as a macro.
 function(hamr_add_gtest name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "ONE_PROCESS" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              HAMR_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(T_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 # Shared test helpers (hamr_test_support), needed by the module tests below.

@@ -17,13 +17,14 @@
 namespace hamr::campaign::test {
 namespace {
 
-/// Every single and double failure at 120 s of the short mission, two cases,
-/// one random R^0 sample: 36 x 2 = 72 runs of at most 150 s.
+/// Every single and double failure at 120 s of the short mission, Case B (it
+/// keeps control after some faults and loses it after others), one random R^0
+/// sample: 36 runs of at most 150 s.
 const std::string kSmallCampaign =
     "fault_sets: {sizes: [1, 2]}\n"
     "fault_times: [120]\n"
     "detection_delays: [1.0]\n"
-    "policies: [Nominal, B]\n"
+    "policies: [B]\n"
     "random_initial_reliability: {samples: 1, seed: 3, min: 0.8, max: 1.0}\n";
 
 /// The small campaign's file, shared by the tests of this program (the
@@ -47,7 +48,7 @@ const Uninterrupted& uninterrupted() {
     o.threads = 1;
     const CampaignStatus st = run_campaign(c, dir.path() / "out", o);
     EXPECT_TRUE(st.complete);
-    EXPECT_EQ(st.flown, 72u);
+    EXPECT_EQ(st.flown, 36u);
     return Uninterrupted{read_text(dir.path() / "out" / "results.csv"), read_text(dir.path() / "out" / "summary.json")};
   }();
   return u;
@@ -141,12 +142,12 @@ TEST(Executor, ResultsAreIdenticalForOneAndTwoThreads) {
   o.threads = 2;
   const CampaignStatus st = run_campaign(c, dir.path() / "two", o);
   ASSERT_TRUE(st.complete);
-  EXPECT_EQ(st.flown, 72u);
+  EXPECT_EQ(st.flown, 36u);
   EXPECT_TRUE(read_text(dir.path() / "two" / "results.csv") == uninterrupted().results);
   EXPECT_TRUE(read_text(dir.path() / "two" / "summary.json") == uninterrupted().summary);
   EXPECT_FALSE(fs::exists(dir.path() / "two" / "results.partial.csv"));
   // One header line plus one line per run.
-  EXPECT_EQ(std::count(uninterrupted().results.begin(), uninterrupted().results.end(), '\n'), 73);
+  EXPECT_EQ(std::count(uninterrupted().results.begin(), uninterrupted().results.end(), '\n'), 37);
 }
 
 // Distributing run indices (over threads now, over processes later) changes
@@ -210,7 +211,7 @@ TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
   std::size_t last_finished = 0;
   rest.progress = [&](const Progress& p) {
     ++progress_calls;
-    EXPECT_EQ(p.total, 72u);
+    EXPECT_EQ(p.total, 36u);
     EXPECT_EQ(p.resumed, 17u);
     EXPECT_EQ(p.finished, p.resumed + p.flown);
     EXPECT_GT(p.finished, last_finished);
@@ -219,15 +220,15 @@ TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
   const CampaignStatus st = run_campaign(c, out, rest);
   EXPECT_TRUE(st.complete);
   EXPECT_EQ(st.resumed, 17u);
-  EXPECT_EQ(st.flown, 72u - 17u);
-  EXPECT_EQ(progress_calls, 55);
+  EXPECT_EQ(st.flown, 36u - 17u);
+  EXPECT_EQ(progress_calls, 19);
   EXPECT_TRUE(read_text(out / "results.csv") == uninterrupted().results);
   EXPECT_TRUE(read_text(out / "summary.json") == uninterrupted().summary);
   EXPECT_FALSE(fs::exists(partial));
 
   // Running a finished campaign again flies it again, with the same result.
   rest.progress = nullptr;
-  EXPECT_EQ(run_campaign(c, out, rest).flown, 72u);
+  EXPECT_EQ(run_campaign(c, out, rest).flown, 36u);
   EXPECT_TRUE(read_text(out / "results.csv") == uninterrupted().results);
 }
 
