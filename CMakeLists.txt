@@ -39,6 +39,23 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# MPI (Open MPI from Debian: libopenmpi-dev openmpi-bin) lets `hamr campaign`
+# run under mpirun; only frameworks/campaign/src/process_group.cpp uses it.
+find_package(MPI COMPONENTS CXX)
+option(HAMR_MPI "Build hamr campaign with MPI (mpirun -np N hamr campaign ...)" ${MPI_CXX_FOUND})
+if(HAMR_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "HAMR_MPI=ON but no MPI was found (Debian: apt-get install libopenmpi-dev openmpi-bin), "
+                      "or configure with -DHAMR_MPI=OFF")
+elseif(HAMR_MPI)
+  message(STATUS "hamr: MPI ${MPI_CXX_VERSION} found: hamr campaign runs under ${MPIEXEC_EXECUTABLE} (HAMR_MPI=ON)")
+elseif(MPI_CXX_FOUND)
+  message(STATUS "hamr: building without MPI (HAMR_MPI=OFF): hamr campaign runs in one process and refuses "
+                 "to run under mpirun")
+else()
+  message(STATUS "hamr: MPI not found, building without it (HAMR_MPI=OFF): hamr campaign runs in one process "
+                 "and refuses to run under mpirun; for MPI install libopenmpi-dev openmpi-bin")
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 include(codegen/cmake/HamrAirframe.cmake)

@@ -7,12 +7,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
-#include <thread>
 
 #include "commands.hpp"
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
+#include "hamr/campaign/process_group.hpp"
+#include "hamr/core/error.hpp"
 
 namespace hamr::cli {
 namespace {
@@ -44,110 +47,143 @@ std::string outcome_text(const campaign::RunRecord& r) {
   return "";
 }
 
+struct CampaignOptions {
+  std::string file;
+  std::string out = "hamr-campaign";
+  int threads = 0;
+  std::size_t max_runs = 0;
+  bool quiet = false;
+};
+
+/// The command, on every rank of `group` (alone: the one process).
+void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
+  const bool lead = group.rank() == 0;
+  const bool talk = lead && !opt.quiet;
+  // Read and check everything before writing anything.
+  std::optional<campaign::Campaign> loaded;
+  group.run_phase([&] { loaded = campaign::load_campaign(opt.file); });
+  const campaign::Campaign& c = *loaded;
+  const campaign::RunPlan& p = c.plan;
+  const int threads = opt.threads > 0 ? opt.threads : group.default_threads();
+  const int ranks = group.size();
+  const std::string workers = ranks > 1 ? std::to_string(ranks) + " ranks x " + std::to_string(threads) + " threads"
+                                        : std::to_string(threads) + " threads";
+  if (talk) {
+    std::printf("campaign %s: mission %s, airframe %s (%d rotors), t_f %.0f s\n", c.config.file.c_str(),
+                c.mission.file.c_str(), c.airframe.airframe.name.c_str(), p.rotor_count, c.mission.trajectory.duration);
+    std::printf("  %zu fault sets x %zu fault times x %zu detection delays x %zu R0 samples x %zu cases = %zu runs, "
+                "%s\n",
+                p.fault_sets.size(), p.fault_times.size(), p.detection_delays.size(), p.initial_reliabilities.size(),
+                p.cases.size(), p.size(), workers.c_str());
+    std::fflush(stdout);
+  }
+
+  campaign::RunOptions ro;
+  ro.threads = threads;
+  ro.max_runs = opt.max_runs;
+  ro.cancel = &g_interrupted;
+  ro.group = &group;
+  const bool tty = ::isatty(STDERR_FILENO);
+  double last_print = -1.0;
+  if (talk) {
+    ro.progress = [&](const campaign::Progress& pr) {
+      const bool last = pr.flown == pr.to_fly;
+      if (!last && pr.elapsed - last_print < (tty ? 0.5 : 5.0)) return;
+      last_print = pr.elapsed;
+      const double rate = pr.flown / std::max(pr.elapsed, 1e-9);
+      const double eta = (pr.to_fly - pr.flown) / std::max(rate, 1e-9);
+      std::fprintf(stderr, "%s[%zu/%zu] %5.1f %%  %.1f runs/s  elapsed %s  ETA %s%s", tty ? "\r" : "", pr.finished,
+                   pr.total, 100.0 * pr.finished / pr.total, rate, duration_text(pr.elapsed).c_str(),
+                   duration_text(eta).c_str(), tty ? (last ? "\n" : "   ") : "\n");
+      std::fflush(stderr);
+    };
+  }
+  auto previous = std::signal(SIGINT, on_interrupt);
+  const campaign::CampaignStatus st = campaign::run_campaign(c, opt.out, ro);
+  std::signal(SIGINT, previous);
+
+  if (!st.complete) {
+    if (talk) {
+      std::printf("%zu of %zu runs finished (%zu earlier, %zu now)%s; run the same command again to resume -> %s\n",
+                  st.resumed + st.flown, st.total, st.resumed, st.flown, g_interrupted ? ", interrupted" : "",
+                  opt.out.c_str());
+    }
+    if (g_interrupted) throw CLI::RuntimeError(130);
+    return;
+  }
+  if (!talk) return;
+  if (st.flown > 0) {
+    const int cores = std::min<int>(ranks * threads, static_cast<int>(st.flown));
+    const double per_s = st.flown / std::max(st.seconds, 1e-9);
+    std::printf("flew %zu runs in %.2f s on %s: %.2f runs/s, %.2f runs/s per %s (%zu resumed)\n", st.flown, st.seconds,
+                ranks > 1 ? workers.c_str() : (std::to_string(cores) + " threads").c_str(), per_s, per_s / cores,
+                ranks > 1 ? "core" : "thread", st.resumed);
+  } else {
+    std::printf("all %zu runs were finished earlier\n", st.total);
+  }
+  const auto& m = st.summary["confusion_matrix"];
+  std::printf("confusion matrix (rows: prediction at rated thrust; columns: outcome)\n");
+  std::printf("                  kept control  lost control  error\n");
+  for (const char* row : {"controllable", "uncontrollable"}) {
+    std::printf("  %-15s %12zu  %12zu  %5zu\n", row, m[row]["kept_control"].get<std::size_t>(),
+                m[row]["lost_control"].get<std::size_t>(), m[row]["error"].get<std::size_t>());
+  }
+  std::size_t shown = 0, disagreeing = 0;
+  for (const auto& r : st.records) {
+    if (r.outcome == campaign::Outcome::Error || r.agrees()) continue;
+    ++disagreeing;
+    if (shown++ >= 20) continue;
+    std::printf("  run %zu: faults %s at %.6g s, %s: predicted %s (ACAI %.3g), %s\n", r.index,
+                to_string(r.fault_set).c_str(), r.fault_time, r.case_name.c_str(),
+                r.prediction.controllable ? "controllable" : "uncontrollable", r.prediction.acai,
+                outcome_text(r).c_str());
+  }
+  for (const auto& r : st.records) {
+    if (r.outcome == campaign::Outcome::Error) {
+      std::printf("  run %zu: faults %s, %s: %s\n", r.index, to_string(r.fault_set).c_str(), r.case_name.c_str(),
+                  outcome_text(r).c_str());
+    }
+  }
+  std::printf("%zu disagreements, %zu errors -> %s/results.csv, %s/summary.json\n", disagreeing,
+              st.summary["errors"].get<std::size_t>(), opt.out.c_str(), opt.out.c_str());
+}
+
 }  // namespace
 
 void add_campaign_command(CLI::App& app) {
-  struct Options {
-    std::string file;
-    std::string out = "hamr-campaign";
-    int threads = 0;
-    std::size_t max_runs = 0;
-    bool quiet = false;
-  };
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<CampaignOptions>();
   CLI::App* cmd = app.add_subcommand("campaign", "Fly every fault set x fault time x detection delay x R0 sample x "
                                                  "case of a campaign file; compare with the compiler's prediction");
   cmd->add_option("campaign", opt->file, "Campaign file (YAML)")->required();
   cmd->add_option("-o,--output", opt->out, "Output directory (created if needed; resumed when it holds "
-                                           "results.partial.csv)")
+                                           "results.partial*.csv)")
       ->capture_default_str();
-  cmd->add_option("-j,--threads", opt->threads, "Worker threads (0 = hardware concurrency)")
+  cmd->add_option("-j,--threads", opt->threads, "Worker threads per process (0 = hardware concurrency / ranks on "
+                                                 "this node)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-runs", opt->max_runs, "Fly at most this many new runs, then stop (resume later; 0 = all)")
+  cmd->add_option("--max-runs", opt->max_runs, "Fly at most this many new runs (on all ranks), then stop (resume "
+                                                   "later; 0 = all)")
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors (no progress)");
   cmd->callback([opt] {
-    // Read and check everything before writing anything.
-    const campaign::Campaign c = campaign::load_campaign(opt->file);
-    const campaign::RunPlan& p = c.plan;
-    const int threads = opt->threads > 0 ? opt->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    if (!opt->quiet) {
-      std::printf("campaign %s: mission %s, airframe %s (%d rotors), t_f %.0f s\n", c.config.file.c_str(),
-                  c.mission.file.c_str(), c.airframe.airframe.name.c_str(), p.rotor_count, c.mission.trajectory.duration);
-      std::printf("  %zu fault sets x %zu fault times x %zu detection delays x %zu R0 samples x %zu cases = %zu runs, "
-                  "%d threads\n",
-                  p.fault_sets.size(), p.fault_times.size(), p.detection_delays.size(), p.initial_reliabilities.size(),
-                  p.cases.size(), p.size(), threads);
-      std::fflush(stdout);
+    // Under mpirun every rank runs this; only rank 0 prints (errors too: the
+    // other ranks exit with the same status and no message).
+    campaign::ProcessGroup* joined = nullptr;
+    try {
+      joined = &campaign::ProcessGroup::world();
+    } catch (const std::exception&) {
+      if (campaign::ProcessGroup::launched_rank() != 0) throw CLI::RuntimeError(1);
+      throw;
     }
-
-    campaign::RunOptions ro;
-    ro.threads = threads;
-    ro.max_runs = opt->max_runs;
-    ro.cancel = &g_interrupted;
-    const bool tty = ::isatty(STDERR_FILENO);
-    double last_print = -1.0;
-    if (!opt->quiet) {
-      ro.progress = [&](const campaign::Progress& pr) {
-        const bool last = pr.flown == pr.to_fly;
-        if (!last && pr.elapsed - last_print < (tty ? 0.5 : 5.0)) return;
-        last_print = pr.elapsed;
-        const double rate = pr.flown / std::max(pr.elapsed, 1e-9);
-        const double eta = (pr.to_fly - pr.flown) / std::max(rate, 1e-9);
-        std::fprintf(stderr, "%s[%zu/%zu] %5.1f %%  %.1f runs/s  elapsed %s  ETA %s%s", tty ? "\r" : "", pr.finished,
-                     pr.total, 100.0 * pr.finished / pr.total, rate, duration_text(pr.elapsed).c_str(),
-                     duration_text(eta).c_str(), tty ? (last ? "\n" : "   ") : "\n");
-        std::fflush(stderr);
-      };
+    campaign::ProcessGroup& group = *joined;
+    try {
+      run(*opt, group);
+    } catch (const campaign::GroupFailure& e) {
+      if (group.rank() != 0) throw CLI::RuntimeError(e.exit_status());
+      if (e.error().input_error) throw InputError(e.error().file, e.error().element, e.error().message);
+      throw std::runtime_error(e.what());
     }
-    auto previous = std::signal(SIGINT, on_interrupt);
-    const campaign::CampaignStatus st = campaign::run_campaign(c, opt->out, ro);
-    std::signal(SIGINT, previous);
-
-    if (!st.complete) {
-      if (!opt->quiet) {
-        std::printf("%zu of %zu runs finished (%zu earlier, %zu now)%s; run the same command again to resume -> %s\n",
-                    st.records.size(), st.total, st.resumed, st.flown, g_interrupted ? ", interrupted" : "",
-                    (std::filesystem::path(opt->out) / "results.partial.csv").string().c_str());
-      }
-      if (g_interrupted) throw CLI::RuntimeError(130);
-      return;
-    }
-    if (opt->quiet) return;
-    if (st.flown > 0) {
-      const double per_s = st.flown / std::max(st.seconds, 1e-9);
-      std::printf("flew %zu runs in %.2f s on %d threads: %.2f runs/s, %.2f runs/s per thread (%zu resumed)\n",
-                  st.flown, st.seconds, std::min<int>(threads, static_cast<int>(st.flown)), per_s,
-                  per_s / std::min<int>(threads, static_cast<int>(st.flown)), st.resumed);
-    } else {
-      std::printf("all %zu runs were finished earlier\n", st.total);
-    }
-    const auto& m = st.summary["confusion_matrix"];
-    std::printf("confusion matrix (rows: prediction at rated thrust; columns: outcome)\n");
-    std::printf("                  kept control  lost control  error\n");
-    for (const char* row : {"controllable", "uncontrollable"}) {
-      std::printf("  %-15s %12zu  %12zu  %5zu\n", row, m[row]["kept_control"].get<std::size_t>(),
-                  m[row]["lost_control"].get<std::size_t>(), m[row]["error"].get<std::size_t>());
-    }
-    std::size_t shown = 0, disagreeing = 0;
-    for (const auto& r : st.records) {
-      if (r.outcome == campaign::Outcome::Error || r.agrees()) continue;
-      ++disagreeing;
-      if (shown++ >= 20) continue;
-      std::printf("  run %zu: faults %s at %.6g s, %s: predicted %s (ACAI %.3g), %s\n", r.index,
-                  to_string(r.fault_set).c_str(), r.fault_time, r.case_name.c_str(),
-                  r.prediction.controllable ? "controllable" : "uncontrollable", r.prediction.acai,
-                  outcome_text(r).c_str());
-    }
-    for (const auto& r : st.records) {
-      if (r.outcome == campaign::Outcome::Error) {
-        std::printf("  run %zu: faults %s, %s: %s\n", r.index, to_string(r.fault_set).c_str(), r.case_name.c_str(),
-                    outcome_text(r).c_str());
-      }
-    }
-    std::printf("%zu disagreements, %zu errors -> %s/results.csv, %s/summary.json\n", disagreeing,
-                st.summary["errors"].get<std::size_t>(), opt->out.c_str(), opt->out.c_str());
   });
 }
 

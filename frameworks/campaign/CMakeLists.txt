@@ -1,8 +1,13 @@
 find_package(Threads REQUIRED)
 add_library(hamr_campaign src/campaign_config.cpp src/run_plan.cpp src/results.cpp src/executor.cpp src/campaign.cpp
-                          src/campaign_runner.cpp)
+                          src/campaign_runner.cpp src/process_group.cpp)
 add_library(hamr::campaign ALIAS hamr_campaign)
 target_include_directories(hamr_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hamr_campaign
   PUBLIC hamr::mission hamr::compiler hamr::controllability nlohmann_json::nlohmann_json
   PRIVATE Threads::Threads)
+# MPI: only src/process_group.cpp includes <mpi.h> (see process_group.hpp).
+if(HAMR_MPI)
+  set_source_files_properties(src/process_group.cpp PROPERTIES COMPILE_DEFINITIONS HAMR_WITH_MPI=1)
+  target_link_libraries(hamr_campaign PRIVATE MPI::MPI_CXX)
+endif()

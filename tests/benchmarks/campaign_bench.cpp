@@ -2,7 +2,8 @@
 // 8 single + 28 double rotor failures at 120 s x 6 cases = 216 runs of up to
 // 684 s, flown by hamr::campaign::execute on 1 and 2 threads (no file
 // output). Counters: runs/s and runs/s per thread; the speed-up is the ratio
-// of the two runs/s figures.
+// of the two runs/s figures. The whole command, also under mpirun, is timed by
+// tests/benchmarks/campaign_scaling.sh.
 #include <benchmark/benchmark.h>
 
 #include <numeric>

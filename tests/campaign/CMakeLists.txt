@@ -7,3 +7,22 @@ target_compile_definitions(campaign_test PRIVATE
   HAMR_CAMPAIGN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   HAMR_CLI="$<TARGET_FILE:hamr>")
 add_dependencies(campaign_test hamr)
+target_compile_definitions(campaign_test PRIVATE HAMR_TEST_MPI=$<BOOL:${HAMR_MPI}>)
+
+# `hamr campaign` under mpirun (2 and 3 ranks, --oversubscribe so that it also
+# runs on a 1-core machine). Open MPI's mpirun refuses root (CI) unless told.
+if(HAMR_MPI)
+  add_executable(campaign_mpi_test mpi_cli_test.cpp)
+  target_link_libraries(campaign_mpi_test PRIVATE hamr::campaign hamr_test_files GTest::gtest GTest::gtest_main)
+  target_compile_definitions(campaign_mpi_test PRIVATE
+    HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HAMR_CAMPAIGN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    HAMR_CLI="$<TARGET_FILE:hamr>"
+    HAMR_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(campaign_mpi_test hamr)
+  # One variable per property: gtest_discover_tests (CMake 3.25) splits a
+  # list value such as "A=1;B=1" into separate arguments.
+  gtest_discover_tests(campaign_mpi_test DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600 ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1
+               ENVIRONMENT_MODIFICATION OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=set:1)
+endif()

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "campaign_test_support.hpp"
 
@@ -94,6 +96,37 @@ TEST(CampaignCli, KilledThenRestartedEqualsOneCall) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(read_text(killed / "results.csv") == read_text(whole / "results.csv"));
   EXPECT_TRUE(read_text(killed / "summary.json") == read_text(whole / "summary.json"));
+}
+
+// Launched as several processes by a launcher that this build's MPI does not
+// join (MPICH-style PMI_SIZE; without HAMR_MPI also Open MPI's mpirun), every
+// process would fly every run: each refuses, only "rank 0" says why, and
+// nothing is written.
+TEST(CampaignCli, LaunchedAsSeveralProcessesWithoutMatchingMpiRefusesToRun) {
+  TempDir dir("launcher");
+  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const fs::path out_dir = dir.path() / "out";
+  std::vector<std::string> launchers = {"PMI_SIZE=2 PMI_RANK="};
+#if !HAMR_TEST_MPI
+  launchers.push_back("OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=");
+#endif
+  for (const std::string& env : launchers) {
+    SCOPED_TRACE(env);
+    std::string args = " ";  // (appended: g++ 12 warns falsely on " " + std::string&&)
+    args += shell_quote(HAMR_CLI) + " campaign " + shell_quote(file) + " -o " + shell_quote(out_dir.string());
+    const Outcome r0 = run_shell(dir, "env " + env + "0" + args);
+    EXPECT_EQ(r0.status, 1) << r0.err;
+    EXPECT_EQ(count_lines(r0.err), 1) << r0.err;
+    EXPECT_EQ(r0.err.rfind("hamr: error: launched as one of 2 processes", 0), 0u) << r0.err;
+    EXPECT_NE(r0.err.find("every process would fly every run"), std::string::npos) << r0.err;
+#if !HAMR_TEST_MPI
+    EXPECT_NE(r0.err.find("built without MPI"), std::string::npos) << r0.err;
+#endif
+    const Outcome r1 = run_shell(dir, "env " + env + "1" + args);
+    EXPECT_EQ(r1.status, 1) << r1.err;
+    EXPECT_TRUE(r1.err.empty()) << r1.err;
+    EXPECT_FALSE(fs::exists(out_dir));
+  }
 }
 
 }  // namespace

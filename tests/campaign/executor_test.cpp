@@ -231,6 +231,45 @@ TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
   EXPECT_TRUE(read_text(out / "results.csv") == uninterrupted().results);
 }
 
+// The partial files of an MPI job (results.partial.R.csv, one per rank, of
+// any rank count) are read back by a single process like its own: here 12
+// runs split over "ranks" 0, 1 and 5 with one run in two files. Only the 60
+// others are flown, the bytes are those of one uninterrupted call, and every
+// partial file is gone at the end.
+TEST(Executor, ResumeFromThePartialFilesOfSeveralRanks) {
+  TempDir dir("ranks");
+  const Campaign c = load_campaign(small_campaign());
+  const fs::path out = dir.path() / "out";
+  RunOptions first;
+  first.threads = 2;
+  first.max_runs = 12;
+  ASSERT_EQ(run_campaign(c, out, first).flown, 12u);
+  const std::string text = read_text(out / "results.partial.csv");
+  std::vector<std::string> lines;
+  for (std::size_t a = 0, b; (b = text.find('\n', a)) != std::string::npos; a = b + 1) lines.push_back(text.substr(a, b - a + 1));
+  ASSERT_EQ(lines.size(), 14u);  // tag, header, 12 runs
+  const std::string head = lines[0] + lines[1];
+  std::string r0 = head, r1 = head, r5 = head;
+  for (std::size_t k = 2; k < lines.size(); ++k) (k % 3 == 0 ? r0 : k % 3 == 1 ? r1 : r5) += lines[k];
+  r5 += lines[2];  // also in rank 1's file
+  fs::remove(out / "results.partial.csv");
+  write_text(out / "results.partial.0.csv", r0);
+  write_text(out / "results.partial.1.csv", r1);
+  write_text(out / "results.partial.5.csv", r5);
+  EXPECT_EQ(partial_files(out).size(), 3u);
+  EXPECT_EQ(read_partials(c, out).size(), 12u);
+
+  RunOptions rest;
+  rest.threads = 2;
+  const CampaignStatus st = run_campaign(c, out, rest);
+  EXPECT_TRUE(st.complete);
+  EXPECT_EQ(st.resumed, 12u);
+  EXPECT_EQ(st.flown, 60u);
+  EXPECT_TRUE(read_text(out / "results.csv") == uninterrupted().results);
+  EXPECT_TRUE(read_text(out / "summary.json") == uninterrupted().summary);
+  EXPECT_TRUE(partial_files(out).empty());
+}
+
 TEST(Executor, PartialFileOfAnotherCampaignIsRefused) {
   TempDir dir("other");
   const Campaign c = load_campaign(small_campaign());

@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
+#include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "hamr/core/error.hpp"
 
@@ -48,6 +53,20 @@ bool matches_plan(const Campaign& c, const RunRecord& r) {
          r.case_name == cc.name && r.policy == cc.policy && r.algorithm2 == cc.algorithm2 && r.sample == run.sample &&
          r.initial_reliability == p.initial_reliabilities[run.sample] && r.prediction.controllable == q.controllable &&
          r.prediction.acai == q.acai && r.prediction.rank == q.rank && r.prediction.exact == q.exact;
+}
+
+void sort_by_index(std::vector<RunRecord>& records) {
+  std::sort(records.begin(), records.end(), [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+}
+
+/// 64-bit FNV-1a of the run indices (sorted): ranks compare what they read.
+std::uint64_t digest(const std::vector<RunRecord>& sorted) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const RunRecord& r : sorted) {
+    std::uint64_t v = r.index;
+    for (int b = 0; b < 8; ++b, v >>= 8) h = (h ^ (v & 0xffu)) * 1099511628211ull;
+  }
+  return h;
 }
 
 std::string results_text(const Campaign& c, const std::vector<RunRecord>& sorted) {
@@ -128,79 +147,255 @@ nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>&
   return j;
 }
 
+fs::path partial_file(const fs::path& dir, int rank, int size) {
+  return size == 1 ? dir / "results.partial.csv" : dir / ("results.partial." + std::to_string(rank) + ".csv");
+}
+
+std::vector<fs::path> partial_files(const fs::path& dir) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec);
+  if (ec && fs::exists(dir)) throw std::runtime_error("cannot list " + dir.string() + ": " + ec.message());
+  for (const auto& e : it) {
+    const std::string name = e.path().filename().string();
+    const std::string head = "results.partial", tail = ".csv";
+    if (name.size() < head.size() + tail.size() || name.rfind(head, 0) != 0 ||
+        name.compare(name.size() - tail.size(), tail.size(), tail) != 0) {
+      continue;
+    }
+    const std::string middle = name.substr(head.size(), name.size() - head.size() - tail.size());
+    const bool numbered = middle.size() >= 2 && middle[0] == '.' &&
+                          std::all_of(middle.begin() + 1, middle.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+    if (middle.empty() || numbered) out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<RunRecord> read_partials(const Campaign& c, const fs::path& dir) {
+  std::vector<RunRecord> out;
+  std::vector<char> seen(c.plan.size(), 0);
+  for (const fs::path& file : partial_files(dir)) {
+    for (RunRecord& r : read_partial(c, file)) {
+      if (seen[r.index]) continue;
+      seen[r.index] = 1;
+      out.push_back(std::move(r));
+    }
+  }
+  sort_by_index(out);
+  return out;
+}
+
 CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOptions& options) {
   using clock = std::chrono::steady_clock;
-  fs::create_directories(dir);
-  const fs::path partial = dir / "results.partial.csv";
+  ProcessGroup alone;
+  ProcessGroup& group = options.group ? *options.group : alone;
+  const int rank = group.rank(), size = group.size();
+  const fs::path own = partial_file(dir, rank, size);
   const fs::path results = dir / "results.csv";
   const fs::path summary = dir / "summary.json";
 
   CampaignStatus st;
   st.total = c.plan.size();
-  st.records = read_partial(c, partial);
-  st.resumed = st.records.size();
+  st.ranks = size;
+
+  // 1. Every rank reads every partial file; all must have read the same runs.
+  std::vector<RunRecord> earlier;
+  group.run_phase([&] {
+    fs::create_directories(dir);
+    earlier = read_partials(c, dir);
+  });
+  const bool same = group.same_everywhere(digest(earlier));
+  group.run_phase([&] {
+    if (!same) {
+      throw std::runtime_error(dir.string() + ": the ranks found different finished runs in the partial files; the "
+                               "output directory must be on a file system shared by every rank");
+    }
+  });
+  st.resumed = earlier.size();
   std::vector<char> done(st.total, 0);
-  for (const RunRecord& r : st.records) done[r.index] = 1;
+  for (const RunRecord& r : earlier) done[r.index] = 1;
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < st.total; ++i) {
     if (!done[i]) todo.push_back(i);
   }
-
-  if (!todo.empty()) {
-    // Stale final files would disagree with the partial file: remove them.
-    std::error_code ec;
-    fs::remove(results, ec);
-    fs::remove(summary, ec);
-    // Rewrite the partial file with the accepted lines only (drops a cut-off
-    // tail), then append one flushed line per finished run.
-    std::string text = partial_header(c) + "\n" + csv_header(c.plan.rotor_count) + "\n";
-    for (const RunRecord& r : st.records) text += csv_line(r) + "\n";
-    write_atomically(partial, text);
-    std::FILE* out = std::fopen(partial.string().c_str(), "ab");
-    if (!out) throw std::runtime_error("cannot append to " + partial.string());
-    struct Closer {
-      std::FILE* f;
-      ~Closer() { std::fclose(f); }
-    } closer{out};
-
-    const std::size_t to_fly = options.max_runs ? std::min(options.max_runs, todo.size()) : todo.size();
-    const auto t0 = clock::now();
-    ExecuteOptions eo;
-    eo.threads = options.threads;
-    eo.max_runs = options.max_runs;
-    eo.flight = options.flight;
-    eo.cancel = options.cancel;
-    execute(c, todo, eo, [&](RunRecord&& r) {
-      const std::string line = csv_line(r) + "\n";
-      if (std::fputs(line.c_str(), out) < 0 || std::fflush(out) != 0) {
-        throw std::runtime_error("cannot append to " + partial.string());
-      }
-      st.records.push_back(std::move(r));
-      ++st.flown;
-      if (options.progress) {
-        Progress pr;
-        pr.finished = st.records.size();
-        pr.total = st.total;
-        pr.resumed = st.resumed;
-        pr.to_fly = to_fly;
-        pr.flown = st.flown;
-        pr.elapsed = std::chrono::duration<double>(clock::now() - t0).count();
-        pr.last = &st.records.back();
-        options.progress(pr);
-      }
-    });
-    st.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+  const std::size_t to_fly = options.max_runs ? std::min(options.max_runs, todo.size()) : todo.size();
+  std::vector<std::size_t> share;  // the k-th run to fly goes to rank k mod size
+  for (std::size_t k = static_cast<std::size_t>(rank); k < to_fly; k += static_cast<std::size_t>(size)) {
+    share.push_back(todo[k]);
   }
 
-  std::sort(st.records.begin(), st.records.end(), [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
-  st.complete = st.records.size() == st.total;
-  if (st.complete) {
+  std::vector<RunRecord> flown_here;  // alone: the records of this call
+  if (!todo.empty()) {
+    // 2. Rank 0 rewrites every accepted line into its own file (dropping a
+    // cut-off tail and repeats), then removes the other partial files and the
+    // stale final files (they would disagree with the partial files).
+    group.run_phase([&] {
+      if (rank != 0) return;
+      std::error_code ec;
+      fs::remove(results, ec);
+      fs::remove(summary, ec);
+      std::string text = partial_header(c) + "\n" + csv_header(c.plan.rotor_count) + "\n";
+      for (const RunRecord& r : earlier) text += csv_line(r) + "\n";
+      write_atomically(own, text);
+      for (const fs::path& f : partial_files(dir)) {
+        if (f != own) fs::remove(f);
+      }
+    });
+    // 3. The other ranks start their own files; every rank then appends one
+    // flushed line per finished run.
+    std::FILE* out = nullptr;
+    struct Closer {
+      std::FILE*& f;
+      ~Closer() {
+        if (f) std::fclose(f);
+      }
+    } closer{out};
+    group.run_phase([&] {
+      if (rank != 0) write_atomically(own, partial_header(c) + "\n" + csv_header(c.plan.rotor_count) + "\n");
+      out = std::fopen(own.string().c_str(), "ab");
+      if (!out) throw std::runtime_error("cannot append to " + own.string());
+    });
+
+    // 4. Fly.
+    const auto t0 = clock::now();
+    const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+    ExecuteOptions eo;
+    eo.threads = options.threads;
+    eo.flight = options.flight;
+    const auto append = [&](const RunRecord& r) {
+      const std::string line = csv_line(r) + "\n";
+      if (std::fputs(line.c_str(), out) < 0 || std::fflush(out) != 0) {
+        throw std::runtime_error("cannot append to " + own.string());
+      }
+    };
+    if (size == 1) {
+      eo.cancel = options.cancel;
+      execute(c, share, eo, [&](RunRecord&& r) {
+        append(r);
+        flown_here.push_back(std::move(r));
+        ++st.flown;
+        if (options.progress) {
+          Progress pr;
+          pr.finished = st.resumed + st.flown;
+          pr.total = st.total;
+          pr.resumed = st.resumed;
+          pr.to_fly = to_fly;
+          pr.flown = st.flown;
+          pr.elapsed = elapsed();
+          pr.last = &flown_here.back();
+          options.progress(pr);
+        }
+      });
+    } else {
+      // The flights run on a thread of their own; this thread exchanges the
+      // counts with the other ranks until every rank is done.
+      std::atomic<bool> stop{false};
+      std::atomic<std::uint64_t> flown{0};
+      std::mutex mutex;
+      std::condition_variable finished_cv;
+      bool finished = false;
+      std::exception_ptr failure;
+      eo.cancel = &stop;
+      std::thread flyer([&] {
+        std::exception_ptr e;
+        try {
+          execute(c, share, eo, [&](RunRecord&& r) {
+            append(r);
+            ++flown;
+          });
+        } catch (...) {
+          e = std::current_exception();
+        }
+        const std::lock_guard<std::mutex> lock(mutex);
+        failure = e;
+        finished = true;
+        finished_cv.notify_all();
+      });
+      struct Joiner {  // never leave the flights running (std::terminate)
+        std::thread& t;
+        std::atomic<bool>& stop;
+        ~Joiner() {
+          stop = true;
+          if (t.joinable()) t.join();
+        }
+      } joiner{flyer, stop};
+      std::exception_ptr progress_failure;  // the callback's: reported like a failed flight
+      bool reported_finished = false;
+      std::uint64_t shown = 0;
+      for (;;) {
+        bool fin = false, failed = progress_failure != nullptr;
+        {
+          std::unique_lock<std::mutex> lock(mutex);
+          // Flying: a round every 100 ms (each one wakes this thread on the
+          // core of the flights). Done: every 2 ms, so that the round in
+          // which the last rank reports completes at once.
+          finished_cv.wait_for(lock, std::chrono::milliseconds(reported_finished ? 2 : 100),
+                               [&] { return finished && !reported_finished; });
+          fin = finished;
+          failed = failed || (finished && failure);
+        }
+        const bool interrupted = options.cancel && options.cancel->load();
+        // {runs flown, ranks finished, ranks failed, ranks interrupted}
+        const std::vector<std::uint64_t> all =
+            group.sum({flown.load(), fin ? 1u : 0u, failed ? 1u : 0u, interrupted ? 1u : 0u});
+        reported_finished = fin;
+        if (all[2] > 0 || all[3] > 0) stop = true;
+        st.flown = static_cast<std::size_t>(all[0]);
+        const bool everyone = all[1] == static_cast<std::uint64_t>(size);
+        if (rank == 0 && options.progress && !progress_failure && (all[0] != shown || everyone)) {
+          shown = all[0];
+          Progress pr;
+          pr.finished = st.resumed + st.flown;
+          pr.total = st.total;
+          pr.resumed = st.resumed;
+          pr.to_fly = to_fly;
+          pr.flown = st.flown;
+          pr.elapsed = elapsed();
+          try {
+            options.progress(pr);
+          } catch (...) {
+            progress_failure = std::current_exception();
+            stop = true;
+          }
+        }
+        if (everyone) break;
+      }
+      flyer.join();
+      // 5. A failure of any rank's flights (its partial file) ends every rank.
+      group.run_phase([&] {
+        if (failure) std::rethrow_exception(failure);
+        if (progress_failure) std::rethrow_exception(progress_failure);
+      });
+    }
+    st.seconds = elapsed();
+  }
+
+  // 6. Rank 0 merges, writes the final files and removes the partial files.
+  st.complete = st.resumed + st.flown == st.total;
+  group.run_phase([&] {
+    if (rank != 0) return;
+    if (size == 1) {
+      st.records = std::move(earlier);
+      for (RunRecord& r : flown_here) st.records.push_back(std::move(r));
+      sort_by_index(st.records);
+    } else {
+      st.records = read_partials(c, dir);
+      if (st.records.size() < st.resumed + st.flown) {
+        throw std::runtime_error(dir.string() + ": " + std::to_string(st.resumed + st.flown - st.records.size()) +
+                                 " finished runs are missing from the partial files; the output directory must be "
+                                 "on a file system shared by every rank");
+      }
+    }
+    if (!st.complete) return;
     st.summary = campaign_summary(c, st.records);
     write_atomically(results, results_text(c, st.records));
     write_atomically(summary, st.summary.dump(2) + "\n");
-    std::error_code ec;
-    fs::remove(partial, ec);
-  }
+    for (const fs::path& f : partial_files(dir)) {
+      std::error_code ec;
+      fs::remove(f, ec);
+    }
+  });
   return st;
 }
 

@@ -8,7 +8,8 @@
 /// std::threads. A run depends only on (campaign, index), so the records are
 /// the same whatever the thread count or the split of indices over threads
 /// or processes (distributing indices over MPI ranks = calling execute() on
-/// each rank with its share and merging the records by index).
+/// each rank with its share and merging the records by index: run_campaign()
+/// with RunOptions::group).
 
 #include <atomic>
 #include <cstddef>
