@@ -25,7 +25,8 @@ if(HAMR_MPI)
     HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HAMR_CAMPAIGN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     HAMR_CLI="$<TARGET_FILE:hamr>"
-    HAMR_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+    HAMR_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+    $<$<BOOL:${HAMR_SANITIZE}>:HAMR_SANITIZE>)
   add_dependencies(campaign_mpi_test hamr)
   # One variable per property: gtest_discover_tests (CMake 3.25) splits a
   # list value such as "A=1;B=1" into separate arguments.

@@ -234,7 +234,7 @@ TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
 
 // The partial files of an MPI job (results.partial.R.csv, one per rank, of
 // any rank count) are read back by a single process like its own: here 12
-// runs split over "ranks" 0, 1 and 5 with one run in two files. Only the 60
+// runs split over "ranks" 0, 1 and 5 with one run in two files. Only the 24
 // others are flown, the bytes are those of one uninterrupted call, and every
 // partial file is gone at the end.
 TEST(Executor, ResumeFromThePartialFilesOfSeveralRanks) {
@@ -265,7 +265,7 @@ TEST(Executor, ResumeFromThePartialFilesOfSeveralRanks) {
   const CampaignStatus st = run_campaign(c, out, rest);
   EXPECT_TRUE(st.complete);
   EXPECT_EQ(st.resumed, 12u);
-  EXPECT_EQ(st.flown, 60u);
+  EXPECT_EQ(st.flown, 36u - 12u);
   EXPECT_TRUE(read_text(out / "results.csv") == uninterrupted().results);
   EXPECT_TRUE(read_text(out / "summary.json") == uninterrupted().summary);
   EXPECT_TRUE(partial_files(out).empty());

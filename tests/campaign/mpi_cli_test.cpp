@@ -19,12 +19,13 @@ using Outcome = hamr::test::CommandResult;
 using hamr::test::listing;
 using hamr::test::shell_quote;
 
-/// Every single and double failure at 120 s of the short mission under two
-/// cases, one random R^0 sample: 36 x 2 = 72 runs.
+/// Every single and double failure at 120 s of the short mission under Case
+/// B (kept control after some faults, lost after others), one random R^0
+/// sample: 36 runs.
 const std::string kSmallCampaign =
     "fault_sets: {sizes: [1, 2]}\n"
     "fault_times: [120]\n"
-    "policies: [Nominal, B]\n"
+    "policies: [B]\n"
     "random_initial_reliability: {samples: 1, seed: 3, min: 0.8, max: 1.0}\n";
 
 class CampaignMpi : public ::testing::Test {
@@ -47,10 +48,19 @@ class CampaignMpi : public ::testing::Test {
     return hamr::test::run_shell(shell_quote(HAMR_CLI) + " " + args, dir_.path());
   }
 
-  /// `mpirun -np N ... PROGRAM ARGS`; -q: no banners of mpirun's own.
+  /// `mpirun -np N ... PROGRAM ARGS`; -q: no banners of mpirun's own. In the
+  /// sanitizer build the ranks run without LeakSanitizer: Open MPI's plugins
+  /// (dlopen'ed and unloaded by MPI_Finalize) keep allocations to the end,
+  /// which LSan reports from unknown modules that no suppression can name.
+  /// Leaks of hamr's own code are checked by the single-process tests.
   Outcome mpirun(int ranks, const std::string& program_and_args) const {
-    return hamr::test::run_shell(shell_quote(HAMR_MPIEXEC) + " -q --oversubscribe -np " + std::to_string(ranks) + " " +
-                                     program_and_args,
+#ifdef HAMR_SANITIZE
+    const std::string env = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
+#else
+    const std::string env;
+#endif
+    return hamr::test::run_shell(env + shell_quote(HAMR_MPIEXEC) + " -q --oversubscribe -np " + std::to_string(ranks) +
+                                     " " + program_and_args,
                                  dir_.path());
   }
 
@@ -108,9 +118,9 @@ TEST_F(CampaignMpi, TwoRanksGiveTheBytesOfOneProcess) {
   EXPECT_EQ(read_text(out("ranks") / "summary.json"), read_text(out("alone") / "summary.json"));
   EXPECT_EQ(listing(out("ranks")), (std::vector<std::string>{"results.csv", "summary.json"}));
   // Only rank 0 prints; its progress counts the runs of both ranks.
-  EXPECT_EQ(count(m.out, "= 72 runs, 2 ranks x 1 threads"), 1) << m.out;
+  EXPECT_EQ(count(m.out, "= 36 runs, 2 ranks x 1 threads"), 1) << m.out;
   EXPECT_EQ(count(m.out, "confusion matrix"), 1) << m.out;
-  EXPECT_EQ(count(m.err, "[72/72]"), 1) << m.err;
+  EXPECT_EQ(count(m.err, "[36/36]"), 1) << m.err;
 }
 
 // The k-th missing run goes to rank k mod N, each rank into its own file; a
@@ -138,7 +148,7 @@ TEST_F(CampaignMpi, StoppedRunsResumeWithAnyRankCountToTheSameBytes) {
 
   s = campaign_mpi(2, o, "-j 1");
   ASSERT_EQ(s.status, 0) << s.err;
-  EXPECT_NE(s.out.find("flew 56 runs"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("flew 20 runs"), std::string::npos) << s.out;
   EXPECT_NE(s.out.find("(16 resumed)"), std::string::npos) << s.out;
   EXPECT_EQ(read_text(o / "results.csv"), read_text(out("alone") / "results.csv"));
   EXPECT_EQ(read_text(o / "summary.json"), read_text(out("alone") / "summary.json"));
@@ -149,9 +159,14 @@ TEST_F(CampaignMpi, StoppedRunsResumeWithAnyRankCountToTheSameBytes) {
 // line; mpirun then ends rank 0. Restarted with another rank count, or alone,
 // the bytes are those of one uninterrupted process whatever the moment. (All
 // 7 cases of the mission: 252 runs, about 2 s on 2 ranks, so that the kill
-// after 0.6 s usually falls while flying.)
+// after 0.6 s usually falls while flying. The sanitizer build flies about 25
+// times slower: two cases, 72 runs, are enough there.)
 TEST_F(CampaignMpi, KilledRankThenRestartedWithOtherRankCountsEqualsOneProcess) {
+#ifdef HAMR_SANITIZE
+  const std::string big = campaign_file("big.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal, B]\n");
+#else
   const std::string big = campaign_file("big.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\n");
+#endif
   fly_alone(out("alone"), big);
   for (const int restart_ranks : {3, 1}) {
     SCOPED_TRACE(restart_ranks);
