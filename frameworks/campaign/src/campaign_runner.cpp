@@ -260,6 +260,17 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
     // 4. Fly.
     const auto t0 = clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+    // The campaign's progress so far (without the last record), for options.progress.
+    const auto progress_now = [&] {
+      Progress pr;
+      pr.finished = st.resumed + st.flown;
+      pr.total = st.total;
+      pr.resumed = st.resumed;
+      pr.to_fly = to_fly;
+      pr.flown = st.flown;
+      pr.elapsed = elapsed();
+      return pr;
+    };
     ExecuteOptions eo;
     eo.threads = options.threads;
     eo.flight = options.flight;
@@ -276,13 +287,7 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
         flown_here.push_back(std::move(r));
         ++st.flown;
         if (options.progress) {
-          Progress pr;
-          pr.finished = st.resumed + st.flown;
-          pr.total = st.total;
-          pr.resumed = st.resumed;
-          pr.to_fly = to_fly;
-          pr.flown = st.flown;
-          pr.elapsed = elapsed();
+          Progress pr = progress_now();
           pr.last = &flown_here.back();
           options.progress(pr);
         }
@@ -345,13 +350,7 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
         const bool everyone = all[1] == static_cast<std::uint64_t>(size);
         if (rank == 0 && options.progress && !progress_failure && (all[0] != shown || everyone)) {
           shown = all[0];
-          Progress pr;
-          pr.finished = st.resumed + st.flown;
-          pr.total = st.total;
-          pr.resumed = st.resumed;
-          pr.to_fly = to_fly;
-          pr.flown = st.flown;
-          pr.elapsed = elapsed();
+          const Progress pr = progress_now();
           try {
             options.progress(pr);
           } catch (...) {
