@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include "commands.hpp"
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
+#include "hamr/campaign/disagreement.hpp"
 #include "hamr/campaign/process_group.hpp"
 #include "hamr/core/error.hpp"
 
@@ -128,15 +130,25 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
     std::printf("  %-15s %12zu  %12zu  %5zu\n", row, m[row]["kept_control"].get<std::size_t>(),
                 m[row]["lost_control"].get<std::size_t>(), m[row]["error"].get<std::size_t>());
   }
+  const std::map<std::size_t, campaign::Explanation> why = campaign::explain_disagreements(st.records);
+  std::map<std::string, std::size_t> by_cause;
+  for (const auto& [index, e] : why) ++by_cause[campaign::to_string(e.cause)];
   std::size_t shown = 0, disagreeing = 0;
   for (const auto& r : st.records) {
     if (r.outcome == campaign::Outcome::Error || r.agrees()) continue;
     ++disagreeing;
     if (shown++ >= 20) continue;
-    std::printf("  run %zu: faults %s at %.6g s, %s: predicted %s (ACAI %.3g), %s\n", r.index,
+    const auto e = why.find(r.index);
+    std::printf("  run %zu: faults %s at %.6g s, %s: predicted %s (ACAI %.3g), %s; cause: %s\n", r.index,
                 to_string(r.fault_set).c_str(), r.fault_time, r.case_name.c_str(),
                 r.prediction.controllable ? "controllable" : "uncontrollable", r.prediction.acai,
-                outcome_text(r).c_str());
+                outcome_text(r).c_str(), e == why.end() ? "?" : campaign::to_string(e->second.cause));
+  }
+  if (disagreeing > shown) std::printf("  ... %zu more in summary.json\n", disagreeing - shown);
+  if (!by_cause.empty()) {
+    std::printf("disagreements by cause:");
+    for (const auto& [cause, n] : by_cause) std::printf(" %s %zu;", cause.c_str(), n);
+    std::printf("\n");
   }
   for (const auto& r : st.records) {
     if (r.outcome == campaign::Outcome::Error) {

@@ -9,7 +9,9 @@
 # times, interleaved (so that a change of machine load hits every row alike).
 # The time is hamr's own "flew 216 runs in T s" (flying only: after loading,
 # until every rank is done); for the independent pair, 432 runs over the
-# longer of the two. Prints the medians as a Markdown table, with the load:
+# longer of the two. Prints the medians and the best (shortest) times as a
+# Markdown table (a virtual machine's neighbours only ever add time, so the
+# best of several repeats is the least disturbed figure), with the load:
 # "others" is the CPU time that other processes (and the hypervisor: steal)
 # took while the row ran, in cores (from /proc/stat, minus this script's own
 # children), so that a noisy row can be told from a slow one.
@@ -74,12 +76,15 @@ done
 echo "load after:  $(uptime)"
 
 median() { sort -g "$1" | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+best() { sort -g "$1" | head -1; }
 base=$(median "$work/threads1.times")
+base_best=$(best "$work/threads1.times")
 echo
-echo "| configuration | cores | median flying time (of $repeat) | runs/s | runs/s per core | speed-up over 1 thread | others (cores) |"
-echo "|---|---|---|---|---|---|---|"
+echo "| configuration | cores | flying time: median (all $repeat) | best | runs/s (median) | runs/s per core | speed-up over 1 thread: median | best | others (cores) |"
+echo "|---|---|---|---|---|---|---|---|---|"
 for name in "${configs[@]}"; do
   t=$(median "$work/$name.times")
+  tb=$(best "$work/$name.times")
   case $name in
     threads1) label="1 thread"; cores=1; runs=216 ;;
     threads2) label="2 threads"; cores=2; runs=216 ;;
@@ -88,8 +93,8 @@ for name in "${configs[@]}"; do
     ranks2free) label="mpirun -np 2 --bind-to none, 1 thread each"; cores=2; runs=216 ;;
     pair) label="2 independent 1-thread processes"; cores=2; runs=432 ;;
   esac
-  awk -v l="$label" -v c="$cores" -v n="$runs" -v t="$t" -v b="$base" -v all="$(xargs <"$work/$name.times")" \
-    -v o="$(median "$work/$name.others")" -v oall="$(xargs <"$work/$name.others")" \
-    'BEGIN {printf "| %s | %d | %.2f s (%s) | %.1f | %.1f | %.2f | %.2f (%s) |\n", l, c, t, all, n / t, n / t / c,
-            (n / t) / (216 / b), o, oall}'
+  awk -v l="$label" -v c="$cores" -v n="$runs" -v t="$t" -v tb="$tb" -v b="$base" -v bb="$base_best" \
+    -v all="$(xargs <"$work/$name.times")" -v o="$(median "$work/$name.others")" -v oall="$(xargs <"$work/$name.others")" \
+    'BEGIN {printf "| %s | %d | %.2f s (%s) | %.2f s | %.1f | %.1f | %.2f | %.2f | %.2f (%s) |\n", l, c, t, all, tb, n / t,
+            n / t / c, (n / t) / (216 / b), (n / tb) / (216 / bb), o, oall}'
 done

@@ -64,6 +64,16 @@ TEST(CampaignCli, MaxRunsThenResumeEqualsOneCall) {
   EXPECT_EQ(s["runs"], 9);
   EXPECT_EQ(s["plan"]["runs"], 9);
   EXPECT_EQ(s["airframe"], "octo_ppnnppnn");
+  // Every disagreement of the summary is listed on the console with its cause.
+  ASSERT_GT(s["disagreeing_runs"].size(), 0u);  // Case A after rotor 1 (Section 7.3)
+  for (const auto& d : s["disagreeing_runs"]) {
+    const std::string head = "  run " + std::to_string(d["index"].get<int>()) + ": ";
+    const std::size_t at = one.out.find(head);
+    ASSERT_NE(at, std::string::npos) << one.out;
+    const std::string line = one.out.substr(at, one.out.find('\n', at) - at);
+    EXPECT_NE(line.find("; cause: " + d["cause"].get<std::string>()), std::string::npos) << line;
+  }
+  EXPECT_NE(one.out.find("disagreements by cause:"), std::string::npos) << one.out;
 
   const Outcome a = run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(parts.string()) + " -q --max-runs 4");
   ASSERT_EQ(a.status, 0) << a.err;

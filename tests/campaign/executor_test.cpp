@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "campaign_test_support.hpp"
@@ -172,6 +174,46 @@ TEST(Executor, SplitIndicesGiveTheSameRecords) {
   std::string text = csv_header(8) + "\n";
   for (const auto& l : lines) text += l + "\n";
   EXPECT_TRUE(text == uninterrupted().results);
+}
+
+// The queue overload (how MPI ranks fly the runs handed out to them on
+// demand): runs pushed in batches from another thread while the pool flies,
+// then closed, give the same records as the uninterrupted campaign.
+TEST(Executor, RunsPushedOnDemandGiveTheSameRecords) {
+  const Campaign c = load_campaign(small_campaign());
+  RunQueue queue;
+  std::vector<std::string> lines(c.plan.size());
+  std::thread feeder([&] {
+    for (std::size_t k = 0; k < c.plan.size(); k += 5) {
+      std::vector<std::size_t> batch;
+      for (std::size_t i = k; i < std::min(k + 5, c.plan.size()); ++i) batch.push_back(i);
+      queue.push(batch);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    queue.close();
+  });
+  ExecuteOptions eo;
+  eo.threads = 2;
+  const std::size_t n = execute(c, queue, eo, [&](RunRecord&& r) { lines[r.index] = csv_line(r); });
+  feeder.join();
+  EXPECT_EQ(n, c.plan.size());
+  std::string text = csv_header(8) + "\n";
+  for (const auto& l : lines) text += l + "\n";
+  EXPECT_TRUE(text == uninterrupted().results);
+}
+
+// A failure with the queue still open (more runs could come) must not leave
+// the other workers waiting for them: execute() returns and rethrows.
+TEST(Executor, FailureWithAnOpenQueueDoesNotHang) {
+  const Campaign c = load_campaign(small_campaign());
+  RunQueue queue;
+  queue.push({0, 1, 2});  // never closed
+  ExecuteOptions eo;
+  eo.threads = 3;
+  EXPECT_THROW(execute(c, queue, eo, [](RunRecord&&) { throw std::runtime_error("disk full"); }), std::runtime_error);
+  RunQueue bad;
+  bad.push({c.plan.size()});
+  EXPECT_THROW(execute(c, bad, eo, [](RunRecord&&) {}), std::out_of_range);
 }
 
 TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {

@@ -123,23 +123,24 @@ TEST_F(CampaignMpi, TwoRanksGiveTheBytesOfOneProcess) {
   EXPECT_EQ(count(m.err, "[36/36]"), 1) << m.err;
 }
 
-// The k-th missing run goes to rank k mod N, each rank into its own file; a
-// restart reads every file, whatever the rank count that wrote it.
+// The missing runs are handed out on demand, each rank writes its own file
+// (which rank flies which run depends on timing: only the totals are fixed);
+// a restart reads every file, whatever the rank count that wrote it.
 TEST_F(CampaignMpi, StoppedRunsResumeWithAnyRankCountToTheSameBytes) {
   fly_alone(out("alone"));
   const fs::path o = out("parts");
   Outcome s = campaign_mpi(2, o, "-j 1 -q --max-runs 5");
   ASSERT_EQ(s.status, 0) << s.err;
   EXPECT_EQ(listing(o), (std::vector<std::string>{"results.partial.0.csv", "results.partial.1.csv"}));
-  EXPECT_EQ(runs_in(o / "results.partial.0.csv"), 3);
-  EXPECT_EQ(runs_in(o / "results.partial.1.csv"), 2);
+  EXPECT_EQ(runs_in(o / "results.partial.0.csv") + runs_in(o / "results.partial.1.csv"), 5);
 
   s = campaign_mpi(3, o, "-j 1 -q --max-runs 7");  // rank 0 takes over the 5 earlier runs
   ASSERT_EQ(s.status, 0) << s.err;
   EXPECT_EQ(listing(o), (std::vector<std::string>{"results.partial.0.csv", "results.partial.1.csv", "results.partial.2.csv"}));
-  EXPECT_EQ(runs_in(o / "results.partial.0.csv"), 5 + 3);
-  EXPECT_EQ(runs_in(o / "results.partial.1.csv"), 2);
-  EXPECT_EQ(runs_in(o / "results.partial.2.csv"), 2);
+  EXPECT_GE(runs_in(o / "results.partial.0.csv"), 5);
+  EXPECT_EQ(runs_in(o / "results.partial.0.csv") + runs_in(o / "results.partial.1.csv") +
+                runs_in(o / "results.partial.2.csv"),
+            5 + 7);
 
   s = hamr("campaign " + shell_quote(file()) + " -o " + shell_quote(o.string()) + " -q --max-runs 4");  // no MPI
   ASSERT_EQ(s.status, 0) << s.err;

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "hamr/campaign/work_sharing.hpp"
 #include "hamr/core/error.hpp"
 
 namespace hamr::campaign {
@@ -220,11 +221,7 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
     if (!done[i]) todo.push_back(i);
   }
   const std::size_t to_fly = options.max_runs ? std::min(options.max_runs, todo.size()) : todo.size();
-  std::vector<std::size_t> share;  // the k-th run to fly goes to rank k mod size
-  for (std::size_t k = static_cast<std::size_t>(rank); k < to_fly; k += static_cast<std::size_t>(size)) {
-    share.push_back(todo[k]);
-  }
-
+  todo.resize(to_fly);
   std::vector<RunRecord> flown_here;  // alone: the records of this call
   if (!todo.empty()) {
     // 2. Rank 0 rewrites every accepted line into its own file (dropping a
@@ -282,7 +279,7 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
     };
     if (size == 1) {
       eo.cancel = options.cancel;
-      execute(c, share, eo, [&](RunRecord&& r) {
+      execute(c, todo, eo, [&](RunRecord&& r) {
         append(r);
         flown_here.push_back(std::move(r));
         ++st.flown;
@@ -293,19 +290,26 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
         }
       });
     } else {
-      // The flights run on a thread of their own; this thread exchanges the
-      // counts with the other ranks until every rank is done.
+      // The runs are handed out on demand (work_sharing.hpp): the flights run
+      // on a thread of their own and pull from `queue`; this thread
+      // exchanges with the other ranks, every round, the counts and how many
+      // more runs each rank wants, and queues its part of hand_out().
+      const int threads = options.threads > 0 ? options.threads
+                                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      RunQueue queue;
+      std::size_t cursor = 0;  // todo[0, cursor) handed out: the same on every rank
       std::atomic<bool> stop{false};
       std::atomic<std::uint64_t> flown{0};
       std::mutex mutex;
       std::condition_variable finished_cv;
       bool finished = false;
       std::exception_ptr failure;
+      eo.threads = threads;
       eo.cancel = &stop;
       std::thread flyer([&] {
         std::exception_ptr e;
         try {
-          execute(c, share, eo, [&](RunRecord&& r) {
+          execute(c, queue, eo, [&](RunRecord&& r) {
             append(r);
             ++flown;
           });
@@ -320,32 +324,52 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
       struct Joiner {  // never leave the flights running (std::terminate)
         std::thread& t;
         std::atomic<bool>& stop;
+        RunQueue& queue;
         ~Joiner() {
           stop = true;
+          queue.cancel();
           if (t.joinable()) t.join();
         }
-      } joiner{flyer, stop};
+      } joiner{flyer, stop, queue};
       std::exception_ptr progress_failure;  // the callback's: reported like a failed flight
-      bool reported_finished = false;
-      std::uint64_t shown = 0;
+      bool reported_finished = false, first = true;
+      std::uint64_t shown = 0, flown_before = 0;
       for (;;) {
         bool fin = false, failed = progress_failure != nullptr;
         {
-          std::unique_lock<std::mutex> lock(mutex);
-          // Flying: a round every 100 ms (each one wakes this thread on the
-          // core of the flights). Done: every 2 ms, so that the round in
-          // which the last rank reports completes at once.
-          finished_cv.wait_for(lock, std::chrono::milliseconds(reported_finished ? 2 : 100),
-                               [&] { return finished && !reported_finished; });
+          const std::lock_guard<std::mutex> lock(mutex);
           fin = finished;
           failed = failed || (finished && failure);
         }
         const bool interrupted = options.cancel && options.cancel->load();
-        // {runs flown, ranks finished, ranks failed, ranks interrupted}
-        const std::vector<std::uint64_t> all =
-            group.sum({flown.load(), fin ? 1u : 0u, failed ? 1u : 0u, interrupted ? 1u : 0u});
+        const std::uint64_t flown_now = flown.load();
+        // {runs flown, ranks finished, ranks failed, ranks interrupted, runs wanted by rank 0, 1, ...}
+        std::vector<std::uint64_t> mine(4 + static_cast<std::size_t>(size), 0);
+        mine[0] = flown_now;
+        mine[1] = fin ? 1 : 0;
+        mine[2] = failed ? 1 : 0;
+        mine[3] = interrupted ? 1 : 0;
+        if (cursor < to_fly && !stop) {
+          mine[4 + static_cast<std::size_t>(rank)] =
+              runs_wanted(first ? static_cast<std::size_t>(threads) : queue.waiting(), queue.queued(),
+                          static_cast<std::size_t>(flown_now - flown_before));
+        }
+        flown_before = flown_now;
+        first = false;
+        const std::vector<std::uint64_t> all = group.sum(mine);
         reported_finished = fin;
-        if (all[2] > 0 || all[3] > 0) stop = true;
+        if (all[2] > 0 || all[3] > 0) {
+          stop = true;
+          queue.cancel();
+        } else {
+          std::size_t from = cursor;
+          const std::vector<std::size_t> given =
+              hand_out(std::vector<std::uint64_t>(all.begin() + 4, all.end()), cursor, to_fly);
+          for (int q = 0; q < rank; ++q) from += given[static_cast<std::size_t>(q)];
+          const auto begin = todo.begin() + static_cast<std::ptrdiff_t>(from);
+          queue.push(std::vector<std::size_t>(begin, begin + static_cast<std::ptrdiff_t>(given[rank])));
+          if (cursor == to_fly) queue.close();
+        }
         st.flown = static_cast<std::size_t>(all[0]);
         const bool everyone = all[1] == static_cast<std::uint64_t>(size);
         if (rank == 0 && options.progress && !progress_failure && (all[0] != shown || everyone)) {
@@ -359,6 +383,12 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
           }
         }
         if (everyone) break;
+        // Rounds: every 20 ms while runs are handed out; then every 100 ms
+        // (progress only); every 2 ms once this rank is done, so that the
+        // round in which the last rank reports completes at once.
+        const auto period = std::chrono::milliseconds(reported_finished ? 2 : cursor < to_fly ? 20 : 100);
+        std::unique_lock<std::mutex> lock(mutex);
+        finished_cv.wait_for(lock, period, [&] { return finished && !reported_finished; });
       }
       flyer.join();
       // 5. A failure of any rank's flights (its partial file) ends every rank.

@@ -86,6 +86,15 @@ RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight) {
   return r;
 }
 
+namespace {
+
+int thread_count(const ExecuteOptions& options) {
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  return std::max(threads, 1);
+}
+
+}  // namespace
+
 std::size_t execute(const Campaign& c, const std::vector<std::size_t>& indices, const ExecuteOptions& options,
                     const std::function<void(RunRecord&&)>& on_finished) {
   const std::size_t todo = options.max_runs ? std::min(options.max_runs, indices.size()) : indices.size();
@@ -93,31 +102,51 @@ std::size_t execute(const Campaign& c, const std::vector<std::size_t>& indices, 
   for (std::size_t k = 0; k < todo; ++k) {
     if (indices[k] >= c.plan.size()) throw std::out_of_range("execute: the plan has no run " + std::to_string(indices[k]));
   }
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, todo));
+  ExecuteOptions o = options;
+  o.threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(thread_count(options)), todo));
+  RunQueue queue;
+  queue.push(std::vector<std::size_t>(indices.begin(), indices.begin() + static_cast<std::ptrdiff_t>(todo)));
+  queue.close();
+  return execute(c, queue, o, on_finished);
+}
 
-  std::atomic<std::size_t> next{0};
+std::size_t execute(const Campaign& c, RunQueue& queue, const ExecuteOptions& options,
+                    const std::function<void(RunRecord&&)>& on_finished) {
+  const int threads = thread_count(options);
   std::atomic<bool> stop{false};
   std::mutex mutex;
   std::exception_ptr failure;
   std::size_t handed = 0;
+  const auto fail = [&](std::exception_ptr e) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (!failure) failure = e;
+    stop = true;
+    queue.cancel();
+  };
   auto worker = [&] {
     for (;;) {
       if (stop.load() || (options.cancel && options.cancel->load())) return;
-      const std::size_t k = next.fetch_add(1);
-      if (k >= todo) return;
+      std::optional<std::size_t> index;
+      try {
+        index = queue.pop();
+        if (index && *index >= c.plan.size()) {
+          throw std::out_of_range("execute: the plan has no run " + std::to_string(*index));
+        }
+      } catch (...) {
+        fail(std::current_exception());
+        return;
+      }
+      if (!index) return;
       RunRecord r;
       try {
-        r = fly_run(c, indices[k], options.flight);
+        r = fly_run(c, *index, options.flight);
       } catch (const std::exception& e) {  // e.g. out of memory outside the flight: still a result
         try {
-          r = planned_record(c, indices[k]);
+          r = planned_record(c, *index);
           r.outcome = Outcome::Error;
           r.error = e.what();
         } catch (...) {
-          const std::lock_guard<std::mutex> lock(mutex);
-          if (!failure) failure = std::current_exception();
-          stop = true;
+          fail(std::current_exception());
           return;
         }
       }
@@ -129,6 +158,7 @@ std::size_t execute(const Campaign& c, const std::vector<std::size_t>& indices, 
       } catch (...) {
         failure = std::current_exception();
         stop = true;
+        queue.cancel();
         return;
       }
     }

@@ -55,15 +55,21 @@ Eigen::VectorXcd critical_eigenvalues(const Eigen::MatrixXd& A) {
   return out;
 }
 
-// rank [lambda I - A, B] == n, judged by the n-th singular value.
+// rank [lambda I - A, B] == n, judged by the n-th singular value. The complex
+// matrix M = Mr + i Mi is replaced by its real form [Mr -Mi; Mi Mr], whose
+// singular values are those of M, each twice: so the n-th of M is the 2n-th
+// of the real form (a real SVD: the complex one is slow to compile).
 bool pbh_full_rank(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, std::complex<double> lambda) {
-  const Eigen::Index n = A.rows();
-  Eigen::MatrixXcd M(n, n + B.cols());
-  M.leftCols(n) = lambda * Eigen::MatrixXcd::Identity(n, n) - A.cast<std::complex<double>>();
-  M.rightCols(B.cols()) = B.cast<std::complex<double>>();
-  Eigen::JacobiSVD<Eigen::MatrixXcd> svd(M);
+  const Eigen::Index n = A.rows(), m = B.cols();
+  Eigen::MatrixXd Mr(n, n + m), Mi = Eigen::MatrixXd::Zero(n, n + m);
+  Mr.leftCols(n) = lambda.real() * Eigen::MatrixXd::Identity(n, n) - A;
+  Mr.rightCols(m) = B;
+  Mi.leftCols(n).diagonal().setConstant(lambda.imag());
+  Eigen::MatrixXd M(2 * n, 2 * (n + m));
+  M << Mr, -Mi, Mi, Mr;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
   const Eigen::VectorXd& sv = svd.singularValues();
-  return sv[n - 1] > sqrt_eps() * std::max(1.0, sv[0]);
+  return sv[2 * n - 1] > sqrt_eps() * std::max(1.0, sv[0]);
 }
 
 bool stabilizable_unchecked(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {

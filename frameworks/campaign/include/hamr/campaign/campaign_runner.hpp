@@ -21,22 +21,24 @@
 /// and only the other runs are flown. A partial file of another campaign is
 /// an InputError.
 ///
-/// Several ranks: the missing runs, in index order, are dealt round-robin
-/// (the k-th missing run to rank k mod size; --max-runs keeps the first K),
-/// each rank flies its share with execute() and appends to its own partial
-/// file. One file per rank rather than streaming records to rank 0: a run is
-/// on disk the moment its rank finishes it (a kill of any rank, or of the
-/// whole job, loses only runs in flight), ranks exchange nothing but a few
-/// counters while flying, and a restart needs no rank to have survived. The
-/// price: DIR must be on a file system every rank sees (checked: the ranks
-/// compare a digest of what they read, and rank 0 checks that it finds every
-/// run the others report). Before flying, rank 0 rewrites everything found
-/// into its own file and removes the others (so no file is read and written
-/// at once); the ranks then exchange (run, finished, failed, interrupted)
-/// counts every 100 ms (ProcessGroup::sum), which gives rank 0 the progress
-/// of the whole campaign and stops every rank when one fails or is
-/// interrupted. Only rank 0 merges (read_partials), writes results.csv and
-/// summary.json and removes the partial files. Every step is a
+/// Several ranks: the missing runs (in index order; --max-runs keeps the
+/// first K) are handed out on demand (work_sharing.hpp): each rank flies the
+/// runs it is given with execute() from a RunQueue and appends to its own
+/// partial file. One file per rank rather than streaming records to rank 0:
+/// a run is on disk the moment its rank finishes it (a kill of any rank, or
+/// of the whole job, loses only runs in flight), ranks exchange nothing but
+/// a few counters while flying, and a restart needs no rank to have
+/// survived. The price: DIR must be on a file system every rank sees
+/// (checked: the ranks compare a digest of what they read, and rank 0 checks
+/// that it finds every run the others report). Before flying, rank 0
+/// rewrites everything found into its own file and removes the others (so no
+/// file is read and written at once); the ranks then exchange (run,
+/// finished, failed, interrupted) counts and the number of runs each wants
+/// (ProcessGroup::sum) every 20 ms while runs are left to hand out, every
+/// 100 ms after; this gives rank 0 the progress of the whole campaign and
+/// stops every rank when one fails or is interrupted. Only rank 0 merges
+/// (read_partials), writes results.csv and summary.json and removes the
+/// partial files. Every step is a
 /// ProcessGroup::run_phase(): an error on any rank (bad file, I/O) ends every
 /// rank with the same GroupFailure, never a rank waiting forever.
 

@@ -5,11 +5,12 @@
 /// the fault time with the campaign's effectiveness, the FDD reports it
 /// detection_delay later, R^0 from the plan) and records the outcome beside
 /// the prediction. execute() flies any subset of run indices on a pool of
-/// std::threads. A run depends only on (campaign, index), so the records are
-/// the same whatever the thread count or the split of indices over threads
-/// or processes (distributing indices over MPI ranks = calling execute() on
-/// each rank with its share and merging the records by index: run_campaign()
-/// with RunOptions::group).
+/// std::threads, from a list or from a RunQueue filled while it flies. A run
+/// depends only on (campaign, index), so the records are the same whatever
+/// the thread count or the split of indices over threads or processes (under
+/// MPI each rank flies the runs handed out to it on demand, work_sharing.hpp,
+/// and rank 0 merges the records by index: run_campaign() with
+/// RunOptions::group).
 
 #include <atomic>
 #include <cstddef>
@@ -18,6 +19,7 @@
 
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/results.hpp"
+#include "hamr/campaign/work_sharing.hpp"
 #include "hamr/mission/run.hpp"
 
 namespace hamr::campaign {
@@ -44,6 +46,14 @@ struct ExecuteOptions {
 /// thrown by on_finished stops the pool (runs in flight finish) and is
 /// rethrown here.
 std::size_t execute(const Campaign& c, const std::vector<std::size_t>& indices, const ExecuteOptions& options,
+                    const std::function<void(RunRecord&&)>& on_finished);
+
+/// The same, pulling the runs from `queue` (RunQueue::pop: waits while it is
+/// empty and open) until it is closed and empty, on options.threads threads
+/// (max_runs is ignored: whoever fills the queue decides). When execute()
+/// stops early (an exception of on_finished, an index the plan does not have:
+/// std::out_of_range) it cancels the queue, so no worker is left waiting.
+std::size_t execute(const Campaign& c, RunQueue& queue, const ExecuteOptions& options,
                     const std::function<void(RunRecord&&)>& on_finished);
 
 }  // namespace hamr::campaign
