@@ -13,13 +13,15 @@
 #include <string>
 #include <vector>
 
+#include "airframe_test_paths.hpp"
 #include "hamr/airframe/urdf_loader.hpp"
 
 namespace hamr {
 namespace {
 
-const std::string kAirframes = std::string(HAMR_SOURCE_DIR) + "/airframes/";
-constexpr double kPi = 3.14159265358979323846;
+using test::kAirframes;
+using test::kPi;
+
 
 /// What the header of each file states.
 struct Documented {

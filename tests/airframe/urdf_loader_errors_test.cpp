@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "airframe_test_paths.hpp"
 #include "hamr/airframe/urdf_loader.hpp"
 #include "hamr/core/error.hpp"
 #include "test_urdf.hpp"
@@ -12,11 +13,12 @@
 namespace hamr {
 namespace {
 
+using test::kData;
+
 using test::expect_input_error;
 using test::quad_urdf;
 using test::with;
 
-const std::string kData = std::string(HAMR_SOURCE_DIR) + "/tests/airframe/data/";
 
 TEST(LoaderErrors, ValidTemplateLoads) {
   // The bad inputs below are one edit away from this file.

@@ -8,18 +8,20 @@
 #include <cmath>
 #include <string>
 
+#include "airframe_test_paths.hpp"
 #include "hamr/airframe/urdf_loader.hpp"
 #include "test_urdf.hpp"
 
 namespace hamr {
 namespace {
 
+using test::kAirframes;
+using test::kData;
+using test::kPi;
+
 using test::quad_urdf;
 using test::with;
 
-const std::string kAirframes = std::string(HAMR_SOURCE_DIR) + "/airframes/";
-const std::string kData = std::string(HAMR_SOURCE_DIR) + "/tests/airframe/data/";
-constexpr double kPi = 3.14159265358979323846;
 
 double deg(double d) { return d * kPi / 180.0; }
 

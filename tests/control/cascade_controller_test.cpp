@@ -15,15 +15,16 @@
 
 #include "hamr/control/dare.hpp"
 #include "linalg.hpp"
+#include "reference_vehicle.hpp"
 
 namespace hamr::control {
 namespace {
 
 using State = CascadeController::State;
 constexpr double kPi = std::numbers::pi;
-constexpr double kMass = 8.0;
-constexpr double kG = 9.81;
-const Eigen::Vector3d kInertia(0.15, 0.15, 0.4);
+using test::kG;
+using test::kInertia;
+using test::kMass;  // reference vehicle (paper Table 1)
 
 template <typename M>
 double spectral_radius(const M& m) {

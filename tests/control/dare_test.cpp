@@ -17,6 +17,7 @@
 #include "hamr/control/cascade_controller.hpp"
 #include "hamr/control/discretize.hpp"
 #include "linalg.hpp"
+#include "reference_vehicle.hpp"
 
 namespace hamr::control {
 namespace {
@@ -24,10 +25,9 @@ namespace {
 using Eigen::MatrixXd;
 using hamr::test::spectral_radius;
 
-// Reference vehicle (paper Table 1).
-constexpr double kMass = 8.0;
-constexpr double kG = 9.81;
-const Eigen::Vector3d kInertia(0.15, 0.15, 0.4);
+using test::kG;
+using test::kInertia;
+using test::kMass;  // reference vehicle (paper Table 1)
 
 
 // Solves the DARE and verifies everything that defines the stabilising

@@ -16,14 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "octorotor_sets.hpp"
+
 namespace hamr::reliability {
 namespace {
 
-RotorSet S(std::initializer_list<int> numbers_1based, int n = 8) {
-  return from_numbers(std::vector<int>(numbers_1based), n);
-}
-
-std::vector<RotorSet> paths38() { return {S({1, 3, 5, 7}), S({2, 4, 6, 8}), S({2, 3, 6, 7}), S({1, 4, 5, 8})}; }
+using test::S;
+using test::paths38;  // minimal path sets (38)
 
 std::size_t count(const std::string& hay, const std::string& needle) {
   std::size_t c = 0;

@@ -2,6 +2,8 @@
 # MallocCounter interposes glibc's malloc family, so link it only into test
 # executables (never into a framework library).
 add_library(hamr_test_support STATIC malloc_counter.cpp linalg.cpp)
+# It defines malloc itself: never in a unity source with other code.
+set_source_files_properties(malloc_counter.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(hamr_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(hamr_test_support PUBLIC cxx_std_20)
 target_link_libraries(hamr_test_support PUBLIC Eigen3::Eigen)

@@ -38,7 +38,7 @@ std::string join(const Range& r, F f, const char* sep = ", ") {
   return out;
 }
 
-std::string vec3(const Eigen::Vector3d& v) {
+std::string cpp_vec3(const Eigen::Vector3d& v) {
   // Appended piecewise: `"{" + std::string` trips GCC 12's false -Wrestrict.
   std::string out("{");
   out.append(literal(v.x())).append(", ").append(literal(v.y())).append(", ").append(literal(v.z()));
@@ -90,11 +90,11 @@ std::string generate_header(const CompiledAirframe& c) {
     << "inline constexpr int kRotorCount = " << n << ";\n"
     << "inline constexpr double kMass = " << literal(a.mass) << ";  // [kg]\n"
     << "inline constexpr double kGravity = " << literal(a.gravity) << ";  // [m/s^2]\n"
-    << "inline constexpr std::array<double, 3> kCenterOfMass = " << vec3(a.com) << ";  // base frame [m]\n"
+    << "inline constexpr std::array<double, 3> kCenterOfMass = " << cpp_vec3(a.com) << ";  // base frame [m]\n"
     << "/// Composite inertia about the centre of mass, base axes [kg m^2].\n"
     << "inline constexpr std::array<std::array<double, 3>, 3> kInertia = {{"
-    << vec3(a.inertia.row(0).transpose()) << ", " << vec3(a.inertia.row(1).transpose()) << ", "
-    << vec3(a.inertia.row(2).transpose()) << "}};\n\n";
+    << cpp_vec3(a.inertia.row(0).transpose()) << ", " << cpp_vec3(a.inertia.row(1).transpose()) << ", "
+    << cpp_vec3(a.inertia.row(2).transpose()) << "}};\n\n";
 
   h << "/// Effectiveness matrix B_str, eq. (29): rows T, tau_x, tau_y, tau_z per newton of rotor thrust.\n"
     << "inline constexpr std::array<std::array<double, kRotorCount>, 4> kBStr = {{\n";
@@ -116,9 +116,9 @@ std::string generate_header(const CompiledAirframe& c) {
     << "inline constexpr std::array<int, kRotorCount> kReactionSign = {"
     << join(a.rotors, [](const Rotor& r) { return std::string(r.spin == Spin::CW ? "+1" : "-1"); }) << "};\n"
     << "inline constexpr std::array<std::array<double, 3>, kRotorCount> kRotorPosition = {{"
-    << join(a.rotors, [](const Rotor& r) { return vec3(r.position); }) << "}};\n"
+    << join(a.rotors, [](const Rotor& r) { return cpp_vec3(r.position); }) << "}};\n"
     << "inline constexpr std::array<std::array<double, 3>, kRotorCount> kRotorAxis = {{"
-    << join(a.rotors, [](const Rotor& r) { return vec3(r.axis); }) << "}};\n\n";
+    << join(a.rotors, [](const Rotor& r) { return cpp_vec3(r.axis); }) << "}};\n\n";
 
   h << "/// Available control authority index (Du et al. 2015) [N]: all rotors, and rotor i removed.\n"
     << "inline constexpr double kAcaiHealthy = " << literal(c.healthy.acai) << ";\n"

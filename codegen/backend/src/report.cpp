@@ -21,7 +21,7 @@ json set_list(std::vector<RotorSet> sets) {
   return out;
 }
 
-json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json json_vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 template <int Rows>
 json matrix_rows(const Eigen::Matrix<double, Rows, Eigen::Dynamic>& M) {
@@ -58,9 +58,9 @@ json report_json(const CompiledAirframe& c) {
   j["rotor_count"] = a.rotor_count();
   j["mass"] = a.mass;
   j["gravity"] = a.gravity;
-  j["center_of_mass"] = vec3(a.com);
+  j["center_of_mass"] = json_vec3(a.com);
   json inertia = json::array();
-  for (int r = 0; r < 3; ++r) inertia.push_back(vec3(a.inertia.row(r).transpose()));
+  for (int r = 0; r < 3; ++r) inertia.push_back(json_vec3(a.inertia.row(r).transpose()));
   j["inertia"] = inertia;
   j["hover_thrust"] = a.mass * a.gravity;
 
@@ -69,8 +69,8 @@ json report_json(const CompiledAirframe& c) {
     rotors.push_back({{"number", r.number},
                       {"joint", r.joint},
                       {"link", r.link},
-                      {"position", vec3(r.position)},
-                      {"axis", vec3(r.axis)},
+                      {"position", json_vec3(r.position)},
+                      {"axis", json_vec3(r.axis)},
                       {"spin", to_string(r.spin)},
                       {"k_b", r.k_b},
                       {"yaw_ratio", r.yaw_ratio},
