@@ -57,7 +57,9 @@
 namespace hamr::campaign {
 
 /// Reported after every finished run (serialised); in a group of several, on
-/// rank 0 only, about every 100 ms, for the whole group (last = nullptr).
+/// rank 0 only, for the whole group (last = nullptr), at the exchanges in
+/// which the count changed (every 20 ms while runs are handed out, 100 ms
+/// after).
 struct Progress {
   std::size_t finished = 0;  ///< runs finished so far, including resumed ones
   std::size_t total = 0;     ///< runs of the plan
