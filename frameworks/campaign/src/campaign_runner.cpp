@@ -294,8 +294,7 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
       // on a thread of their own and pull from `queue`; this thread
       // exchanges with the other ranks, every round, the counts and how many
       // more runs each rank wants, and queues its part of hand_out().
-      const int threads = options.threads > 0 ? options.threads
-                                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const int threads = worker_threads(eo);
       RunQueue queue;
       std::size_t cursor = 0;  // todo[0, cursor) handed out: the same on every rank
       std::atomic<bool> stop{false};
@@ -304,7 +303,6 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
       std::condition_variable finished_cv;
       bool finished = false;
       std::exception_ptr failure;
-      eo.threads = threads;
       eo.cancel = &stop;
       std::thread flyer([&] {
         std::exception_ptr e;

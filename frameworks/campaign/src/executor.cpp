@@ -86,14 +86,10 @@ RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight) {
   return r;
 }
 
-namespace {
-
-int thread_count(const ExecuteOptions& options) {
+int worker_threads(const ExecuteOptions& options) {
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   return std::max(threads, 1);
 }
-
-}  // namespace
 
 std::size_t execute(const Campaign& c, const std::vector<std::size_t>& indices, const ExecuteOptions& options,
                     const std::function<void(RunRecord&&)>& on_finished) {
@@ -103,7 +99,7 @@ std::size_t execute(const Campaign& c, const std::vector<std::size_t>& indices, 
     if (indices[k] >= c.plan.size()) throw std::out_of_range("execute: the plan has no run " + std::to_string(indices[k]));
   }
   ExecuteOptions o = options;
-  o.threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(thread_count(options)), todo));
+  o.threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(worker_threads(options)), todo));
   RunQueue queue;
   queue.push(std::vector<std::size_t>(indices.begin(), indices.begin() + static_cast<std::ptrdiff_t>(todo)));
   queue.close();
@@ -112,16 +108,21 @@ std::size_t execute(const Campaign& c, const std::vector<std::size_t>& indices, 
 
 std::size_t execute(const Campaign& c, RunQueue& queue, const ExecuteOptions& options,
                     const std::function<void(RunRecord&&)>& on_finished) {
-  const int threads = thread_count(options);
+  const int threads = worker_threads(options);
   std::atomic<bool> stop{false};
   std::mutex mutex;
   std::exception_ptr failure;
   std::size_t handed = 0;
-  const auto fail = [&](std::exception_ptr e) {
-    const std::lock_guard<std::mutex> lock(mutex);
+  // The first failure stops the pool; the queue is cancelled so that no
+  // worker waits for runs that will not come. fail_locked: `mutex` is held.
+  const auto fail_locked = [&](std::exception_ptr e) {
     if (!failure) failure = e;
     stop = true;
     queue.cancel();
+  };
+  const auto fail = [&](std::exception_ptr e) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    fail_locked(e);
   };
   auto worker = [&] {
     for (;;) {
@@ -129,14 +130,15 @@ std::size_t execute(const Campaign& c, RunQueue& queue, const ExecuteOptions& op
       std::optional<std::size_t> index;
       try {
         index = queue.pop();
-        if (index && *index >= c.plan.size()) {
-          throw std::out_of_range("execute: the plan has no run " + std::to_string(*index));
-        }
       } catch (...) {
         fail(std::current_exception());
         return;
       }
       if (!index) return;
+      if (*index >= c.plan.size()) {
+        fail(std::make_exception_ptr(std::out_of_range("execute: the plan has no run " + std::to_string(*index))));
+        return;
+      }
       RunRecord r;
       try {
         r = fly_run(c, *index, options.flight);
@@ -156,9 +158,7 @@ std::size_t execute(const Campaign& c, RunQueue& queue, const ExecuteOptions& op
         on_finished(std::move(r));
         ++handed;
       } catch (...) {
-        failure = std::current_exception();
-        stop = true;
-        queue.cancel();
+        fail_locked(std::current_exception());
         return;
       }
     }

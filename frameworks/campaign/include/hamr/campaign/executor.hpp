@@ -40,6 +40,11 @@ struct ExecuteOptions {
   const std::atomic<bool>* cancel = nullptr;  ///< when set to true, no further run is started
 };
 
+/// The worker threads execute() starts for `options` (before the list
+/// overload caps them at the number of runs): options.threads, or
+/// std::thread::hardware_concurrency() when 0; at least 1.
+int worker_threads(const ExecuteOptions& options);
+
 /// Flies the runs `indices` (in that order of dispatch) and hands every record
 /// to `on_finished`, one at a time (calls are serialised by a mutex), in
 /// completion order. Returns the number of records handed over. An exception
