@@ -15,7 +15,6 @@
 #include "commands.hpp"
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
-#include "hamr/campaign/disagreement.hpp"
 #include "hamr/campaign/process_group.hpp"
 #include "hamr/core/error.hpp"
 
@@ -130,24 +129,27 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
     std::printf("  %-15s %12zu  %12zu  %5zu\n", row, m[row]["kept_control"].get<std::size_t>(),
                 m[row]["lost_control"].get<std::size_t>(), m[row]["error"].get<std::size_t>());
   }
-  const std::map<std::size_t, campaign::Explanation> why = campaign::explain_disagreements(st.records);
-  std::map<std::string, std::size_t> by_cause;
-  for (const auto& [index, e] : why) ++by_cause[campaign::to_string(e.cause)];
+  // The causes the summary attributed (campaign_summary: explain_disagreements).
+  std::map<std::size_t, std::string> cause_of;
+  for (const auto& d : st.summary["disagreeing_runs"]) cause_of[d["index"].get<std::size_t>()] = d["cause"].get<std::string>();
   std::size_t shown = 0, disagreeing = 0;
   for (const auto& r : st.records) {
     if (r.outcome == campaign::Outcome::Error || r.agrees()) continue;
     ++disagreeing;
-    if (shown++ >= 20) continue;
-    const auto e = why.find(r.index);
+    if (shown >= 20) continue;
+    ++shown;
+    const auto cause = cause_of.find(r.index);
     std::printf("  run %zu: faults %s at %.6g s, %s: predicted %s (ACAI %.3g), %s; cause: %s\n", r.index,
                 to_string(r.fault_set).c_str(), r.fault_time, r.case_name.c_str(),
                 r.prediction.controllable ? "controllable" : "uncontrollable", r.prediction.acai,
-                outcome_text(r).c_str(), e == why.end() ? "?" : campaign::to_string(e->second.cause));
+                outcome_text(r).c_str(), cause == cause_of.end() ? "?" : cause->second.c_str());
   }
   if (disagreeing > shown) std::printf("  ... %zu more in summary.json\n", disagreeing - shown);
-  if (!by_cause.empty()) {
+  if (disagreeing > 0) {  // the summary lists every cause, also those with no run
     std::printf("disagreements by cause:");
-    for (const auto& [cause, n] : by_cause) std::printf(" %s %zu;", cause.c_str(), n);
+    for (const auto& [cause, n] : st.summary["disagreement_causes"].items()) {
+      if (n.get<std::size_t>() > 0) std::printf(" %s %zu;", cause.c_str(), n.get<std::size_t>());
+    }
     std::printf("\n");
   }
   for (const auto& r : st.records) {
