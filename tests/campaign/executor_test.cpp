@@ -56,6 +56,13 @@ const Uninterrupted& uninterrupted() {
   return u;
 }
 
+/// results.csv of the octorotor campaign whose lines, in index order, are `lines`.
+std::string results_csv(const std::vector<std::string>& lines) {
+  std::string text = csv_header(8) + "\n";
+  for (const auto& l : lines) text += l + "\n";
+  return text;
+}
+
 const RunRecord& find(const std::vector<RunRecord>& rs, RotorSet s, const std::string& c) {
   auto it = std::find_if(rs.begin(), rs.end(), [&](const RunRecord& r) { return r.fault_set == s && r.case_name == c; });
   if (it == rs.end()) throw std::runtime_error("no run " + hamr::to_string(s) + " " + c);
@@ -171,9 +178,7 @@ TEST(Executor, SplitIndicesGiveTheSameRecords) {
   eo.threads = 1;
   EXPECT_EQ(execute(c, even, eo, keep), even.size());
   EXPECT_EQ(n, c.plan.size());
-  std::string text = csv_header(8) + "\n";
-  for (const auto& l : lines) text += l + "\n";
-  EXPECT_TRUE(text == uninterrupted().results);
+  EXPECT_TRUE(results_csv(lines) == uninterrupted().results);
 }
 
 // The queue overload (how MPI ranks fly the runs handed out to them on
@@ -197,9 +202,7 @@ TEST(Executor, RunsPushedOnDemandGiveTheSameRecords) {
   const std::size_t n = execute(c, queue, eo, [&](RunRecord&& r) { lines[r.index] = csv_line(r); });
   feeder.join();
   EXPECT_EQ(n, c.plan.size());
-  std::string text = csv_header(8) + "\n";
-  for (const auto& l : lines) text += l + "\n";
-  EXPECT_TRUE(text == uninterrupted().results);
+  EXPECT_TRUE(results_csv(lines) == uninterrupted().results);
 }
 
 // A failure with the queue still open (more runs could come) must not leave
