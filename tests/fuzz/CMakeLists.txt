@@ -18,20 +18,10 @@ hamr_add_fuzzer(fuzz_campaign LIBS hamr::campaign hamr::mission)
 
 # ctest (the sanitized build): each target runs every input of its seed
 # corpus and of its kept regressions (tests/fuzz/regressions/<target>) once
-# (-runs=0: execute the corpus, generate nothing), so a loader change that
-# brings back a crash or a leak fails the suite, not only the timed fuzzing.
-function(hamr_add_corpus_test name)
-  set(dirs)
-  foreach(d ${ARGN} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
-    if(IS_DIRECTORY ${d})
-      list(APPEND dirs ${d})
-    endif()
-  endforeach()
-  add_test(NAME ${name}.corpus COMMAND ${name} -runs=0 ${dirs})
+# (run.sh --replay: the seeds of the timed fuzzing, -runs=0), so a loader
+# change that brings back a crash or a leak fails the suite, not only the
+# timed fuzzing.
+foreach(name fuzz_airframe fuzz_mission fuzz_campaign)
+  add_test(NAME ${name}.corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh --replay ${PROJECT_BINARY_DIR} ${name})
   set_tests_properties(${name}.corpus PROPERTIES TIMEOUT 300)
-endfunction()
-hamr_add_corpus_test(fuzz_airframe ${PROJECT_SOURCE_DIR}/airframes ${PROJECT_SOURCE_DIR}/tests/airframe/data)
-hamr_add_corpus_test(fuzz_mission ${PROJECT_SOURCE_DIR}/examples/octorotor_reference
-                     ${PROJECT_SOURCE_DIR}/tests/mission/data ${PROJECT_SOURCE_DIR}/tests/campaign/data)
-hamr_add_corpus_test(fuzz_campaign ${PROJECT_SOURCE_DIR}/examples/octorotor_reference
-                     ${PROJECT_SOURCE_DIR}/tests/campaign/data)
+endforeach()

@@ -2,6 +2,7 @@
 # Builds and runs the libFuzzer targets of the file loaders.
 #
 #   tests/fuzz/run.sh [SECONDS_PER_TARGET]      (default 60)
+#   tests/fuzz/run.sh --replay BUILD_DIR TARGET
 #
 # Configures build-asan/ with the `asan` preset of CMakePresets.json (clang,
 # -DHAMR_FUZZ=ON: ASan + UBSan + libFuzzer; the same build directory whose
@@ -12,26 +13,33 @@
 # inputs). Crashing, leaking or hanging inputs are kept in
 # build-asan/fuzz-artifacts/. Exits non-zero if any target found one.
 # Environment: JOBS (build, default: number of cores).
+#
+# --replay (the ctest fuzz_<target>.corpus of the sanitized build): runs
+# BUILD_DIR/bin/TARGET once over the same seed corpus (-runs=0: every input
+# executed, nothing generated) and exits non-zero on any finding.
 set -euo pipefail
 
-seconds="${1:-60}"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 src="$(cd "$here/../.." && pwd)"
-build="$src/build-asan"
-jobs="${JOBS:-$(nproc)}"
 
-(cd "$src" && cmake --preset asan >/dev/null)
-cmake --build "$build" --target fuzz_airframe fuzz_mission fuzz_campaign -j"$jobs"
+# The seeds of TARGET (directories: their files; or single files), the kept
+# regressions included. The one list for fuzzing and for the replay.
+seeds() {
+  case "$1" in
+    fuzz_airframe) echo "$src/airframes" "$src/tests/airframe/data" ;;
+    fuzz_mission) echo "$src/examples/octorotor_reference/mission.yaml" "$src/tests/mission/data" "$src/tests/campaign/data" ;;
+    fuzz_campaign) echo "$src/examples/octorotor_reference/campaign.yaml" "$src/tests/campaign/data" ;;
+    *) echo "tests/fuzz/run.sh: no fuzz target '$1'" >&2; return 1 ;;
+  esac
+  echo "$here/regressions/$1"
+}
 
-mkdir -p "$build/fuzz-artifacts"
-
-# run TARGET DICT SEED_DIR_OR_FILE...
-run() {
-  local target="$1" dict="$2"
-  shift 2
-  local corpus="$build/fuzz-corpus/$target"
+# fresh_corpus DIR SEED...: DIR emptied and filled with copies of the seeds.
+fresh_corpus() {
+  local corpus="$1"
+  shift
   rm -rf "$corpus"
-  mkdir -p "$corpus" "$build/fuzz-artifacts/$target"
+  mkdir -p "$corpus"
   # Seeds are copied under numbered names: equal file names from different
   # directories (tests/*/data/short_mission.yaml) must not overwrite each other.
   local s f n=0
@@ -41,6 +49,34 @@ run() {
       cp "$f" "$corpus/seed_$((n++))_$(basename "$f")"
     done < <(find "$s" -maxdepth 1 -type f -print0)
   done
+}
+
+if [[ "${1:-}" == "--replay" ]]; then
+  build="$2" target="$3"
+  corpus="$build/fuzz-replay/$target"
+  list="$(seeds "$target")"  # (an unknown target ends the script here)
+  # shellcheck disable=SC2086  # the seed paths contain no spaces (repository paths)
+  fresh_corpus "$corpus" $list
+  exec "$build/bin/$target" "$corpus" -runs=0
+fi
+
+seconds="${1:-60}"
+build="$src/build-asan"
+jobs="${JOBS:-$(nproc)}"
+
+(cd "$src" && cmake --preset asan >/dev/null)
+cmake --build "$build" --target fuzz_airframe fuzz_mission fuzz_campaign -j"$jobs"
+
+mkdir -p "$build/fuzz-artifacts"
+
+# run TARGET DICT
+run() {
+  local target="$1" dict="$2"
+  local corpus="$build/fuzz-corpus/$target" list
+  mkdir -p "$build/fuzz-artifacts/$target"
+  list="$(seeds "$target")"
+  # shellcheck disable=SC2086  # the seed paths contain no spaces (repository paths)
+  fresh_corpus "$corpus" $list
   echo "== $target: ${seconds}s, $(ls "$corpus" | wc -l) seeds"
   "$build/bin/$target" "$corpus" -dict="$here/$dict" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
@@ -59,13 +95,11 @@ report() {
     "$(grep -oE "cov: [0-9]+" "$build/$target.log" | tail -1) edges"
 }
 
-run fuzz_airframe xml.dict "$src/airframes" "$src/tests/airframe/data" "$here/regressions/fuzz_airframe" &
+run fuzz_airframe xml.dict &
 p1=$!
-run fuzz_mission yaml.dict "$src/examples/octorotor_reference/mission.yaml" "$src/tests/mission/data" \
-  "$src/tests/campaign/data" "$here/regressions/fuzz_mission" &
+run fuzz_mission yaml.dict &
 p2=$!
-run fuzz_campaign yaml.dict "$src/examples/octorotor_reference/campaign.yaml" "$src/tests/campaign/data" \
-  "$here/regressions/fuzz_campaign" &
+run fuzz_campaign yaml.dict &
 p3=$!
 
 status=0
