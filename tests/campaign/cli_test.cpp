@@ -1,4 +1,4 @@
-// The `hamr campaign` command (codegen/cli): bad input is exit status 2, one
+// The `hamr campaign` command (frameworks/cli): bad input is exit status 2, one
 // line "hamr: error: FILE: KEY: PROBLEM" and no output; a campaign writes
 // results.csv and summary.json; --max-runs stops early and a second call
 // resumes to the same bytes as an uninterrupted call.

@@ -1,4 +1,4 @@
-// The `hamr mission` command (codegen/cli): exit status 2 and one line
+// The `hamr mission` command (frameworks/cli): exit status 2 and one line
 // "hamr: error: FILE: ELEMENT: PROBLEM" on bad input, no output written; a
 // good mission writes runs/*.csv, table2.md and table2.json.
 
