@@ -23,7 +23,8 @@ endfunction()
 add_subdirectory(support)
 
 # One folder per framework (exact is tested under controllability, whose
-# verdicts use it), then the codegen backend and the cross-module properties.
-foreach(dir airframe controllability reliability control allocation sim mission campaign codegen properties)
+# verdicts use it), then the codegen backend, the autopilot exports and the
+# cross-module properties.
+foreach(dir airframe controllability reliability control allocation sim mission campaign codegen autopilot properties)
   add_subdirectory(${dir})
 endforeach()

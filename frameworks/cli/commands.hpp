@@ -12,6 +12,9 @@ void add_compile_command(CLI::App& app);
 /// `hamr mission MISSION.yaml -o DIR`: the reference mission runner.
 void add_mission_command(CLI::App& app);
 
+/// `hamr export FILE.urdf --format px4|ardupilot|betaflight -o DIR`: autopilot files.
+void add_export_command(CLI::App& app);
+
 /// `hamr campaign CAMPAIGN.yaml -o DIR`: fault campaigns (prediction vs outcome).
 void add_campaign_command(CLI::App& app);
 

@@ -1,0 +1,17 @@
+# hamr::autopilot -- the airframe exported to autopilots (hamr export): PX4
+# control-allocation parameters, an ArduPilot scripted motor matrix and a
+# Betaflight custom mixer, each a pure function from a compiled airframe to
+# text, with the autopilot's own single-failure handling beside hamr's
+# verdicts in the header (docs/export.md).
+add_library(hamr_autopilot
+  src/autopilot_frames.cpp
+  src/motor_mix.cpp
+  src/failure_handling.cpp
+  src/export_text.cpp
+  src/px4_parameters.cpp
+  src/ardupilot_script.cpp
+  src/betaflight_cli.cpp
+  src/export.cpp)
+add_library(hamr::autopilot ALIAS hamr_autopilot)
+target_include_directories(hamr_autopilot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hamr_autopilot PUBLIC hamr::compiler PRIVATE hamr::codegen)

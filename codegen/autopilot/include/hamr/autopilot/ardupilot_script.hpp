@@ -1,0 +1,40 @@
+#pragma once
+/// @file ardupilot_script.hpp
+/// The airframe as an ArduPilot scripted motor matrix: a Lua script for
+/// FRAME_CLASS 15 (MOTOR_FRAME_SCRIPTING_MATRIX: AP_MotorsMatrix::init does
+/// nothing and waits for the script) in the form of ArduPilot's own examples
+/// (libraries/AP_Scripting/examples/MotorMatrix_setup.lua,
+/// MotorMatrix_fault_tolerant_hex.lua), through the bindings of
+/// libraries/AP_Scripting/generator/description/bindings.desc:
+///     MotorsMatrix:add_motor_raw(motor, roll, pitch, yaw, testing_order)
+///     MotorsMatrix:set_throttle_factor(motor, throttle)   (when not 1)
+///     assert(MotorsMatrix:init(n), ...)
+/// motor = hamr rotor number - 1 (output function Motor<rotor>), testing
+/// order = hamr rotor number. The factors are autopilot_mix(c, ArduPilot):
+/// the decoupled mix in ArduPilot's axes [throttle, roll, pitch, yaw] =
+/// [T, tau_x, -tau_y, -tau_z] (roll right, nose up, nose right positive),
+/// normalised as AP_MotorsMatrix::normalise_rpy_factors does it (so
+/// ArduPilot's own normalisation in init() leaves them unchanged). Values are
+/// float32 in shortest round-trip form.
+///
+/// What the matrix cannot hold: lateral force. For tilted rotors the header
+/// lists the horizontal force each unit command produces (horizontal_force),
+/// which ArduPilot neither models nor compensates; torques and vertical
+/// thrust include the tilt. More than AP_MOTORS_MAX_NUM_MOTORS = 32 motors
+/// (libraries/AP_Motors/AP_Motors_config.h with scripting) is refused.
+
+#include <string>
+
+#include "hamr/compiler/compiled_airframe.hpp"
+
+namespace hamr::autopilot {
+
+/// AP_MOTORS_MAX_NUM_MOTORS with scripting enabled (AP_Motors_config.h).
+inline constexpr int kArduPilotMaxMotors = 32;
+
+/// The Lua script. Throws hamr::InputError (the airframe file,
+/// "--format ardupilot", the problem) for more than 32 rotors or an
+/// airframe without a decoupled mix (autopilot_mix).
+std::string ardupilot_script(const CompiledAirframe& c);
+
+}  // namespace hamr::autopilot

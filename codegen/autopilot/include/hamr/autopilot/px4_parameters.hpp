@@ -1,0 +1,48 @@
+#pragma once
+/// @file px4_parameters.hpp
+/// The airframe as PX4 control-allocation parameters, in the parameter file
+/// format QGroundControl loads (src/FactSystem/ParameterManager.cc,
+/// readParametersFromStream): lines starting with '#' are comments, every
+/// other line is "VEHICLE_ID<TAB>COMPONENT_ID<TAB>NAME<TAB>VALUE<TAB>TYPE"
+/// with MAVLink parameter types 6 (INT32) and 9 (REAL32); QGroundControl
+/// refuses a file whose vehicle id is not the connected vehicle's (written:
+/// 1, PX4's default MAV_SYS_ID; component 1, the autopilot).
+///
+/// Parameters (PX4 src/modules/control_allocator/module.yaml):
+///   CA_AIRFRAME 0 (Multirotor), CA_ROTOR_COUNT n, CA_FAILURE_MODE 1 (remove
+///   the first failed motor from the effectiveness); per rotor i = 0 .. n-1
+///   (hamr rotor i + 1, output function "Motor i+1"):
+///   CA_ROTOR{i}_PX/PY/PZ  r = position - centre of mass in FRD [m]:
+///                         (r_x, -r_y, -r_z) of hamr's r (x fwd, y left, z up)
+///   CA_ROTOR{i}_AX/AY/AZ  the unit thrust axis in FRD, (a_x, -a_y, -a_z);
+///                         (0, 0, -1) for a vertical rotor
+///   CA_ROTOR{i}_CT        u_max [N]: PX4's effectiveness is CT per unit
+///                         motor command (computeEffectivenessMatrix in
+///                         ActuatorEffectivenessRotors.cpp: thrust = ct axis),
+///                         so CT is the thrust at full command
+///   CA_ROTOR{i}_KM        -s kappa [m]: PX4's moment is
+///                         ct (r x axis) - ct km axis, hamr's torque per newton
+///                         is r x a + s kappa a (s = +1 for RotorS 'cw'), so
+///                         KM is positive for rotors spinning counter-clockwise
+///                         seen from the tip of their axis, as module.yaml says.
+/// With v_FRD = diag(1, -1, -1) v_hamr (a rotation), PX4's effectiveness from
+/// these numbers is [diag(1,-1,-1) tau; diag(1,-1,-1) F] u_max per rotor:
+/// hamr's wrench map in FRD. Values are float32 in shortest round-trip form.
+/// Tilted rotors are represented exactly (AX/AY/AZ).
+
+#include <string>
+
+#include "hamr/compiler/compiled_airframe.hpp"
+
+namespace hamr::autopilot {
+
+/// PX4's limit on CA_ROTOR_COUNT (ActuatorEffectivenessRotors::NUM_ROTORS_MAX).
+inline constexpr int kPx4MaxRotors = 12;
+
+/// The parameter file text. Throws hamr::InputError (the airframe file,
+/// "--format px4", the problem) for what PX4 cannot represent: more than 12
+/// rotors, CT above 100 N, |KM| above 1 m, a position component beyond
+/// +-100 m (module.yaml's ranges).
+std::string px4_parameters(const CompiledAirframe& c);
+
+}  // namespace hamr::autopilot

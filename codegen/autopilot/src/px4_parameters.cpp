@@ -1,0 +1,77 @@
+#include "hamr/autopilot/px4_parameters.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "export_text.hpp"
+#include "hamr/autopilot/autopilot_frames.hpp"
+#include "hamr/autopilot/failure_handling.hpp"
+#include "hamr/core/error.hpp"
+
+namespace hamr::autopilot {
+namespace {
+
+constexpr double kPx4MaxCt = 100.0;        ///< module.yaml CA_ROTOR${i}_CT max
+constexpr double kPx4MaxKm = 1.0;          ///< module.yaml CA_ROTOR${i}_KM min/max
+constexpr double kPx4MaxPosition = 100.0;  ///< module.yaml CA_ROTOR${i}_PX/PY/PZ min/max
+
+constexpr int kMavParamInt32 = 6;
+constexpr int kMavParamReal32 = 9;
+
+std::string param_line(const std::string& name, const std::string& value, int type) {
+  return "1\t1\t" + name + "\t" + value + "\t" + std::to_string(type) + "\n";
+}
+
+}  // namespace
+
+std::string px4_parameters(const CompiledAirframe& c) {
+  const Airframe& a = c.airframe;
+  const int n = a.rotor_count();
+  auto refuse = [&](const std::string& problem) { throw InputError(a.source_file, "--format px4", problem); };
+  if (n > kPx4MaxRotors) {
+    refuse(std::to_string(n) + " rotors: PX4 takes at most " + std::to_string(kPx4MaxRotors) +
+           " (CA_ROTOR_COUNT, ActuatorEffectivenessRotors::NUM_ROTORS_MAX)");
+  }
+  std::string rows;
+  for (int i = 0; i < n; ++i) {
+    const Rotor& r = a.rotors[static_cast<std::size_t>(i)];
+    const std::string p = "CA_ROTOR" + std::to_string(i) + "_";
+    const std::string which = "rotor " + std::to_string(i + 1) + ": ";
+    const Eigen::Vector3d pos = to_frd(r.position - a.com);
+    const Eigen::Vector3d axis = to_frd(r.axis);
+    const double km = -r.reaction_sign() * r.yaw_ratio;
+    if (pos.cwiseAbs().maxCoeff() > kPx4MaxPosition) refuse(which + "position beyond PX4's +-100 m (CA_ROTOR*_PX/PY/PZ)");
+    if (r.u_max > kPx4MaxCt) {
+      refuse(which + "u_max " + detail::float32_text(r.u_max) + " N is above PX4's CA_ROTOR*_CT maximum of 100");
+    }
+    if (std::fabs(km) > kPx4MaxKm) refuse(which + "momentConstant above PX4's CA_ROTOR*_KM range [-1, 1]");
+    const char* names[3] = {"X", "Y", "Z"};
+    for (int k = 0; k < 3; ++k) rows += param_line(p + "P" + names[k], detail::float32_text(pos(k)), kMavParamReal32);
+    for (int k = 0; k < 3; ++k) rows += param_line(p + "A" + names[k], detail::float32_text(axis(k)), kMavParamReal32);
+    rows += param_line(p + "CT", detail::float32_text(r.u_max), kMavParamReal32);
+    rows += param_line(p + "KM", detail::float32_text(km), kMavParamReal32);
+  }
+
+  std::string s;
+  auto line = [&s](const std::string& text) { detail::comment_line(s, "#", text); };
+  s += "# Onboard parameters for Vehicle 1\n";
+  line("");
+  line("PX4 control allocation (multirotor) for airframe '" + detail::comment_safe(a.name) + "', " +
+       std::to_string(n) + " rotors, " + detail::source_text(c) + ",");
+  line("written by `hamr export --format px4`. QGroundControl: Vehicle Setup > Parameters > Tools >");
+  line("Load from file (vehicle id 1), then reboot.");
+  line("Frame: PX4's FRD body frame (x forward, y right, z down), about the centre of mass; hamr's");
+  line("x forward, y left, z up maps as (x, y, z) -> (x, -y, -z). CA_ROTOR<i> is hamr rotor i+1 on the");
+  line("output function Motor i+1. CT = rated thrust u_max [N]; KM = -s kappa [m], positive for rotors");
+  line("spinning counter-clockwise seen from the tip of their thrust axis (RotorS 'ccw').");
+  line("");
+  s += failure_comment(single_failures(c, Autopilot::PX4), Autopilot::PX4, "#");
+  line("");
+  s += "# Vehicle-Id Component-Id Name Value Type\n";
+  s += param_line("CA_AIRFRAME", "0", kMavParamInt32);
+  s += param_line("CA_FAILURE_MODE", "1", kMavParamInt32);
+  s += param_line("CA_ROTOR_COUNT", std::to_string(n), kMavParamInt32);
+  return s + rows;
+}
+
+}  // namespace hamr::autopilot

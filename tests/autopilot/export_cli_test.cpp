@@ -1,0 +1,124 @@
+/// `hamr export`, run as a process: one file per format inside -o, named
+/// through the compiler's identifier mapping, equal to the library's text;
+/// bad input (unknown format, what the autopilot cannot represent, a bad
+/// airframe) exits with status 2, one line "hamr: error: FILE: ELEMENT:
+/// PROBLEM" and no output at all. Names and paths from files never break out
+/// of the comments.
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "autopilot_reference.hpp"
+#include "codegen_test_util.hpp"
+#include "hamr/autopilot/export.hpp"
+#include "hamr/compiler/compiled_airframe.hpp"
+#include "test_airframes.hpp"
+
+namespace hamr {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+const std::string kHamr = HAMR_BINARY_DIR "/bin/hamr";
+
+test::CommandResult hamr_cli(const std::vector<std::string>& args, const TempDir& scratch) {
+  std::vector<std::string> all = {kHamr};
+  all.insert(all.end(), args.begin(), args.end());
+  return test::run_command(all, scratch.path());
+}
+
+TEST(CliExport, WritesOneFilePerFormat) {
+  TempDir tmp;
+  const std::string urdf = test::airframe_path("octo_ppnnppnn");
+  const CompiledAirframe c = compile_airframe_file(urdf);
+  const fs::path out = tmp / "out";
+  const struct {
+    const char* format;
+    const char* file;
+    autopilot::Autopilot autopilot;
+  } cases[] = {{"px4", "octo_ppnnppnn_px4.params", autopilot::Autopilot::PX4},
+               {"ardupilot", "octo_ppnnppnn_ardupilot.lua", autopilot::Autopilot::ArduPilot},
+               {"betaflight", "octo_ppnnppnn_betaflight.txt", autopilot::Autopilot::Betaflight}};
+  for (const auto& k : cases) {
+    const auto r = hamr_cli({"export", urdf, "--format", k.format, "-o", out.string()}, tmp);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(r.out, "wrote " + (out / k.file).string() + "\n");
+    const autopilot::ExportedFile f = autopilot::export_airframe(c, k.autopilot);
+    EXPECT_EQ(f.file_name, k.file);
+    EXPECT_EQ(test::read_text(out / k.file), f.text);
+  }
+  EXPECT_EQ(test::listing(out), (std::vector<std::string>{"octo_ppnnppnn_ardupilot.lua",
+                                                         "octo_ppnnppnn_betaflight.txt", "octo_ppnnppnn_px4.params"}));
+  const auto quiet = hamr_cli({"export", urdf, "-f", "px4", "-o", out.string(), "-q"}, tmp);
+  EXPECT_EQ(quiet.status, 0);
+  EXPECT_EQ(quiet.out, "");
+}
+
+TEST(CliExport, BadInputExitsTwoAndWritesNothing) {
+  TempDir tmp;
+  const fs::path out = tmp / "out";
+  const std::string dodeca = test::airframe_path("dodeca_y12");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"export", dodeca, "--format", "betaflight", "-o", out.string()},
+       "hamr: error: " + dodeca + ": --format betaflight: 12 rotors: Betaflight takes at most 8 (MAX_SUPPORTED_MOTORS)\n"},
+      {{"export", dodeca, "--format", "inav", "-o", out.string()},
+       "hamr: error: <input>: --format inav: unknown format (px4, ardupilot or betaflight)\n"},
+      {{"export", (tmp / "missing.urdf").string(), "--format", "px4", "-o", out.string()}, ""},
+  };
+  for (const Case& k : cases) {
+    const auto r = hamr_cli(k.args, tmp);
+    EXPECT_EQ(r.status, 2) << k.args[3] << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("hamr: error: ", 0), 0u) << r.err;
+    if (!k.message.empty()) {
+      EXPECT_EQ(r.err, k.message);
+    }
+    EXPECT_EQ(r.out, "");
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(CliExport, HostileNamesStayInsideComments) {
+  // A robot name and a file name with line breaks, '#' and Lua/CLI syntax must not become
+  // commands: every line is a comment or one of the commands the readers accept.
+  Airframe a = test::quadrotor_x();
+  a.name = "evil\nmixer QUADX # ]]\r\nMotorsMatrix:init(1)";
+  a.source_file = "/tmp/x\nsave\n--[[.urdf";
+  const CompiledAirframe c = compile_airframe(a);
+  for (autopilot::Autopilot ap :
+       {autopilot::Autopilot::PX4, autopilot::Autopilot::ArduPilot, autopilot::Autopilot::Betaflight}) {
+    SCOPED_TRACE(autopilot::to_string(ap));
+    const autopilot::ExportedFile f = autopilot::export_airframe(c, ap);
+    EXPECT_EQ(f.file_name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_."),
+              std::string::npos)
+        << f.file_name;
+    for (const std::string& line : test::lines_of(f.text)) {
+      for (char ch : line) EXPECT_TRUE(ch == '\t' || (ch >= 0x20 && ch <= 0x7e)) << "control character in: " << line;
+    }
+    if (ap == autopilot::Autopilot::PX4) {
+      const test::Px4File p = test::read_px4(f.text);
+      EXPECT_EQ(p.value.size(), 3u + 8u * 4u);
+    } else if (ap == autopilot::Autopilot::ArduPilot) {
+      int init_count = 0;
+      std::vector<int> order;
+      EXPECT_EQ(test::read_ardupilot(f.text, init_count, order).rows(), 4);
+      EXPECT_EQ(init_count, 4);
+      for (const std::string& line : test::lines_of(f.text)) {
+        EXPECT_EQ(line.rfind("--[", 0), std::string::npos) << "a Lua long comment: " << line;
+      }
+    } else {
+      EXPECT_EQ(test::read_betaflight(f.text).rows(), 4);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hamr
