@@ -9,6 +9,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The libraries are static and position independent, so that a shared object
+# (the Python module, or an installed consumer's own shared library) can link
+# them.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(HAMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HAMR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -78,10 +82,12 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 include(codegen/cmake/HamrAirframe.cmake)
+include(cmake/HamrInstall.cmake)
 
 add_subdirectory(frameworks)      # the libraries (hamr::core ... hamr::campaign)
 add_subdirectory(codegen)         # the generated-code backend (hamr::codegen)
 add_subdirectory(frameworks/cli)  # the `hamr` application, on top of both
+hamr_install_package()            # cmake --install: libraries, headers, hamr, hamrConfig.cmake
 
 if(HAMR_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -92,6 +98,32 @@ if(HAMR_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+# The Python module (python/): Debian's pybind11-dev and python3-dev to build;
+# python3-numpy (and, for its tests, python3-pytest, python3-matplotlib) to use.
+option(HAMR_PYTHON "Build the Python module hamr (python/, pybind11)" ON)
+if(HAMR_PYTHON AND HAMR_SANITIZE)
+  # An instrumented extension module loads only into a python3 started with the
+  # sanitizer runtime preloaded (LD_PRELOAD), whose own allocations then fill
+  # the leak report; the libraries it binds are the ones the sanitized C++
+  # suite runs. The release build builds and tests the module.
+  message(STATUS "hamr: Python module not built: HAMR_SANITIZE is ON (the release build tests it)")
+elseif(HAMR_PYTHON)
+  # Debian's python3 (with numpy), not the first python3 on PATH (which may be
+  # another installation); -DPython3_EXECUTABLE=... chooses another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG)
+  if(Python3_FOUND AND pybind11_FOUND)
+    message(STATUS "hamr: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
+    add_subdirectory(python)
+  else()
+    message(STATUS "hamr: Python module not built: Python3 development files or pybind11 not found "
+                   "(Debian: python3-dev pybind11-dev python3-pybind11)")
+  endif()
 endif()
 
 if(HAMR_BUILD_BENCHMARKS)

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libopenmpi-dev openmpi-bin
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib
   gnuplot-nox graphviz
   clang libclang-rt-dev
 )

@@ -28,3 +28,6 @@ add_subdirectory(support)
 foreach(dir airframe controllability reliability control allocation sim mission campaign codegen autopilot properties)
   add_subdirectory(${dir})
 endforeach()
+
+# The installed package, used by an outside project.
+add_subdirectory(install)

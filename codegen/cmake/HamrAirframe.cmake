@@ -6,6 +6,10 @@
 #   #include <hamr/airframes/<name>.hpp>
 # and use namespace hamr::airframes::<name> (the C++ identifier made from the
 # URDF robot name, which should equal <name>).
+#
+# The tool is the imported hamr::hamr of an installed hamr (this file is
+# installed with hamrConfig.cmake: find_package(hamr CONFIG REQUIRED)), or the
+# hamr target inside hamr's own build.
 function(hamr_add_airframe)
   cmake_parse_arguments(AF "" "NAME;URDF;GRAVITY" "" ${ARGN})
   if(NOT AF_NAME OR NOT AF_URDF)
@@ -20,12 +24,21 @@ function(hamr_add_airframe)
   if(NOT AF_GRAVITY)
     set(AF_GRAVITY 9.81)
   endif()
+  if(TARGET hamr::hamr)
+    set(tool hamr::hamr)
+    set(tool_dependency $<TARGET_FILE:hamr::hamr>)
+  elseif(TARGET hamr)
+    set(tool hamr)
+    set(tool_dependency hamr)
+  else()
+    message(FATAL_ERROR "hamr_add_airframe(${AF_NAME}): no hamr tool; call find_package(hamr CONFIG REQUIRED) first")
+  endif()
   set(out_dir "${PROJECT_BINARY_DIR}/generated/${AF_NAME}")
   set(header "${out_dir}/hamr/airframes/${AF_NAME}.hpp")
   add_custom_command(
     OUTPUT "${header}"
-    COMMAND hamr compile "${AF_URDF}" -o "${out_dir}/hamr/airframes" --gravity ${AF_GRAVITY} --quiet --no-svg
-    DEPENDS hamr "${AF_URDF}"
+    COMMAND ${tool} compile "${AF_URDF}" -o "${out_dir}/hamr/airframes" --gravity ${AF_GRAVITY} --quiet --no-svg
+    DEPENDS ${tool_dependency} "${AF_URDF}"
     COMMENT "hamr compile ${AF_NAME}"
     VERBATIM)
   add_library(hamr_airframe_${AF_NAME} INTERFACE "${header}")

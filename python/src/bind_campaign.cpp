@@ -1,0 +1,73 @@
+// hamr.campaign: a fault campaign (hamr::campaign), as `hamr campaign` flies
+// it in one process. See bindings.hpp.
+#include <pybind11/stl.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "bindings.hpp"
+#include "hamr/campaign/campaign.hpp"
+#include "hamr/campaign/campaign_runner.hpp"
+
+namespace hamr::python {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A fresh directory under the system's temporary directory, removed with
+/// its contents when the object goes (also when the campaign throws).
+class ScratchDirectory {
+ public:
+  ScratchDirectory() {
+    std::string templ = (fs::temp_directory_path() / "hamr-campaign-XXXXXX").string();
+    if (::mkdtemp(templ.data()) == nullptr) throw std::runtime_error(templ + ": cannot create a temporary directory");
+    path_ = templ;
+  }
+  ~ScratchDirectory() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+}  // namespace
+
+void bind_campaign(py::module_& m) {
+  m.def(
+      "campaign",
+      [](const std::string& path, int threads, const std::optional<std::string>& output, std::size_t max_runs) {
+        if (threads < 0) throw py::value_error("threads must be >= 0 (0 = one per core)");
+        const campaign::Campaign c = campaign::load_campaign(path);
+        campaign::RunOptions options;
+        options.threads = threads;
+        options.max_runs = max_runs;
+        std::optional<ScratchDirectory> scratch;
+        if (!output) scratch.emplace();
+        const fs::path dir = output ? fs::path(*output) : scratch->path();
+        campaign::CampaignStatus status;
+        {
+          py::gil_scoped_release release;
+          status = campaign::run_campaign(c, dir, options);
+        }
+        if (status.complete) return to_python(status.summary);
+        py::dict partial;
+        partial["complete"] = false;
+        partial["total"] = status.total;
+        partial["finished"] = status.resumed + status.flown;
+        return py::object(std::move(partial));
+      },
+      py::arg("path"), py::arg("threads") = 0, py::arg("output") = py::none(), py::arg("max_runs") = 0,
+      "Flies a campaign file as `hamr campaign` does and returns summary.json as a dict. output: directory for "
+      "results.csv and summary.json (resumed when it holds partial results); None: a temporary directory, "
+      "removed afterwards. max_runs > 0 stops after that many new runs and returns {'complete': False, 'total', "
+      "'finished'}. Raises hamr.InputError for bad input.");
+}
+
+}  // namespace hamr::python

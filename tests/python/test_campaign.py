@@ -1,0 +1,51 @@
+"""hamr.campaign: a small fault campaign on the reference mission returns
+the summary.json that `hamr campaign` writes for the same file; a single
+failure of the octorotor is predicted controllable, the loss of the cut set
+{1,2} (eq. (47)) uncontrollable."""
+import pytest
+
+import hamr
+from conftest import MISSION, read_json, run_tool
+
+
+@pytest.fixture()
+def small_campaign(tmp_path):
+    path = tmp_path / "campaign.yaml"
+    path.write_text(
+        f"mission: {MISSION}\n"
+        "fault_sets: {sets: [[1], [1, 2]]}\n"
+        "fault_times: [120.0]\n"
+        "policies: [B*]\n",
+        encoding="utf-8")
+    return path
+
+
+def test_summary_is_the_clis(small_campaign, hamr_tool, tmp_path):
+    summary = hamr.campaign(str(small_campaign), threads=2)
+    assert summary["plan"]["runs"] == 2
+    out = tmp_path / "cli"
+    status, _, err = run_tool(hamr_tool, "campaign", str(small_campaign), "-o", str(out), "-q", "-j", "2")
+    assert status == 0, err
+    assert read_json(out / "summary.json") == summary
+    predicted = {tuple(f["rotors"]): f["predicted"] for f in summary["plan"]["fault_sets"]}
+    assert predicted == {(1,): "controllable", (1, 2): "uncontrollable"}
+    matrix = summary["confusion_matrix"]
+    assert matrix["uncontrollable"]["lost_control"] == 1  # {1,2} cannot be flown
+
+
+def test_output_directory_and_partial_runs(small_campaign, tmp_path):
+    out = tmp_path / "kept"
+    partial = hamr.campaign(str(small_campaign), threads=1, output=str(out), max_runs=1)
+    assert partial == {"complete": False, "total": 2, "finished": 1}
+    summary = hamr.campaign(str(small_campaign), threads=1, output=str(out))  # resumes
+    assert (out / "results.csv").exists() and (out / "summary.json").exists()
+    assert read_json(out / "summary.json") == summary
+
+
+def test_bad_campaign(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(f"mission: {MISSION}\nfault_times: [120.0]\npolicies: [Z]\n", encoding="utf-8")
+    with pytest.raises(hamr.InputError, match="Z"):
+        hamr.campaign(str(bad))
+    with pytest.raises(ValueError):
+        hamr.campaign(str(bad), threads=-1)
