@@ -89,17 +89,6 @@ add_subdirectory(codegen)         # the generated-code backend (hamr::codegen)
 add_subdirectory(frameworks/cli)  # the `hamr` application, on top of both
 hamr_install_package()            # cmake --install: libraries, headers, hamr, hamrConfig.cmake
 
-if(HAMR_BUILD_EXAMPLES)
-  add_subdirectory(examples)
-endif()
-
-if(HAMR_BUILD_TESTS)
-  enable_testing()
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
-  add_subdirectory(tests)
-endif()
-
 # The Python module (python/): Debian's pybind11-dev and python3-dev to build;
 # python3-numpy (and, for its tests, python3-pytest, python3-matplotlib) to use.
 option(HAMR_PYTHON "Build the Python module hamr (python/, pybind11)" ON)
@@ -124,6 +113,17 @@ elseif(HAMR_PYTHON)
     message(STATUS "hamr: Python module not built: Python3 development files or pybind11 not found "
                    "(Debian: python3-dev pybind11-dev python3-pybind11)")
   endif()
+endif()
+
+if(HAMR_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(HAMR_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
 endif()
 
 if(HAMR_BUILD_BENCHMARKS)

@@ -29,5 +29,6 @@ foreach(dir airframe controllability reliability control allocation sim mission 
   add_subdirectory(${dir})
 endforeach()
 
-# The installed package, used by an outside project.
+# The Python module's pytest suite, and the installed package used by an outside project.
+add_subdirectory(python)
 add_subdirectory(install)

@@ -8,6 +8,10 @@ if(HAMR_SANITIZE)
   message(STATUS "install_consumer test skipped: HAMR_SANITIZE is ON (the release build runs it)")
   return()
 endif()
+set(python_check "")
+if(TARGET hamr_python)  # also import the installed Python module
+  set(python_check -DPYTHON=${Python3_EXECUTABLE})
+endif()
 add_test(NAME install_consumer
          COMMAND ${CMAKE_COMMAND}
                  -DHAMR_BINARY_DIR=${PROJECT_BINARY_DIR}
@@ -16,6 +20,7 @@ add_test(NAME install_consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 ${python_check}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
 # Configuring CGAL and compiling one translation unit against Eigen take a while.
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)

@@ -4,7 +4,9 @@
 # 1. cmake --install HAMR_BINARY_DIR --prefix WORK_DIR/prefix (a fresh one);
 # 2. configure the consumer with that prefix as the only place to find hamr;
 # 3. build it (hamr_add_airframe runs the installed hamr tool);
-# 4. run it (it checks what it links, see consumer/main.cpp).
+# 4. run it (it checks what it links, see consumer/main.cpp);
+# 5. with PYTHON (the Python module is built): import the installed module
+#    from P/lib/python3/dist-packages and compile an airframe.
 # Any failing step fails the test with its output.
 function(step name)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -30,3 +32,8 @@ step("configure the consumer" ${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "$
 step("build the consumer" ${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 step("run the consumer" "${WORK_DIR}/build/consumer")
 message(STATUS "${step_output}")
+if(PYTHON)
+  step("import the installed Python module" ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/lib/python3/dist-packages
+       ${PYTHON} -c "import hamr; a = hamr.compile('${HAMR_SOURCE_DIR}/airframes/quad_x.urdf'); print(hamr.__file__, a)")
+  message(STATUS "${step_output}")
+endif()
