@@ -10,6 +10,7 @@
 
 #include "airframe_test_paths.hpp"
 #include "hamr/airframe/urdf_loader.hpp"
+#include "table1.hpp"
 #include "test_urdf.hpp"
 
 namespace hamr {
@@ -31,7 +32,8 @@ double deg(double d) { return d * kPi / 180.0; }
 // two 4x4 halves (columns 1-4, then 5-8), l = 0.4 m, k_d/k_b = 0.015 m.
 TEST(ReferenceOctorotor, BstrEqualsEq29) {
   const Airframe af = load_airframe(kAirframes + "octo_ppnnppnn.urdf");
-  const double l = 0.4, s45 = std::sqrt(2.0) / 2.0, c45 = std::sqrt(2.0) / 2.0, k = 813e-9 / 54.2e-6;
+  const double l = hamr::test::table1::kArm, s45 = std::sqrt(2.0) / 2.0, c45 = std::sqrt(2.0) / 2.0,
+               k = hamr::test::table1::kYawRatio;
   Eigen::Matrix<double, 4, 8> eq29;
   eq29 << 1, 1, 1, 1, 1, 1, 1, 1,                                    //
       0, -l * s45, -l, -l * s45, 0, l * s45, l, l * s45,            //
@@ -62,19 +64,20 @@ TEST(ReferenceOctorotor, SymmetricColumnsAreExact) {
 }
 
 // Table 1: m = 8 kg, Jxx = Jyy = 0.15, Jzz = 0.4 kg m^2, J_p = 104e-6 kg m^2,
-// k_b = 54.2e-6 N s^2, k_d/k_b = 0.015 m; u_max = k_b 670^2 (NOTES.md).
+// k_b = 54.2e-6 N s^2, k_d/k_b = 0.015 m; u_max = k_b 670^2 (tests/support/table1.hpp).
 TEST(ReferenceOctorotor, Table1MassPropertiesAndRotorConstants) {
+  namespace t1 = hamr::test::table1;
   const Airframe af = load_airframe(kAirframes + "octo_ppnnppnn.urdf");
-  EXPECT_NEAR(af.mass, 8.0, 1e-12);
-  Eigen::Matrix3d J = Eigen::Vector3d(0.15, 0.15, 0.4).asDiagonal();
+  EXPECT_NEAR(af.mass, t1::kMass, 1e-12);
+  Eigen::Matrix3d J = Eigen::Vector3d(t1::kJxx, t1::kJxx, t1::kJzz).asDiagonal();
   EXPECT_LE((af.inertia - J).cwiseAbs().maxCoeff(), 1e-12) << af.inertia;
   EXPECT_EQ(af.com, Eigen::Vector3d::Zero()) << af.com.transpose();
   EXPECT_DOUBLE_EQ(af.gravity, 9.81);
   for (const Rotor& r : af.rotors) {
-    EXPECT_DOUBLE_EQ(r.J_p, 104e-6);
-    EXPECT_DOUBLE_EQ(r.k_b, 54.2e-6);
+    EXPECT_DOUBLE_EQ(r.J_p, t1::kJp);
+    EXPECT_DOUBLE_EQ(r.k_b, t1::kKb);
     EXPECT_DOUBLE_EQ(r.yaw_ratio, 0.015);
-    EXPECT_DOUBLE_EQ(r.u_max, 54.2e-6 * (670.0 * 670.0));
+    EXPECT_DOUBLE_EQ(r.u_max, t1::kKb * (t1::kOmegaMax * t1::kOmegaMax));
     EXPECT_NEAR(r.u_max, 24.33, 0.005);
     EXPECT_EQ(r.axis, Eigen::Vector3d::UnitZ());
   }

@@ -1,6 +1,6 @@
 #pragma once
-/// The reference PPNNPPNN octorotor of the paper (Table 1, NOTES.md), written
-/// out literally for the allocation tests.
+/// The reference PPNNPPNN octorotor of the paper (Table 1, tests/support/table1.hpp),
+/// its B_str written out literally for the allocation tests.
 
 #include <Eigen/Core>
 #include <cmath>
@@ -8,15 +8,16 @@
 #include <random>
 
 #include "hamr/allocation/generalized_inverse.hpp"
+#include "table1.hpp"
 
 namespace hamr::allocation::test {
 
-inline constexpr double kArm = 0.4;         // l [m]
-inline constexpr double kYawRatio = 0.015;  // k_d / k_b = 813e-9 / 54.2e-6 [m]
-inline constexpr double kMass = 8.0;        // [kg]
-inline constexpr double kGravity = 9.81;    // [m/s^2]
-inline constexpr double kUMax = 54.2e-6 * 670.0 * 670.0;  // k_b Omega_max^2 = 24.33 N
-inline constexpr int kRotors = 8;
+using hamr::test::table1::kArm;
+using hamr::test::table1::kGravity;
+using hamr::test::table1::kMass;
+using hamr::test::table1::kRotors;
+using hamr::test::table1::kUMax;
+using hamr::test::table1::kYawRatio;
 
 /// Eq. (29), printed in the paper as two 4x4 halves (columns 1-4, 5-8):
 /// column i = [1, y_i, -x_i, s_i k_d/k_b], rotor i at angle -(i-1) 45 deg,

@@ -5,6 +5,7 @@ add_executable(bench_sim sim_bench.cpp)
 target_link_libraries(bench_sim PRIVATE hamr::sim benchmark::benchmark_main)
 add_executable(bench_allocation allocation_bench.cpp)
 target_link_libraries(bench_allocation PRIVATE hamr::allocation benchmark::benchmark_main)
+target_include_directories(bench_allocation PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # table1.hpp
 add_executable(bench_airframe airframe_bench.cpp)
 target_link_libraries(bench_airframe PRIVATE hamr::airframe benchmark::benchmark_main)
 target_compile_definitions(bench_airframe PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -13,6 +14,7 @@ target_link_libraries(bench_controllability PRIVATE hamr::controllability benchm
 target_include_directories(bench_controllability PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # test_airframes.hpp
 add_executable(bench_control control_bench.cpp)
 target_link_libraries(bench_control PRIVATE hamr::control benchmark::benchmark_main)
+target_include_directories(bench_control PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # table1.hpp
 add_executable(bench_mission mission_bench.cpp)
 target_link_libraries(bench_mission PRIVATE hamr::mission benchmark::benchmark_main)
 target_compile_definitions(bench_mission PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

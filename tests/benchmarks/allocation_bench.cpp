@@ -9,16 +9,17 @@
 #include <vector>
 
 #include "hamr/allocation/control_allocator.hpp"
+#include "table1.hpp"
 
 namespace {
 
 using namespace hamr::allocation;
 
-constexpr double kUMax = 54.2e-6 * 670.0 * 670.0;
-constexpr double kMg = 8.0 * 9.81;
+using hamr::test::table1::kUMax;
+constexpr double kMg = hamr::test::table1::kMass * hamr::test::table1::kGravity;
 
 EffectivenessMatrix reference_B_str() {
-  const double l = 0.4, k = 0.015;
+  const double l = hamr::test::table1::kArm, k = hamr::test::table1::kYawRatio;
   EffectivenessMatrix B(4, 8);
   for (int i = 0; i < 8; ++i) {
     const double a = -i * std::numbers::pi / 4.0;

@@ -7,6 +7,7 @@
 #include "hamr/control/cascade_controller.hpp"
 #include "hamr/control/dare.hpp"
 #include "hamr/control/discretize.hpp"
+#include "table1.hpp"
 
 namespace {
 
@@ -14,10 +15,11 @@ using hamr::control::AttitudeReference;
 using hamr::control::CascadeController;
 using hamr::control::PositionReference;
 
-const Eigen::Vector3d kInertia(0.15, 0.15, 0.4);
+namespace t1 = hamr::test::table1;
+const Eigen::Vector3d kInertia(t1::kJxx, t1::kJxx, t1::kJzz);
 
 void BM_CascadeStep(benchmark::State& st) {
-  const CascadeController c(8.0, 9.81, kInertia);
+  const CascadeController c(t1::kMass, t1::kGravity, kInertia);
   CascadeController::State x = CascadeController::State::LinSpaced(12, -0.3, 0.4);
   const PositionReference pref{5.0, -3.0, 0.2, 0.1};
   AttitudeReference aref;
@@ -35,7 +37,7 @@ void BM_CascadeStep(benchmark::State& st) {
 BENCHMARK(BM_CascadeStep);
 
 void BM_InnerStep(benchmark::State& st) {
-  const CascadeController c(8.0, 9.81, kInertia);
+  const CascadeController c(t1::kMass, t1::kGravity, kInertia);
   CascadeController::State x = CascadeController::State::LinSpaced(12, -0.3, 0.4);
   AttitudeReference aref;
   aref.z = 10.0;
@@ -49,7 +51,7 @@ BENCHMARK(BM_InnerStep);
 
 void BM_CascadeDesign(benchmark::State& st) {
   for (auto _ : st) {
-    CascadeController c(8.0, 9.81, kInertia);
+    CascadeController c(t1::kMass, t1::kGravity, kInertia);
     benchmark::DoNotOptimize(c.K_in().data());
   }
 }

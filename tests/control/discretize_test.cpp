@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "hamr/control/cascade_controller.hpp"
+#include "reference_vehicle.hpp"
 
 namespace hamr::control {
 namespace {
@@ -59,7 +60,7 @@ TEST(DiscretizeZoh, PaperInnerLoopModelEq20) {
   // (20) is four decoupled double integrators: Ad = [[I, T I], [0, I]],
   // Bd = [T^2/2 beta_in; T beta_in] with beta_in = diag(1/m, 1/Jxx, 1/Jyy, 1/Jzz).
   const double m = 8.0, T = 0.05;
-  const Eigen::Vector3d J(0.15, 0.15, 0.4);
+  const Eigen::Vector3d J = hamr::control::test::kInertia;
   const ContinuousModel c = inner_loop_model(m, J);
   const DiscreteModel d = discretize_zoh(c.A, c.B, T);
   const Eigen::Vector4d beta(1 / m, 1 / J[0], 1 / J[1], 1 / J[2]);

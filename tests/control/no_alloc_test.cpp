@@ -9,6 +9,7 @@
 #include <new>
 
 #include "hamr/control/cascade_controller.hpp"
+#include "reference_vehicle.hpp"
 #include "malloc_counter.hpp"
 
 namespace hamr::control {
@@ -16,7 +17,7 @@ namespace {
 
 TEST(CascadeControllerNoAlloc, OuterAndInnerDoNotAllocate) {
   if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting needs glibc and no sanitizer";
-  const CascadeController c(8.0, 9.81, Eigen::Vector3d(0.15, 0.15, 0.4));
+  const CascadeController c(hamr::control::test::kMass, hamr::control::test::kG, hamr::control::test::kInertia);
   CascadeController::State x = CascadeController::State::LinSpaced(12, -0.3, 0.4);
   const PositionReference pref{5.0, -3.0, 0.2, 0.1};
   AttitudeReference aref;

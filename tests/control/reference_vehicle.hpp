@@ -5,10 +5,13 @@
 
 #include <Eigen/Core>
 
+#include "table1.hpp"
+
 namespace hamr::control::test {
 
-inline constexpr double kMass = 8.0;  ///< m [kg]
-inline constexpr double kG = 9.81;    ///< g [m/s^2]
-inline const Eigen::Vector3d kInertia{0.15, 0.15, 0.4};  ///< diag(Ixx, Iyy, Izz) [kg m^2]
+using hamr::test::table1::kMass;
+inline constexpr double kG = hamr::test::table1::kGravity;
+inline const Eigen::Vector3d kInertia{hamr::test::table1::kJxx, hamr::test::table1::kJxx,
+                                      hamr::test::table1::kJzz};  ///< diag(Ixx, Iyy, Izz) [kg m^2]
 
 }  // namespace hamr::control::test

@@ -25,8 +25,9 @@ using hamr::test::reference_octorotor;
 // A literal transcription of eqs. (7)-(18) with Omega_p of (19), the Table 1
 // parameters and B_str of (29) (written out as printed, both 4x4 halves).
 State paper_model(const State& x, const Eigen::VectorXd& u) {
-  const double m = 8.0, g = 9.81, Jxx = 0.15, Jyy = 0.15, Jzz = 0.4, Jp = 104e-6;
-  const double kb = 54.2e-6, kd = 813e-9, l = 0.4;
+  namespace t1 = hamr::test::table1;
+  const double m = t1::kMass, g = t1::kGravity, Jxx = t1::kJxx, Jyy = t1::kJxx, Jzz = t1::kJzz, Jp = t1::kJp;
+  const double kb = t1::kKb, kd = t1::kKd, l = t1::kArm;
   const double s45 = std::sin(std::numbers::pi / 4.0), c45 = std::cos(std::numbers::pi / 4.0);
   const double k = kd / kb;
   Eigen::Matrix<double, 4, 8> B;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hamr/airframe/airframe.hpp"
+#include "table1.hpp"
 
 namespace hamr::test {
 
@@ -66,12 +67,12 @@ inline Airframe finalize_airframe(Airframe a) {
   return a;
 }
 
-/// Table 1 constants of the reference octorotor (and NOTES.md's 670 rad/s).
-inline constexpr double kArm = 0.4;          ///< l [m]
-inline constexpr double kKb = 54.2e-6;       ///< k_b [N s^2]
-inline constexpr double kKd = 813e-9;        ///< k_d [N m s^2]
-inline constexpr double kJp = 104e-6;        ///< J_p [kg m^2]
-inline constexpr double kOmegaMax = 670.0;   ///< maximum rotor speed [rad/s]
+/// Table 1 constants of the reference octorotor (tests/support/table1.hpp).
+using hamr::test::table1::kArm;
+using hamr::test::table1::kJp;
+using hamr::test::table1::kKb;
+using hamr::test::table1::kKd;
+using hamr::test::table1::kOmegaMax;
 
 /// Reference octorotor of Salazar et al. 2020, Table 1 / eq. (29): PPNNPPNN,
 /// m = 8 kg, g = 9.81, arm 0.4 m, k_b = 54.2e-6, k_d = 813e-9, rotor i at
@@ -80,9 +81,9 @@ inline constexpr double kOmegaMax = 670.0;   ///< maximum rotor speed [rad/s]
 inline Airframe reference_octorotor(double u_max = kKb * kOmegaMax * kOmegaMax) {
   Airframe a;
   a.name = "octo_ppnnppnn";
-  a.mass = 8.0;
-  a.gravity = 9.81;
-  a.inertia = Eigen::Vector3d(0.15, 0.15, 0.4).asDiagonal();
+  a.mass = hamr::test::table1::kMass;
+  a.gravity = hamr::test::table1::kGravity;
+  a.inertia = Eigen::Vector3d(hamr::test::table1::kJxx, hamr::test::table1::kJxx, hamr::test::table1::kJzz).asDiagonal();
   const std::string spins = "PPNNPPNN";
   for (int i = 0; i < 8; ++i) {
     Rotor r = vertical_rotor(i + 1, kArm, -45.0 * i, 0.0, spin_of(spins[static_cast<std::size_t>(i)]), kKb,
