@@ -11,8 +11,13 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The libraries are static and position independent, so that a shared object
 # (the Python module, or an installed consumer's own shared library) can link
-# them.
+# them. Without semantic interposition GCC still inlines and optimises calls
+# between functions of one translation unit as it does without -fPIC (nothing
+# interposes symbols of a static library); clang does so by default.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 option(HAMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HAMR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)

@@ -27,7 +27,7 @@ using test::LiteralAirframe;
 using test::Mix;
 
 /// Factors are written as float32: 1e-7 absolute on values of at most 1.
-constexpr double kFloat32Tolerance = 1e-7;
+constexpr double kArduPilotFloat32Tolerance = 1e-7;
 
 /// The effectiveness per unit command in ArduPilot's axes, from the literal
 /// B_str: [T, roll, pitch, yaw] = [T, tau_x, -tau_y, -tau_z] (add_motor:
@@ -37,7 +37,7 @@ Eigen::Matrix<double, 4, Eigen::Dynamic> ardupilot_axes(const LiteralAirframe& a
   return Eigen::Vector4d(1, 1, -1, -1).asDiagonal() * a.B * a.u_max;
 }
 
-Mix exported(const CompiledAirframe& c, int& init_count, std::vector<int>& order) {
+Mix ardupilot_mix_of(const CompiledAirframe& c, int& init_count, std::vector<int>& order) {
   return test::read_ardupilot(autopilot::ardupilot_script(c), init_count, order);
 }
 
@@ -46,15 +46,15 @@ TEST(ArduPilotScript, MixCommandsEachAxisAloneOnThreeAirframes) {
     SCOPED_TRACE(lit.name);
     int init_count = 0;
     std::vector<int> order;
-    const Mix M = exported(compile_airframe_file(test::airframe_path(lit.name)), init_count, order);
+    const Mix M = ardupilot_mix_of(compile_airframe_file(test::airframe_path(lit.name)), init_count, order);
     const int n = static_cast<int>(lit.B.cols());
     ASSERT_EQ(M.rows(), n);
     EXPECT_EQ(init_count, n);
     for (int i = 0; i < n; ++i) EXPECT_EQ(order[static_cast<std::size_t>(i)], i + 1);
     // ArduPilot's init() normalises again: nothing may change.
-    EXPECT_LT((test::ardupilot_normalise_rpy_factors(M) - M).cwiseAbs().maxCoeff(), kFloat32Tolerance);
+    EXPECT_LT((test::ardupilot_normalise_rpy_factors(M) - M).cwiseAbs().maxCoeff(), kArduPilotFloat32Tolerance);
     EXPECT_LE(M.col(0).maxCoeff(), 1.0);
-    for (int k = 1; k < 4; ++k) EXPECT_NEAR(M.col(k).cwiseAbs().maxCoeff(), 0.5, kFloat32Tolerance);
+    for (int k = 1; k < 4; ++k) EXPECT_NEAR(M.col(k).cwiseAbs().maxCoeff(), 0.5, kArduPilotFloat32Tolerance);
     // The wrench of a unit command on each axis: that axis only, positive.
     const Eigen::Matrix4d W = ardupilot_axes(lit) * M;
     const Eigen::Matrix4d off = W - Eigen::Matrix4d(W.diagonal().asDiagonal());
@@ -77,16 +77,16 @@ TEST(ArduPilotScript, LiteralFactors) {
       1, h, -h, -0.5,       //
       1, 0.5, 0, 0.5,       //
       1, h, h, 0.5;
-  const Mix M = exported(compile_airframe_file(test::airframe_path("octo_ppnnppnn")), init_count, order);
-  EXPECT_LT((M - octo).cwiseAbs().maxCoeff(), kFloat32Tolerance) << M;
+  const Mix M = ardupilot_mix_of(compile_airframe_file(test::airframe_path("octo_ppnnppnn")), init_count, order);
+  EXPECT_LT((M - octo).cwiseAbs().maxCoeff(), kArduPilotFloat32Tolerance) << M;
   // Quad X: rotor 1 front-right cw ... rotor 4 front-left ccw.
   Mix quad(4, 4);
   quad << 1, -0.5, 0.5, -0.5,  //
       1, -0.5, -0.5, 0.5,      //
       1, 0.5, -0.5, -0.5,      //
       1, 0.5, 0.5, 0.5;
-  const Mix Q = exported(compile_airframe_file(test::airframe_path("quad_x")), init_count, order);
-  EXPECT_LT((Q - quad).cwiseAbs().maxCoeff(), kFloat32Tolerance) << Q;
+  const Mix Q = ardupilot_mix_of(compile_airframe_file(test::airframe_path("quad_x")), init_count, order);
+  EXPECT_LT((Q - quad).cwiseAbs().maxCoeff(), kArduPilotFloat32Tolerance) << Q;
   // Tilted hexarotor: the tilt's yaw torque (L sin 15 = 0.078 N m per newton) outweighs the drag
   // torque (0.015): rotor 1, a 'cw' rotor, gets yaw +0.5, the sign of a ccw rotor in ArduPilot.
   Mix hexa(6, 4);
@@ -96,8 +96,8 @@ TEST(ArduPilotScript, LiteralFactors) {
       1, 0, -0.5, -0.5,     //
       1, 0.5, -0.25, 0.5,   //
       1, 0.5, 0.25, -0.5;
-  const Mix H = exported(compile_airframe_file(test::airframe_path("hexa_tilted")), init_count, order);
-  EXPECT_LT((H - hexa).cwiseAbs().maxCoeff(), kFloat32Tolerance) << H;
+  const Mix H = ardupilot_mix_of(compile_airframe_file(test::airframe_path("hexa_tilted")), init_count, order);
+  EXPECT_LT((H - hexa).cwiseAbs().maxCoeff(), kArduPilotFloat32Tolerance) << H;
 }
 
 TEST(ArduPilotScript, ReproducesArduPilotQuadX) {
@@ -106,22 +106,22 @@ TEST(ArduPilotScript, ReproducesArduPilotQuadX) {
   // yaw), angles clockwise from the nose; YAW_FACTOR_CW = -1, CCW = +1 (the Lua examples).
   const double angle[4] = {45, -135, -45, 135};
   const double yaw[4] = {1, 1, -1, -1};
-  Airframe a;
-  a.name = "ardupilot_quad_x";
-  a.mass = 1.5;
-  a.inertia = Eigen::Vector3d(0.03, 0.03, 0.05).asDiagonal();
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Spin> spins;
   Mix ardupilot(4, 4);
   for (int i = 0; i < 4; ++i) {
     // Clockwise from the nose seen from above = -angle in hamr's frame (z up).
-    a.rotors.push_back(
-        test::vertical_rotor(i + 1, 0.25, -angle[i], 0.0, yaw[i] > 0 ? Spin::CCW : Spin::CW, 1e-5, 0.016, 8.0));
     const double rad = angle[i] * std::numbers::pi / 180.0;
+    const auto [c, s] = test::planar_direction(-angle[i]);
+    positions.emplace_back(0.25 * c, 0.25 * s, 0.0);
+    spins.push_back(yaw[i] > 0 ? Spin::CCW : Spin::CW);
     ardupilot.row(i) << 1.0, std::cos(rad + std::numbers::pi / 2), std::cos(rad), yaw[i];
   }
   int init_count = 0;
   std::vector<int> order;
-  const Mix M = exported(compile_airframe(test::finalize_airframe(a)), init_count, order);
-  EXPECT_LT((M - test::ardupilot_normalise_rpy_factors(ardupilot)).cwiseAbs().maxCoeff(), kFloat32Tolerance) << M;
+  const Mix M = ardupilot_mix_of(compile_airframe(test::vertical_rotor_airframe("ardupilot_quad_x", positions, spins)),
+                        init_count, order);
+  EXPECT_LT((M - test::ardupilot_normalise_rpy_factors(ardupilot)).cwiseAbs().maxCoeff(), kArduPilotFloat32Tolerance) << M;
 }
 
 TEST(ArduPilotScript, ThrottleFactorWhenRotorsDiffer) {
@@ -132,28 +132,19 @@ TEST(ArduPilotScript, ThrottleFactorWhenRotorsDiffer) {
   a.finalize();
   int init_count = 0;
   std::vector<int> order;
-  const Mix M = exported(compile_airframe(a), init_count, order);
-  EXPECT_NEAR(M(0, 0), 0.5, kFloat32Tolerance);
-  EXPECT_NEAR(M(1, 0), 1.0, kFloat32Tolerance);
-  EXPECT_NEAR(M(2, 0), 0.5, kFloat32Tolerance);
-  EXPECT_NEAR(M(3, 0), 1.0, kFloat32Tolerance);
+  const Mix M = ardupilot_mix_of(compile_airframe(a), init_count, order);
+  EXPECT_NEAR(M(0, 0), 0.5, kArduPilotFloat32Tolerance);
+  EXPECT_NEAR(M(1, 0), 1.0, kArduPilotFloat32Tolerance);
+  EXPECT_NEAR(M(2, 0), 0.5, kArduPilotFloat32Tolerance);
+  EXPECT_NEAR(M(3, 0), 1.0, kArduPilotFloat32Tolerance);
   EXPECT_NE(autopilot::ardupilot_script(compile_airframe(a)).find("MotorsMatrix:set_throttle_factor(0, 0.5)"),
             std::string::npos);
 }
 
 TEST(ArduPilotScript, RefusesAnAirframeWithoutFourIndependentAxes) {
   // Every rotor on the x axis: no roll torque, rank 3.
-  Airframe a;
-  a.name = "inline";
-  a.mass = 1.0;
-  a.inertia = Eigen::Vector3d(0.01, 0.03, 0.03).asDiagonal();
-  const double x[4] = {0.4, 0.2, -0.2, -0.4};
-  for (int i = 0; i < 4; ++i) {
-    Rotor r = test::vertical_rotor(i + 1, 0.0, 0.0, 0.0, i % 2 ? Spin::CCW : Spin::CW, 1e-5, 0.016, 8.0);
-    r.position.x() = x[i];
-    a.rotors.push_back(r);
-  }
-  const CompiledAirframe c = compile_airframe(test::finalize_airframe(a));
+  const CompiledAirframe c = compile_airframe(test::vertical_rotor_airframe(
+      "inline", {{0.4, 0, 0}, {0.2, 0, 0}, {-0.2, 0, 0}, {-0.4, 0, 0}}, {Spin::CW, Spin::CCW, Spin::CW, Spin::CCW}));
   const InputError e = test::expect_input_error([&] { autopilot::ardupilot_script(c); });
   EXPECT_EQ(e.element(), "--format ardupilot");
   EXPECT_NE(e.problem().find("rank < 4"), std::string::npos) << e.problem();

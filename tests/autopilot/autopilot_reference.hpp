@@ -32,7 +32,27 @@
 #include <string>
 #include <vector>
 
+#include "hamr/airframe/airframe.hpp"
+#include "test_airframes.hpp"
+
 namespace hamr::test {
+
+/// Vertical rotors at the given positions (hamr frame) with the given spins,
+/// 1.5 kg, k_b 1e-5, u_max 8 N, momentConstant `yaw_ratio`: an autopilot's
+/// own frame definition rebuilt as a hamr airframe.
+inline Airframe vertical_rotor_airframe(const std::string& name, const std::vector<Eigen::Vector3d>& positions,
+                                        const std::vector<Spin>& spins, double yaw_ratio = 0.016) {
+  Airframe a;
+  a.name = name;
+  a.mass = 1.5;
+  a.inertia = Eigen::Vector3d(0.03, 0.03, 0.05).asDiagonal();
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    Rotor r = vertical_rotor(static_cast<int>(i) + 1, 0.0, 0.0, 0.0, spins.at(i), 1e-5, yaw_ratio, 8.0);
+    r.position = positions[i];
+    a.rotors.push_back(r);
+  }
+  return finalize_airframe(a);
+}
 
 struct LiteralAirframe {
   const char* name;

@@ -24,7 +24,7 @@ using test::LiteralAirframe;
 using test::Mix;
 
 /// Written with 6 decimals.
-constexpr double kSixDecimals = 5e-7;
+constexpr double kBetaflightSixDecimals = 5e-7;
 
 /// The effectiveness per unit command in the axes of Betaflight's mix, from
 /// the literal B_str: [T, tau_x, tau_y, -tau_z]. mixerQuadX gives the rear
@@ -35,17 +35,17 @@ Eigen::Matrix<double, 4, Eigen::Dynamic> betaflight_axes(const LiteralAirframe& 
   return Eigen::Vector4d(1, 1, 1, -1).asDiagonal() * a.B * a.u_max;
 }
 
-Mix exported(const CompiledAirframe& c) { return test::read_betaflight(autopilot::betaflight_cli(c)); }
+Mix betaflight_mix_of(const CompiledAirframe& c) { return test::read_betaflight(autopilot::betaflight_cli(c)); }
 
 TEST(BetaflightCli, MixCommandsEachAxisAloneOnThreeAirframes) {
   for (const LiteralAirframe& lit : test::literal_airframes()) {
     SCOPED_TRACE(lit.name);
-    const Mix M = exported(compile_airframe_file(test::airframe_path(lit.name)));
+    const Mix M = betaflight_mix_of(compile_airframe_file(test::airframe_path(lit.name)));
     ASSERT_EQ(M.rows(), lit.B.cols());
     EXPECT_GT(M.col(0).minCoeff(), 0.0);  // mixer_init.c ends a custom mix at throttle 0
-    EXPECT_NEAR(M.col(0).maxCoeff(), 1.0, kSixDecimals);
-    EXPECT_NEAR(M.middleCols<2>(1).cwiseAbs().maxCoeff(), 1.0, kSixDecimals);
-    EXPECT_NEAR(M.col(3).cwiseAbs().maxCoeff(), 1.0, kSixDecimals);
+    EXPECT_NEAR(M.col(0).maxCoeff(), 1.0, kBetaflightSixDecimals);
+    EXPECT_NEAR(M.middleCols<2>(1).cwiseAbs().maxCoeff(), 1.0, kBetaflightSixDecimals);
+    EXPECT_NEAR(M.col(3).cwiseAbs().maxCoeff(), 1.0, kBetaflightSixDecimals);
     const Eigen::Matrix4d W = betaflight_axes(lit) * M;
     const Eigen::Matrix4d off = W - Eigen::Matrix4d(W.diagonal().asDiagonal());
     EXPECT_LT(off.cwiseAbs().maxCoeff(), 1e-5 * W.diagonal().maxCoeff()) << "E M =\n" << W;
@@ -66,15 +66,15 @@ TEST(BetaflightCli, LiteralFactors) {
       1, h, h, -1,       //
       1, 1, 0, 1,        //
       1, h, -h, 1;
-  const Mix M = exported(compile_airframe_file(test::airframe_path("octo_ppnnppnn")));
-  EXPECT_LT((M - octo).cwiseAbs().maxCoeff(), kSixDecimals) << M;
+  const Mix M = betaflight_mix_of(compile_airframe_file(test::airframe_path("octo_ppnnppnn")));
+  EXPECT_LT((M - octo).cwiseAbs().maxCoeff(), kBetaflightSixDecimals) << M;
   Mix quad(4, 4);
   quad << 1, -1, -1, -1,  //
       1, -1, 1, 1,        //
       1, 1, 1, -1,        //
       1, 1, -1, 1;
-  const Mix Q = exported(compile_airframe_file(test::airframe_path("quad_x")));
-  EXPECT_LT((Q - quad).cwiseAbs().maxCoeff(), kSixDecimals) << Q;
+  const Mix Q = betaflight_mix_of(compile_airframe_file(test::airframe_path("quad_x")));
+  EXPECT_LT((Q - quad).cwiseAbs().maxCoeff(), kBetaflightSixDecimals) << Q;
   // Tilted hexarotor: yaw follows the tilt's torque, not the spin (rotor 1 'cw' gets +1).
   const double s = 0.866025;
   Mix hexa(6, 4);
@@ -84,25 +84,21 @@ TEST(BetaflightCli, LiteralFactors) {
       1, 0, 1, -1,      //
       1, s, 0.5, 1,     //
       1, s, -0.5, -1;
-  const Mix H = exported(compile_airframe_file(test::airframe_path("hexa_tilted")));
-  EXPECT_LT((H - hexa).cwiseAbs().maxCoeff(), kSixDecimals) << H;
+  const Mix H = betaflight_mix_of(compile_airframe_file(test::airframe_path("hexa_tilted")));
+  EXPECT_LT((H - hexa).cwiseAbs().maxCoeff(), kBetaflightSixDecimals) << H;
 }
 
 /// An airframe with Betaflight's motor layout: positions from the roll and
 /// pitch factors of a table (roll = y / l, pitch = -x / l), spins from yaw
 /// (-1 = CW, mixerY4), so that the export must give the table back.
 Airframe from_betaflight_table(const Mix& table) {
-  Airframe a;
-  a.name = "betaflight_table";
-  a.mass = 1.5;
-  a.inertia = Eigen::Vector3d(0.03, 0.03, 0.05).asDiagonal();
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Spin> spins;
   for (Eigen::Index i = 0; i < table.rows(); ++i) {
-    Rotor r = test::vertical_rotor(static_cast<int>(i) + 1, 0.0, 0.0, 0.0, table(i, 3) < 0 ? Spin::CW : Spin::CCW,
-                                   1e-5, 0.016, 8.0);
-    r.position = Eigen::Vector3d(-0.25 * table(i, 2), 0.25 * table(i, 1), 0.0);
-    a.rotors.push_back(r);
+    positions.emplace_back(-0.25 * table(i, 2), 0.25 * table(i, 1), 0.0);
+    spins.push_back(table(i, 3) < 0 ? Spin::CW : Spin::CCW);
   }
-  return test::finalize_airframe(a);
+  return test::vertical_rotor_airframe("betaflight_table", positions, spins);
 }
 
 TEST(BetaflightCli, ReproducesBetaflightTables) {
@@ -111,8 +107,8 @@ TEST(BetaflightCli, ReproducesBetaflightTables) {
       1, -1, -1, 1,        //
       1, 1, 1, 1,          //
       1, 1, -1, -1;
-  const Mix Q = exported(compile_airframe(from_betaflight_table(quad_x)));
-  EXPECT_LT((Q - quad_x).cwiseAbs().maxCoeff(), kSixDecimals) << Q;
+  const Mix Q = betaflight_mix_of(compile_airframe(from_betaflight_table(quad_x)));
+  EXPECT_LT((Q - quad_x).cwiseAbs().maxCoeff(), kBetaflightSixDecimals) << Q;
   Mix hex6x(6, 4);  // mixerHex6X: REAR_R, FRONT_R, REAR_L, FRONT_L, RIGHT, LEFT
   hex6x << 1, -0.5, 0.866025, 1,  //
       1, -0.5, -0.866025, 1,      //
@@ -124,7 +120,7 @@ TEST(BetaflightCli, ReproducesBetaflightTables) {
   Airframe hexa = from_betaflight_table(hex6x);
   for (Rotor& r : hexa.rotors) r.position *= 1.0 / r.position.head<2>().norm() * 0.25;
   hexa.finalize();
-  const Mix H = exported(compile_airframe(hexa));
+  const Mix H = betaflight_mix_of(compile_airframe(hexa));
   EXPECT_LT((H - hex6x).cwiseAbs().maxCoeff(), 1e-6) << H;
 }
 

@@ -25,7 +25,7 @@ using test::LiteralAirframe;
 
 /// float32 storage: 6e-8 relative per value; the effectiveness adds a cross
 /// product and a product, so 1e-6 of the largest entry bounds the difference.
-constexpr double kFloat32Tolerance = 1e-6;
+constexpr double kPx4Float32Tolerance = 1e-6;
 
 TEST(Px4Parameters, LiteralEffectivenessOfThreeAirframes) {
   for (const LiteralAirframe& lit : test::literal_airframes()) {
@@ -50,7 +50,7 @@ TEST(Px4Parameters, LiteralEffectivenessOfThreeAirframes) {
 
     const Eigen::MatrixXd px4 = test::px4_effectiveness(f);
     const Eigen::MatrixXd expected = test::in_px4_frame(lit);
-    EXPECT_LT((px4 - expected).cwiseAbs().maxCoeff(), kFloat32Tolerance * expected.cwiseAbs().maxCoeff())
+    EXPECT_LT((px4 - expected).cwiseAbs().maxCoeff(), kPx4Float32Tolerance * expected.cwiseAbs().maxCoeff())
         << "PX4 effectiveness\n" << px4 << "\nexpected\n" << expected;
   }
 }
@@ -78,16 +78,14 @@ TEST(Px4Parameters, ReproducesPx4IrisGeometry) {
   const double px[4] = {0.1515, -0.1515, 0.1515, -0.1515};
   const double py[4] = {0.245, -0.1875, -0.245, 0.1875};
   const double km[4] = {0.05, 0.05, -0.05, -0.05};
-  Airframe a;
-  a.name = "iris";
-  a.mass = 1.5;
-  a.inertia = Eigen::Vector3d(0.03, 0.03, 0.05).asDiagonal();
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Spin> spins;
   for (int i = 0; i < 4; ++i) {
-    Rotor r = test::vertical_rotor(i + 1, 0.0, 0.0, 0.0, km[i] > 0 ? Spin::CCW : Spin::CW, 1e-5, 0.05, 8.0);
-    r.position = Eigen::Vector3d(px[i], -py[i], 0.0);  // hamr: y left
-    a.rotors.push_back(r);
+    positions.emplace_back(px[i], -py[i], 0.0);  // hamr: y left
+    spins.push_back(km[i] > 0 ? Spin::CCW : Spin::CW);
   }
-  const test::Px4File f = test::read_px4(autopilot::px4_parameters(compile_airframe(test::finalize_airframe(a))));
+  const Airframe a = test::vertical_rotor_airframe("iris", positions, spins, 0.05);
+  const test::Px4File f = test::read_px4(autopilot::px4_parameters(compile_airframe(a)));
   for (int i = 0; i < 4; ++i) {
     const std::string p = "CA_ROTOR" + std::to_string(i) + "_";
     EXPECT_FLOAT_EQ(f.value.at(p + "PX"), px[i]);

@@ -5,18 +5,13 @@
 #include "export_text.hpp"
 #include "hamr/autopilot/failure_handling.hpp"
 #include "hamr/autopilot/motor_mix.hpp"
-#include "hamr/core/error.hpp"
 
 namespace hamr::autopilot {
 
 std::string ardupilot_script(const CompiledAirframe& c) {
   const Airframe& a = c.airframe;
   const int n = a.rotor_count();
-  if (n > kArduPilotMaxMotors) {
-    throw InputError(a.source_file, "--format ardupilot",
-                     std::to_string(n) + " rotors: ArduPilot takes at most " + std::to_string(kArduPilotMaxMotors) +
-                         " (AP_MOTORS_MAX_NUM_MOTORS)");
-  }
+  detail::require_rotor_count(c, Autopilot::ArduPilot, kArduPilotMaxMotors, "AP_MOTORS_MAX_NUM_MOTORS");
   const MotorMix M = autopilot_mix(c, Autopilot::ArduPilot);
   std::string s;
   auto line = [&s](const std::string& text) { detail::comment_line(s, "--", text); };

@@ -15,6 +15,15 @@ const char* to_string(Autopilot a) {
   return "?";
 }
 
+const char* display_name(Autopilot a) {
+  switch (a) {
+    case Autopilot::PX4: return "PX4";
+    case Autopilot::ArduPilot: return "ArduPilot";
+    case Autopilot::Betaflight: return "Betaflight";
+  }
+  return "?";
+}
+
 Autopilot parse_autopilot(const std::string& name) {
   for (Autopilot a : {Autopilot::PX4, Autopilot::ArduPilot, Autopilot::Betaflight}) {
     if (name == to_string(a)) return a;

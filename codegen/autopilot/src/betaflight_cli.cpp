@@ -5,7 +5,6 @@
 #include "export_text.hpp"
 #include "hamr/autopilot/failure_handling.hpp"
 #include "hamr/autopilot/motor_mix.hpp"
-#include "hamr/core/error.hpp"
 
 namespace hamr::autopilot {
 namespace {
@@ -17,11 +16,7 @@ constexpr int kBetaflightDecimals = 6;
 std::string betaflight_cli(const CompiledAirframe& c) {
   const Airframe& a = c.airframe;
   const int n = a.rotor_count();
-  if (n > kBetaflightMaxMotors) {
-    throw InputError(a.source_file, "--format betaflight",
-                     std::to_string(n) + " rotors: Betaflight takes at most " + std::to_string(kBetaflightMaxMotors) +
-                         " (MAX_SUPPORTED_MOTORS)");
-  }
+  detail::require_rotor_count(c, Autopilot::Betaflight, kBetaflightMaxMotors, "MAX_SUPPORTED_MOTORS");
   const MotorMix M = autopilot_mix(c, Autopilot::Betaflight);
   std::string s;
   auto line = [&s](const std::string& text) { detail::comment_line(s, "#", text); };

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "hamr/core/error.hpp"
+
 namespace hamr::autopilot::detail {
 
 std::string float32_text(double v) {
@@ -30,6 +32,14 @@ std::string comment_safe(const std::string& text) {
     out += (u < 0x20 || u > 0x7e) ? '?' : (ch == '#' ? '_' : ch);
   }
   return out;
+}
+
+void require_rotor_count(const CompiledAirframe& c, Autopilot autopilot, int max, const std::string& where) {
+  const int n = c.rotor_count();
+  if (n <= max) return;
+  throw InputError(c.airframe.source_file, std::string("--format ") + to_string(autopilot),
+                   std::to_string(n) + " rotors: " + display_name(autopilot) + " takes at most " +
+                       std::to_string(max) + " (" + where + ")");
 }
 
 void comment_line(std::string& out, const std::string& prefix, const std::string& text) {

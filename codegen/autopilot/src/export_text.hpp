@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "hamr/autopilot/autopilot_frames.hpp"
 #include "hamr/autopilot/motor_mix.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 
@@ -27,6 +28,10 @@ std::string source_text(const CompiledAirframe& c);
 
 /// Appends "PREFIX TEXT\n" to out ("PREFIX\n" for an empty text).
 void comment_line(std::string& out, const std::string& prefix, const std::string& text);
+
+/// Throws hamr::InputError(airframe file, "--format NAME", "N rotors: AUTOPILOT
+/// takes at most MAX (WHERE)") when the airframe has more than `max` rotors.
+void require_rotor_count(const CompiledAirframe& c, Autopilot autopilot, int max, const std::string& where);
 
 /// For an airframe with tilted rotors, comment lines (each starting with
 /// `prefix`) saying what a mix-only autopilot drops: the largest horizontal

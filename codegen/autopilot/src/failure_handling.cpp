@@ -36,7 +36,7 @@ const char* handling_text(Autopilot a) {
       return "ArduPilot (AP_MotorsMatrix.cpp check_for_failed_motor) detects a lost motor only with 6 or\n"
              "more motors, then lets its command saturate (thrust boost) but keeps this mix unchanged: it\n"
              "survives when the unchanged mix without that motor still has a hover, i.e. a command v\n"
-             "with E_-k M_-k v = hover and every other motor strictly inside (0, 1) (docs/export.md).";
+             "with E_-k M_-k v = hover and every other motor strictly inside (0, 1) (hamr: docs/export.md).";
     case Autopilot::Betaflight:
       return "Betaflight has no motor-failure handling (no detection, the mix is never changed): it\n"
              "survives none. For information, 'fixed mix' says whether this mix without that motor\n"
@@ -107,7 +107,7 @@ std::string failure_comment(const std::vector<SingleFailure>& failures, Autopilo
     at = nl == std::string::npos ? nl : nl + 1;
   }
   const bool mix_column = autopilot != Autopilot::PX4;
-  line(std::string("  rotor  hamr                          ") + (mix_column ? "fixed mix  " : "") + to_string(autopilot));
+  line(std::string("  rotor  hamr                          ") + (mix_column ? "fixed mix  " : "") + display_name(autopilot));
   std::vector<int> hamr_ok, autopilot_ok, differ;
   for (const SingleFailure& f : failures) {
     char buf[160];
@@ -125,7 +125,7 @@ std::string failure_comment(const std::vector<SingleFailure>& failures, Autopilo
   const std::string n = std::to_string(failures.size());
   line("hamr: controllable after losing one of " + rotor_list(hamr_ok) + " (" + std::to_string(hamr_ok.size()) +
        " of " + n + " rotors).");
-  line(std::string(to_string(autopilot)) + ": survives losing one of " + rotor_list(autopilot_ok) + " (" +
+  line(std::string(display_name(autopilot)) + ": survives losing one of " + rotor_list(autopilot_ok) + " (" +
        std::to_string(autopilot_ok.size()) + " of " + n + " rotors).");
   line(differ.empty() ? std::string("They agree on every rotor.") : "They differ on " + rotor_list(differ) + ".");
   return s;

@@ -28,10 +28,8 @@ std::string px4_parameters(const CompiledAirframe& c) {
   const Airframe& a = c.airframe;
   const int n = a.rotor_count();
   auto refuse = [&](const std::string& problem) { throw InputError(a.source_file, "--format px4", problem); };
-  if (n > kPx4MaxRotors) {
-    refuse(std::to_string(n) + " rotors: PX4 takes at most " + std::to_string(kPx4MaxRotors) +
-           " (CA_ROTOR_COUNT, ActuatorEffectivenessRotors::NUM_ROTORS_MAX)");
-  }
+  detail::require_rotor_count(c, Autopilot::PX4, kPx4MaxRotors,
+                              "CA_ROTOR_COUNT, ActuatorEffectivenessRotors::NUM_ROTORS_MAX");
   std::string rows;
   for (int i = 0; i < n; ++i) {
     const Rotor& r = a.rotors[static_cast<std::size_t>(i)];

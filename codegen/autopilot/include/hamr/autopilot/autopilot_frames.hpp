@@ -36,8 +36,11 @@ namespace hamr::autopilot {
 
 enum class Autopilot { PX4, ArduPilot, Betaflight };
 
-/// "px4", "ardupilot", "betaflight".
+/// "px4", "ardupilot", "betaflight" (the --format names).
 const char* to_string(Autopilot a);
+
+/// "PX4", "ArduPilot", "Betaflight".
+const char* display_name(Autopilot a);
 
 /// The inverse of to_string; throws hamr::InputError("", "--format NAME",
 /// "unknown format ...") for any other name.
