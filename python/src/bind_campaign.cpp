@@ -2,6 +2,8 @@
 // it in one process. See bindings.hpp.
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -15,6 +17,33 @@ namespace hamr::python {
 namespace {
 
 namespace fs = std::filesystem;
+
+std::atomic<bool> g_campaign_interrupted{false};
+extern "C" void on_campaign_interrupt(int) { g_campaign_interrupted = true; }
+
+/// While it lives (in Python's main thread), Ctrl-C stops the campaign after
+/// the runs in flight, as in `hamr campaign`, instead of waiting for Python's
+/// handler, which cannot run while the campaign holds the thread.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    const py::module_ threading = py::module_::import("threading");
+    if (!threading.attr("current_thread")().is(threading.attr("main_thread")())) return;
+    g_campaign_interrupted = false;
+    previous_ = std::signal(SIGINT, on_campaign_interrupt);
+    active_ = true;
+  }
+  ~InterruptScope() {
+    if (active_) std::signal(SIGINT, previous_);
+  }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+  const std::atomic<bool>* flag() const { return active_ ? &g_campaign_interrupted : nullptr; }
+
+ private:
+  bool active_ = false;
+  void (*previous_)(int) = SIG_DFL;
+};
 
 /// A fresh directory under the system's temporary directory, removed with
 /// its contents when the object goes (also when the campaign throws).
@@ -53,8 +82,14 @@ void bind_campaign(py::module_& m) {
         const fs::path dir = output ? fs::path(*output) : scratch->path();
         campaign::CampaignStatus status;
         {
+          InterruptScope interrupt;
+          options.cancel = interrupt.flag();
           py::gil_scoped_release release;
           status = campaign::run_campaign(c, dir, options);
+        }
+        if (g_campaign_interrupted.exchange(false)) {
+          PyErr_SetNone(PyExc_KeyboardInterrupt);  // the finished runs stay in `output`, resumable
+          throw py::error_already_set();
         }
         if (status.complete) return to_python(status.summary);
         py::dict partial;
@@ -67,7 +102,8 @@ void bind_campaign(py::module_& m) {
       "Flies a campaign file as `hamr campaign` does and returns summary.json as a dict. output: directory for "
       "results.csv and summary.json (resumed when it holds partial results); None: a temporary directory, "
       "removed afterwards. max_runs > 0 stops after that many new runs and returns {'complete': False, 'total', "
-      "'finished'}. Raises hamr.InputError for bad input.");
+      "'finished'}. Ctrl-C stops after the runs in flight (KeyboardInterrupt; resumable from `output`). Raises "
+      "hamr.InputError for bad input.");
 }
 
 }  // namespace hamr::python

@@ -2,6 +2,10 @@
 the summary.json that `hamr campaign` writes for the same file; a single
 failure of the octorotor is predicted controllable, the loss of the cut set
 {1,2} (eq. (47)) uncontrollable."""
+import os
+import signal
+import threading
+
 import pytest
 
 import hamr
@@ -49,3 +53,18 @@ def test_bad_campaign(tmp_path):
         hamr.campaign(str(bad))
     with pytest.raises(ValueError):
         hamr.campaign(str(bad), threads=-1)
+
+
+def test_ctrl_c_stops_after_the_runs_in_flight(tmp_path):
+    # The reference campaign (216 runs) on one thread takes seconds; SIGINT after 0.5 s stops it
+    # like `hamr campaign`: KeyboardInterrupt, the finished runs kept for a resume.
+    out = tmp_path / "interrupted"
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            hamr.campaign(str(MISSION.parent / "campaign.yaml"), threads=1, output=str(out))
+    finally:
+        timer.cancel()
+    assert (out / "results.partial.csv").exists()
+    assert not (out / "summary.json").exists()
