@@ -1,0 +1,41 @@
+#pragma once
+/// @file escape.hpp
+/// Text from input files on its way into a script, a drawing or a message:
+/// one function per language. Names are arbitrary bytes (quotes, backslashes,
+/// newlines, NUL, `$(...)`, backquotes, `system("...")`, invalid UTF-8), so
+/// every function first makes the text valid UTF-8 (an invalid byte becomes
+/// U+FFFD) and then applies the rules of its language.
+///
+///  - gnuplot_string: a gnuplot string constant. gnuplot executes backquoted
+///    text (`...`) inside "double-quoted" strings and interprets backslash
+///    escapes there; in 'single-quoted' strings nothing is substituted or
+///    executed (no backquotes, no @macros, no system()), the only escape is ''
+///    for one quote. A line break ends a gnuplot command even inside a string,
+///    so control characters (U+0000-U+001F, U+007F-U+009F) become spaces.
+///  - dot_string: a DOT quoted string (ID or label): '"' and '\' are escaped
+///    with a backslash (so that label escapes such as \N or \G are shown as
+///    written), control characters become spaces.
+///  - printable: one line for a message or a console: control characters
+///    (C0, DEL, C1: no terminal escape sequence gets through), '\' and invalid
+///    UTF-8 bytes as C-style escapes (\n, \t, \\, \x00, \xff).
+
+#include <string>
+#include <string_view>
+
+namespace hamr {
+
+/// `text` as a gnuplot single-quoted string constant, quotes included.
+std::string gnuplot_string(std::string_view text);
+
+/// `text` as a DOT double-quoted string, quotes included.
+std::string dot_string(std::string_view text);
+
+/// `text` escaped for a one-line message (no quotes added).
+std::string printable(std::string_view text);
+
+/// `text` with every invalid UTF-8 byte replaced by U+FFFD (valid text is
+/// returned unchanged). Overlong forms, surrogates and code points above
+/// U+10FFFF are invalid.
+std::string valid_utf8(std::string_view text);
+
+}  // namespace hamr
