@@ -1,4 +1,6 @@
-add_library(hamr_core src/rotor_set.cpp src/atomic_output.cpp src/escape.cpp)
+find_package(Threads REQUIRED)
+add_library(hamr_core src/rotor_set.cpp src/atomic_output.cpp src/escape.cpp src/process.cpp src/file_names.cpp)
 add_library(hamr::core ALIAS hamr_core)
 target_include_directories(hamr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(hamr_core PUBLIC cxx_std_20)
+target_link_libraries(hamr_core PUBLIC Threads::Threads)

@@ -1,4 +1,6 @@
-# Tests of hamr::core's output components: atomic output.
+# Tests of hamr::core's components for outputs: atomic output, the escaping
+# of names for gnuplot and DOT (checked against the installed programs), the
+# name -> file-name mapping, the process runner and the thread pool.
 hamr_add_gtest(core_test
-  SOURCES atomic_output_test.cpp
+  SOURCES atomic_output_test.cpp escape_test.cpp file_names_test.cpp process_test.cpp parallel_test.cpp
   LIBS hamr::core hamr_test_files)

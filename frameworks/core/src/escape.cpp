@@ -65,20 +65,39 @@ std::string valid_utf8(std::string_view text) {
 }
 
 std::string gnuplot_string(std::string_view text) {
-  std::string out = "'";
+  // Runs of text between quotes as 'single-quoted' constants, each quote as
+  // the constant "'", joined by gnuplot's string concatenation '.'.
+  std::string out, run;
+  bool in_run = false;
+  auto close_run = [&] {
+    if (!in_run) return;
+    if (!out.empty()) out += '.';
+    out += "'" + run + "'";
+    run.clear();
+    in_run = false;
+  };
   walk_utf8(
       text,
       [&](std::string_view seq) {
+        if (seq == "'") {
+          close_run();
+          if (!out.empty()) out += '.';
+          out += "\"'\"";
+          return;
+        }
+        in_run = true;
         if (control(seq)) {
-          out += ' ';
-        } else if (seq == "'") {
-          out += "''";
+          run += ' ';
         } else {
-          out += seq;
+          run += seq;
         }
       },
-      [&](unsigned char) { out += kReplacement; });
-  return out + "'";
+      [&](unsigned char) {
+        in_run = true;
+        run += kReplacement;
+      });
+  close_run();
+  return out.empty() ? "''" : out;
 }
 
 std::string dot_string(std::string_view text) {

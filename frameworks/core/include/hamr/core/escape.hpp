@@ -6,12 +6,17 @@
 /// every function first makes the text valid UTF-8 (an invalid byte becomes
 /// U+FFFD) and then applies the rules of its language.
 ///
-///  - gnuplot_string: a gnuplot string constant. gnuplot executes backquoted
-///    text (`...`) inside "double-quoted" strings and interprets backslash
-///    escapes there; in 'single-quoted' strings nothing is substituted or
-///    executed (no backquotes, no @macros, no system()), the only escape is ''
-///    for one quote. A line break ends a gnuplot command even inside a string,
-///    so control characters (U+0000-U+001F, U+007F-U+009F) become spaces.
+///  - gnuplot_string: a gnuplot string expression. gnuplot executes
+///    backquoted text (`...`) inside "double-quoted" strings and interprets
+///    backslash escapes there; in 'single-quoted' strings nothing is
+///    substituted or executed (no backquotes, no @macros, no system()). Their
+///    one escape, '' for a quote, fails in gnuplot 5.4 when the quote is the
+///    first character ('''x' reads as '' followed by 'x'), so a quote is
+///    written as the constant "'" (no backquote, no backslash in it) joined by
+///    concatenation: it's -> 'it'."'".'s'. A line break ends a gnuplot command
+///    even inside a string, so control characters (U+0000-U+001F,
+///    U+007F-U+009F) become spaces. Strings holding names are shown with
+///    `noenhanced` (enhanced text would read '_', '^', '\', '@' as markup).
 ///  - dot_string: a DOT quoted string (ID or label): '"' and '\' are escaped
 ///    with a backslash (so that label escapes such as \N or \G are shown as
 ///    written), control characters become spaces.
@@ -24,7 +29,7 @@
 
 namespace hamr {
 
-/// `text` as a gnuplot single-quoted string constant, quotes included.
+/// `text` as a gnuplot string expression of single-quoted constants.
 std::string gnuplot_string(std::string_view text);
 
 /// `text` as a DOT double-quoted string, quotes included.
