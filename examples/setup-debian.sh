@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages hamr needs to build, test and plot (as root, or
-# with sudo when it is available). Safe to run again.
+# with sudo when it is available). Safe to run again: when every package is
+# already installed (dpkg-query) it changes nothing and needs no network;
+# otherwise it runs apt-get update and installs the missing ones.
 set -euo pipefail
 packages=(
-  build-essential cmake
+  build-essential cmake ninja-build
   libeigen3-dev liburdfdom-dev libtinyxml2-dev libboost-dev libboost-graph-dev
   libcgal-dev libgmp-dev libmpfr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -12,9 +14,21 @@ packages=(
   gnuplot-nox graphviz
   clang libclang-rt-dev
 )
+declare -A installed=()
+while read -r status name; do
+  [[ "$status" == installed ]] && installed["$name"]=1
+done < <(dpkg-query -W -f='${db:Status-Status} ${Package}\n' "${packages[@]}" 2>/dev/null || true)
+missing=()
+for p in "${packages[@]}"; do
+  [[ -n "${installed[$p]:-}" ]] || missing+=("$p")
+done
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "setup-debian: all ${#packages[@]} packages already installed"
+  exit 0
+fi
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
-echo "setup-debian: ${#packages[@]} packages installed"
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup-debian: ${#missing[@]} of ${#packages[@]} packages installed (${missing[*]})"

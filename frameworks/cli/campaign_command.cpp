@@ -175,10 +175,11 @@ void add_campaign_command(CLI::App& app) {
   cmd->add_option("-j,--threads", opt->threads, "Worker threads per process (0 = hardware concurrency / ranks on "
                                                  "this node)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(count_at_most(1024));
   cmd->add_option("--max-runs", opt->max_runs, "Fly at most this many new runs (on all ranks), then stop (resume "
                                                    "later; 0 = all)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(count_at_most(1000000000000ULL));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors (no progress)");
   cmd->callback([opt] {
     // Under mpirun every rank runs this; only rank 0 prints (errors too: the

@@ -1,12 +1,29 @@
 // hamr: health-aware multirotor control. Command-line entry point.
-// Every error is one line on stderr and a non-zero exit status:
-//   2  bad input (the message names the file, the element and the problem),
-//   1  any other failure.
+//
+// The exit-status contract of every subcommand and every path:
+//   0    success (also --help);
+//   2    bad input: a file or a command-line argument (the message names the
+//        file, the element and the problem; CLI11's parse errors included);
+//   1    any other failure (an output that cannot be written, gnuplot or dot
+//        failing, an internal error);
+//   130  hamr campaign stopped by Ctrl-C (resumable).
+// Every failure prints exactly one line "hamr: error: ..." on stderr (under
+// mpirun only rank 0 prints; the other ranks exit with the same status).
 #include <exception>
 #include <iostream>
 
 #include "commands.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/core/escape.hpp"
+
+namespace {
+
+int fail(int status, const char* message) {
+  std::cerr << "hamr: error: " << hamr::one_line(message) << "\n";
+  return status;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"hamr: health-aware multirotor control (airframe compiler and flight stack)", "hamr"};
@@ -16,14 +33,25 @@ int main(int argc, char** argv) {
   hamr::cli::add_campaign_command(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    // Thrown by the commands for an exit without a message of their own: a
+    // rank other than 0 (rank 0 prints the message) or an interrupted campaign.
+    if (e.get_exit_code() == 130) return fail(130, "interrupted; run the same command again to resume");
+    return e.get_exit_code();
+  } catch (const CLI::ParseError& e) {
+    return fail(2, e.what());
   } catch (const hamr::InputError& e) {
-    std::cerr << "hamr: error: " << e.what() << "\n";
-    return 2;
+    return fail(2, e.what());
   } catch (const std::exception& e) {
-    std::cerr << "hamr: error: " << e.what() << "\n";
-    return 1;
+    return fail(1, e.what());
+  } catch (...) {
+    return fail(1, "unknown internal error");
   }
   return 0;
 }

@@ -7,6 +7,10 @@
 
 #include "commands.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
+#include "hamr/core/atomic_output.hpp"
+#include "hamr/core/escape.hpp"
+#include "hamr/core/parallel.hpp"
+#include "hamr/mission/flights.hpp"
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/reports.hpp"
 #include "hamr/mission/run.hpp"
@@ -38,59 +42,74 @@ void add_mission_command(CLI::App& app) {
     std::string out = "hamr-mission";
     bool plots = true;
     bool quiet = false;
+    int threads = 0;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("mission", "Fly every scenario and case of a mission file and write the "
                                                 "time series, table2 and the figures");
   cmd->add_option("mission", opt->file, "Mission file (YAML)")->required();
-  cmd->add_option("-o,--output", opt->out, "Output directory (created if needed)")->capture_default_str();
+  cmd->add_option("-o,--output", opt->out, "Output directory (created if needed; written all at once at the end)")
+      ->capture_default_str();
+  cmd->add_option("-j,--threads", opt->threads, "Flights and gnuplot processes at once (0 = hardware concurrency)")
+      ->capture_default_str()
+      ->check(count_at_most(1024));
   cmd->add_flag("!--no-plots", opt->plots, "Do not render the figures with gnuplot");
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors");
   cmd->callback([opt] {
     using clock = std::chrono::steady_clock;
-    // Read and check everything before flying or writing anything.
+    // Read and check everything, the output names included, before flying.
     const mission::MissionConfig m = mission::load_mission(opt->file);
     LoadOptions load;
     load.gravity = m.gravity;
     const CompiledAirframe compiled = compile_airframe_file(m.airframe, load);
     mission::validate_for(m, compiled.rotor_count());
     mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
+    (void)mission::run_file_names(m);
+    // Then the output directory: created and writable, before the flights.
+    AtomicOutput out(opt->out);
 
-    int total = 0;
-    for (const auto& s : m.scenarios) total += static_cast<int>(s.cases.size());
+    const auto plan = mission::mission_runs(m);
+    const std::size_t total = plan.size();
+    const int threads = worker_count(opt->threads, total);
     if (!opt->quiet) {
-      std::printf("mission %s: airframe %s (%d rotors), t_f %.0f s, %d runs\n", m.file.c_str(),
-                  compiled.airframe.name.c_str(), compiled.rotor_count(), m.trajectory.duration, total);
+      std::printf("mission %s: airframe %s (%d rotors), t_f %.0f s, %zu runs on %d threads\n",
+                  printable(m.file).c_str(), printable(compiled.airframe.name).c_str(), compiled.rotor_count(),
+                  m.trajectory.duration, total, threads);
+      std::fflush(stdout);
     }
-    std::vector<mission::RunResult> runs;
+    std::size_t finished = 0;
     const auto t0 = clock::now();
-    int k = 0;
-    for (const auto& s : m.scenarios) {
-      for (const auto& name : s.cases) {
-        const auto t1 = clock::now();
-        runs.push_back(mission::fly(ctx, s, m.case_named(name)));
-        const auto& r = runs.back();
-        ++k;
-        if (!opt->quiet) {
-          const double secs = std::chrono::duration<double>(clock::now() - t1).count();
+    const std::vector<mission::RunResult> runs =
+        mission::fly_mission(ctx, threads, [&](std::size_t, const mission::RunResult& r, double secs) {
+          ++finished;
+          if (opt->quiet) return;
           char lost[160] = "";
           if (r.lost_control_at) {
             std::snprintf(lost, sizeof lost, "  LOST CONTROL at %.6g s (%s)", *r.lost_control_at,
                           r.lost_control_reason.c_str());
           }
-          std::printf("[%2d/%d] %-10s %-8s R_S(t_f) %.3f  t_m%s  rms err %.3f m%s  (%.2f s)\n", k, total,
-                      s.name.c_str(), name.c_str(), r.R_s_tf, t_m_text(r).c_str(), r.rms_position_error, lost, secs);
+          std::printf("[%2zu/%zu] %-10s %-8s R_S(t_f) %.3f  t_m%s  rms err %.3f m%s  (%.2f s)\n", finished, total,
+                      printable(r.scenario).c_str(), printable(r.case_name).c_str(), r.R_s_tf, t_m_text(r).c_str(),
+                      r.rms_position_error, lost, secs);
           std::fflush(stdout);
-        }
-      }
-    }
+        });
     const double sim_secs = std::chrono::duration<double>(clock::now() - t0).count();
+
     const auto t2 = clock::now();
-    const int figures = mission::write_reports(opt->out, runs, ctx, opt->plots);
+    mission::ReportOptions ro;
+    ro.render = opt->plots;
+    ro.threads = threads;
+    const mission::ReportSummary reports = mission::write_reports(out, runs, ctx, ro);
+    out.commit();
     const double report_secs = std::chrono::duration<double>(clock::now() - t2).count();
+    if (reports.gnuplot_missing) {
+      std::fprintf(stderr, "hamr: warning: gnuplot is not on PATH: figures not rendered (their scripts are in %s; "
+                           "install gnuplot, or pass --no-plots)\n",
+                   printable((out.root() / "plots").string()).c_str());
+    }
     if (!opt->quiet) {
-      std::printf("flew %d runs in %.2f s; reports in %.2f s (%d figures) -> %s\n", total, sim_secs, report_secs,
-                  figures, opt->out.c_str());
+      std::printf("flew %zu runs in %.2f s; reports in %.2f s (%d figures) -> %s\n", total, sim_secs, report_secs,
+                  reports.figures, printable(out.root().string()).c_str());
     }
   });
 }

@@ -18,6 +18,7 @@
 
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/mission/flights.hpp"
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/run.hpp"
 
@@ -85,7 +86,7 @@ inline const ScenarioConfig& scenario_named(const MissionConfig& m, const std::s
 }
 
 /// All 11 runs of the reference mission (fault_free x 5, faulty x 6), flown
-/// once per test program, in file order.
+/// once per test program, in file order (fly_mission).
 struct ReferenceRuns {
   MissionContext ctx;
   std::vector<RunResult> runs;
@@ -102,9 +103,7 @@ inline const ReferenceRuns& reference_runs() {
     ReferenceRuns out;
     const MissionConfig& m = reference_config();
     out.ctx = MissionContext{&reference_airframe(), &m, make_trajectory(m)};
-    for (const auto& s : m.scenarios) {
-      for (const auto& c : s.cases) out.runs.push_back(fly(out.ctx, s, m.case_named(c)));
-    }
+    out.runs = fly_mission(out.ctx);  // on every core; the same results for any thread count
     return out;
   }();
   return rr;

@@ -1,11 +1,16 @@
 #include "hamr/codegen/generated_header.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
+#include <regex>
 #include <sstream>
+#include <string_view>
 #include <system_error>
 
 #include "hamr/core/error.hpp"
+#include "hamr/core/escape.hpp"
 
 namespace hamr::codegen {
 namespace {
@@ -53,17 +58,48 @@ std::string set_array(const char* name, const char* doc, std::vector<RotorSet> s
   return out + "};\n";
 }
 
+/// C++20 keywords and alternative tokens (a namespace cannot be named so),
+/// and `std` (inside namespace ...::std, the header's std::array would name it).
+bool reserved_word(std::string_view id) {
+  static constexpr std::array<std::string_view, 96> words = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch",
+      "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr",
+      "constinit", "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete",
+      "do", "double", "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for",
+      "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+      "requires", "return", "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct",
+      "switch", "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
+      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq", "std",
+      // predefined object-like macros of GCC and Clang in GNU mode (-std=gnu++20, CMake's default)
+      "linux", "unix", "i386"};
+  return std::find(words.begin(), words.end(), id) != words.end();
+}
+
+/// The macros <cstdint> defines (the header includes it): INT8_MAX, UINT64_C,
+/// INT_LEAST16_MIN, SIZE_MAX, ... and their C23 *_WIDTH forms.
+bool cstdint_macro(const std::string& id) {
+  static const std::regex pattern(
+      "U?INT(_LEAST|_FAST)?[0-9]+_(MIN|MAX|WIDTH|C)|U?INT(MAX|PTR)_(MIN|MAX|WIDTH|C)|"
+      "(PTRDIFF|SIG_ATOMIC|SIZE|WCHAR|WINT)_(MIN|MAX|WIDTH)");
+  return std::regex_match(id, pattern);
+}
+
 }  // namespace
 
 std::string identifier(const std::string& name) {
   std::string id;
   for (char ch : name) {
-    id += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_') ? ch : '_';
+    const char c = (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_') ? ch : '_';
+    if (c == '_' && !id.empty() && id.back() == '_') continue;  // "__" is reserved to the implementation
+    id += c;
   }
   if (id.empty() || id.find_first_not_of('_') == std::string::npos) {
-    throw InputError("", "robot name '" + name + "'", "cannot be turned into a C++ identifier");
+    throw InputError("", "robot name '" + printable(name) + "'", "cannot be turned into a C++ identifier");
   }
   if (std::isdigit(static_cast<unsigned char>(id.front()))) id = "a_" + id;
+  if (id.size() > 1 && id[0] == '_' && std::isupper(static_cast<unsigned char>(id[1]))) id = "a" + id;  // "_X" reserved
+  if (reserved_word(id) || cstdint_macro(id)) id += '_';
   return id;
 }
 

@@ -1,13 +1,18 @@
 #include "hamr/codegen/report.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "hamr/codegen/generated_header.hpp"
+#include "hamr/core/error.hpp"
+#include "hamr/core/escape.hpp"
+#include "hamr/core/file_names.hpp"
+#include "hamr/core/process.hpp"
 
 namespace hamr::codegen {
 namespace {
@@ -40,13 +45,18 @@ json sets_json(const controllability::StructureSets& s) {
   return {{"min_path_sets", set_list(s.min_path_sets)}, {"min_cut_sets", set_list(s.min_cut_sets)}};
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char ch : s) out += (ch == '\'') ? std::string("'\\''") : std::string(1, ch);
-  return out + "'";
+/// The robot name recorded in an earlier report `path`, when it is one.
+std::optional<std::string> reported_name(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_symlink(path, ec)) return std::nullopt;  // replaced, never read through
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  const json j = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("name") || !j["name"].is_string()) return std::nullopt;
+  return j["name"].get<std::string>();
 }
-
-bool dot_available() { return std::system("command -v dot >/dev/null 2>&1") == 0; }
 
 }  // namespace
 
@@ -133,7 +143,7 @@ std::string summary(const CompiledAirframe& c) {
   int tolerated = 0;
   for (const auto& f : c.single_failure) tolerated += f.controllable ? 1 : 0;
   char line[256];
-  std::snprintf(line, sizeof line, "%s: %d rotors, mass %.4g kg, thrust-to-weight %.3g\n", a.name.c_str(),
+  std::snprintf(line, sizeof line, "%s: %d rotors, mass %.4g kg, thrust-to-weight %.3g\n", printable(a.name).c_str(),
                 a.rotor_count(), a.mass, lift / (a.mass * a.gravity));
   s << line;
   std::snprintf(line, sizeof line, "  ACAI healthy %.6g N (%s); single failures tolerated: %d of %d\n",
@@ -156,74 +166,57 @@ std::string summary(const CompiledAirframe& c) {
 
 std::string rbd_dot(const CompiledAirframe& c) {
   if (c.structure) return reliability::rbd_dot(*c.structure, c.meshes, c.airframe.name);
-  return "graph rbd {\n  label=\"" + c.airframe.name +
-         ": no controllable rotor set, no reliability block diagram\";\n}\n";
+  return "graph rbd {\n  label=" + dot_string(c.airframe.name + ": no controllable rotor set, no reliability block diagram") +
+         ";\n}\n";
 }
 
-void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+WrittenOutputs write_outputs(const CompiledAirframe& c, AtomicOutput& out, bool svg) {
   namespace fs = std::filesystem;
-  std::vector<fs::path> temps;
-  auto cleanup = [&temps] {
-    std::error_code ec;
-    for (const auto& t : temps) fs::remove(t, ec);
+  const std::string& name = c.airframe.name;
+  const std::string base = file_name_part(name, c.airframe.source_file, "robot name");
+  // "a b", "a.b" and "a/b" share the file names a_b.*: never replace the
+  // outputs of another robot (a case-insensitive file system finds A_B.json too).
+  if (const auto earlier = reported_name(out.root() / (base + ".json")); earlier && *earlier != name) {
+    throw InputError(c.airframe.source_file, "robot name",
+                     "robot '" + printable(name) + "' and robot '" + printable(*earlier) + "' (in " +
+                         printable((out.root() / (base + ".json")).string()) + ") map to the same output files " +
+                         base + ".*; rename one of them or use another -o");
+  }
+  WrittenOutputs result;
+  auto stage = [&](const std::string& file, const std::string& text) {
+    out.write(file, text);
+    result.files.push_back(out.root() / file);
   };
-  for (const auto& [path, text] : files) {
-    fs::path tmp = path;
-    tmp += ".tmp-hamr";
-    temps.push_back(tmp);
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      cleanup();
-      throw std::runtime_error(path.string() + ": cannot write file");
-    }
+  // Names that are not UTF-8 are written with U+FFFD (JSON holds text only).
+  stage(base + ".json", report_json(c).dump(2, ' ', false, json::error_handler_t::replace) + "\n");
+  stage(base + ".hpp", generate_header(c));
+  const std::string dot = rbd_dot(c);
+  stage(base + "_rbd.dot", dot);
+  if (!svg) return result;
+  const std::optional<fs::path> program = find_program("dot");
+  if (!program) {
+    result.dot_missing = true;
+    return result;
   }
-  for (std::size_t k = 0; k < files.size(); ++k) {
-    std::error_code ec;
-    fs::rename(temps[k], files[k].first, ec);
-    if (ec) {
-      cleanup();
-      throw std::runtime_error(files[k].first.string() + ": cannot write file: " + ec.message());
-    }
+  // The DOT text on standard input, the SVG from standard output: no file
+  // name reaches dot's command line.
+  const ProcessResult r = run_process({.argv = {program->string(), "-Tsvg"},
+                                       .input = dot,
+                                       .capture_output = true,
+                                       .timeout = std::chrono::milliseconds(60000)});
+  if (!r.ok()) {
+    throw std::runtime_error(printable((out.root() / (base + "_rbd.svg")).string()) + ": dot failed: " + r.reason());
   }
+  stage(base + "_rbd.svg", r.out);
+  return result;
 }
 
 std::vector<std::filesystem::path> write_outputs(const CompiledAirframe& c, const std::filesystem::path& dir,
                                                  bool svg) {
-  namespace fs = std::filesystem;
-  const std::string base = identifier(c.airframe.name);
-  // Produce every text first: nothing is written when any of them fails.
-  std::vector<std::pair<fs::path, std::string>> files = {
-      {dir / (base + ".json"), report_json(c).dump(2) + "\n"},
-      {dir / (base + ".hpp"), generate_header(c)},
-      {dir / (base + "_rbd.dot"), rbd_dot(c)},
-  };
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(dir.string() + ": cannot create output directory: " + ec.message());
-
-  std::vector<fs::path> written;
-  if (svg && dot_available()) {
-    // Render into a temporary file first so that a dot failure leaves nothing behind.
-    const fs::path dot_tmp = dir / (base + "_rbd.dot.tmp-svg-in");
-    const fs::path svg_tmp = dir / (base + "_rbd.svg.tmp-hamr-svg");
-    write_files_atomically({{dot_tmp, files[2].second}});
-    const std::string cmd = "dot -Tsvg " + shell_quote(dot_tmp.string()) + " -o " + shell_quote(svg_tmp.string()) +
-                            " 2>/dev/null";
-    const bool ok = std::system(cmd.c_str()) == 0;
-    fs::remove(dot_tmp, ec);
-    if (ok) {
-      std::ifstream in(svg_tmp, std::ios::binary);
-      std::stringstream buf;
-      buf << in.rdbuf();
-      files.emplace_back(dir / (base + "_rbd.svg"), buf.str());
-    }
-    fs::remove(svg_tmp, ec);
-  }
-  write_files_atomically(files);
-  for (const auto& f : files) written.push_back(f.first);
-  return written;
+  AtomicOutput out(dir);
+  WrittenOutputs w = write_outputs(c, out, svg);
+  out.commit();
+  return w.files;
 }
 
 }  // namespace hamr::codegen

@@ -116,7 +116,9 @@ std::string dot_string(std::string_view text) {
   return out + "\"";
 }
 
-std::string printable(std::string_view text) {
+namespace {
+
+std::string escaped(std::string_view text, bool backslash) {
   std::string out;
   out.reserve(text.size());
   auto hex = [&](unsigned char c) {
@@ -127,7 +129,7 @@ std::string printable(std::string_view text) {
   walk_utf8(
       text,
       [&](std::string_view seq) {
-        if (seq == "\\") {
+        if (seq == "\\" && backslash) {
           out += "\\\\";
         } else if (seq == "\n") {
           out += "\\n";
@@ -144,5 +146,11 @@ std::string printable(std::string_view text) {
       hex);
   return out;
 }
+
+}  // namespace
+
+std::string printable(std::string_view text) { return escaped(text, true); }
+
+std::string one_line(std::string_view text) { return escaped(text, false); }
 
 }  // namespace hamr

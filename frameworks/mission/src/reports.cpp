@@ -1,12 +1,18 @@
 #include "hamr/mission/reports.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <map>
+#include <limits>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
+
+#include "hamr/core/escape.hpp"
+#include "hamr/core/file_names.hpp"
+#include "hamr/core/parallel.hpp"
+#include "hamr/core/process.hpp"
 
 namespace hamr::mission {
 namespace {
@@ -20,14 +26,21 @@ std::string fmt(double v, int precision = 6) {
   return buf;
 }
 
-void write_text(const fs::path& p, const std::string& text) {
-  const fs::path tmp = fs::path(p) += ".tmp-hamr";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) throw std::runtime_error(p.string() + ": cannot write file");
+/// A name in a Markdown table cell: one printable line, '|' escaped.
+std::string markdown_cell(const std::string& name) {
+  std::string out;
+  for (char c : printable(name)) {
+    if (c == '|') out += '\\';
+    out += c;
   }
-  fs::rename(tmp, p);
+  return out;
+}
+
+/// "scenario 'S'" / "scenario 'S', case 'C'" for messages.
+std::string owner_of(const std::string& scenario, const std::string* case_name = nullptr) {
+  std::string out = "scenario '" + printable(scenario) + "'";
+  if (case_name) out += ", case '" + printable(*case_name) + "'";
+  return out;
 }
 
 /// Runs of one scenario, in file order.
@@ -56,10 +69,43 @@ int rotor_count(const std::vector<RunResult>& runs) {
 
 }  // namespace
 
+std::vector<std::string> run_file_names(const std::vector<std::pair<std::string, std::string>>& runs,
+                                        const std::string& file) {
+  UniqueFileNames scenario_parts(file), run_names(file);
+  std::vector<std::string> out;
+  out.reserve(runs.size());
+  std::string current;
+  std::string scenario_part;
+  std::size_t k = 0;  // index of the case in its scenario's list
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& [scenario, case_name] = runs[i];
+    const std::string element = "scenarios." + printable(scenario);
+    if (i == 0 || scenario != current) {
+      current = scenario;
+      k = 0;
+      scenario_part = file_name_part(scenario, file, element);
+      // The figures are named after the scenario alone.
+      scenario_parts.claim(scenario_part, element, owner_of(scenario));
+    }
+    const std::string case_element = element + ".cases[" + std::to_string(k++) + "]";
+    std::string name = "runs/" + scenario_part + "_" + file_name_part(case_name, file, case_element) + ".csv";
+    run_names.claim(name, case_element, owner_of(scenario, &case_name));
+    out.push_back(std::move(name));
+  }
+  return out;
+}
+
+std::vector<std::string> run_file_names(const MissionConfig& m) {
+  std::vector<std::pair<std::string, std::string>> runs;
+  for (const ScenarioConfig& s : m.scenarios) {
+    for (const std::string& c : s.cases) runs.emplace_back(s.name, c);
+  }
+  return run_file_names(runs, m.file);
+}
+
 std::string run_stem(const RunResult& r) {
-  std::string c;
-  for (char ch : r.case_name) c += (ch == '*') ? std::string("star") : std::string(1, ch);
-  return r.scenario + "_" + c;
+  const std::string element = "scenarios." + printable(r.scenario);
+  return file_name_part(r.scenario, "", element) + "_" + file_name_part(r.case_name, "", element + ".cases");
 }
 
 std::string run_csv(const RunResult& r) {
@@ -130,18 +176,18 @@ std::string table2_markdown(const std::vector<RunResult>& runs, const MissionCon
   std::ostringstream o;
   const int n = rotor_count(runs);
   const auto& cfg = *ctx.config;
-  o << "# Table 2: policy results (" << ctx.airframe->airframe.name << ", t_f = " << fmt(cfg.trajectory.duration)
+  o << "# Table 2: policy results (" << markdown_cell(ctx.airframe->airframe.name) << ", t_f = " << fmt(cfg.trajectory.duration)
     << " s, R_th = " << fmt(cfg.reliability.R_th) << ")\n\n"
     << "t_m is the first time R_i reaches R_th; '-' means after the end of the run; 'faulty' marks a rotor "
        "declared faulty by the FDD.\n";
   for (const std::string& s : scenario_names(runs)) {
-    o << "\n## Scenario " << s << "\n\n| Case | R_s(t_f) |";
+    o << "\n## Scenario " << markdown_cell(s) << "\n\n| Case | R_s(t_f) |";
     for (int i = 1; i <= n; ++i) o << " t_m r" << i << " |";
     o << " lost control at | RMS pos. err. [m] | max pos. err. [m] | RMS yaw err. [rad] | max yaw err. [rad] |\n|---|---|";
     for (int i = 0; i < n + 5; ++i) o << "---|";
     o << "\n";
     for (const RunResult* r : of_scenario(runs, s)) {
-      o << "| " << r->case_name << " | " << fmt(r->R_s_tf, 3) << " |";
+      o << "| " << markdown_cell(r->case_name) << " | " << fmt(r->R_s_tf, 3) << " |";
       for (int i = 0; i < n; ++i) {
         if (contains(r->faulty, i)) {
           o << " faulty |";
@@ -159,88 +205,147 @@ std::string table2_markdown(const std::vector<RunResult>& runs, const MissionCon
   return o.str();
 }
 
+namespace {
+
+/// A number of a datablock: 6 significant digits (the figures' resolution),
+/// NaN for a non-finite value (gnuplot leaves it out).
+void put_number(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "NaN";
+    return;
+  }
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+  out.append(buf, end);
+}
+
+/// The datablock `var` (e.g. "$r1"): one line per sample of r with t in
+/// [from, to], the `count` numbers column(sample, k). Numbers only: the data
+/// of a figure is part of its script, read once for both terminals.
+template <class Column>
+std::string datablock(const std::string& var, const RunResult& r, int count, Column column,
+                      double from = -std::numeric_limits<double>::infinity(),
+                      double to = std::numeric_limits<double>::infinity()) {
+  std::string out = var + " << EOD\n";
+  out.reserve(r.samples.size() * static_cast<std::size_t>(count) * 10 + 16);
+  for (const Sample& s : r.samples) {
+    if (s.t < from || s.t > to) continue;
+    for (int k = 0; k < count; ++k) {
+      if (k > 0) out += ' ';
+      put_number(out, column(s, k));
+    }
+    out += '\n';
+  }
+  return out + "EOD\n";
+}
+
+std::string block_name(std::size_t k) { return "$r" + std::to_string(k + 1); }
+
+/// The start of the script that renders stem.png and stem.svg: a comment,
+/// the data, then the loop over both terminals (left open).
+std::string script_head(const std::string& comment, const std::string& data, const std::string& stem,
+                        const std::string& size) {
+  return "# " + comment + "\n" + data +
+         "set key outside right top noenhanced\nset grid\n"
+         "do for [fmt in 'png svg'] {\n"
+         "  if (fmt eq 'png') { set terminal pngcairo size " + size + " font ',9' } else { set terminal svg size " +
+         size + " font 'sans,9' }\n"
+         "  set output " + gnuplot_string(stem) + ".'.'.fmt\n";
+}
+
+}  // namespace
+
 std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<RunResult>& runs,
                                                               const MissionContext& ctx) {
   std::vector<std::pair<std::string, std::string>> out;
   const int n = rotor_count(runs);
   const double R_th = ctx.config->reliability.R_th;
-  // Column numbers of the CSV (1-based for gnuplot).
-  const int c_t = 1, c_x = 2, c_y = 3, c_z = 4, c_psi = 7, c_xr = 14, c_yr = 15, c_zr = 16;
-  const int c_u = 18, c_R = 18 + n, c_RS = 18 + 2 * n, c_err = c_RS + 1;
-
-  auto header = [](const std::string& stem, const std::string& title, const std::string& size) {
-    return "# " + title + "\nset datafile separator ','\nset key outside right top\nset grid\n"
-           "do for [fmt in 'png svg'] {\n"
-           "  if (fmt eq 'png') { set terminal pngcairo size " + size + " font ',9' } else { set terminal svg size " +
-           size + " font 'sans,9' }\n"
-           "  set output '" + stem + ".'.fmt\n";
-  };
-  auto csv = [](const RunResult* r) { return "'../runs/" + run_stem(*r) + ".csv'"; };
+  const std::string file = ctx.config->file;
+  const auto q = [](const std::string& text) { return gnuplot_string(text); };
+  const std::string t_label = "set xlabel 't [s]'";
 
   for (const std::string& s : scenario_names(runs)) {
     const auto rs = of_scenario(runs, s);
     if (rs.empty()) continue;
+    const std::string part = file_name_part(s, file, "scenarios." + printable(s));
+    const std::string named = "scenario '" + printable(s) + "'";  // comments: one line, ends in a quote
+    const std::string title_s = "'('." + q(s) + ".')'";            // "(S)" as a gnuplot expression
+    auto data = [&](int count, auto column, double from = -std::numeric_limits<double>::infinity(),
+                    double to = std::numeric_limits<double>::infinity()) {
+      std::string d;
+      for (std::size_t k = 0; k < rs.size(); ++k) d += datablock(block_name(k), *rs[k], count, column, from, to);
+      return d;
+    };
     // Fig. 5: trajectory (reference, flown path of every case, yaw arrows on the first).
     {
-      std::string g = header("trajectory_" + s, "Fig. 5: reference trajectory and flown paths, scenario " + s, "900,700");
-      g += "  set title 'Trajectory (" + s + "): reference and flown paths; arrows = heading'\n"
+      const std::string stem = "trajectory_" + part;
+      // columns: x y psi x_ref y_ref
+      std::string g = script_head("Fig. 5: reference trajectory and flown paths, " + named,
+                                  data(5, [](const Sample& x, int c) {
+                                    return c < 2 ? x.x(c) : c == 2 ? x.x(5) : x.position_ref(c - 3);
+                                  }),
+                                  stem, "900,700");
+      g += "  set title 'Trajectory '." + title_s + ".': reference and flown paths; arrows = heading' noenhanced\n"
            "  set xlabel 'x [m]'; set ylabel 'y [m]'; set size ratio -1\n"
-           "  plot " + csv(rs.front()) + " every ::1 using " + std::to_string(c_xr) + ":" + std::to_string(c_yr) +
-           " with lines lw 2 lc rgb 'black' title 'reference', \\\n";
-      for (const RunResult* r : rs) {
-        g += "       " + csv(r) + " every ::1 using " + std::to_string(c_x) + ":" + std::to_string(c_y) +
-             " with lines title '" + r->case_name + "', \\\n";
+           "  plot $r1 using 4:5 with lines lw 2 lc rgb 'black' title 'reference', \\\n";
+      for (std::size_t k = 0; k < rs.size(); ++k) {
+        g += "       " + block_name(k) + " using 1:2 with lines title " + q(rs[k]->case_name) + ", \\\n";
       }
-      g += "       " + csv(rs.front()) + " every 40::1 using " + std::to_string(c_x) + ":" + std::to_string(c_y) +
-           ":(3*cos($" + std::to_string(c_psi) + ")):(3*sin($" + std::to_string(c_psi) +
-           ")) with vectors head filled size 0.8,20 lc rgb 'red' title 'heading'\n"
-           "  set size noratio\n}\n";
-      out.emplace_back("trajectory_" + s + ".gp", g);
+      g += "       $r1 every 40 using 1:2:(3*cos($3)):(3*sin($3)) with vectors head filled size 0.8,20 lc rgb 'red' "
+           "title 'heading'\n  set size noratio\n}\n";
+      out.emplace_back(stem + ".gp", g);
     }
-    // Altitude and 3-D view.
+    // Altitude.
     {
-      std::string g = header("altitude_" + s, "altitude vs time, scenario " + s, "900,400");
-      g += "  set title 'Altitude (" + s + ")'; set xlabel 't [s]'; set ylabel 'z [m]'\n  plot " + csv(rs.front()) +
-           " every ::1 using 1:" + std::to_string(c_zr) + " with lines lw 2 lc rgb 'black' title 'reference'";
-      for (const RunResult* r : rs) {
-        g += ", \\\n       " + csv(r) + " every ::1 using 1:" + std::to_string(c_z) + " with lines title '" +
-             r->case_name + "'";
+      const std::string stem = "altitude_" + part;
+      // columns: t z z_ref
+      std::string g = script_head("altitude vs time, " + named,
+                                  data(3, [](const Sample& x, int c) {
+                                    return c == 0 ? x.t : c == 1 ? x.x(2) : x.position_ref(2);
+                                  }),
+                                  stem, "900,400");
+      g += "  set title 'Altitude '." + title_s + " noenhanced; " + t_label +
+           "; set ylabel 'z [m]'\n  plot $r1 using 1:3 with lines lw 2 lc rgb 'black' title 'reference'";
+      for (std::size_t k = 0; k < rs.size(); ++k) {
+        g += ", \\\n       " + block_name(k) + " using 1:2 with lines title " + q(rs[k]->case_name);
       }
       g += "\n}\n";
-      out.emplace_back("altitude_" + s + ".gp", g);
+      out.emplace_back(stem + ".gp", g);
     }
     // Figs. 6/7: system reliability.
     {
-      std::string g = header("system_reliability_" + s, "Figs. 6-7: system reliability R_S, scenario " + s, "900,500");
-      g += "  set title 'System reliability R_S (" + s + ")'; set xlabel 't [s]'; set ylabel 'R_S'\n  plot ";
+      const std::string stem = "system_reliability_" + part;
+      std::string g = script_head("Figs. 6-7: system reliability R_S, " + named,
+                                  data(2, [](const Sample& x, int c) { return c == 0 ? x.t : x.R_S; }), stem,
+                                  "900,500");
+      g += "  set title 'System reliability R_S '." + title_s + " noenhanced; " + t_label +
+           "; set ylabel 'R_S'\n  plot ";
       for (std::size_t k = 0; k < rs.size(); ++k) {
-        g += (k ? ", \\\n       " : "") + csv(rs[k]) + " every ::1 using 1:" + std::to_string(c_RS) +
-             " with lines lw 2 title '" + rs[k]->case_name + "'";
+        g += (k ? ", \\\n       " : "") + block_name(k) + " using 1:2 with lines lw 2 title " + q(rs[k]->case_name);
       }
       g += "\n}\n";
-      out.emplace_back("system_reliability_" + s + ".gp", g);
+      out.emplace_back(stem + ".gp", g);
     }
     // Figs. 8/9: component reliability, one panel per case.
     // Figs. 12/13: thrust per rotor, one panel per case.
     for (int kind = 0; kind < 2; ++kind) {
-      const std::string stem = (kind == 0 ? "component_reliability_" : "thrusts_") + s;
-      const int first = kind == 0 ? c_R : c_u;
+      const std::string stem = (kind == 0 ? "component_reliability_" : "thrusts_") + part;
       const int rows = static_cast<int>((rs.size() + 1) / 2);
-      std::string g = header(stem, kind == 0 ? "Figs. 8-9: component reliability R_i per case, scenario " + s
-                                             : "Figs. 12-13: thrust per rotor per case, scenario " + s,
-                             "1200," + std::to_string(320 * rows));
-      g += "  set multiplot layout " + std::to_string(rows) + ",2 title '" +
-           (kind == 0 ? "Component reliability R_i (" : "Rotor thrust u_i [N] (") + s + ")'\n";
-      for (const RunResult* r : rs) {
-        g += "  set title '" + r->case_name + "'; set xlabel 't [s]'\n";
-        if (kind == 0) g += "  set arrow 1 from graph 0, first " + fmt(R_th) + " to graph 1, first " + fmt(R_th) +
-                            " nohead dt 2 lc rgb 'gray'\n";
-        g += "  plot ";
-        for (int i = 0; i < n; ++i) {
-          g += (i ? ", " : "") + csv(r) + " every ::1 using 1:" + std::to_string(first + i) + " with lines title 'r" +
-               std::to_string(i + 1) + "'";
+      // columns: t, then R_1..R_n or u_1..u_n
+      const auto column = [kind](const Sample& x, int c) { return c == 0 ? x.t : kind == 0 ? x.R(c - 1) : x.u(c - 1); };
+      std::string g = script_head(kind == 0 ? "Figs. 8-9: component reliability R_i per case, " + named
+                                            : "Figs. 12-13: thrust per rotor per case, " + named,
+                                  data(n + 1, column), stem, "1200," + std::to_string(320 * rows));
+      g += "  set multiplot layout " + std::to_string(rows) + ",2 title " +
+           (kind == 0 ? "'Component reliability R_i '." : "'Rotor thrust u_i [N] '.") + title_s + " noenhanced\n";
+      for (std::size_t k = 0; k < rs.size(); ++k) {
+        g += "  set title " + q(rs[k]->case_name) + " noenhanced; " + t_label + "\n";
+        if (kind == 0) {
+          g += "  set arrow 1 from graph 0, first " + fmt(R_th) + " to graph 1, first " + fmt(R_th) +
+               " nohead dt 2 lc rgb 'gray'\n";
         }
-        g += "\n  unset arrow 1\n";
+        g += "  plot for [i=2:" + std::to_string(n + 1) + "] " + block_name(k) +
+             " using 1:i with lines title sprintf('r%d', i - 1)\n  unset arrow 1\n";
       }
       g += "  unset multiplot\n}\n";
       out.emplace_back(stem + ".gp", g);
@@ -252,55 +357,103 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
     }
     if (faulty) {
       const double td = *faulty->detection_time;
-      std::string g = header("recovery_" + s, "Fig. 11: recovery after the fault, scenario " + s, "1000,700");
-      g += "  set multiplot layout 2,1 title 'Recovery after the fault (" + s + "), FDD report at " + fmt(td) +
-           " s'\n  set xrange [" + fmt(td - 6) + ":" + fmt(td + 24) + "]\n"
+      const std::string stem = "recovery_" + part;
+      // columns: t |e| z, the 30 s around the report only
+      std::string g = script_head("Fig. 11: recovery after the fault, " + named,
+                                  data(3,
+                                       [](const Sample& x, int c) {
+                                         return c == 0 ? x.t : c == 1 ? x.position_error : x.x(2);
+                                       },
+                                       td - 7.0, td + 25.0),
+                                  stem, "1000,700");
+      g += "  set multiplot layout 2,1 title 'Recovery after the fault '." + title_s + ".', FDD report at " + fmt(td) +
+           " s' noenhanced\n  set xrange [" + fmt(td - 6) + ":" + fmt(td + 24) + "]\n"
            "  set title 'position error'; set ylabel '|e| [m]'\n  plot ";
       for (std::size_t k = 0; k < rs.size(); ++k) {
-        g += (k ? ", " : "") + csv(rs[k]) + " every ::1 using 1:" + std::to_string(c_err) + " with lines lw 2 title '" +
-             rs[k]->case_name + "'";
+        g += (k ? ", " : "") + block_name(k) + " using 1:2 with lines lw 2 title " + q(rs[k]->case_name);
       }
-      g += "\n  set title 'altitude'; set ylabel 'z [m]'; set xlabel 't [s]'\n  plot ";
+      g += "\n  set title 'altitude'; set ylabel 'z [m]'; " + t_label + "\n  plot ";
       for (std::size_t k = 0; k < rs.size(); ++k) {
-        g += (k ? ", " : "") + csv(rs[k]) + " every ::1 using 1:" + std::to_string(c_z) + " with lines lw 2 title '" +
-             rs[k]->case_name + "'";
+        g += (k ? ", " : "") + block_name(k) + " using 1:3 with lines lw 2 title " + q(rs[k]->case_name);
       }
       g += "\n  unset multiplot\n  set xrange [*:*]\n}\n";
-      out.emplace_back("recovery_" + s + ".gp", g);
+      out.emplace_back(stem + ".gp", g);
     }
-    // Tracking errors per run.
+    // Tracking errors per run: bars at 0, 1, ... labelled with the case names.
     {
-      // A data block must be defined outside the do-loop of the header.
-      std::string g = "$data << EOD\n";
-      for (const RunResult* r : rs) {
-        g += "\"" + r->case_name + "\"," + fmt(r->rms_position_error) + "," + fmt(r->max_position_error) + "\n";
+      const std::string stem = "tracking_errors_" + part;
+      std::string d = "$errors << EOD\n", tics;
+      for (std::size_t k = 0; k < rs.size(); ++k) {
+        put_number(d, rs[k]->rms_position_error);
+        d += ' ';
+        put_number(d, rs[k]->max_position_error);
+        d += '\n';
+        tics += (k ? ", " : "") + q(rs[k]->case_name) + " " + std::to_string(k);
       }
-      g += "EOD\n" + header("tracking_errors_" + s, "tracking errors (RMS, max) per run, scenario " + s, "900,450");
-      g += "  set title 'Position tracking error (" + s + ")'; set style data histograms; set style fill solid 0.6\n"
-           "  set ylabel '[m]'; set yrange [0:*]\n"
-           "  plot $data using 2:xtic(1) title 'RMS', '' using 3 title 'max'\n  set yrange [*:*]\n}\n";
-      out.emplace_back("tracking_errors_" + s + ".gp", g);
+      d += "EOD\nset xtics noenhanced (" + tics + ")\n";
+      std::string g = script_head("tracking errors (RMS, max) per run, " + named, d, stem, "900,450");
+      g += "  set title 'Position tracking error '." + title_s + " noenhanced; set style data histograms; "
+           "set style fill solid 0.6\n  set ylabel '[m]'; set yrange [0:*]\n"
+           "  plot $errors using 1 title 'RMS', '' using 2 title 'max'\n  set yrange [*:*]\n}\n";
+      out.emplace_back(stem + ".gp", g);
     }
   }
-  (void)c_t;
   return out;
 }
 
-int write_reports(const fs::path& dir, const std::vector<RunResult>& runs, const MissionContext& ctx, bool render) {
-  fs::create_directories(dir / "runs");
-  fs::create_directories(dir / "plots");
-  for (const auto& r : runs) write_text(dir / "runs" / (run_stem(r) + ".csv"), run_csv(r));
-  write_text(dir / "table2.json", table2_json(runs).dump(2) + "\n");
-  write_text(dir / "table2.md", table2_markdown(runs, ctx));
+ReportSummary write_reports(AtomicOutput& out, const std::vector<RunResult>& runs, const MissionContext& ctx,
+                            const ReportOptions& options) {
+  std::vector<std::pair<std::string, std::string>> names;
+  names.reserve(runs.size());
+  for (const RunResult& r : runs) names.emplace_back(r.scenario, r.case_name);
+  const std::vector<std::string> csv_names = run_file_names(names, ctx.config->file);
+  parallel_for(runs.size(), options.threads, [&](std::size_t i) { out.write(csv_names[i], run_csv(runs[i])); });
+  // Names that are not UTF-8 are written with U+FFFD (JSON holds text only).
+  out.write("table2.json", table2_json(runs).dump(2, ' ', false, json::error_handler_t::replace) + "\n");
+  out.write("table2.md", table2_markdown(runs, ctx));
   const auto scripts = plot_scripts(runs, ctx);
-  for (const auto& [name, text] : scripts) write_text(dir / "plots" / name, text);
-  if (!render || std::system("command -v gnuplot >/dev/null 2>&1") != 0) return 0;
-  int rendered = 0;
-  for (const auto& [name, text] : scripts) {
-    const std::string cmd = "cd '" + (dir / "plots").string() + "' && gnuplot '" + name + "' 2>/dev/null";
-    if (std::system(cmd.c_str()) == 0) ++rendered;
+  for (const auto& [name, text] : scripts) out.write("plots/" + name, text);
+
+  ReportSummary summary;
+  if (!options.render) return summary;
+  const std::optional<fs::path> gnuplot = find_program("gnuplot");
+  if (!gnuplot) {
+    summary.gnuplot_missing = true;
+    return summary;
   }
-  return rendered;
+  // Largest scripts (most data) first, so that the last ones to start are short.
+  std::vector<std::size_t> order(scripts.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return scripts[a].second.size() > scripts[b].second.size(); });
+  const fs::path plots = out.staging_dir("plots");
+  std::vector<ProcessResult> results(scripts.size());
+  parallel_for(order.size(), options.threads, [&](std::size_t k) {
+    const std::size_t i = order[k];
+    results[i] = run_process({.argv = {gnuplot->string(), scripts[i].first},
+                              .cwd = plots,
+                              .timeout = std::chrono::duration_cast<std::chrono::milliseconds>(options.gnuplot_timeout)});
+  });
+  for (std::size_t i = 0; i < scripts.size(); ++i) {
+    const std::string& name = scripts[i].first;
+    if (!results[i].ok()) {
+      throw std::runtime_error((out.root() / "plots" / name).string() + ": gnuplot failed: " + results[i].reason());
+    }
+    const std::string stem = name.substr(0, name.size() - 3);
+    out.adopt("plots/" + stem + ".png");
+    out.adopt("plots/" + stem + ".svg");
+    ++summary.figures;
+  }
+  return summary;
+}
+
+int write_reports(const fs::path& dir, const std::vector<RunResult>& runs, const MissionContext& ctx, bool render) {
+  AtomicOutput out(dir);
+  ReportOptions options;
+  options.render = render;
+  const ReportSummary s = write_reports(out, runs, ctx, options);
+  out.commit();
+  return s.figures;
 }
 
 }  // namespace hamr::mission

@@ -9,23 +9,9 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/connected_components.hpp>
 
+#include "hamr/core/escape.hpp"
+
 namespace hamr::reliability {
-namespace {
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 std::vector<Mesh> meshes(const StructureFunction& phi) {
   const int n = phi.rotor_count();
@@ -93,7 +79,7 @@ std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshe
   const int n = phi.rotor_count();
   std::ostringstream o;
   o << "graph rbd {\n"
-    << "  graph [rankdir=LR, label=" << quoted(title) << ", labelloc=t, fontname=\"Helvetica\"];\n"
+    << "  graph [rankdir=LR, label=" << dot_string(title) << ", labelloc=t, fontname=\"Helvetica\"];\n"
     << "  node [shape=box, fontname=\"Helvetica\"];\n"
     << "  \"in\" [shape=circle, label=\"in\", width=0.3];\n"
     << "  \"out\" [shape=circle, label=\"out\", width=0.3];\n";
@@ -107,7 +93,7 @@ std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshe
     const std::string left = k == 0 ? "\"in\"" : "\"j" + std::to_string(k) + "\"";
     const std::string right = k + 1 == M ? "\"out\"" : "\"j" + std::to_string(k + 1) + "\"";
     o << "  subgraph cluster_mesh" << k + 1 << " {\n"
-      << "    label=" << quoted("mesh " + to_string(mesh.rotors)) << ";\n"
+      << "    label=" << dot_string("mesh " + to_string(mesh.rotors)) << ";\n"
       << "    style=dashed;\n";
     for (std::size_t c = 0; c < mesh.chains.size(); ++c) {
       for (int r : numbers(mesh.chains[c])) {

@@ -12,8 +12,13 @@
 
 namespace hamr::codegen {
 
-/// A C++ identifier made from the airframe name ([A-Za-z0-9_], not starting
-/// with a digit). Throws hamr::InputError if nothing usable is left.
+/// The C++ identifier (the namespace name) made from the airframe name: every
+/// character outside [A-Za-z0-9_] becomes '_', runs of '_' one '_' ("__" is
+/// reserved), "a_" before a leading digit, "a" before a leading "_X"; a C++
+/// keyword or alternative token, `std`, a predefined GNU-mode macro (linux,
+/// unix, i386) or a <cstdint> macro name (INT8_MAX, SIZE_MAX, ...) gets a
+/// trailing '_' (robot "int" -> namespace int_). Throws hamr::InputError if
+/// nothing usable is left.
 std::string identifier(const std::string& name);
 
 /// The header text.

@@ -5,6 +5,8 @@
 ///   NAME.hpp       generated C++ (see generated_header.hpp),
 ///   NAME_rbd.dot   the reliability block diagram (and NAME_rbd.svg when
 ///                  Graphviz `dot` is installed).
+/// NAME is the file-name part of the robot name (hamr/core/file_names.hpp);
+/// the generated C++ uses the identifier() of it (generated_header.hpp).
 /// Rotor numbers are 1-based, each set sorted ascending, lists lexicographic.
 
 #include <filesystem>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "hamr/compiler/compiled_airframe.hpp"
+#include "hamr/core/atomic_output.hpp"
 
 namespace hamr::codegen {
 
@@ -25,15 +28,21 @@ std::string summary(const CompiledAirframe& c);
 /// The DOT source of the RBD (an explanatory graph when there is no RBD).
 std::string rbd_dot(const CompiledAirframe& c);
 
-/// Writes all outputs into dir (created if needed). Every file is first
-/// written next to its target and renamed into place only when all of them
-/// were produced, so a failure leaves no half-written output. Returns the
-/// paths written. `svg`: also run `dot -Tsvg` when it is on PATH.
+struct WrittenOutputs {
+  std::vector<std::filesystem::path> files;  ///< ROOT/NAME.json, .hpp, _rbd.dot (, _rbd.svg)
+  bool dot_missing = false;                  ///< an SVG was asked for, but dot is not on PATH
+};
+
+/// Stages every output in `out` (not committed). `svg`: also the SVG from
+/// `dot -Tsvg` (DOT on its standard input) when dot is on PATH. Throws
+/// InputError when `out` holds the report of another robot under the same
+/// NAME (robot names "a b" and "a.b"), std::runtime_error naming dot's reason
+/// when it fails.
+WrittenOutputs write_outputs(const CompiledAirframe& c, AtomicOutput& out, bool svg = true);
+
+/// write_outputs into `dir` (created if needed), committed: every file
+/// appears, or none. Returns the paths written.
 std::vector<std::filesystem::path> write_outputs(const CompiledAirframe& c,
                                                  const std::filesystem::path& dir, bool svg = true);
-
-/// Writes text files atomically as a group (temporary names, then rename).
-/// Throws std::runtime_error naming the file on failure.
-void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 }  // namespace hamr::codegen

@@ -38,6 +38,10 @@ std::string dot_string(std::string_view text);
 /// `text` escaped for a one-line message (no quotes added).
 std::string printable(std::string_view text);
 
+/// printable() without the escaping of '\\': for a whole message whose parts
+/// may have been made printable already (they pass unchanged).
+std::string one_line(std::string_view text);
+
 /// `text` with every invalid UTF-8 byte replaced by U+FFFD (valid text is
 /// returned unchanged). Overlong forms, surrogates and code points above
 /// U+10FFFF are invalid.
