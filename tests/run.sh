@@ -6,8 +6,9 @@
 #  3. the `asan` preset (build-asan/, clang -O1, AddressSanitizer +
 #     UndefinedBehaviorSanitizer, libFuzzer targets): build, run the same ctest
 #     suite instrumented;
-#  4. tests/fuzz/run.sh: the three libFuzzer targets (airframe, mission and
-#     campaign loaders), FUZZ_SECONDS each (default 60), side by side.
+#  4. tests/fuzz/run.sh: the four libFuzzer targets (airframe, mission and
+#     campaign loaders, mission reports), FUZZ_SECONDS each (default 45),
+#     side by side.
 # Any failing step fails the script. HAMR_QUICK=1 stops after step 2.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,6 +35,6 @@ cmake --build --preset asan -j"$jobs"
 step "ASan + UBSan tests"
 ctest --preset asan -j"$jobs"
 
-step "fuzzing, ${FUZZ_SECONDS:-60} s per target"
-bash tests/fuzz/run.sh "${FUZZ_SECONDS:-60}"
+step "fuzzing, ${FUZZ_SECONDS:-45} s per target"
+bash tests/fuzz/run.sh "${FUZZ_SECONDS:-45}"
 step "all passed"

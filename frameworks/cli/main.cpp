@@ -32,6 +32,14 @@ int main(int argc, char** argv) {
   hamr::cli::add_mission_command(app);
   hamr::cli::add_campaign_command(app);
   try {
+    if (argc > 1 && argv[1][0] != '-') {
+      bool known = false;
+      for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->check_name(argv[1]);
+      if (!known) {
+        return fail(2, ("unknown command '" + hamr::printable(argv[1]) + "' (the commands: compile, mission, campaign)")
+                           .c_str());
+      }
+    }
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -50,6 +50,32 @@ TEST(CampaignCli, BadCampaignExitsWithStatus2AndWritesNothing) {
   }
 }
 
+// The exit-status contract (frameworks/cli/main.cpp) on the command line:
+// CLI11's parse errors are bad input (2) with the prefix, counts are whole
+// numbers (no "-1 = all"), --help is 0.
+TEST(CampaignCli, CommandLineErrorsAreStatus2WithThePrefix) {
+  TempDir dir("cli");
+  const std::string file = shell_quote(write_campaign(dir, "c.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\n"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"campaign", "hamr: error: campaign is required"},
+      {"campaign " + file + " --bogus", "hamr: error: The following argument was not expected: --bogus"},
+      {"campaign " + file + " --max-runs -1", "hamr: error: --max-runs: must be a whole number from 0 to 1000000000000, not '-1'"},
+      {"campaign " + file + " -j -2", "hamr: error: --threads: must be a whole number from 0 to 1024, not '-2'"},
+      {"campaign " + file + " -j 1e3", "hamr: error: --threads: must be a whole number from 0 to 1024, not '1e3'"},
+  };
+  for (const auto& [args, message] : cases) {
+    SCOPED_TRACE(args);
+    const Outcome o = run_hamr(dir, args + " -o " + shell_quote((dir.path() / "out").string()));
+    EXPECT_EQ(o.status, 2);
+    EXPECT_EQ(o.err, message + "\n");
+    EXPECT_EQ(o.out, "");
+    EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  }
+  const Outcome help = run_hamr(dir, "campaign --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("Usage: "), std::string::npos) << help.out;
+}
+
 TEST(CampaignCli, MaxRunsThenResumeEqualsOneCall) {
   TempDir dir("cli");
   const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1], [1, 2], [3]]\nfault_times: [120]\npolicies: [Nominal, A, B]\n");

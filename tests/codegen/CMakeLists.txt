@@ -1,8 +1,10 @@
 # Tests of the airframe compiler: pipeline, report, write_outputs, the `hamr compile` command
 # (run as a process), and the generated headers linked by name.
 hamr_add_gtest(codegen_test
-  SOURCES report_test.cpp pipeline_test.cpp write_outputs_test.cpp cli_test.cpp
+  SOURCES report_test.cpp pipeline_test.cpp write_outputs_test.cpp cli_test.cpp output_safety_test.cpp
   LIBS hamr::codegen hamr_test_files)
+# output_safety_test compiles generated headers with the project's compiler.
+target_compile_definitions(codegen_test PRIVATE HAMR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 # test_urdf.hpp: the quadrotor template the bad-input cases are derived from.
 target_include_directories(codegen_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/airframe)
 add_dependencies(codegen_test hamr)  # cli_test runs ${HAMR_BINARY_DIR}/bin/hamr

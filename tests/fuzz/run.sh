@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
-# Builds and runs the libFuzzer targets of the file loaders.
+# Builds and runs the libFuzzer targets of the file loaders and of the
+# mission reports.
 #
-#   tests/fuzz/run.sh [SECONDS_PER_TARGET]      (default 60)
+#   tests/fuzz/run.sh [SECONDS_PER_TARGET]      (default 45)
 #   tests/fuzz/run.sh --replay BUILD_DIR TARGET
 #
 # Configures build-asan/ with the `asan` preset of CMakePresets.json (clang,
 # -DHAMR_FUZZ=ON: ASan + UBSan + libFuzzer; the same build directory whose
-# test suite tests/run.sh runs), builds fuzz_airframe, fuzz_mission and
-# fuzz_campaign, and runs the three at the same time, each for
-# SECONDS_PER_TARGET of wall time, on a fresh copy of the seed corpora (the
-# repository's airframes, missions and campaigns, plus the kept regression
-# inputs). Crashing, leaking or hanging inputs are kept in
+# test suite tests/run.sh runs), builds fuzz_airframe, fuzz_mission,
+# fuzz_campaign and fuzz_reports, and runs the four at the same time, each for
+# SECONDS_PER_TARGET of wall time (4 x 45 s: the 180 target-seconds the three
+# loader targets had at 60 s each), on a fresh copy of the seed corpora (the
+# repository's airframes, missions and campaigns, tests/fuzz/seeds/, plus the
+# kept regression inputs). Crashing, leaking or hanging inputs are kept in
 # build-asan/fuzz-artifacts/. Exits non-zero if any target found one.
 # Environment: JOBS (build, default: number of cores).
 #
@@ -29,6 +31,7 @@ seeds() {
     fuzz_airframe) echo "$src/airframes" "$src/tests/airframe/data" ;;
     fuzz_mission) echo "$src/examples/octorotor_reference/mission.yaml" "$src/tests/mission/data" "$src/tests/campaign/data" ;;
     fuzz_campaign) echo "$src/examples/octorotor_reference/campaign.yaml" "$src/tests/campaign/data" ;;
+    fuzz_reports) echo "$here/seeds/fuzz_reports" ;;
     *) echo "tests/fuzz/run.sh: no fuzz target '$1'" >&2; return 1 ;;
   esac
   echo "$here/regressions/$1"
@@ -60,12 +63,12 @@ if [[ "${1:-}" == "--replay" ]]; then
   exec "$build/bin/$target" "$corpus" -runs=0
 fi
 
-seconds="${1:-60}"
+seconds="${1:-45}"
 build="$src/build-asan"
 jobs="${JOBS:-$(nproc)}"
 
 (cd "$src" && cmake --preset asan >/dev/null)
-cmake --build "$build" --target fuzz_airframe fuzz_mission fuzz_campaign -j"$jobs"
+cmake --build "$build" --target fuzz_airframe fuzz_mission fuzz_campaign fuzz_reports -j"$jobs"
 
 mkdir -p "$build/fuzz-artifacts"
 
@@ -101,9 +104,11 @@ run fuzz_mission yaml.dict &
 p2=$!
 run fuzz_campaign yaml.dict &
 p3=$!
+run fuzz_reports names.dict &
+p4=$!
 
 status=0
-for t in "fuzz_airframe $p1" "fuzz_mission $p2" "fuzz_campaign $p3"; do
+for t in "fuzz_airframe $p1" "fuzz_mission $p2" "fuzz_campaign $p3" "fuzz_reports $p4"; do
   set -- $t
   rc=0
   wait "$2" || rc=$?

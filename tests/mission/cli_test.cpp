@@ -101,6 +101,34 @@ TEST(Cli, ShortMissionWritesTheReports) {
   EXPECT_DOUBLE_EQ(j.at("fault_free").at("Nominal").at("final_time").get<double>(), m.trajectory.duration);
 }
 
+// The exit-status contract (frameworks/cli/main.cpp) on the command line:
+// CLI11's parse errors are bad input (2) with the prefix; --help is 0.
+TEST(Cli, CommandLineErrorsAreStatus2WithThePrefix) {
+  TempDir dir("cli");
+  const std::string mission = shell_quote(HAMR_MISSION_TEST_DATA "/short_mission.yaml");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "hamr: error: A subcommand is required"},
+      {"mission", "hamr: error: mission is required"},
+      {"mission " + mission + " --bogus", "hamr: error: The following argument was not expected: --bogus"},
+      {"mission " + mission + " -j -1", "hamr: error: --threads: must be a whole number from 0 to 1024, not '-1'"},
+      {"mission " + mission + " -j 2.5", "hamr: error: --threads: must be a whole number from 0 to 1024, not '2.5'"},
+      {"mission " + mission + " -o", "hamr: error: --output: 1 required TEXT missing"},
+  };
+  for (const auto& [args, message] : cases) {
+    SCOPED_TRACE(args);
+    const Outcome o = run_hamr(dir, args);
+    EXPECT_EQ(o.status, 2);
+    EXPECT_EQ(o.err, message + "\n");
+    EXPECT_EQ(o.out, "");
+  }
+  for (const char* help : {"--help", "mission --help", "mission -h"}) {
+    const Outcome o = run_hamr(dir, help);
+    EXPECT_EQ(o.status, 0) << help;
+    EXPECT_NE(o.out.find("Usage: "), std::string::npos) << o.out;
+    EXPECT_EQ(o.err, "");
+  }
+}
+
 TEST(Cli, ProgressLinesNameEveryRun) {
   TempDir dir("cli");
   const std::string mission = HAMR_MISSION_TEST_DATA "/short_mission.yaml";

@@ -85,7 +85,7 @@ std::vector<std::string> run_file_names(const std::vector<std::pair<std::string,
       k = 0;
       scenario_part = file_name_part(scenario, file, element);
       // The figures are named after the scenario alone.
-      scenario_parts.claim(scenario_part, element, owner_of(scenario));
+      scenario_parts.claim("plots/*_" + scenario_part + ".*", element, owner_of(scenario));
     }
     const std::string case_element = element + ".cases[" + std::to_string(k++) + "]";
     std::string name = "runs/" + scenario_part + "_" + file_name_part(case_name, file, case_element) + ".csv";
