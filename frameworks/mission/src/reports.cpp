@@ -437,7 +437,7 @@ ReportSummary write_reports(AtomicOutput& out, const std::vector<RunResult>& run
   for (std::size_t i = 0; i < scripts.size(); ++i) {
     const std::string& name = scripts[i].first;
     if (!results[i].ok()) {
-      throw std::runtime_error((out.root() / "plots" / name).string() + ": gnuplot failed: " + results[i].reason());
+      throw std::runtime_error(printable((out.root() / "plots" / name).string()) + ": gnuplot failed: " + results[i].reason());
     }
     const std::string stem = name.substr(0, name.size() - 3);
     out.adopt("plots/" + stem + ".png");
