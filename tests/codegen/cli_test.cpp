@@ -23,16 +23,9 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-const std::string kHamr = HAMR_BINARY_DIR "/bin/hamr";
+using test::count_lines;
+using test::hamr_cli;
 const std::string kAirframeData = std::string(HAMR_SOURCE_DIR) + "/tests/airframe/data/";
-
-test::CommandResult hamr_cli(const std::vector<std::string>& args, const TempDir& scratch) {
-  std::vector<std::string> all = {kHamr};
-  all.insert(all.end(), args.begin(), args.end());
-  return test::run_command(all, scratch.path());
-}
-
-int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 TEST(CliCompile, SuccessPrintsSummaryAndWritesFiles) {
   TempDir tmp;

@@ -23,6 +23,17 @@ namespace hamr::test {
 
 namespace fs = std::filesystem;
 
+/// The hamr command of this build.
+inline const std::string kHamr = HAMR_BINARY_DIR "/bin/hamr";
+
+/// Runs `env hamr args...` (each argument shell-quoted; `env` a command
+/// prefix such as "env PATH=... "), output captured in scratch.
+inline CommandResult hamr_cli(const std::vector<std::string>& args, const TempDir& scratch, const std::string& env = "") {
+  std::string cmd = env + shell_quote(kHamr);
+  for (const auto& a : args) cmd.append(" ").append(shell_quote(a));
+  return run_shell(cmd, scratch.path());
+}
+
 inline std::string airframe_path(const std::string& name) {
   return std::string(HAMR_SOURCE_DIR) + "/airframes/" + name + ".urdf";
 }

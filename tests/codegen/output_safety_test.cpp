@@ -25,13 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-const std::string kHamr = HAMR_BINARY_DIR "/bin/hamr";
-
-test::CommandResult hamr_cli(const std::vector<std::string>& args, const TempDir& scratch, const std::string& env = "") {
-  std::string cmd = env + test::shell_quote(kHamr);
-  for (const auto& a : args) cmd += " " + test::shell_quote(a);
-  return test::run_shell(cmd, scratch.path());
-}
+using test::count_lines;
+using test::hamr_cli;
 
 /// `name` as an XML attribute value.
 std::string xml_attribute(const std::string& name) {
@@ -56,8 +51,6 @@ std::string robot_urdf(const TempDir& dir, const std::string& file, const std::s
   test::write_text(p, test::with(test::quad_urdf(), "<robot name=\"test_quad\">", "<robot name=\"" + xml_attribute(name) + "\">"));
   return p.string();
 }
-
-int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 class CompileHostileName : public testing::TestWithParam<test::HostileName> {};
 
@@ -157,17 +150,9 @@ TEST(CompileNames, RobotsSharingFileNamesInOneOutputAreRefused) {
   }
 }
 
-std::string fake_program(const TempDir& dir, const std::string& name, const std::string& message, int status) {
-  const fs::path bin = dir / "bin";
-  fs::create_directories(bin);
-  test::write_text(bin / name, "#!/bin/sh\ncat >/dev/null\necho '" + message + "' >&2\nexit " + std::to_string(status) + "\n");
-  fs::permissions(bin / name, fs::perms::owner_all);
-  return "env PATH=" + test::shell_quote(bin.string()) + ":\"$PATH\" ";
-}
-
 TEST(CompileOutput, AFailingDotIsAnErrorAndLeavesNoOutput) {
   TempDir tmp("dot");
-  const std::string env = fake_program(tmp, "dot", "Error: fake dot: syntax error in line 1", 1);
+  const std::string env = test::fake_program(tmp.path(), "dot", "Error: fake dot: syntax error in line 1", 1);
   const fs::path out = tmp / "out";
   const auto r = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string()}, tmp, env);
   EXPECT_EQ(r.status, 1) << r.err;

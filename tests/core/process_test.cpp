@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-std::string error_of(const ProcessSpec& spec) {
+std::string start_error(const ProcessSpec& spec) {
   try {
     (void)run_process(spec);
   } catch (const std::runtime_error& e) {
@@ -90,8 +90,8 @@ TEST(RunProcess, ATimeoutKillsTheProgram) {
 }
 
 TEST(RunProcess, ProgramsThatCannotStartAreErrorsWithTheReason) {
-  EXPECT_EQ(error_of({.argv = {"hamr-no-such-program"}}), "hamr-no-such-program: program not found on PATH");
-  const std::string e = error_of({.argv = {"true"}, .cwd = "/nonexistent/dir"});
+  EXPECT_EQ(start_error({.argv = {"hamr-no-such-program"}}), "hamr-no-such-program: program not found on PATH");
+  const std::string e = start_error({.argv = {"true"}, .cwd = "/nonexistent/dir"});
   EXPECT_NE(e.find("(in /nonexistent/dir): cannot start: No such file or directory"), std::string::npos) << e;
 }
 

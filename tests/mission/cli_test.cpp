@@ -17,13 +17,6 @@ namespace {
 using Outcome = hamr::test::CommandResult;
 using hamr::test::shell_quote;
 
-/// Runs `hamr ARGS`, capturing stdout and stderr into files of `dir`.
-Outcome run_hamr(const TempDir& dir, const std::string& args) {
-  return hamr::test::run_shell(shell_quote(HAMR_CLI) + " " + args, dir.path());
-}
-
-int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
 /// Bad input: status 2, exactly one stderr line naming the file and the key,
 /// nothing on stdout, and no output directory.
 void expect_rejected(const TempDir& dir, const std::string& mission, const std::string& key) {

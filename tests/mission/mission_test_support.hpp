@@ -61,6 +61,13 @@ inline std::string write_variant(const TempDir& dir, const std::string& name,
 }
 
 using hamr::test::expect_input_error;
+using hamr::test::count_lines;
+
+/// Runs `env hamr ARGS` (ARGS shell syntax, `env` a prefix such as
+/// "env PATH=... "), stdout and stderr captured into files of `dir`.
+inline hamr::test::CommandResult run_hamr(const TempDir& dir, const std::string& args, const std::string& env = "") {
+  return hamr::test::run_shell(env + hamr::test::shell_quote(HAMR_CLI) + " " + args, dir.path());
+}
 
 /// The reference octorotor, compiled once per test program (Section 5.1: path
 /// sets (38), structure function (39)-(40), meshes {1,2,5,6} and {3,4,7,8}).

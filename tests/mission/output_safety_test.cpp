@@ -51,12 +51,6 @@ std::string write_short_mission(const TempDir& dir, const std::string& name,
   return p.string();
 }
 
-CommandResult run_hamr(const TempDir& dir, const std::string& args, const std::string& env = "") {
-  return hamr::test::run_shell(env + shell_quote(HAMR_CLI) + " " + args, dir.path());
-}
-
-int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
 /// Every byte of console text is printable or a line end.
 void expect_printable_lines(const std::string& text) {
   for (char c : text) {
@@ -233,19 +227,9 @@ TEST(MissionOutput, PlantedSymbolicLinksAreNeverFollowed) {
   EXPECT_EQ(listing(out2), std::vector<std::string>{"plots"}) << "no half output";
 }
 
-/// A directory holding a program `name` that prints `message` on stderr and
-/// exits with `status` (prepended to PATH).
-std::string fake_program(const TempDir& dir, const std::string& name, const std::string& message, int status) {
-  const fs::path bin = dir.path() / "bin";
-  fs::create_directories(bin);
-  write_text(bin / name, "#!/bin/sh\necho '" + message + "' >&2\nexit " + std::to_string(status) + "\n");
-  fs::permissions(bin / name, fs::perms::owner_all);
-  return "env PATH=" + shell_quote(bin.string()) + ":\"$PATH\" ";
-}
-
 TEST(MissionOutput, AFailingGnuplotIsAnErrorAndLeavesNoOutput) {
   TempDir dir("gnuplot");
-  const std::string env = fake_program(dir, "gnuplot", "fake gnuplot: cannot render", 3);
+  const std::string env = hamr::test::fake_program(dir.path(), "gnuplot", "fake gnuplot: cannot render", 3);
   const fs::path out = dir.path() / "out";
   const CommandResult r = run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(out.string()) + " -q", env);
   EXPECT_EQ(r.status, 1) << r.err;

@@ -87,6 +87,21 @@ inline CommandResult run_shell(const std::string& command, const fs::path& scrat
   return r;
 }
 
+/// Number of line ends in s.
+inline int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+/// A directory dir/bin holding a program `name` that reads its standard
+/// input, prints `message` on stderr and exits with `status`; returns the
+/// command prefix "env PATH=dir/bin:$PATH " that puts it first on PATH.
+inline std::string fake_program(const fs::path& dir, const std::string& name, const std::string& message, int status) {
+  const fs::path bin = dir / "bin";
+  fs::create_directories(bin);
+  write_text(bin / name, "#!/bin/sh\ncat >/dev/null\necho " + shell_quote(message) + " >&2\nexit " +
+                             std::to_string(status) + "\n");
+  fs::permissions(bin / name, fs::perms::owner_all);
+  return "env PATH=" + shell_quote(bin.string()) + ":\"$PATH\" ";
+}
+
 /// Runs `args`, each shell-quoted, as run_shell does.
 inline CommandResult run_command(const std::vector<std::string>& args, const fs::path& scratch) {
   std::string cmd;

@@ -218,13 +218,20 @@ fs::path AtomicOutput::staging_dir(const fs::path& relative_dir) {
   return relative_dir.empty() ? staging_ : staging_ / relative_dir;
 }
 
-void AtomicOutput::write(const fs::path& relative, std::string_view content) {
-  int dir = -1;
-  {
-    std::lock_guard lock(mutex_);
-    claim(relative);
-    dir = staging_subdir_fd(relative.parent_path());
+int AtomicOutput::claim_in_staging(const fs::path& relative) {
+  std::lock_guard lock(mutex_);
+  claim(relative);
+  try {
+    return staging_subdir_fd(relative.parent_path());
+  } catch (...) {
+    folded_.erase(ascii_lower(relative.generic_string()));
+    files_.pop_back();
+    throw;
   }
+}
+
+void AtomicOutput::write(const fs::path& relative, std::string_view content) {
+  const int dir = claim_in_staging(relative);
   const fs::path target = root_ / relative;
   try {
     ScopedFd fd(::openat(dir, relative.filename().c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666));
@@ -238,12 +245,7 @@ void AtomicOutput::write(const fs::path& relative, std::string_view content) {
 }
 
 void AtomicOutput::adopt(const fs::path& relative) {
-  int dir = -1;
-  {
-    std::lock_guard lock(mutex_);
-    claim(relative);
-    dir = staging_subdir_fd(relative.parent_path());
-  }
+  const int dir = claim_in_staging(relative);
   const fs::path target = root_ / relative;
   try {
     ScopedFd fd(::openat(dir, relative.filename().c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC));

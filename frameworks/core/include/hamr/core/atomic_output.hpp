@@ -76,6 +76,7 @@ class AtomicOutput {
   int staging_subdir_fd(const std::filesystem::path& relative_dir);  // caller holds mutex_
   void claim(const std::filesystem::path& relative);                  // caller holds mutex_
   void unclaim(const std::filesystem::path& relative) noexcept;       // takes mutex_
+  int claim_in_staging(const std::filesystem::path& relative);        // takes mutex_: claim, staging dir fd
   void discard() noexcept;
 
   std::filesystem::path root_, staging_;
