@@ -17,13 +17,6 @@ namespace {
 using Outcome = hamr::test::CommandResult;
 using hamr::test::shell_quote;
 
-/// Runs `hamr ARGS`, capturing stdout and stderr into files of `dir`.
-Outcome run_hamr(const TempDir& dir, const std::string& args) {
-  return hamr::test::run_shell(shell_quote(HAMR_CLI) + " " + args, dir.path());
-}
-
-int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
 /// Bad input: status 2, exactly one stderr line naming the file and the key,
 /// nothing on stdout, and no output directory.
 void expect_rejected(const TempDir& dir, const std::string& mission, const std::string& key) {
@@ -99,6 +92,34 @@ TEST(Cli, ShortMissionWritesTheReports) {
   EXPECT_EQ(j.at("faulty").at("B").at("t_m").at(0), "faulty");
   // The fault-free runs last the whole (short) mission.
   EXPECT_DOUBLE_EQ(j.at("fault_free").at("Nominal").at("final_time").get<double>(), m.trajectory.duration);
+}
+
+// The exit-status contract (frameworks/cli/main.cpp) on the command line:
+// CLI11's parse errors are bad input (2) with the prefix; --help is 0.
+TEST(Cli, CommandLineErrorsAreStatus2WithThePrefix) {
+  TempDir dir("cli");
+  const std::string mission = shell_quote(HAMR_MISSION_TEST_DATA "/short_mission.yaml");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "hamr: error: A subcommand is required"},
+      {"mission", "hamr: error: mission is required"},
+      {"mission " + mission + " --bogus", "hamr: error: The following argument was not expected: --bogus"},
+      {"mission " + mission + " -j -1", "hamr: error: --threads: must be a whole number from 0 to 1024, not '-1'"},
+      {"mission " + mission + " -j 2.5", "hamr: error: --threads: must be a whole number from 0 to 1024, not '2.5'"},
+      {"mission " + mission + " -o", "hamr: error: --output: 1 required TEXT missing"},
+  };
+  for (const auto& [args, message] : cases) {
+    SCOPED_TRACE(args);
+    const Outcome o = run_hamr(dir, args);
+    EXPECT_EQ(o.status, 2);
+    EXPECT_EQ(o.err, message + "\n");
+    EXPECT_EQ(o.out, "");
+  }
+  for (const char* help : {"--help", "mission --help", "mission -h"}) {
+    const Outcome o = run_hamr(dir, help);
+    EXPECT_EQ(o.status, 0) << help;
+    EXPECT_NE(o.out.find("Usage: "), std::string::npos) << o.out;
+    EXPECT_EQ(o.err, "");
+  }
 }
 
 TEST(Cli, ProgressLinesNameEveryRun) {
