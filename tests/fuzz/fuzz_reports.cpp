@@ -16,6 +16,7 @@
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -115,7 +116,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
 
-  for (const std::string* text : {&robot, &names.front().first, &names.front().second}) {
+  const std::array<const std::string*, 3> texts{&robot, &names.front().first, &names.front().second};
+  for (const std::string* text : texts) {
     for (const std::string& line : {hamr::printable(*text), hamr::gnuplot_string(*text), hamr::dot_string(*text)}) {
       if (hamr::valid_utf8(line) != line) fail("escaped text is not valid UTF-8", line);
       for (char c : line) {
@@ -149,7 +151,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     plain.push_back(synthetic_run(stand_in("s" + names[i].first), stand_in("c" + names[i].second), faulty[i]));
   }
   fixture.airframe.airframe.name = robot;
-  const hamr::mission::MissionContext ctx{&fixture.airframe, &fixture.config, {}};
+  const hamr::mission::MissionContext ctx{&fixture.airframe, &fixture.config, hamr::sim::Trajectory{}};
   const auto scripts = hamr::mission::plot_scripts(runs, ctx);
   const auto plain_scripts = hamr::mission::plot_scripts(plain, ctx);
   if (scripts.size() != plain_scripts.size()) fail("figure count depends on the names", robot);
