@@ -14,4 +14,4 @@ add_library(hamr_autopilot
   src/export.cpp)
 add_library(hamr::autopilot ALIAS hamr_autopilot)
 target_include_directories(hamr_autopilot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hamr_autopilot PUBLIC hamr::compiler PRIVATE hamr::codegen)
+target_link_libraries(hamr_autopilot PUBLIC hamr::compiler PRIVATE hamr::core)

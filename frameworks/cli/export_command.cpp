@@ -2,11 +2,13 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "hamr/autopilot/export.hpp"
-#include "hamr/codegen/report.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
+#include "hamr/core/atomic_output.hpp"
+#include "hamr/core/escape.hpp"
 
 namespace hamr::cli {
 
@@ -29,18 +31,19 @@ void add_export_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   cmd->callback([opt] {
-    // Everything is checked and produced before anything is written.
+    // The output directory first (created and writable, removed again on bad
+    // input), then everything is produced before the file is put in place.
     const autopilot::Autopilot target = autopilot::parse_autopilot(opt->format);
+    AtomicOutput out(opt->out);
     LoadOptions load;
     load.gravity = opt->gravity;
     const CompiledAirframe c = compile_airframe_file(opt->urdf, load);
     const autopilot::ExportedFile file = autopilot::export_airframe(c, target);
-    const std::filesystem::path dir(opt->out);
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw std::runtime_error(dir.string() + ": cannot create output directory: " + ec.message());
-    codegen::write_files_atomically({{dir / file.file_name, file.text}});
-    if (!opt->quiet) std::cout << "wrote " << (dir / file.file_name).string() << "\n";
+    out.write(file.file_name, file.text);
+    const std::vector<std::filesystem::path> written = out.commit();
+    if (!opt->quiet) {
+      for (const auto& p : written) std::cout << "wrote " << printable(p.string()) << "\n";
+    }
   });
 }
 

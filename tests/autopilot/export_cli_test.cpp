@@ -1,5 +1,5 @@
 /// `hamr export`, run as a process: one file per format inside -o, named
-/// through the compiler's identifier mapping, equal to the library's text;
+/// through the one name -> file-name mapping, equal to the library's text;
 /// bad input (unknown format, what the autopilot cannot represent, a bad
 /// airframe) exits with status 2, one line "hamr: error: FILE: ELEMENT:
 /// PROBLEM" and no output at all. Names and paths from files never break out
@@ -20,15 +20,8 @@ namespace hamr {
 namespace {
 
 namespace fs = std::filesystem;
+using test::hamr_cli;
 using test::TempDir;
-
-const std::string kHamr = HAMR_BINARY_DIR "/bin/hamr";
-
-test::CommandResult hamr_cli(const std::vector<std::string>& args, const TempDir& scratch) {
-  std::vector<std::string> all = {kHamr};
-  all.insert(all.end(), args.begin(), args.end());
-  return test::run_command(all, scratch.path());
-}
 
 TEST(CliExport, WritesOneFilePerFormat) {
   TempDir tmp;

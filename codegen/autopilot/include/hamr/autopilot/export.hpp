@@ -2,8 +2,8 @@
 /// @file export.hpp
 /// One entry point for `hamr export`: the file an autopilot takes for a
 /// compiled airframe, with its name. Names come from the airframe name
-/// through the compiler's identifier mapping (codegen::identifier:
-/// [A-Za-z0-9_] only), as for `hamr compile`'s outputs:
+/// through the one name -> file-name mapping (hamr::file_name_part:
+/// [A-Za-z0-9_-] only), as for `hamr compile`'s outputs:
 ///   px4         NAME_px4.params     (px4_parameters.hpp)
 ///   ardupilot   NAME_ardupilot.lua  (ardupilot_script.hpp)
 ///   betaflight  NAME_betaflight.txt (betaflight_cli.hpp)
