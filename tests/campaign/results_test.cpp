@@ -128,6 +128,38 @@ TEST(Results, MalformedLinesAreRejected) {
   EXPECT_FALSE(parse_csv_line(replaced("\"attitude", "attitude"), 3));  // broken quoting
 }
 
+// The columns derived from others (fault_count, agrees) must say what the
+// record says, and the flight columns of a run that threw must be blank: the
+// one column table of results.cpp drives the header, the writer and the
+// reader, so every line has the header's field count.
+TEST(Results, DerivedAndBlankColumnsFollowTheRecord) {
+  const RunRecord flown = flown_record();
+  const std::string line = csv_line(flown);
+  ASSERT_NE(line.find(",lost_control,0,"), std::string::npos) << line;  // predicted controllable, lost
+  std::string s = line;
+  s.replace(s.find(",lost_control,0,"), 16, ",lost_control,1,");
+  EXPECT_FALSE(parse_csv_line(s, 3));
+  RunRecord failed = flown;
+  failed.outcome = Outcome::Error;
+  failed.error = "boom";
+  const std::string error_line = csv_line(failed);
+  ASSERT_NE(error_line.find(",error,,"), std::string::npos) << error_line;
+  EXPECT_TRUE(parse_csv_line(error_line, 3));
+  s = error_line;
+  s.replace(s.find(",error,,"), 8, ",error,0,");  // "agrees" filled for a run that threw
+  EXPECT_FALSE(parse_csv_line(s, 3));
+  // Any rotor count: a line has the header's field count (parse checks it).
+  for (int n : {3, 4, 8, 12}) {
+    for (RunRecord r : {flown, failed}) {
+      r.initial_reliability.assign(static_cast<std::size_t>(n), 0.9);
+      if (r.outcome != Outcome::Error) r.t_m.assign(static_cast<std::size_t>(n), std::nullopt);
+      const std::string l = csv_line(r);
+      EXPECT_TRUE(parse_csv_line(l, n)) << l;
+      EXPECT_FALSE(parse_csv_line(l, n + 1)) << l;
+    }
+  }
+}
+
 RunRecord simple(std::size_t index, int fault_count, const std::string& c, bool controllable, Outcome o) {
   RunRecord r;
   r.index = index;

@@ -71,6 +71,12 @@ bool parse_whole(const std::string& s, T& v) {
   return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
+bool parse_double(const std::string& s, double& v) {
+  const auto d = detail::parse_number(s);
+  if (d) v = *d;
+  return d.has_value();
+}
+
 bool parse_opt(const std::string& s, std::optional<double>& v) {
   if (s.empty()) {
     v.reset();
@@ -96,6 +102,157 @@ bool parse_rotors(const std::string& s, int n, RotorSet& set) {
   return true;
 }
 
+bool parse_outcome(const std::string& s, Outcome& o) {
+  for (const Outcome v : {Outcome::KeptControl, Outcome::LostControl, Outcome::Error}) {
+    if (s == to_string(v)) {
+      o = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool parse_flag(const std::string& s, bool& b) {
+  if (s != "0" && s != "1") return false;
+  b = s == "1";
+  return true;
+}
+
+/// When a column holds a value: for every run, only for flown runs (blank
+/// when the outcome is Error), or only for runs that threw.
+enum class CsvPresence { Always, Flown, Failed };
+
+/// One column of results.csv, or with per_rotor one column per rotor
+/// (NAME_1 .. NAME_n): its name, when it is filled, how a record writes it
+/// (rotor i 0-based) and how a field reads back into a record (false:
+/// malformed; n = rotor count). read == nullptr: derived from the columns
+/// before it, the field must equal what the record writes. Fields are read
+/// in column order, so a reader may rely on every column before it (the
+/// flight columns on the outcome).
+struct CsvColumn {
+  const char* name;
+  bool per_rotor;
+  CsvPresence presence;
+  std::string (*write)(const RunRecord& r, std::size_t i);
+  bool (*read)(const std::string& s, std::size_t i, int n, RunRecord& r);
+};
+
+bool filled(const CsvColumn& c, const RunRecord& r) {
+  switch (c.presence) {
+    case CsvPresence::Always: return true;
+    case CsvPresence::Flown: return r.outcome != Outcome::Error;
+    case CsvPresence::Failed: return r.outcome == Outcome::Error;
+  }
+  return false;
+}
+
+// Columns holding one member of the record.
+template <double RunRecord::*M>
+constexpr CsvColumn number_column(const char* name, CsvPresence p) {
+  return {name, false, p, [](const RunRecord& r, std::size_t) { return number(r.*M); },
+          [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_double(s, r.*M); }};
+}
+template <std::optional<double> RunRecord::*M>
+constexpr CsvColumn optional_column(const char* name) {
+  return {name, false, CsvPresence::Flown, [](const RunRecord& r, std::size_t) { return opt_number(r.*M); },
+          [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_opt(s, r.*M); }};
+}
+template <int RunRecord::*M>
+constexpr CsvColumn count_column(const char* name) {
+  return {name, false, CsvPresence::Flown, [](const RunRecord& r, std::size_t) { return std::to_string(r.*M); },
+          [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.*M); }};
+}
+/// Names as they are (quoted when needed); messages with line breaks as spaces.
+template <std::string RunRecord::*M, bool Message>
+constexpr CsvColumn text_column(const char* name, CsvPresence p) {
+  return {name, false, p, [](const RunRecord& r, std::size_t) { return Message ? clean_text(r.*M) : r.*M; },
+          [](const std::string& s, std::size_t, int, RunRecord& r) {
+            r.*M = s;
+            return true;
+          }};
+}
+
+/// THE column order of results.csv (and of the partial files' rows): the
+/// header, csv_line() and parse_csv_line() all follow this table.
+const CsvColumn kCsvColumns[] = {
+    {"index", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.index); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.index); }},
+    {"fault_set", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return detail::rotor_list(r.fault_set); },
+     [](const std::string& s, std::size_t, int n, RunRecord& r) { return parse_rotors(s, n, r.fault_set); }},
+    {"fault_count", false, CsvPresence::Always,
+     [](const RunRecord& r, std::size_t) { return std::to_string(set_size(r.fault_set)); }, nullptr},
+    number_column<&RunRecord::fault_time>("fault_time", CsvPresence::Always),
+    number_column<&RunRecord::detection_delay>("detection_delay", CsvPresence::Always),
+    number_column<&RunRecord::effectiveness>("effectiveness", CsvPresence::Always),
+    text_column<&RunRecord::case_name, false>("case", CsvPresence::Always),
+    text_column<&RunRecord::policy, false>("policy", CsvPresence::Always),
+    {"algorithm2", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::string(r.algorithm2 ? "1" : "0"); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_flag(s, r.algorithm2); }},
+    {"sample", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.sample); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.sample); }},
+    {"R0", true, CsvPresence::Always, [](const RunRecord& r, std::size_t i) { return number(r.initial_reliability[i]); },
+     [](const std::string& s, std::size_t i, int, RunRecord& r) { return parse_double(s, r.initial_reliability[i]); }},
+    {"predicted", false, CsvPresence::Always,
+     [](const RunRecord& r, std::size_t) { return std::string(r.prediction.controllable ? "controllable" : "uncontrollable"); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) {
+       r.prediction.controllable = s == "controllable";
+       return s == "controllable" || s == "uncontrollable";
+     }},
+    {"acai", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return number(r.prediction.acai); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_double(s, r.prediction.acai); }},
+    {"rank", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.prediction.rank); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.prediction.rank); }},
+    {"exact", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::string(r.prediction.exact ? "1" : "0"); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_flag(s, r.prediction.exact); }},
+    {"outcome", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::string(to_string(r.outcome)); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_outcome(s, r.outcome); }},
+    {"agrees", false, CsvPresence::Flown, [](const RunRecord& r, std::size_t) { return std::string(r.agrees() ? "1" : "0"); },
+     nullptr},
+    optional_column<&RunRecord::lost_control_at>("lost_control_at"),
+    text_column<&RunRecord::lost_control_reason, true>("lost_control_reason", CsvPresence::Flown),
+    optional_column<&RunRecord::detection_time>("detection_time"),
+    optional_column<&RunRecord::recovered_at>("recovered_at"),
+    number_column<&RunRecord::final_time>("final_time", CsvPresence::Flown),
+    number_column<&RunRecord::R_s_tf>("R_s_tf", CsvPresence::Flown),
+    {"t_m", true, CsvPresence::Flown,  // "F": declared faulty by the FDD
+     [](const RunRecord& r, std::size_t i) {
+       if (contains(r.declared_faulty, static_cast<int>(i))) return std::string("F");
+       return i < r.t_m.size() ? opt_number(r.t_m[i]) : std::string();
+     },
+     [](const std::string& s, std::size_t i, int, RunRecord& r) {
+       if (s != "F") return parse_opt(s, r.t_m[i]);
+       r.declared_faulty |= RotorSet{1} << i;
+       return true;
+     }},
+    number_column<&RunRecord::rms_position_error>("rms_position_error", CsvPresence::Flown),
+    number_column<&RunRecord::max_position_error>("max_position_error", CsvPresence::Flown),
+    number_column<&RunRecord::max_unallocated>("max_unallocated", CsvPresence::Flown),
+    count_column<&RunRecord::steps>("steps"),
+    count_column<&RunRecord::steps_saturated>("steps_saturated"),
+    count_column<&RunRecord::steps_singular>("steps_singular"),
+    count_column<&RunRecord::steps_redefined>("steps_redefined"),
+    {"error", false, CsvPresence::Failed,
+     [](const RunRecord& r, std::size_t) { return clean_text(r.error.empty() ? std::string("unknown error") : r.error); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) {
+       r.error = s;
+       return true;
+     }},
+};
+
+/// Calls f(column, rotor) for every field of a line for n rotors, in order.
+template <class F>
+void for_each_csv_field(std::size_t n, F&& f) {
+  for (const CsvColumn& c : kCsvColumns) {
+    for (std::size_t i = 0; i < (c.per_rotor ? n : 1); ++i) f(c, i);
+  }
+}
+
+std::size_t csv_field_count(std::size_t n) {
+  std::size_t k = 0;
+  for_each_csv_field(n, [&](const CsvColumn&, std::size_t) { ++k; });
+  return k;
+}
+
 }  // namespace
 
 const char* to_string(Outcome o) {
@@ -113,19 +270,11 @@ bool RunRecord::agrees() const {
 }
 
 std::vector<std::string> csv_columns(int n) {
-  std::vector<std::string> c = {"index", "fault_set", "fault_count", "fault_time", "detection_delay", "effectiveness",
-                                "case",  "policy",    "algorithm2",  "sample"};
-  for (int i = 1; i <= n; ++i) c.push_back("R0_" + std::to_string(i));
-  for (const char* s : {"predicted", "acai", "rank", "exact", "outcome", "agrees", "lost_control_at",
-                        "lost_control_reason", "detection_time", "recovered_at", "final_time", "R_s_tf"}) {
-    c.emplace_back(s);
-  }
-  for (int i = 1; i <= n; ++i) c.push_back("t_m_" + std::to_string(i));
-  for (const char* s : {"rms_position_error", "max_position_error", "max_unallocated", "steps", "steps_saturated",
-                        "steps_singular", "steps_redefined", "error"}) {
-    c.emplace_back(s);
-  }
-  return c;
+  std::vector<std::string> names;
+  for_each_csv_field(static_cast<std::size_t>(n), [&](const CsvColumn& c, std::size_t i) {
+    names.push_back(c.per_rotor ? std::string(c.name) + "_" + std::to_string(i + 1) : std::string(c.name));
+  });
+  return names;
 }
 
 std::string csv_header(int n) {
@@ -138,124 +287,38 @@ std::string csv_header(int n) {
 }
 
 std::string csv_line(const RunRecord& r) {
-  const std::size_t n = r.initial_reliability.size();
-  const bool flown = r.outcome != Outcome::Error;
-  std::vector<std::string> f = {std::to_string(r.index),
-                                detail::rotor_list(r.fault_set),
-                                std::to_string(set_size(r.fault_set)),
-                                number(r.fault_time),
-                                number(r.detection_delay),
-                                number(r.effectiveness),
-                                r.case_name,
-                                r.policy,
-                                r.algorithm2 ? "1" : "0",
-                                std::to_string(r.sample)};
-  for (double R : r.initial_reliability) f.push_back(number(R));
-  f.push_back(r.prediction.controllable ? "controllable" : "uncontrollable");
-  f.push_back(number(r.prediction.acai));
-  f.push_back(std::to_string(r.prediction.rank));
-  f.push_back(r.prediction.exact ? "1" : "0");
-  f.push_back(to_string(r.outcome));
-  f.push_back(flown ? (r.agrees() ? "1" : "0") : "");
-  if (flown) {
-    f.push_back(opt_number(r.lost_control_at));
-    f.push_back(clean_text(r.lost_control_reason));
-    f.push_back(opt_number(r.detection_time));
-    f.push_back(opt_number(r.recovered_at));
-    f.push_back(number(r.final_time));
-    f.push_back(number(r.R_s_tf));
-    for (std::size_t i = 0; i < n; ++i) {
-      if (contains(r.declared_faulty, static_cast<int>(i))) {
-        f.push_back("F");
-      } else {
-        f.push_back(i < r.t_m.size() ? opt_number(r.t_m[i]) : std::string());
-      }
-    }
-    f.push_back(number(r.rms_position_error));
-    f.push_back(number(r.max_position_error));
-    f.push_back(number(r.max_unallocated));
-    for (int k : {r.steps, r.steps_saturated, r.steps_singular, r.steps_redefined}) f.push_back(std::to_string(k));
-    f.push_back("");
-  } else {
-    for (std::size_t k = 0; k < 6 + n + 7; ++k) f.push_back("");
-    f.push_back(clean_text(r.error.empty() ? std::string("unknown error") : r.error));
-  }
   std::string s;
-  for (std::size_t k = 0; k < f.size(); ++k) {
-    if (k) s += ',';
-    s += csv_field(f[k]);
-  }
+  bool first = true;
+  for_each_csv_field(r.initial_reliability.size(), [&](const CsvColumn& c, std::size_t i) {
+    if (!first) s += ',';
+    first = false;
+    if (filled(c, r)) s += csv_field(c.write(r, i));
+  });
   return s;
 }
 
 std::optional<RunRecord> parse_csv_line(const std::string& line, int n) {
   const auto fields = split_csv(line);
-  if (!fields || fields->size() != csv_columns(n).size()) return std::nullopt;
-  const std::vector<std::string>& f = *fields;
+  if (n < 0 || !fields || fields->size() != csv_field_count(static_cast<std::size_t>(n))) return std::nullopt;
   RunRecord r;
-  std::size_t k = 0;
-  auto next = [&]() -> const std::string& { return f[k++]; };
-  auto num = [&](double& d) {
-    const auto v = detail::parse_number(next());
-    if (v) d = *v;
-    return v.has_value();
-  };
-  int fault_count = 0;
-  bool ok = parse_whole(next(), r.index) && parse_rotors(next(), n, r.fault_set) && parse_whole(next(), fault_count) &&
-            fault_count == set_size(r.fault_set) && num(r.fault_time) && num(r.detection_delay) && num(r.effectiveness);
-  if (!ok) return std::nullopt;
-  r.case_name = next();
-  r.policy = next();
-  const std::string alg2 = next();
-  if (alg2 != "0" && alg2 != "1") return std::nullopt;
-  r.algorithm2 = alg2 == "1";
-  if (!parse_whole(next(), r.sample)) return std::nullopt;
   r.initial_reliability.resize(static_cast<std::size_t>(n));
-  for (double& R : r.initial_reliability) {
-    if (!num(R)) return std::nullopt;
-  }
-  const std::string predicted = next();
-  if (predicted != "controllable" && predicted != "uncontrollable") return std::nullopt;
-  r.prediction.controllable = predicted == "controllable";
-  if (!num(r.prediction.acai) || !parse_whole(next(), r.prediction.rank)) return std::nullopt;
-  const std::string exact = next();
-  if (exact != "0" && exact != "1") return std::nullopt;
-  r.prediction.exact = exact == "1";
-  const std::string outcome = next();
-  if (outcome == "kept_control") {
-    r.outcome = Outcome::KeptControl;
-  } else if (outcome == "lost_control") {
-    r.outcome = Outcome::LostControl;
-  } else if (outcome == "error") {
-    r.outcome = Outcome::Error;
-  } else {
-    return std::nullopt;
-  }
-  ++k;  // "agrees" is derived
-  if (r.outcome != Outcome::Error) {
-    if (!parse_opt(next(), r.lost_control_at)) return std::nullopt;
-    r.lost_control_reason = next();
-    if (!parse_opt(next(), r.detection_time) || !parse_opt(next(), r.recovered_at) || !num(r.final_time) ||
-        !num(r.R_s_tf)) {
-      return std::nullopt;
+  r.t_m.resize(static_cast<std::size_t>(n));
+  std::size_t k = 0;
+  bool ok = true;
+  // In column order: a reader may rely on the columns before it (see CsvColumn).
+  for_each_csv_field(static_cast<std::size_t>(n), [&](const CsvColumn& c, std::size_t i) {
+    const std::string& s = (*fields)[k++];
+    if (!ok) return;
+    if (!filled(c, r)) {
+      ok = s.empty();
+    } else if (c.read) {
+      ok = c.read(s, i, n, r);
+    } else {
+      ok = s == c.write(r, i);  // derived: must be what the record writes
     }
-    r.t_m.resize(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      const std::string& s = next();
-      if (s == "F") {
-        r.declared_faulty |= RotorSet{1} << i;
-      } else if (!parse_opt(s, r.t_m[static_cast<std::size_t>(i)])) {
-        return std::nullopt;
-      }
-    }
-    if (!num(r.rms_position_error) || !num(r.max_position_error) || !num(r.max_unallocated)) return std::nullopt;
-    for (int* c : {&r.steps, &r.steps_saturated, &r.steps_singular, &r.steps_redefined}) {
-      if (!parse_whole(next(), *c)) return std::nullopt;
-    }
-  } else {
-    k += 6 + static_cast<std::size_t>(n) + 7;
-  }
-  r.error = next();
+  });
+  if (!ok) return std::nullopt;
+  if (r.outcome == Outcome::Error) r.t_m.clear();
   // Only lines exactly as csv_line writes them are accepted.
   if (csv_line(r) != line) return std::nullopt;
   return r;
