@@ -14,6 +14,7 @@
 #include "campaign_test_support.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
 #include "hamr/campaign/executor.hpp"
+#include "hamr/campaign/partial_store.hpp"
 #include "hamr/mission/run.hpp"
 
 namespace hamr::campaign::test {
@@ -233,7 +234,7 @@ TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
   EXPECT_FALSE(fs::exists(out / "results.csv"));
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   std::string text = read_text(partial);
-  EXPECT_EQ(text.substr(0, text.find('\n')), partial_header(c));
+  EXPECT_EQ(text.substr(0, text.find('\n')), PartialStore(c, out).tag());
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 12);  // tag, header, 10 runs
 
   // A second interrupted session, then damage: a repeated line, a garbage
@@ -248,7 +249,7 @@ TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
   const std::string a_run_line = text.substr(third_line, text.find('\n', third_line) - third_line + 1);
   text += a_run_line + "not,a,run\n" + a_run_line.substr(0, a_run_line.size() / 2);
   write_text(partial, text);
-  EXPECT_EQ(read_partial(c, partial).size(), 17u);
+  EXPECT_EQ(PartialStore(c, out).read(partial).size(), 17u);
 
   RunOptions rest;
   rest.threads = 2;
@@ -302,8 +303,8 @@ TEST(Executor, ResumeFromThePartialFilesOfSeveralRanks) {
   write_text(out / "results.partial.0.csv", r0);
   write_text(out / "results.partial.1.csv", r1);
   write_text(out / "results.partial.5.csv", r5);
-  EXPECT_EQ(partial_files(out).size(), 3u);
-  EXPECT_EQ(read_partials(c, out).size(), 12u);
+  EXPECT_EQ(PartialStore(c, out).partial_files().size(), 3u);
+  EXPECT_EQ(PartialStore(c, out).read_all().size(), 12u);
 
   RunOptions rest;
   rest.threads = 2;
@@ -313,7 +314,7 @@ TEST(Executor, ResumeFromThePartialFilesOfSeveralRanks) {
   EXPECT_EQ(st.flown, 36u - 12u);
   EXPECT_TRUE(read_text(out / "results.csv") == uninterrupted().results);
   EXPECT_TRUE(read_text(out / "summary.json") == uninterrupted().summary);
-  EXPECT_TRUE(partial_files(out).empty());
+  EXPECT_TRUE(PartialStore(c, out).partial_files().empty());
 }
 
 TEST(Executor, PartialFileOfAnotherCampaignIsRefused) {

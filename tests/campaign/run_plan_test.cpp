@@ -150,7 +150,7 @@ TEST(RunPlan, PredictionsFollowTheMinimalCutSetsOfEq47) {
   for (std::size_t f = 0; f < p.fault_sets.size(); ++f) {
     const RotorSet s = p.fault_sets[f];
     const Prediction& q = p.predictions[f];
-    SCOPED_TRACE(to_string(s));
+    SCOPED_TRACE(hamr::to_string(s));
     if (set_size(s) == 1) {
       EXPECT_TRUE(q.controllable);
       // The compiler's own single-failure table (report "acai.single_failure").

@@ -1,0 +1,160 @@
+// The partial-results store of a campaign directory (PartialStore): runs
+// appended one line at a time read back in file order; a cut-off last line
+// is dropped and a repeated run counts once; the files of every rank are
+// merged, each run once, sorted by index; a file of another campaign is
+// refused; completing writes results.csv and summary.json and removes every
+// partial file. Flights are the quick stand-in (campaign_test_support.hpp).
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "campaign_test_support.hpp"
+#include "hamr/campaign/campaign_runner.hpp"
+#include "hamr/campaign/partial_store.hpp"
+
+namespace hamr::campaign::test {
+namespace {
+
+const std::string kTwelveRuns = "fault_sets: [[1], [2], [3], [1, 2], [3, 4], [5, 6]]\nfault_times: [120]\npolicies: [Nominal, B]\n";
+
+std::vector<RunRecord> quick_runs(const Campaign& c, const std::vector<std::size_t>& indices) {
+  std::vector<RunRecord> out;
+  for (std::size_t i : indices) out.push_back(fly_run(c, i, quick_flight()));
+  return out;
+}
+
+std::vector<std::size_t> indices_of(const std::vector<RunRecord>& rs) {
+  std::vector<std::size_t> out;
+  for (const RunRecord& r : rs) out.push_back(r.index);
+  return out;
+}
+
+std::vector<std::string> lines_of(const std::vector<RunRecord>& rs) {
+  std::vector<std::string> out;
+  for (const RunRecord& r : rs) out.push_back(csv_line(r));
+  return out;
+}
+
+TEST(PartialStore, AppendedRunsReadBackInFileOrder) {
+  TempDir dir("store");
+  const Campaign c = load_campaign(write_campaign(dir, "c.yaml", kTwelveRuns));
+  ASSERT_EQ(c.plan.size(), 12u);
+  const PartialStore store(c, dir.path() / "out");
+  fs::create_directories(store.dir());
+  const fs::path file = store.partial_file(0, 1);
+  EXPECT_EQ(file, store.dir() / "results.partial.csv");
+  EXPECT_EQ(store.partial_file(2, 3), store.dir() / "results.partial.2.csv");
+  EXPECT_TRUE(store.read(file).empty());  // no file yet: nothing finished
+
+  const std::vector<RunRecord> first = quick_runs(c, {7, 2});
+  store.rewrite(file, first);
+  const std::vector<RunRecord> more = quick_runs(c, {11, 0, 5});
+  {
+    PartialStore::Appender out(store, file);
+    for (const RunRecord& r : more) out.append(r);
+  }
+  const std::string text = read_text(file);
+  EXPECT_EQ(text.substr(0, text.find('\n')), store.tag());
+  EXPECT_EQ(store.tag().rfind("# hamr campaign partial results; fingerprint " + c.fingerprint, 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2 + 5);
+  const std::vector<RunRecord> back = store.read(file);
+  EXPECT_EQ(indices_of(back), (std::vector<std::size_t>{7, 2, 11, 0, 5}));
+  std::vector<RunRecord> all = first;
+  all.insert(all.end(), more.begin(), more.end());
+  EXPECT_EQ(lines_of(back), lines_of(all));
+}
+
+// What a kill leaves (a line cut off in the middle) is dropped; a run found
+// twice (a kill between rank 0's rewrite and its removal of the other files)
+// counts once.
+TEST(PartialStore, CutOffLineIsDroppedAndRepeatsCountOnce) {
+  TempDir dir("store");
+  const Campaign c = load_campaign(write_campaign(dir, "c.yaml", kTwelveRuns));
+  const PartialStore store(c, dir.path());
+  const fs::path file = store.partial_file(0, 1);
+  store.rewrite(file, quick_runs(c, {3, 4, 3}));
+  const std::string cut = csv_line(quick_runs(c, {9})[0]);
+  write_text(file, read_text(file) + cut.substr(0, cut.size() - 3));
+  EXPECT_EQ(indices_of(store.read(file)), (std::vector<std::size_t>{3, 4}));
+  write_text(file, "");
+  EXPECT_TRUE(store.read(file).empty());  // created, nothing written yet
+}
+
+TEST(PartialStore, MergeGivesEachRunOnceSortedByIndex) {
+  TempDir dir("store");
+  const Campaign c = load_campaign(write_campaign(dir, "c.yaml", kTwelveRuns));
+  const std::vector<RunRecord> merged = PartialStore::merge(quick_runs(c, {5, 1, 9, 1, 0, 5, 11}));
+  EXPECT_EQ(indices_of(merged), (std::vector<std::size_t>{0, 1, 5, 9, 11}));
+  EXPECT_TRUE(PartialStore::merge({}).empty());
+}
+
+// The files of any earlier rank count (and of a single process) are read
+// together; names that are not partial files are left alone.
+TEST(PartialStore, ReadAllMergesTheFilesOfEveryRank) {
+  TempDir dir("store");
+  const Campaign c = load_campaign(write_campaign(dir, "c.yaml", kTwelveRuns));
+  const PartialStore store(c, dir.path() / "out");
+  fs::create_directories(store.dir());
+  store.rewrite(store.partial_file(0, 3), quick_runs(c, {0, 4}));
+  store.rewrite(store.partial_file(1, 3), quick_runs(c, {1, 3, 4}));
+  store.rewrite(store.partial_file(0, 1), quick_runs(c, {10}));
+  for (const char* other : {"results.partial.x.csv", "results.partial.csv.tmp", "results.partial..csv", "results.csv"}) {
+    write_text(store.dir() / other, "not a partial file\n");
+  }
+  const std::vector<fs::path> files = store.partial_files();
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[0].filename(), "results.partial.0.csv");
+  EXPECT_EQ(files[1].filename(), "results.partial.1.csv");
+  EXPECT_EQ(files[2].filename(), "results.partial.csv");
+  EXPECT_EQ(indices_of(store.read_all()), (std::vector<std::size_t>{0, 1, 3, 4, 10}));
+
+  store.remove_partials_except(store.partial_file(1, 3));
+  EXPECT_EQ(store.partial_files(), (std::vector<fs::path>{store.partial_file(1, 3)}));
+  EXPECT_TRUE(fs::exists(store.dir() / "results.partial.x.csv"));
+  EXPECT_TRUE(PartialStore(c, dir.path() / "none").partial_files().empty());  // no directory: no files
+}
+
+TEST(PartialStore, FileOfAnotherCampaignIsRefused) {
+  TempDir dir("store");
+  const Campaign c = load_campaign(write_campaign(dir, "c.yaml", kTwelveRuns));
+  const Campaign other = load_campaign(write_campaign(dir, "o.yaml", "fault_sets: [[1]]\nfault_times: [100]\n"));
+  const PartialStore store(c, dir.path());
+  const fs::path file = store.partial_file(0, 1);
+  PartialStore(other, dir.path()).rewrite(file, {});
+  InputError e = expect_input_error([&] { store.read(file); });
+  EXPECT_EQ(e.file(), file.string());
+  EXPECT_EQ(e.element(), "line 1");
+  EXPECT_NE(e.problem().find("another campaign"), std::string::npos) << e.problem();
+  EXPECT_NE(e.problem().find(other.fingerprint), std::string::npos) << e.problem();
+  EXPECT_NE(e.problem().find(c.fingerprint), std::string::npos) << e.problem();
+  write_text(file, "index,fault_set\n");
+  EXPECT_EQ(expect_input_error([&] { store.read(file); }).element(), "line 1");
+  write_text(file, store.tag() + "\nindex,fault_set\n");
+  EXPECT_EQ(expect_input_error([&] { store.read(file); }).element(), "line 2");
+}
+
+TEST(PartialStore, CompleteWritesTheFinalFilesAndRemovesThePartialFiles) {
+  TempDir dir("store");
+  const Campaign c = load_campaign(write_campaign(dir, "c.yaml", kTwelveRuns));
+  const PartialStore store(c, dir.path());
+  std::vector<std::size_t> all(12);
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  const std::vector<RunRecord> runs = quick_runs(c, all);
+  store.rewrite(store.partial_file(0, 2), {runs.begin(), runs.begin() + 6});
+  store.rewrite(store.partial_file(1, 2), {runs.begin() + 6, runs.end()});
+  const std::vector<RunRecord> merged = store.read_all();
+  ASSERT_EQ(merged.size(), 12u);
+  const nlohmann::json summary = campaign_summary(c, merged);
+  store.complete(merged, summary);
+  EXPECT_TRUE(store.partial_files().empty());
+  std::string expected = csv_header(8) + "\n";
+  for (const RunRecord& r : runs) expected += csv_line(r) + "\n";
+  EXPECT_TRUE(read_text(store.results_file()) == expected);
+  EXPECT_EQ(nlohmann::json::parse(read_text(store.summary_file())), summary);
+  EXPECT_EQ(summary["runs"], 12);
+  EXPECT_EQ(summary["fingerprint"], c.fingerprint);
+}
+
+}  // namespace
+}  // namespace hamr::campaign::test
