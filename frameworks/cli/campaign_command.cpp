@@ -54,6 +54,7 @@ struct CampaignOptions {
   int threads = 0;
   std::size_t max_runs = 0;
   bool quiet = false;
+  bool force = false;
 };
 
 /// The command, on every rank of `group` (alone: the one process).
@@ -84,6 +85,11 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
   ro.max_runs = opt.max_runs;
   ro.cancel = &g_interrupted;
   ro.group = &group;
+  ro.force = opt.force;
+  ro.warning = [](const std::string& w) {  // rank 0 only; even with -q
+    std::fprintf(stderr, "hamr: warning: %s\n", w.c_str());
+    std::fflush(stderr);
+  };
   const bool tty = ::isatty(STDERR_FILENO);
   double last_print = -1.0;
   if (talk) {
@@ -169,8 +175,8 @@ void add_campaign_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("campaign", "Fly every fault set x fault time x detection delay x R0 sample x "
                                                  "case of a campaign file; compare with the compiler's prediction");
   cmd->add_option("campaign", opt->file, "Campaign file (YAML)")->required();
-  cmd->add_option("-o,--output", opt->out, "Output directory (created if needed; resumed when it holds "
-                                           "results.partial*.csv)")
+  cmd->add_option("-o,--output", opt->out, "Output directory (created if needed; resumed when it holds this "
+                                           "campaign's results.partial*.csv; locked while running)")
       ->capture_default_str();
   cmd->add_option("-j,--threads", opt->threads, "Worker threads per process (0 = hardware concurrency / ranks on "
                                                  "this node)")
@@ -180,6 +186,8 @@ void add_campaign_command(CLI::App& app) {
                                                    "later; 0 = all)")
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors (no progress)");
+  cmd->add_flag("--force", opt->force, "Replace what another campaign left in the output directory (its finished "
+                                       "results.csv and summary.json, its partial files) instead of refusing");
   cmd->callback([opt] {
     // Under mpirun every rank runs this; only rank 0 prints (errors too: the
     // other ranks exit with the same status and no message).

@@ -2,7 +2,8 @@
 # resume) and of the `hamr campaign` command.
 hamr_add_gtest(campaign_test
   SOURCES campaign_config_test.cpp run_plan_test.cpp results_test.cpp disagreement_test.cpp work_sharing_test.cpp
-          partial_store_test.cpp campaign_driver_test.cpp group_scheduler_test.cpp cli_test.cpp
+          partial_store_test.cpp campaign_driver_test.cpp group_scheduler_test.cpp campaign_directory_test.cpp
+          cli_test.cpp
   LIBS hamr::campaign hamr::mission hamr::compiler hamr_test_files)
 # The executor tests compare against one uninterrupted flight of a small
 # campaign (uninterrupted(), flown once per process): one process for all.

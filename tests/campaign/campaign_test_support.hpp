@@ -5,13 +5,17 @@
 // al. 2020 on a 150 s path) and the reference campaign.
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "hamr/campaign/campaign.hpp"
@@ -42,6 +46,60 @@ inline std::string write_campaign(const TempDir& dir, const std::string& name, c
 }
 
 using hamr::test::expect_input_error;
+
+/// A simple command (program and arguments, shell-quoted) started in the
+/// background as this process's child: /bin/sh -c "exec COMMAND" with stdin
+/// from /dev/null and stdout, stderr into scratch/NAME.out and NAME.err, so
+/// that pid() is the program's. wait() returns its exit status (-1 when it
+/// did not exit normally). Killed by the destructor when still running.
+class Background {
+ public:
+  Background(const std::string& command, const fs::path& scratch, const std::string& name)
+      : out_(scratch / (name + ".out")), err_(scratch / (name + ".err")) {
+    const std::string cmd = "exec " + command + " >" + hamr::test::shell_quote(out_.string()) + " 2>" +
+                            hamr::test::shell_quote(err_.string()) + " </dev/null";
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+  }
+  ~Background() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      wait();
+    }
+  }
+  Background(const Background&) = delete;
+  Background& operator=(const Background&) = delete;
+
+  pid_t pid() const { return pid_; }
+  void signal(int sig) const { ::kill(pid_, sig); }
+
+  int wait() {
+    int raw = 0;
+    while (::waitpid(pid_, &raw, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+  std::string err() const { return read_text(err_); }
+
+ private:
+  fs::path out_, err_;
+  pid_t pid_ = -1;
+};
+
+/// Waits (up to `seconds`) until `p` exists; whether it does.
+inline bool wait_for_file(const fs::path& p, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!fs::exists(p)) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
 
 /// A stand-in for mission::fly that simulates nothing (the tests of the
 /// drivers and the store count and move runs; the flights themselves are

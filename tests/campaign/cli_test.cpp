@@ -1,8 +1,13 @@
 // The `hamr campaign` command (frameworks/cli): bad input is exit status 2, one
 // line "hamr: error: FILE: KEY: PROBLEM" and no output; a campaign writes
 // results.csv and summary.json; --max-runs stops early and a second call
-// resumes to the same bytes as an uninterrupted call.
+// resumes to the same bytes as an uninterrupted call, also after a SIGKILL;
+// the output directory contract (docs/campaigns.md): another campaign's
+// results refused without --force and replaced with it, a second campaign
+// in a running campaign's directory refused, an edited partial row refused
+// with its file and line, no planted symbolic link followed.
 
+#include <signal.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -106,6 +111,138 @@ TEST(CampaignCli, KilledThenRestartedEqualsOneCall) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(read_text(killed / "results.csv") == read_text(whole / "results.csv"));
   EXPECT_TRUE(read_text(killed / "summary.json") == read_text(whole / "summary.json"));
+  // The kill may leave campaign.lock (no lock: the kernel released it) and a
+  // staging directory of an atomic write; the restart leaves neither.
+  EXPECT_EQ(hamr::test::listing(killed), (std::vector<std::string>{"results.csv", "summary.json"}));
+}
+
+/// `hamr campaign FILE -o DIR ARGS`.
+Outcome campaign(const TempDir& dir, const std::string& file, const fs::path& out, const std::string& args = "") {
+  return run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(out.string()) + " " + args);
+}
+
+TEST(CampaignCli, AnotherCampaignsFinishedResultsAreRefusedWithoutForceAndReplacedWithIt) {
+  TempDir dir("force");
+  const std::string a = write_campaign(dir, "a.yaml", "fault_sets: [[1], [3]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const std::string b = write_campaign(dir, "b.yaml", "fault_sets: [[2]]\nfault_times: [120]\npolicies: [B]\n");
+  const fs::path out = dir.path() / "out", fresh = dir.path() / "fresh";
+  ASSERT_EQ(campaign(dir, a, out, "-q").status, 0);
+  ASSERT_EQ(campaign(dir, b, fresh, "-q").status, 0);
+  const std::string results = read_text(out / "results.csv"), summary = read_text(out / "summary.json");
+  const std::string fa = nlohmann::json::parse(summary)["fingerprint"], fb = nlohmann::json::parse(read_text(fresh / "summary.json"))["fingerprint"];
+
+  const Outcome refused = campaign(dir, b, out);
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_EQ(count_lines(refused.err), 1) << refused.err;
+  EXPECT_EQ(refused.err.rfind("hamr: error: " + (out / "summary.json").string() + ": fingerprint: ", 0), 0u) << refused.err;
+  for (const std::string& named : {fa, fb, out.string(), std::string("--force")}) {
+    EXPECT_NE(refused.err.find(named), std::string::npos) << named << " in " << refused.err;
+  }
+  EXPECT_EQ(read_text(out / "results.csv"), results);
+  EXPECT_EQ(read_text(out / "summary.json"), summary);
+  EXPECT_EQ(hamr::test::listing(out), (std::vector<std::string>{"results.csv", "summary.json"}));
+
+  const Outcome forced = campaign(dir, b, out, "-q --force");
+  ASSERT_EQ(forced.status, 0) << forced.err;
+  EXPECT_EQ(read_text(out / "results.csv"), read_text(fresh / "results.csv"));
+  EXPECT_EQ(read_text(out / "summary.json"), read_text(fresh / "summary.json"));
+}
+
+// Another campaign's partial file: refused the same way; --force discards it.
+TEST(CampaignCli, AnotherCampaignsPartialFileIsRefusedWithoutForce) {
+  TempDir dir("force");
+  const std::string a = write_campaign(dir, "a.yaml", "fault_sets: [[1], [3], [5]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const std::string b = write_campaign(dir, "b.yaml", "fault_sets: [[2]]\nfault_times: [120]\npolicies: [B]\n");
+  const fs::path out = dir.path() / "out", fresh = dir.path() / "fresh";
+  ASSERT_EQ(campaign(dir, a, out, "-q --max-runs 1").status, 0);
+  ASSERT_EQ(campaign(dir, b, fresh, "-q").status, 0);
+  const Outcome refused = campaign(dir, b, out);
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_EQ(count_lines(refused.err), 1) << refused.err;
+  EXPECT_EQ(refused.err.rfind("hamr: error: " + (out / "results.partial.csv").string() + ": line 1: holds partial "
+                              "results of another campaign",
+                              0),
+            0u)
+      << refused.err;
+  ASSERT_EQ(campaign(dir, b, out, "-q --force").status, 0);
+  EXPECT_EQ(read_text(out / "results.csv"), read_text(fresh / "results.csv"));
+  EXPECT_EQ(hamr::test::listing(out), (std::vector<std::string>{"results.csv", "summary.json"}));
+}
+
+// Two campaigns in one directory at once: the first (stopped with SIGSTOP
+// while it flies, so that the overlap does not depend on timing) holds the
+// lock; the second is refused at once, exit status 1, one line, nothing
+// written; the first, continued, ends with the bytes of an undisturbed run.
+TEST(CampaignCli, TwoCampaignsInOneDirectoryAtOnce) {
+  TempDir dir("twice");
+  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal]\n");
+  const fs::path out = dir.path() / "out", whole = dir.path() / "whole";
+  ASSERT_EQ(campaign(dir, file, whole, "-q -j 1").status, 0);
+  Background first(shell_quote(HAMR_CLI) + " campaign " + shell_quote(file) + " -o " + shell_quote(out.string()) + " -q -j 1",
+                   dir.path(), "first");
+  ASSERT_TRUE(wait_for_file(out / "results.partial.csv", 120)) << first.err();
+  first.signal(SIGSTOP);
+  const std::string partial = read_text(out / "results.partial.csv");
+  const std::vector<std::string> files = hamr::test::listing(out);  // (maybe a staging directory of the first)
+  const Outcome second = campaign(dir, file, out, "-q -j 1");
+  EXPECT_EQ(second.status, 1) << second.err;
+  EXPECT_EQ(second.err, "hamr: error: " + out.string() + ": another hamr campaign is running in this directory (it "
+                        "holds " + (out / "campaign.lock").string() + "); wait for it to end, or choose another "
+                        "output directory\n");
+  EXPECT_EQ(read_text(out / "results.partial.csv"), partial);
+  EXPECT_EQ(hamr::test::listing(out), files);
+  // Also with --force: the lock is no file of another campaign.
+  EXPECT_EQ(campaign(dir, file, out, "-q --force").status, 1);
+  first.signal(SIGCONT);
+  EXPECT_EQ(first.wait(), 0) << first.err();
+  EXPECT_EQ(read_text(out / "results.csv"), read_text(whole / "results.csv"));
+  EXPECT_EQ(read_text(out / "summary.json"), read_text(whole / "summary.json"));
+  EXPECT_EQ(hamr::test::listing(out), (std::vector<std::string>{"results.csv", "summary.json"}));
+}
+
+// A partial row edited by hand (its outcome turned from lost to kept control)
+// is refused with the file and its line; nothing is merged into results.csv.
+TEST(CampaignCli, AnEditedPartialRowIsRefusedWithItsFileAndLine) {
+  TempDir dir("edited");
+  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1, 2], [3, 4]]\nfault_times: [120]\npolicies: [Nominal, B]\n");
+  const fs::path out = dir.path() / "out";
+  ASSERT_EQ(campaign(dir, file, out, "-q --max-runs 3 -j 1").status, 0);
+  const fs::path partial = out / "results.partial.csv";
+  std::string text = read_text(partial);
+  const std::size_t at = text.find(",lost_control,1,");  // {1,2} = C_1 of (47): predicted and lost
+  ASSERT_NE(at, std::string::npos) << text;
+  const std::size_t cut = text.find(',', text.find(",lost_control,1,") + 16);  // lost_control_at
+  text.replace(at, cut - at, ",kept_control,0,");
+  write_text(partial, text);
+  const long line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n') + 1;
+  const Outcome o = campaign(dir, file, out, "-q");
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_EQ(count_lines(o.err), 1) << o.err;
+  EXPECT_EQ(o.err.rfind("hamr: error: " + partial.string() + ": line " + std::to_string(line) +
+                        ": the row's checksum does not match its content",
+                        0),
+            0u)
+      << o.err;
+  EXPECT_FALSE(fs::exists(out / "results.csv"));
+  EXPECT_EQ(read_text(partial), text);
+}
+
+// Symbolic links planted where earlier versions put predictable temporary
+// files, and as the partial file itself, are never written through.
+TEST(CampaignCli, PlantedSymbolicLinksAreNotFollowed) {
+  TempDir dir("links");
+  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1], [2]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const fs::path out = dir.path() / "out", victim = dir.path() / "victim.txt";
+  write_text(victim, "precious\n");
+  fs::create_directories(out);
+  for (const char* name : {"results.csv.tmp", "summary.json.tmp", "results.partial.csv.tmp", "results.partial.csv"}) {
+    fs::create_symlink(victim, out / name);
+  }
+  const Outcome o = campaign(dir, file, out, "-q");
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(read_text(victim), "precious\n");
+  EXPECT_TRUE(fs::exists(out / "results.csv"));
+  EXPECT_FALSE(fs::is_symlink(out / "results.csv"));
 }
 
 // Launched as several processes by a launcher that this build's MPI does not

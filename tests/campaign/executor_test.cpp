@@ -237,8 +237,10 @@ TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
   EXPECT_EQ(text.substr(0, text.find('\n')), PartialStore(c, out).tag());
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 12);  // tag, header, 10 runs
 
-  // A second interrupted session, then damage: a repeated line, a garbage
-  // line and a line cut off by a kill in the middle of writing it.
+  // A second interrupted session, then what a kill and a restart can leave:
+  // a repeated line (a kill between rank 0's rewrite and its removal of the
+  // other files) and a line cut off in the middle of writing it. A line that
+  // hamr cannot have written is refused, naming the file and the line.
   RunOptions second = first;
   second.max_runs = 7;
   const CampaignStatus b = run_campaign(c, out, second);
@@ -247,7 +249,11 @@ TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
   text = read_text(partial);
   const std::size_t third_line = text.find('\n', text.find('\n') + 1) + 1;
   const std::string a_run_line = text.substr(third_line, text.find('\n', third_line) - third_line + 1);
-  text += a_run_line + "not,a,run\n" + a_run_line.substr(0, a_run_line.size() / 2);
+  write_text(partial, text + a_run_line + "not,a,run\n" + a_run_line.substr(0, a_run_line.size() / 2));
+  const InputError garbage = expect_input_error([&] { run_campaign(c, out, second); });
+  EXPECT_EQ(garbage.file(), partial.string());
+  EXPECT_EQ(garbage.element(), "line 21");  // tag, header, 17 runs, the repeat, then the garbage
+  text += a_run_line + a_run_line.substr(0, a_run_line.size() / 2);
   write_text(partial, text);
   EXPECT_EQ(PartialStore(c, out).read(partial).size(), 17u);
 

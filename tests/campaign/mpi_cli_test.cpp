@@ -1,8 +1,12 @@
 // `hamr campaign` under MPI (mpirun -np N, Open MPI): the same bytes as one
 // process, runs split over the ranks, resuming after --max-runs or a killed
-// rank with any number of ranks (or none), and errors of any rank ending
-// every rank with one message. Built and registered only with HAMR_MPI=ON.
+// rank with any number of ranks (or none), errors of any rank ending every
+// rank with one message, and the output directory contract for a whole job:
+// a directory held by another campaign, or holding another campaign's
+// results, refused on every rank with one message (--force replaces the
+// results). Built and registered only with HAMR_MPI=ON.
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -198,21 +202,65 @@ TEST_F(CampaignMpi, BadInputEndsEveryRankWithStatus2AndOneMessage) {
   EXPECT_FALSE(fs::exists(out("bad")));
 }
 
-// An I/O error on rank 1 alone (its partial file cannot be written: the
-// temporary file is a link to /dev/full) ends rank 0 too, with rank 1's
-// message printed once, by rank 0.
+// An I/O error on rank 1 alone (its partial file cannot be created: a
+// directory has its name) ends rank 0 too, with rank 1's message printed
+// once, by rank 0.
 TEST_F(CampaignMpi, IoErrorOnOneRankEndsEveryRankWithOneMessage) {
   const fs::path o = out("full");
-  fs::create_directories(o);
-  fs::create_symlink("/dev/full", o / "results.partial.1.csv.tmp");
+  fs::create_directories(o / "results.partial.1.csv" / "in the way");
   Outcome r;
   const std::vector<int> st = statuses_of_each_rank(2, "campaign " + shell_quote(file()) + " -o " + shell_quote(o.string()) + " -q -j 1", &r);
   EXPECT_EQ(st, (std::vector<int>{1, 1})) << r.err;
   EXPECT_EQ(count(r.err, "hamr: error: "), 1) << r.err;
-  EXPECT_NE(r.err.find("hamr: error: rank 1: cannot write " + (o / "results.partial.1.csv.tmp").string() + "\n"),
+  EXPECT_NE(r.err.find("hamr: error: rank 1: " + (o / "results.partial.1.csv").string() +
+                       ": cannot replace it: is a directory\n"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(o / "results.csv"));
+}
+
+// Only one campaign may use a directory, whether a process or a whole job: a
+// job started while a single process flies into the directory (stopped with
+// SIGSTOP, so that the overlap does not depend on timing) is refused on every
+// rank, one message, exit status 1; the process, continued, is undisturbed.
+TEST_F(CampaignMpi, AJobIntoADirectoryInUseIsRefusedOnEveryRank) {
+  const fs::path o = out("busy");
+  fly_alone(out("alone"));
+  Background first(shell_quote(HAMR_CLI) + " campaign " + shell_quote(file()) + " -o " + shell_quote(o.string()) + " -q -j 1",
+                   out(""), "first");
+  ASSERT_TRUE(wait_for_file(o / "results.partial.csv", 120)) << first.err();
+  first.signal(SIGSTOP);
+  Outcome r;
+  const std::vector<int> st =
+      statuses_of_each_rank(2, "campaign " + shell_quote(file()) + " -o " + shell_quote(o.string()) + " -q -j 1", &r);
+  first.signal(SIGCONT);
+  EXPECT_EQ(st, (std::vector<int>{1, 1})) << r.err;
+  EXPECT_EQ(count(r.err, "hamr: error: "), 1) << r.err;
+  EXPECT_NE(r.err.find("hamr: error: " + o.string() + ": another hamr campaign is running in this directory"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(first.wait(), 0) << first.err();
+  EXPECT_EQ(read_text(o / "results.csv"), read_text(out("alone") / "results.csv"));
+  EXPECT_EQ(listing(o), (std::vector<std::string>{"results.csv", "summary.json"}));
+}
+
+TEST_F(CampaignMpi, AnotherCampaignsResultsAreRefusedOnEveryRankAndReplacedWithForce) {
+  const fs::path o = out("other");
+  fly_alone(out("alone"));
+  fly_alone(o, campaign_file("other.yaml", "fault_sets: [[1]]\nfault_times: [100]\npolicies: [B]\n"));
+  const std::string before = read_text(o / "summary.json");
+  Outcome r;
+  const std::vector<int> st =
+      statuses_of_each_rank(2, "campaign " + shell_quote(file()) + " -o " + shell_quote(o.string()) + " -q -j 1", &r);
+  EXPECT_EQ(st, (std::vector<int>{2, 2})) << r.err;
+  EXPECT_EQ(count(r.err, "hamr: error: "), 1) << r.err;
+  EXPECT_NE(r.err.find("hamr: error: " + (o / "summary.json").string() + ": fingerprint: "), std::string::npos) << r.err;
+  EXPECT_EQ(read_text(o / "summary.json"), before);
+  const Outcome forced = campaign_mpi(2, o, "-j 1 -q --force");
+  ASSERT_EQ(forced.status, 0) << forced.err;
+  EXPECT_EQ(read_text(o / "results.csv"), read_text(out("alone") / "results.csv"));
+  EXPECT_EQ(read_text(o / "summary.json"), read_text(out("alone") / "summary.json"));
+  EXPECT_EQ(listing(o), (std::vector<std::string>{"results.csv", "summary.json"}));
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 // The partial-results store of a campaign directory (PartialStore): runs
 // appended one line at a time read back in file order; a cut-off last line
-// is dropped and a repeated run counts once; the files of every rank are
-// merged, each run once, sorted by index; a file of another campaign is
-// refused; completing writes results.csv and summary.json and removes every
+// is dropped and a repeated run counts once; a row edited by hand (outcome,
+// R_s) or not of the plan is refused naming the file and the line; the files
+// of every rank are merged, each run once, sorted by index; the files of
+// another campaign are found (foreign_files) and a partial one is refused on
+// reading; completing writes results.csv and summary.json and removes every
 // partial file. Flights are the quick stand-in (campaign_test_support.hpp).
 
 #include <algorithm>
@@ -128,10 +130,160 @@ TEST(PartialStore, FileOfAnotherCampaignIsRefused) {
   EXPECT_NE(e.problem().find("another campaign"), std::string::npos) << e.problem();
   EXPECT_NE(e.problem().find(other.fingerprint), std::string::npos) << e.problem();
   EXPECT_NE(e.problem().find(c.fingerprint), std::string::npos) << e.problem();
+  EXPECT_NE(e.problem().find("--force"), std::string::npos) << e.problem();
+  EXPECT_NE(e.problem().find(dir.path().string()), std::string::npos) << e.problem();
   write_text(file, "index,fault_set\n");
   EXPECT_EQ(expect_input_error([&] { store.read(file); }).element(), "line 1");
   write_text(file, store.tag() + "\nindex,fault_set\n");
   EXPECT_EQ(expect_input_error([&] { store.read(file); }).element(), "line 2");
+  // An earlier hamr's file (no row checksums): its rows cannot be verified.
+  write_text(file, store.tag() + "\n" + csv_header(8) + "\n");
+  e = expect_input_error([&] { store.read(file); });
+  EXPECT_EQ(e.element(), "line 2");
+  EXPECT_NE(e.problem().find("without row checksums"), std::string::npos) << e.problem();
+}
+
+/// `line` with the first `from` replaced by `to` (which must be there).
+std::string edited(const std::string& line, const std::string& from, const std::string& to) {
+  const std::size_t at = line.find(from);
+  EXPECT_NE(at, std::string::npos) << from << " in " << line;
+  std::string s = line;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+// A row edited by hand, with its outcome turned from lost to kept control or
+// its R_s(t_f) raised, still reads as a valid results line of the plan: only
+// the row checksum tells, and the row is refused with the file and the line,
+// never merged. (The checksum finds edits; it is no signature: whoever
+// recomputes it, as the last check does, can write any row.)
+TEST(PartialStore, EditedRowIsRefusedNamingTheFileAndTheLine) {
+  TempDir dir("store");
+  const Campaign c = load_campaign(write_campaign(dir, "c.yaml", kTwelveRuns));
+  const PartialStore store(c, dir.path());
+  const fs::path file = store.partial_file(0, 1);
+  // Runs 0 (rotor 1, Nominal: lost control) and 4 (rotor 3, Nominal: kept).
+  const std::vector<RunRecord> runs = quick_runs(c, {4, 0, 6});
+  ASSERT_EQ(runs[1].outcome, Outcome::LostControl);
+  const std::string head = store.tag() + "\n" + store.row_header() + "\n";
+  const std::string row4 = csv_line(runs[0]) + "," + store.row_checksum(csv_line(runs[0]));
+  const std::string row6 = csv_line(runs[2]) + "," + store.row_checksum(csv_line(runs[2]));
+  const std::string lost = csv_line(runs[1]);
+  const std::vector<std::string> forged = {
+      edited(lost, ",lost_control,0,", ",kept_control,1,"),  // outcome
+      edited(lost, ",120.5,0.5,", ",120.5,0.75,"),            // R_s(t_f): 1 / (1 + 1) -> 0.75
+  };
+  for (const std::string& csv : forged) {
+    SCOPED_TRACE(csv);
+    ASSERT_TRUE(parse_csv_line(csv, 8));  // a valid line of the plan ...
+    write_text(file, head + row4 + "\n" + csv + "," + store.row_checksum(lost) + "\n" + row6 + "\n");
+    const InputError e = expect_input_error([&] { store.read(file); });
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_EQ(e.element(), "line 4");
+    EXPECT_NE(e.problem().find("checksum"), std::string::npos) << e.problem();
+    EXPECT_THROW(store.read_all(), InputError);
+    write_text(file, head + row4 + "\n" + csv + "," + store.row_checksum(csv) + "\n");
+    EXPECT_EQ(store.read(file).size(), 2u);  // ... recomputing the checksum passes it
+  }
+  // A damaged checksum, a row without one, garbage, an empty line.
+  for (const std::string& bad : {lost + "," + std::string(16, '0'), lost, std::string("not,a,run"), std::string()}) {
+    write_text(file, head + row4 + "\n" + bad + "\n");
+    EXPECT_EQ(expect_input_error([&] { store.read(file); }).element(), "line 4") << bad;
+  }
+}
+
+// A row whose checksum is right but which is not this plan's run of its
+// index (written for another plan with the same fingerprint, i.e. by
+// another hamr), and the same run twice with different rows, are refused.
+TEST(PartialStore, RowsNotOfThePlanOrContradictingEachOtherAreRefused) {
+  TempDir dir("store");
+  const Campaign c = load_campaign(write_campaign(dir, "c.yaml", kTwelveRuns));
+  const PartialStore store(c, dir.path());
+  const fs::path file = store.partial_file(0, 1);
+  const std::string head = store.tag() + "\n" + store.row_header() + "\n";
+  RunRecord r = quick_runs(c, {3})[0];
+  r.fault_time = 121.0;  // the plan flies run 3 at 120 s
+  std::string csv = csv_line(r);
+  write_text(file, head + csv + "," + store.row_checksum(csv) + "\n");
+  InputError e = expect_input_error([&] { store.read(file); });
+  EXPECT_EQ(e.element(), "line 3");
+  EXPECT_NE(e.problem().find("not a run of this campaign's plan"), std::string::npos) << e.problem();
+
+  r = quick_runs(c, {3})[0];
+  r.steps = 99;
+  csv = csv_line(r);
+  const std::vector<RunRecord> right = quick_runs(c, {3});
+  store.rewrite(file, right);
+  write_text(file, read_text(file) + csv + "," + store.row_checksum(csv) + "\n");
+  e = expect_input_error([&] { store.read(file); });
+  EXPECT_EQ(e.element(), "line 4");
+  EXPECT_NE(e.problem().find("run 3 differs from its row in line 3"), std::string::npos) << e.problem();
+  // The same across two files (ranks).
+  store.rewrite(file, right);
+  store.rewrite(store.partial_file(4, 5), {r});
+  e = expect_input_error([&] { store.read_all(); });
+  EXPECT_EQ(e.file(), store.partial_file(0, 1).string());
+  EXPECT_NE(e.problem().find("differs from its row in " + store.partial_file(4, 5).string() + " line 3"),
+            std::string::npos)
+      << e.problem();
+}
+
+// What another campaign left in a directory: its finished results (by the
+// fingerprint in summary.json), results.csv without a summary, files that
+// are not hamr's, partial files of another campaign or format.
+TEST(PartialStore, ForeignFilesAreFound) {
+  TempDir dir("store");
+  const Campaign c = load_campaign(write_campaign(dir, "c.yaml", kTwelveRuns));
+  const Campaign other = load_campaign(write_campaign(dir, "o.yaml", "fault_sets: [[1]]\nfault_times: [100]\n"));
+  const PartialStore store(c, dir.path() / "out");
+  EXPECT_TRUE(store.foreign_files().empty());  // no directory yet
+  fs::create_directories(store.dir());
+  const std::vector<RunRecord> runs = quick_runs(c, {0, 1});
+  store.rewrite(store.partial_file(0, 1), runs);
+  EXPECT_TRUE(store.foreign_files().empty());  // this campaign's partial file
+  store.complete(runs, campaign_summary(c, runs));
+  EXPECT_TRUE(store.foreign_files().empty());  // this campaign's finished results
+
+  PartialStore(other, store.dir()).complete({}, campaign_summary(other, {}));
+  std::vector<ForeignFile> f = store.foreign_files();
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].file, store.summary_file());
+  EXPECT_EQ(f[0].element, "fingerprint");
+  EXPECT_NE(f[0].problem.find("another campaign (fingerprint " + other.fingerprint + "; this campaign has fingerprint " +
+                              c.fingerprint + ")"),
+            std::string::npos)
+      << f[0].problem;
+  EXPECT_EQ(f[1].file, store.results_file());
+  const InputError e = store.refusal(f[0]);
+  EXPECT_EQ(e.file(), store.summary_file().string());
+  EXPECT_NE(e.problem().find("--force"), std::string::npos) << e.problem();
+  EXPECT_NE(e.problem().find(store.dir().string()), std::string::npos) << e.problem();
+
+  write_text(store.summary_file(), "{\"runs\": 3}\n");
+  f = store.foreign_files();
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_NE(f[0].problem.find("not the summary of a hamr campaign"), std::string::npos) << f[0].problem;
+  fs::remove(store.summary_file());
+  f = store.foreign_files();
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].file, store.results_file());
+  EXPECT_NE(f[0].problem.find("without a summary.json"), std::string::npos) << f[0].problem;
+  fs::remove(store.results_file());
+
+  PartialStore(other, store.dir()).rewrite(store.partial_file(1, 2), {});
+  write_text(store.partial_file(3, 4), store.tag() + "\n" + csv_header(8) + "\n");  // an earlier hamr's
+  write_text(store.partial_file(0, 1), "");                                       // empty: nothing to lose
+  fs::create_directories(store.dir() / "results.partial.7.csv");                  // not a file: not ours
+  f = store.foreign_files();
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].file, store.partial_file(1, 2));
+  EXPECT_EQ(f[0].element, "line 1");
+  EXPECT_NE(f[0].problem.find("another campaign"), std::string::npos) << f[0].problem;
+  EXPECT_EQ(f[1].file, store.partial_file(3, 4));
+  EXPECT_EQ(f[1].element, "line 2");
+  for (const ForeignFile& x : f) PartialStore::remove_file(x.file);
+  EXPECT_TRUE(store.foreign_files().empty());
+  EXPECT_TRUE(fs::is_directory(store.dir() / "results.partial.7.csv"));
 }
 
 TEST(PartialStore, CompleteWritesTheFinalFilesAndRemovesThePartialFiles) {

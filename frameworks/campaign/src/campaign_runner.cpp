@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 
 #include "hamr/campaign/campaign_driver.hpp"
+#include "hamr/campaign/directory_lock.hpp"
 #include "hamr/campaign/group_scheduler.hpp"
 #include "hamr/campaign/partial_store.hpp"
 
@@ -23,13 +25,43 @@ std::uint64_t digest(const std::vector<RunRecord>& sorted) {
   return h;
 }
 
+/// Removes what a killed campaign's atomic writes left in dir: the staging
+/// directories ".hamr-staging-XXXXXX" of hamr::AtomicOutput (its documented
+/// name). Only under the directory lock, before any rank of this campaign
+/// writes: then no staging directory in dir is in use.
+void remove_stale_staging(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.path().filename().string().rfind(".hamr-staging-", 0) == 0 && e.is_directory(ec) && !e.is_symlink(ec)) {
+      fs::remove_all(e.path(), ec);
+    }
+  }
+}
+
+/// Step 0 (rank 0, before any rank reads or writes in the directory): creates
+/// the directory, takes its lock, clears what a killed campaign left of its
+/// atomic writes and refuses (options.force: removes) the files of another
+/// campaign.
+void claim_directory(const PartialStore& store, const RunOptions& options, std::optional<DirectoryLock>& lock) {
+  std::error_code ec;
+  fs::create_directories(store.dir(), ec);
+  if (ec) throw std::runtime_error(store.dir().string() + ": cannot create the output directory: " + ec.message());
+  lock.emplace(store.dir());
+  if (!lock->held() && options.warning) {
+    options.warning(store.dir().string() + ": not locked, " + lock->why_not_held() +
+                    ": make sure that no other campaign uses this output directory at the same time");
+  }
+  if (lock->held()) remove_stale_staging(store.dir());
+  const std::vector<ForeignFile> foreign = store.foreign_files();
+  if (foreign.empty()) return;
+  if (!options.force) throw store.refusal(foreign.front());
+  for (const ForeignFile& f : foreign) PartialStore::remove_file(f.file);
+}
+
 /// Step 1: every rank reads every partial file; all must have read the same runs.
 std::vector<RunRecord> read_finished_runs(ProcessGroup& group, const PartialStore& store) {
   std::vector<RunRecord> earlier;
-  group.run_phase([&] {
-    fs::create_directories(store.dir());
-    earlier = store.read_all();
-  });
+  group.run_phase([&] { earlier = store.read_all(); });
   const bool same = group.same_everywhere(digest(earlier));
   group.run_phase([&] {
     if (!same) {
@@ -54,7 +86,7 @@ std::vector<std::size_t> runs_to_fly(std::size_t total, const std::vector<RunRec
 
 /// Steps 2 to 5: rank 0 rewrites every accepted line into its own file
 /// (dropping a cut-off tail and repeats) and removes the other partial files
-/// and the stale final files (they would disagree with the partial files);
+/// (finished results of this campaign stay until complete() replaces them);
 /// the other ranks start their own files; then every rank flies, appending
 /// one flushed line per finished run. A failure of any rank ends every rank.
 DriveResult fly_missing(const Campaign& c, const PartialStore& store, ProcessGroup& group,
@@ -64,9 +96,6 @@ DriveResult fly_missing(const Campaign& c, const PartialStore& store, ProcessGro
   const fs::path own = store.partial_file(rank, size);
   group.run_phase([&] {
     if (rank != 0) return;
-    std::error_code ec;
-    fs::remove(store.results_file(), ec);
-    fs::remove(store.summary_file(), ec);
     store.rewrite(own, earlier);
     store.remove_partials_except(own);
   });
@@ -130,6 +159,10 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
   ProcessGroup alone;
   ProcessGroup& group = options.group ? *options.group : alone;
   const PartialStore store(c, dir);
+  std::optional<DirectoryLock> lock;  // rank 0's, until every file is written
+  group.run_phase([&] {
+    if (group.rank() == 0) claim_directory(store, options, lock);
+  });
   CampaignStatus st;
   st.total = c.plan.size();
   st.ranks = group.size();

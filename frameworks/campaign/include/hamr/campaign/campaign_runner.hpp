@@ -6,6 +6,11 @@
 /// run_campaign() puts the pieces together, each step a
 /// ProcessGroup::run_phase() (an error on any rank, bad file or I/O, ends
 /// every rank with the same GroupFailure, never a rank waiting forever):
+///  0. rank 0 creates DIR, takes its lock (directory_lock.hpp: a second
+///     campaign in DIR, or a second MPI job, is refused at once) and refuses
+///     what another campaign left in DIR (its results.csv and summary.json,
+///     its partial files; PartialStore::foreign_files) unless
+///     RunOptions::force, which removes them;
 ///  1. every process reads every partial file of DIR (of any earlier rank
 ///     count, or of a single process; PartialStore::read_all) and the ranks
 ///     compare a digest of what they read (DIR must be on a file system
@@ -32,6 +37,7 @@
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "hamr/campaign/campaign.hpp"
@@ -48,6 +54,12 @@ struct RunOptions {
   Flight flight;             ///< empty = mission::fly
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const Progress&)> progress;
+  /// Replace what another campaign left in the directory (its finished
+  /// results.csv and summary.json, its partial files) instead of refusing.
+  bool force = false;
+  /// Told (rank 0) what the caller should know but is no error: the
+  /// directory could not be locked (DirectoryLock::held() false).
+  std::function<void(const std::string&)> warning;
   /// The processes flying together (every one calls run_campaign with the
   /// same campaign and directory); null = this process alone.
   ProcessGroup* group = nullptr;
@@ -68,8 +80,9 @@ struct CampaignStatus {
 nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>& records);
 
 /// Flies the campaign into `dir` (created if needed), resuming from its
-/// partial files. Alone, I/O failures throw std::runtime_error and bad
-/// partial files hamr::InputError; in a group of several, every rank throws
+/// partial files. Alone, I/O failures and a locked directory throw
+/// std::runtime_error, bad partial files and another campaign's files
+/// hamr::InputError; in a group of several, every rank throws
 /// the GroupFailure of the first failing rank. Collective: every rank of
 /// options.group must call it (from the thread that created the group).
 CampaignStatus run_campaign(const Campaign& c, const std::filesystem::path& dir, const RunOptions& options = {});
