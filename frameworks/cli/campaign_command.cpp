@@ -184,7 +184,8 @@ void add_campaign_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-runs", opt->max_runs, "Fly at most this many new runs (on all ranks), then stop (resume "
                                                    "later; 0 = all)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);  // "-1" would wrap to "all"
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors (no progress)");
   cmd->add_flag("--force", opt->force, "Replace what another campaign left in the output directory (its finished "
                                        "results.csv and summary.json, its partial files) instead of refusing");

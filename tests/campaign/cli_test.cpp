@@ -55,6 +55,17 @@ TEST(CampaignCli, BadCampaignExitsWithStatus2AndWritesNothing) {
   }
 }
 
+// A negative --max-runs is refused (it would wrap around to "all runs").
+TEST(CampaignCli, NegativeMaxRunsIsRefused) {
+  TempDir dir("cli");
+  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const fs::path out_dir = dir.path() / "out";
+  const Outcome o = run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(out_dir.string()) + " --max-runs -1");
+  EXPECT_NE(o.status, 0) << o.err;
+  EXPECT_NE(o.err.find("max-runs"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(out_dir));
+}
+
 TEST(CampaignCli, MaxRunsThenResumeEqualsOneCall) {
   TempDir dir("cli");
   const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1], [1, 2], [3]]\nfault_times: [120]\npolicies: [Nominal, A, B]\n");

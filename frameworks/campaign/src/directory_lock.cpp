@@ -9,10 +9,12 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "os_reason.hpp"
+
 namespace hamr::campaign {
 namespace {
 
-std::string os_reason(int err) { return std::generic_category().message(err); }
+using detail::os_reason;
 
 /// Whether flock's errno says the file system has no such locks.
 bool lock_unsupported(int err) { return err == ENOLCK || err == ENOSYS || err == EOPNOTSUPP || err == EINVAL; }

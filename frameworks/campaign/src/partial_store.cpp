@@ -14,16 +14,17 @@
 
 #include "hamr/core/atomic_output.hpp"
 #include "hamr/core/error.hpp"
+#include "os_reason.hpp"
 
 namespace hamr::campaign {
 namespace {
+
+using detail::os_reason;
 
 namespace fs = std::filesystem;
 
 constexpr const char* kPartialTag = "# hamr campaign partial results";
 constexpr const char* kRowChecksumColumn = "row_checksum";
-
-std::string os_reason(int err) { return std::generic_category().message(err); }
 
 std::string read_whole_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
