@@ -18,13 +18,6 @@
 namespace hamr::campaign::test {
 namespace {
 
-const Campaign& quick_campaign() {
-  static const TempDir dir("driver");
-  static const Campaign c =
-      load_campaign(write_campaign(dir, "c.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal, B]\n"));
-  return c;
-}
-
 DriveOptions quick_options(int threads) {
   DriveOptions o;
   o.threads = threads;

@@ -47,6 +47,15 @@ inline std::string write_campaign(const TempDir& dir, const std::string& name, c
 
 using hamr::test::expect_input_error;
 
+/// A campaign of 72 runs for the quick stand-in flights (every single and
+/// double failure at 120 s of the short mission, Nominal and B), loaded once.
+inline const Campaign& quick_campaign() {
+  static const TempDir dir("quick");
+  static const Campaign c = load_campaign(
+      write_campaign(dir, "c.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal, B]\n"));
+  return c;
+}
+
 /// A simple command (program and arguments, shell-quoted) started in the
 /// background as this process's child: /bin/sh -c "exec COMMAND" with stdin
 /// from /dev/null and stdout, stderr into scratch/NAME.out and NAME.err, so

@@ -68,13 +68,6 @@ class ThreadGroup {
   std::barrier<Clear> read_;
 };
 
-const Campaign& quick_campaign() {
-  static const TempDir dir("scheduler");
-  static const Campaign c =
-      load_campaign(write_campaign(dir, "c.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal, B]\n"));
-  return c;
-}
-
 std::vector<std::size_t> every_run() {
   std::vector<std::size_t> all(quick_campaign().plan.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
