@@ -14,6 +14,7 @@
 #include "campaign_test_support.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
 #include "hamr/campaign/executor.hpp"
+#include "hamr/campaign/partial_store.hpp"
 #include "hamr/mission/run.hpp"
 
 namespace hamr::campaign::test {
@@ -233,11 +234,13 @@ TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
   EXPECT_FALSE(fs::exists(out / "results.csv"));
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   std::string text = read_text(partial);
-  EXPECT_EQ(text.substr(0, text.find('\n')), partial_header(c));
+  EXPECT_EQ(text.substr(0, text.find('\n')), PartialStore(c, out).tag());
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 12);  // tag, header, 10 runs
 
-  // A second interrupted session, then damage: a repeated line, a garbage
-  // line and a line cut off by a kill in the middle of writing it.
+  // A second interrupted session, then what a kill and a restart can leave:
+  // a repeated line (a kill between rank 0's rewrite and its removal of the
+  // other files) and a line cut off in the middle of writing it. A line that
+  // hamr cannot have written is refused, naming the file and the line.
   RunOptions second = first;
   second.max_runs = 7;
   const CampaignStatus b = run_campaign(c, out, second);
@@ -246,9 +249,13 @@ TEST(Executor, ResumeAfterInterruptionIsByteIdentical) {
   text = read_text(partial);
   const std::size_t third_line = text.find('\n', text.find('\n') + 1) + 1;
   const std::string a_run_line = text.substr(third_line, text.find('\n', third_line) - third_line + 1);
-  text += a_run_line + "not,a,run\n" + a_run_line.substr(0, a_run_line.size() / 2);
+  write_text(partial, text + a_run_line + "not,a,run\n" + a_run_line.substr(0, a_run_line.size() / 2));
+  const InputError garbage = expect_input_error([&] { run_campaign(c, out, second); });
+  EXPECT_EQ(garbage.file(), partial.string());
+  EXPECT_EQ(garbage.element(), "line 21");  // tag, header, 17 runs, the repeat, then the garbage
+  text += a_run_line + a_run_line.substr(0, a_run_line.size() / 2);
   write_text(partial, text);
-  EXPECT_EQ(read_partial(c, partial).size(), 17u);
+  EXPECT_EQ(PartialStore(c, out).read(partial).size(), 17u);
 
   RunOptions rest;
   rest.threads = 2;
@@ -302,8 +309,8 @@ TEST(Executor, ResumeFromThePartialFilesOfSeveralRanks) {
   write_text(out / "results.partial.0.csv", r0);
   write_text(out / "results.partial.1.csv", r1);
   write_text(out / "results.partial.5.csv", r5);
-  EXPECT_EQ(partial_files(out).size(), 3u);
-  EXPECT_EQ(read_partials(c, out).size(), 12u);
+  EXPECT_EQ(PartialStore(c, out).partial_files().size(), 3u);
+  EXPECT_EQ(PartialStore(c, out).read_all().size(), 12u);
 
   RunOptions rest;
   rest.threads = 2;
@@ -313,7 +320,7 @@ TEST(Executor, ResumeFromThePartialFilesOfSeveralRanks) {
   EXPECT_EQ(st.flown, 36u - 12u);
   EXPECT_TRUE(read_text(out / "results.csv") == uninterrupted().results);
   EXPECT_TRUE(read_text(out / "summary.json") == uninterrupted().summary);
-  EXPECT_TRUE(partial_files(out).empty());
+  EXPECT_TRUE(PartialStore(c, out).partial_files().empty());
 }
 
 TEST(Executor, PartialFileOfAnotherCampaignIsRefused) {
