@@ -1,0 +1,132 @@
+#pragma once
+/// @file input_limits.hpp
+/// Every size, count and plausibility limit hamr applies to its input files,
+/// in one place (docs/input_limits.md gives each with its reason).
+///
+/// Why plausibility limits: the compiler multiplies input numbers (positions
+/// times thrust limits in the zonotope's generators, their 4 x 4 determinants
+/// in the exact verdicts, masses times squared distances in the composite
+/// inertia, weights in the Riccati equation). A finite but huge value (a joint
+/// at 1e200 m) makes such a product overflow to inf, and inf reaching the
+/// exact arithmetic (GMP) or a NaN reaching a report is a crash or garbage,
+/// far from the key that caused it. Every number an input file gives is
+/// therefore range-checked at load, with the key named, against limits chosen
+/// (a) far outside anything physical, so that no real airframe or mission is
+/// refused, and (b) small enough that every product the later stages form
+/// stays finite and normal: any product of up to 30 numbers within
+/// [1e-9, 1e9] lies within [1e-270, 1e270].
+
+#include <cstddef>
+#include <cstdint>
+
+#include "hamr/core/input_file.hpp"
+#include "hamr/core/number.hpp"
+
+namespace hamr::limits {
+
+// ---- Files ---------------------------------------------------------------
+
+/// A URDF airframe file: at most 64 MiB (the shipped airframes are 5-13 kB;
+/// a 100 000-link chain written out is about 13 MB).
+inline constexpr FileLimit kAirframeFile{"a URDF airframe", std::size_t{64} << 20};
+/// A mission or campaign YAML file: at most 1 MiB (the reference files are
+/// 1-4 kB).
+inline constexpr FileLimit kYamlFile{"a YAML file", std::size_t{1} << 20};
+
+// ---- Numbers without a limit of their own --------------------------------
+
+/// Any number of an input file not listed below.
+inline constexpr Bounds kAnyNumber = closed(-1e9, 1e9);
+/// Any non-negative number not listed below.
+inline constexpr Bounds kNonNegative = closed(0.0, 1e9);
+/// Any positive number not listed below: at least 1e-9, so that quotients
+/// stay finite too.
+inline constexpr Bounds kPositive = closed(1e-9, 1e9);
+/// Any whole number not listed below.
+inline constexpr long long kMaxWhole = 1'000'000'000;
+
+// ---- Airframe (URDF + RotorS motor blocks) -------------------------------
+
+/// A coordinate of a joint or inertial origin, and of every link frame and
+/// centre of mass composed through the joint tree into the root frame [m].
+inline constexpr Bounds kPosition = closed(-1e3, 1e3, "m");
+/// A roll, pitch or yaw angle of an origin [rad] (about 160 turns).
+inline constexpr Bounds kAngle = closed(-1e3, 1e3, "rad");
+/// A component of a joint axis; the axis must also have a length of at
+/// least kMinAxisLength (it is normalised).
+inline constexpr Bounds kAxisComponent = closed(-1e3, 1e3);
+inline constexpr double kMinAxisLength = 1e-6;
+/// The mass of one link [kg].
+inline constexpr Bounds kLinkMass = closed(0.0, 1e6, "kg");
+/// The composite mass of the airframe [kg]: from 1 g to 1000 t.
+inline constexpr Bounds kAirframeMass = closed(1e-3, 1e6, "kg");
+/// An entry of a link's inertia tensor [kg m^2] (1e6 kg at 1e3 m).
+inline constexpr Bounds kInertia = closed(-1e12, 1e12, "kg m^2");
+/// RotorS motorConstant k_b [N s^2] (RotorS models: about 1e-5).
+inline constexpr Bounds kMotorConstant = closed(1e-12, 1e3, "N s^2");
+/// RotorS momentConstant k_d / k_b [m] (RotorS models: about 0.016).
+inline constexpr Bounds kMomentConstant = closed(1e-12, 1e3, "m");
+/// RotorS maxRotVelocity [rad/s] (1e5 rad/s is about 950 000 rpm).
+inline constexpr Bounds kMaxRotVelocity = closed(1e-3, 1e5, "rad/s");
+/// The thrust limit u_max = k_b w_max^2 of one rotor [N].
+inline constexpr Bounds kThrustLimit = closed(1e-9, 1e9, "N");
+/// RotorS motorNumber (0-based).
+inline constexpr long long kMaxMotorNumber = 1'000'000;
+/// Links and joints of one URDF (each; LoadOptions::max_links): a multirotor
+/// has tens. The loader is linear in their number however deep the joint
+/// tree (docs/input_limits.md has the benchmark); the cap bounds the work a
+/// hostile file can ask for.
+inline constexpr std::size_t kMaxLinks = 10'000;
+/// Gravity [m/s^2] (LoadOptions, the mission's `gravity`, `hamr compile
+/// --gravity`): from a small moon to 100 g.
+inline constexpr Bounds kGravity = closed(1e-2, 1e3, "m/s^2");
+
+// ---- Mission files -------------------------------------------------------
+
+/// trajectory.duration [s]: one day (battery multirotors fly for an hour).
+inline constexpr Bounds kDuration = closed(1e-3, 86'400.0, "s");
+/// simulation.integration_step, controller.inner_sample, outer_sample,
+/// simulation.output_sample [s].
+inline constexpr Bounds kTimeStep = closed(1e-6, 3'600.0, "s");
+/// A delay or a hold (fdd.detection_delay, trajectory.hold, the campaign's
+/// detection_delays) [s]: at most the longest mission.
+inline constexpr Bounds kDelay = closed(0.0, 86'400.0, "s");
+/// A distance of the path (trajectory.field_length, field_width,
+/// lane_spacing, altitude) [m].
+inline constexpr Bounds kDistance = closed(1e-3, 1e6, "m");
+/// A speed (trajectory.climb_speed) [m/s], an acceleration
+/// (trajectory.max_acceleration) [m/s^2], a turn rate (trajectory.yaw_rate)
+/// [rad/s].
+inline constexpr Bounds kSpeed = closed(1e-6, 1e3, "m/s");
+inline constexpr Bounds kAcceleration = closed(1e-6, 1e3, "m/s^2");
+inline constexpr Bounds kTurnRate = closed(1e-6, 1e3, "rad/s");
+/// Plant (RK4) steps of one run, trajectory.duration /
+/// simulation.integration_step: 1e8 (the reference run has 136 800;
+/// a run at the limit takes minutes).
+inline constexpr double kMaxPlantSteps = 1e8;
+/// Samples recorded per run, trajectory.duration / simulation.output_sample
+/// (each holds the state, the references, thrusts and reliabilities: about
+/// 350 bytes for 8 rotors) and over all runs of `hamr mission`.
+inline constexpr double kMaxRecordedSamples = 4e6;
+/// Runs of `hamr mission` (the cases of all scenarios together).
+inline constexpr std::size_t kMaxMissionRuns = 1'000;
+
+// ---- YAML structure ------------------------------------------------------
+
+/// Longest key of a YAML map [characters].
+inline constexpr std::size_t kMaxKeyLength = 200;
+/// Deepest nesting of maps and lists (the mission file nests 4 levels).
+inline constexpr std::size_t kMaxYamlDepth = 32;
+
+// ---- Campaigns -----------------------------------------------------------
+
+/// Runs a campaign may have unless its file raises `run_limit`.
+inline constexpr std::uint64_t kDefaultCampaignRuns = 100'000;
+/// The highest `run_limit` (the plan, the records and the summary are held
+/// in memory: about 1 kB per run).
+inline constexpr std::uint64_t kMaxCampaignRuns = 10'000'000;
+
+/// Worker threads per process (`hamr campaign -j`).
+inline constexpr long long kMaxThreads = 1024;
+
+}  // namespace hamr::limits
