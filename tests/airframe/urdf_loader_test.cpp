@@ -9,6 +9,7 @@
 #include <string>
 
 #include "airframe_test_paths.hpp"
+#include "chain_urdf.hpp"
 #include "hamr/airframe/urdf_loader.hpp"
 #include "test_urdf.hpp"
 
@@ -184,6 +185,25 @@ TEST(KinematicChain, UntiltedChainIsExact) {
 // x = 1 yawed by 90 deg (m = 1, I = diag(4, 5, 6) in its own axes, i.e.
 // diag(5, 4, 6) in base axes). Composite: M = 2, c = (0.5, 0, 0), parallel
 // axis m d^2 = 0.25 per body on yy and zz: I = diag(6, 6.5, 9.5).
+// A deep chain (tests/support/chain_urdf.hpp): the rotors hang from the end
+// of 9 990 fixed joints at the origin (with the rotors' 4 joints just under
+// limits::kMaxLinks), so the airframe is the flat quadrotor's exactly. The loader composes each link frame once (linear in
+// the depth; bench_airframe BM_LoadChain measures it up to 100 000 links).
+TEST(KinematicChain, DeepChainLoadsAsTheFlatAirframe) {
+  const Airframe flat = load_airframe_from_string(test::chain_urdf(0), "flat.urdf");
+  const Airframe deep = load_airframe_from_string(test::chain_urdf(9'990), "deep.urdf");
+  EXPECT_EQ(deep.B_str, flat.B_str);
+  EXPECT_EQ(deep.mass, flat.mass);
+  EXPECT_EQ(deep.com, flat.com);
+  EXPECT_EQ(deep.inertia, flat.inertia);
+  EXPECT_NEAR(flat.mass, 1.04, 1e-15);
+  // With 1 mg on each of 1000 chain links (at the root's origin) the mass
+  // grows by exactly the sum and the centre of mass stays exactly at 0.
+  const Airframe heavy = load_airframe_from_string(test::chain_urdf(1000, 1e-6), "heavy.urdf");
+  EXPECT_DOUBLE_EQ(heavy.mass, 1.04 + 1000 * 1e-6);
+  EXPECT_EQ(heavy.com, Eigen::Vector3d::Zero());
+}
+
 TEST(MassModel, CompositeByParallelAxisTheorem) {
   std::string xml = quad_urdf();
   xml = with(xml, "<mass value=\"1.0\"/>", "<mass value=\"1\"/>");

@@ -6,8 +6,11 @@ target_link_libraries(bench_sim PRIVATE hamr::sim benchmark::benchmark_main)
 add_executable(bench_allocation allocation_bench.cpp)
 target_link_libraries(bench_allocation PRIVATE hamr::allocation benchmark::benchmark_main)
 add_executable(bench_airframe airframe_bench.cpp)
-target_link_libraries(bench_airframe PRIVATE hamr::airframe benchmark::benchmark_main)
+# urdfdom and tinyxml2 directly too: their own parse cost beside the loader's.
+target_link_libraries(bench_airframe PRIVATE hamr::airframe urdfdom::urdfdom_model tinyxml2::tinyxml2
+                                             benchmark::benchmark_main)
 target_compile_definitions(bench_airframe PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_airframe PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # chain_urdf.hpp
 add_executable(bench_controllability controllability_bench.cpp)
 target_link_libraries(bench_controllability PRIVATE hamr::controllability benchmark::benchmark_main)
 target_include_directories(bench_controllability PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # test_airframes.hpp

@@ -1,16 +1,30 @@
 /// @file urdf_loader.cpp
 /// URDF + RotorS motor blocks -> hamr::Airframe.
 ///
-/// Pipeline (each step throws hamr::InputError "FILE: ELEMENT: PROBLEM"):
-///  1. tinyxml2 parse (well-formedness, line numbers), root must be <robot>;
-///  2. strict check of every numeric attribute urdfdom will read for the
-///     mass model and the kinematics (origins, axes, masses, inertias), so
-///     that NaN / inf / garbage is reported with its element and line;
-///  3. urdfdom parse (kinematic tree), console_bridge output captured and
-///     folded into our one-line message;
-///  4. RotorS motor blocks read with tinyxml2 (urdfdom ignores <gazebo>);
-///  5. link frames composed from the root, composite mass properties,
-///     rotors, numbering, hover check, Airframe::finalize().
+/// load_airframe_from_string() runs these steps, in this order, each a
+/// function below; each throws hamr::InputError "FILE: ELEMENT: PROBLEM":
+///  1. parse_xml: tinyxml2 parse (well-formedness, line numbers), the root
+///     must be <robot>; at most LoadOptions::max_links links and joints;
+///  2. check_numbers: every numeric attribute urdfdom will read for the mass
+///     model and the kinematics (origins, axes, masses, inertias) in the
+///     strict syntax of hamr/core/number.hpp and within its plausibility
+///     limit (hamr/core/input_limits.hpp), reported with its element and
+///     line; an element urdfdom reads once (<origin>, <axis>, <inertial>,
+///     <mass>, ...) may appear once;
+///  3. check_tree: the joints' links form a tree (no self-loop, no link with
+///     two parents, no loop of joints), in time linear in the joints;
+///  4. parse_with_urdfdom: the kinematic tree, console_bridge output captured
+///     and folded into the one-line message;
+///  5. read_motor_blocks: the RotorS motor blocks, read with tinyxml2
+///     (urdfdom ignores <gazebo>);
+///  6. compose_link_frames: every link frame in the root frame, one
+///     composition per joint (linear in the chain depth), each position
+///     within limits::kPosition;
+///  7. composite_mass: mass, centre of mass and inertia of all links;
+///  8. make_rotors: position, axis, constants, u_max and J_p of each rotor;
+///  9. number_rotors: motorNumber + 1, or the file order;
+/// 10. check_hover: the rotors can lift the airframe;
+/// then Airframe::finalize().
 ///
 /// Exactness: frames with an identity rotation (rpy = 0 0 0) are composed
 /// without any multiplication, and the mass sum, the mass-weighted position
@@ -27,22 +41,19 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cerrno>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <map>
 #include <mutex>
 #include <optional>
-#include <sstream>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
 
 #include "hamr/core/error.hpp"
+#include "hamr/core/input_file.hpp"
+#include "hamr/core/input_limits.hpp"
+#include "hamr/core/number.hpp"
+#include "hamr/core/rotor_set.hpp"
 #include "hamr/exact/exact_predicates.hpp"
 
 namespace hamr {
@@ -54,12 +65,6 @@ using tinyxml2::XMLElement;
 // Small text helpers
 // ---------------------------------------------------------------------------
 
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
 std::string_view trim(std::string_view s) {
   const char* ws = " \t\r\n";
   const auto b = s.find_first_not_of(ws);
@@ -68,37 +73,13 @@ std::string_view trim(std::string_view s) {
   return s.substr(b, e - b + 1);
 }
 
-/// One line: newlines and tabs folded into spaces.
+/// One line: newlines and tabs folded into spaces; at most 400 characters.
 std::string one_line(std::string s) {
   for (char& c : s) {
     if (c == '\n' || c == '\r' || c == '\t') c = ' ';
   }
+  if (s.size() > 400) s = s.substr(0, 400) + "...";
   return s;
-}
-
-/// Strict real: the whole (trimmed) string must be one finite decimal number.
-/// "nan", "inf", "1e999" (overflow), "1.0abc", "" are rejected.
-std::optional<double> parse_real(std::string_view s) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+') {
-    s.remove_prefix(1);
-    if (!s.empty() && (s.front() == '-' || s.front() == '+')) return std::nullopt;
-  }
-  if (s.empty()) return std::nullopt;
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-/// Strict non-negative integer (digits only, optional surrounding blanks).
-std::optional<long> parse_count(std::string_view s) {
-  s = trim(s);
-  if (s.empty()) return std::nullopt;
-  long v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
 }
 
 std::vector<std::string_view> split_blanks(std::string_view s) {
@@ -114,101 +95,213 @@ std::vector<std::string_view> split_blanks(std::string_view s) {
   return out;
 }
 
-std::string at_line(const XMLElement* e) { return " (line " + std::to_string(e->GetLineNum()) + ")"; }
+std::string line_of(const XMLElement* e) { return "line " + std::to_string(e->GetLineNum()); }
+std::string at_line(const XMLElement* e) { return " (" + line_of(e) + ")"; }
 
-// ---------------------------------------------------------------------------
-// Step 2: strict numeric attribute check on the XML tree
-// ---------------------------------------------------------------------------
+/// The name attribute for messages, abbreviated when long.
+std::string name_of(const XMLElement* e) {
+  const char* n = e->Attribute("name");
+  return quote(n ? n : "");
+}
 
-/// Checks attribute `attr` of `e` (if present) holds `count` finite numbers.
-void check_numbers(const std::string& file, const std::string& element, const XMLElement* e,
-                   const char* attr, std::size_t count) {
-  const char* text = e->Attribute(attr);
-  if (text == nullptr) return;  // urdfdom applies the URDF default
-  const auto parts = split_blanks(text);
-  if (parts.size() != count) {
-    throw InputError(file, element + at_line(e),
-                     std::string(attr) + " '" + text + "' must have " + std::to_string(count) +
-                         (count == 1 ? " number" : " numbers"));
+/// The parsed document and what every later step needs to name elements.
+struct UrdfDocument {
+  std::string file;
+  tinyxml2::XMLDocument xml;
+  const XMLElement* robot = nullptr;
+  std::string robot_element;  ///< "robot 'name'"
+  /// By name (the first of a name); the keys point into `xml`.
+  std::unordered_map<std::string_view, const XMLElement*> joints, links;
+
+  std::string joint_element(const std::string& name) const {
+    const auto it = joints.find(name);
+    return "joint " + quote(name) + (it != joints.end() ? at_line(it->second) : std::string());
   }
-  for (const auto& p : parts) {
-    if (!parse_real(p)) {
-      throw InputError(file, element + at_line(e),
-                       std::string(attr) + " '" + text + "': '" + std::string(p) +
-                           "' is not a finite number");
+  std::string link_element(const std::string& name) const {
+    const auto it = links.find(name);
+    return "link " + quote(name) + (it != links.end() ? at_line(it->second) : std::string());
+  }
+};
+
+// ---------------------------------------------------------------------------
+// Step 1: XML
+// ---------------------------------------------------------------------------
+
+void parse_xml(const std::string& text, std::size_t max_links, UrdfDocument& doc) {
+  if (doc.xml.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+    const char* s1 = doc.xml.ErrorStr();
+    throw InputError(doc.file, "line " + std::to_string(doc.xml.ErrorLineNum()),
+                     std::string("not well-formed XML (") + one_line(s1 ? s1 : doc.xml.ErrorName()) + ")");
+  }
+  const XMLElement* robot = doc.xml.RootElement();
+  if (!robot || std::string_view(robot->Name()) != "robot") {
+    throw InputError(doc.file, robot ? "<" + one_line(robot->Name()) + ">" + at_line(robot) : "document",
+                     "not a URDF: the root element must be <robot>");
+  }
+  doc.robot = robot;
+  doc.robot_element = "robot " + name_of(robot);
+  for (const char* tag : {"joint", "link"}) {
+    auto& by_name = std::string_view(tag) == "joint" ? doc.joints : doc.links;
+    std::size_t count = 0;
+    for (const XMLElement* e = robot->FirstChildElement(tag); e; e = e->NextSiblingElement(tag)) {
+      if (++count > max_links) {
+        throw InputError(doc.file, doc.robot_element,
+                         "has more than " + std::to_string(max_links) + " <" + tag + "> elements (" + line_of(e) +
+                             "; a multirotor has tens)");
+      }
+      if (const char* n = e->Attribute("name")) by_name.emplace(n, e);
     }
   }
 }
 
-void check_origin(const std::string& file, const std::string& element, const XMLElement* parent) {
-  for (const XMLElement* o = parent->FirstChildElement("origin"); o; o = o->NextSiblingElement("origin")) {
-    check_numbers(file, element + " <origin>", o, "xyz", 3);
-    check_numbers(file, element + " <origin>", o, "rpy", 3);
+// ---------------------------------------------------------------------------
+// Step 2: strict numeric attributes on the XML tree
+// ---------------------------------------------------------------------------
+
+/// An element's name for messages, "joint 'c1' <origin>", built only when a
+/// message needs it (the checks below run for every link and joint).
+struct ElementName {
+  const char* kind;          ///< "link", "joint"
+  const XMLElement* owner;   ///< the <link> or <joint>
+  const char* path;          ///< "", " <inertial>", " <inertial> <mass>", ...
+  std::string text() const { return std::string(kind) + " " + name_of(owner) + path; }
+};
+
+/// Checks attribute `attr` of `e` (if present) holds `count` numbers within b.
+void check_numbers(const std::string& file, const ElementName& element, const XMLElement* e, const char* attr,
+                   std::size_t count, const Bounds& b) {
+  const char* text = e->Attribute(attr);
+  if (text == nullptr) return;  // urdfdom applies the URDF default
+  const auto fail = [&](const std::string& problem) {
+    throw InputError(file, element.text() + at_line(e), std::string(attr) + " " + quote(text) + problem);
+  };
+  const auto parts = split_blanks(text);
+  if (parts.size() != count) fail(" must have " + std::to_string(count) + (count == 1 ? " number" : " numbers"));
+  for (const auto& p : parts) {
+    const RealLiteral r = parse_real(p);
+    if (!r.ok()) fail(": " + literal_problem(p, r.fault));
+    if (!b.contains(r.value)) fail(": " + b.violation(r.value));
   }
 }
+
+/// The single child `tag` of `parent` (nullptr when absent); urdfdom would
+/// read the first of several silently, so a repeat is an error.
+const XMLElement* single_child(const std::string& file, const ElementName& element, const XMLElement* parent,
+                               const char* tag) {
+  const XMLElement* c = parent->FirstChildElement(tag);
+  if (c) {
+    if (const XMLElement* again = c->NextSiblingElement(tag)) {
+      throw InputError(file, element.text() + at_line(parent),
+                       std::string("has more than one <") + tag + "> (lines " + std::to_string(c->GetLineNum()) +
+                           " and " + std::to_string(again->GetLineNum()) + ")");
+    }
+  }
+  return c;
+}
+
+void check_origin(const std::string& file, const ElementName& element, const char* origin_path,
+                  const XMLElement* parent) {
+  if (const XMLElement* o = single_child(file, element, parent, "origin")) {
+    const ElementName at{element.kind, element.owner, origin_path};
+    check_numbers(file, at, o, "xyz", 3, limits::kPosition);
+    check_numbers(file, at, o, "rpy", 3, limits::kAngle);
+  }
+}
+
+void check_numbers(const UrdfDocument& doc) {
+  const std::string& file = doc.file;
+  for (const XMLElement* l = doc.robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    if (const XMLElement* in = single_child(file, {"link", l, ""}, l, "inertial")) {
+      const ElementName el{"link", l, " <inertial>"};
+      check_origin(file, el, " <inertial> <origin>", in);
+      if (const XMLElement* m = single_child(file, el, in, "mass")) {
+        check_numbers(file, {"link", l, " <inertial> <mass>"}, m, "value", 1, limits::kLinkMass);
+      }
+      if (const XMLElement* i = single_child(file, el, in, "inertia")) {
+        for (const char* a : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
+          check_numbers(file, {"link", l, " <inertial> <inertia>"}, i, a, 1, limits::kInertia);
+        }
+      }
+    }
+  }
+  for (const XMLElement* j = doc.robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const ElementName name{"joint", j, ""};
+    check_origin(file, name, " <origin>", j);
+    if (const XMLElement* a = single_child(file, name, j, "axis")) {
+      check_numbers(file, {"joint", j, " <axis>"}, a, "xyz", 3, limits::kAxisComponent);
+    }
+    (void)single_child(file, name, j, "parent");
+    (void)single_child(file, name, j, "child");
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Step 3: the joints' links form a tree
+// ---------------------------------------------------------------------------
 
 /// The joints' parent/child links must form a tree before urdfdom sees them:
 /// no joint whose child is its own parent, no link that is the child of two
 /// joints, no loop of joints. (urdfdom rejects such files too, but links the
 /// loop into shared_ptr cycles first and leaks the whole model.) Joints
-/// without both links are left to urdfdom's own error.
-void prevalidate_tree(const std::string& file, const XMLElement* robot) {
-  std::map<std::string, std::pair<std::string, const XMLElement*>> parent_of;  // child -> (parent, joint)
-  for (const XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+/// without both links are left to urdfdom's own error. From each joint's
+/// child (in file order) the links are walked towards the root; a walk stops
+/// at a link an earlier walk reached, so every link is walked once and the
+/// work is linear in the joints however deep the tree.
+void check_tree(const UrdfDocument& doc) {
+  struct Parent {
+    std::string_view link;
+    const XMLElement* joint;
+  };
+  // child link -> (parent link, joint); the names point into doc.xml.
+  std::unordered_map<std::string_view, Parent> parent_of;
+  parent_of.reserve(doc.joints.size());
+  for (const XMLElement* j = doc.robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const XMLElement* p = j->FirstChildElement("parent");
     const XMLElement* c = j->FirstChildElement("child");
     const char* parent = p ? p->Attribute("link") : nullptr;
     const char* child = c ? c->Attribute("link") : nullptr;
     if (!parent || !child) continue;
-    const std::string element = "joint '" + std::string(j->Attribute("name") ? j->Attribute("name") : "") + "'" + at_line(j);
+    const auto element = [&] { return "joint " + name_of(j) + at_line(j); };
     if (std::string_view(parent) == child) {
-      throw InputError(file, element, "connects link '" + std::string(child) + "' to itself");
+      throw InputError(doc.file, element(), "connects link " + quote(child) + " to itself");
     }
-    const auto [it, inserted] = parent_of.emplace(child, std::make_pair(std::string(parent), j));
+    const auto [it, inserted] = parent_of.emplace(child, Parent{parent, j});
     if (!inserted) {
-      throw InputError(file, element, "makes link '" + std::string(child) + "' the child of a second joint (also the child of" +
-                                          at_line(it->second.second) + "); the links must form a tree");
+      throw InputError(doc.file, element(),
+                       "makes link " + quote(child) + " the child of a second joint (also the child of joint " +
+                           name_of(it->second.joint) + at_line(it->second.joint) + "); the links must form a tree");
     }
   }
-  for (const auto& [start, pj] : parent_of) {
-    std::string link = start;
-    for (std::size_t steps = 0; parent_of.count(link); ++steps) {
-      if (steps > parent_of.size()) {
-        throw InputError(file, "joint" + at_line(pj.second),
-                         "is part of a loop of joints through link '" + start + "'; the links must form a tree");
+  // 0 = not visited, 1 = on the current walk, 2 = reaches a link without parent.
+  std::unordered_map<std::string_view, char> state;
+  state.reserve(2 * parent_of.size());
+  std::vector<std::string_view> walk;
+  for (const XMLElement* j = doc.robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const XMLElement* c = j->FirstChildElement("child");
+    const char* start = c ? c->Attribute("link") : nullptr;
+    if (!start || !parent_of.count(start)) continue;
+    walk.clear();
+    std::string_view link = start;
+    for (;;) {
+      char& s = state[link];
+      if (s == 2) break;
+      if (s == 1) {
+        const Parent& p = parent_of.at(link);
+        throw InputError(doc.file, "joint " + name_of(p.joint) + at_line(p.joint),
+                         "is part of a loop of joints through link " + quote(link) + "; the links must form a tree");
       }
-      link = parent_of.at(link).first;
+      s = 1;
+      walk.push_back(link);
+      const auto up = parent_of.find(link);
+      if (up == parent_of.end()) break;
+      link = up->second.link;
     }
-  }
-}
-
-void prevalidate_numbers(const std::string& file, const XMLElement* robot) {
-  for (const XMLElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
-    const std::string name = "link '" + std::string(l->Attribute("name") ? l->Attribute("name") : "") + "'";
-    for (const XMLElement* in = l->FirstChildElement("inertial"); in; in = in->NextSiblingElement("inertial")) {
-      const std::string el = name + " <inertial>";
-      check_origin(file, el, in);
-      for (const XMLElement* m = in->FirstChildElement("mass"); m; m = m->NextSiblingElement("mass")) {
-        check_numbers(file, el + " <mass>", m, "value", 1);
-      }
-      for (const XMLElement* i = in->FirstChildElement("inertia"); i; i = i->NextSiblingElement("inertia")) {
-        for (const char* a : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
-          check_numbers(file, el + " <inertia>", i, a, 1);
-        }
-      }
-    }
-  }
-  for (const XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-    const std::string name = "joint '" + std::string(j->Attribute("name") ? j->Attribute("name") : "") + "'";
-    check_origin(file, name, j);
-    for (const XMLElement* a = j->FirstChildElement("axis"); a; a = a->NextSiblingElement("axis")) {
-      check_numbers(file, name + " <axis>", a, "xyz", 3);
-    }
+    for (std::string_view l : walk) state[l] = 2;
   }
 }
 
 // ---------------------------------------------------------------------------
-// Step 3: urdfdom with console_bridge captured
+// Step 4: urdfdom with console_bridge captured
 // ---------------------------------------------------------------------------
 
 /// Collects console_bridge errors instead of printing them.
@@ -248,8 +341,7 @@ class ConsoleCapture {
   console_bridge::LogLevel level_;
 };
 
-urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const std::string& file,
-                                                 const std::string& robot_element) {
+urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const UrdfDocument& doc) {
   CapturingOutputHandler handler;
   urdf::ModelInterfaceSharedPtr model;
   std::string exception_text;
@@ -266,13 +358,13 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const s
     for (const auto& e : handler.errors) why += (why.empty() ? "" : "; ") + e;
     if (!exception_text.empty()) why += (why.empty() ? "" : "; ") + exception_text;
     if (why.empty()) why = "unknown error";
-    throw InputError(file, robot_element, "not a valid URDF (urdfdom: " + why + ")");
+    throw InputError(doc.file, doc.robot_element, "not a valid URDF (urdfdom: " + one_line(why) + ")");
   }
   return model;
 }
 
 // ---------------------------------------------------------------------------
-// Step 5: frames and mass properties
+// Frames and mass properties (steps 6 and 7)
 // ---------------------------------------------------------------------------
 
 /// Rigid transform base <- frame. `identity` marks an exactly unrotated frame:
@@ -365,7 +457,7 @@ MassProperties composite(const std::vector<LinkMass>& links) {
 }
 
 // ---------------------------------------------------------------------------
-// Step 4: RotorS motor blocks
+// Step 5: RotorS motor blocks
 // ---------------------------------------------------------------------------
 
 struct MotorBlock {
@@ -377,7 +469,7 @@ struct MotorBlock {
   double k_b = 0.0;
   double moment_constant = 0.0;
   double max_rot_velocity = 0.0;
-  std::optional<long> motor_number;
+  std::optional<long long> motor_number;
 };
 
 bool is_motor_plugin(const XMLElement* plugin) {
@@ -403,217 +495,187 @@ std::string required_text(const std::string& file, const MotorBlock& b, const ch
   return text;
 }
 
-/// A RotorS constant: finite and strictly positive.
-double positive_constant(const std::string& file, const MotorBlock& b, const char* tag, const char* unit) {
+/// A RotorS constant within its plausibility limit (all are positive).
+double motor_constant(const std::string& file, const MotorBlock& b, const char* tag, const Bounds& bounds) {
   const std::string text = required_text(file, b, tag);
-  const auto v = parse_real(text);
-  if (!v) throw InputError(file, b.element, std::string(tag) + " '" + text + "' is not a finite number");
-  if (!(*v > 0.0)) {
-    throw InputError(file, b.element, std::string(tag) + " must be positive (got " + text + " " + unit + ")");
-  }
-  return *v;
+  const RealLiteral r = parse_real(text);
+  if (!r.ok()) throw InputError(file, b.element, std::string(tag) + " " + literal_problem(text, r.fault));
+  if (!bounds.contains(r.value)) throw InputError(file, b.element, std::string(tag) + " " + bounds.violation(r.value));
+  return r.value;
 }
 
-std::vector<MotorBlock> read_motor_blocks(const std::string& file, const XMLElement* robot) {
-  std::vector<MotorBlock> blocks;
-  int index = 0;
-  for (const XMLElement* g = robot->FirstChildElement("gazebo"); g; g = g->NextSiblingElement("gazebo")) {
+std::vector<MotorBlock> read_motor_blocks(const UrdfDocument& doc) {
+  const std::string& file = doc.file;
+  std::vector<const XMLElement*> plugins;
+  for (const XMLElement* g = doc.robot->FirstChildElement("gazebo"); g; g = g->NextSiblingElement("gazebo")) {
     for (const XMLElement* p = g->FirstChildElement("plugin"); p; p = p->NextSiblingElement("plugin")) {
       if (!is_motor_plugin(p)) continue;
-      ++index;
-      MotorBlock b;
-      b.plugin = p;
-      const char* name = p->Attribute("name");
-      b.element = (name && *name ? "plugin '" + std::string(name) + "'" : "motor plugin #" + std::to_string(index)) +
-                  at_line(p);
-      b.joint = required_text(file, b, "jointName");
-      if (const XMLElement* l = single_child(file, b, "linkName")) {
-        const char* t = l->GetText();
-        b.link = std::string(trim(t ? t : ""));
-        if (b.link->empty()) throw InputError(file, b.element, "<linkName> is empty");
+      if (plugins.size() == static_cast<std::size_t>(kMaxRotors)) {
+        throw InputError(file, doc.robot_element,
+                         "has more than " + std::to_string(kMaxRotors) + " rotors (motor plugin blocks; the " +
+                             std::to_string(kMaxRotors + 1) + "th on " + line_of(p) + ")");
       }
-      const std::string dir = required_text(file, b, "turningDirection");
-      if (dir == "cw") {
-        b.spin = Spin::CW;
-      } else if (dir == "ccw") {
-        b.spin = Spin::CCW;
-      } else {
-        throw InputError(file, b.element, "unknown turningDirection '" + dir + "' (expected 'cw' or 'ccw')");
-      }
-      b.k_b = positive_constant(file, b, "motorConstant", "N s^2");
-      b.moment_constant = positive_constant(file, b, "momentConstant", "m");
-      b.max_rot_velocity = positive_constant(file, b, "maxRotVelocity", "rad/s");
-      if (const XMLElement* n = single_child(file, b, "motorNumber")) {
-        const char* t = n->GetText();
-        const std::string text(trim(t ? t : ""));
-        b.motor_number = parse_count(text);
-        if (!b.motor_number) {
-          throw InputError(file, b.element, "motorNumber '" + text + "' is not an integer");
-        }
-      }
-      blocks.push_back(std::move(b));
+      plugins.push_back(p);
     }
+  }
+  std::vector<MotorBlock> blocks;
+  int index = 0;
+  for (const XMLElement* p : plugins) {
+    ++index;
+    MotorBlock b;
+    b.plugin = p;
+    const char* name = p->Attribute("name");
+    b.element = (name && *name ? "plugin " + quote(name) : "motor plugin #" + std::to_string(index)) + at_line(p);
+    b.joint = required_text(file, b, "jointName");
+    if (const XMLElement* l = single_child(file, b, "linkName")) {
+      const char* t = l->GetText();
+      b.link = std::string(trim(t ? t : ""));
+      if (b.link->empty()) throw InputError(file, b.element, "<linkName> is empty");
+    }
+    const std::string dir = required_text(file, b, "turningDirection");
+    if (dir == "cw") {
+      b.spin = Spin::CW;
+    } else if (dir == "ccw") {
+      b.spin = Spin::CCW;
+    } else {
+      throw InputError(file, b.element, "unknown turningDirection " + quote(dir) + " (expected 'cw' or 'ccw')");
+    }
+    b.k_b = motor_constant(file, b, "motorConstant", limits::kMotorConstant);
+    b.moment_constant = motor_constant(file, b, "momentConstant", limits::kMomentConstant);
+    b.max_rot_velocity = motor_constant(file, b, "maxRotVelocity", limits::kMaxRotVelocity);
+    if (const XMLElement* n = single_child(file, b, "motorNumber")) {
+      const char* t = n->GetText();
+      const std::string text(trim(t ? t : ""));
+      const WholeLiteral w = parse_whole(text);
+      if (!w.ok()) throw InputError(file, b.element, "motorNumber " + literal_problem(text, w.fault));
+      b.motor_number = w.value;
+    }
+    blocks.push_back(std::move(b));
   }
   return blocks;
 }
 
 // ---------------------------------------------------------------------------
+// Step 6: link frames
+// ---------------------------------------------------------------------------
 
-std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "file", "is a directory, not a URDF file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw InputError(path, "file", std::string("cannot be opened (") + std::strerror(err) + ")");
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path, "file", "cannot be read");
-  return ss.str();
-}
+using LinkFrames = std::unordered_map<std::string, Frame>;
 
-}  // namespace
-
-Airframe load_airframe(const std::string& path, const LoadOptions& options) {
-  return load_airframe_from_string(read_file(path), path, options);
-}
-
-Airframe load_airframe_from_string(const std::string& urdf_xml, const std::string& path,
-                                   const LoadOptions& options) {
-  if (!(std::isfinite(options.gravity) && options.gravity > 0.0)) {
-    throw std::invalid_argument("load_airframe: LoadOptions::gravity must be positive and finite");
-  }
-  const std::string& file = path;
-
-  // 1. XML.
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(urdf_xml.data(), urdf_xml.size()) != tinyxml2::XML_SUCCESS) {
-    const char* s1 = doc.ErrorStr();
-    throw InputError(file, "line " + std::to_string(doc.ErrorLineNum()),
-                     std::string("not well-formed XML (") + one_line(s1 ? s1 : doc.ErrorName()) + ")");
-  }
-  const XMLElement* robot = doc.RootElement();
-  if (!robot || std::string_view(robot->Name()) != "robot") {
-    throw InputError(file, robot ? "<" + std::string(robot->Name()) + ">" + at_line(robot) : "document",
-                     "not a URDF: the root element must be <robot>");
-  }
-  const std::string robot_name = robot->Attribute("name") ? robot->Attribute("name") : "";
-  const std::string robot_element = "robot '" + robot_name + "'";
-
-  // 2. + 3. Numbers, then urdfdom.
-  prevalidate_numbers(file, robot);
-  prevalidate_tree(file, robot);
-  const urdf::ModelInterfaceSharedPtr model = parse_with_urdfdom(urdf_xml, file, robot_element);
-
-  std::unordered_map<std::string, const XMLElement*> joint_xml;
-  for (const XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-    if (const char* n = j->Attribute("name")) joint_xml.emplace(n, j);
-  }
-  std::unordered_map<std::string, const XMLElement*> link_xml;
-  for (const XMLElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
-    if (const char* n = l->Attribute("name")) link_xml.emplace(n, l);
-  }
-  auto joint_element = [&](const std::string& name) {
-    const auto it = joint_xml.find(name);
-    return "joint '" + name + "'" + (it != joint_xml.end() ? at_line(it->second) : std::string());
-  };
-  auto link_element = [&](const std::string& name) {
-    const auto it = link_xml.find(name);
-    return "link '" + name + "'" + (it != link_xml.end() ? at_line(it->second) : std::string());
-  };
-
-  // 5a. Link frames in the root (base) frame: T_child = T_parent * T_joint origin.
-  const urdf::LinkConstSharedPtr root = model->getRoot();
-  if (!root) throw InputError(file, robot_element, "has no root link");
-  std::map<std::string, Frame> link_frame;
-  {
-    std::vector<urdf::LinkConstSharedPtr> stack{root};
-    link_frame.emplace(root->name, Frame{});
-    while (!stack.empty()) {
-      const urdf::LinkConstSharedPtr link = stack.back();
-      stack.pop_back();
-      const Frame parent = link_frame.at(link->name);
-      for (const auto& j : link->child_joints) {
-        const Frame jf = to_frame(j->parent_to_joint_origin_transform);
-        if (!jf.p.allFinite() || !jf.R.allFinite()) {
-          throw InputError(file, joint_element(j->name), "origin is not finite");
+/// T_child = T_parent * T_joint origin for every joint, from the root down:
+/// each link frame is composed once from its parent's (no walk to the root
+/// per link), so the work is linear in the number of joints however deep
+/// the chain. Every position must lie within limits::kPosition.
+LinkFrames compose_link_frames(const UrdfDocument& doc, const urdf::ModelInterface& model) {
+  const urdf::LinkConstSharedPtr root = model.getRoot();
+  if (!root) throw InputError(doc.file, doc.robot_element, "has no root link");
+  LinkFrames frames;
+  frames.reserve(model.links_.size());
+  frames.emplace(root->name, Frame{});
+  std::vector<const urdf::Link*> stack{root.get()};
+  while (!stack.empty()) {
+    const urdf::Link* link = stack.back();
+    stack.pop_back();
+    const Frame parent = frames.at(link->name);
+    for (const auto& j : link->child_joints) {
+      const Frame f = compose(parent, to_frame(j->parent_to_joint_origin_transform));
+      for (int k = 0; k < 3; ++k) {
+        if (!limits::kPosition.contains(f.p(k))) {
+          require_within(f.p(k), limits::kPosition, doc.file, doc.joint_element(j->name),
+                         "places link " + quote(j->child_link_name) + " so that its coordinate " +
+                             std::string(1, "xyz"[k]) + " in the root frame ");
         }
-        link_frame[j->child_link_name] = compose(parent, jf);
       }
-      for (const auto& c : link->child_links) stack.push_back(c);
+      frames[j->child_link_name] = f;
     }
+    for (const auto& c : link->child_links) stack.push_back(c.get());
   }
+  return frames;
+}
 
-  // 5b. Composite mass properties of all links.
+// ---------------------------------------------------------------------------
+// Step 7: composite mass properties
+// ---------------------------------------------------------------------------
+
+MassProperties composite_mass(const UrdfDocument& doc, const urdf::ModelInterface& model, const LinkFrames& frames) {
   std::vector<LinkMass> masses;
-  for (const auto& [name, link] : model->links_) {
+  for (const auto& [name, link] : model.links_) {
     if (!link->inertial) continue;
     const urdf::Inertial& in = *link->inertial;
-    const std::string el = link_element(name) + " <inertial>";
+    const auto el = [&] { return doc.link_element(name) + " <inertial>"; };
     const Eigen::Matrix3d I = inertia_matrix(in);
-    if (!std::isfinite(in.mass) || !I.allFinite()) throw InputError(file, el, "mass or inertia is not finite");
-    if (in.mass < 0.0) throw InputError(file, el, "mass must be non-negative (got " + fmt(in.mass) + ")");
+    if (!std::isfinite(in.mass) || !I.allFinite()) throw InputError(doc.file, el(), "mass or inertia is not finite");
     const double scale = I.cwiseAbs().maxCoeff();
     if (scale > 0.0) {
       const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues()(0);
       if (lmin < -1e-12 * scale) {
-        throw InputError(file, el,
-                         "inertia tensor is not positive semi-definite (smallest principal moment " + fmt(lmin) + ")");
+        throw InputError(doc.file, el(),
+                         "inertia tensor is not positive semi-definite (smallest principal moment " + approx_text(lmin) +
+                             ")");
       }
     }
-    const auto lf = link_frame.find(name);
-    if (lf == link_frame.end()) throw InputError(file, link_element(name), "is not connected to the root link");
+    const auto lf = frames.find(name);
+    if (lf == frames.end()) throw InputError(doc.file, doc.link_element(name), "is not connected to the root link");
     const Frame f = compose(lf->second, to_frame(in.origin));
-    if (!f.p.allFinite() || !f.R.allFinite()) throw InputError(file, el, "origin is not finite");
+    for (int k = 0; k < 3; ++k) {
+      if (!limits::kPosition.contains(f.p(k))) {
+        require_within(f.p(k), limits::kPosition, doc.file, el(),
+                       "centre of mass coordinate " + std::string(1, "xyz"[k]) + " in the root frame ");
+      }
+    }
     masses.push_back({name, in.mass, f.p, rotate_inertia(f, I)});
   }
   const MassProperties mp = composite(masses);
-  if (!(mp.mass > 0.0)) {
-    throw InputError(file, robot_element,
-                     "composite mass of all links must be positive (got " + fmt(mp.mass) + " kg)");
-  }
+  require_within(mp.mass, limits::kAirframeMass, doc.file, doc.robot_element, "composite mass of all links ");
+  return mp;
+}
 
-  // 4. + 5c. Rotors.
-  const std::vector<MotorBlock> blocks = read_motor_blocks(file, robot);
+// ---------------------------------------------------------------------------
+// Step 8: rotors
+// ---------------------------------------------------------------------------
+
+std::vector<Rotor> make_rotors(const UrdfDocument& doc, const urdf::ModelInterface& model, const LinkFrames& frames,
+                               const std::vector<MotorBlock>& blocks) {
+  const std::string& file = doc.file;
   std::vector<Rotor> rotors;
-  std::map<std::string, const MotorBlock*> by_joint;
+  std::unordered_map<std::string, const MotorBlock*> by_joint;
   for (const MotorBlock& b : blocks) {
-    const urdf::JointConstSharedPtr j = model->getJoint(b.joint);
-    if (!j) throw InputError(file, b.element, "jointName '" + b.joint + "' names no joint of the URDF");
+    const urdf::JointConstSharedPtr j = model.getJoint(b.joint);
+    if (!j) throw InputError(file, b.element, "jointName " + quote(b.joint) + " names no joint of the URDF");
     if (const auto [it, fresh] = by_joint.emplace(b.joint, &b); !fresh) {
       throw InputError(file, b.element,
-                       "duplicate rotor: joint '" + b.joint + "' already carries the rotor of " + it->second->element);
+                       "duplicate rotor: joint " + quote(b.joint) + " already carries the rotor of " + it->second->element);
     }
-    const std::string jel = joint_element(b.joint);
+    const std::string jel = doc.joint_element(b.joint);
     if (j->type != urdf::Joint::CONTINUOUS && j->type != urdf::Joint::REVOLUTE) {
       throw InputError(file, jel,
                        "rotor joint (of " + b.element + ") must be 'continuous' or 'revolute' (a rotor spins about "
                        "the joint axis; fixed, prismatic, planar and floating joints have no spin axis)");
     }
-    const auto xit = joint_xml.find(b.joint);
-    if (xit == joint_xml.end() || !xit->second->FirstChildElement("axis")) {
+    const auto xit = doc.joints.find(b.joint);
+    if (xit == doc.joints.end() || !xit->second->FirstChildElement("axis")) {
       throw InputError(file, jel,
                        "rotor joint has no <axis>; give the thrust axis explicitly (URDF would default to 1 0 0)");
     }
     if (b.link && *b.link != j->child_link_name) {
       throw InputError(file, b.element,
-                       "linkName '" + *b.link + "' is not the child link '" + j->child_link_name + "' of joint '" +
-                           b.joint + "'");
+                       "linkName " + quote(*b.link) + " is not the child link " + quote(j->child_link_name) +
+                           " of joint " + quote(b.joint));
     }
     const Eigen::Vector3d a_joint(j->axis.x, j->axis.y, j->axis.z);
     const double an = a_joint.norm();
-    if (!std::isfinite(an) || an == 0.0) throw InputError(file, jel, "rotor joint axis is zero");
+    if (!(an >= limits::kMinAxisLength)) {
+      throw InputError(file, jel, "rotor joint axis is zero or shorter than " + number_text(limits::kMinAxisLength));
+    }
     const Eigen::Vector3d a_local = a_joint / an;
 
-    const urdf::LinkConstSharedPtr child = model->getLink(j->child_link_name);
-    const std::string lel = link_element(j->child_link_name);
+    const urdf::LinkConstSharedPtr child = model.getLink(j->child_link_name);
+    const std::string lel = doc.link_element(j->child_link_name);
     if (!child || !child->inertial) {
       throw InputError(file, lel,
                        "rotor link (of " + jel + ") has no <inertial>; J_p is its inertia about the rotor axis");
     }
-    const auto jfit = link_frame.find(j->child_link_name);
-    if (jfit == link_frame.end()) throw InputError(file, jel, "is not connected to the root link");
+    const auto jfit = frames.find(j->child_link_name);
+    if (jfit == frames.end()) throw InputError(file, jel, "is not connected to the root link");
     const Frame& jf = jfit->second;  // joint frame == child link frame
 
     Rotor r;
@@ -627,50 +689,55 @@ Airframe load_airframe_from_string(const std::string& urdf_xml, const std::strin
     r.yaw_ratio = b.moment_constant;
     r.max_rot_velocity = b.max_rot_velocity;
     r.u_max = b.k_b * (b.max_rot_velocity * b.max_rot_velocity);
-    if (!(std::isfinite(r.u_max) && r.u_max > 0.0)) {
-      throw InputError(file, b.element,
-                       "thrust limit motorConstant * maxRotVelocity^2 = " + fmt(r.u_max) + " N is not a positive "
-                       "finite number");
-    }
+    require_within(r.u_max, limits::kThrustLimit, file, b.element, "thrust limit motorConstant * maxRotVelocity^2 ");
     // J_p = a^T I a, the rotor link's inertia about its CoM, in its own frame.
     const Frame inertial_frame = to_frame(child->inertial->origin);
     const Eigen::Matrix3d I_link = rotate_inertia(inertial_frame, inertia_matrix(*child->inertial));
     r.J_p = a_local.dot(I_link * a_local);
     if (!(std::isfinite(r.J_p) && r.J_p >= 0.0)) {
-      throw InputError(file, lel, "rotor inertia about the axis J_p = " + fmt(r.J_p) + " must be non-negative");
+      throw InputError(file, lel, "rotor inertia about the axis J_p = " + approx_text(r.J_p) + " must be non-negative");
     }
     rotors.push_back(std::move(r));
   }
-
   const int n = static_cast<int>(rotors.size());
   if (n < 4) {
-    throw InputError(file, robot_element,
+    throw InputError(file, doc.robot_element,
                      "has " + std::to_string(n) +
                          " rotors (RotorS librotors_gazebo_motor_model plugin blocks); at least 4 are needed");
   }
+  return rotors;
+}
 
-  // Numbering: motorNumber + 1 for every block, or file order for none.
-  const auto numbered = std::count_if(blocks.begin(), blocks.end(), [](const MotorBlock& b) { return b.motor_number.has_value(); });
+// ---------------------------------------------------------------------------
+// Step 9: numbering
+// ---------------------------------------------------------------------------
+
+/// Rotor number = motorNumber + 1 for every block, or the file order when no
+/// block has one; `rotors` (in block order) are then sorted by number.
+void number_rotors(const UrdfDocument& doc, const std::vector<MotorBlock>& blocks, std::vector<Rotor>& rotors) {
+  const int n = static_cast<int>(rotors.size());
+  const auto numbered =
+      std::count_if(blocks.begin(), blocks.end(), [](const MotorBlock& b) { return b.motor_number.has_value(); });
   if (numbered != 0 && numbered != n) {
-    const auto it = std::find_if(blocks.begin(), blocks.end(),
-                                 [](const MotorBlock& b) { return !b.motor_number.has_value(); });
-    throw InputError(file, it->element,
+    const auto it =
+        std::find_if(blocks.begin(), blocks.end(), [](const MotorBlock& b) { return !b.motor_number.has_value(); });
+    throw InputError(doc.file, it->element,
                      "motorNumber must be given in every motor plugin block or in none (" + std::to_string(numbered) +
                          " of " + std::to_string(n) + " have one)");
   }
   std::vector<const MotorBlock*> by_number(static_cast<std::size_t>(n), nullptr);
   for (int i = 0; i < n; ++i) {
     const MotorBlock& b = blocks[static_cast<std::size_t>(i)];
-    long k = i;
+    long long k = i;
     if (numbered) {
       k = *b.motor_number;
       if (k < 0 || k >= n) {
-        throw InputError(file, b.element,
+        throw InputError(doc.file, b.element,
                          "motorNumber " + std::to_string(k) + " is out of range: " + std::to_string(n) +
                              " rotors must be numbered 0.." + std::to_string(n - 1) + " without gaps");
       }
       if (const MotorBlock* other = by_number[static_cast<std::size_t>(k)]) {
-        throw InputError(file, b.element,
+        throw InputError(doc.file, b.element,
                          "duplicate rotor: motorNumber " + std::to_string(k) + " is also used by " + other->element);
       }
     }
@@ -678,18 +745,49 @@ Airframe load_airframe_from_string(const std::string& urdf_xml, const std::strin
     rotors[static_cast<std::size_t>(i)].number = static_cast<int>(k) + 1;
   }
   std::sort(rotors.begin(), rotors.end(), [](const Rotor& a, const Rotor& b) { return a.number < b.number; });
+}
 
-  // Hover: sum_i u_max,i a_z,i >= m g.
+// ---------------------------------------------------------------------------
+// Step 10: hover
+// ---------------------------------------------------------------------------
+
+/// sum_i u_max,i a_z,i >= m g (summed exactly).
+void check_hover(const UrdfDocument& doc, const std::vector<Rotor>& rotors, const MassProperties& mp, double gravity) {
   std::vector<double> lift;
   for (const Rotor& r : rotors) lift.push_back(r.u_max * r.axis.z());
   const double max_lift = exact::exact_sum(lift);
-  const double weight = mp.mass * options.gravity;
+  const double weight = mp.mass * gravity;
   if (max_lift < weight) {
-    throw InputError(file, robot_element,
-                     "cannot hover: at full speed the rotors give " + fmt(max_lift) +
-                         " N along body z (sum of u_max * axis_z) but the weight m g is " + fmt(weight) + " N (m = " +
-                         fmt(mp.mass) + " kg)");
+    throw InputError(doc.file, doc.robot_element,
+                     "cannot hover: at full speed the rotors give " + approx_text(max_lift) +
+                         " N along body z (sum of u_max * axis_z) but the weight m g is " + approx_text(weight) +
+                         " N (m = " + approx_text(mp.mass) + " kg)");
   }
+}
+
+}  // namespace
+
+Airframe load_airframe(const std::string& path, const LoadOptions& options) {
+  return load_airframe_from_string(read_input_file(path, limits::kAirframeFile), path, options);
+}
+
+Airframe load_airframe_from_string(const std::string& urdf_xml, const std::string& path,
+                                   const LoadOptions& options) {
+  if (!(std::isfinite(options.gravity) && limits::kGravity.contains(options.gravity))) {
+    throw std::invalid_argument("load_airframe: LoadOptions::gravity " + limits::kGravity.violation(options.gravity));
+  }
+  UrdfDocument doc;
+  doc.file = path;
+  parse_xml(urdf_xml, options.max_links, doc);                                // 1
+  check_numbers(doc);                                                         // 2
+  check_tree(doc);                                                            // 3
+  const urdf::ModelInterfaceSharedPtr model = parse_with_urdfdom(urdf_xml, doc);  // 4
+  const std::vector<MotorBlock> blocks = read_motor_blocks(doc);             // 5
+  const LinkFrames frames = compose_link_frames(doc, *model);                // 6
+  const MassProperties mp = composite_mass(doc, *model, frames);             // 7
+  std::vector<Rotor> rotors = make_rotors(doc, *model, frames, blocks);      // 8
+  number_rotors(doc, blocks, rotors);                                        // 9
+  check_hover(doc, rotors, mp, options.gravity);                             // 10
 
   Airframe af;
   af.name = model->getName();

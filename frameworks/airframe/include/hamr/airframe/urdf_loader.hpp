@@ -22,9 +22,21 @@
 ///    position = the joint frame origin in the base frame; axis = the joint
 ///    axis rotated into the base frame, normalised. `linkName`, if given, must
 ///    be the joint's child link.
-///  - u_max = motorConstant * maxRotVelocity^2 [N]; yaw_ratio = momentConstant;
-///    all three constants must be finite and > 0 (strict number syntax: the
-///    whole text must be one decimal number; nan, inf, 1e999 are rejected).
+///  - u_max = motorConstant * maxRotVelocity^2 [N]; yaw_ratio = momentConstant.
+///  - Numbers: every number the model uses (origins, axes, masses, inertias,
+///    the RotorS constants, motorNumber) is read in the strict syntax of
+///    hamr/core/number.hpp (the whole text one decimal number; nan, inf,
+///    1e999, 0x10, 1.0abc are rejected) and must lie within its plausibility
+///    limit of hamr/core/input_limits.hpp (e.g. coordinates within 1 km,
+///    masses up to 1000 t), as must the derived values (link positions
+///    composed through the tree, the composite mass, u_max), so that no
+///    product of the later stages overflows. An element urdfdom reads once
+///    (<origin>, <axis>, <inertial>, <mass>, <inertia>, <parent>, <child>)
+///    may appear once.
+///  - Size: the file is read by hamr::read_input_file (a regular file of at
+///    most limits::kAirframeFile.max_bytes); at most LoadOptions::max_links
+///    (limits::kMaxLinks) links and joints, at most kMaxRotors rotors. Loading is linear in the links
+///    and joints, however deep the joint tree.
 ///  - J_p = a^T I a, I the rotor child link's inertia about its CoM (the link
 ///    must have an `<inertial>`), a the unit axis in the link frame.
 ///  - Composite: M = sum m_i, c = sum m_i c_i / M and
@@ -40,22 +52,28 @@
 /// process-global: loads are serialised by a mutex and restore the previous
 /// handler and log level).
 
+#include <cstddef>
 #include <string>
 
 #include "hamr/airframe/airframe.hpp"
+#include "hamr/core/input_limits.hpp"
 
 namespace hamr {
 
 struct LoadOptions {
-  double gravity = 9.81;   ///< [m/s^2], stored in Airframe::gravity; must be > 0
+  double gravity = 9.81;   ///< [m/s^2], stored in Airframe::gravity; within limits::kGravity
+  /// The most <link> and the most <joint> elements accepted (each).
+  std::size_t max_links = limits::kMaxLinks;
 };
 
 /// Loads and validates an airframe. Throws hamr::InputError naming the file,
 /// the element and the problem for every malformed input (not XML, not URDF,
 /// a motor block naming a missing joint, duplicate rotors, missing, negative,
-/// NaN or infinite constants, unknown turningDirection, fewer than 4 rotors,
-/// an airframe whose rotors cannot lift it at full speed).
-/// Throws std::invalid_argument for a non-positive options.gravity.
+/// NaN or infinite constants, numbers outside their limits, unknown
+/// turningDirection, fewer than 4 rotors, an airframe whose rotors cannot
+/// lift it at full speed; for load_airframe also a file that is not a
+/// regular file or is too large).
+/// Throws std::invalid_argument for options.gravity outside limits::kGravity.
 Airframe load_airframe(const std::string& path, const LoadOptions& options = {});
 
 /// The same from a string (path is used only in error messages and stored in
