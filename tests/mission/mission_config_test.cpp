@@ -3,7 +3,10 @@
 // is rejected with a hamr::InputError naming the file, the key path and the
 // problem.
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "mission_test_support.hpp"
@@ -149,7 +152,7 @@ TEST(MissionConfig, UnknownKeyInFault) {
 TEST(MissionConfig, StringForNumber) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["controller"]["inner_sample"] = "fast"; });
-  expect_names(load_error(p), p, "controller.inner_sample", "must be a number");
+  expect_names(load_error(p), p, "controller.inner_sample", "'fast' is not a number");
 }
 
 TEST(MissionConfig, MapForList) {
@@ -201,19 +204,19 @@ TEST(MissionConfig, MissingAirframe) {
 TEST(MissionConfig, NaNScalar) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["gravity"] = ".nan"; });
-  expect_names(load_error(p), p, "gravity", "must be finite");
+  expect_names(load_error(p), p, "gravity", "'.nan' is not a finite number");
 }
 
 TEST(MissionConfig, InfinityInList) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["controller"]["Q_in"][3] = ".inf"; });
-  expect_names(load_error(p), p, "controller.Q_in[3]", "must be finite");
+  expect_names(load_error(p), p, "controller.Q_in[3]", "'.inf' is not a finite number");
 }
 
 TEST(MissionConfig, NegativeInfinityFaultTime) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["time"] = "-.inf"; });
-  expect_names(load_error(p), p, "scenarios.faulty.faults[0].time", "must be finite");
+  expect_names(load_error(p), p, "scenarios.faulty.faults[0].time", "'-.inf' is not a finite number");
 }
 
 // ---- List lengths (Table 3: Q_in is 8 x 8 over [z phi theta psi vz p q r]) --
@@ -291,7 +294,7 @@ TEST(MissionConfig, FaultOnRotorNineOfTheOctorotor) {
 TEST(MissionConfig, FaultOnRotorZero) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 0; });
-  expect_names(load_error(p), p, "scenarios.faulty.faults[0].rotor", ">= 1");
+  expect_names(load_error(p), p, "scenarios.faulty.faults[0].rotor", "must lie in [1, 31], got 0");
 }
 
 // ---- Cases and policies ------------------------------------------------------
@@ -410,7 +413,188 @@ TEST(MissionConfig, DurationNotAMultipleOfInnerSample) {
 TEST(MissionConfig, NegativeDetectionDelay) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["fdd"]["detection_delay"] = -0.5; });
-  expect_names(load_error(p), p, "fdd.detection_delay", "non-negative");
+  expect_names(load_error(p), p, "fdd.detection_delay", "must lie in [0, 86400] s, got -0.5");
+}
+
+// ---- Hostile inputs: the YAML rules of yaml_reader.hpp ------------------------
+
+/// The reference mission file's text with the airframe path made absolute,
+/// edited by replacing `from` (which must occur) with `to`, written as dir/name.
+std::string write_text_variant(const TempDir& dir, const std::string& name, const std::string& from,
+                               const std::string& to) {
+  std::string text = read_text(kReferenceMission);
+  text.replace(text.find("../../airframes/"), 16, HAMR_SOURCE_DIR "/airframes/");
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const std::string p = (dir.path() / name).string();
+  write_text(p, text);
+  return p;
+}
+
+// `gravity: "9.81"` is a string: yaml-cpp would convert it silently.
+TEST(MissionConfig, QuotedNumberIsAString) {
+  TempDir dir("cfg");
+  const std::string p = write_text_variant(dir, "m.yaml", "gravity: 9.81", "gravity: \"9.81\"");
+  expect_names(load_error(p), p, "gravity", "must be a number, got the quoted string '9.81'");
+  const std::string q = write_text_variant(dir, "q.yaml", "inner_sample: 0.05", "inner_sample: '0.05'");
+  expect_names(load_error(q), q, "controller.inner_sample", "must be a number, got the quoted string '0.05'");
+  const std::string t = write_text_variant(dir, "t.yaml", "gravity: 9.81", "gravity: !!str 9.81");
+  expect_names(load_error(t), t, "gravity", "must be a number, got a value tagged");
+}
+
+// Numbers in the strict syntax of hamr/core/number.hpp, not yaml-cpp's.
+TEST(MissionConfig, NumbersInTheStrictSyntax) {
+  TempDir dir("cfg");
+  const std::pair<std::string, std::string> cases[] = {
+      {"0x10", "'0x10' is not a number"}, {"9.81abc", "'9.81abc' is not a number"}, {"1_000", "'1_000' is not a number"},
+      {"1e999", "'1e999' is not a finite number"}, {"1e-400", "'1e-400' is too small"}};
+  for (const auto& [text, problem] : cases) {
+    SCOPED_TRACE(text);
+    const std::string p = write_text_variant(dir, "m.yaml", "gravity: 9.81", "gravity: " + text);
+    expect_names(load_error(p), p, "gravity", problem);
+  }
+  // A 309-digit literal is abbreviated, and out of range.
+  const std::string big = write_text_variant(dir, "big.yaml", "gravity: 9.81", "gravity: 1" + std::string(308, '0'));
+  const InputError e = load_error(big);
+  expect_names(e, big, "gravity", "must lie in [0.01, 1000] m/s^2, got 1e+308");
+  EXPECT_LT(std::string(e.what()).size(), 200u) << e.what();
+}
+
+// yaml-cpp keeps the first of two equal keys silently; hamr names both lines.
+TEST(MissionConfig, DuplicateKeysNameBothLines) {
+  TempDir dir("cfg");
+  const std::string p = write_text_variant(dir, "m.yaml", "gravity: 9.81", "gravity: 9.81\ngravity: 1.62");
+  expect_names(load_error(p), p, "gravity", "is given twice, on lines 7 and 8");
+  const std::string q =
+      write_text_variant(dir, "q.yaml", "  R_in: [1, 1, 1, 1]\n", "  R_in: [1, 1, 1, 1]\n  R_in: [2, 2, 2, 2]\n");
+  expect_names(load_error(q), q, "controller.R_in", "is given twice, on lines 17 and 18");
+  const std::string f = write_text_variant(dir, "f.yaml", "{rotor: 1, time: 120", "{rotor: 1, rotor: 2, time: 120");
+  expect_names(load_error(f), f, "scenarios.faulty.faults[0].rotor", "is given twice");
+}
+
+TEST(MissionConfig, AliasesAreRefused) {
+  TempDir dir("cfg");
+  const std::string p = write_text_variant(dir, "m.yaml", "  R_in: [1, 1, 1, 1]", "  R_in: &w [1, 1, 1, 1]\n  R_o_: *w");
+  expect_names(load_error(p), p, "controller.R_o_", "aliases (*name) are not supported");
+}
+
+TEST(MissionConfig, OneDocumentOnly) {
+  TempDir dir("cfg");
+  const std::string p = write_text_variant(dir, "m.yaml", "gravity: 9.81", "gravity: 9.81\n---\ngravity: 1.62");
+  const InputError e = load_error(p);
+  EXPECT_EQ(e.element(), "line 8");
+  EXPECT_NE(e.problem().find("a second YAML document"), std::string::npos) << e.problem();
+}
+
+TEST(MissionConfig, NestingAndKeyLengthAreBounded) {
+  TempDir dir("cfg");
+  const std::string deep = write_text_variant(dir, "d.yaml", "gravity: 9.81",
+                                              "gravity: 9.81\nx: " + std::string(40, '[') + std::string(40, ']'));
+  const InputError e = load_error(deep);
+  EXPECT_EQ(e.element().rfind("x", 0), 0u) << e.element();
+  EXPECT_NE(e.problem().find("deeper than 32 levels"), std::string::npos) << e.problem();
+  const std::string key = write_text_variant(dir, "k.yaml", "gravity: 9.81", "gravity: 9.81\n" + std::string(300, 'k') + ": 1");
+  const InputError k = load_error(key);
+  EXPECT_EQ(k.element(), "line 8");
+  EXPECT_NE(k.problem().find("(300 characters) on line 8 is longer than 200 characters"), std::string::npos) << k.problem();
+}
+
+TEST(MissionConfig, BooleansAreTrueOrFalse) {
+  TempDir dir("cfg");
+  for (const char* v : {"yes", "on", "1", "\"true\""}) {
+    SCOPED_TRACE(v);
+    const std::string p = write_text_variant(dir, "m.yaml", "algorithm2: true}", std::string("algorithm2: ") + v + "}");
+    expect_names(load_error(p), p, "cases.A2.algorithm2", "must be true or false");
+  }
+}
+
+// The loader reads the file through hamr::read_input_file: regular files only.
+TEST(MissionConfig, NotARegularFile) {
+  TempDir dir("cfg");
+  expect_names(load_error(dir.path().string()), dir.path().string(), "file", "is a directory, not a regular file");
+  expect_names(load_error("/dev/zero"), "/dev/zero", "file", "is a character device, not a regular file");
+  const std::string fifo = (dir.path() / "fifo.yaml").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_names(load_error(fifo), fifo, "file", "is a FIFO (named pipe), not a regular file");
+  const std::string big = (dir.path() / "big.yaml").string();
+  write_text(big, "gravity: 9.81\n# " + std::string(1 << 20, 'x') + "\n");
+  expect_names(load_error(big), big, "file", "is larger than the limit of 1048576 bytes for a YAML file");
+}
+
+// ---- Hostile inputs: plausibility limits and work limits (input_limits.hpp) ----
+
+// Finite but huge: rejected at load naming the key, never reaching the
+// Riccati equation (Q_in 1e308 gave "solve_dare: ... non-finite").
+TEST(MissionConfig, HugeWeightsAndTimesAreRejected) {
+  TempDir dir("cfg");
+  struct Case {
+    std::function<void(YAML::Node&)> edit;
+    std::string key, problem;
+  };
+  const std::vector<Case> cases = {
+      {[](YAML::Node& r) { r["controller"]["Q_in"][0] = 1e308; }, "controller.Q_in[0]", "must lie in [0, 1e+09], got 1e+308"},
+      {[](YAML::Node& r) { r["controller"]["R_in"][1] = 0.0; }, "controller.R_in[1]", "must lie in [1e-09, 1e+09], got 0"},
+      {[](YAML::Node& r) { r["trajectory"]["duration"] = 1e7; }, "trajectory.duration", "must lie in [0.001, 86400] s, got 1e+07"},
+      {[](YAML::Node& r) { r["trajectory"]["altitude"] = 1e200; }, "trajectory.altitude", "must lie in [0.001, 1e+06] m"},
+      {[](YAML::Node& r) { r["reliability"]["tau_u"] = 1e-300; }, "reliability.tau_u", "must lie in [1e-09, 1e+09]"},
+      {[](YAML::Node& r) { r["gravity"] = 1e6; }, "gravity", "must lie in [0.01, 1000] m/s^2, got 1e+06"},
+      {[](YAML::Node& r) { r["simulation"]["integration_step"] = 1e-9; }, "simulation.integration_step",
+       "must lie in [1e-06, 3600] s, got 1e-09"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.key);
+    const std::string p = write_variant(dir, "m" + std::to_string(k++) + ".yaml", c.edit);
+    expect_names(load_error(p), p, c.key, c.problem);
+  }
+}
+
+// limits::kMaxPlantSteps: 684 s at a 2e-6 s step would be 3.4e8 RK4 steps per run.
+TEST(MissionConfig, TooManyPlantStepsNameBothKeys) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["simulation"]["integration_step"] = 2e-6; });
+  expect_names(load_error(p), p, "simulation.integration_step",
+               "trajectory.duration 684 s / integration_step 2e-06 s = 342000000 plant steps per run, more than the limit 1e+08");
+  // 1e-5 s gives 6.84e7 steps: within the limit.
+  const std::string ok = write_variant(dir, "ok.yaml", [](YAML::Node& r) { r["simulation"]["integration_step"] = 1e-5; });
+  EXPECT_EQ(load_mission(ok).integration_step, 1e-5);
+}
+
+// limits::kMaxRecordedSamples, over all runs of `hamr mission`: a day at a
+// 0.05 s output sample is 1.7e6 samples per run, 11 runs 1.9e7.
+TEST(MissionConfig, TooManyRecordedSamples) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
+    r["trajectory"]["duration"] = 86400;
+    r["simulation"]["output_sample"] = 0.05;
+  });
+  expect_names(load_error(p), p, "simulation.output_sample", "11 runs record 19008011 samples together, more than the limit 4e+06");
+}
+
+// limits::kMaxMissionRuns: 1000 runs of `hamr mission`.
+TEST(MissionConfig, TooManyRuns) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
+    for (int k = 0; k < 200; ++k) r["scenarios"]["s" + std::to_string(k)]["cases"] = YAML::Load("[Nominal, A, B, A*, B*]");
+  });
+  expect_names(load_error(p), p, "scenarios", "name 1011 runs (cases of all scenarios together), more than the limit 1000");
+}
+
+// A controller design that fails (within the weights' limits, Q/R = 1e18 makes
+// the Riccati residual check fail) is bad input naming the mission file and
+// `controller`, before any flight.
+TEST(MissionConfig, ControllerSynthesisFailureNamesTheController) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
+    r["controller"]["Q_in"] = YAML::Load("[1e9, 1e9, 1e9, 1e9, 1e9, 1e9, 1e9, 1e9]");
+    r["controller"]["R_in"] = YAML::Load("[1e-9, 1e-9, 1e-9, 1e-9]");
+  });
+  const MissionConfig m = load_mission(p);
+  const InputError e = expect_input_error([&] { check_controller(m, reference_airframe().airframe); });
+  expect_names(e, p, "controller", "no cascade LQR for airframe 'octo_ppnnppnn'");
+  EXPECT_NE(e.problem().find("CascadeController inner loop: solve_dare:"), std::string::npos) << e.problem();
+  EXPECT_NO_THROW(check_controller(reference_config(), reference_airframe().airframe));
 }
 
 }  // namespace

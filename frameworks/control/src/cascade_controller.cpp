@@ -7,6 +7,7 @@
 
 #include "hamr/control/discretize.hpp"
 #include "hamr/control/lqr.hpp"
+#include "hamr/core/error.hpp"
 
 namespace hamr::control {
 namespace {
@@ -19,6 +20,8 @@ DiscreteLqr design(const char* loop, const DiscreteModel& d, const Eigen::Matrix
     return dlqr(d.Ad, d.Bd, Q, R);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("CascadeController ") + loop + " loop: " + e.what());
+  } catch (const NumericalError& e) {
+    throw NumericalError(std::string("CascadeController ") + loop + " loop: " + e.what());
   }
 }
 

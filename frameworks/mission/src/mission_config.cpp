@@ -5,12 +5,16 @@
 #include <filesystem>
 #include <set>
 
+#include "hamr/core/input_limits.hpp"
+#include "hamr/core/number.hpp"
+#include "hamr/core/rotor_set.hpp"
 #include "hamr/mission/yaml_reader.hpp"
 
 namespace hamr::mission {
 namespace {
 
 using detail::YamlMap;
+namespace lim = hamr::limits;
 
 const std::set<std::string> kPolicies = {"Nominal", "A", "A*", "B", "B*"};
 
@@ -18,37 +22,37 @@ void check_size(const YamlMap& m, const std::string& key, const std::vector<doub
   if (v.size() != n) m.fail(key, "must have " + std::to_string(n) + " entries, has " + std::to_string(v.size()));
 }
 
-void check_nonnegative(const YamlMap& m, const std::string& key, const std::vector<double>& v, bool strict) {
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    if (v[k] < 0.0 || (strict && v[k] == 0.0)) {
-      m.fail(key + "[" + std::to_string(k) + "]", strict ? "must be positive" : "must be non-negative");
-    }
-  }
+/// LQR weights: Q >= 0, R > 0 (Section 3), each within the generic limits
+/// so that the Riccati equation's products stay finite.
+constexpr Bounds kStateWeight = lim::kNonNegative;
+constexpr Bounds kInputWeight = lim::kPositive;
+/// The outer loop's tilt limit: (0, 1.5) rad, below pi/2.
+constexpr Bounds kMaxTilt{0.0, 1.5, true, true, "rad"};
+constexpr Bounds kUnitInterval = closed(0.0, 1.0);
+constexpr Bounds kEffectiveness{0.0, 1.0, false, true, ""};  // [0, 1)
+constexpr Bounds kThreshold{0.0, 1.0, true, true, ""};       // (0, 1)
+
+/// True when a / b is a whole number >= 1 (to 1e-9 relative).
+bool whole_multiple(double a, double b) {
+  const double ratio = a / b;
+  return ratio >= 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) <= 1e-9 * std::max(1.0, ratio);
 }
 
 ControllerConfig read_controller(const YamlMap& m) {
   ControllerConfig c;
-  c.inner_sample = m.positive("inner_sample", c.inner_sample);
-  c.outer_sample = m.positive("outer_sample", c.outer_sample);
-  c.Q_in = m.numbers("Q_in", c.Q_in);
-  c.R_in = m.numbers("R_in", c.R_in);
-  c.Q_o = m.numbers("Q_o", c.Q_o);
-  c.R_o = m.numbers("R_o", c.R_o);
-  c.max_tilt = m.positive("max_tilt", c.max_tilt);
+  c.inner_sample = m.number("inner_sample", lim::kTimeStep, c.inner_sample);
+  c.outer_sample = m.number("outer_sample", lim::kTimeStep, c.outer_sample);
+  c.Q_in = m.numbers("Q_in", kStateWeight, c.Q_in);
+  c.R_in = m.numbers("R_in", kInputWeight, c.R_in);
+  c.Q_o = m.numbers("Q_o", kStateWeight, c.Q_o);
+  c.R_o = m.numbers("R_o", kInputWeight, c.R_o);
+  c.max_tilt = m.number("max_tilt", kMaxTilt, c.max_tilt);
   m.reject_unknown();
   check_size(m, "Q_in", c.Q_in, 8);
   check_size(m, "R_in", c.R_in, 4);
   check_size(m, "Q_o", c.Q_o, 4);
   check_size(m, "R_o", c.R_o, 2);
-  check_nonnegative(m, "Q_in", c.Q_in, false);
-  check_nonnegative(m, "Q_o", c.Q_o, false);
-  check_nonnegative(m, "R_in", c.R_in, true);
-  check_nonnegative(m, "R_o", c.R_o, true);
-  const double ratio = c.outer_sample / c.inner_sample;
-  if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0) {
-    m.fail("outer_sample", "must be a whole multiple of inner_sample");
-  }
-  if (c.max_tilt >= 1.5) m.fail("max_tilt", "must be below pi/2");
+  if (!whole_multiple(c.outer_sample, c.inner_sample)) m.fail("outer_sample", "must be a whole multiple of inner_sample");
   return c;
 }
 
@@ -56,33 +60,30 @@ TrajectoryConfig read_trajectory(const YamlMap& m) {
   TrajectoryConfig t;
   const std::string type = m.string("type", "lawnmower");
   if (type != "lawnmower") m.fail("type", "unknown trajectory type '" + type + "' (known: lawnmower)");
-  t.field_length = m.positive("field_length", t.field_length);
-  t.field_width = m.positive("field_width", t.field_width);
-  t.lane_spacing = m.positive("lane_spacing", t.lane_spacing);
-  t.altitude = m.positive("altitude", t.altitude);
-  t.duration = m.positive("duration", t.duration);
-  t.max_acceleration = m.positive("max_acceleration", t.max_acceleration);
-  t.yaw_rate = m.positive("yaw_rate", t.yaw_rate);
-  t.climb_speed = m.positive("climb_speed", t.climb_speed);
-  t.hold = m.number("hold", t.hold);
-  if (t.hold < 0.0) m.fail("hold", "must be non-negative");
+  t.field_length = m.number("field_length", lim::kDistance, t.field_length);
+  t.field_width = m.number("field_width", lim::kDistance, t.field_width);
+  t.lane_spacing = m.number("lane_spacing", lim::kDistance, t.lane_spacing);
+  t.altitude = m.number("altitude", lim::kDistance, t.altitude);
+  t.duration = m.number("duration", lim::kDuration, t.duration);
+  t.max_acceleration = m.number("max_acceleration", lim::kAcceleration, t.max_acceleration);
+  t.yaw_rate = m.number("yaw_rate", lim::kTurnRate, t.yaw_rate);
+  t.climb_speed = m.number("climb_speed", lim::kSpeed, t.climb_speed);
+  t.hold = m.number("hold", lim::kDelay, t.hold);
   m.reject_unknown();
   return t;
 }
 
 reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vector<double>& R0) {
   reliability::ReliabilityParameters p;
-  R0 = m.numbers("initial");
-  for (std::size_t k = 0; k < R0.size(); ++k) {
-    if (R0[k] < 0.0 || R0[k] > 1.0) m.fail("initial[" + std::to_string(k) + "]", "must lie in [0, 1]");
+  R0 = m.numbers("initial", kUnitInterval);
+  if (R0.size() > static_cast<std::size_t>(kMaxRotors)) {
+    m.fail("initial", "has " + std::to_string(R0.size()) + " entries, more than the " + std::to_string(kMaxRotors) +
+                          " rotors hamr handles");
   }
   p.lambda0 = m.positive("lambda0", p.lambda0);
-  p.beta = m.number("beta", p.beta);
-  p.gamma = m.number("gamma", p.gamma);
-  if (p.beta < 0.0) m.fail("beta", "must be non-negative");
-  if (p.gamma < 0.0) m.fail("gamma", "must be non-negative");
-  p.R_th = m.number("R_th", p.R_th);
-  if (!(p.R_th > 0.0 && p.R_th < 1.0)) m.fail("R_th", "must lie in (0, 1)");
+  p.beta = m.number("beta", lim::kNonNegative, p.beta);
+  p.gamma = m.number("gamma", lim::kNonNegative, p.gamma);
+  p.R_th = m.number("R_th", kThreshold, p.R_th);
   p.beta_factor = m.positive("beta_factor", p.beta_factor);
   p.tau_u = m.positive("tau_u");
   p.tau_du = m.positive("tau_du");
@@ -101,11 +102,49 @@ LossOfControlConfig read_loss(const YamlMap& m) {
   return l;
 }
 
+/// The work of one run, before any flight (lim::kMaxPlantSteps,
+/// lim::kMaxRecordedSamples): a mission of 1e7 s or a step of 1e-9 s would
+/// otherwise run for hours or exhaust memory far from the key that asked.
+void check_work_per_run(const YamlMap& root, const MissionConfig& m) {
+  const double t_f = m.trajectory.duration;
+  const double plant_steps = t_f / m.integration_step;
+  if (plant_steps > lim::kMaxPlantSteps) {
+    root.fail("simulation.integration_step",
+              "trajectory.duration " + number_text(t_f) + " s / integration_step " + number_text(m.integration_step) +
+                  " s = " + approx_text(plant_steps) + " plant steps per run, more than the limit " +
+                  number_text(lim::kMaxPlantSteps));
+  }
+  const double samples = t_f / m.output_sample + 1.0;
+  if (samples > lim::kMaxRecordedSamples) {
+    root.fail("simulation.output_sample",
+              "trajectory.duration " + number_text(t_f) + " s / output_sample " + number_text(m.output_sample) +
+                  " s gives " + approx_text(samples) + " recorded samples per run, more than the limit " +
+                  number_text(lim::kMaxRecordedSamples));
+  }
+}
+
+/// The runs of `hamr mission` together (lim::kMaxMissionRuns, and their
+/// recorded samples lim::kMaxRecordedSamples), checked before any is flown.
+void check_mission_work(const YamlMap& root, const MissionConfig& m) {
+  std::size_t runs = 0;
+  for (const ScenarioConfig& s : m.scenarios) runs += s.cases.size();
+  if (runs > lim::kMaxMissionRuns) {
+    root.fail("scenarios", "name " + std::to_string(runs) + " runs (cases of all scenarios together), more than the "
+                           "limit " + std::to_string(lim::kMaxMissionRuns) + "; use a campaign for more");
+  }
+  const double samples = static_cast<double>(runs) * (m.trajectory.duration / m.output_sample + 1.0);
+  if (samples > lim::kMaxRecordedSamples) {
+    root.fail("simulation.output_sample",
+              std::to_string(runs) + " runs record " + approx_text(samples) + " samples together, more than the limit " +
+                  number_text(lim::kMaxRecordedSamples) + " (raise output_sample or fly fewer cases)");
+  }
+}
+
 }  // namespace
 
 const CaseConfig& MissionConfig::case_named(const std::string& name) const {
   auto it = std::find_if(cases.begin(), cases.end(), [&](const CaseConfig& c) { return c.name == name; });
-  if (it == cases.end()) throw InputError(file, "cases", "no case named '" + name + "'");
+  if (it == cases.end()) throw InputError(file, "cases", "no case named " + quote(name));
   return *it;
 }
 
@@ -117,39 +156,33 @@ MissionConfig load_mission(const std::string& path) {
   const std::filesystem::path airframe = root.string("airframe");
   m.airframe = airframe.is_absolute() ? airframe.string()
                                       : (std::filesystem::path(path).parent_path() / airframe).lexically_normal().string();
-  m.gravity = root.positive("gravity", m.gravity);
+  m.gravity = root.number("gravity", lim::kGravity, m.gravity);
 
   {
     YamlMap sim = root.map("simulation");
-    m.integration_step = sim.positive("integration_step", m.integration_step);
-    m.output_sample = sim.positive("output_sample", m.output_sample);
+    m.integration_step = sim.number("integration_step", lim::kTimeStep, m.integration_step);
+    m.output_sample = sim.number("output_sample", lim::kTimeStep, m.output_sample);
     sim.reject_unknown();
   }
   m.controller = read_controller(root.map("controller"));
   if (m.integration_step > m.controller.inner_sample) {
     root.fail("simulation.integration_step", "must not exceed controller.inner_sample");
   }
-  {
-    // fly() records every output_sample / inner_sample inner steps.
-    const double ratio = m.output_sample / m.controller.inner_sample;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0) {
-      root.fail("simulation.output_sample", "must be a whole multiple of controller.inner_sample");
-    }
+  // fly() records every output_sample / inner_sample inner steps.
+  if (!whole_multiple(m.output_sample, m.controller.inner_sample)) {
+    root.fail("simulation.output_sample", "must be a whole multiple of controller.inner_sample");
   }
   m.trajectory = read_trajectory(root.map("trajectory"));
-  {
-    // fly() flies duration / inner_sample whole inner steps.
-    const double ratio = m.trajectory.duration / m.controller.inner_sample;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 * std::max(1.0, ratio)) {
-      root.fail("trajectory.duration", "must be a whole multiple of controller.inner_sample");
-    }
+  // fly() flies duration / inner_sample whole inner steps.
+  if (!whole_multiple(m.trajectory.duration, m.controller.inner_sample)) {
+    root.fail("trajectory.duration", "must be a whole multiple of controller.inner_sample");
   }
+  check_work_per_run(root, m);
   m.reliability = read_reliability(root.map("reliability"), m.initial_reliability);
   m.loss_of_control = root.has("loss_of_control") ? read_loss(root.map("loss_of_control")) : LossOfControlConfig{};
   {
     YamlMap fdd = root.map("fdd");
-    m.detection_delay = fdd.number("detection_delay");
-    if (m.detection_delay < 0.0) fdd.fail("detection_delay", "must be non-negative");
+    m.detection_delay = fdd.number("detection_delay", lim::kDelay);
     fdd.reject_unknown();
   }
 
@@ -160,7 +193,7 @@ MissionConfig load_mission(const std::string& path) {
       CaseConfig cc;
       cc.name = name;
       cc.policy = c.string("policy");
-      if (!kPolicies.count(cc.policy)) c.fail("policy", "unknown policy '" + cc.policy + "' (known: Nominal, A, A*, B, B*)");
+      if (!kPolicies.count(cc.policy)) c.fail("policy", "unknown policy " + quote(cc.policy) + " (known: Nominal, A, A*, B, B*)");
       cc.algorithm2 = c.boolean("algorithm2", false);
       cc.redefine_on_bounds = c.boolean("redefine_on_bounds", cc.policy == "A*" || cc.policy == "B*");
       c.reject_unknown();
@@ -169,6 +202,8 @@ MissionConfig load_mission(const std::string& path) {
     cases.reject_unknown();
     if (m.cases.empty()) root.fail("cases", "must define at least one case");
   }
+  std::set<std::string> case_names;
+  for (const CaseConfig& c : m.cases) case_names.insert(c.name);
   {
     YamlMap scenarios = root.map("scenarios");
     for (const std::string& name : scenarios.keys()) {
@@ -177,23 +212,21 @@ MissionConfig load_mission(const std::string& path) {
       sc.name = name;
       for (const YamlMap& f : s.map_list("faults")) {
         FaultConfig fc;
-        fc.rotor = f.integer("rotor");
+        fc.rotor = static_cast<int>(f.whole("rotor", 1, kMaxRotors));
         fc.time = f.number("time");
-        fc.effectiveness = f.number("effectiveness", 0.0);
+        fc.effectiveness = f.number("effectiveness", kEffectiveness, 0.0);
         f.reject_unknown();
         if (fc.time < 0.0 || fc.time >= m.trajectory.duration) {
-          f.fail("time", "must lie inside the mission [0, " + std::to_string(m.trajectory.duration) + ")");
+          f.fail("time", "must lie inside the mission [0, " + number_text(m.trajectory.duration) + ") s, got " +
+                             number_text(fc.time));
         }
-        if (fc.effectiveness < 0.0 || fc.effectiveness >= 1.0) f.fail("effectiveness", "must lie in [0, 1)");
-        if (fc.rotor < 1) f.fail("rotor", "must be a rotor number >= 1");
         sc.faults.push_back(fc);
       }
       sc.cases = s.strings("cases");
       s.reject_unknown();
       for (std::size_t k = 0; k < sc.cases.size(); ++k) {
-        const std::string& cname = sc.cases[k];
-        if (std::none_of(m.cases.begin(), m.cases.end(), [&](const CaseConfig& c) { return c.name == cname; })) {
-          s.fail("cases[" + std::to_string(k) + "]", "no case named '" + cname + "' in cases");
+        if (!case_names.count(sc.cases[k])) {
+          s.fail("cases[" + std::to_string(k) + "]", "no case named " + quote(sc.cases[k]) + " in cases");
         }
       }
       m.scenarios.push_back(sc);
@@ -201,6 +234,7 @@ MissionConfig load_mission(const std::string& path) {
     scenarios.reject_unknown();
     if (m.scenarios.empty()) root.fail("scenarios", "must define at least one scenario");
   }
+  check_mission_work(root, m);
   root.reject_unknown();
   return m;
 }

@@ -64,6 +64,16 @@ sim::Trajectory make_trajectory(const MissionConfig& m) {
   }
 }
 
+void check_controller(const MissionConfig& m, const Airframe& af) {
+  try {
+    const control::CascadeController controller(af.mass, af.gravity, af.inertia.diagonal(), gains_of(m.controller));
+  } catch (const std::exception& e) {  // NumericalError, std::invalid_argument
+    throw InputError(m.file, "controller",
+                     "no cascade LQR for airframe '" + af.name + "' (" + af.source_file + ") with these weights and "
+                     "samples: " + e.what());
+  }
+}
+
 RunResult fly(const MissionContext& ctx, const ScenarioConfig& scenario, const CaseConfig& c,
               double integration_step) {
   const CompiledAirframe& ca = *ctx.airframe;

@@ -93,7 +93,8 @@ class CascadeController {
   ///      positive and finite; 0 < max_tilt < pi/2; the weights satisfy the
   ///      preconditions of solve_dare (Q >= 0 symmetric, R > 0 symmetric).
   /// @throws std::invalid_argument on a violated precondition (the message names
-  ///         the loop), hamr::NumericalError if a Riccati solve fails.
+  ///         the loop), hamr::NumericalError if a Riccati solve fails (the
+  ///         message names the loop too).
   CascadeController(double mass, double gravity, const Eigen::Vector3d& inertia_diag,
                     const CascadeGains& gains = CascadeGains{});
 

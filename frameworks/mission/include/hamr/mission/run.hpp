@@ -57,6 +57,14 @@ struct MissionContext {
 /// Builds the trajectory of the mission file (throws InputError when infeasible).
 sim::Trajectory make_trajectory(const MissionConfig& m);
 
+/// Designs the cascade LQR of Section 3 once for the airframe's mass and
+/// inertia and the mission's controller keys, before any flight: a design
+/// that fails (a Riccati equation without a stabilising solution, a
+/// non-finite gain: hamr::NumericalError or std::invalid_argument from
+/// hamr::control) is bad input, an InputError naming the mission file and
+/// `controller`, instead of an error of every flight.
+void check_controller(const MissionConfig& m, const Airframe& airframe);
+
 /// Flies one case of one scenario. Never throws for a flight that goes wrong:
 /// divergence and loss of control are results (lost_control_at).
 /// `integration_step` overrides the mission's plant step when > 0.
