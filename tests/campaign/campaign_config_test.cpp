@@ -78,7 +78,7 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
       {"fault_times: [abc]\n", "fault_times[0]", "number"},
       {t + "policies: Nominal\n", "policies", "list of strings"},
       {t + "fault_sets: 3\n", "fault_sets", "map"},
-      {t + "fault_sets: [[1, x]]\n", "fault_sets[0][1]", "whole number"},
+      {t + "fault_sets: [[1, x]]\n", "fault_sets[0][1]", "'x' is not a number"},
       {t + "fault_sets: [1, 2]\n", "fault_sets[0]", "list of rotor numbers"},
       {t + "fault_sets: {sizes: [1.5]}\n", "fault_sets.sizes[0]", "whole number"},
       {t + "effectiveness: [0]\n", "effectiveness", "number"},
@@ -93,14 +93,31 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
       {t + "fault_sets: {}\n", "fault_sets", "sizes"},
       {t + "fault_sets: {sizes: [1], sets: [[1]]}\n", "fault_sets", "not both"},
       // ranges (file only)
-      {"fault_times: [-1]\n", "fault_times[0]", "non-negative"},
-      {t + "detection_delays: [1, -0.5]\n", "detection_delays[1]", "non-negative"},
+      {"fault_times: [-1]\n", "fault_times[0]", "must lie in [0, 86400] s, got -1"},
+      {t + "detection_delays: [1, -0.5]\n", "detection_delays[1]", "must lie in [0, 86400] s, got -0.5"},
       {t + "effectiveness: 1.0\n", "effectiveness", "[0, 1)"},
       {t + "effectiveness: -0.1\n", "effectiveness", "[0, 1)"},
-      {t + "fault_sets: {sizes: [0]}\n", "fault_sets.sizes[0]", ">= 1"},
-      {t + "fault_sets: [[0]]\n", "fault_sets[0][0]", ">= 1"},
-      {t + "random_initial_reliability: {samples: -1}\n", "random_initial_reliability.samples", ">= 0"},
-      {t + "random_initial_reliability: {seed: -1}\n", "random_initial_reliability.seed", ">= 0"},
+      {t + "fault_sets: {sizes: [0]}\n", "fault_sets.sizes[0]", "must lie in [1, 31], got 0"},
+      {t + "fault_sets: [[0]]\n", "fault_sets[0][0]", "must lie in [1, 31], got 0"},
+      {t + "random_initial_reliability: {samples: -1}\n", "random_initial_reliability.samples",
+       "must lie in [0, 10000000], got -1"},
+      {t + "random_initial_reliability: {seed: -1}\n", "random_initial_reliability.seed", "must lie in [0, 1000000000]"},
+      {t + "run_limit: 0\n", "run_limit", "must lie in [1, 10000000], got 0"},
+      {t + "run_limit: 20000000\n", "run_limit", "must lie in [1, 10000000], got 20000000"},
+      {t + "run_limit: 1e6\n", "run_limit", "'1e6' is not a whole number"},
+      {t + "fault_sets: [[" + std::string("1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, "
+                                          "23, 24, 25, 26, 27, 28, 29, 30, 31, 32") + "]]\n",
+       "fault_sets[0]", "names 32 rotors, more than 31"},
+      // hostile values (the rules of yaml_reader.hpp)
+      {"fault_times: [\"120\"]\n", "fault_times[0]", "must be a number, got the quoted string '120'"},
+      {"fault_times: [0x78]\n", "fault_times[0]", "'0x78' is not a number"},
+      {"fault_times: [1e999]\n", "fault_times[0]", "'1e999' is not a finite number"},
+      {"fault_times: [1" + std::string(308, '0') + "]\n", "fault_times[0]", "must lie in [0, 86400] s, got 1e+308"},
+      {t + "effectiveness: '0.5'\n", "effectiveness", "quoted string '0.5'"},
+      {t + "fault_times: [130]\n", "fault_times", "is given twice, on lines 2 and 3"},
+      {t + "random_initial_reliability: {samples: 1, samples: 2}\n", "random_initial_reliability.samples",
+       "is given twice"},
+      {"base: &t [120]\nfault_times: *t\n", "fault_times", "aliases (*name) are not supported"},
       {t + "random_initial_reliability: {min: 0.9, max: 0.8}\n", "random_initial_reliability.min", "max"},
       {t + "random_initial_reliability: {max: 1.2}\n", "random_initial_reliability.max", "[0, 1]"},
       // repeats
@@ -128,6 +145,30 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
     EXPECT_EQ(e.element(), bc.key);
     EXPECT_NE(e.problem().find(bc.problem_part), std::string::npos) << e.problem();
   }
+}
+
+// A campaign of millions of runs starts only when its file asks for it
+// (run_limit, limits::kDefaultCampaignRuns = 100 000 by default); the error
+// names the key of the largest factor, here the R0 samples.
+TEST(CampaignConfig, RunLimitBlamesTheLargestFactor) {
+  TempDir dir("config");
+  // 8 + 28 fault sets x 1 time x 1 delay x 5000 samples x 7 cases = 1 260 000 runs.
+  const std::string body = "fault_times: [120]\nrandom_initial_reliability: {samples: 5000}\n";
+  const std::string p = write_campaign(dir, "big.yaml", body);
+  const InputError e = expect_input_error([&] { load_and_validate(p); });
+  EXPECT_EQ(e.file(), p);
+  EXPECT_EQ(e.element(), "random_initial_reliability.samples");
+  EXPECT_EQ(e.problem(), "36 fault sets x 1 fault times x 1 detection delays x 5000 R0 samples x 7 cases = 1260000 runs, "
+                         "more than run_limit 100000 (set run_limit: N, at most 10000000, to fly a campaign this large)");
+  // Asked for: accepted.
+  const std::string ok = write_campaign(dir, "ok.yaml", body + "run_limit: 2000000\n");
+  EXPECT_NO_THROW(load_and_validate(ok));
+  EXPECT_EQ(load_campaign_config(ok).run_limit, 2'000'000u);
+  // The fault times as the largest factor.
+  std::string times;
+  for (int k = 0; k < 3000; ++k) times += (k ? ", " : "") + std::to_string(k * 0.05);
+  const std::string t = write_campaign(dir, "t.yaml", "fault_times: [" + times + "]\n");
+  EXPECT_EQ(expect_input_error([&] { load_and_validate(t); }).element(), "fault_times");
 }
 
 TEST(CampaignConfig, SyntaxErrorNamesTheLine) {

@@ -131,12 +131,18 @@ TEST(RunPlan, HugeCampaignsAreRejected) {
     times += std::to_string(k);
   }
   delays = times;
-  // 255 fault sets x 100 times x 100 delays x 7 cases > kMaxRuns.
+  // 255 fault sets x 100 times x 100 delays x 7 cases > limits::kMaxCampaignRuns:
+  // the fault sets are the largest factor, so the error names their key.
   const std::string p = write_campaign(dir, "huge.yaml", "fault_sets: {sizes: [1, 2, 3, 4, 5, 6, 7, 8]}\nfault_times: [" +
-                                                             times + "]\ndetection_delays: [" + delays + "]\n");
+                                                             times + "]\ndetection_delays: [" + delays +
+                                                             "]\nrun_limit: 10000000\n");
   const InputError e = expect_input_error([&] { load_campaign(p); });
   EXPECT_EQ(e.file(), p);
-  EXPECT_EQ(e.element(), "fault_sets");
+  EXPECT_EQ(e.element(), "fault_sets.sizes");
+  EXPECT_NE(e.problem().find("255 fault sets x 100 fault times x 100 detection delays x 1 R0 samples x 7 cases = "
+                             "17850000 runs, more than the limit of 10000000 runs"),
+            std::string::npos)
+      << e.problem();
 }
 
 // Section 5.1: every single failure of the PPNNPPNN octorotor leaves it

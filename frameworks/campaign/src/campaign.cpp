@@ -1,24 +1,11 @@
 #include "hamr/campaign/campaign.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "hamr/campaign/results.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/core/input_limits.hpp"
 #include "hamr/mission/run.hpp"
 
 namespace hamr::campaign {
-namespace {
-
-std::string file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "file", "cannot be opened");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
 
 Campaign load_campaign(const std::string& path) {
   Campaign c;
@@ -33,10 +20,12 @@ Campaign load_campaign(const std::string& path) {
   if (!c.airframe.structure) {
     throw InputError(c.mission.airframe, "airframe", "has no controllable rotor set; nothing to fly");
   }
+  mission::check_controller(c.mission, c.airframe.airframe);
   c.trajectory = mission::make_trajectory(c.mission);
   c.plan = make_plan(c.config, c.mission, c.airframe);
   c.fingerprint = fnv1a64_hex(canonical_text(c.plan) + "csv " + csv_header(n) + "\nmission\n" +
-                              file_bytes(c.mission.file) + "\nairframe\n" + file_bytes(c.mission.airframe));
+                              read_input_file(c.mission.file, limits::kYamlFile) + "\nairframe\n" +
+                              read_input_file(c.mission.airframe, limits::kAirframeFile));
   return c;
 }
 

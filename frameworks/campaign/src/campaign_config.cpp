@@ -3,62 +3,51 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
+#include "hamr/campaign/run_plan.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/core/input_limits.hpp"
+#include "hamr/core/number.hpp"
 #include "hamr/mission/yaml_reader.hpp"
 
 namespace hamr::campaign {
 namespace {
 
 using mission::detail::YamlMap;
+namespace lim = hamr::limits;
+
+/// A fault time [s]: within the longest mission (checked against this
+/// mission's t_f by validate_for()).
+constexpr Bounds kFaultTime = closed(0.0, lim::kDuration.hi, "s");
+constexpr Bounds kEffectiveness{0.0, 1.0, false, true, ""};  // [0, 1)
+constexpr Bounds kUnitInterval = closed(0.0, 1.0);
 
 std::string item(const std::string& key, std::size_t k) { return key + "[" + std::to_string(k) + "]"; }
 
-std::string number_text(double d) {
-  std::string s = std::to_string(d);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
-
-/// A whole number from a raw YAML scalar (checked like YamlMap::integer).
-int whole_number(const YamlMap& m, const std::string& key, const YAML::Node& v) {
-  if (!v.IsScalar()) m.fail(key, "must be a whole number");
-  double d = 0.0;
-  try {
-    d = v.as<double>();
-  } catch (const YAML::Exception&) {
-    m.fail(key, "must be a whole number, got '" + v.Scalar() + "'");
-  }
-  if (!std::isfinite(d) || std::floor(d) != d || std::abs(d) > 1e9) m.fail(key, "must be a whole number");
-  return static_cast<int>(d);
-}
-
-/// A non-empty list of whole numbers, each >= lowest, without repeats.
-std::vector<int> whole_numbers(const YamlMap& m, const std::string& key, int lowest, const std::string& what) {
-  const std::vector<double> v = m.numbers(key);
-  if (v.empty()) m.fail(key, "must not be empty");
+/// A non-empty list of whole numbers in [lowest, kMaxRotors], without repeats.
+std::vector<int> whole_numbers(const YamlMap& m, const std::string& key, int lowest) {
+  const YAML::Node v = m.raw(key);
+  if (!v.IsSequence()) m.fail(key, "must be a list of whole numbers");
+  if (v.size() == 0) m.fail(key, "must not be empty");
   std::vector<int> out;
+  std::set<int> seen;
   for (std::size_t k = 0; k < v.size(); ++k) {
-    if (std::floor(v[k]) != v[k] || std::abs(v[k]) > 1e9) m.fail(item(key, k), "must be a whole number");
-    const int n = static_cast<int>(v[k]);
-    if (n < lowest) m.fail(item(key, k), "must be " + what + " >= " + std::to_string(lowest));
-    if (std::find(out.begin(), out.end(), n) != out.end()) m.fail(item(key, k), "repeats " + std::to_string(n));
+    const int n = static_cast<int>(m.whole_of(item(key, k), v[k], lowest, kMaxRotors));
+    if (!seen.insert(n).second) m.fail(item(key, k), "repeats " + std::to_string(n));
     out.push_back(n);
   }
   return out;
 }
 
-/// A non-empty list of distinct numbers, each >= 0.
-std::vector<double> nonnegative_numbers(const YamlMap& m, const std::string& key) {
-  const std::vector<double> v = m.numbers(key);
+/// A non-empty list of distinct numbers within b.
+std::vector<double> distinct_numbers(const YamlMap& m, const std::string& key, const Bounds& b) {
+  const std::vector<double> v = m.numbers(key, b);
   if (v.empty()) m.fail(key, "must not be empty");
+  std::set<double> seen;
   for (std::size_t k = 0; k < v.size(); ++k) {
-    if (v[k] < 0.0) m.fail(item(key, k), "must be non-negative");
-    if (std::find(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v[k]) != v.begin() + static_cast<std::ptrdiff_t>(k)) {
-      m.fail(item(key, k), "repeats " + number_text(v[k]));
-    }
+    if (!seen.insert(v[k]).second) m.fail(item(key, k), "repeats " + number_text(v[k]));
   }
   return v;
 }
@@ -68,26 +57,26 @@ std::vector<double> nonnegative_numbers(const YamlMap& m, const std::string& key
 std::vector<std::vector<int>> rotor_sets(const YamlMap& m, const std::string& key, const YAML::Node& v) {
   if (!v.IsSequence()) m.fail(key, "must be a list of rotor sets, e.g. [[1], [1, 2]]");
   if (v.size() == 0) m.fail(key, "must list at least one rotor set");
-  std::vector<std::vector<int>> out, sorted;
+  std::vector<std::vector<int>> out;
+  std::map<std::vector<int>, std::size_t> first;  // sorted set -> its first index
   for (std::size_t k = 0; k < v.size(); ++k) {
     const YAML::Node s = v[k];
     if (!s.IsSequence()) m.fail(item(key, k), "must be a list of rotor numbers, e.g. [1, 2]");
     if (s.size() == 0) m.fail(item(key, k), "must name at least one rotor");
+    if (s.size() > static_cast<std::size_t>(kMaxRotors)) {
+      m.fail(item(key, k), "names " + std::to_string(s.size()) + " rotors, more than " + std::to_string(kMaxRotors));
+    }
     std::vector<int> set;
     for (std::size_t j = 0; j < s.size(); ++j) {
       const std::string kj = item(item(key, k), j);
-      const int r = whole_number(m, kj, s[j]);
-      if (r < 1) m.fail(kj, "must be a rotor number >= 1");
+      const int r = static_cast<int>(m.whole_of(kj, s[j], 1, kMaxRotors));
       if (std::find(set.begin(), set.end(), r) != set.end()) m.fail(kj, "repeats rotor " + std::to_string(r));
       set.push_back(r);
     }
-    std::vector<int> key_set = set;
-    std::sort(key_set.begin(), key_set.end());
-    const auto dup = std::find(sorted.begin(), sorted.end(), key_set);
-    if (dup != sorted.end()) {
-      m.fail(item(key, k), "repeats the rotor set of " + m.where(item(key, static_cast<std::size_t>(dup - sorted.begin()))));
-    }
-    sorted.push_back(key_set);
+    std::vector<int> sorted = set;
+    std::sort(sorted.begin(), sorted.end());
+    const auto [dup, fresh] = first.emplace(std::move(sorted), k);
+    if (!fresh) m.fail(item(key, k), "repeats the rotor set of " + m.where(item(key, dup->second)));
     out.push_back(set);
   }
   return out;
@@ -115,7 +104,8 @@ CampaignConfig load_campaign_config(const std::string& path) {
       const YamlMap m = root.map("fault_sets");
       if (m.has("sizes") && m.has("sets")) root.fail("fault_sets", "give either sizes or sets, not both");
       if (m.has("sizes")) {
-        c.fault_set_sizes = whole_numbers(m, "sizes", 1, "a set size");
+        c.fault_set_sizes = whole_numbers(m, "sizes", 1);
+        c.fault_sets_key = "fault_sets.sizes";
       } else if (m.has("sets")) {
         c.fault_sets = rotor_sets(m, "sets", m.raw("sets"));
         c.fault_sets_key = "fault_sets.sets";
@@ -129,37 +119,29 @@ CampaignConfig load_campaign_config(const std::string& path) {
     }
   }
 
-  c.fault_times = nonnegative_numbers(root, "fault_times");
-  if (root.has("detection_delays")) c.detection_delays = nonnegative_numbers(root, "detection_delays");
-  c.effectiveness = root.number("effectiveness", 0.0);
-  if (c.effectiveness < 0.0 || c.effectiveness >= 1.0) root.fail("effectiveness", "must lie in [0, 1)");
+  c.fault_times = distinct_numbers(root, "fault_times", kFaultTime);
+  if (root.has("detection_delays")) c.detection_delays = distinct_numbers(root, "detection_delays", lim::kDelay);
+  c.effectiveness = root.number("effectiveness", kEffectiveness, 0.0);
+  c.run_limit = static_cast<std::uint64_t>(
+      root.whole("run_limit", 1, static_cast<long long>(lim::kMaxCampaignRuns), static_cast<long long>(c.run_limit)));
 
   if (root.has("policies")) {
     c.policies = root.strings("policies");
     if (c.policies.empty()) root.fail("policies", "must not be empty");
+    std::set<std::string> seen;
     for (std::size_t k = 0; k < c.policies.size(); ++k) {
-      if (std::find(c.policies.begin(), c.policies.begin() + static_cast<std::ptrdiff_t>(k), c.policies[k]) !=
-          c.policies.begin() + static_cast<std::ptrdiff_t>(k)) {
-        root.fail(item("policies", k), "repeats '" + c.policies[k] + "'");
-      }
+      if (!seen.insert(c.policies[k]).second) root.fail(item("policies", k), "repeats " + quote(c.policies[k]));
     }
   }
 
   if (root.has("random_initial_reliability")) {
     const YamlMap m = root.map("random_initial_reliability");
     RandomInitialReliability& r = c.random_initial_reliability;
-    if (m.has("samples")) r.samples = m.integer("samples");
-    if (r.samples < 0) m.fail("samples", "must be >= 0");
-    if (m.has("seed")) {
-      const int seed = m.integer("seed");
-      if (seed < 0) m.fail("seed", "must be >= 0");
-      r.seed = static_cast<std::uint64_t>(seed);
-    }
-    r.min = m.number("min", r.min);
-    r.max = m.number("max", r.max);
+    r.samples = static_cast<int>(m.whole("samples", 0, static_cast<long long>(lim::kMaxCampaignRuns), r.samples));
+    r.seed = static_cast<std::uint64_t>(m.whole("seed", 0, lim::kMaxWhole, static_cast<long long>(r.seed)));
+    r.min = m.number("min", kUnitInterval, r.min);
+    r.max = m.number("max", kUnitInterval, r.max);
     m.reject_unknown();
-    if (r.min < 0.0 || r.min > 1.0) m.fail("min", "must lie in [0, 1]");
-    if (r.max < 0.0 || r.max > 1.0) m.fail("max", "must lie in [0, 1]");
     if (r.min > r.max) m.fail("min", "must not exceed max");
   }
   root.reject_unknown();
@@ -189,17 +171,58 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
       }
     }
   }
+  std::set<std::string> cases;
+  std::string known;
+  for (const auto& cc : m.cases) {
+    cases.insert(cc.name);
+    if (cases.size() <= 12) known += (known.empty() ? "" : ", ") + cc.name;
+  }
+  if (cases.size() > 12) known += ", ...";
   for (std::size_t k = 0; k < c.policies.size(); ++k) {
-    const std::string& name = c.policies[k];
-    if (std::none_of(m.cases.begin(), m.cases.end(), [&](const mission::CaseConfig& cc) { return cc.name == name; })) {
-      std::string known;
-      for (const auto& cc : m.cases) {
-        if (!known.empty()) known += ", ";
-        known += cc.name;
-      }
-      fail(item("policies", k), "no case named '" + name + "' in the cases of " + m.file + " (known: " + known + ")");
+    if (!cases.count(c.policies[k])) {
+      fail(item("policies", k), "no case named " + quote(c.policies[k]) + " in the cases of " + m.file + " (known: " +
+                                    known + ")");
     }
   }
+  check_plan_size(c, m, rotor_count);
+}
+
+void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count) {
+  struct Factor {
+    long double count;
+    std::string key;   ///< the key that sets it
+    const char* what;  ///< plural noun
+  };
+  long double sets = static_cast<long double>(c.fault_sets.size());
+  for (int s : c.fault_set_sizes) sets += static_cast<long double>(binomial(rotor_count, s));
+  const bool all_cases = c.policies.empty();
+  const Factor factors[] = {
+      {sets, c.fault_sets_key, "fault sets"},
+      {static_cast<long double>(c.fault_times.size()), "fault_times", "fault times"},
+      {static_cast<long double>(c.detection_delays.empty() ? 1 : c.detection_delays.size()), "detection_delays",
+       "detection delays"},
+      {static_cast<long double>(std::max(1, c.random_initial_reliability.samples)), "random_initial_reliability.samples",
+       "R0 samples"},
+      {static_cast<long double>(all_cases ? m.cases.size() : c.policies.size()), "policies", "cases"},
+  };
+  long double total = 1.0L;
+  const Factor* largest = &factors[0];
+  std::string product;
+  for (const Factor& f : factors) {
+    total *= f.count;
+    if (f.count > largest->count) largest = &f;
+    if (!product.empty()) product += " x ";
+    product += number_text(static_cast<double>(f.count)) + " " + f.what;
+  }
+  if (total <= static_cast<long double>(c.run_limit)) return;
+  const std::string why = product + " = " + number_text(static_cast<double>(total)) + " runs, more than ";
+  const std::string& key = largest->key;
+  if (c.run_limit < limits::kMaxCampaignRuns) {
+    throw InputError(c.file, key,
+                     why + "run_limit " + std::to_string(c.run_limit) + " (set run_limit: N, at most " +
+                         std::to_string(limits::kMaxCampaignRuns) + ", to fly a campaign this large)");
+  }
+  throw InputError(c.file, key, why + "the limit of " + std::to_string(limits::kMaxCampaignRuns) + " runs");
 }
 
 }  // namespace hamr::campaign

@@ -2,8 +2,8 @@
 
 #include "hamr/campaign/disagreement.hpp"
 
-#include <charconv>
 #include <limits>
+#include <utility>
 #include <map>
 
 #include "text.hpp"
@@ -65,10 +65,13 @@ std::optional<std::vector<std::string>> split_csv(const std::string& line) {
   return out;
 }
 
+/// A whole number of type T (hamr::parse_whole, hamr/core/number.hpp).
 template <class T>
 bool parse_whole(const std::string& s, T& v) {
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
+  const WholeLiteral w = hamr::parse_whole(s);
+  if (!w.ok() || !std::in_range<T>(w.value)) return false;
+  v = static_cast<T>(w.value);
+  return true;
 }
 
 bool parse_opt(const std::string& s, std::optional<double>& v) {

@@ -84,16 +84,7 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
   p.effectiveness = c.effectiveness;
 
   // Count first: never enumerate an absurd campaign.
-  std::uint64_t sets = c.fault_sets.size();
-  for (int s : c.fault_set_sizes) sets += binomial(n, s);
-  const std::uint64_t samples = static_cast<std::uint64_t>(std::max(1, c.random_initial_reliability.samples));
-  const std::uint64_t cases = c.policies.empty() ? m.cases.size() : c.policies.size();
-  const std::uint64_t delays = c.detection_delays.empty() ? 1 : c.detection_delays.size();
-  const long double total = static_cast<long double>(sets) * c.fault_times.size() * delays * samples * cases;
-  if (total > static_cast<long double>(kMaxRuns)) {
-    throw InputError(c.file, "fault_sets", "the campaign would have " + std::to_string(static_cast<double>(total)) +
-                                               " runs, more than the limit " + std::to_string(kMaxRuns));
-  }
+  check_plan_size(c, m, n);
 
   for (int s : c.fault_set_sizes) {
     const auto sub = subsets_of_size(n, s);
@@ -119,7 +110,8 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
     for (const auto& name : c.policies) p.cases.push_back(m.case_named(name));
   }
 
-  p.runs.reserve(static_cast<std::size_t>(total));
+  p.runs.reserve(p.fault_sets.size() * p.fault_times.size() * p.detection_delays.size() *
+                 p.initial_reliabilities.size() * p.cases.size());
   for (std::size_t f = 0; f < p.fault_sets.size(); ++f) {
     for (std::size_t t = 0; t < p.fault_times.size(); ++t) {
       for (std::size_t d = 0; d < p.detection_delays.size(); ++d) {

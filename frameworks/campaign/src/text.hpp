@@ -1,28 +1,22 @@
 #pragma once
 // Number and set formatting shared by the plan and the results (private).
 
-#include <charconv>
 #include <optional>
 #include <string>
-#include <system_error>
 
+#include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
 
 namespace hamr::campaign::detail {
 
-/// Shortest text that reads back to exactly d (std::to_chars), e.g. "120", "0.842".
-inline std::string number(double d) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, d);
-  return std::string(buf, r.ptr);
-}
+/// Shortest text that reads back to exactly d (hamr::number_text), e.g. "120", "0.842".
+inline std::string number(double d) { return number_text(d); }
 
-/// Parses the whole of s as a double (std::from_chars); nullopt otherwise.
+/// Parses the whole of s as a finite real in hamr's one number syntax
+/// (hamr::parse_real, hamr/core/number.hpp); nullopt otherwise.
 inline std::optional<double> parse_number(const std::string& s) {
-  double d = 0.0;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), d);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || s.empty()) return std::nullopt;
-  return d;
+  const RealLiteral r = parse_real(s);
+  return r.ok() ? std::optional<double>(r.value) : std::nullopt;
 }
 
 /// "1+2" (1-based rotor numbers, ascending, joined by '+'); "" for the empty set.

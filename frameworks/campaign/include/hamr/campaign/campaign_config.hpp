@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hamr/core/input_limits.hpp"
 #include "hamr/mission/mission_config.hpp"
 
 namespace hamr::campaign {
@@ -34,12 +35,18 @@ struct CampaignConfig {
   /// {sizes: [1, 2]}`, the default) or the explicit list below.
   std::vector<int> fault_set_sizes{1, 2};
   std::vector<std::vector<int>> fault_sets;  ///< explicit sets, 1-based rotor numbers, file order
-  std::string fault_sets_key;           ///< key path of the explicit list ("fault_sets" or "fault_sets.sets")
+  /// Key path of the fault sets in the file: "fault_sets" (also when absent),
+  /// "fault_sets.sets" or "fault_sets.sizes".
+  std::string fault_sets_key = "fault_sets";
   std::vector<double> fault_times;      ///< every rotor of a set fails at this time [s]
   std::vector<double> detection_delays; ///< FDD delays [s]; empty: the mission's fdd.detection_delay
   double effectiveness = 0.0;           ///< remaining effectiveness of a failed rotor, in [0, 1)
   std::vector<std::string> policies;    ///< case names of the mission; empty: all its cases
   RandomInitialReliability random_initial_reliability;
+  /// The most runs the campaign may have (`run_limit`, at most
+  /// limits::kMaxCampaignRuns): a campaign of millions of runs starts only
+  /// when its file asks for it.
+  std::uint64_t run_limit = limits::kDefaultCampaignRuns;
 };
 
 /// Reads a campaign file and checks everything that does not need the
@@ -50,8 +57,14 @@ CampaignConfig load_campaign_config(const std::string& path);
 
 /// Checks the parts that depend on the mission and the airframe: fault times
 /// inside the mission [0, t_f), fault-set sizes in [1, n], rotor numbers in
-/// [1, n], policies naming cases of the mission. Throws hamr::InputError
-/// naming the campaign file and the key.
+/// [1, n], policies naming cases of the mission, and check_plan_size().
+/// Throws hamr::InputError naming the campaign file and the key.
 void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count);
+
+/// The plan's size before anything is enumerated: fault sets x fault times x
+/// detection delays x R0 samples x cases must not exceed c.run_limit. The
+/// error names the key of the largest factor (the one to reduce) and the
+/// whole product.
+void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count);
 
 }  // namespace hamr::campaign

@@ -76,12 +76,9 @@ struct RunPlan {
   std::size_t size() const { return runs.size(); }
 };
 
-/// The largest campaign make_plan() accepts.
-inline constexpr std::uint64_t kMaxRuns = 10'000'000;
-
 /// Builds the plan. Requires validate_for(c, m, ca.rotor_count()) to have
-/// passed; throws hamr::InputError (key "fault_sets") when the campaign would
-/// have more than kMaxRuns runs.
+/// passed; throws hamr::InputError (check_plan_size(): the key of the largest
+/// factor) when the campaign would have more than c.run_limit runs.
 RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, const CompiledAirframe& ca);
 
 /// The normalised text of the plan: every table and every run, numbers in
