@@ -17,6 +17,8 @@
 #include "hamr/campaign/campaign_runner.hpp"
 #include "hamr/campaign/process_group.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/core/input_limits.hpp"
+#include "option_checks.hpp"
 
 namespace hamr::cli {
 namespace {
@@ -175,10 +177,11 @@ void add_campaign_command(CLI::App& app) {
   cmd->add_option("-j,--threads", opt->threads, "Worker threads per process (0 = hardware concurrency / ranks on "
                                                  "this node)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->transform(whole_in(0, limits::kMaxThreads));
   cmd->add_option("--max-runs", opt->max_runs, "Fly at most this many new runs (on all ranks), then stop (resume "
                                                    "later; 0 = all)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(whole_in(0, static_cast<long long>(limits::kMaxCampaignRuns)));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors (no progress)");
   cmd->callback([opt] {
     // Under mpirun every rank runs this; only rank 0 prints (errors too: the

@@ -4,6 +4,8 @@
 #include <string>
 
 #include "commands.hpp"
+#include "hamr/core/input_limits.hpp"
+#include "option_checks.hpp"
 #include "hamr/codegen/report.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 
@@ -22,7 +24,9 @@ void add_compile_command(CLI::App& app) {
                                                 "path/cut sets, meshes, RBD and generated C++");
   cmd->add_option("urdf", opt->urdf, "Airframe description (URDF with RotorS motor blocks)")->required();
   cmd->add_option("-o,--output", opt->out, "Output directory (created if needed)")->capture_default_str();
-  cmd->add_option("-g,--gravity", opt->gravity, "Gravity [m/s^2]")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("-g,--gravity", opt->gravity, "Gravity [m/s^2]")
+      ->capture_default_str()
+      ->transform(real_in(limits::kGravity));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   cmd->add_flag("!--no-svg", opt->svg, "Do not render the RBD to SVG");
   cmd->callback([opt] {

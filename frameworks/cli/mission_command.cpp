@@ -54,6 +54,7 @@ void add_mission_command(CLI::App& app) {
     load.gravity = m.gravity;
     const CompiledAirframe compiled = compile_airframe_file(m.airframe, load);
     mission::validate_for(m, compiled.rotor_count());
+    mission::check_controller(m, compiled.airframe);
     mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
 
     int total = 0;

@@ -76,6 +76,24 @@ TEST(CliCompile, NonPositiveGravityIsRejectedBeforeWriting) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The option's text in hamr's number syntax and within limits::kGravity,
+// named in the message; nothing written.
+TEST(CliCompile, GravityOptionIsChecked) {
+  TempDir tmp;
+  const fs::path out = tmp / "out";
+  for (const auto& [value, problem] : std::vector<std::pair<std::string, std::string>>{
+           {"nan", "--gravity: 'nan' is not a finite number"},
+           {"inf", "--gravity: 'inf' is not a finite number"},
+           {"9.81x", "--gravity: '9.81x' is not a number"},
+           {"1e6", "--gravity: must lie in [0.01, 1000] m/s^2, got 1e+06"}}) {
+    SCOPED_TRACE(value);
+    const auto r = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "--gravity", value}, tmp);
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.err.find(problem), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 struct BadInput {
   std::string name;     ///< test label and file stem
   std::string xml;      ///< file contents ("" with `path` set: use that file)
@@ -134,7 +152,8 @@ std::vector<BadInput> bad_inputs() {
       {"duplicate_rotor", with(q, "<jointName>rotor_3_joint<", "<jointName>rotor_1_joint<"), "",
        "duplicate rotor"},
       {"missing_constant", without_element(q, "motorConstant", "motor_1"), "", "missing required <motorConstant>"},
-      {"negative_constant", with(q, "<momentConstant>0.016<", "<momentConstant>-0.016<"), "", "must be positive"},
+      {"negative_constant", with(q, "<momentConstant>0.016<", "<momentConstant>-0.016<"), "",
+       "momentConstant must lie in [1e-12, 1000] m, got -0.016"},
       {"unknown_direction", with(q, "<turningDirection>ccw<", "<turningDirection>clockwise<"), "",
        "unknown turningDirection 'clockwise'"},
       {"nan_constant", with(q, "<motorConstant>1e-5<", "<motorConstant>nan<"), "", "is not a finite number"},
@@ -142,6 +161,15 @@ std::vector<BadInput> bad_inputs() {
       {"three_rotors", three_rotors, "", "at least 4 are needed"},
       {"cannot_hover", with_all(q, "<motorConstant>1e-5<", "<motorConstant>1e-7<"), "", "cannot hover"},
       {"nonexistent", "", kAirframeData + "no_such_airframe.urdf", "cannot be opened"},
+      // Hostile inputs (hamr/core/input_file.hpp, input_limits.hpp): not regular files, finite but huge
+      // numbers (a joint at 1e200 m crashed the exact arithmetic with SIGFPE).
+      {"directory", "", kAirframeData, "file: is a directory, not a regular file"},
+      {"dev_zero", "", "/dev/zero", "file: is a character device, not a regular file"},
+      {"huge_joint_origin", with(q, "<origin xyz=\"0 -0.2 0\"", "<origin xyz=\"0 1e200 0\""), "",
+       "joint 'rotor_1_joint' <origin> (line "},
+      {"huge_inertial_origin", with(q, "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <mass",
+                                    "<origin xyz=\"1e160 0 0\" rpy=\"0 0 0\"/>\n      <mass"),
+       "", "must lie in [-1000, 1000] m, got 1e+160"},
       // Loadable, but beyond the subset enumeration of the compiler (at most 20 rotors).
       {"too_many_rotors", ring_urdf(21), "", "robot 'ring': has 21 rotors; the airframe compiler handles at most 20"},
   };
