@@ -39,10 +39,13 @@ BENCHMARK_CAPTURE(BM_LoadAirframeFromString, dodeca_y12, "dodeca_y12")->Unit(ben
 
 // The whole loader on a chain of N links (massless, or 1 mg each: then the
 // exact composite-mass sums have N + 5 terms). Linear: time / N constant.
+// Chains above limits::kMaxLinks load with LoadOptions::max_links raised.
 void BM_LoadChain(benchmark::State& state) {
   const std::string xml = hamr::test::chain_urdf(static_cast<int>(state.range(0)), state.range(1) ? 1e-6 : 0.0);
+  hamr::LoadOptions options;
+  options.max_links = 200'000;
   for (auto _ : state) {
-    hamr::Airframe af = hamr::load_airframe_from_string(xml, "chain.urdf");
+    hamr::Airframe af = hamr::load_airframe_from_string(xml, "chain.urdf", options);
     benchmark::DoNotOptimize(af.B_str.data());
   }
   state.SetComplexityN(state.range(0));
