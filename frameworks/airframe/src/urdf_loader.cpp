@@ -598,9 +598,10 @@ LinkFrames compose_link_frames(const UrdfDocument& doc, const urdf::ModelInterfa
 
 MassProperties composite_mass(const UrdfDocument& doc, const urdf::ModelInterface& model, const LinkFrames& frames) {
   std::vector<LinkMass> masses;
-  for (const auto& [name, link] : model.links_) {
-    if (!link->inertial) continue;
-    const urdf::Inertial& in = *link->inertial;
+  for (const auto& entry : model.links_) {
+    const std::string& name = entry.first;  // not a structured binding: clang 14 cannot capture one
+    if (!entry.second->inertial) continue;
+    const urdf::Inertial& in = *entry.second->inertial;
     const auto el = [&] { return doc.link_element(name) + " <inertial>"; };
     const Eigen::Matrix3d I = inertia_matrix(in);
     if (!std::isfinite(in.mass) || !I.allFinite()) throw InputError(doc.file, el(), "mass or inertia is not finite");

@@ -84,19 +84,21 @@ bool names_non_finite(std::string_view s) {
   return lower == "nan" || lower == "inf" || lower == "infinity";
 }
 
+/// The fault of a text that is not in the grammar (None when it is; then
+/// `whole` tells whether it has neither a fraction nor an exponent).
+NumberFault syntax_fault(std::string_view s, bool& whole) {
+  if (s.empty()) return NumberFault::Empty;
+  if (!real_syntax(s, whole)) return names_non_finite(s) ? NumberFault::NotFinite : NumberFault::Syntax;
+  return NumberFault::None;
+}
+
 }  // namespace
 
 RealLiteral parse_real(std::string_view s) {
   RealLiteral r;
-  if (s.empty()) {
-    r.fault = NumberFault::Empty;
-    return r;
-  }
   bool whole = false;
-  if (!real_syntax(s, whole)) {
-    r.fault = names_non_finite(s) ? NumberFault::NotFinite : NumberFault::Syntax;
-    return r;
-  }
+  r.fault = syntax_fault(s, whole);
+  if (!r.ok()) return r;
   // std::from_chars takes no leading '+'; the syntax is already checked.
   const std::string_view body = s.front() == '+' ? s.substr(1) : s;
   const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), r.value);
@@ -114,15 +116,9 @@ RealLiteral parse_real(std::string_view s) {
 
 WholeLiteral parse_whole(std::string_view s) {
   WholeLiteral w;
-  if (s.empty()) {
-    w.fault = NumberFault::Empty;
-    return w;
-  }
   bool whole = false;
-  if (!real_syntax(s, whole)) {
-    w.fault = NumberFault::Syntax;
-    return w;
-  }
+  w.fault = syntax_fault(s, whole);
+  if (!w.ok()) return w;
   if (!whole) {
     w.fault = NumberFault::NotWhole;
     return w;
