@@ -212,10 +212,10 @@ void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, i
     total *= f.count;
     if (f.count > largest->count) largest = &f;
     if (!product.empty()) product += " x ";
-    product += number_text(static_cast<double>(f.count)) + " " + f.what;
+    product += approx_text(static_cast<double>(f.count)) + " " + f.what;
   }
   if (total <= static_cast<long double>(c.run_limit)) return;
-  const std::string why = product + " = " + number_text(static_cast<double>(total)) + " runs, more than ";
+  const std::string why = product + " = " + approx_text(static_cast<double>(total)) + " runs, more than ";
   const std::string& key = largest->key;
   if (c.run_limit < limits::kMaxCampaignRuns) {
     throw InputError(c.file, key,
