@@ -6,6 +6,8 @@
 #include <string>
 
 #include "commands.hpp"
+#include "hamr/core/input_limits.hpp"
+#include "option_checks.hpp"
 #include "hamr/codegen/report.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/atomic_output.hpp"
@@ -29,19 +31,7 @@ void add_compile_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("-g,--gravity", opt->gravity, "Gravity [m/s^2]")
       ->capture_default_str()
-      ->check(CLI::Validator(
-          [](std::string& s) -> std::string {
-            double g = 0.0;
-            std::size_t used = 0;
-            try {
-              g = std::stod(s, &used);
-            } catch (const std::exception&) {
-              used = 0;
-            }
-            if (used != s.size() || !std::isfinite(g) || g <= 0.0) return "must be a finite number > 0, not '" + s + "'";
-            return "";
-          },
-          "POSITIVE FINITE"));
+      ->transform(real_in(limits::kGravity));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   cmd->add_flag("!--no-svg", opt->svg, "Do not render the RBD to SVG");
   cmd->callback([opt] {
