@@ -64,9 +64,9 @@ TEST(CampaignCli, CommandLineErrorsAreStatus2WithThePrefix) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"campaign", "hamr: error: campaign is required"},
       {"campaign " + file + " --bogus", "hamr: error: The following argument was not expected: --bogus"},
-      {"campaign " + file + " --max-runs -1", "hamr: error: --max-runs: must be a whole number from 0 to 1000000000000, not '-1'"},
-      {"campaign " + file + " -j -2", "hamr: error: --threads: must be a whole number from 0 to 1024, not '-2'"},
-      {"campaign " + file + " -j 1e3", "hamr: error: --threads: must be a whole number from 0 to 1024, not '1e3'"},
+      {"campaign " + file + " --max-runs -1", "hamr: error: --max-runs: must lie in [0, 10000000], got -1"},
+      {"campaign " + file + " -j -2", "hamr: error: --threads: must lie in [0, 1024], got -2"},
+      {"campaign " + file + " -j 1e3", "hamr: error: --threads: '1e3' is not a whole number"},
   };
   for (const auto& [args, message] : cases) {
     SCOPED_TRACE(args);

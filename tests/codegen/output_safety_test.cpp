@@ -194,10 +194,10 @@ TEST(CompileCli, CommandLineErrorsAreStatus2WithThePrefix) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"compile"}, "hamr: error: urdf is required"},
       {{"compile", urdf, "--bogus"}, "hamr: error: The following argument was not expected: --bogus"},
-      {{"compile", urdf, "-g", "nan"}, "hamr: error: --gravity: must be a finite number > 0, not 'nan'"},
-      {{"compile", urdf, "-g", "0"}, "hamr: error: --gravity: must be a finite number > 0, not '0'"},
-      {{"compile", urdf, "-g", "1e400"}, "hamr: error: --gravity: must be a finite number > 0, not '1e400'"},
-      {{"compile", urdf, "-g", "9.81x"}, "hamr: error: --gravity: must be a finite number > 0, not '9.81x'"},
+      {{"compile", urdf, "-g", "nan"}, "hamr: error: --gravity: 'nan' is not a finite number"},
+      {{"compile", urdf, "-g", "0"}, "hamr: error: --gravity: must lie in [0.01, 1000] m/s^2, got 0"},
+      {{"compile", urdf, "-g", "1e400"}, "hamr: error: --gravity: '1e400' is not a finite number"},
+      {{"compile", urdf, "-g", "9.81x"}, "hamr: error: --gravity: '9.81x' is not a number"},
       {{"bogus"}, "hamr: error: unknown command 'bogus' (the commands: compile, mission, campaign)"},
       {{}, "hamr: error: A subcommand is required"},
   };

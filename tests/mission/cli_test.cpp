@@ -103,8 +103,8 @@ TEST(Cli, CommandLineErrorsAreStatus2WithThePrefix) {
       {"", "hamr: error: A subcommand is required"},
       {"mission", "hamr: error: mission is required"},
       {"mission " + mission + " --bogus", "hamr: error: The following argument was not expected: --bogus"},
-      {"mission " + mission + " -j -1", "hamr: error: --threads: must be a whole number from 0 to 1024, not '-1'"},
-      {"mission " + mission + " -j 2.5", "hamr: error: --threads: must be a whole number from 0 to 1024, not '2.5'"},
+      {"mission " + mission + " -j -1", "hamr: error: --threads: must lie in [0, 1024], got -1"},
+      {"mission " + mission + " -j 2.5", "hamr: error: --threads: '2.5' is not a whole number"},
       {"mission " + mission + " -o", "hamr: error: --output: 1 required TEXT missing"},
   };
   for (const auto& [args, message] : cases) {
