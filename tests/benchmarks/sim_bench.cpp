@@ -85,8 +85,24 @@ void BM_Derivative(benchmark::State& st) {
 }
 BENCHMARK(BM_Derivative);
 
+/// A grid of 60 m legs 10 m apart with turns and holds at the corners, about
+/// the reference mission's segment count.
+Trajectory grid_path() {
+  Trajectory T;
+  T.climb_to(10.0, 1.0, 0.5);
+  for (int k = 0; k < 6; ++k) {
+    T.turn_toward(k % 2 == 0 ? 0.0 : std::numbers::pi, 0.3, 0.3);
+    T.hold(1.0);
+    T.move_to(Eigen::Vector3d(k % 2 == 0 ? 60.0 : 0.0, 10.0 * k, 10.0), 0.9, 0.5);
+    T.turn_toward(std::numbers::pi / 2.0, 0.3, 0.3);
+    T.hold(1.0);
+    T.move_to(Eigen::Vector3d(k % 2 == 0 ? 60.0 : 0.0, 10.0 * (k + 1), 10.0), 0.9, 0.5);
+  }
+  return T;
+}
+
 void BM_TrajectoryAt(benchmark::State& st) {
-  const Trajectory T = lawnmower(LawnmowerSpec{});
+  const Trajectory T = grid_path();
   double t = 0.0;
   for (auto _ : st) {
     Reference r = T.at(t);

@@ -7,6 +7,7 @@
 #include "hamr/allocation/policies.hpp"
 #include "hamr/control/cascade_controller.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/mission/lawnmower.hpp"
 #include "hamr/reliability/component_reliability.hpp"
 #include "hamr/sim/faults.hpp"
 #include "hamr/sim/integrator.hpp"
@@ -47,7 +48,7 @@ struct ErrorStats {
 
 sim::Trajectory make_trajectory(const MissionConfig& m) {
   const TrajectoryConfig& t = m.trajectory;
-  sim::LawnmowerSpec spec;
+  LawnmowerSpec spec;
   spec.length = t.field_length;
   spec.width = t.field_width;
   spec.lane_spacing = t.lane_spacing;
@@ -58,7 +59,7 @@ sim::Trajectory make_trajectory(const MissionConfig& m) {
   spec.yaw_rate = t.yaw_rate;
   spec.hold = t.hold;
   try {
-    return sim::lawnmower(spec);
+    return lawnmower(spec);
   } catch (const std::invalid_argument& e) {
     throw InputError(m.file, "trajectory", e.what());
   }

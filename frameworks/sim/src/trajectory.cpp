@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -220,90 +219,5 @@ double Trajectory::max_yaw_rate() const {
   }
   return w;
 }
-
-// ---------------------------------------------------------------- lawnmower
-
-namespace {
-
-void validate(const LawnmowerSpec& s) {
-  require_positive(s.length, "LawnmowerSpec: length");
-  require_non_negative(s.width, "LawnmowerSpec: width");
-  require_positive(s.lane_spacing, "LawnmowerSpec: lane_spacing");
-  require_positive(s.altitude, "LawnmowerSpec: altitude");
-  if (!s.start.allFinite()) throw std::invalid_argument("LawnmowerSpec: start must be finite");
-  require_finite(s.start_yaw, "LawnmowerSpec: start_yaw");
-  require_positive(s.total_duration, "LawnmowerSpec: total_duration");
-  require_positive(s.max_accel, "LawnmowerSpec: max_accel");
-  require_positive(s.max_speed, "LawnmowerSpec: max_speed");
-  require_positive(s.climb_speed, "LawnmowerSpec: climb_speed");
-  require_positive(s.yaw_rate, "LawnmowerSpec: yaw_rate");
-  require_positive(s.yaw_accel, "LawnmowerSpec: yaw_accel");
-  require_non_negative(s.hold, "LawnmowerSpec: hold");
-  if (s.width / s.lane_spacing > 1e5) throw std::invalid_argument("LawnmowerSpec: too many lanes");
-}
-
-Trajectory build_lawnmower(const LawnmowerSpec& s, double V) {
-  const int lanes = s.width == 0.0 ? 1 : static_cast<int>(std::ceil(s.width / s.lane_spacing * (1.0 - 1e-12))) + 1;
-  const double dy = lanes > 1 ? s.width / (lanes - 1) : 0.0;
-  const double z = s.start.z() + s.altitude;
-  const double x0 = s.start.x(), y0 = s.start.y();
-
-  Trajectory T(s.start, s.start_yaw);
-  const auto turn = [&](double heading) {
-    const double before = T.end_yaw();
-    T.turn_toward(heading, s.yaw_rate, s.yaw_accel);
-    if (T.end_yaw() != before) T.hold(s.hold);
-  };
-  T.climb_to(z, s.climb_speed, s.max_accel);
-  T.hold(s.hold);
-  for (int k = 0; k < lanes; ++k) {
-    const bool forward = k % 2 == 0;
-    const double y = y0 + k * dy;
-    turn(forward ? 0.0 : kPi);
-    T.move_to(Eigen::Vector3d(forward ? x0 + s.length : x0, y, z), V, s.max_accel);
-    if (k + 1 < lanes) {
-      turn(kPi / 2.0);
-      T.move_to(Eigen::Vector3d(T.end_position().x(), y + dy, z), V, s.max_accel);
-    }
-  }
-  // Return to the point above the start.
-  const Eigen::Vector3d home(x0, y0, z);
-  const Eigen::Vector3d back = home - T.end_position();
-  if (back.norm() > 0.0) {
-    turn(std::atan2(back.y(), back.x()));
-    T.move_to(home, V, s.max_accel);
-  }
-  const double before = T.end_yaw();
-  T.turn_toward(s.start_yaw, s.yaw_rate, s.yaw_accel);
-  if (T.end_yaw() != before) T.hold(s.hold);
-  T.climb_to(s.start.z(), s.climb_speed, s.max_accel);
-  return T;
-}
-
-}  // namespace
-
-double lawnmower_cruise_speed(const LawnmowerSpec& spec) {
-  validate(spec);
-  const double fastest = build_lawnmower(spec, spec.max_speed).duration();
-  if (fastest > spec.total_duration) {
-    std::ostringstream os;
-    os << "lawnmower: total duration " << spec.total_duration << " s is infeasible: the path takes at least "
-       << fastest << " s at max_speed = " << spec.max_speed << " m/s";
-    throw std::invalid_argument(os.str());
-  }
-  // The duration is continuous and non-increasing in V (strictly decreasing
-  // while any leg reaches its cruise speed) and unbounded as V -> 0: bisect.
-  double lo = spec.max_speed * 1e-9, hi = spec.max_speed;
-  if (build_lawnmower(spec, lo).duration() < spec.total_duration) {
-    throw std::invalid_argument("lawnmower: total duration is too long for the path");
-  }
-  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (build_lawnmower(spec, mid).duration() > spec.total_duration ? lo : hi) = mid;
-  }
-  return hi;
-}
-
-Trajectory lawnmower(const LawnmowerSpec& spec) { return build_lawnmower(spec, lawnmower_cruise_speed(spec)); }
 
 }  // namespace hamr::sim
