@@ -1,21 +1,27 @@
-// Load-dependent component reliability, paper eqs. (34)-(37), against their
-// closed forms for constant and ramp thrusts.
+// Load-dependent component reliability, paper eqs. (34)-(37), in both
+// readings of the load terms of (36) (component_reliability.hpp): against
+// their closed forms for constant and ramp thrusts, the beta x10 switch below
+// R_th (Section 7.1), a rotor reported faulty (Section 7.3), and the
+// trapezoid scheme against a fine-step reference.
 
 #include "hamr/reliability/component_reliability.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cfloat>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 namespace hamr::reliability {
 namespace {
 
-constexpr double kUmax = 24.33;  // 54.2e-6 * 670^2 N (NOTES.md)
+constexpr double kUmax = 24.33;  // 54.2e-6 * 670^2 N, the reference rotor (Table 1)
 
-ReliabilityParameters test_parameters() {
+ReliabilityParameters time_constant_parameters() {
   ReliabilityParameters p;
+  p.reading = LoadReading::TimeConstant;
   p.lambda0 = 1e-3;
   p.beta = 3.0;
   p.gamma = 323.0;
@@ -27,9 +33,21 @@ ReliabilityParameters test_parameters() {
   return p;
 }
 
-/// Closed form of (34)-(37) for a constant thrust (G_du = 0): lambda is linear
-/// in t, Lambda(t) = lambda0 (t + beta_eff a t^2 / (2 tau_u)) with a = u/u_max,
-/// and beta_eff jumps to beta_factor beta at t_m, where R = R_th.
+ReliabilityParameters time_average_parameters() {
+  ReliabilityParameters p;  // reading: time_average (the default)
+  p.lambda0 = 1e-3;
+  p.beta = 3.0;
+  p.gamma = 323.0;
+  p.R_th = 0.6;
+  p.beta_factor = 10.0;
+  p.udot_ref_per_umax = 2.0;
+  return p;
+}
+
+/// Closed form of (34)-(37), time_constant reading, constant thrust
+/// (G_du = 0): lambda is linear in t, Lambda(t) = lambda0 (t + beta_eff a
+/// t^2 / (2 tau_u)) with a = u/u_max, and beta_eff jumps to beta_factor beta
+/// at t_m, where R = R_th.
 struct ConstantLoad {
   ReliabilityParameters p;
   double a, R0;
@@ -52,10 +70,179 @@ struct ConstantLoad {
   }
 };
 
-// Eqs. (34)-(37), constant thrust: R, lambda and t_m match the closed form,
-// before and after the beta x10 switch at R_th (Section 7.1).
-TEST(ComponentReliability, ConstantLoadClosedFormWithBetaSwitch) {
-  const auto p = test_parameters();
+/// Closed form of (34)-(37), time_average reading, constant thrust: G_u = a,
+/// G_du = 0 for t > 0, so lambda = lambda0 (1 + beta_eff a) is constant on
+/// each side of t_m = ln(R0 / R_th) / (lambda0 (1 + beta a)).
+struct ConstantLoadAverage {
+  ReliabilityParameters p;
+  double a, R0;
+  double lambda_before() const { return p.lambda0 * (1.0 + p.beta * a); }
+  double lambda_after() const { return p.lambda0 * (1.0 + p.beta_factor * p.beta * a); }
+  double t_m() const { return R0 <= p.R_th ? 0.0 : std::log(R0 / p.R_th) / lambda_before(); }
+  double Lambda(double t) const {
+    const double tm = t_m();
+    if (t <= tm) return lambda_before() * t;
+    return lambda_before() * tm + lambda_after() * (t - tm);
+  }
+  double lambda(double t) const { return t <= t_m() && R0 > p.R_th ? lambda_before() : lambda_after(); }
+};
+
+// ---- time_average (the default reading) ------------------------------------
+
+// (34)-(37), time_average, constant thrust: G_u = u/u_max, G_du = 0, lambda,
+// R and t_m as the closed form, before and after the beta x10 switch at R_th
+// (Section 7.1); lambda(0) = lambda0 before the first step.
+TEST(ComponentReliability, TimeAverageConstantLoadClosedFormWithBetaSwitch) {
+  const auto p = time_average_parameters();
+  Eigen::VectorXd R0(3), u_max(3), u(3);
+  R0 << 0.95, 0.83, 0.55;  // rotor 3 starts below R_th: switched from t = 0
+  u_max << kUmax, kUmax, 30.0;
+  u << 18.0, 12.0, 20.0;
+  ComponentReliability cr(p, R0, u_max);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(cr.lambda()[i], p.lambda0) << "lambda(0) = lambda0";
+    EXPECT_EQ(cr.G_u()[i], 0.0);
+  }
+  EXPECT_EQ(cr.maintenance_time(2), 0.0);
+  std::array<ConstantLoadAverage, 3> cf;
+  for (int i = 0; i < 3; ++i) cf[static_cast<std::size_t>(i)] = {p, u[i] / u_max[i], R0[i]};
+  // Both switches happen inside the run, at different times, inside steps.
+  ASSERT_GT(cf[0].t_m(), 50.0);
+  ASSERT_LT(cf[0].t_m(), 350.0);
+  ASSERT_GT(cf[1].t_m(), 50.0);
+  ASSERT_LT(cf[1].t_m(), 350.0);
+  ASSERT_GT(std::abs(cf[0].t_m() - cf[1].t_m()), 10.0);
+  const double dt = 0.05;
+  for (int k = 1; k <= 8000; ++k) {
+    cr.step(dt, u);
+    const double t = k * dt;
+    if (k % 100 != 0) continue;
+    for (int i = 0; i < 3; ++i) {
+      const auto& c = cf[static_cast<std::size_t>(i)];
+      // I_u is a sum of k terms and t a sum of k steps: k rounding errors each.
+      EXPECT_NEAR(cr.G_u()[i], c.a, 4.0 * k * DBL_EPSILON * c.a) << "rotor " << i + 1;
+      EXPECT_EQ(cr.G_du()[i], 0.0) << "rotor " << i + 1;
+      EXPECT_NEAR(std::log(R0[i] / cr.R()[i]), c.Lambda(t), 1e-11 * (1.0 + c.Lambda(t))) << "rotor " << i + 1 << " t " << t;
+      EXPECT_NEAR(cr.lambda()[i], c.lambda(t), 1e-12 * c.lambda(t)) << "rotor " << i + 1 << " t " << t;
+      // The split of Lambda along the terms of (37): no rate term, baseline lambda0 t.
+      const FailureIntegralTerms terms = cr.failure_integral_terms(i);
+      EXPECT_NEAR(terms.baseline, p.lambda0 * t, 1e-12);
+      EXPECT_EQ(terms.rate, 0.0);
+      EXPECT_NEAR(terms.total(), std::log(R0[i] / cr.R()[i]), 1e-11);
+    }
+  }
+  EXPECT_NEAR(cr.maintenance_time(0), cf[0].t_m(), 1e-9);
+  EXPECT_NEAR(cr.maintenance_time(1), cf[1].t_m(), 1e-9);
+  EXPECT_EQ(cr.maintenance_time(2), 0.0);
+}
+
+// time_average, ramp: the first step holds u0 (du = 0 by definition), then
+// u = u0 + k (t - dt). The running averages are known in closed form,
+//   G_u(t)  = (u0 t + k (t - dt)^2 / 2) / (u_max t),
+//   G_du(t) = |k| (t - dt) / (c u_max t)   (the |du| integral is |k| (t - dt)),
+// and are exact at the samples, so lambda is. Lambda = int lambda has the
+// closed form below (logarithms from the 1/t); the trapezoid of the scheme
+// differs from it by at most sum_k dt^3 / 12 max|lambda''| over step k.
+TEST(ComponentReliability, TimeAverageRampClosedForm) {
+  auto p = time_average_parameters();
+  p.lambda0 = 2e-4;
+  const double c = p.udot_ref_per_umax;
+  Eigen::VectorXd R0(2), u_max(2), u(2);
+  R0 << 0.95, 0.97;
+  u_max << kUmax, kUmax;
+  const double u0[2] = {10.0, 14.0};
+  const double slope[2] = {0.02, -0.02};  // N/s, up and down: |du| counts both ways
+  const double dt = 0.05;
+  ComponentReliability cr(p, R0, u_max);
+  std::array<double, 2> bound{0.0, 0.0};  // running trapezoid error bound
+  for (int k = 1; k <= 8000; ++k) {
+    const double t = k * dt, tp = t - dt;
+    for (int i = 0; i < 2; ++i) u[i] = u0[i] + slope[i] * tp;
+    cr.step(dt, u);
+    for (int i = 0; i < 2; ++i) {
+      if (k < 2) continue;  // the first step is constant: exact
+      // lambda'' on [t - dt, t] is largest in magnitude at its left end s = t - dt.
+      const double s = t - dt, kk = slope[i];
+      const double Gu_dd = kk * dt * dt / (kUmax * s * s * s);
+      const double Gdu_dd = -2.0 * std::abs(kk) * dt / (c * kUmax * s * s * s);
+      bound[static_cast<std::size_t>(i)] += dt * dt * dt / 12.0 * p.lambda0 * (p.beta * std::abs(Gu_dd) + p.gamma * std::abs(Gdu_dd));
+    }
+    if (k % 250 != 0) continue;
+    for (int i = 0; i < 2; ++i) {
+      const double kk = slope[i], ak = std::abs(kk);
+      const double G_u = (u0[i] * t + kk * tp * tp / 2.0) / (kUmax * t);
+      const double G_du = ak * tp / (c * kUmax * t);
+      // Sums of k terms: k rounding errors (the values are of order 1).
+      EXPECT_NEAR(cr.G_u()[i], G_u, 4.0 * k * DBL_EPSILON) << "rotor " << i + 1 << " t " << t;
+      EXPECT_NEAR(cr.G_du()[i], G_du, 4.0 * k * DBL_EPSILON * G_du) << "rotor " << i + 1 << " t " << t;
+      const double lambda = p.lambda0 * (1.0 + p.beta * G_u + p.gamma * G_du);
+      EXPECT_NEAR(cr.lambda()[i], lambda, 8.0 * k * DBL_EPSILON * lambda) << "rotor " << i + 1 << " t " << t;
+      // int_0^t G_u and int_0^t G_du: constant u0 on [0, dt], then the ramp.
+      const double L = std::log(t / dt);
+      const double int_Gu = u0[i] * t / kUmax + kk / (2.0 * kUmax) * ((t * t - dt * dt) / 2.0 - 2.0 * dt * tp + dt * dt * L);
+      const double int_Gdu = ak / (c * kUmax) * (tp - dt * L);
+      const double Lambda = p.lambda0 * (t + p.beta * int_Gu + p.gamma * int_Gdu);
+      ASSERT_GT(cr.R()[i], p.R_th);  // no switch in this test
+      EXPECT_NEAR(std::log(R0[i] / cr.R()[i]), Lambda, bound[static_cast<std::size_t>(i)] + 1e-13)
+          << "rotor " << i + 1 << " t " << t;
+      const FailureIntegralTerms terms = cr.failure_integral_terms(i);
+      EXPECT_NEAR(terms.rate, p.lambda0 * p.gamma * int_Gdu, bound[static_cast<std::size_t>(i)] + 1e-13);
+    }
+  }
+  // The du term is material here (not a vacuous check): gamma G_du at t_f is
+  // a sizeable part of g, and the bound is far below the value it bounds.
+  EXPECT_GT(p.gamma * cr.G_du()[0], 0.1);
+  EXPECT_LT(bound[0], 1e-5 * std::log(R0[0] / cr.R()[0]));
+}
+
+/// Lambda(t_end) and t_m of rotor 0 for u(t) sampled every dt (linear in between).
+std::pair<double, double> flight_of(const ReliabilityParameters& p, double dt, double t_end,
+                                    const std::function<double(double)>& u_of_t) {
+  Eigen::VectorXd R0(1), u_max(1), u(1);
+  R0 << 0.9;
+  u_max << kUmax;
+  ComponentReliability cr(p, R0, u_max);
+  const int steps = static_cast<int>(std::lround(t_end / dt));
+  for (int k = 1; k <= steps; ++k) {
+    u[0] = u_of_t(k * dt);
+    cr.step(dt, u);
+  }
+  return {std::log(R0[0] / cr.R()[0]), cr.maintenance_time(0)};
+}
+
+// The trapezoid scheme against a fine-step reference (dt / 128) for a varying
+// thrust, both readings, through the beta switch: the error of Lambda(t_end)
+// and t_m is second order (halving dt divides it by about 4) and at the
+// controller's 0.05 s within 0.1 % and 0.1 s (two samples) of the reference. The thrust starts with
+// u'(0) = 0: the scheme's first step holds u(dt) (du = 0 by definition), which
+// misses |u(dt) - u(0)|, first order in dt unless u'(0) = 0.
+TEST(ComponentReliability, TrapezoidSchemeConvergesToTheFineStepReference) {
+  const auto u_of_t = [](double t) { return 10.0 + 3.0 * (1.0 - std::cos(0.7 * t)) + 1.5 * (1.0 - std::cos(2.3 * t)); };
+  for (ReliabilityParameters p : {time_average_parameters(), time_constant_parameters()}) {
+    SCOPED_TRACE(to_string(p.reading));
+    p.lambda0 = 2e-4;
+    const double t_end = 300.0, dt = 0.05;
+    const auto [L_ref, tm_ref] = flight_of(p, dt / 128.0, t_end, u_of_t);
+    const auto [L1, tm1] = flight_of(p, dt, t_end, u_of_t);
+    const auto [L2, tm2] = flight_of(p, dt / 2.0, t_end, u_of_t);
+    ASSERT_GT(tm_ref, 20.0);  // the switch happens inside the run
+    ASSERT_LT(tm_ref, t_end - 20.0);
+    const double e1 = std::abs(L1 - L_ref), e2 = std::abs(L2 - L_ref);
+    EXPECT_LT(e1, 1e-3 * L_ref);
+    RecordProperty(std::string(to_string(p.reading)) + "_relative_error_dt_0.05", std::to_string(e1 / L_ref));
+    EXPECT_GT(e1 / e2, 3.0) << e1 << " vs " << e2;
+    EXPECT_LT(e1 / e2, 5.0) << e1 << " vs " << e2;
+    EXPECT_LT(std::abs(tm1 - tm_ref), 0.1);
+    EXPECT_LT(std::abs(tm2 - tm_ref), std::abs(tm1 - tm_ref));
+  }
+}
+
+// ---- time_constant (today's reading, selectable) --------------------------
+
+// Eqs. (34)-(37), time_constant, constant thrust: R, lambda and t_m match the
+// closed form, before and after the beta x10 switch at R_th (Section 7.1).
+TEST(ComponentReliability, TimeConstantConstantLoadClosedFormWithBetaSwitch) {
+  const auto p = time_constant_parameters();
   Eigen::VectorXd R0(3), u_max(3), u(3);
   R0 << 0.95, 0.83, 0.55;  // rotor 3 starts below R_th: switched from t = 0
   u_max << kUmax, kUmax, 30.0;
@@ -91,38 +278,44 @@ TEST(ComponentReliability, ConstantLoadClosedFormWithBetaSwitch) {
   EXPECT_EQ(cr.maintenance_time(2), 0.0);
 }
 
-// t_m falls strictly inside a step and is located there, not at a sample.
+// t_m falls strictly inside a step and is located there, not at a sample
+// (both readings; their closed forms).
 TEST(ComponentReliability, MaintenanceTimeInterpolatedInsideStep) {
-  auto p = test_parameters();
-  Eigen::VectorXd R0(1), u_max(1), u(1);
-  R0 << 0.9;
-  u_max << kUmax;
-  u << 10.0;
-  const ConstantLoad c{p, u[0] / u_max[0], R0[0]};
-  const double dt = 1.0;  // a coarse step: the crossing is far from a sample
-  ComponentReliability cr(p, R0, u_max);
-  double t_before = 0.0;
-  while (cr.maintenance_time(0) < 0.0) {
-    t_before = cr.time();
-    EXPECT_GT(cr.R()[0], p.R_th);
-    cr.step(dt, u);
+  for (const ReliabilityParameters& p : {time_average_parameters(), time_constant_parameters()}) {
+    SCOPED_TRACE(to_string(p.reading));
+    Eigen::VectorXd R0(1), u_max(1), u(1);
+    R0 << 0.9;
+    u_max << kUmax;
+    u << 10.0;
+    const bool average = p.reading == LoadReading::TimeAverage;
+    const ConstantLoad c{p, u[0] / u_max[0], R0[0]};
+    const ConstantLoadAverage ca{p, u[0] / u_max[0], R0[0]};
+    const double t_m = average ? ca.t_m() : c.t_m();
+    const double dt = 1.0;  // a coarse step: the crossing is far from a sample
+    ComponentReliability cr(p, R0, u_max);
+    double t_before = 0.0;
+    while (cr.maintenance_time(0) < 0.0) {
+      t_before = cr.time();
+      EXPECT_GT(cr.R()[0], p.R_th);
+      cr.step(dt, u);
+    }
+    EXPECT_LT(cr.R()[0], p.R_th);
+    EXPECT_GT(cr.maintenance_time(0), t_before);
+    EXPECT_LT(cr.maintenance_time(0), cr.time());
+    EXPECT_NEAR(cr.maintenance_time(0), t_m, 1e-9);
+    const double frac = (t_m - t_before) / dt;
+    EXPECT_GT(frac, 0.01);
+    EXPECT_LT(frac, 0.99);
+    EXPECT_NEAR(std::log(R0[0] / cr.R()[0]), average ? ca.Lambda(cr.time()) : c.Lambda(cr.time()), 1e-12);
   }
-  EXPECT_LT(cr.R()[0], p.R_th);
-  EXPECT_GT(cr.maintenance_time(0), t_before);
-  EXPECT_LT(cr.maintenance_time(0), cr.time());
-  EXPECT_NEAR(cr.maintenance_time(0), c.t_m(), 1e-9);
-  const double frac = (c.t_m() - t_before) / dt;
-  EXPECT_GT(frac, 0.01);
-  EXPECT_LT(frac, 0.99);
-  EXPECT_NEAR(std::log(R0[0] / cr.R()[0]), c.Lambda(cr.time()), 1e-12);
 }
 
-// Eq. (36) with a ramp: u_norm linear, |du_norm| constant. The first step
+// time_constant, ramp: u_norm linear, |du_norm| constant. The first step
 // holds u constant (du = 0 by definition), then u = u0 +- k (t - dt).
 // lambda at the samples is exact; Lambda is the trapezoid of a quadratic
 // lambda, whose error is exactly (t - dt) dt^2 lambda'' / 12.
-TEST(ComponentReliability, RampInputClosedForm) {
-  auto p = test_parameters();
+TEST(ComponentReliability, TimeConstantRampClosedForm) {
+  auto p = time_constant_parameters();
   p.lambda0 = 2e-4;
   Eigen::VectorXd R0(2), u_max(2), u(2);
   R0 << 0.95, 0.97;
@@ -155,43 +348,59 @@ TEST(ComponentReliability, RampInputClosedForm) {
   EXPECT_GT(p.gamma * (0.01 * (steps - 1) * dt / udot_ref), 1.0);
 }
 
+// ---- Both readings -----------------------------------------------------------
+
 // FDD: a faulty rotor has R = 0 from then on; its t_m stays as it was; the
 // other rotors are unaffected.
 TEST(ComponentReliability, SetFaulty) {
-  const auto p = test_parameters();
-  Eigen::VectorXd R0(3), u_max(3), u(3);
-  R0 << 0.95, 0.95, 0.95;
-  u_max << kUmax, kUmax, kUmax;
-  u << 18.0, 18.0, 18.0;
-  ComponentReliability a(p, R0, u_max), b(p, R0, u_max);
-  for (int k = 0; k < 1000; ++k) {
-    a.step(0.05, u);
+  for (const ReliabilityParameters& p : {time_average_parameters(), time_constant_parameters()}) {
+    SCOPED_TRACE(to_string(p.reading));
+    Eigen::VectorXd R0(3), u_max(3), u(3);
+    R0 << 0.95, 0.95, 0.95;
+    u_max << kUmax, kUmax, kUmax;
+    u << 18.0, 18.0, 18.0;
+    ComponentReliability a(p, R0, u_max), b(p, R0, u_max);
+    for (int k = 0; k < 1000; ++k) {
+      a.step(0.05, u);
+      b.step(0.05, u);
+    }
+    ASSERT_LT(a.maintenance_time(1), 0.0);  // the fault comes before R_th
+    a.set_faulty(1);
+    EXPECT_TRUE(a.faulty(1));
+    EXPECT_FALSE(a.faulty(0));
+    EXPECT_EQ(a.R()[1], 0.0);
+    const FailureIntegralTerms frozen = a.failure_integral_terms(1);
+    for (int k = 0; k < 8000; ++k) {
+      a.step(0.05, u);
+      b.step(0.05, u);
+      ASSERT_EQ(a.R()[1], 0.0);
+    }
+    EXPECT_EQ(a.failure_integral_terms(1).total(), frozen.total());
+    EXPECT_LT(a.maintenance_time(1), 0.0);  // R dropped to 0 by the fault, not by wear
+    EXPECT_GT(b.maintenance_time(1), 0.0);
+    EXPECT_EQ(a.R()[0], b.R()[0]);
+    EXPECT_EQ(a.R()[2], b.R()[2]);
+    EXPECT_EQ(a.maintenance_time(0), b.maintenance_time(0));
+    // A rotor that already reached R_th keeps its t_m when it later fails.
+    const double tm = b.maintenance_time(2);
+    b.set_faulty(2);
     b.step(0.05, u);
+    EXPECT_EQ(b.maintenance_time(2), tm);
+    EXPECT_EQ(b.R()[2], 0.0);
   }
-  a.set_faulty(1);
-  EXPECT_TRUE(a.faulty(1));
-  EXPECT_FALSE(a.faulty(0));
-  EXPECT_EQ(a.R()[1], 0.0);
-  for (int k = 0; k < 8000; ++k) {
-    a.step(0.05, u);
-    b.step(0.05, u);
-    ASSERT_EQ(a.R()[1], 0.0);
-  }
-  EXPECT_LT(a.maintenance_time(1), 0.0);  // R dropped to 0 by the fault, not by wear
-  EXPECT_GT(b.maintenance_time(1), 0.0);
-  EXPECT_EQ(a.R()[0], b.R()[0]);
-  EXPECT_EQ(a.R()[2], b.R()[2]);
-  EXPECT_EQ(a.maintenance_time(0), b.maintenance_time(0));
-  // A rotor that already reached R_th keeps its t_m when it later fails.
-  const double tm = b.maintenance_time(2);
-  b.set_faulty(2);
-  b.step(0.05, u);
-  EXPECT_EQ(b.maintenance_time(2), tm);
-  EXPECT_EQ(b.R()[2], 0.0);
+}
+
+TEST(ComponentReliability, ReadingNames) {
+  EXPECT_STREQ(to_string(LoadReading::TimeAverage), "time_average");
+  EXPECT_STREQ(to_string(LoadReading::TimeConstant), "time_constant");
+  EXPECT_EQ(load_reading_from_string("time_constant"), LoadReading::TimeConstant);
+  EXPECT_EQ(load_reading_from_string("time_average"), LoadReading::TimeAverage);
+  EXPECT_THROW(load_reading_from_string("average"), std::invalid_argument);
+  EXPECT_EQ(ReliabilityParameters{}.reading, LoadReading::TimeAverage);  // the default
 }
 
 TEST(ComponentReliability, RejectsBadInput) {
-  const auto p = test_parameters();
+  const auto p = time_constant_parameters();
   Eigen::VectorXd R0(2), u_max(2);
   R0 << 0.9, 0.8;
   u_max << kUmax, kUmax;
@@ -206,6 +415,9 @@ TEST(ComponentReliability, RejectsBadInput) {
   bad = p;
   bad.tau_du = -1.0;
   EXPECT_THROW(ComponentReliability(bad, R0, u_max), std::invalid_argument);
+  // The time constants are not used by the time average: not checked there.
+  bad.reading = LoadReading::TimeAverage;
+  EXPECT_NO_THROW(ComponentReliability(bad, R0, u_max));
   bad = p;
   bad.lambda0 = -1e-4;
   EXPECT_THROW(ComponentReliability(bad, R0, u_max), std::invalid_argument);
@@ -215,8 +427,13 @@ TEST(ComponentReliability, RejectsBadInput) {
   bad = p;
   bad.udot_ref_per_umax = 0.0;
   EXPECT_THROW(ComponentReliability(bad, R0, u_max), std::invalid_argument);
+  bad.reading = LoadReading::TimeAverage;
+  EXPECT_THROW(ComponentReliability(bad, R0, u_max), std::invalid_argument);
   bad = p;
   bad.gamma = std::nan("");
+  EXPECT_THROW(ComponentReliability(bad, R0, u_max), std::invalid_argument);
+  bad = p;
+  bad.reading = static_cast<LoadReading>(7);
   EXPECT_THROW(ComponentReliability(bad, R0, u_max), std::invalid_argument);
 
   ComponentReliability cr(p, R0, u_max);
@@ -225,6 +442,7 @@ TEST(ComponentReliability, RejectsBadInput) {
   EXPECT_THROW(cr.step(0.05, Eigen::Vector2d(1.0, std::nan(""))), std::invalid_argument);
   EXPECT_THROW(cr.set_faulty(2), std::invalid_argument);
   EXPECT_THROW(cr.set_faulty(-1), std::invalid_argument);
+  EXPECT_THROW((void)cr.failure_integral_terms(2), std::invalid_argument);
 }
 
 }  // namespace

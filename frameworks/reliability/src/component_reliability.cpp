@@ -1,5 +1,6 @@
 #include "hamr/reliability/component_reliability.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -14,7 +15,31 @@ void require(bool ok, const std::string& what) {
 bool finite_nonneg(double x) { return std::isfinite(x) && x >= 0.0; }
 bool finite_pos(double x) { return std::isfinite(x) && x > 0.0; }
 
+/// The load terms (G_u, G_du) of (36) at time t > 0 from the integrals
+/// I_u = int u_norm and I_du = int |du_norm/dv| (file comment).
+struct LoadTerms {
+  double u, du;
+};
+LoadTerms load_terms(const ReliabilityParameters& p, double I_u, double I_du, double t) {
+  if (p.reading == LoadReading::TimeAverage) return {I_u / t, I_du / t};
+  return {I_u / p.tau_u, I_du / p.tau_du};
+}
+
 }  // namespace
+
+const char* to_string(LoadReading r) {
+  switch (r) {
+    case LoadReading::TimeAverage: return "time_average";
+    case LoadReading::TimeConstant: return "time_constant";
+  }
+  return "?";
+}
+
+LoadReading load_reading_from_string(const std::string& s) {
+  if (s == "time_average") return LoadReading::TimeAverage;
+  if (s == "time_constant") return LoadReading::TimeConstant;
+  throw std::invalid_argument("unknown load reading '" + s + "' (known: time_average, time_constant)");
+}
 
 ComponentReliability::ComponentReliability(const ReliabilityParameters& p, const Eigen::VectorXd& R0,
                                            const Eigen::VectorXd& u_max)
@@ -27,21 +52,23 @@ ComponentReliability::ComponentReliability(const ReliabilityParameters& p, const
     require(R0[i] >= 0.0 && R0[i] <= 1.0, "R0 of rotor " + std::to_string(i + 1) + " outside [0, 1]");
     require(finite_pos(u_max[i]), "u_max of rotor " + std::to_string(i + 1) + " must be positive");
   }
+  require(p.reading == LoadReading::TimeAverage || p.reading == LoadReading::TimeConstant, "unknown load reading");
   require(finite_nonneg(p.lambda0), "lambda0 must be finite and >= 0");
   require(finite_nonneg(p.beta), "beta must be finite and >= 0");
   require(finite_nonneg(p.gamma), "gamma must be finite and >= 0");
   require(p.R_th > 0.0 && p.R_th <= 1.0, "R_th must lie in (0, 1]");
   require(finite_pos(p.beta_factor), "beta_factor must be positive");
-  require(finite_pos(p.tau_u), "tau_u must be positive");
-  require(finite_pos(p.tau_du), "tau_du must be positive");
   require(finite_pos(p.udot_ref_per_umax), "udot_ref_per_umax must be positive");
+  if (p.reading == LoadReading::TimeConstant) {
+    require(finite_pos(p.tau_u), "tau_u must be positive");
+    require(finite_pos(p.tau_du), "tau_du must be positive");
+  }
 
   R_ = R0_;
   lambda_ = Eigen::VectorXd::Constant(n, p.lambda0);
-  G_u_ = Eigen::VectorXd::Zero(n);
-  G_du_ = Eigen::VectorXd::Zero(n);
-  Lambda_ = Eigen::VectorXd::Zero(n);
-  u_prev_ = Eigen::VectorXd::Zero(n);
+  for (Eigen::VectorXd* v : {&I_u_, &I_du_, &G_u_, &G_du_, &Lambda_, &u_prev_, &Lambda_base_, &Lambda_load_, &Lambda_rate_}) {
+    *v = Eigen::VectorXd::Zero(n);
+  }
   t_m_.assign(static_cast<std::size_t>(n), -1.0);
   faulty_.assign(static_cast<std::size_t>(n), false);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -49,7 +76,7 @@ ComponentReliability::ComponentReliability(const ReliabilityParameters& p, const
   }
 }
 
-void ComponentReliability::step(double dt, const Eigen::VectorXd& u) {
+void ComponentReliability::step(double dt, const Eigen::Ref<const Eigen::VectorXd>& u) {
   const Eigen::Index n = R_.size();
   if (!finite_pos(dt)) throw std::invalid_argument("ComponentReliability::step: dt must be positive");
   if (u.size() != n) {
@@ -58,6 +85,8 @@ void ComponentReliability::step(double dt, const Eigen::VectorXd& u) {
   }
   if (!u.allFinite()) throw std::invalid_argument("ComponentReliability::step: non-finite thrust");
 
+  const double t0 = t_, t1 = t_ + dt;
+  const double lambda0 = p_.lambda0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto si = static_cast<std::size_t>(i);
     if (faulty_[si]) continue;  // R_i = 0 for good; its state is frozen
@@ -66,17 +95,27 @@ void ComponentReliability::step(double dt, const Eigen::VectorXd& u) {
     const double un1 = u[i] / u_max_[i];
     const double udot_ref = p_.udot_ref_per_umax * u_max_[i];
     // Increments of the load integrals of (36) over the step, u linear inside it:
-    // trapezoid of u_norm (exact), and |du_norm| dt = |u - u_prev| / udot_ref.
-    const double dG_u = 0.5 * (un0 + un1) * dt / p_.tau_u;
-    const double dG_du = std::abs(u[i] - up) / (udot_ref * p_.tau_du);
-    const double Gu0 = G_u_[i], Gdu0 = G_du_[i];
-    const double Gu1 = Gu0 + dG_u, Gdu1 = Gdu0 + dG_du;
+    // trapezoid of u_norm (exact), and |du_norm/dv| dv integrated = |u - u_prev| / udot_ref.
+    const double dI_u = 0.5 * (un0 + un1) * dt;
+    const double dI_du = std::abs(u[i] - up) / udot_ref;
+    const double Iu0 = I_u_[i], Idu0 = I_du_[i];
+    const double Iu1 = Iu0 + dI_u, Idu1 = Idu0 + dI_du;
+    // Load terms at both ends of the step; at t0 = 0 the running average's
+    // right limit (u_norm and |du_norm/dv| of this step).
+    const LoadTerms G0 = t0 > 0.0 || p_.reading == LoadReading::TimeConstant ? load_terms(p_, Iu0, Idu0, t0)
+                                                                                : LoadTerms{un0, dI_du / dt};
+    const LoadTerms G1 = load_terms(p_, Iu1, Idu1, t1);
 
     const bool switched = R_[i] < p_.R_th;
     const double beta_eff = p_.beta * (switched ? p_.beta_factor : 1.0);
-    const double l0 = lambda_[i];
-    double l1 = p_.lambda0 * (1.0 + beta_eff * Gu1 + p_.gamma * Gdu1);
-    double Lambda1 = Lambda_[i] + 0.5 * (l0 + l1) * dt;
+    // The three terms of lambda / lambda0 at both ends: 1, beta G_u, gamma G_du.
+    double load0 = beta_eff * G0.u, rate0 = p_.gamma * G0.du;
+    double load1 = beta_eff * G1.u, rate1 = p_.gamma * G1.du;
+    double l1 = lambda0 * (1.0 + load1 + rate1);
+    double d_base = lambda0 * dt;
+    double d_load = 0.5 * lambda0 * (load0 + load1) * dt;
+    double d_rate = 0.5 * lambda0 * (rate0 + rate1) * dt;
+    double Lambda1 = Lambda_[i] + (d_base + d_load + d_rate);
     double R1 = R0_[i] * std::exp(-Lambda1);
 
     if (!switched && R1 < p_.R_th) {
@@ -84,35 +123,61 @@ void ComponentReliability::step(double dt, const Eigen::VectorXd& u) {
       // model (lambda linear in the step, Lambda quadratic), Lambda(s) =
       // Lambda_0 + dt (l0 s + (l1 - l0) s^2 / 2) = ln(R0 / R_th), then integrate
       // the rest of the step with beta_eff = beta_factor beta.
+      const double l0 = lambda0 * (1.0 + load0 + rate0);
       const double target = std::log(R0_[i] / p_.R_th);
       const double dL = std::max(0.0, target - Lambda_[i]);
       const double a = l0 * dt, b = 0.5 * (l1 - l0) * dt;
       const double disc = std::max(0.0, a * a + 4.0 * b * dL);
       const double denom = a + std::sqrt(disc);
       const double s = denom > 0.0 ? std::min(1.0, 2.0 * dL / denom) : 1.0;
-      if (t_m_[si] < 0.0) t_m_[si] = t_ + s * dt;
-      // Load integrals at the crossing (u linear in the step).
-      const double Gu_s = Gu0 + dt / p_.tau_u * (un0 * s + 0.5 * (un1 - un0) * s * s);
-      const double Gdu_s = Gdu0 + s * dG_du;
+      if (t_m_[si] < 0.0) t_m_[si] = t0 + s * dt;
+      // Terms of the first part [0, s] on the same linear model (their sum is dL).
+      const double part = 0.5 * s * s * dt;
+      d_base = lambda0 * s * dt;
+      d_load = lambda0 * (load0 * s * dt + (load1 - load0) * part);
+      d_rate = lambda0 * (rate0 * s * dt + (rate1 - rate0) * part);
+      // Load integrals and terms at the crossing (u linear in the step).
+      const double Iu_s = Iu0 + dt * (un0 * s + 0.5 * (un1 - un0) * s * s);
+      const double Idu_s = Idu0 + s * dI_du;
+      const double t_s = t0 + s * dt;
+      const LoadTerms Gs = t_s > 0.0 ? load_terms(p_, Iu_s, Idu_s, t_s) : G0;
       const double bf = p_.beta * p_.beta_factor;
-      const double l_s = p_.lambda0 * (1.0 + bf * Gu_s + p_.gamma * Gdu_s);
-      l1 = p_.lambda0 * (1.0 + bf * Gu1 + p_.gamma * Gdu1);
-      Lambda1 = Lambda_[i] + dL + 0.5 * (l_s + l1) * (1.0 - s) * dt;
+      load1 = bf * G1.u;
+      l1 = lambda0 * (1.0 + load1 + rate1);
+      const double rest = 0.5 * (1.0 - s) * dt;
+      d_base += lambda0 * (1.0 - s) * dt;
+      d_load += lambda0 * (bf * Gs.u + load1) * rest;
+      d_rate += lambda0 * (p_.gamma * Gs.du + rate1) * rest;
+      const double l_s = lambda0 * (1.0 + bf * Gs.u + p_.gamma * Gs.du);
+      Lambda1 = Lambda_[i] + dL + (l_s + l1) * rest;
       R1 = R0_[i] * std::exp(-Lambda1);
     } else if (t_m_[si] < 0.0 && R1 <= p_.R_th) {
       // R_1 == R_th exactly at the end of the step.
-      t_m_[si] = t_ + dt;
+      t_m_[si] = t1;
     }
 
-    G_u_[i] = Gu1;
-    G_du_[i] = Gdu1;
+    I_u_[i] = Iu1;
+    I_du_[i] = Idu1;
+    G_u_[i] = G1.u;
+    G_du_[i] = G1.du;
     lambda_[i] = l1;
     Lambda_[i] = Lambda1;
+    Lambda_base_[i] += d_base;
+    Lambda_load_[i] += d_load;
+    Lambda_rate_[i] += d_rate;
     R_[i] = R1;
   }
   for (Eigen::Index i = 0; i < n; ++i) u_prev_[i] = u[i];
   first_ = false;
-  t_ += dt;
+  t_ = t1;
+}
+
+FailureIntegralTerms ComponentReliability::failure_integral_terms(int i) const {
+  if (i < 0 || i >= R_.size()) {
+    throw std::invalid_argument("ComponentReliability::failure_integral_terms: rotor index " + std::to_string(i) +
+                                " outside [0, " + std::to_string(R_.size() - 1) + "]");
+  }
+  return {Lambda_base_[i], Lambda_load_[i], Lambda_rate_[i]};
 }
 
 void ComponentReliability::set_faulty(int i) {

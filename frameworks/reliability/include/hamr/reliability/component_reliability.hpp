@@ -2,43 +2,85 @@
 /// @file component_reliability.hpp
 /// Load-dependent component reliability of the rotors (paper Section 5):
 ///
-///   R_i(t) = R_i^0 exp(-int_0^t lambda_i)                                (34)
+///   R_i(t) = R_i^0 exp(-Lambda_i(t)),  Lambda_i(t) = int_0^t lambda_i     (34)
 ///   lambda_i(t) = lambda_i^0 g_i                                         (35)
 ///   g_i = 1 + beta_i G_u,i + gamma_i G_du,i                              (36)-(37)
 ///
-/// with the normalised load integrals (NOTES.md)
-///   G_u,i(t)  = (1/tau_u)  int_0^t u_norm,i dv,       u_norm = u_T,i / u_max,i
-///   G_du,i(t) = (1/tau_du) int_0^t |du_norm,i/dv| dv, du_norm = du_T,i/dt / udot_ref,i
-/// and beta_i multiplied by beta_factor (10) once R_i < R_th.
-/// The normalisation constants tau_u, tau_du and udot_ref are parameters.
-/// A rotor declared faulty has R_i = 0 from then on.
+/// with beta_i multiplied by beta_factor (10) once R_i < R_th (Section 7.1).
+/// The paper says only that the normalised values lie in [0, 1], 0 meaning
+/// no contribution and 1 the maximum contribution to degradation. Both
+/// readings below share the normalised load and load rate
 ///
-/// Discretisation (one step of length dt, thrust going linearly from the
-/// previous sample u_prev to u; on the first step u_prev = u, so du = 0):
-///   G_u  += (u_norm,prev + u_norm) / 2 * dt / tau_u               (exact)
-///   G_du += |u - u_prev| / (dt udot_ref) * dt / tau_du,  udot_ref = udot_ref_per_umax u_max
+///   u_norm = u_T,i / u_max,i in [0, 1],   du_norm/dv = (du_T,i/dv) / udot_ref,i,
+///   udot_ref,i = c u_max,i  (c = udot_ref_per_umax [1/s]),
+///
+/// and read the second integral of (36) as the integral of |du_norm/dv| (a
+/// signed integral would telescope to u_norm(t) - u_norm(0) and could not
+/// accumulate fatigue). They differ in how the integrals are normalised
+/// (docs/prognostics.md explains the choice):
+///
+///   time_average (default): the running time averages, each in [0, 1]
+///     (G_du as long as the mean |du_norm/dv| does not exceed c):
+///       G_u,i(t)  = (1/t) int_0^t u_norm,i dv,
+///       G_du,i(t) = (1/t) int_0^t |du_norm,i/dv| dv,
+///     one free constant c. G(0) = 0, so lambda_i(0) = lambda_i^0.
+///   time_constant: the integrals divided by two time constants,
+///       G_u,i(t) = (1/tau_u) int_0^t u_norm,i dv,
+///       G_du,i(t) = (1/tau_du) int_0^t |du_norm,i/dv| dv,
+///     free constants tau_u and tau_du (c tau_du is one constant).
+///
+/// Discretisation (one step of length dt from t0 to t1 = t0 + dt, the thrust
+/// going linearly from the previous sample u_prev to u; on the first step
+/// u_prev = u, so du = 0):
+///   I_u  += (u_norm,prev + u_norm) / 2 * dt              (exact for linear u)
+///   I_du += |u - u_prev| / udot_ref                      (exact for linear u)
+///   G = I / t1 (time_average) or I / tau (time_constant), so G, and lambda,
+///   are exact at the samples;
 ///   lambda = lambda0 (1 + beta_eff G_u + gamma G_du),  beta_eff = beta (beta_factor beta if R_i < R_th)
-///   Lambda += (lambda_prev + lambda) / 2 * dt,  R_i = R_i^0 exp(-Lambda)
+///   Lambda += (lambda(t0) + lambda(t1)) / 2 * dt (trapezoid),  R_i = R_i^0 exp(-Lambda).
+/// At t0 = 0 the time average is undefined; the trapezoid uses its right
+/// limit G_u(0+) = u_norm(0), G_du(0+) = |du_norm/dv| of the first step (a
+/// single point does not change the integral), while lambda() reports
+/// lambda(0) = lambda0 before the first step.
 /// The step in which R_i crosses R_th is split at the crossing (the root of
-/// the quadratic Lambda of the trapezoid model), which is the maintenance time
-/// t_m; the remainder of the step already uses beta_factor beta. For a constant
-/// thrust lambda is linear in t, and the scheme reproduces the closed form of
-/// (34)-(37) up to rounding, t_m included.
+/// the quadratic Lambda of lambda linear in the step), which is the
+/// maintenance time t_m; the remainder of the step already uses
+/// beta_factor beta. For a constant thrust the scheme reproduces the closed
+/// form of (34)-(37) up to rounding, t_m included: lambda is constant under
+/// time_average and linear in t under time_constant.
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 namespace hamr::reliability {
 
+/// How the integrals of (36) are normalised (see the file comment).
+enum class LoadReading { TimeAverage, TimeConstant };
+
+/// "time_average" | "time_constant".
+const char* to_string(LoadReading r);
+/// Inverse of to_string; throws std::invalid_argument for any other text.
+LoadReading load_reading_from_string(const std::string& s);
+
 struct ReliabilityParameters {
+  LoadReading reading = LoadReading::TimeAverage;
   double lambda0 = 1.86e-4;     ///< baseline failure rate lambda_i^0 [1/s] (Table 3)
   double beta = 3.0;            ///< load coefficient (Table 3)
   double gamma = 323.0;         ///< load-rate coefficient (Table 3)
   double R_th = 0.6;            ///< maintenance threshold (Table 3)
   double beta_factor = 10.0;    ///< beta multiplier below R_th (Section 7.1)
-  double tau_u = 1.0;           ///< normalisation of int u_norm [s]
-  double tau_du = 1.0;          ///< normalisation of int |du_norm| [s]
-  double udot_ref_per_umax = 20.0;  ///< udot_ref = this * u_max [1/s]
+  double udot_ref_per_umax = 20.0;  ///< c: udot_ref = c u_max [1/s] (both readings)
+  double tau_u = 1.0;           ///< time_constant only: normalisation of int u_norm [s]
+  double tau_du = 1.0;          ///< time_constant only: normalisation of int |du_norm| [s]
+};
+
+/// Lambda_i(t) = int_0^t lambda_i split along the three terms of (37).
+struct FailureIntegralTerms {
+  double baseline = 0.0;  ///< int lambda0
+  double load = 0.0;      ///< int lambda0 beta_eff G_u
+  double rate = 0.0;      ///< int lambda0 gamma G_du
+  double total() const { return baseline + load + rate; }
 };
 
 /// State of the n component reliabilities, advanced at the control sample.
@@ -46,22 +88,29 @@ class ComponentReliability {
  public:
   /// n = R0.size() rotors. Throws std::invalid_argument unless n >= 1,
   /// u_max.size() == n, every R0_i in [0, 1], every u_max_i > 0, lambda0, beta,
-  /// gamma >= 0, R_th in (0, 1], beta_factor, tau_u, tau_du, udot_ref_per_umax > 0.
+  /// gamma >= 0, R_th in (0, 1], beta_factor, udot_ref_per_umax > 0, and for
+  /// the time_constant reading tau_u, tau_du > 0 (all finite).
   /// A rotor with R0_i <= R_th has t_m = 0.
   ComponentReliability(const ReliabilityParameters& p, const Eigen::VectorXd& R0,
                        const Eigen::VectorXd& u_max);
 
   /// Advances by dt > 0 with the thrusts u (size n, finite; expected in
-  /// [0, u_max], used as given) reached at the end of the step: trapezoidal
-  /// integration of (36), then of lambda in (34). Allocation-free; throws
-  /// std::invalid_argument for dt <= 0, a wrong size or a non-finite thrust.
-  void step(double dt, const Eigen::VectorXd& u);
+  /// [0, u_max], used as given) reached at the end of the step: the load
+  /// integrals of (36), then the trapezoid of lambda in (34). Allocation-free;
+  /// throws std::invalid_argument for dt <= 0, a wrong size or a non-finite thrust.
+  void step(double dt, const Eigen::Ref<const Eigen::VectorXd>& u);
   /// Rotor i (0-based) is faulty (FDD): R_i = 0 from now on; its lambda, load
   /// integrals and t_m are frozen. Throws std::invalid_argument for i outside [0, n).
   void set_faulty(int i);
 
+  const ReliabilityParameters& parameters() const { return p_; }
   const Eigen::VectorXd& R() const { return R_; }
   const Eigen::VectorXd& lambda() const { return lambda_; }
+  /// The load terms G_u, G_du of (36) at time() (0 before the first step).
+  const Eigen::VectorXd& G_u() const { return G_u_; }
+  const Eigen::VectorXd& G_du() const { return G_du_; }
+  /// Lambda_i(time()) split along the terms of (37) (same trapezoid).
+  FailureIntegralTerms failure_integral_terms(int i) const;
   double time() const { return t_; }
   /// First time R_i reached R_th (located inside the step on the trapezoid
   /// model), or a negative value when it has not.
@@ -70,7 +119,8 @@ class ComponentReliability {
 
  private:
   ReliabilityParameters p_;
-  Eigen::VectorXd R0_, u_max_, R_, lambda_, G_u_, G_du_, Lambda_, u_prev_;
+  Eigen::VectorXd R0_, u_max_, R_, lambda_, I_u_, I_du_, G_u_, G_du_, Lambda_, u_prev_;
+  Eigen::VectorXd Lambda_base_, Lambda_load_, Lambda_rate_;
   std::vector<double> t_m_;
   std::vector<bool> faulty_;
   bool first_ = true;
