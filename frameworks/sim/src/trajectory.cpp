@@ -32,13 +32,14 @@ RampState ramp(double V, double Ta, double t) {
 
 }  // namespace
 
-// ---------------------------------------------------------------- SmoothProfile
+// ---------------------------------------------------------------- RateProfile
 
-SmoothProfile SmoothProfile::plan(double distance, double max_rate, double max_accel) {
-  require_non_negative(distance, "SmoothProfile: distance");
-  require_positive(max_rate, "SmoothProfile: maximum rate");
-  require_positive(max_accel, "SmoothProfile: maximum acceleration");
-  SmoothProfile p;
+RateProfile RateProfile::cosine(double distance, double max_rate, double max_accel) {
+  require_non_negative(distance, "RateProfile: distance");
+  require_positive(max_rate, "RateProfile: maximum rate");
+  require_positive(max_accel, "RateProfile: maximum acceleration");
+  RateProfile p;
+  p.shape = Shape::Cosine;
   p.distance = distance;
   if (distance == 0.0) return p;
   // Each ramp covers V T_a / 2 with T_a = pi V / (2 a): both ramps cover pi V^2 / (2 a).
@@ -55,23 +56,69 @@ SmoothProfile SmoothProfile::plan(double distance, double max_rate, double max_a
   return p;
 }
 
-double SmoothProfile::position(double t) const {
+RateProfile RateProfile::linear(double distance, double rate, double ramp_time) {
+  require_non_negative(distance, "RateProfile: distance");
+  require_positive(rate, "RateProfile: rate");
+  require_non_negative(ramp_time, "RateProfile: ramp time");
+  RateProfile p;
+  p.shape = Shape::Linear;
+  p.distance = distance;
+  if (distance == 0.0) return p;
+  // Both ramps together cover V T_r.
+  if (distance >= rate * ramp_time) {
+    p.peak_rate = rate;
+    p.ramp_time = ramp_time;
+    p.duration = distance / rate + ramp_time;  // 2 T_r + (D - V T_r) / V
+  } else {
+    p.peak_rate = std::sqrt(distance * rate / ramp_time);  // acceleration V / T_r kept
+    p.ramp_time = ramp_time * p.peak_rate / rate;
+    p.duration = 2.0 * p.ramp_time;
+  }
+  return p;
+}
+
+RateProfile RateProfile::step(double distance) {
+  require_non_negative(distance, "RateProfile: distance");
+  RateProfile p;
+  p.shape = Shape::Step;
+  p.distance = distance;
+  return p;
+}
+
+double RateProfile::position(double t) const {
+  if (shape == Shape::Step) return t >= 0.0 ? distance : 0.0;
   if (duration <= 0.0 || t <= 0.0) return 0.0;
   if (t >= duration) return distance;
+  if (shape == Shape::Linear) {
+    const double a = ramp_time > 0.0 ? peak_rate / ramp_time : 0.0;
+    if (t < ramp_time) return 0.5 * a * t * t;
+    if (t > duration - ramp_time) return distance - 0.5 * a * (duration - t) * (duration - t);
+    return peak_rate * (t - 0.5 * ramp_time);
+  }
   if (t < ramp_time) return ramp(peak_rate, ramp_time, t).s;
   if (t > duration - ramp_time) return distance - ramp(peak_rate, ramp_time, duration - t).s;
   return 0.5 * peak_rate * ramp_time + peak_rate * (t - ramp_time);
 }
 
-double SmoothProfile::rate(double t) const {
-  if (duration <= 0.0 || t <= 0.0 || t >= duration) return 0.0;
+double RateProfile::rate(double t) const {
+  if (shape == Shape::Step || duration <= 0.0 || t < 0.0 || t >= duration) return 0.0;
+  if (shape == Shape::Linear) {
+    if (t < ramp_time) return peak_rate * t / ramp_time;
+    if (t > duration - ramp_time) return peak_rate * (duration - t) / ramp_time;
+    return peak_rate;
+  }
   if (t < ramp_time) return ramp(peak_rate, ramp_time, t).v;
   if (t > duration - ramp_time) return ramp(peak_rate, ramp_time, duration - t).v;
   return peak_rate;
 }
 
-double SmoothProfile::acceleration(double t) const {
-  if (duration <= 0.0 || t <= 0.0 || t >= duration) return 0.0;
+double RateProfile::acceleration(double t) const {
+  if (shape == Shape::Step || duration <= 0.0 || t < 0.0 || t >= duration) return 0.0;
+  if (shape == Shape::Linear) {
+    if (t < ramp_time) return peak_rate / ramp_time;
+    if (t > duration - ramp_time) return -peak_rate / ramp_time;
+    return 0.0;
+  }
   if (t < ramp_time) return ramp(peak_rate, ramp_time, t).a;
   if (t > duration - ramp_time) return -ramp(peak_rate, ramp_time, duration - t).a;
   return 0.0;
@@ -132,10 +179,27 @@ void Trajectory::move_to(const Eigen::Vector3d& target, double max_speed, double
   if (D == 0.0) return;
   Segment s;
   s.kind = d.head<2>().norm() == 0.0 ? Segment::Kind::Climb : Segment::Kind::Move;
+  s.profile = RateProfile::cosine(D, max_speed, max_accel);
+  push_motion(s, target);
+}
+
+void Trajectory::move_at(const Eigen::Vector3d& target, double speed, double ramp_time) {
+  if (!target.allFinite()) throw std::invalid_argument("Trajectory::move_at: target must be finite");
+  require_positive(speed, "Trajectory::move_at: speed");
+  require_non_negative(ramp_time, "Trajectory::move_at: ramp time");
+  const Eigen::Vector3d d = target - end_;
+  const double D = d.norm();
+  if (D == 0.0) return;
+  Segment s;
+  s.kind = d.head<2>().norm() == 0.0 ? Segment::Kind::Climb : Segment::Kind::Move;
+  s.profile = RateProfile::linear(D, speed, ramp_time);
+  push_motion(s, target);
+}
+
+void Trajectory::push_motion(Segment s, const Eigen::Vector3d& target) {
   s.from = end_;
   s.to = target;
   s.yaw_from = s.yaw_to = end_yaw_;
-  s.profile = SmoothProfile::plan(D, max_speed, max_accel);
   s.duration = s.profile.duration;
   push(s);
   end_ = target;
@@ -152,13 +216,25 @@ void Trajectory::turn_to(double yaw, double max_yaw_rate, double max_yaw_accel) 
   require_positive(max_yaw_accel, "Trajectory::turn_to: maximum yaw acceleration");
   const double D = std::abs(yaw - end_yaw_);
   if (D == 0.0) return;
+  push_turn(yaw, RateProfile::cosine(D, max_yaw_rate, max_yaw_accel));
+}
+
+void Trajectory::turn_within(double yaw, double transition_time) {
+  require_finite(yaw, "Trajectory::turn_within: yaw");
+  require_non_negative(transition_time, "Trajectory::turn_within: transition time");
+  const double D = std::abs(yaw - end_yaw_);
+  if (D == 0.0) return;
+  push_turn(yaw, transition_time > 0.0 ? RateProfile::linear(D, D / transition_time, 0.0) : RateProfile::step(D));
+}
+
+void Trajectory::push_turn(double yaw, const RateProfile& profile) {
   Segment s;
   s.kind = Segment::Kind::Turn;
   s.from = s.to = end_;
   s.yaw_from = end_yaw_;
   s.yaw_to = yaw;
-  s.profile = SmoothProfile::plan(D, max_yaw_rate, max_yaw_accel);
-  s.duration = s.profile.duration;
+  s.profile = profile;
+  s.duration = profile.duration;
   push(s);
   end_yaw_ = yaw;
 }
@@ -170,7 +246,7 @@ void Trajectory::turn_toward(double heading, double max_yaw_rate, double max_yaw
 Reference Trajectory::at(double t) const {
   require_finite(t, "Trajectory::at: time");
   Reference r;
-  if (segments_.empty() || t <= 0.0) {
+  if (segments_.empty() || t < 0.0) {
     r.position = start_;
     r.yaw = start_yaw_;
     return r;
