@@ -184,5 +184,106 @@ TEST_F(Lawnmower, OddLaneCountReturnsDiagonallyAndOtherTotals) {
   EXPECT_LT(lawnmower_cruise_speed(s), V);
 }
 
+// ---- Corners (Section 7.1: the reference generates the transitions) ---------
+
+/// The reference spec with other corners.
+LawnmowerSpec with_corners(LawnmowerCorners c, CornerYaw y = CornerYaw::Turn, double corner_time = 0.0) {
+  LawnmowerSpec s;
+  s.corners = c;
+  s.corner_yaw = y;
+  s.corner_time = corner_time;
+  return s;
+}
+
+/// Times (at a 1 ms sample) where the horizontal velocity reference changes
+/// by more than `jump` from one sample to the next.
+std::vector<double> velocity_jumps(const Trajectory& T, double jump) {
+  std::vector<double> out;
+  const auto S = sample_path(T, 1e-3);
+  for (std::size_t k = 1; k < S.size(); ++k) {
+    if ((S[k].second.velocity - S[k - 1].second.velocity).head<2>().norm() > jump) out.push_back(S[k].first);
+  }
+  return out;
+}
+
+// Step corners: the legs are flown at the one constant speed V (solved for
+// t_f = 684 s), the velocity reference steps to V and back to 0 at every
+// leg's ends (12 legs: 6 lanes, 5 lane changes, the return), and the yaw
+// turns in place at the corners, the nose along the path on every leg.
+TEST(LawnmowerCorners, StepLegsAtConstantSpeedTurnInPlace) {
+  const LawnmowerSpec s = with_corners(LawnmowerCorners::Step);
+  const Trajectory T = lawnmower(s);
+  const double V = lawnmower_cruise_speed(s);
+  EXPECT_NEAR(T.duration(), 684.0, 1e-6);
+  // No time is lost in ramps: the same path at a lower speed than the smooth one.
+  EXPECT_LT(V, lawnmower_cruise_speed(LawnmowerSpec{}));
+  int moving = 0;
+  for (const auto& [t, r] : sample_path(T, 1e-2)) {
+    const double speed = r.velocity.head<2>().norm();
+    if (speed == 0.0) continue;
+    ++moving;
+    ASSERT_NEAR(speed, V, 1e-12) << "t = " << t;
+    ASSERT_NEAR(wrap_yaw(std::atan2(r.velocity.y(), r.velocity.x()) - r.yaw), 0.0, 1e-9) << "t = " << t;
+    ASSERT_EQ(r.yaw_rate, 0.0) << "turns happen in place, t = " << t;
+  }
+  EXPECT_GT(moving, 30000);
+  const std::vector<double> jumps = velocity_jumps(T, 0.99 * V);
+  EXPECT_EQ(jumps.size(), 24u);  // a step up and a step down per leg
+}
+
+// Ramp corners: the same legs, the velocity ramping in corner_time (no jump
+// larger than V dt / corner_time between 1 ms samples). Each of the 12 legs
+// takes corner_time longer than at the same speed with steps, so the solved
+// speed is L / (L / V_step - 12 corner_time), L = 6 x 60 + 5 x 10 + 50 m.
+TEST(LawnmowerCorners, RampChangesTheVelocityWithinTheCornerTime) {
+  const double Tc = 0.005;
+  const LawnmowerSpec s = with_corners(LawnmowerCorners::Ramp, CornerYaw::Turn, Tc);
+  const Trajectory T = lawnmower(s);
+  const double V = lawnmower_cruise_speed(s);
+  EXPECT_NEAR(T.duration(), 684.0, 1e-6);
+  const double V_step = lawnmower_cruise_speed(with_corners(LawnmowerCorners::Step)), L = 460.0;
+  EXPECT_NEAR(V, L / (L / V_step - 12 * Tc), 1e-9 * V);
+  EXPECT_TRUE(velocity_jumps(T, V * 1e-3 / Tc * (1.0 + 1e-9)).empty());
+  EXPECT_FALSE(velocity_jumps(T, 0.1 * V).empty());  // ... but it does change within a few samples
+}
+
+// corner_yaw: step: the legs meet without stopping; at each corner the
+// velocity reference turns from one leg's direction to the next at once and
+// the yaw reference steps with it, so the nose follows the path everywhere.
+TEST(LawnmowerCorners, YawStepsWithTheVelocity) {
+  const LawnmowerSpec s = with_corners(LawnmowerCorners::Step, CornerYaw::Step);
+  const Trajectory T = lawnmower(s);
+  const double V = lawnmower_cruise_speed(s);
+  EXPECT_NEAR(T.duration(), 684.0, 1e-6);
+  double first = -1.0, last = -1.0;
+  for (const auto& [t, r] : sample_path(T, 1e-2)) {
+    const double speed = r.velocity.head<2>().norm();
+    if (speed == 0.0) continue;
+    if (first < 0.0) first = t;
+    last = t;
+    ASSERT_NEAR(speed, V, 1e-12) << "t = " << t;
+    ASSERT_NEAR(wrap_yaw(std::atan2(r.velocity.y(), r.velocity.x()) - r.yaw), 0.0, 1e-9) << "t = " << t;
+  }
+  // Between the first leg's start and the return's end it never stops.
+  for (const auto& [t, r] : sample_path(T, 1e-2)) {
+    if (t > first && t < last) ASSERT_GT(r.velocity.head<2>().norm(), 0.0) << "t = " << t;
+  }
+  for (const Segment& seg : T.segments()) {
+    if (seg.kind == Segment::Kind::Turn) {
+      EXPECT_EQ(seg.duration, 0.0);  // the yaw steps
+      EXPECT_NEAR(std::abs(seg.yaw_to - seg.yaw_from), kFieldPi / 2, 1e-12);
+    }
+  }
+}
+
+TEST(LawnmowerCorners, InvalidCornerSpecsThrow) {
+  EXPECT_THROW(lawnmower(with_corners(LawnmowerCorners::Ramp)), std::invalid_argument);  // no corner_time
+  EXPECT_THROW(lawnmower(with_corners(LawnmowerCorners::Step, CornerYaw::Turn, 0.005)), std::invalid_argument);
+  EXPECT_THROW(lawnmower(with_corners(LawnmowerCorners::Smooth, CornerYaw::Step)), std::invalid_argument);
+  EXPECT_THROW(lawnmower(with_corners(LawnmowerCorners::Ramp, CornerYaw::Turn, std::nan(""))), std::invalid_argument);
+  EXPECT_STREQ(to_string(LawnmowerCorners::Ramp), "ramp");
+  EXPECT_STREQ(to_string(CornerYaw::Step), "step");
+}
+
 }  // namespace
 }  // namespace hamr::mission

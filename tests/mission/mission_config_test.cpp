@@ -54,8 +54,9 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   EXPECT_DOUBLE_EQ(m.reliability.lambda0, 1.86e-4);
   EXPECT_DOUBLE_EQ(m.reliability.beta_factor, 10.0);  // Section 7.1
   EXPECT_EQ(m.initial_reliability, (std::vector<double>{0.83, 0.95, 0.89, 0.97, 0.94, 1.0, 1.0, 0.72}));
-  EXPECT_GT(m.reliability.tau_u, 0.0);
-  EXPECT_GT(m.reliability.tau_du, 0.0);
+  // The reading of (36) (docs/prognostics.md) and its one calibrated constant.
+  EXPECT_EQ(m.reliability.reading, reliability::LoadReading::TimeAverage);
+  EXPECT_GT(m.reliability.udot_ref_per_umax, 0.0);
 
   // Section 7.3: the FDD reports 1 s after the fault; the 3000 m^2 field at 10 m (Section 7.1).
   EXPECT_DOUBLE_EQ(m.detection_delay, 1.0);
@@ -109,7 +110,7 @@ TEST(MissionConfig, UnmodifiedVariantLoads) {
   EXPECT_EQ(m.airframe, kReferenceAirframe);
   EXPECT_EQ(m.initial_reliability, reference_config().initial_reliability);
   EXPECT_EQ(m.scenarios.size(), reference_config().scenarios.size());
-  EXPECT_DOUBLE_EQ(m.reliability.tau_u, reference_config().reliability.tau_u);
+  EXPECT_DOUBLE_EQ(m.reliability.udot_ref_per_umax, reference_config().reliability.udot_ref_per_umax);
   EXPECT_NO_THROW(validate_for(m, 8));
 }
 
@@ -178,10 +179,104 @@ TEST(MissionConfig, FractionalRotorNumber) {
 
 // ---- Missing required sections and keys -----------------------------------
 
-TEST(MissionConfig, MissingTauU) {
+TEST(MissionConfig, MissingCalibratedConstant) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["reliability"].remove("tau_u"); });
-  expect_names(load_error(p), p, "reliability.tau_u", "is missing");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["reliability"].remove("udot_ref_per_umax"); });
+  expect_names(load_error(p), p, "reliability.udot_ref_per_umax", "is missing");
+}
+
+// ---- The reading of (36): keys of the other reading are errors ---------------
+
+TEST(MissionConfig, ReadingDefaultsToTimeAverage) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["reliability"].remove("reading"); });
+  EXPECT_EQ(load_mission(p).reliability.reading, reliability::LoadReading::TimeAverage);
+}
+
+TEST(MissionConfig, TimeConstantReadingNeedsItsTimeConstants) {
+  TempDir dir("cfg");
+  const std::string ok = write_variant(dir, "ok.yaml", [](YAML::Node& r) {
+    r["reliability"]["reading"] = "time_constant";
+    r["reliability"]["tau_u"] = 25293.2;
+    r["reliability"]["tau_du"] = 11.4104;
+  });
+  const MissionConfig m = load_mission(ok);
+  EXPECT_EQ(m.reliability.reading, reliability::LoadReading::TimeConstant);
+  EXPECT_DOUBLE_EQ(m.reliability.tau_u, 25293.2);
+  EXPECT_DOUBLE_EQ(m.reliability.tau_du, 11.4104);
+  const std::string missing = write_variant(dir, "missing.yaml", [](YAML::Node& r) {
+    r["reliability"]["reading"] = "time_constant";
+    r["reliability"]["tau_u"] = 25293.2;
+  });
+  expect_names(load_error(missing), missing, "reliability.tau_du", "is missing");
+}
+
+TEST(MissionConfig, KeysTheReadingDoesNotUseAreErrorsNamingThem) {
+  TempDir dir("cfg");
+  for (const char* key : {"tau_u", "tau_du"}) {
+    const std::string p = write_variant(dir, std::string(key) + ".yaml", [&](YAML::Node& r) { r["reliability"][key] = 10.0; });
+    expect_names(load_error(p), p, std::string("reliability.") + key, "not used by reading time_average");
+  }
+}
+
+TEST(MissionConfig, UnknownReading) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["reliability"]["reading"] = "cumulative"; });
+  expect_names(load_error(p), p, "reliability.reading", "unknown load reading 'cumulative'");
+}
+
+// ---- The corners of the path: keys the chosen corners do not use are errors --
+
+TEST(MissionConfig, CornersAndTheirKeys) {
+  TempDir dir("cfg");
+  EXPECT_EQ(reference_config().trajectory.corners, LawnmowerCorners::Smooth);
+  const std::string ramp = write_variant(dir, "ramp.yaml", [](YAML::Node& r) {
+    r["trajectory"]["corners"] = "ramp";
+    r["trajectory"]["corner_time"] = 0.005;
+  });
+  const MissionConfig m = load_mission(ramp);
+  EXPECT_EQ(m.trajectory.corners, LawnmowerCorners::Ramp);
+  EXPECT_EQ(m.trajectory.corner_yaw, CornerYaw::Turn);
+  EXPECT_DOUBLE_EQ(m.trajectory.corner_time, 0.005);
+  const std::string yaw_step = write_variant(dir, "yaw_step.yaml", [](YAML::Node& r) {
+    r["trajectory"]["corners"] = "step";
+    r["trajectory"]["corner_yaw"] = "step";
+    r["trajectory"].remove("yaw_rate");
+  });
+  EXPECT_EQ(load_mission(yaw_step).trajectory.corner_yaw, CornerYaw::Step);
+
+  const auto expect_error = [&](const std::string& name, const std::function<void(YAML::Node&)>& edit,
+                                const std::string& key, const std::string& problem) {
+    SCOPED_TRACE(name);
+    const std::string p = write_variant(dir, name + ".yaml", edit);
+    expect_names(load_error(p), p, key, problem);
+  };
+  expect_error("unknown", [](YAML::Node& r) { r["trajectory"]["corners"] = "round"; }, "trajectory.corners",
+               "unknown corners 'round'");
+  expect_error("time_without_ramp", [](YAML::Node& r) { r["trajectory"]["corner_time"] = 0.005; },
+               "trajectory.corner_time", "ramp only");
+  expect_error("ramp_without_time", [](YAML::Node& r) { r["trajectory"]["corners"] = "ramp"; }, "trajectory.corner_time",
+               "is missing");
+  expect_error("ramp_too_long",
+               [](YAML::Node& r) {
+                 r["trajectory"]["corners"] = "ramp";
+                 r["trajectory"]["corner_time"] = 0.05;
+               },
+               "trajectory.corner_time", "shorter than controller.inner_sample");
+  expect_error("yaw_with_smooth", [](YAML::Node& r) { r["trajectory"]["corner_yaw"] = "turn"; }, "trajectory.corner_yaw",
+               "step | ramp only");
+  expect_error("yaw_rate_with_yaw_step",
+               [](YAML::Node& r) {
+                 r["trajectory"]["corners"] = "step";
+                 r["trajectory"]["corner_yaw"] = "step";
+               },
+               "trajectory.yaw_rate", "not used by corner_yaw: step");
+  expect_error("unknown_yaw",
+               [](YAML::Node& r) {
+                 r["trajectory"]["corners"] = "step";
+                 r["trajectory"]["corner_yaw"] = "spin";
+               },
+               "trajectory.corner_yaw", "unknown corner_yaw 'spin'");
 }
 
 TEST(MissionConfig, MissingFddSection) {

@@ -32,6 +32,17 @@ void validate(const LawnmowerSpec& s) {
   require(spec_positive(s.yaw_accel), "yaw_accel must be positive and finite");
   require(spec_non_negative(s.hold), "hold must be finite and >= 0");
   require(s.width / s.lane_spacing <= 1e5, "too many lanes");
+  require(s.corners == LawnmowerCorners::Smooth || s.corners == LawnmowerCorners::Step ||
+              s.corners == LawnmowerCorners::Ramp,
+          "unknown corners");
+  if (s.corners == LawnmowerCorners::Ramp) {
+    require(spec_positive(s.corner_time), "corner_time must be positive and finite for ramp corners");
+  } else {
+    require(s.corner_time == 0.0, "corner_time is used by ramp corners only");
+  }
+  require(s.corner_yaw == CornerYaw::Turn || s.corner_yaw == CornerYaw::Step, "unknown corner_yaw");
+  require(s.corner_yaw == CornerYaw::Turn || s.corners != LawnmowerCorners::Smooth,
+          "a yaw step needs step or ramp corners (smooth corners turn in place)");
 }
 
 sim::Trajectory build_lawnmower(const LawnmowerSpec& s, double V) {
@@ -41,10 +52,25 @@ sim::Trajectory build_lawnmower(const LawnmowerSpec& s, double V) {
   const double x0 = s.start.x(), y0 = s.start.y();
 
   sim::Trajectory T(s.start, s.start_yaw);
+  const bool smooth = s.corners == LawnmowerCorners::Smooth;
+  const bool yaw_steps = s.corner_yaw == CornerYaw::Step;
+  const double Tc = s.corners == LawnmowerCorners::Ramp ? s.corner_time : 0.0;
+  // A corner: the yaw changes to `heading` the short way, in place.
   const auto turn = [&](double heading) {
     const double before = T.end_yaw();
-    T.turn_toward(heading, s.yaw_rate, s.yaw_accel);
-    if (T.end_yaw() != before) T.hold(s.hold);
+    if (yaw_steps) {
+      T.turn_within(sim::shortest_yaw_target(before, heading), Tc);
+    } else {
+      T.turn_toward(heading, s.yaw_rate, s.yaw_accel);
+      if (T.end_yaw() != before) T.hold(s.hold);
+    }
+  };
+  const auto leg = [&](const Eigen::Vector3d& to) {
+    if (smooth) {
+      T.move_to(to, V, s.max_accel);
+    } else {
+      T.move_at(to, V, Tc);
+    }
   };
   T.climb_to(z, s.climb_speed, s.max_accel);
   T.hold(s.hold);
@@ -52,10 +78,10 @@ sim::Trajectory build_lawnmower(const LawnmowerSpec& s, double V) {
     const bool forward = k % 2 == 0;
     const double y = y0 + k * dy;
     turn(forward ? 0.0 : kLawnmowerPi);
-    T.move_to(Eigen::Vector3d(forward ? x0 + s.length : x0, y, z), V, s.max_accel);
+    leg(Eigen::Vector3d(forward ? x0 + s.length : x0, y, z));
     if (k + 1 < lanes) {
       turn(kLawnmowerPi / 2.0);
-      T.move_to(Eigen::Vector3d(T.end_position().x(), y + dy, z), V, s.max_accel);
+      leg(Eigen::Vector3d(T.end_position().x(), y + dy, z));
     }
   }
   // Return to the point above the start.
@@ -63,16 +89,26 @@ sim::Trajectory build_lawnmower(const LawnmowerSpec& s, double V) {
   const Eigen::Vector3d back = home - T.end_position();
   if (back.norm() > 0.0) {
     turn(std::atan2(back.y(), back.x()));
-    T.move_to(home, V, s.max_accel);
+    leg(home);
   }
-  const double before = T.end_yaw();
-  T.turn_toward(s.start_yaw, s.yaw_rate, s.yaw_accel);
-  if (T.end_yaw() != before) T.hold(s.hold);
+  turn(s.start_yaw);
+  if (yaw_steps) T.hold(s.hold);  // settle before the descent (a turn has held already)
   T.climb_to(s.start.z(), s.climb_speed, s.max_accel);
   return T;
 }
 
 }  // namespace
+
+const char* to_string(CornerYaw y) { return y == CornerYaw::Step ? "step" : "turn"; }
+
+const char* to_string(LawnmowerCorners c) {
+  switch (c) {
+    case LawnmowerCorners::Smooth: return "smooth";
+    case LawnmowerCorners::Step: return "step";
+    case LawnmowerCorners::Ramp: return "ramp";
+  }
+  return "?";
+}
 
 double lawnmower_cruise_speed(const LawnmowerSpec& spec) {
   validate(spec);

@@ -52,26 +52,65 @@ ControllerConfig read_controller(const YamlMap& m) {
   return c;
 }
 
-TrajectoryConfig read_trajectory(const YamlMap& m) {
+TrajectoryConfig read_trajectory(const YamlMap& m, double inner_sample) {
   TrajectoryConfig t;
   const std::string type = m.string("type", "lawnmower");
   if (type != "lawnmower") m.fail("type", "unknown trajectory type '" + type + "' (known: lawnmower)");
+  const std::string corners = m.string("corners", to_string(t.corners));
+  if (corners == "smooth") {
+    t.corners = LawnmowerCorners::Smooth;
+  } else if (corners == "step") {
+    t.corners = LawnmowerCorners::Step;
+  } else if (corners == "ramp") {
+    t.corners = LawnmowerCorners::Ramp;
+  } else {
+    m.fail("corners", "unknown corners '" + corners + "' (known: smooth, step, ramp)");
+  }
   t.field_length = m.positive("field_length", t.field_length);
   t.field_width = m.positive("field_width", t.field_width);
   t.lane_spacing = m.positive("lane_spacing", t.lane_spacing);
   t.altitude = m.positive("altitude", t.altitude);
   t.duration = m.positive("duration", t.duration);
   t.max_acceleration = m.positive("max_acceleration", t.max_acceleration);
-  t.yaw_rate = m.positive("yaw_rate", t.yaw_rate);
   t.climb_speed = m.positive("climb_speed", t.climb_speed);
   t.hold = m.number("hold", t.hold);
   if (t.hold < 0.0) m.fail("hold", "must be non-negative");
+  // Keys the chosen corners do not use are errors, not silently ignored.
+  if (t.corners != LawnmowerCorners::Smooth) {
+    const std::string yaw = m.string("corner_yaw", to_string(t.corner_yaw));
+    if (yaw == "step") {
+      t.corner_yaw = CornerYaw::Step;
+    } else if (yaw != "turn") {
+      m.fail("corner_yaw", "unknown corner_yaw '" + yaw + "' (known: turn, step)");
+    }
+  } else if (m.has("corner_yaw")) {
+    m.fail("corner_yaw", "is used by corners: step | ramp only (smooth corners turn in place)");
+  }
+  if (t.corner_yaw == CornerYaw::Turn) {
+    t.yaw_rate = m.positive("yaw_rate", t.yaw_rate);
+  } else if (m.has("yaw_rate")) {
+    m.fail("yaw_rate", "is not used by corner_yaw: step (the yaw steps at the corners)");
+  }
+  if (t.corners == LawnmowerCorners::Ramp) {
+    t.corner_time = m.positive("corner_time");
+    if (t.corner_time >= inner_sample) {
+      m.fail("corner_time", "must be shorter than controller.inner_sample (a ramp far shorter than the control sample)");
+    }
+  } else if (m.has("corner_time")) {
+    m.fail("corner_time", "is used by corners: ramp only");
+  }
   m.reject_unknown();
   return t;
 }
 
 reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vector<double>& R0) {
   reliability::ReliabilityParameters p;
+  const std::string reading = m.string("reading", reliability::to_string(p.reading));
+  try {
+    p.reading = reliability::load_reading_from_string(reading);
+  } catch (const std::invalid_argument& e) {
+    m.fail("reading", e.what());
+  }
   R0 = m.numbers("initial");
   for (std::size_t k = 0; k < R0.size(); ++k) {
     if (R0[k] < 0.0 || R0[k] > 1.0) m.fail("initial[" + std::to_string(k) + "]", "must lie in [0, 1]");
@@ -84,9 +123,16 @@ reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vecto
   p.R_th = m.number("R_th", p.R_th);
   if (!(p.R_th > 0.0 && p.R_th < 1.0)) m.fail("R_th", "must lie in (0, 1)");
   p.beta_factor = m.positive("beta_factor", p.beta_factor);
-  p.tau_u = m.positive("tau_u");
-  p.tau_du = m.positive("tau_du");
-  p.udot_ref_per_umax = m.positive("udot_ref_per_umax", p.udot_ref_per_umax);
+  p.udot_ref_per_umax = m.positive("udot_ref_per_umax");
+  // The time constants belong to the time_constant reading only.
+  if (p.reading == reliability::LoadReading::TimeConstant) {
+    p.tau_u = m.positive("tau_u");
+    p.tau_du = m.positive("tau_du");
+  } else {
+    for (const char* key : {"tau_u", "tau_du"}) {
+      if (m.has(key)) m.fail(key, "is not used by reading " + reading + " (only by time_constant)");
+    }
+  }
   m.reject_unknown();
   return p;
 }
@@ -136,7 +182,7 @@ MissionConfig load_mission(const std::string& path) {
       root.fail("simulation.output_sample", "must be a whole multiple of controller.inner_sample");
     }
   }
-  m.trajectory = read_trajectory(root.map("trajectory"));
+  m.trajectory = read_trajectory(root.map("trajectory"), m.controller.inner_sample);
   {
     // fly() flies duration / inner_sample whole inner steps.
     const double ratio = m.trajectory.duration / m.controller.inner_sample;

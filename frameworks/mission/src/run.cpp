@@ -58,6 +58,9 @@ sim::Trajectory make_trajectory(const MissionConfig& m) {
   spec.climb_speed = t.climb_speed;
   spec.yaw_rate = t.yaw_rate;
   spec.hold = t.hold;
+  spec.corners = t.corners;
+  spec.corner_yaw = t.corner_yaw;
+  spec.corner_time = t.corner_time;
   try {
     return lawnmower(spec);
   } catch (const std::invalid_argument& e) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hamr/mission/lawnmower.hpp"
 #include "hamr/reliability/component_reliability.hpp"
 
 namespace hamr::mission {
@@ -23,7 +24,8 @@ struct ControllerConfig {
   double max_tilt = 0.35;       ///< limit of the outer loop's attitude references [rad]
 };
 
-/// The lawnmower (grid) path over the field (NOTES.md "The trajectory").
+/// The lawnmower (grid) path over the field (hamr/mission/lawnmower.hpp,
+/// docs/prognostics.md "The path").
 struct TrajectoryConfig {
   double field_length = 60.0;   ///< along x [m]
   double field_width = 50.0;    ///< along y [m]
@@ -31,9 +33,12 @@ struct TrajectoryConfig {
   double altitude = 10.0;       ///< [m]
   double duration = 684.0;      ///< t_f [s]
   double max_acceleration = 0.5;  ///< [m/s^2]
-  double yaw_rate = 0.3;        ///< yaw turn rate at the corners [rad/s]
+  double yaw_rate = 0.3;        ///< yaw turn rate at the corners (not with corner_yaw: step) [rad/s]
   double climb_speed = 1.0;     ///< take-off and landing speed [m/s]
-  double hold = 2.0;            ///< hold after every turn [s]
+  double hold = 2.0;            ///< hold after the climb, after every turn and before the descent [s]
+  LawnmowerCorners corners = LawnmowerCorners::Smooth;  ///< the velocity reference at the corners
+  CornerYaw corner_yaw = CornerYaw::Turn;  ///< the yaw at the corners (step / ramp corners only)
+  double corner_time = 0.0;     ///< ramp corners only: duration of each ramp [s]
 };
 
 /// Stated loss-of-control criterion: any of these ends the run.
