@@ -15,4 +15,8 @@ void add_mission_command(CLI::App& app);
 /// `hamr campaign CAMPAIGN.yaml -o DIR`: fault campaigns (prediction vs outcome).
 void add_campaign_command(CLI::App& app);
 
+/// `hamr calibrate MISSION.yaml [--fit LIST] [--observed FILE] [--check]`:
+/// the free constants of the prognostics reading against observed maintenance times.
+void add_calibrate_command(CLI::App& app);
+
 }  // namespace hamr::cli

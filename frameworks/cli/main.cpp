@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   hamr::cli::add_compile_command(app);
   hamr::cli::add_mission_command(app);
   hamr::cli::add_campaign_command(app);
+  hamr::cli::add_calibrate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

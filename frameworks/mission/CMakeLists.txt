@@ -1,4 +1,4 @@
-add_library(hamr_mission src/yaml_reader.cpp src/mission_config.cpp src/lawnmower.cpp src/run.cpp src/reports.cpp)
+add_library(hamr_mission src/yaml_reader.cpp src/mission_config.cpp src/lawnmower.cpp src/run.cpp src/reports.cpp src/calibration.cpp)
 add_library(hamr::mission ALIAS hamr_mission)
 hamr_fuzz_coverage(src/yaml_reader.cpp src/mission_config.cpp)  # the loaders the fuzz targets drive (tests/fuzz)
 target_include_directories(hamr_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

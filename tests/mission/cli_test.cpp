@@ -1,6 +1,7 @@
-// The `hamr mission` command (frameworks/cli): exit status 2 and one line
-// "hamr: error: FILE: ELEMENT: PROBLEM" on bad input, no output written; a
-// good mission writes runs/*.csv, table2.md and table2.json.
+// The `hamr mission` and `hamr calibrate` commands (frameworks/cli): exit
+// status 2 and one line "hamr: error: FILE: ELEMENT: PROBLEM" on bad input, no
+// output written; a good mission writes runs/*.csv, table2.md and table2.json;
+// calibrate prints the residual table and the cost, progress on stderr.
 
 #include <sys/wait.h>
 
@@ -109,6 +110,66 @@ TEST(Cli, ProgressLinesNameEveryRun) {
   // The header, one line per run, and the summary.
   EXPECT_EQ(count_lines(o.out), 11 + 2) << o.out;
   EXPECT_NE(o.out.find("[11/11]"), std::string::npos) << o.out;
+}
+
+// ---- hamr calibrate ------------------------------------------------------------
+
+// --check on the reference mission: the given row of Table 2 against the
+// stored constant; the residual table, the cost line and the term shares on
+// stdout, progress on stderr only.
+TEST(Cli, CalibrateCheckPrintsTheResidualTableAndCost) {
+  TempDir dir("cli");
+  const Outcome o = run_hamr(dir, "calibrate " + shell_quote(kReferenceMission) + " --check");
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.out.find("reading time_average"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("| t_m r8 | 279 |"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("| R_s(t_f) | 0.269 |"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("cost (sum of squared relative residuals) = "), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("| rotor | t_m | Lambda(t_f) | baseline |"), std::string::npos) << o.out;
+  EXPECT_EQ(o.out.find("fitted"), std::string::npos) << "--check does not fit";
+  EXPECT_EQ(o.err.rfind("hamr calibrate: ", 0), 0u) << o.err;
+  const Outcome q = run_hamr(dir, "calibrate " + shell_quote(kReferenceMission) + " --check -q");
+  EXPECT_TRUE(q.err.empty()) << q.err;
+  EXPECT_EQ(q.out, o.out);
+}
+
+// A fit to a user's own observation (CSV), on the short mission: the fitted
+// constant and the line to store it, the observation named in the table.
+TEST(Cli, CalibrateFitsToAnObservationFile) {
+  TempDir dir("cli");
+  const fs::path obs = dir.path() / "observed.csv";
+  write_text(obs, "quantity,observed\nR_s_tf,0.5\n");
+  const Outcome o = run_hamr(dir, "calibrate " + shell_quote(HAMR_MISSION_TEST_DATA "/short_mission.yaml") +
+                                      " --observed " + shell_quote(obs.string()) + " --fit c,beta");
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.out.find("fitted (log10 grid, then pattern search; "), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("store in the mission file (reliability): udot_ref_per_umax: "), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find(" beta: "), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("| R_s(t_f) | 0.500 | 0.500 |"), std::string::npos) << "one observation, two constants: met\n" << o.out;
+  EXPECT_EQ(o.out.find("| t_m r1 |"), std::string::npos) << "unobserved rotors are not in the table";
+  EXPECT_NE(o.err.find("grid: "), std::string::npos) << o.err;
+}
+
+/// Bad input to calibrate: status 2, one stderr line starting with `prefix`, nothing on stdout.
+void expect_calibrate_rejected(const TempDir& dir, const std::string& args, const std::string& prefix) {
+  const Outcome o = run_hamr(dir, "calibrate " + args);
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_EQ(count_lines(o.err), 1) << o.err;
+  EXPECT_EQ(o.err.rfind(prefix, 0), 0u) << o.err;
+  EXPECT_TRUE(o.out.empty()) << o.out;
+}
+
+TEST(Cli, CalibrateBadInputExitsWithStatus2) {
+  TempDir dir("cli");
+  const std::string mission = shell_quote(kReferenceMission);
+  expect_calibrate_rejected(dir, mission + " --fit tau_u", "hamr: error: command line: --fit: tau_u is not used");
+  expect_calibrate_rejected(dir, mission + " --fit c --check", "hamr: error: command line: --check: ");
+  const fs::path obs = dir.path() / "bad.yaml";
+  write_text(obs, "R_s_tf: 2\n");
+  expect_calibrate_rejected(dir, mission + " --observed " + shell_quote(obs.string()),
+                            "hamr: error: " + obs.string() + ": R_s_tf: ");
+  const std::string bad = write_variant(dir, "bad_mission.yaml", [](YAML::Node& r) { r["reliability"]["tau_u"] = 1.0; });
+  expect_calibrate_rejected(dir, shell_quote(bad), "hamr: error: " + bad + ": reliability.tau_u: ");
 }
 
 }  // namespace

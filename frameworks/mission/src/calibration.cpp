@@ -1,0 +1,486 @@
+#include "hamr/mission/calibration.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "hamr/core/error.hpp"
+#include "hamr/mission/yaml_reader.hpp"
+
+namespace hamr::mission {
+namespace {
+
+using reliability::LoadReading;
+using reliability::ReliabilityParameters;
+
+std::string format_number(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+/// A whole field as a finite double (std::from_chars: no locale, no leading
+/// '+', no trailing text).
+std::optional<double> parse_finite(const std::string& text) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || ptr != end || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+bool means_after(const std::string& s) { return s == "after" || s == "-"; }
+
+void check_R_s(const std::string& file, const std::string& element, double v) {
+  if (!(v >= 0.0 && v <= 1.0)) throw InputError(file, element, "must lie in [0, 1]");
+}
+
+ObservedMaintenance maintenance_value(const std::string& file, const std::string& element, const std::string& text,
+                                      double t_f) {
+  ObservedMaintenance m;
+  m.observed = true;
+  if (means_after(text)) return m;
+  const auto v = parse_finite(text);
+  if (!v) throw InputError(file, element, "must be a time in seconds, 'after' or '-', got '" + text + "'");
+  if (*v < 0.0 || *v > t_f) {
+    throw InputError(file, element, "must lie in [0, t_f = " + format_number("%g", t_f) + "] s (or be 'after')");
+  }
+  m.time = *v;
+  return m;
+}
+
+void require_something_observed(const Observation& o) {
+  const bool any = o.R_s_tf || std::any_of(o.t_m.begin(), o.t_m.end(), [](const ObservedMaintenance& m) { return m.observed; });
+  if (!any) throw InputError(o.source, "document", "observes nothing (give R_s_tf or at least one t_m)");
+}
+
+Observation load_yaml_observation(const std::string& path, int n, double t_f) {
+  Observation o;
+  o.source = path;
+  o.t_m.assign(static_cast<std::size_t>(n), {});
+  detail::YamlMap root(detail::load_yaml_file(path), path, "");
+  o.scenario = root.string("scenario", "");
+  o.case_name = root.string("case", "");
+  if (root.has("R_s_tf")) {
+    o.R_s_tf = root.number("R_s_tf");
+    check_R_s(path, "R_s_tf", *o.R_s_tf);
+  }
+  const YAML::Node t_m = root.raw("t_m");
+  if (t_m) {
+    if (!t_m.IsSequence()) root.fail("t_m", "must be a list with one entry per rotor");
+    if (static_cast<int>(t_m.size()) != n) {
+      root.fail("t_m", "has " + std::to_string(t_m.size()) + " entries but the airframe has " + std::to_string(n) +
+                           " rotors");
+    }
+    for (std::size_t i = 0; i < t_m.size(); ++i) {
+      const std::string element = "t_m[" + std::to_string(i) + "]";
+      if (t_m[i].IsNull()) continue;  // not observed
+      if (!t_m[i].IsScalar()) throw InputError(path, element, "must be a time in seconds, 'after', '-' or null");
+      o.t_m[i] = maintenance_value(path, element, t_m[i].Scalar(), t_f);
+    }
+  }
+  root.reject_unknown();
+  return o;
+}
+
+Observation load_csv_observation(const std::string& path, int n, double t_f) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "file", "cannot be opened");
+  Observation o;
+  o.source = path;
+  o.t_m.assign(static_cast<std::size_t>(n), {});
+  std::set<std::string> seen;
+  std::string line;
+  int line_no = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string where = "line " + std::to_string(line_no);
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    const auto comma = t.find(',');
+    if (comma == std::string::npos || t.find(',', comma + 1) != std::string::npos) {
+      throw InputError(path, where, "must have two fields 'quantity,observed'");
+    }
+    const std::string key = trim(t.substr(0, comma)), value = trim(t.substr(comma + 1));
+    if (!header) {
+      if (key != "quantity" || value != "observed") throw InputError(path, where, "the header must be 'quantity,observed'");
+      header = true;
+      continue;
+    }
+    if (!seen.insert(key).second) throw InputError(path, where, "repeats the quantity '" + key + "'");
+    if (key == "scenario") {
+      o.scenario = value;
+    } else if (key == "case") {
+      o.case_name = value;
+    } else if (key == "R_s_tf") {
+      const auto v = parse_finite(value);
+      if (!v) throw InputError(path, where, "R_s_tf must be a number, got '" + value + "'");
+      check_R_s(path, where, *v);
+      o.R_s_tf = *v;
+    } else if (key.rfind("t_m_", 0) == 0) {
+      const std::string num = key.substr(4);
+      const auto r = parse_finite(num);
+      if (!r || *r != std::floor(*r) || *r < 1 || *r > n || num.find_first_not_of("0123456789") != std::string::npos) {
+        throw InputError(path, where, "'" + key + "' names no rotor (t_m_1 .. t_m_" + std::to_string(n) + ")");
+      }
+      o.t_m[static_cast<std::size_t>(*r) - 1] = maintenance_value(path, where, value, t_f);
+    } else {
+      throw InputError(path, where, "unknown quantity '" + key + "' (known: R_s_tf, t_m_I, scenario, case)");
+    }
+  }
+  if (!header) throw InputError(path, "document", "is empty (expected the header 'quantity,observed')");
+  return o;
+}
+
+/// R_S(t_f) and the reliability state after replaying the flight.
+reliability::ComponentReliability replay_state(const NominalFlight& f, const ReliabilityParameters& p,
+                                               const Eigen::VectorXd& u_max, Eigen::VectorXd* max_G_du) {
+  reliability::ComponentReliability h(p, f.R0, u_max);
+  for (Eigen::Index k = 0; k < f.u.cols(); ++k) {
+    h.step(f.dt, f.u.col(k));
+    if (max_G_du) *max_G_du = max_G_du->cwiseMax(h.G_du());
+  }
+  return h;
+}
+
+double evaluate(const CompiledAirframe& ca, const NominalFlight& f, const Observation& obs,
+                const ReliabilityParameters& p) {
+  return cost(residuals(replay(ca, f, p), obs, f.t_f));
+}
+
+/// Pattern search in log10 space from x inside the box [lo, hi] (one
+/// coordinate at a time, steps halved when no move improves).
+double pattern_search(const std::function<double(const std::vector<double>&)>& f, std::vector<double>& x, double c,
+                      double step, const std::vector<double>& lo, const std::vector<double>& hi, int& evaluations) {
+  for (; step > 1e-6; step *= 0.5) {
+    bool improved = true;
+    while (improved) {
+      improved = false;
+      for (std::size_t d = 0; d < x.size(); ++d) {
+        for (double sign : {1.0, -1.0}) {
+          std::vector<double> y = x;
+          y[d] = std::clamp(y[d] + sign * step, lo[d], hi[d]);
+          if (y[d] == x[d]) continue;
+          const double cy = f(y);
+          ++evaluations;
+          if (cy < c) {
+            c = cy;
+            x = y;
+            improved = true;
+          }
+        }
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+std::pair<double, double> log10_range(FreeConstant k) {
+  switch (k) {
+    case FreeConstant::c: return {-3.0, 4.0};       // 1/s
+    case FreeConstant::beta: return {-2.0, 2.0};
+    case FreeConstant::gamma: return {0.0, 5.0};
+    case FreeConstant::tau_u: return {-1.0, 8.0};   // s
+    case FreeConstant::tau_du: return {-1.0, 8.0};  // s
+  }
+  return {0.0, 0.0};
+}
+
+Observation table2_nominal_fault_free() {
+  Observation o;
+  o.source = "Table 2 (nominal, fault-free)";
+  o.R_s_tf = 0.269;
+  const std::optional<double> after;
+  const std::vector<std::optional<double>> t_m = {448.0, after, after, after, 660.0, after, after, 279.0};
+  for (const auto& t : t_m) o.t_m.push_back({true, t});
+  return o;
+}
+
+Observation load_observation(const std::string& path, int rotor_count, double t_f) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  Observation o;
+  if (ext == ".yaml" || ext == ".yml") {
+    o = load_yaml_observation(path, rotor_count, t_f);
+  } else if (ext == ".csv") {
+    o = load_csv_observation(path, rotor_count, t_f);
+  } else {
+    throw InputError(path, "file", "unknown format '" + ext + "' (expected .yaml, .yml or .csv)");
+  }
+  require_something_observed(o);
+  return o;
+}
+
+NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs) {
+  const MissionConfig& m = *ctx.config;
+  const ScenarioConfig* scenario = nullptr;
+  for (const ScenarioConfig& s : m.scenarios) {
+    if (obs.scenario.empty() ? s.faults.empty() : s.name == obs.scenario) {
+      scenario = &s;
+      break;
+    }
+  }
+  if (!scenario) {
+    throw InputError(m.file, "scenarios",
+                     obs.scenario.empty() ? "no scenario without faults to calibrate on"
+                                          : "no scenario named '" + obs.scenario + "'");
+  }
+  if (!scenario->faults.empty()) {
+    throw InputError(m.file, "scenarios." + scenario->name, "has faults; the calibration flies a fault-free scenario");
+  }
+  const CaseConfig* c = nullptr;
+  for (const std::string& name : scenario->cases) {
+    const CaseConfig& cc = m.case_named(name);
+    if (obs.case_name.empty() ? cc.policy == "Nominal" : cc.name == obs.case_name) {
+      c = &cc;
+      break;
+    }
+  }
+  if (!c) {
+    throw InputError(m.file, "scenarios." + scenario->name + ".cases",
+                     obs.case_name.empty() ? "has no case with policy Nominal"
+                                           : "has no case named '" + obs.case_name + "'");
+  }
+  if (c->policy != "Nominal") {
+    throw InputError(m.file, "cases." + c->name,
+                     "has policy " + c->policy + "; only a Nominal case flies independently of the reliabilities");
+  }
+  // Record every inner sample: the thrusts (34)-(37) integrate.
+  MissionConfig every_step = m;
+  every_step.output_sample = m.controller.inner_sample;
+  const MissionContext ctx1{ctx.airframe, &every_step, ctx.trajectory};
+  const RunResult r = fly(ctx1, *scenario, *c);
+  if (r.lost_control_at) {
+    throw std::runtime_error("the " + c->name + " flight of scenario " + scenario->name + " lost control at " +
+                             format_number("%g", *r.lost_control_at) + " s (" + r.lost_control_reason + ")");
+  }
+  NominalFlight f;
+  f.scenario = scenario->name;
+  f.case_name = c->name;
+  f.dt = m.controller.inner_sample;
+  f.t_f = m.trajectory.duration;
+  const int n = ctx.airframe->rotor_count();
+  f.R0 = Eigen::Map<const Eigen::VectorXd>(m.initial_reliability.data(), n);
+  f.u.resize(n, static_cast<Eigen::Index>(r.samples.size()) - 1);
+  for (std::size_t k = 1; k < r.samples.size(); ++k) f.u.col(static_cast<Eigen::Index>(k) - 1) = r.samples[k].u;
+  return f;
+}
+
+Replay replay(const CompiledAirframe& ca, const NominalFlight& f, const ReliabilityParameters& p) {
+  const int n = ca.rotor_count();
+  Replay out;
+  out.max_G_du = Eigen::VectorXd::Zero(n);
+  const reliability::ComponentReliability h = replay_state(f, p, ca.airframe.u_max(), &out.max_G_du);
+  out.R_s_tf = ca.system_reliability({h.R().data(), static_cast<std::size_t>(n)});
+  for (int i = 0; i < n; ++i) {
+    out.t_m.push_back(h.maintenance_time(i));
+    out.terms.push_back(h.failure_integral_terms(i));
+  }
+  out.G_u = h.G_u();
+  out.G_du = h.G_du();
+  return out;
+}
+
+std::vector<Residual> residuals(const Replay& r, const Observation& obs, double t_f) {
+  std::vector<Residual> out;
+  if (obs.R_s_tf) {
+    out.push_back({"R_s(t_f)", format_number("%.3f", *obs.R_s_tf), format_number("%.3f", r.R_s_tf),
+                   (r.R_s_tf - *obs.R_s_tf) / *obs.R_s_tf});
+  }
+  for (std::size_t i = 0; i < obs.t_m.size() && i < r.t_m.size(); ++i) {
+    const ObservedMaintenance& o = obs.t_m[i];
+    if (!o.observed) continue;
+    const double got = r.t_m[i] < 0.0 ? t_f : r.t_m[i];
+    Residual res;
+    res.quantity = "t_m r" + std::to_string(i + 1);
+    res.observed = o.time ? format_number("%.0f", *o.time) : "-";
+    res.got = r.t_m[i] < 0.0 ? "-" : format_number("%.0f", r.t_m[i]);
+    if (o.time) {
+      // An observed t_m of 0 (a rotor starting at or below R_th) is matched absolutely, in units of t_f.
+      res.relative = (got - *o.time) / (*o.time > 0.0 ? *o.time : t_f);
+    } else {
+      res.relative = got < t_f ? (got - t_f) / t_f : 0.0;
+    }
+    out.push_back(res);
+  }
+  return out;
+}
+
+double cost(const std::vector<Residual>& rs) {
+  double c = 0.0;
+  for (const Residual& r : rs) c += r.relative * r.relative;
+  return c;
+}
+
+const char* to_string(FreeConstant k) {
+  switch (k) {
+    case FreeConstant::c: return "c";
+    case FreeConstant::beta: return "beta";
+    case FreeConstant::gamma: return "gamma";
+    case FreeConstant::tau_u: return "tau_u";
+    case FreeConstant::tau_du: return "tau_du";
+  }
+  return "?";
+}
+
+std::vector<FreeConstant> default_free_constants(LoadReading reading) {
+  if (reading == LoadReading::TimeConstant) return {FreeConstant::tau_u, FreeConstant::tau_du};
+  return {FreeConstant::c};
+}
+
+std::vector<FreeConstant> parse_free_constants(const std::string& list, LoadReading reading) {
+  std::vector<FreeConstant> out;
+  std::stringstream in(list);
+  for (std::string name; std::getline(in, name, ',');) {
+    name = trim(name);
+    FreeConstant k;
+    if (name == "c") {
+      k = FreeConstant::c;
+    } else if (name == "beta") {
+      k = FreeConstant::beta;
+    } else if (name == "gamma") {
+      k = FreeConstant::gamma;
+    } else if (name == "tau_u") {
+      k = FreeConstant::tau_u;
+    } else if (name == "tau_du") {
+      k = FreeConstant::tau_du;
+    } else {
+      throw std::invalid_argument("unknown constant '" + name + "' (known: c, beta, gamma, tau_u, tau_du)");
+    }
+    const bool time_constant = reading == LoadReading::TimeConstant;
+    if (!time_constant && (k == FreeConstant::tau_u || k == FreeConstant::tau_du)) {
+      throw std::invalid_argument(name + " is not used by reading " + std::string(reliability::to_string(reading)));
+    }
+    if (time_constant && k == FreeConstant::c) {
+      throw std::invalid_argument("c is not free under reading time_constant (only c tau_du matters: fit tau_du)");
+    }
+    if (std::find(out.begin(), out.end(), k) != out.end()) throw std::invalid_argument("'" + name + "' is repeated");
+    out.push_back(k);
+  }
+  if (out.empty()) throw std::invalid_argument("names no constant");
+  return out;
+}
+
+double get(const ReliabilityParameters& p, FreeConstant k) {
+  switch (k) {
+    case FreeConstant::c: return p.udot_ref_per_umax;
+    case FreeConstant::beta: return p.beta;
+    case FreeConstant::gamma: return p.gamma;
+    case FreeConstant::tau_u: return p.tau_u;
+    case FreeConstant::tau_du: return p.tau_du;
+  }
+  return 0.0;
+}
+
+void set(ReliabilityParameters& p, FreeConstant k, double v) {
+  switch (k) {
+    case FreeConstant::c: p.udot_ref_per_umax = v; break;
+    case FreeConstant::beta: p.beta = v; break;
+    case FreeConstant::gamma: p.gamma = v; break;
+    case FreeConstant::tau_u: p.tau_u = v; break;
+    case FreeConstant::tau_du: p.tau_du = v; break;
+  }
+}
+
+FitResult fit(const CompiledAirframe& ca, const NominalFlight& flight, const Observation& obs,
+              const ReliabilityParameters& start, const std::vector<FreeConstant>& free,
+              const std::function<void(const std::string&)>& progress) {
+  if (free.empty()) throw std::invalid_argument("fit: no constant to fit");
+  const auto say = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
+  const std::size_t d = free.size();
+  const auto params_at = [&](const std::vector<double>& x) {
+    ReliabilityParameters p = start;
+    for (std::size_t j = 0; j < d; ++j) set(p, free[j], std::pow(10.0, x[j]));
+    return p;
+  };
+  const auto f = [&](const std::vector<double>& x) { return evaluate(ca, flight, obs, params_at(x)); };
+
+  // Grid: at most about 1600 points in all, at most 141 per constant.
+  const int per_dim = std::clamp(static_cast<int>(std::floor(std::pow(1600.0, 1.0 / static_cast<double>(d)) + 1e-9)), 3, 141);
+  std::size_t total = 1;
+  for (std::size_t j = 0; j < d; ++j) total *= static_cast<std::size_t>(per_dim);
+  say("grid: " + std::to_string(total) + " points (" + std::to_string(per_dim) + " per constant)");
+  std::vector<std::pair<double, std::vector<double>>> grid;
+  grid.reserve(total);
+  std::vector<int> idx(d, 0);
+  std::vector<double> lower(d), upper(d);
+  double spacing = 1e300;
+  for (std::size_t j = 0; j < d; ++j) {
+    std::tie(lower[j], upper[j]) = log10_range(free[j]);
+    spacing = std::min(spacing, (upper[j] - lower[j]) / (per_dim - 1));
+  }
+  for (std::size_t k = 0; k < total; ++k) {
+    std::vector<double> x(d);
+    for (std::size_t j = 0; j < d; ++j) {
+      const auto [lo, hi] = log10_range(free[j]);
+      x[j] = lo + (hi - lo) * idx[j] / (per_dim - 1);
+    }
+    grid.emplace_back(f(x), x);
+    for (std::size_t j = 0; j < d && ++idx[j] == per_dim; ++j) idx[j] = 0;
+    if ((k + 1) % 500 == 0 || k + 1 == total) say("grid: " + std::to_string(k + 1) + "/" + std::to_string(total));
+  }
+  std::sort(grid.begin(), grid.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+
+  FitResult best;
+  best.cost = 1e300;
+  int evaluations = static_cast<int>(total);
+  const std::size_t starts = std::min<std::size_t>(3, grid.size());
+  for (std::size_t s = 0; s < starts; ++s) {
+    std::vector<double> x = grid[s].second;
+    const double c = pattern_search(f, x, grid[s].first, spacing / 2.0, lower, upper, evaluations);
+    say("pattern search " + std::to_string(s + 1) + "/" + std::to_string(starts) + ": cost " + format_number("%.6g", c));
+    if (c < best.cost) {
+      best.cost = c;
+      best.parameters = params_at(x);
+      best.at_bound.clear();
+      for (std::size_t j = 0; j < d; ++j) {
+        if (x[j] == lower[j] || x[j] == upper[j]) best.at_bound.push_back(free[j]);
+      }
+    }
+  }
+  best.evaluations = evaluations;
+  return best;
+}
+
+std::string calibration_report(const Replay& r, const Observation& obs, double t_f) {
+  std::ostringstream o;
+  const std::vector<Residual> rs = residuals(r, obs, t_f);
+  o << "| quantity | observed (" << obs.source << ") | hamr | relative residual |\n|---|---|---|---|\n";
+  for (const Residual& x : rs) {
+    o << "| " << x.quantity << " | " << x.observed << " | " << x.got << " | " << format_number("%+.1f%%", 100.0 * x.relative)
+      << " |\n";
+  }
+  o << "\ncost (sum of squared relative residuals) = " << format_number("%.4g", cost(rs)) << "\n\n";
+  o << "| rotor | t_m | Lambda(t_f) | baseline | load beta G_u | rate gamma G_du | G_u(t_f) | G_du(t_f) | max G_du |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < r.terms.size(); ++i) {
+    const auto& t = r.terms[i];
+    const double L = t.total();
+    const auto share = [&](double v) { return L > 0.0 ? format_number("%.1f%%", 100.0 * v / L) : std::string("-"); };
+    o << "| " << i + 1 << " | " << (r.t_m[i] < 0.0 ? std::string("-") : format_number("%.0f", r.t_m[i])) << " | "
+      << format_number("%.4f", L) << " | " << share(t.baseline) << " | " << share(t.load) << " | " << share(t.rate)
+      << " | " << format_number("%.3f", r.G_u(static_cast<Eigen::Index>(i))) << " | "
+      << format_number("%.3f", r.G_du(static_cast<Eigen::Index>(i))) << " | "
+      << format_number("%.3f", r.max_G_du(static_cast<Eigen::Index>(i))) << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace hamr::mission
