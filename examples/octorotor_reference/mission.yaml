@@ -27,6 +27,8 @@ trajectory:                  # Fig. 5: grid (lawnmower) path over a 3000 m^2 fie
   altitude: 10               # [m]
   duration: 684              # t_f [s]; the cruise speed is solved so that the path takes t_f
   max_acceleration: 0.5      # [m/s^2]
+  corners: smooth            # rest-to-rest cosine legs, turns in place (step | ramp: constant-speed legs
+                             # whose velocity reference steps or ramps at the corners; docs/prognostics.md)
   yaw_rate: 0.3              # yaw turns at the corners, yaw follows the path [rad/s]
   climb_speed: 1.0           # take-off and landing [m/s]
   hold: 1.0                  # hold after the climb and after every turn [s]
@@ -38,16 +40,14 @@ reliability:                 # Section 5, eqs. (34)-(37), Table 3
   gamma: 323
   R_th: 0.6
   beta_factor: 10            # beta is 10 times larger once R_i < R_th (Section 7.1)
-  # Load normalisation of (36) (NOTES.md). u_norm = u_T / u_max; du_norm =
-  # |du_T/dt| / udot_ref with udot_ref = udot_ref_per_umax * u_max: a full-range
-  # thrust change within one inner sample (0.05 s) counts 1, so du_norm lies in
-  # [0, 1] for every thrust sequence the controller can command.
-  udot_ref_per_umax: 20      # [1/s] = 1 / t_s_i
-  # Integral normalisations, calibrated once against the given row of Table 2
-  # (nominal, fault-free) by examples/octorotor_reference/calibrate; fixed for
-  # every other case and scenario. See README.md "Calibration".
-  tau_u: 25293.2             # [s]
-  tau_du: 11.4104            # [s]
+  # Reading of the load terms of (36) (docs/prognostics.md): time_average =
+  # the running time averages G_u = (1/t) int u_T/u_max, G_du = (1/t) int
+  # |du_T/dt| / (c u_max), each in [0, 1]. The one free constant c
+  # (udot_ref_per_umax) is calibrated once against the given row of Table 2
+  # (nominal, fault-free) by `hamr calibrate examples/octorotor_reference/mission.yaml`
+  # and kept fixed for every other case and scenario.
+  reading: time_average
+  udot_ref_per_umax: 1.75599 # c [1/s]
 
 fdd:
   detection_delay: 1.0       # the FDD reports a fault 1 s after it occurs (Section 7.3)
