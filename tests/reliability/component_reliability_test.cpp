@@ -14,10 +14,12 @@
 #include <functional>
 #include <stdexcept>
 
+#include "table1.hpp"
+
 namespace hamr::reliability {
 namespace {
 
-constexpr double kUmax = 24.33;  // 54.2e-6 * 670^2 N, the reference rotor (Table 1)
+constexpr double kUmax = hamr::test::table1::kUMax;  // the reference rotor (Table 1)
 
 ReliabilityParameters time_constant_parameters() {
   ReliabilityParameters p;
