@@ -21,28 +21,26 @@ namespace {
 
 constexpr double kUmax = hamr::test::table1::kUMax;  // the reference rotor (Table 1)
 
-ReliabilityParameters time_constant_parameters() {
-  ReliabilityParameters p;
-  p.reading = LoadReading::TimeConstant;
-  p.lambda0 = 1e-3;
-  p.beta = 3.0;
-  p.gamma = 323.0;
-  p.R_th = 0.6;
-  p.beta_factor = 10.0;
-  p.tau_u = 200.0;
-  p.tau_du = 1.0;
-  p.udot_ref_per_umax = 20.0;
-  return p;
-}
-
+/// Table 3's beta, gamma, R_th and beta switch, a larger lambda0 (the rotors
+/// reach R_th within the tests) and the default reading, time_average, with c = 2 / s.
 ReliabilityParameters time_average_parameters() {
-  ReliabilityParameters p;  // reading: time_average (the default)
+  ReliabilityParameters p;
   p.lambda0 = 1e-3;
   p.beta = 3.0;
   p.gamma = 323.0;
   p.R_th = 0.6;
   p.beta_factor = 10.0;
   p.udot_ref_per_umax = 2.0;
+  return p;
+}
+
+/// The same with the time_constant reading.
+ReliabilityParameters time_constant_parameters() {
+  ReliabilityParameters p = time_average_parameters();
+  p.reading = LoadReading::TimeConstant;
+  p.tau_u = 200.0;
+  p.tau_du = 1.0;
+  p.udot_ref_per_umax = 20.0;
   return p;
 }
 
@@ -89,6 +87,45 @@ struct ConstantLoadAverage {
   double lambda(double t) const { return t <= t_m() && R0 > p.R_th ? lambda_before() : lambda_after(); }
 };
 
+/// Three rotors at constant thrusts for 400 s at dt = 0.05 s, rotor 3 starting
+/// below R_th (switched from t = 0): R, lambda and t_m against the closed form
+/// CF of the reading at every 100th step, both switches inside the run at
+/// different times. `extra(cr, k)` adds the reading's own checks after step k.
+template <class CF>
+void expect_constant_load_closed_form(const ReliabilityParameters& p, double earliest_t_m,
+                                      const std::function<void(const ComponentReliability&, int)>& extra) {
+  Eigen::VectorXd R0(3), u_max(3), u(3);
+  R0 << 0.95, 0.83, 0.55;
+  u_max << kUmax, kUmax, 30.0;
+  u << 18.0, 12.0, 20.0;
+  ComponentReliability cr(p, R0, u_max);
+  EXPECT_EQ(cr.maintenance_time(2), 0.0);
+  EXPECT_LT(cr.maintenance_time(0), 0.0);
+  std::array<CF, 3> cf;
+  for (int i = 0; i < 3; ++i) cf[static_cast<std::size_t>(i)] = {p, u[i] / u_max[i], R0[i]};
+  ASSERT_GT(cf[0].t_m(), earliest_t_m);
+  ASSERT_LT(cf[0].t_m(), 350.0);
+  ASSERT_GT(cf[1].t_m(), earliest_t_m);
+  ASSERT_LT(cf[1].t_m(), 350.0);
+  ASSERT_GT(std::abs(cf[0].t_m() - cf[1].t_m()), 10.0);
+  const double dt = 0.05;
+  for (int k = 1; k <= 8000; ++k) {
+    cr.step(dt, u);
+    const double t = k * dt;
+    ASSERT_NEAR(cr.time(), t, 1e-9);
+    if (k % 100 != 0) continue;
+    for (int i = 0; i < 3; ++i) {
+      const auto& c = cf[static_cast<std::size_t>(i)];
+      EXPECT_NEAR(std::log(R0[i] / cr.R()[i]), c.Lambda(t), 1e-11 * (1.0 + c.Lambda(t))) << "rotor " << i + 1 << " t " << t;
+      EXPECT_NEAR(cr.lambda()[i], c.lambda(t), 1e-12 * c.lambda(t)) << "rotor " << i + 1 << " t " << t;
+    }
+    extra(cr, k);
+  }
+  EXPECT_NEAR(cr.maintenance_time(0), cf[0].t_m(), 1e-9);
+  EXPECT_NEAR(cr.maintenance_time(1), cf[1].t_m(), 1e-9);
+  EXPECT_EQ(cr.maintenance_time(2), 0.0);
+}
+
 // ---- time_average (the default reading) ------------------------------------
 
 // (34)-(37), time_average, constant thrust: G_u = u/u_max, G_du = 0, lambda,
@@ -96,46 +133,26 @@ struct ConstantLoadAverage {
 // (Section 7.1); lambda(0) = lambda0 before the first step.
 TEST(ComponentReliability, TimeAverageConstantLoadClosedFormWithBetaSwitch) {
   const auto p = time_average_parameters();
-  Eigen::VectorXd R0(3), u_max(3), u(3);
-  R0 << 0.95, 0.83, 0.55;  // rotor 3 starts below R_th: switched from t = 0
-  u_max << kUmax, kUmax, 30.0;
-  u << 18.0, 12.0, 20.0;
-  ComponentReliability cr(p, R0, u_max);
+  const Eigen::Vector3d R0(0.95, 0.83, 0.55);  // as in expect_constant_load_closed_form
+  const ComponentReliability fresh(p, R0, Eigen::Vector3d(kUmax, kUmax, 30.0));
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(cr.lambda()[i], p.lambda0) << "lambda(0) = lambda0";
-    EXPECT_EQ(cr.G_u()[i], 0.0);
+    EXPECT_EQ(fresh.lambda()[i], p.lambda0) << "lambda(0) = lambda0";
+    EXPECT_EQ(fresh.G_u()[i], 0.0);
   }
-  EXPECT_EQ(cr.maintenance_time(2), 0.0);
-  std::array<ConstantLoadAverage, 3> cf;
-  for (int i = 0; i < 3; ++i) cf[static_cast<std::size_t>(i)] = {p, u[i] / u_max[i], R0[i]};
-  // Both switches happen inside the run, at different times, inside steps.
-  ASSERT_GT(cf[0].t_m(), 50.0);
-  ASSERT_LT(cf[0].t_m(), 350.0);
-  ASSERT_GT(cf[1].t_m(), 50.0);
-  ASSERT_LT(cf[1].t_m(), 350.0);
-  ASSERT_GT(std::abs(cf[0].t_m() - cf[1].t_m()), 10.0);
-  const double dt = 0.05;
-  for (int k = 1; k <= 8000; ++k) {
-    cr.step(dt, u);
-    const double t = k * dt;
-    if (k % 100 != 0) continue;
+  const Eigen::Vector3d a(18.0 / kUmax, 12.0 / kUmax, 20.0 / 30.0);
+  expect_constant_load_closed_form<ConstantLoadAverage>(p, 50.0, [&](const ComponentReliability& cr, int k) {
+    const double t = k * 0.05;
     for (int i = 0; i < 3; ++i) {
-      const auto& c = cf[static_cast<std::size_t>(i)];
       // I_u is a sum of k terms and t a sum of k steps: k rounding errors each.
-      EXPECT_NEAR(cr.G_u()[i], c.a, 4.0 * k * DBL_EPSILON * c.a) << "rotor " << i + 1;
+      EXPECT_NEAR(cr.G_u()[i], a[i], 4.0 * k * DBL_EPSILON * a[i]) << "rotor " << i + 1;
       EXPECT_EQ(cr.G_du()[i], 0.0) << "rotor " << i + 1;
-      EXPECT_NEAR(std::log(R0[i] / cr.R()[i]), c.Lambda(t), 1e-11 * (1.0 + c.Lambda(t))) << "rotor " << i + 1 << " t " << t;
-      EXPECT_NEAR(cr.lambda()[i], c.lambda(t), 1e-12 * c.lambda(t)) << "rotor " << i + 1 << " t " << t;
       // The split of Lambda along the terms of (37): no rate term, baseline lambda0 t.
       const FailureIntegralTerms terms = cr.failure_integral_terms(i);
       EXPECT_NEAR(terms.baseline, p.lambda0 * t, 1e-12);
       EXPECT_EQ(terms.rate, 0.0);
       EXPECT_NEAR(terms.total(), std::log(R0[i] / cr.R()[i]), 1e-11);
     }
-  }
-  EXPECT_NEAR(cr.maintenance_time(0), cf[0].t_m(), 1e-9);
-  EXPECT_NEAR(cr.maintenance_time(1), cf[1].t_m(), 1e-9);
-  EXPECT_EQ(cr.maintenance_time(2), 0.0);
+  });
 }
 
 // time_average, ramp: the first step holds u0 (du = 0 by definition), then
@@ -244,40 +261,8 @@ TEST(ComponentReliability, TrapezoidSchemeConvergesToTheFineStepReference) {
 // Eqs. (34)-(37), time_constant, constant thrust: R, lambda and t_m match the
 // closed form, before and after the beta x10 switch at R_th (Section 7.1).
 TEST(ComponentReliability, TimeConstantConstantLoadClosedFormWithBetaSwitch) {
-  const auto p = time_constant_parameters();
-  Eigen::VectorXd R0(3), u_max(3), u(3);
-  R0 << 0.95, 0.83, 0.55;  // rotor 3 starts below R_th: switched from t = 0
-  u_max << kUmax, kUmax, 30.0;
-  u << 18.0, 12.0, 20.0;
-  ComponentReliability cr(p, R0, u_max);
-  EXPECT_EQ(cr.maintenance_time(2), 0.0);
-  EXPECT_LT(cr.maintenance_time(0), 0.0);
-  const double dt = 0.05;
-  const int steps = 8000;  // 400 s
-  std::array<ConstantLoad, 3> cf;
-  for (int i = 0; i < 3; ++i) cf[static_cast<std::size_t>(i)] = {p, u[i] / u_max[i], R0[i]};
-  // Both switches happen inside the run, at different times.
-  ASSERT_GT(cf[0].t_m(), 100.0);
-  ASSERT_LT(cf[0].t_m(), 350.0);
-  ASSERT_GT(cf[1].t_m(), 100.0);
-  ASSERT_LT(cf[1].t_m(), 350.0);
-  ASSERT_GT(std::abs(cf[0].t_m() - cf[1].t_m()), 10.0);
-  for (int k = 1; k <= steps; ++k) {
-    cr.step(dt, u);
-    const double t = k * dt;
-    ASSERT_NEAR(cr.time(), t, 1e-9);
-    if (k % 100 == 0 || k == steps) {
-      for (int i = 0; i < 3; ++i) {
-        const auto& c = cf[static_cast<std::size_t>(i)];
-        const double Lambda_num = std::log(R0[i] / cr.R()[i]);
-        EXPECT_NEAR(Lambda_num, c.Lambda(t), 1e-11 * (1.0 + c.Lambda(t))) << "rotor " << i + 1 << " t " << t;
-        EXPECT_NEAR(cr.lambda()[i], c.lambda(t), 1e-12 * c.lambda(t)) << "rotor " << i + 1 << " t " << t;
-      }
-    }
-  }
-  EXPECT_NEAR(cr.maintenance_time(0), cf[0].t_m(), 1e-9);
-  EXPECT_NEAR(cr.maintenance_time(1), cf[1].t_m(), 1e-9);
-  EXPECT_EQ(cr.maintenance_time(2), 0.0);
+  expect_constant_load_closed_form<ConstantLoad>(time_constant_parameters(), 100.0,
+                                                 [](const ComponentReliability&, int) {});
 }
 
 // t_m falls strictly inside a step and is located there, not at a sample

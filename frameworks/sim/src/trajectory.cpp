@@ -174,33 +174,26 @@ void Trajectory::move_to(const Eigen::Vector3d& target, double max_speed, double
   if (!target.allFinite()) throw std::invalid_argument("Trajectory::move_to: target must be finite");
   require_positive(max_speed, "Trajectory::move_to: maximum speed");
   require_positive(max_accel, "Trajectory::move_to: maximum acceleration");
-  const Eigen::Vector3d d = target - end_;
-  const double D = d.norm();
-  if (D == 0.0) return;
-  Segment s;
-  s.kind = d.head<2>().norm() == 0.0 ? Segment::Kind::Climb : Segment::Kind::Move;
-  s.profile = RateProfile::cosine(D, max_speed, max_accel);
-  push_motion(s, target);
+  const double D = (target - end_).norm();
+  if (D > 0.0) push_motion(target, RateProfile::cosine(D, max_speed, max_accel));
 }
 
 void Trajectory::move_at(const Eigen::Vector3d& target, double speed, double ramp_time) {
   if (!target.allFinite()) throw std::invalid_argument("Trajectory::move_at: target must be finite");
   require_positive(speed, "Trajectory::move_at: speed");
   require_non_negative(ramp_time, "Trajectory::move_at: ramp time");
-  const Eigen::Vector3d d = target - end_;
-  const double D = d.norm();
-  if (D == 0.0) return;
-  Segment s;
-  s.kind = d.head<2>().norm() == 0.0 ? Segment::Kind::Climb : Segment::Kind::Move;
-  s.profile = RateProfile::linear(D, speed, ramp_time);
-  push_motion(s, target);
+  const double D = (target - end_).norm();
+  if (D > 0.0) push_motion(target, RateProfile::linear(D, speed, ramp_time));
 }
 
-void Trajectory::push_motion(Segment s, const Eigen::Vector3d& target) {
+void Trajectory::push_motion(const Eigen::Vector3d& target, const RateProfile& profile) {
+  Segment s;
+  s.kind = (target - end_).head<2>().norm() == 0.0 ? Segment::Kind::Climb : Segment::Kind::Move;
   s.from = end_;
   s.to = target;
   s.yaw_from = s.yaw_to = end_yaw_;
-  s.duration = s.profile.duration;
+  s.profile = profile;
+  s.duration = profile.duration;
   push(s);
   end_ = target;
 }

@@ -124,7 +124,7 @@ class Trajectory {
 
  private:
   void push(Segment s);
-  void push_motion(Segment s, const Eigen::Vector3d& target);  // Move / Climb with its profile set
+  void push_motion(const Eigen::Vector3d& target, const RateProfile& profile);  // Move / Climb
   void push_turn(double yaw, const RateProfile& profile);
 
   Eigen::Vector3d start_, end_;
