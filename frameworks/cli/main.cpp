@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   hamr::cli::add_compile_command(app);
   hamr::cli::add_mission_command(app);
   hamr::cli::add_campaign_command(app);
+  hamr::cli::add_calibrate_command(app);
   try {
     if (argc > 1 && argv[1][0] != '-') {
       bool known = false;

@@ -56,25 +56,64 @@ ControllerConfig read_controller(const YamlMap& m) {
   return c;
 }
 
-TrajectoryConfig read_trajectory(const YamlMap& m) {
+TrajectoryConfig read_trajectory(const YamlMap& m, double inner_sample) {
   TrajectoryConfig t;
   const std::string type = m.string("type", "lawnmower");
   if (type != "lawnmower") m.fail("type", "unknown trajectory type '" + type + "' (known: lawnmower)");
+  const std::string corners = m.string("corners", to_string(t.corners));
+  if (corners == "smooth") {
+    t.corners = LawnmowerCorners::Smooth;
+  } else if (corners == "step") {
+    t.corners = LawnmowerCorners::Step;
+  } else if (corners == "ramp") {
+    t.corners = LawnmowerCorners::Ramp;
+  } else {
+    m.fail("corners", "unknown corners '" + corners + "' (known: smooth, step, ramp)");
+  }
   t.field_length = m.number("field_length", lim::kDistance, t.field_length);
   t.field_width = m.number("field_width", lim::kDistance, t.field_width);
   t.lane_spacing = m.number("lane_spacing", lim::kDistance, t.lane_spacing);
   t.altitude = m.number("altitude", lim::kDistance, t.altitude);
   t.duration = m.number("duration", lim::kDuration, t.duration);
   t.max_acceleration = m.number("max_acceleration", lim::kAcceleration, t.max_acceleration);
-  t.yaw_rate = m.number("yaw_rate", lim::kTurnRate, t.yaw_rate);
   t.climb_speed = m.number("climb_speed", lim::kSpeed, t.climb_speed);
   t.hold = m.number("hold", lim::kDelay, t.hold);
+  // Keys the chosen corners do not use are errors, not silently ignored.
+  if (t.corners != LawnmowerCorners::Smooth) {
+    const std::string yaw = m.string("corner_yaw", to_string(t.corner_yaw));
+    if (yaw == "step") {
+      t.corner_yaw = CornerYaw::Step;
+    } else if (yaw != "turn") {
+      m.fail("corner_yaw", "unknown corner_yaw '" + yaw + "' (known: turn, step)");
+    }
+  } else if (m.has("corner_yaw")) {
+    m.fail("corner_yaw", "is used by corners: step | ramp only (smooth corners turn in place)");
+  }
+  if (t.corner_yaw == CornerYaw::Turn) {
+    t.yaw_rate = m.number("yaw_rate", lim::kTurnRate, t.yaw_rate);
+  } else if (m.has("yaw_rate")) {
+    m.fail("yaw_rate", "is not used by corner_yaw: step (the yaw steps at the corners)");
+  }
+  if (t.corners == LawnmowerCorners::Ramp) {
+    t.corner_time = m.positive("corner_time");
+    if (t.corner_time >= inner_sample) {
+      m.fail("corner_time", "must be shorter than controller.inner_sample (a ramp far shorter than the control sample)");
+    }
+  } else if (m.has("corner_time")) {
+    m.fail("corner_time", "is used by corners: ramp only");
+  }
   m.reject_unknown();
   return t;
 }
 
 reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vector<double>& R0) {
   reliability::ReliabilityParameters p;
+  const std::string reading = m.string("reading", reliability::to_string(p.reading));
+  try {
+    p.reading = reliability::load_reading_from_string(reading);
+  } catch (const std::invalid_argument& e) {
+    m.fail("reading", e.what());
+  }
   R0 = m.numbers("initial", kUnitInterval);
   if (R0.size() > static_cast<std::size_t>(kMaxRotors)) {
     m.fail("initial", "has " + std::to_string(R0.size()) + " entries, more than the " + std::to_string(kMaxRotors) +
@@ -85,9 +124,16 @@ reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vecto
   p.gamma = m.number("gamma", lim::kNonNegative, p.gamma);
   p.R_th = m.number("R_th", kThreshold, p.R_th);
   p.beta_factor = m.positive("beta_factor", p.beta_factor);
-  p.tau_u = m.positive("tau_u");
-  p.tau_du = m.positive("tau_du");
-  p.udot_ref_per_umax = m.positive("udot_ref_per_umax", p.udot_ref_per_umax);
+  p.udot_ref_per_umax = m.positive("udot_ref_per_umax");
+  // The time constants belong to the time_constant reading only.
+  if (p.reading == reliability::LoadReading::TimeConstant) {
+    p.tau_u = m.positive("tau_u");
+    p.tau_du = m.positive("tau_du");
+  } else {
+    for (const char* key : {"tau_u", "tau_du"}) {
+      if (m.has(key)) m.fail(key, "is not used by reading " + reading + " (only by time_constant)");
+    }
+  }
   m.reject_unknown();
   return p;
 }
@@ -172,7 +218,7 @@ MissionConfig load_mission(const std::string& path) {
   if (!whole_multiple(m.output_sample, m.controller.inner_sample)) {
     root.fail("simulation.output_sample", "must be a whole multiple of controller.inner_sample");
   }
-  m.trajectory = read_trajectory(root.map("trajectory"));
+  m.trajectory = read_trajectory(root.map("trajectory"), m.controller.inner_sample);
   // fly() flies duration / inner_sample whole inner steps.
   if (!whole_multiple(m.trajectory.duration, m.controller.inner_sample)) {
     root.fail("trajectory.duration", "must be a whole multiple of controller.inner_sample");
