@@ -632,7 +632,14 @@ TEST(MissionConfig, HugeWeightsAndTimesAreRejected) {
       {[](YAML::Node& r) { r["controller"]["R_in"][1] = 0.0; }, "controller.R_in[1]", "must lie in [1e-09, 1e+09], got 0"},
       {[](YAML::Node& r) { r["trajectory"]["duration"] = 1e7; }, "trajectory.duration", "must lie in [0.001, 86400] s, got 1e+07"},
       {[](YAML::Node& r) { r["trajectory"]["altitude"] = 1e200; }, "trajectory.altitude", "must lie in [0.001, 1e+06] m"},
-      {[](YAML::Node& r) { r["reliability"]["tau_u"] = 1e-300; }, "reliability.tau_u", "must lie in [1e-09, 1e+09]"},
+      {[](YAML::Node& r) {
+         r["reliability"]["reading"] = "time_constant";
+         r["reliability"]["tau_u"] = 1e-300;
+         r["reliability"]["tau_du"] = 10.0;
+       },
+       "reliability.tau_u", "must lie in [1e-09, 1e+09]"},
+      {[](YAML::Node& r) { r["reliability"]["udot_ref_per_umax"] = 1e-300; }, "reliability.udot_ref_per_umax",
+       "must lie in [1e-09, 1e+09]"},
       {[](YAML::Node& r) { r["gravity"] = 1e6; }, "gravity", "must lie in [0.01, 1000] m/s^2, got 1e+06"},
       {[](YAML::Node& r) { r["simulation"]["integration_step"] = 1e-9; }, "simulation.integration_step",
        "must lie in [1e-06, 3600] s, got 1e-09"},
