@@ -1,6 +1,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -14,6 +15,7 @@ void add_compile_command(CLI::App& app) {
     std::string urdf;
     std::string out = ".";
     double gravity = 9.81;
+    std::optional<double> margin;
     bool quiet = false;
     bool svg = true;
   };
@@ -23,12 +25,18 @@ void add_compile_command(CLI::App& app) {
   cmd->add_option("urdf", opt->urdf, "Airframe description (URDF with RotorS motor blocks)")->required();
   cmd->add_option("-o,--output", opt->out, "Output directory (created if needed)")->capture_default_str();
   cmd->add_option("-g,--gravity", opt->gravity, "Gravity [m/s^2]")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--margin", opt->margin,
+                  "Verdict margin epsilon [N]: a rotor set is controllable iff rank 4 and ACAI > epsilon "
+                  "(default 6 delta F, docs/verdict_rule.md; 0: exact verdicts on the numbers as given)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   cmd->add_flag("!--no-svg", opt->svg, "Do not render the RBD to SVG");
   cmd->callback([opt] {
     LoadOptions load;
     load.gravity = opt->gravity;
-    const CompiledAirframe c = compile_airframe_file(opt->urdf, load);
+    CompileOptions compile;
+    compile.margin = opt->margin;
+    const CompiledAirframe c = compile_airframe_file(opt->urdf, load, compile);
     const auto written = codegen::write_outputs(c, opt->out, opt->svg);
     if (!opt->quiet) {
       std::cout << codegen::summary(c);

@@ -38,6 +38,10 @@ struct Documented {
   double k_b, kappa, w;      ///< motorConstant, momentConstant, maxRotVelocity
   double J_p;
   double min_thrust_to_weight;
+  /// Positions written as exactly symmetric decimals (CoM exactly 0, eq. (29) columns exactly
+  /// [1, y, -x, s kappa]); false for the files written as Python repr of cos/sin products, whose
+  /// CoM and columns are symmetric only to rounding (docs/verdict_rule.md).
+  bool symmetric_decimals = true;
 };
 
 const double kNaN = std::nan("");
@@ -54,6 +58,8 @@ std::vector<Documented> documented() {
       {"du2015_hexarotor", "PNPNPN", 0.275, 0, 6, 0, 1.535, {0.0411, 0.0478, 0.0599}, 6.125e-6, 0.1, 1000, 2e-5, 2.4},
       {"octoquad_x8", "PNPNNPNP", 0.3, -45, 4, 0.05, 3.0, {0.07, 0.07, 0.12}, 1.2e-5, 0.016, 800, 3.5e-5, 2.0},
       {"dodeca_y12", "PNPNPNNPNPNP", 0.45, 0, 6, 0.06, 6.0, {0.25, 0.25, 0.45}, 1.6e-5, 0.016, 800, 6e-5, 2.0},
+      {"hexa_pnpnpn_repr", "PNPNPN", 0.3, 0, 6, 0, 2.4, {0.06, 0.06, 0.11}, 1.4e-5, 0.016, 750, 4e-5, 2.0, false},
+      {"coax_x8_repr", "PNPNNPNP", 0.3, -45, 4, 0.05, 3.0, {0.07, 0.07, 0.12}, 1.2e-5, 0.016, 800, 3.5e-5, 2.0, false},
   };
 }
 
@@ -81,7 +87,11 @@ TEST_P(AirframeFile, LoadsAsDocumented) {
     EXPECT_LE((af.inertia - J).cwiseAbs().maxCoeff(), 1e-12) << af.inertia;
   }
   // Symmetric layouts written with symmetric decimals: CoM exactly at the origin.
-  EXPECT_EQ(af.com, Eigen::Vector3d::Zero()) << af.com.transpose();
+  if (d.symmetric_decimals) {
+    EXPECT_EQ(af.com, Eigen::Vector3d::Zero()) << af.com.transpose();
+  } else {
+    EXPECT_LE(af.com.norm(), 1e-16) << af.com.transpose();
+  }
 
   double lift = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -109,8 +119,9 @@ TEST_P(AirframeFile, LoadsAsDocumented) {
     // Vertical rotors: the column is [1, y, -x, s kappa] exactly, eq. (29).
     if (r.axis == Eigen::Vector3d::UnitZ()) {
       EXPECT_EQ(af.B_str(3, i), (r.spin == Spin::CW ? 1.0 : -1.0) * d.kappa);
-      EXPECT_EQ(af.B_str(1, i), r.position.y());
-      EXPECT_EQ(af.B_str(2, i), -r.position.x());
+      const double tol = d.symmetric_decimals ? 0.0 : 1e-16;  // torques about the CoM
+      EXPECT_NEAR(af.B_str(1, i), r.position.y(), tol);
+      EXPECT_NEAR(af.B_str(2, i), -r.position.x(), tol);
     }
     lift += r.u_max * r.axis.z();
   }

@@ -1,6 +1,7 @@
 /// The airframe compiler: compile_airframe (B_str, ACAI of all rotors and of
 /// every single failure, controllable quadrotors, rated and unbounded minimal
-/// path/cut sets with exact verdicts, structure function (40), meshes) on a
+/// path/cut sets under the verdict rule of docs/verdict_rule.md, with their
+/// boundary flags, structure function (40), meshes) on a
 /// loaded airframe; load + compile from the file; and write_outputs (JSON,
 /// generated header, RBD dot; no SVG).
 /// Targets: octo_ppnnppnn < 50 ms, dodeca_y12 (12 rotors) < 2 s.

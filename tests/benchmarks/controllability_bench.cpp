@@ -1,7 +1,8 @@
-// Full controllability analysis of an airframe (Du et al. 2015 ACAI, minimal
-// path and cut sets for both thrust limits, the controllable quadrotor subsets,
-// and the n single-failure verdicts). Targets: reference octorotor < 50 ms,
-// 12-rotor coaxial hexarotor < 2 s.
+// Full controllability analysis of an airframe under its verdict band (Du et
+// al. 2015 ACAI, minimal path and cut sets with their boundary flags for both
+// thrust limits, the controllable quadrotor subsets, and the n single-failure
+// verdicts), and single verdicts of each kind. Targets: reference octorotor
+// < 50 ms, 12-rotor coaxial hexarotor < 2 s.
 #include <benchmark/benchmark.h>
 
 #include "test_airframes.hpp"
@@ -46,11 +47,31 @@ void BM_FullAnalysis_CoaxialHexarotor12(benchmark::State& state) {
 }
 BENCHMARK(BM_FullAnalysis_CoaxialHexarotor12)->Unit(benchmark::kMillisecond);
 
-void BM_Assess_DuHexarotorSingleFailure_Exact(benchmark::State& state) {
+// A hover point on the boundary (Du et al. 2015: PNPNPN after a failure): under the airframe's
+// band floating point decides (|ACAI| <= epsilon); under the zero band CGAL rationals decide.
+void BM_Assess_DuHexarotorSingleFailure_Boundary(benchmark::State& state) {
   const Airframe hexa = test::du_hexarotor("PNPNPN");
-  for (auto _ : state) benchmark::DoNotOptimize(assess(hexa, all_rotors(6) & ~1u, ThrustLimit::Rated));
+  const VerdictBand band = default_band(hexa);
+  for (auto _ : state) benchmark::DoNotOptimize(assess(hexa, all_rotors(6) & ~1u, ThrustLimit::Rated, band));
 }
-BENCHMARK(BM_Assess_DuHexarotorSingleFailure_Exact)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Assess_DuHexarotorSingleFailure_Boundary)->Unit(benchmark::kMicrosecond);
+
+void BM_Assess_DuHexarotorSingleFailure_ExactBand(benchmark::State& state) {
+  const Airframe hexa = test::du_hexarotor("PNPNPN");
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(assess(hexa, all_rotors(6) & ~1u, ThrustLimit::Rated, VerdictBand::exact()));
+  }
+}
+BENCHMARK(BM_Assess_DuHexarotorSingleFailure_ExactBand)->Unit(benchmark::kMicrosecond);
+
+// A rank-deficient set (the same-spin rotors {1, 2, 5, 6} of the reference): ACAI = -dist(G,
+// Omega) by bounded least squares.
+void BM_Assess_ReferenceOctorotorRankThree(benchmark::State& state) {
+  const Airframe octo = test::reference_octorotor();
+  const VerdictBand band = default_band(octo);
+  for (auto _ : state) benchmark::DoNotOptimize(assess(octo, 0x33u, ThrustLimit::Rated, band));
+}
+BENCHMARK(BM_Assess_ReferenceOctorotorRankThree)->Unit(benchmark::kMicrosecond);
 
 void BM_Assess_ReferenceOctorotorHealthy_Float(benchmark::State& state) {
   const Airframe octo = test::reference_octorotor();

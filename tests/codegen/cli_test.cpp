@@ -200,6 +200,48 @@ TEST(CliCompile, UncontrollableAirframeIsNotAnError) {
   EXPECT_TRUE(fs::is_regular_file(out / "test_quad_rbd.dot"));
 }
 
+// --margin N sets the verdict margin epsilon (docs/verdict_rule.md): in the report and the summary.
+TEST(CliCompile, MarginOption) {
+  TempDir tmp;
+  const auto r = hamr_cli({"compile", test::airframe_path("hexa_pnpnpn_repr"), "-o", tmp.path().string(),
+                           "--no-svg", "--margin", "0.01"}, tmp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("verdict margin 0.01 N (--margin)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("boundary decisions: 23"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(tmp / "hexa_pnpnpn_repr.json"));
+  EXPECT_EQ(j.at("verdict_rule").at("margin").get<double>(), 0.01);
+  EXPECT_EQ(j.at("verdict_rule").at("margin_source"), "--margin");
+  for (const auto& b : j.at("acai").at("single_failure_boundary")) EXPECT_TRUE(b.get<bool>());
+  // The default is stated too.
+  const auto d = hamr_cli({"compile", test::airframe_path("hexa_pnpnpn_repr"), "-o", tmp.path().string(), "--no-svg"},
+                          tmp);
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_NE(d.out.find("(default)"), std::string::npos) << d.out;
+  // Out of range: a negative margin is an option error, one above F/4 bad input naming the file.
+  const fs::path out = tmp / "out";
+  const auto neg = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "--margin", "-1"}, tmp);
+  EXPECT_NE(neg.status, 0);
+  const auto big = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "--margin", "1e6"}, tmp);
+  EXPECT_EQ(big.status, 2) << big.err;
+  EXPECT_EQ(count_lines(big.err), 1) << big.err;
+  EXPECT_NE(big.err.find("--margin"), std::string::npos) << big.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A joint origin of 1e160 used to end the process with SIGFPE inside GMP (an infinity reached
+// the exact arithmetic); now the process exits normally with one line on stderr and no output.
+TEST(CliCompile, HugeNumbersEndInAnErrorNotASignal) {
+  TempDir tmp;
+  const fs::path urdf = tmp / "far.urdf";
+  test::write_text(urdf, test::with(test::quad_urdf(), "<origin xyz=\"0.2 0 0\"", "<origin xyz=\"1e160 0 0\""));
+  const fs::path out = tmp / "out";
+  const auto r = hamr_cli({"compile", urdf.string(), "-o", out.string()}, tmp);
+  EXPECT_TRUE(r.status == 1 || r.status == 2) << "status " << r.status << ": " << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("hamr: error: ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // Not bad input (the output cannot be written): a different status, still one line, no stdout.
 TEST(CliCompile, UnwritableOutputIsOneLineStatusOne) {
   TempDir tmp;

@@ -40,6 +40,12 @@
 #ifdef HAMR_HAVE_quad_x
 #include <hamr/airframes/quad_x.hpp>
 #endif
+#ifdef HAMR_HAVE_coax_x8_repr
+#include <hamr/airframes/coax_x8_repr.hpp>
+#endif
+#ifdef HAMR_HAVE_hexa_pnpnpn_repr
+#include <hamr/airframes/hexa_pnpnpn_repr.hpp>
+#endif
 
 namespace {
 
@@ -78,6 +84,12 @@ HAMR_STATIC_CHECKS(hamr::airframes::du2015_hexarotor)
 #endif
 #ifdef HAMR_HAVE_quad_x
 HAMR_STATIC_CHECKS(hamr::airframes::quad_x)
+#endif
+#ifdef HAMR_HAVE_coax_x8_repr
+HAMR_STATIC_CHECKS(hamr::airframes::coax_x8_repr)
+#endif
+#ifdef HAMR_HAVE_hexa_pnpnpn_repr
+HAMR_STATIC_CHECKS(hamr::airframes::hexa_pnpnpn_repr)
 #endif
 
 // Eq. (40) written out literally (R[0] is R_1).
@@ -129,7 +141,11 @@ static_assert([] {
     static constexpr const auto& kAcaiSingleFailure = hamr::airframes::NAME::kAcaiSingleFailure; \
     static constexpr const auto& kSingleFailureControllable =                                   \
         hamr::airframes::NAME::kSingleFailureControllable;                                      \
+    static constexpr const auto& kSingleFailureBoundary = hamr::airframes::NAME::kSingleFailureBoundary; \
+    static constexpr double kVerdictMargin = hamr::airframes::NAME::kVerdictMargin;             \
+    static constexpr double kVolumeTolerance = hamr::airframes::NAME::kVolumeTolerance;         \
     static constexpr const auto& kControllableQuadrotors = hamr::airframes::NAME::kControllableQuadrotors; \
+    static constexpr const auto& kBoundaryQuadrotors = hamr::airframes::NAME::kBoundaryQuadrotors; \
     static constexpr const auto& kRatedMinPathSets = hamr::airframes::NAME::kRatedMinPathSets;  \
     static constexpr const auto& kRatedMinCutSets = hamr::airframes::NAME::kRatedMinCutSets;    \
     static constexpr const auto& kUnboundedMinCutSets = hamr::airframes::NAME::kUnboundedMinCutSets; \
@@ -162,6 +178,12 @@ HAMR_GENERATED_TRAITS(du2015_hexarotor, HAMR_AIRFRAME_URDF(du2015_hexarotor))
 #endif
 #ifdef HAMR_HAVE_quad_x
 HAMR_GENERATED_TRAITS(quad_x, HAMR_AIRFRAME_URDF(quad_x))
+#endif
+#ifdef HAMR_HAVE_coax_x8_repr
+HAMR_GENERATED_TRAITS(coax_x8_repr, HAMR_AIRFRAME_URDF(coax_x8_repr))
+#endif
+#ifdef HAMR_HAVE_hexa_pnpnpn_repr
+HAMR_GENERATED_TRAITS(hexa_pnpnpn_repr, HAMR_AIRFRAME_URDF(hexa_pnpnpn_repr))
 #endif
 
 template <std::size_t N>
@@ -222,8 +244,15 @@ void check_generated() {
     EXPECT_EQ(G::kReactionSign[i], c.airframe.rotors[i].reaction_sign());
     EXPECT_EQ(G::kAcaiSingleFailure[i], c.single_failure[i].acai);
     EXPECT_EQ(G::kSingleFailureControllable[i], c.single_failure[i].controllable);
+    EXPECT_EQ(G::kSingleFailureBoundary[i], c.single_failure[i].boundary);
+    // The rule as stated in the header: controllable iff ACAI > kVerdictMargin, 0 on the boundary.
+    EXPECT_EQ(G::kSingleFailureControllable[i], G::kAcaiSingleFailure[i] > G::kVerdictMargin);
+    if (G::kSingleFailureBoundary[i]) EXPECT_EQ(G::kAcaiSingleFailure[i], 0.0);
   }
+  EXPECT_EQ(G::kVerdictMargin, c.band.margin);
+  EXPECT_EQ(G::kVolumeTolerance, c.band.volume);
   EXPECT_EQ(as_vector(G::kControllableQuadrotors), lexicographic(c.controllable_quadrotors));
+  EXPECT_EQ(as_vector(G::kBoundaryQuadrotors), lexicographic(c.boundary_quadrotors));
   EXPECT_EQ(as_vector(G::kRatedMinPathSets), lexicographic(c.rated.min_path_sets));
   EXPECT_EQ(as_vector(G::kRatedMinCutSets), lexicographic(c.rated.min_cut_sets));
   EXPECT_EQ(as_vector(G::kUnboundedMinCutSets), lexicographic(c.unbounded.min_cut_sets));
@@ -307,6 +336,12 @@ TEST(GeneratedCode, Du2015Hexarotor) { check_generated<du2015_hexarotor_traits>(
 #endif
 #ifdef HAMR_HAVE_quad_x
 TEST(GeneratedCode, QuadX) { check_generated<quad_x_traits>(); }
+#endif
+#ifdef HAMR_HAVE_coax_x8_repr
+TEST(GeneratedCode, CoaxX8Repr) { check_generated<coax_x8_repr_traits>(); }
+#endif
+#ifdef HAMR_HAVE_hexa_pnpnpn_repr
+TEST(GeneratedCode, HexaPnpnpnRepr) { check_generated<hexa_pnpnpn_repr_traits>(); }
 #endif
 
 // Eq. (29) literally, in the generated constants.

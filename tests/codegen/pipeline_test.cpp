@@ -5,10 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "codegen_test_util.hpp"
@@ -232,6 +234,140 @@ TEST(Pipeline, UncontrollableAirframeIsAValidResult) {
   const std::vector<double> ones(4, 1.0);
   EXPECT_EQ(c.system_reliability(ones), 0.0);
   EXPECT_STREQ(to_string(c.rbd_source), "none");
+}
+
+// Verdicts belong to the airframe, not to the rounding of its file (docs/verdict_rule.md):
+// hexa_pnpnpn_repr and coax_x8_repr are hexa_pnpnpn and octoquad_x8 with every rotor position
+// written as the Python repr of cos/sin products instead of exactly symmetric decimals. Every
+// verdict, boundary flag, rotor set list and the RBD are the same; the ACAIs agree within epsilon.
+TEST(Pipeline, ReprFilesGiveTheVerdictsOfTheirSymmetricTwins) {
+  for (const auto& [repr, twin] : {std::pair{"hexa_pnpnpn_repr", "hexa_pnpnpn"}, std::pair{"coax_x8_repr", "octoquad_x8"}}) {
+    SCOPED_TRACE(repr);
+    const CompiledAirframe a = compile(repr);
+    const CompiledAirframe b = compile(twin);
+    EXPECT_NE(a.airframe.B_str, b.airframe.B_str);  // the numbers do differ in their last digits
+    const double epsilon = b.band.margin;
+    EXPECT_NEAR(a.band.margin, epsilon, 1e-12 * epsilon);
+    EXPECT_EQ(a.healthy.controllable, b.healthy.controllable);
+    EXPECT_NEAR(a.healthy.acai, b.healthy.acai, epsilon);
+    for (std::size_t i = 0; i < a.single_failure.size(); ++i) {
+      EXPECT_EQ(a.single_failure[i].controllable, b.single_failure[i].controllable) << "rotor " << i + 1;
+      EXPECT_EQ(a.single_failure[i].boundary, b.single_failure[i].boundary) << "rotor " << i + 1;
+      EXPECT_NEAR(a.single_failure[i].acai, b.single_failure[i].acai, epsilon) << "rotor " << i + 1;
+    }
+    EXPECT_EQ(a.controllable_quadrotors, b.controllable_quadrotors);
+    EXPECT_EQ(a.boundary_quadrotors, b.boundary_quadrotors);
+    for (const auto& [x, y] : {std::pair{&a.rated, &b.rated}, std::pair{&a.unbounded, &b.unbounded}}) {
+      EXPECT_EQ(x->min_path_sets, y->min_path_sets);
+      EXPECT_EQ(x->min_cut_sets, y->min_cut_sets);
+      EXPECT_EQ(x->min_path_set_boundary, y->min_path_set_boundary);
+      EXPECT_EQ(x->min_cut_set_boundary, y->min_cut_set_boundary);
+    }
+    EXPECT_EQ(a.rbd_source, b.rbd_source);
+    ASSERT_EQ(a.structure.has_value(), b.structure.has_value());
+    if (a.structure) EXPECT_EQ(a.structure->min_path_sets(), b.structure->min_path_sets());
+    ASSERT_EQ(a.meshes.size(), b.meshes.size());
+    for (std::size_t m = 0; m < a.meshes.size(); ++m) EXPECT_EQ(a.meshes[m].rotors, b.meshes[m].rotors);
+  }
+}
+
+// The coaxial X8 in repr precision: opposite rotors of opposite spins sum to [2, 0, 0, 0], so
+// col1 + col7 = col4 + col6 and {1,4,6,7} has rank 3 in the airframe's geometry: a boundary
+// quadrotor, not a controllable one (exact arithmetic on the rounded numbers finds rank 4 and,
+// before the verdict rule, a controllable quadrotor). The
+// four arms are equivalent: losing any one arm ({k, k+4}) is fatal, every single failure has
+// the same ACAI.
+TEST(Pipeline, CoaxX8ReprHasNoRankFourQuadrotorFromRounding) {
+  const CompiledAirframe c = compile("coax_x8_repr");
+  const RotorSet q = from_numbers({1, 4, 6, 7}, 8);
+  const controllability::Assessment a = controllability::assess(c.airframe, q, controllability::ThrustLimit::Rated, c.band);
+  EXPECT_EQ(a.rank, 3);
+  EXPECT_FALSE(a.controllable);
+  EXPECT_TRUE(a.boundary);
+  EXPECT_EQ(a.acai, 0.0);
+  EXPECT_NE(std::find(c.boundary_quadrotors.begin(), c.boundary_quadrotors.end(), q), c.boundary_quadrotors.end());
+  EXPECT_EQ(std::find(c.controllable_quadrotors.begin(), c.controllable_quadrotors.end(), q),
+            c.controllable_quadrotors.end());
+  // As written the four columns are independent (exact rank 4 under the zero band), and exact
+  // arithmetic on those numbers calls the set controllable: the last digits decided.
+  const controllability::Assessment e =
+      controllability::assess(c.airframe, q, controllability::ThrustLimit::Rated, controllability::VerdictBand::exact());
+  EXPECT_EQ(e.rank, 4);
+  EXPECT_TRUE(e.controllable);
+  for (int arm = 0; arm < 4; ++arm) {
+    const RotorSet lost = (RotorSet{1} << arm) | (RotorSet{1} << (arm + 4));
+    EXPECT_NE(std::find(c.rated.min_cut_sets.begin(), c.rated.min_cut_sets.end(), lost), c.rated.min_cut_sets.end())
+        << "arm " << arm + 1;
+  }
+  for (const auto& f : c.single_failure) EXPECT_NEAR(f.acai, c.single_failure[0].acai, 1e-12);
+}
+
+// hexa_tilted (+-15 deg alternately): in the 4-row model the tilt adds -+ l sin(15 deg) of yaw per
+// newton alternately, a PNPNPN pattern again, so after any single failure the hover point is on
+// the boundary of the attainable set, for every rotor alike (before the verdict rule, rounding
+// made rotors 2 and 3 "tolerable" and the others not).
+TEST(Pipeline, TiltedHexarotorSingleFailuresAreAlike) {
+  const CompiledAirframe c = compile("hexa_tilted");
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_FALSE(c.single_failure[i].controllable) << "rotor " << i + 1;
+    EXPECT_TRUE(c.single_failure[i].boundary) << "rotor " << i + 1;
+  }
+  EXPECT_EQ(c.rated.min_path_sets, std::vector<RotorSet>{all_rotors(6)});
+  EXPECT_EQ(c.unbounded.min_path_sets, std::vector<RotorSet>{all_rotors(6)});
+}
+
+// CompileOptions::margin (hamr compile --margin) sets epsilon, and rho in proportion (rho / epsilon
+// = 4 / F); a zero margin is the exact rule on the numbers as written, under which the rounding of
+// hexa_pnpnpn_repr decides some single failures one way and others the other way.
+TEST(Pipeline, MarginOption) {
+  CompileOptions wide;
+  wide.margin = 0.5;
+  const CompiledAirframe w = compile_airframe_file(test::airframe_path("octo_ppnnppnn"), {}, wide);
+  EXPECT_TRUE(w.margin_overridden);
+  EXPECT_EQ(w.band.margin, 0.5);
+  EXPECT_DOUBLE_EQ(w.band.volume, 4.0 * 0.5 / controllability::force_scale(w.airframe));
+  // Losing the adjacent opposite-spin pair {1,8} leaves an ACAI of about 0.28 N: within a 0.5 N
+  // margin that is a boundary decision, and {1,8} becomes a (flagged) minimal cut set.
+  const RotorSet pair = from_numbers({1, 8}, 8);
+  const auto at = std::find(w.rated.min_cut_sets.begin(), w.rated.min_cut_sets.end(), pair);
+  ASSERT_NE(at, w.rated.min_cut_sets.end());
+  EXPECT_TRUE(w.rated.min_cut_set_boundary[static_cast<std::size_t>(at - w.rated.min_cut_sets.begin())]);
+  const CompiledAirframe d = compile("octo_ppnnppnn");
+  EXPECT_EQ(std::find(d.rated.min_cut_sets.begin(), d.rated.min_cut_sets.end(), pair), d.rated.min_cut_sets.end());
+  EXPECT_TRUE(w.healthy.controllable);
+
+  CompileOptions zero;
+  zero.margin = 0.0;
+  const CompiledAirframe e = compile_airframe_file(test::airframe_path("hexa_pnpnpn_repr"), {}, zero);
+  EXPECT_EQ(e.band.margin, 0.0);
+  EXPECT_EQ(e.band.volume, 0.0);
+  int tolerated = 0;
+  for (const auto& f : e.single_failure) tolerated += f.controllable ? 1 : 0;
+  EXPECT_GT(tolerated, 0);
+  EXPECT_LT(tolerated, 6);
+  for (const auto& f : compile("hexa_pnpnpn_repr").single_failure) EXPECT_FALSE(f.controllable);
+
+  CompileOptions huge;
+  huge.margin = 1e9;
+  EXPECT_THROW((void)compile_airframe_file(test::airframe_path("octo_ppnnppnn"), {}, huge), InputError);
+  huge.margin = -1.0;
+  EXPECT_THROW((void)compile_airframe_file(test::airframe_path("octo_ppnnppnn"), {}, huge), InputError);
+}
+
+// Numbers the verdicts cannot handle (magnitudes above 2^100) are bad input naming the file, not a
+// crash inside the exact arithmetic.
+TEST(Pipeline, NumbersOutsideTheVerdictDomainAreInputErrors) {
+  Airframe a = weak_hexarotor();
+  a.source_file = "far.urdf";
+  a.rotors[0].position = {1e40, 0.0, 0.0};
+  a.finalize();
+  try {
+    (void)compile_airframe(a);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("far.urdf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("2^100"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Pipeline, BadFileIsAnInputError) {

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -48,14 +49,26 @@ TEST(ReportReference, RequiredKeys) {
   EXPECT_EQ(j.at("name"), "octo_ppnnppnn");
   EXPECT_EQ(j.at("rotor_count"), 8);
   EXPECT_NEAR(j.at("mass").get<double>(), 8.0, 1e-12);  // Table 1
-  for (const char* key : {"healthy", "single_failure", "healthy_controllable", "single_failure_controllable"}) {
+  for (const char* key : {"healthy", "single_failure", "healthy_controllable", "single_failure_controllable",
+                          "healthy_boundary", "single_failure_boundary"}) {
     EXPECT_TRUE(j.at("acai").contains(key)) << key;
   }
   for (const char* limit : {"rated", "unbounded"}) {
-    for (const char* key : {"min_path_sets", "min_cut_sets"}) {
+    for (const char* key : {"min_path_sets", "min_cut_sets", "min_path_sets_boundary", "min_cut_sets_boundary"}) {
       EXPECT_TRUE(j.at("controllability").at(limit).contains(key)) << limit << "." << key;
     }
   }
+  EXPECT_TRUE(j.contains("boundary_quadrotors"));
+  for (const char* key : {"rule", "margin", "volume_tolerance", "force_scale", "data_precision", "margin_source",
+                          "boundary_decisions"}) {
+    EXPECT_TRUE(j.at("verdict_rule").contains(key)) << key;
+  }
+  // The default band of the reference (verdict_band.hpp): epsilon = 6 delta F, rho = 24 delta.
+  const json& rule = j.at("verdict_rule");
+  EXPECT_EQ(rule.at("margin_source"), "default");
+  EXPECT_DOUBLE_EQ(rule.at("margin").get<double>(), 6.0 * 5e-6 * rule.at("force_scale").get<double>());
+  EXPECT_DOUBLE_EQ(rule.at("volume_tolerance").get<double>(), 24.0 * 5e-6);
+  EXPECT_EQ(rule.at("boundary_decisions").at("total"), 0);  // no verdict of the reference is on the boundary
   for (const char* key : {"source", "path_sets", "min_cut_sets", "meshes", "mesh_chains", "structure_function"}) {
     EXPECT_TRUE(j.at("rbd").contains(key)) << key;
   }
@@ -295,6 +308,64 @@ TEST_P(EveryAirframe, CutSetsAreMinimalTransversalsOfPathSets) {
     EXPECT_EQ(rbd.at("min_cut_sets").get<Sets>(),
               test::brute_force_minimal_transversals(rbd.at("path_sets").get<Sets>(), n));
   }
+}
+
+// The boundary flags say what they mean: a listed cut set is flagged iff the rotors left after
+// losing it are a boundary decision, a path set iff removing one of its rotors is; the summary
+// counts are the numbers of flags; the boundary quadrotors are exactly the 4-rotor sets decided
+// on the boundary. Checked against independent assessments under the report's band.
+TEST_P(EveryAirframe, BoundaryFlagsAndCounts) {
+  const CompiledAirframe c = compile_airframe_file(GetParam());
+  const json j = codegen::report_json(c);
+  const int n = c.rotor_count();
+  const RotorSet all = all_rotors(n);
+  const controllability::VerdictBand band{j.at("verdict_rule").at("margin").get<double>(),
+                                          j.at("verdict_rule").at("volume_tolerance").get<double>()};
+  int total = 0;
+  const auto check = [&](const char* limit_name, controllability::ThrustLimit limit) {
+    const json& s = j.at("controllability").at(limit_name);
+    const Sets paths = s.at("min_path_sets").get<Sets>();
+    const Sets cuts = s.at("min_cut_sets").get<Sets>();
+    const auto path_flags = s.at("min_path_sets_boundary").get<std::vector<bool>>();
+    const auto cut_flags = s.at("min_cut_sets_boundary").get<std::vector<bool>>();
+    ASSERT_EQ(path_flags.size(), paths.size()) << limit_name;
+    ASSERT_EQ(cut_flags.size(), cuts.size()) << limit_name;
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+      const RotorSet p = from_numbers(paths[k], n);
+      bool b = false;
+      for (int i : indices(p)) b = b || controllability::assess(c.airframe, p & ~(RotorSet{1} << i), limit, band).boundary;
+      EXPECT_EQ(path_flags[k], b) << limit_name << " path set " << to_string(p);
+      total += b ? 1 : 0;
+    }
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      const RotorSet cut = from_numbers(cuts[k], n);
+      EXPECT_EQ(cut_flags[k], controllability::assess(c.airframe, all & ~cut, limit, band).boundary)
+          << limit_name << " cut set " << to_string(cut);
+      total += cut_flags[k] ? 1 : 0;
+    }
+  };
+  check("rated", controllability::ThrustLimit::Rated);
+  check("unbounded", controllability::ThrustLimit::Unbounded);
+  const auto single = j.at("acai").at("single_failure_boundary").get<std::vector<bool>>();
+  ASSERT_EQ(single.size(), static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const auto a = controllability::assess(c.airframe, all & ~(RotorSet{1} << i), controllability::ThrustLimit::Rated, band);
+    EXPECT_EQ(single[static_cast<std::size_t>(i)], a.boundary) << "rotor " << i + 1;
+    // A boundary decision has ACAI exactly 0 and is never controllable.
+    if (a.boundary) EXPECT_EQ(j.at("acai").at("single_failure").at(static_cast<std::size_t>(i)).get<double>(), 0.0);
+    total += a.boundary ? 1 : 0;
+  }
+  test::expect_lexicographic_set_list(j.at("boundary_quadrotors"), n, "boundary_quadrotors");
+  Sets quads;
+  for (RotorSet s = 0; s <= all; ++s) {
+    if (set_size(s) == 4 && controllability::assess(c.airframe, s, controllability::ThrustLimit::Rated, band).boundary) {
+      quads.push_back(numbers(s));
+    }
+  }
+  std::sort(quads.begin(), quads.end());
+  EXPECT_EQ(j.at("boundary_quadrotors").get<Sets>(), quads);
+  total += static_cast<int>(quads.size()) + (j.at("acai").at("healthy_boundary").get<bool>() ? 1 : 0);
+  EXPECT_EQ(j.at("verdict_rule").at("boundary_decisions").at("total").get<int>(), total);
 }
 
 std::vector<std::string> airframe_files() {

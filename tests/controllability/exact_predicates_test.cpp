@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <limits>
 #include <random>
 #include <span>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "hamr/controllability/acai.hpp"
@@ -23,13 +25,17 @@ std::span<const double> cols(const EffectivenessMatrix& B) {
 }
 std::span<const double, 4> point(const Eigen::Vector4d& G) { return std::span<const double, 4>(G.data(), 4); }
 
+// The exact side under a zero band (the exact rule on the numbers as given).
 Side zono(const EffectivenessMatrix& B, const Eigen::VectorXd& u_max, const Eigen::Vector4d& G) {
   return zonotope_side(cols(B), std::span<const double>(u_max.data(), static_cast<std::size_t>(u_max.size())),
-                       point(G));
+                       point(G))
+      .side;
 }
 Side cone(const EffectivenessMatrix& B, const Eigen::Vector4d& G) {
-  return cone_side(cols(B), static_cast<int>(B.cols()), point(G));
+  return cone_side(cols(B), static_cast<int>(B.cols()), point(G)).side;
 }
+
+constexpr controllability::VerdictBand kExact = controllability::VerdictBand::exact();
 
 // Integer B (4 x 4, invertible) and integer u: G = B u is exact in double and
 // its coordinates in the parallelepiped B [0, 2]^4 are u itself, so the side is
@@ -61,8 +67,8 @@ TEST(ExactPredicates, IntegerParallelepipedAndSimplicialCone) {
     ++counts[static_cast<int>(zs) + 1];
     // The floating-point assessment reaches the same verdict, deterministically.
     using controllability::ThrustLimit;
-    EXPECT_EQ(controllability::assess(B, u_max, G, ThrustLimit::Rated).controllable, zs == Side::Interior);
-    EXPECT_EQ(controllability::assess(B, u_max, G, ThrustLimit::Unbounded).controllable, cs == Side::Interior);
+    EXPECT_EQ(controllability::assess(B, u_max, G, ThrustLimit::Rated, kExact).controllable, zs == Side::Interior);
+    EXPECT_EQ(controllability::assess(B, u_max, G, ThrustLimit::Unbounded, kExact).controllable, cs == Side::Interior);
   }
   EXPECT_GT(counts[0], 10);  // exterior
   EXPECT_GT(counts[1], 10);  // boundary
@@ -104,7 +110,7 @@ TEST(ExactPredicates, RankDeficientSetsHaveNoInterior) {
   EXPECT_EQ(cone(B, off_span), Side::Exterior);
   EXPECT_EQ(cone(B, Eigen::Vector4d(-1.0, 0.0, 0.0, -2.0)), Side::Exterior);
   // The floating-point assessment agrees and reports the exact rank.
-  const auto a = controllability::assess(B, u_max, inside, controllability::ThrustLimit::Rated);
+  const auto a = controllability::assess(B, u_max, inside, controllability::ThrustLimit::Rated, kExact);
   EXPECT_FALSE(a.controllable);
   EXPECT_EQ(a.rank, 3);
   EXPECT_EQ(a.acai, 0.0);
@@ -146,7 +152,7 @@ TEST(ExactPredicates, ConeSpanningEverything) {
     EXPECT_EQ(cone(B, G), Side::Interior);
   }
   EXPECT_TRUE(controllability::assess(B, Eigen::VectorXd::Ones(5), Eigen::Vector4d(-3, 2, 0, 1),
-                                      controllability::ThrustLimit::Unbounded)
+                                      controllability::ThrustLimit::Unbounded, kExact)
                   .controllable);
 }
 
@@ -184,6 +190,83 @@ TEST(ExactPredicates, DuHexarotorSingleFailureIsOnTheBoundary) {
   EXPECT_EQ(zono(B, u_max, hexa.hover_point()), Side::Boundary);
   EXPECT_EQ(cone(B, hexa.hover_point()), Side::Boundary);
   EXPECT_EQ(zono(hexa.B_str, hexa.u_max(), hexa.hover_point()), Side::Interior);
+}
+
+// The band's edges are decided exactly (exact_predicates.hpp): the zonotope [0, 2]^4 (B = I)
+// has facet margins 1 - |G_i - 1|; with epsilon = 1/2 a margin of exactly 1/2 or -1/2 is the
+// boundary, beyond them Interior / Exterior. A column tilted out of the span of three others
+// by t has the normalised 4-volume t / sqrt(1 + t^2), compared with rho; G is G_4 from the
+// orthant cone's facet x_4 = 0, compared with epsilon.
+TEST(ExactPredicates, BandEdgesAreDecidedExactly) {
+  const EffectivenessMatrix I4 = EffectivenessMatrix::Identity(4, 4);
+  const Eigen::VectorXd two = Eigen::VectorXd::Constant(4, 2.0);
+  const Band half{0.5, 0.0};
+  const auto side = [&](double g4) {
+    const Eigen::Vector4d G(1.0, 1.0, 1.0, g4);
+    return zonotope_side(cols(I4), std::span<const double>(two.data(), 4), point(G), half).side;
+  };
+  EXPECT_EQ(side(1.25), Side::Interior);   // margin 0.75
+  EXPECT_EQ(side(1.5), Side::Boundary);    // margin 0.5 = epsilon
+  EXPECT_EQ(side(2.5), Side::Boundary);    // margin -0.5 = -epsilon
+  EXPECT_EQ(side(2.75), Side::Exterior);   // margin -0.75
+  EXPECT_EQ(zono(I4, two, Eigen::Vector4d(1.0, 1.0, 1.0, 2.5)), Side::Exterior);  // zero band
+
+  for (const auto& [t, full] : {std::pair{0.05, false}, std::pair{0.2, true}}) {
+    EffectivenessMatrix B(4, 4);
+    B << 1, 0, 0, 1,  //
+        0, 1, 0, 0,   //
+        0, 0, 1, 0,   //
+        0, 0, 0, t;
+    const Eigen::VectorXd u = Eigen::VectorXd::Ones(4);
+    const Eigen::Vector4d G = B * Eigen::Vector4d::Constant(0.5);
+    const Verdict z = zonotope_side(cols(B), std::span<const double>(u.data(), 4), point(G), Band{0.0, 0.1});
+    EXPECT_EQ(z.full_rank, full) << "t = " << t;
+    EXPECT_EQ(z.side, full ? Side::Interior : Side::Boundary) << "t = " << t;
+    EXPECT_EQ(cone_side(cols(B), 4, point(G), Band{0.0, 0.1}).full_rank, full) << "t = " << t;
+  }
+
+  const Eigen::Vector4d G(1.0, 1.0, 1.0, 0.001);  // 0.001 from the facet x_4 = 0
+  EXPECT_EQ(cone_side(cols(I4), 4, point(G), Band{0.01, 0.0}).side, Side::Boundary);
+  EXPECT_EQ(cone_side(cols(I4), 4, point(G), Band{0.001, 0.0}).side, Side::Boundary);
+  EXPECT_EQ(cone_side(cols(I4), 4, point(G), Band{1e-4, 0.0}).side, Side::Interior);
+  EXPECT_EQ(cone(I4, G), Side::Interior);
+  EXPECT_EQ(cone_side(cols(I4), 4, point(Eigen::Vector4d(1.0, 1.0, 1.0, -0.001)), Band{1e-4, 0.0}).side,
+            Side::Exterior);
+}
+
+// The domain of the exact code is checked at its entry: no infinity, NaN or number whose
+// products could overflow the interval filter reaches GMP (a joint origin of 1e160 used to
+// end in SIGFPE inside mpq_set_d through exact_sum).
+TEST(ExactPredicates, RejectsNumbersOutsideTheDomain) {
+  const double u[4] = {1.0, 1.0, 1.0, 1.0};
+  const double G[4] = {1, 0, 0, 0};
+  for (double bad : {1e160, -1e31, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    std::vector<double> b = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    b[5] = bad;
+    EXPECT_THROW(zonotope_side(b, u, std::span<const double, 4>(G)), std::invalid_argument) << bad;
+    EXPECT_THROW(cone_side(b, 4, std::span<const double, 4>(G)), std::invalid_argument) << bad;
+    EXPECT_THROW(rank4(b, 4), std::invalid_argument) << bad;
+    const double Gbad[4] = {bad, 0, 0, 0};
+    const std::vector<double> ok = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    EXPECT_THROW(zonotope_side(ok, u, std::span<const double, 4>(Gbad)), std::invalid_argument) << bad;
+  }
+  const std::vector<double> id = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  EXPECT_NO_THROW(zonotope_side(id, u, std::span<const double, 4>(G), Band{kMaxMagnitude, 0.5}));
+  EXPECT_THROW(zonotope_side(id, u, std::span<const double, 4>(G), Band{-1.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(zonotope_side(id, u, std::span<const double, 4>(G), Band{0.0, 1.0}), std::invalid_argument);
+  // The largest accepted magnitude still works (degree-10 products stay below 2^1024).
+  std::vector<double> big = id;
+  for (double& v : big) v *= kMaxMagnitude;
+  const double Gbig[4] = {kMaxMagnitude, 0, 0, 0};
+  EXPECT_EQ(zonotope_side(big, u, std::span<const double, 4>(Gbig)).side, Side::Boundary);
+  EXPECT_EQ(rank4(big, 4), 4);
+  // exact_sum: non-finite terms and sums beyond the doubles are errors, not signals.
+  const std::vector<double> with_inf = {1.0, std::numeric_limits<double>::infinity()};
+  EXPECT_THROW(exact_sum(with_inf), std::invalid_argument);
+  const std::vector<double> huge = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  EXPECT_THROW(exact_sum(huge), std::overflow_error);
+  const std::vector<double> cancel = {0.1, 0.2, -0.1, -0.2};
+  EXPECT_EQ(exact_sum(cancel), 0.0);
 }
 
 TEST(ExactPredicates, RejectsBadInput) {

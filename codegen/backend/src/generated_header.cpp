@@ -120,18 +120,28 @@ std::string generate_header(const CompiledAirframe& c) {
     << "inline constexpr std::array<std::array<double, 3>, kRotorCount> kRotorAxis = {{"
     << join(a.rotors, [](const Rotor& r) { return cpp_vec3(r.axis); }) << "}};\n\n";
 
+  const auto boolean = [](bool b) { return std::string(b ? "true" : "false"); };
+  h << "/// The verdict rule (docs/verdict_rule.md): controllable iff rank 4 and ACAI > kVerdictMargin;\n"
+    << "/// |ACAI| <= kVerdictMargin is the boundary (ACAI 0, not controllable); normalised column\n"
+    << "/// volumes <= kVolumeTolerance count as dependent.\n"
+    << "inline constexpr double kVerdictMargin = " << literal(c.band.margin) << ";  // epsilon [N]\n"
+    << "inline constexpr double kVolumeTolerance = " << literal(c.band.volume) << ";  // rho\n\n";
   h << "/// Available control authority index (Du et al. 2015) [N]: all rotors, and rotor i removed.\n"
     << "inline constexpr double kAcaiHealthy = " << literal(c.healthy.acai) << ";\n"
-    << "inline constexpr bool kHealthyControllable = " << (c.healthy.controllable ? "true" : "false") << ";\n"
+    << "inline constexpr bool kHealthyControllable = " << boolean(c.healthy.controllable) << ";\n"
     << "inline constexpr std::array<double, kRotorCount> kAcaiSingleFailure = {"
     << join(c.single_failure, [](const auto& s) { return literal(s.acai); }) << "};\n"
     << "inline constexpr std::array<bool, kRotorCount> kSingleFailureControllable = {"
-    << join(c.single_failure, [](const auto& s) { return std::string(s.controllable ? "true" : "false"); })
-    << "};\n\n";
+    << join(c.single_failure, [&](const auto& s) { return boolean(s.controllable); }) << "};\n"
+    << "/// Single failures decided on the boundary (|ACAI| <= kVerdictMargin).\n"
+    << "inline constexpr std::array<bool, kRotorCount> kSingleFailureBoundary = {"
+    << join(c.single_failure, [&](const auto& s) { return boolean(s.boundary); }) << "};\n\n";
 
   h << "/// Rotor sets as bit masks: bit i is rotor number i + 1.\nusing RotorSet = std::uint32_t;\n";
   h << set_array("kControllableQuadrotors", "Controllable 4-rotor subsets at the rated limit (eq. (38)).",
                  c.controllable_quadrotors);
+  h << set_array("kBoundaryQuadrotors", "4-rotor subsets on the boundary (not controllable by the verdict rule).",
+                 c.boundary_quadrotors);
   h << set_array("kRatedMinPathSets", "Minimal path sets of controllability, rated limit.", c.rated.min_path_sets);
   h << set_array("kRatedMinCutSets", "Minimal cut sets of controllability, rated limit.", c.rated.min_cut_sets);
   h << set_array("kUnboundedMinCutSets", "Minimal cut sets of controllability, no upper limit (eq. (47)).",

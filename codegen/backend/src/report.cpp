@@ -1,5 +1,6 @@
 #include "hamr/codegen/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,9 +37,50 @@ json matrix_rows(const Eigen::Matrix<double, Rows, Eigen::Dynamic>& M) {
 
 double clean(double v) { return v == 0.0 ? 0.0 : v; }
 
-json sets_json(const controllability::StructureSets& s) {
-  return {{"min_path_sets", set_list(s.min_path_sets)}, {"min_cut_sets", set_list(s.min_cut_sets)}};
+/// The boundary flags of sets listed lexicographically (the structure sets are).
+json flags(const std::vector<bool>& v) {
+  json out = json::array();
+  for (bool b : v) out.push_back(b);
+  return out;
 }
+
+int count(const std::vector<bool>& v) { return static_cast<int>(std::count(v.begin(), v.end(), true)); }
+
+json sets_json(const controllability::StructureSets& s) {
+  return {{"min_path_sets", set_list(s.min_path_sets)},
+          {"min_cut_sets", set_list(s.min_cut_sets)},
+          {"min_path_sets_boundary", flags(s.min_path_set_boundary)},
+          {"min_cut_sets_boundary", flags(s.min_cut_set_boundary)}};
+}
+
+/// Number of boundary decisions among the listed verdicts.
+struct BoundaryCounts {
+  int healthy = 0, single_failures = 0, quadrotors = 0;
+  int rated_path = 0, rated_cut = 0, unbounded_path = 0, unbounded_cut = 0;
+  int total() const { return healthy + single_failures + quadrotors + rated_path + rated_cut + unbounded_path + unbounded_cut; }
+};
+
+BoundaryCounts boundary_counts(const CompiledAirframe& c) {
+  BoundaryCounts b;
+  b.healthy = c.healthy.boundary ? 1 : 0;
+  for (const auto& s : c.single_failure) b.single_failures += s.boundary ? 1 : 0;
+  b.quadrotors = static_cast<int>(c.boundary_quadrotors.size());
+  b.rated_path = count(c.rated.min_path_set_boundary);
+  b.rated_cut = count(c.rated.min_cut_set_boundary);
+  b.unbounded_path = count(c.unbounded.min_path_set_boundary);
+  b.unbounded_cut = count(c.unbounded.min_cut_set_boundary);
+  return b;
+}
+
+/// The rule in one sentence per clause, for the report.
+constexpr const char* kVerdictRule =
+    "A rotor set is controllable iff its B_str columns have rank 4 and its ACAI exceeds margin epsilon. "
+    "|ACAI| <= epsilon is the boundary: not controllable, ACAI reported as exactly 0, flagged as a boundary "
+    "decision. Columns whose normalised volume is <= volume_tolerance rho are dependent. A rank-deficient set "
+    "has ACAI -dist(G, attainable set). Without an upper thrust limit: controllable iff rank 4 and G "
+    "is farther than epsilon inside the cone of the columns. "
+    "epsilon = 6 delta F, rho = 24 delta with delta = 5e-6 (6 significant digits) and "
+    "F = m g + sum_k |b_k| u_max,k; a given margin N sets epsilon = N and rho = 4 N / F. See docs/verdict_rule.md.";
 
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
@@ -82,20 +124,42 @@ json report_json(const CompiledAirframe& c) {
   j["B_str"] = matrix_rows<4>(a.B_str);
   j["wrench"] = matrix_rows<6>(a.wrench);
 
+  const BoundaryCounts counts = boundary_counts(c);
+  j["verdict_rule"] = {{"rule", kVerdictRule},
+                       {"margin", c.band.margin},
+                       {"volume_tolerance", c.band.volume},
+                       {"force_scale", controllability::force_scale(a)},
+                       {"data_precision", controllability::kDataPrecision},
+                       {"margin_source", c.margin_overridden ? "--margin" : "default"},
+                       {"boundary_decisions",
+                        {{"total", counts.total()},
+                         {"healthy", counts.healthy},
+                         {"single_failures", counts.single_failures},
+                         {"quadrotors", counts.quadrotors},
+                         {"rated_min_path_sets", counts.rated_path},
+                         {"rated_min_cut_sets", counts.rated_cut},
+                         {"unbounded_min_path_sets", counts.unbounded_path},
+                         {"unbounded_min_cut_sets", counts.unbounded_cut}}}};
+
   json single = json::array();
   json single_ok = json::array();
+  json single_boundary = json::array();
   bool exact_used = c.healthy.exact;
   for (const auto& s : c.single_failure) {
     single.push_back(clean(s.acai));
     single_ok.push_back(s.controllable);
+    single_boundary.push_back(s.boundary);
     exact_used = exact_used || s.exact;
   }
   j["acai"] = {{"healthy", clean(c.healthy.acai)},
                {"single_failure", single},
                {"healthy_controllable", c.healthy.controllable},
                {"single_failure_controllable", single_ok},
+               {"healthy_boundary", c.healthy.boundary},
+               {"single_failure_boundary", single_boundary},
                {"exact_verdicts_used", exact_used}};
   j["controllable_quadrotors"] = set_list(c.controllable_quadrotors);
+  j["boundary_quadrotors"] = set_list(c.boundary_quadrotors);
   j["controllability"] = {{"rated", sets_json(c.rated)}, {"unbounded", sets_json(c.unbounded)}};
 
   json rbd;
@@ -143,6 +207,16 @@ std::string summary(const CompiledAirframe& c) {
   s << "  controllable quadrotors: " << c.controllable_quadrotors.size() << "; rated min path/cut sets: "
     << c.rated.min_path_sets.size() << "/" << c.rated.min_cut_sets.size()
     << "; unbounded: " << c.unbounded.min_path_sets.size() << "/" << c.unbounded.min_cut_sets.size() << "\n";
+  const BoundaryCounts b = boundary_counts(c);
+  std::snprintf(line, sizeof line, "  verdict margin %.3g N (%s), volume tolerance %.3g; boundary decisions: %d",
+                c.band.margin, c.margin_overridden ? "--margin" : "default", c.band.volume, b.total());
+  s << line;
+  if (b.total() > 0) {
+    s << " (single failures " << b.single_failures << ", quadrotors " << b.quadrotors << ", rated path/cut sets "
+      << b.rated_path << "/" << b.rated_cut << ", unbounded " << b.unbounded_path << "/" << b.unbounded_cut
+      << (b.healthy ? ", all rotors" : "") << ")";
+  }
+  s << "\n";
   s << "  RBD (" << to_string(c.rbd_source) << "): ";
   if (c.structure) {
     s << c.structure->terms().size() << " terms, meshes";

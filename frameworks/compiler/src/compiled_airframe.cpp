@@ -1,5 +1,7 @@
 #include "hamr/compiler/compiled_airframe.hpp"
 
+#include <cmath>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -28,7 +30,31 @@ double CompiledAirframe::system_reliability(std::span<const double> R) const {
   return structure ? structure->reliability(R) : 0.0;
 }
 
-CompiledAirframe compile_airframe(Airframe airframe) {
+namespace {
+
+/// The verdicts' numeric domain (hamr::exact and the ACAI accept finite numbers of magnitude
+/// <= 2^100): a property of the input, reported as bad input naming the file.
+void check_verdict_domain(const Airframe& a) {
+  constexpr double kLimit = 0x1p100;
+  const auto bad = [&](const std::string& what) {
+    throw InputError(a.source_file, "robot '" + a.name + "'",
+                     what + " is not a finite number of magnitude <= 2^100 (about 1.27e30)");
+  };
+  const double hover = a.mass * a.gravity;
+  if (!(std::isfinite(hover) && std::abs(hover) <= kLimit)) bad("the hover thrust m g");
+  for (int k = 0; k < a.rotor_count(); ++k) {
+    const Rotor& r = a.rotors[static_cast<std::size_t>(k)];
+    if (!(std::isfinite(r.u_max) && r.u_max <= kLimit)) bad("u_max of rotor " + std::to_string(r.number));
+    for (int i = 0; i < 4; ++i) {
+      const double v = a.B_str(i, k);
+      if (!(std::isfinite(v) && std::abs(v) <= kLimit)) bad("the B_str column of rotor " + std::to_string(r.number));
+    }
+  }
+}
+
+}  // namespace
+
+CompiledAirframe compile_airframe(Airframe airframe, const CompileOptions& options) {
   using controllability::ThrustLimit;
   CompiledAirframe c;
   c.airframe = std::move(airframe);
@@ -41,16 +67,30 @@ CompiledAirframe compile_airframe(Airframe airframe) {
                      "has " + std::to_string(n) + " rotors; the airframe compiler handles at most " +
                          std::to_string(kMaxCompiledRotors) + " (it enumerates rotor subsets)");
   }
+  check_verdict_domain(a);
+  if (options.margin) {
+    try {
+      c.band = controllability::band_with_margin(a, *options.margin);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(a.source_file, "--margin", e.what());
+    }
+    c.margin_overridden = true;
+  } else {
+    c.band = controllability::default_band(a);
+  }
+  const controllability::VerdictBand& band = c.band;
   const RotorSet all = all_rotors(n);
 
-  c.healthy = controllability::assess(a, all, ThrustLimit::Rated);
+  c.healthy = controllability::assess(a, all, ThrustLimit::Rated, band);
   c.single_failure.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    c.single_failure.push_back(controllability::assess(a, all & ~(RotorSet{1} << i), ThrustLimit::Rated));
+    c.single_failure.push_back(controllability::assess(a, all & ~(RotorSet{1} << i), ThrustLimit::Rated, band));
   }
-  c.controllable_quadrotors = controllability::controllable_quadrotors(a);
-  c.rated = controllability::enumerate_structure(a, ThrustLimit::Rated);
-  c.unbounded = controllability::enumerate_structure(a, ThrustLimit::Unbounded);
+  controllability::QuadrotorSets quads = controllability::quadrotor_sets(a, band);
+  c.controllable_quadrotors = std::move(quads.controllable);
+  c.boundary_quadrotors = std::move(quads.boundary);
+  c.rated = controllability::enumerate_structure(a, ThrustLimit::Rated, band);
+  c.unbounded = controllability::enumerate_structure(a, ThrustLimit::Unbounded, band);
 
   // Section 5.1: the RBD is built on the controllable quadrotor configurations.
   if (!c.controllable_quadrotors.empty()) {
@@ -64,8 +104,9 @@ CompiledAirframe compile_airframe(Airframe airframe) {
   return c;
 }
 
-CompiledAirframe compile_airframe_file(const std::string& urdf_path, const LoadOptions& options) {
-  return compile_airframe(load_airframe(urdf_path, options));
+CompiledAirframe compile_airframe_file(const std::string& urdf_path, const LoadOptions& options,
+                                       const CompileOptions& compile) {
+  return compile_airframe(load_airframe(urdf_path, options), compile);
 }
 
 }  // namespace hamr

@@ -1,24 +1,31 @@
 // Available Control Authority Index and controllability verdicts (Du, Quan,
-// Yang and Cai, J. Guid. Control Dyn. 38(5), 2015). See acai.hpp for the maths.
+// Yang and Cai, J. Guid. Control Dyn. 38(5), 2015) under the verdict rule of
+// docs/verdict_rule.md. See acai.hpp for the maths and verdict_band.hpp for
+// the band (epsilon, rho).
 //
-// Floating-point first, exact when it matters. The verdict "G strictly inside
-// the attainable set" is taken from floating point only when every margin that
-// decides it is farther from 0 than a rigorous bound on its rounding error;
-// otherwise hamr::exact (CGAL rationals, a separate translation unit) decides.
+// Floating point first, exact when it matters. Every comparison of the rule
+// (a normalised volume against rho, a facet margin against +-epsilon, a cone
+// determinant against +-rho) is taken from floating point only when its gap
+// exceeds a rigorous bound on the rounding error of the computed quantity;
+// otherwise hamr::exact (CGAL rationals, a separate translation unit) decides
+// the whole set. With rho, epsilon > 0 that happens only when a quantity of
+// the data falls within about 1e-12 of a band edge; with a zero band (exact
+// inputs) at every boundary case.
 //
-// Rounding error bound. For a column triple (a, b, c) let P = |a| |b| |c|. Each
-// cofactor of n = a x b x c (the generalised cross product, a 3x3 determinant)
-// is computed with absolute error <= gamma_5 * perm|minor| <= 5 eps * 8 P, so
-// |dn| <= 80 eps P. We call the triple well conditioned when |n| > kConditioning
-// * P (1e-4); then the unit normal xi = n / |n| is within 2 |dn| / |n| < 3.6e-10
-// of the exact one. The facet margin m(xi) = 1/2 sum_k |xi.b_k| w_k -
-// |xi.(G - f_c)| is Lipschitz in xi with constant <= scale := sum_k |b_k| w_k +
-// |G| (w = u_max - u_min), and is evaluated with a further rounding error <=
-// (S + 10) eps scale. Hence every computed margin is within kMarginTolerance *
-// scale (1e-9 scale, about 2.5 times the bound above) of the exact margin of an
-// exactly computed facet. The cone test uses the same bound on xi.b_k and xi.G
-// (1e-9 |b_k|, 1e-9 |G|). Triples that are not well conditioned are never
-// decided in floating point.
+// Rounding error bounds (eps = machine epsilon). For a column triple (a, b, c)
+// let P = |a| |b| |c|. Each cofactor of n = a x b x c (a 3x3 determinant) is
+// computed with absolute error <= gamma_5 * perm|minor| <= 5 eps * 8 P, so
+// |dn| <= 80 eps P; the normalised volume |n| / P is within 82 eps of the
+// exact one, and a normalised determinant n.x / (P |x|) within 90 eps: both
+// are trusted when farther than kNormalisedTolerance = 1e-12 (about 4500 eps)
+// from the band edge. With v = |n| / P the unit normal xi = n / |n| is within
+// 2 |dn| / |n| <= 160 eps / v of the exact one. The facet margin m(xi) =
+// 1/2 sum_k |xi.b_k| w_k - |xi.(G - f_c)| is Lipschitz in xi with constant <=
+// scale := sum_k |b_k| w_k + |G| (w = u_max - u_min), and is evaluated with a
+// further rounding error <= (S + 10) eps scale. Hence the computed margin is
+// within (160 eps / v + (S + 10) eps) scale of the exact margin of the exactly
+// computed facet; twice that is the tolerance used (3.6e-10 scale for v >=
+// 1e-4).
 #include "hamr/controllability/acai.hpp"
 
 #include <Eigen/SVD>
@@ -26,18 +33,21 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 
+#include "hamr/allocation/bounded_least_squares.hpp"
 #include "hamr/exact/exact_predicates.hpp"
 
 namespace hamr::controllability {
 
 namespace {
 
-constexpr double kConditioning = 1e-4;      ///< well-conditioned triple: |n| > 1e-4 |a||b||c|
-constexpr double kMarginTolerance = 1e-9;   ///< relative rounding bound of a margin (see above)
-constexpr double kRankTolerance = 1e-10;    ///< sigma_i > 1e-10 sigma_1 certifies a nonzero singular value
+constexpr double kMachineEps = std::numeric_limits<double>::epsilon();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNormalisedTolerance = 1e-12;  ///< rounding bound of a normalised volume / determinant (above)
+constexpr double kRankTolerance = 1e-10;        ///< sigma_i > 1e-10 sigma_1 certifies a nonzero singular value
 
 /// Generalised cross product in R^4: n_i = (-1)^i det([a b c] without row i),
 /// so n.x = det[x a b c] and n is orthogonal to a, b and c.
@@ -49,28 +59,39 @@ Eigen::Vector4d cross4(const Eigen::Vector4d& a, const Eigen::Vector4d& b, const
   return {minor(1, 2, 3), -minor(0, 2, 3), minor(0, 1, 3), -minor(0, 1, 2)};
 }
 
-/// Result of scanning all column triples of a zonotope.
-struct ZonotopeScan {
-  double min_margin = std::numeric_limits<double>::infinity();  ///< over well-conditioned facets
-  int well_conditioned = 0;  ///< number of well-conditioned triples
-  bool ill = false;          ///< some triple with a nonzero column is not well conditioned
-};
+/// Twice the rounding bound of a facet margin (file comment).
+double margin_tolerance(double normalised_volume, int columns, double scale) {
+  return 2.0 * (160.0 * kMachineEps / normalised_volume + (columns + 10) * kMachineEps) * scale;
+}
+
+/// True when x is within the rounding tolerance of the band edge `edge`.
+bool near(double x, double edge, double tolerance) { return std::abs(x - edge) <= tolerance; }
+
+exact::Band exact_band(const VerdictBand& band) { return {band.margin, band.volume}; }
+
+std::span<const double> colmajor(const EffectivenessMatrix& B) {
+  return {B.data(), static_cast<std::size_t>(B.size())};
+}
 
 /// Facet margins m_j = d_j - |xi_j.delta| of the zonotope sum_k [0, w_k] b_k
-/// shifted to its centre (delta = G - f_c). For triples that are not well
-/// conditioned, on_ill(i, j, k, margin) is called (margin = +inf when n = 0).
-template <class OnIll>
+/// shifted to its centre (delta = G - f_c), over the triples that are
+/// independent within the band, with the rule's comparisons.
+struct ZonotopeScan {
+  double min_margin = kInf;  ///< over the independent triples
+  bool full_rank = false;    ///< some independent triple has a column off its hyperplane beyond the band
+  bool uncertain = false;    ///< some comparison within its rounding bound of a band edge
+};
+
+/// on_uncertain(i, j, k, margin) is called for the triples whose volume is
+/// within rounding of rho and whose normal is nonzero (margin = their facet
+/// margin); it returns whether that margin counts.
+template <class OnUncertain>
 ZonotopeScan scan_zonotope(const EffectivenessMatrix& B, const Eigen::VectorXd& w, const Eigen::Vector4d& delta,
-                           OnIll&& on_ill) {
+                           double scale, const VerdictBand& band, OnUncertain&& on_uncertain) {
   ZonotopeScan out;
   const int S = static_cast<int>(B.cols());
   Eigen::VectorXd norms(S);
   for (int k = 0; k < S; ++k) norms(k) = B.col(k).norm();
-  const auto margin = [&](const Eigen::Vector4d& xi) {
-    double d = 0.0;
-    for (int k = 0; k < S; ++k) d += std::abs(xi.dot(B.col(k))) * w(k);
-    return 0.5 * d - std::abs(xi.dot(delta));
-  };
   for (int i = 0; i < S; ++i) {
     for (int j = i + 1; j < S; ++j) {
       for (int k = j + 1; k < S; ++k) {
@@ -78,21 +99,97 @@ ZonotopeScan scan_zonotope(const EffectivenessMatrix& B, const Eigen::VectorXd& 
         if (P == 0.0) continue;  // an exactly zero column: the triple is dependent
         const Eigen::Vector4d n = cross4(B.col(i), B.col(j), B.col(k));
         const double nn = n.norm();
-        if (nn > kConditioning * P) {
-          ++out.well_conditioned;
-          out.min_margin = std::min(out.min_margin, margin(n / nn));
-        } else {
-          out.ill = true;
-          on_ill(i, j, k, nn > 0.0 ? margin(n / nn) : std::numeric_limits<double>::infinity());
+        const double volume = nn / P;
+        const bool volume_uncertain = near(volume, band.volume, kNormalisedTolerance);
+        if (!volume_uncertain && volume < band.volume) continue;  // dependent within the band
+        if (nn == 0.0) {
+          out.uncertain = true;
+          continue;
         }
+        double width = 0.0;
+        for (int c = 0; c < S; ++c) {
+          if (c == i || c == j || c == k) continue;  // n.b_c = 0 exactly
+          const double s = n.dot(B.col(c));
+          width += std::abs(s) * w(c);
+          if (volume_uncertain || norms(c) == 0.0) continue;
+          const double f = std::abs(s) / (P * norms(c));  // normalised 4-volume
+          if (near(f, band.volume, kNormalisedTolerance)) {
+            out.uncertain = true;
+          } else if (f > band.volume) {
+            out.full_rank = true;
+          }
+        }
+        const double m = (0.5 * width - std::abs(n.dot(delta))) / nn;
+        if (volume_uncertain) {
+          out.uncertain = true;
+          if (on_uncertain(i, j, k, m)) out.min_margin = std::min(out.min_margin, m);
+          continue;
+        }
+        const double tol = margin_tolerance(volume, S, scale);
+        if (near(m, band.margin, tol) || near(m, -band.margin, tol)) out.uncertain = true;
+        out.min_margin = std::min(out.min_margin, m);
       }
     }
   }
   return out;
 }
 
-/// Rank of B: certified from the singular values when possible, else exact.
-int rank_of(const EffectivenessMatrix& B, bool& used_exact) {
+/// Facets of the cone {B u : u >= 0} under the band: the smallest signed
+/// distance xi.G of G from a facet hyperplane (xi its unit normal towards the
+/// generators), i.e. the distance from G to the boundary of the cone when G
+/// is inside.
+struct ConeScan {
+  double min_distance = kInf;  ///< +inf when there is no facet (the cone is R^4)
+  bool full_rank = false;
+  bool uncertain = false;
+};
+
+ConeScan scan_cone(const EffectivenessMatrix& B, const Eigen::Vector4d& G, const VerdictBand& band) {
+  ConeScan out;
+  const int S = static_cast<int>(B.cols());
+  Eigen::VectorXd norms(S);
+  for (int k = 0; k < S; ++k) norms(k) = B.col(k).norm();
+  const double g_norm = G.norm();
+  for (int i = 0; i < S; ++i) {
+    for (int j = i + 1; j < S; ++j) {
+      for (int k = j + 1; k < S; ++k) {
+        const double P = norms(i) * norms(j) * norms(k);
+        if (P == 0.0) continue;
+        const Eigen::Vector4d n = cross4(B.col(i), B.col(j), B.col(k));
+        const double nn = n.norm();
+        const double volume = nn / P;
+        if (near(volume, band.volume, kNormalisedTolerance)) {
+          out.uncertain = true;
+          continue;
+        }
+        if (volume < band.volume) continue;
+        bool pos = false, neg = false;
+        for (int c = 0; c < S && !(pos && neg); ++c) {
+          if (c == i || c == j || c == k || norms(c) == 0.0) continue;
+          const double f = n.dot(B.col(c)) / (P * norms(c));
+          if (near(std::abs(f), band.volume, kNormalisedTolerance)) {
+            out.uncertain = true;
+          } else if (f > band.volume) {
+            pos = true;
+          } else if (f < -band.volume) {
+            neg = true;
+          }
+        }
+        out.full_rank = out.full_rank || pos || neg;
+        if (pos == neg) continue;  // both sides: not supporting; neither: no facet
+        const double g = (pos ? 1.0 : -1.0) * n.dot(G) / nn;
+        // xi.G with xi within 160 eps / volume of the exact unit normal (file comment).
+        const double tol = 2.0 * (160.0 * kMachineEps / volume + 10.0 * kMachineEps) * g_norm;
+        if (near(std::abs(g), band.margin, tol)) out.uncertain = true;
+        out.min_distance = std::min(out.min_distance, g);
+      }
+    }
+  }
+  return out;
+}
+
+/// Exact rank of B: certified from the singular values when possible.
+int exact_rank(const EffectivenessMatrix& B, bool& used_exact) {
   const int S = static_cast<int>(B.cols());
   if (S == 0) return 0;
   const int full = std::min(4, S);
@@ -102,144 +199,168 @@ int rank_of(const EffectivenessMatrix& B, bool& used_exact) {
   for (int i = 0; i < full; ++i) certain += sv(i) > kRankTolerance * sv(0) ? 1 : 0;
   if (certain == full && sv(0) > 0.0) return full;
   used_exact = true;
-  return exact::rank4(std::span<const double>(B.data(), static_cast<std::size_t>(4 * S)), S);
+  return exact::rank4(colmajor(B), S);
 }
 
-/// Sign of acai made to agree with the exact verdict.
-double consistent_acai(double value, exact::Side side) {
+/// Rank of a set that is flat within the band (< 4): the largest r such that
+/// some r columns have normalised r-volume > rho (exact rank for rho = 0).
+int flat_rank(const EffectivenessMatrix& B, double rho, bool& used_exact) {
+  if (rho == 0.0) return exact_rank(B, used_exact);
+  const int S = static_cast<int>(B.cols());
+  EffectivenessMatrix U(4, S);
+  int nonzero = 0;
+  for (int k = 0; k < S; ++k) {
+    const double norm = B.col(k).norm();
+    if (norm > 0.0) U.col(nonzero++) = B.col(k) / norm;
+  }
+  int rank = nonzero > 0 ? 1 : 0;
+  for (int i = 0; i < nonzero; ++i) {
+    for (int j = i + 1; j < nonzero; ++j) {
+      const double c = U.col(i).dot(U.col(j));
+      if (std::sqrt(std::max(0.0, 1.0 - c * c)) > rho) rank = std::max(rank, 2);
+      for (int k = j + 1; k < nonzero; ++k) {
+        if (cross4(U.col(i), U.col(j), U.col(k)).norm() > rho) return 3;
+      }
+    }
+  }
+  return rank;
+}
+
+/// Distance from G to {B u : 0 <= u <= u_max} by bounded least squares.
+double distance_to_zonotope(const EffectivenessMatrix& B, const Eigen::VectorXd& u_max, const Eigen::Vector4d& G) {
+  const int S = static_cast<int>(B.cols());
+  if (S == 0) return G.norm();
+  Eigen::VectorXd u(S);
+  allocation::bounded_least_squares(B, G, Eigen::VectorXd::Zero(S), u_max, u);
+  return (B * u - G).norm();
+}
+
+/// The value reported with an exact side: its sign made to agree with it.
+double consistent_acai(double value, exact::Side side, double margin) {
+  const double above = std::nextafter(margin, kInf);
   switch (side) {
     case exact::Side::Interior:
-      return value > 0.0 ? value : std::numeric_limits<double>::min();
+      return std::max(value, above);
     case exact::Side::Boundary:
       return 0.0;
     case exact::Side::Exterior:
-      return std::min(value, 0.0);
+      return std::min(value, -above);
   }
   return value;
 }
 
-void check_matrix(const EffectivenessMatrix& B, const Eigen::Vector4d& G, const char* where) {
-  if (!B.allFinite()) throw std::invalid_argument(std::string(where) + ": B has non-finite entries");
-  if (!G.allFinite()) throw std::invalid_argument(std::string(where) + ": G has non-finite entries");
+void check_data(const EffectivenessMatrix& B, const Eigen::Vector4d& G, const char* where) {
+  const auto in_domain = [](double v) { return std::isfinite(v) && std::abs(v) <= exact::kMaxMagnitude; };
+  if (!B.unaryExpr(in_domain).all()) {
+    throw std::invalid_argument(std::string(where) + ": B has entries that are not finite numbers of magnitude <= 2^100");
+  }
+  if (!G.unaryExpr(in_domain).all()) {
+    throw std::invalid_argument(std::string(where) + ": G has entries that are not finite numbers of magnitude <= 2^100");
+  }
 }
 
-Assessment assess_rated(const EffectivenessMatrix& B, const Eigen::VectorXd& u_max, const Eigen::Vector4d& G) {
+void check_band(const VerdictBand& band, const char* where) {
+  if (!(std::isfinite(band.margin) && band.margin >= 0.0 && band.margin <= exact::kMaxMagnitude &&
+        band.volume >= 0.0 && band.volume < 1.0)) {
+    throw std::invalid_argument(std::string(where) + ": the band needs 0 <= margin <= 2^100 and 0 <= volume < 1");
+  }
+}
+
+/// The flat case of a rated assessment: ACAI = -dist(G, Omega).
+void assess_flat_rated(const EffectivenessMatrix& B, const Eigen::VectorXd& u_max, const Eigen::Vector4d& G,
+                       const VerdictBand& band, Assessment& a) {
+  a.rank = flat_rank(B, band.volume, a.exact);
+  const double dist = distance_to_zonotope(B, u_max, G);
+  exact::Side side = dist <= band.margin ? exact::Side::Boundary : exact::Side::Exterior;
+  if (band.volume == 0.0) {  // a zero band: whether G lies in the flat set is decided exactly
+    a.exact = true;
+    side = exact::zonotope_side(colmajor(B), std::span<const double>(u_max.data(), static_cast<std::size_t>(u_max.size())),
+                                std::span<const double, 4>(G.data(), 4))
+               .side;
+  }
+  a.boundary = side == exact::Side::Boundary;
+  a.acai = consistent_acai(-dist, side, band.margin);
+}
+
+Assessment assess_rated(const EffectivenessMatrix& B, const Eigen::VectorXd& u_max, const Eigen::Vector4d& G,
+                        const VerdictBand& band) {
   Assessment a;
   const int S = static_cast<int>(B.cols());
   if (S < 4) {
-    a.rank = rank_of(B, a.exact);
+    assess_flat_rated(B, u_max, G, band, a);
     return a;
   }
   const Eigen::Vector4d delta = G - 0.5 * (B * u_max);
   double scale = G.norm();
   for (int k = 0; k < S; ++k) scale += B.col(k).norm() * u_max(k);
-  const double tol = kMarginTolerance * scale;
-
-  // Facet margins of ill-conditioned triples enter the value only when the
-  // triple has rank 3 exactly.
-  double ill_margin = std::numeric_limits<double>::infinity();
-  bool ill_exact = false;
-  const auto on_ill = [&](int i, int j, int k, double m) {
-    if (!(m < ill_margin)) return;
-    EffectivenessMatrix T(4, 3);
-    T << B.col(i), B.col(j), B.col(k);
-    ill_exact = true;
-    if (exact::rank4(std::span<const double>(T.data(), 12), 3) == 3) ill_margin = m;
-  };
-  const ZonotopeScan scan = scan_zonotope(B, u_max, delta, on_ill);
-  a.exact = ill_exact;
-  const double value = std::min(scan.min_margin, ill_margin);
-
-  if (!scan.ill && scan.well_conditioned > 0 && scan.min_margin > tol) {
-    // Every exact margin is positive: G interior, which also certifies rank 4
-    // (with rank 3 every facet would have d_j = 0).
-    a.rank = 4;
-    a.controllable = true;
-    a.acai = value;
+  // Triples whose volume is within rounding of rho: exact decides; their margin counts meanwhile.
+  const auto count_uncertain = [](int, int, int, double) { return true; };
+  const ZonotopeScan scan = scan_zonotope(B, u_max, delta, scale, band, count_uncertain);
+  bool full_rank = scan.full_rank;
+  exact::Side side;
+  if (scan.uncertain) {
+    a.exact = true;
+    const exact::Verdict v = exact::zonotope_side(
+        colmajor(B), std::span<const double>(u_max.data(), static_cast<std::size_t>(S)),
+        std::span<const double, 4>(G.data(), 4), exact_band(band));
+    full_rank = v.full_rank;
+    side = v.side;
+  } else {
+    side = scan.min_margin > band.margin    ? exact::Side::Interior
+           : scan.min_margin < -band.margin ? exact::Side::Exterior
+                                            : exact::Side::Boundary;
+  }
+  if (!full_rank) {
+    assess_flat_rated(B, u_max, G, band, a);
     return a;
   }
-  a.rank = rank_of(B, a.exact);
-  if (scan.min_margin < -tol) {
-    // A genuine facet separates G: exterior (or a flat set not containing G).
-    a.acai = a.rank < 4 ? 0.0 : value;
-    return a;
-  }
-  // Undecided in floating point: G within rounding distance of a facet, or a
-  // nearly dependent triple.
-  a.exact = true;
-  const exact::Side side =
-      exact::zonotope_side(std::span<const double>(B.data(), static_cast<std::size_t>(4 * S)),
-                           std::span<const double>(u_max.data(), static_cast<std::size_t>(S)),
-                           std::span<const double, 4>(G.data(), 4));
+  a.rank = 4;
   a.controllable = side == exact::Side::Interior;
-  if (a.controllable) a.rank = 4;
-  a.acai = a.rank < 4 ? 0.0 : consistent_acai(value, side);
+  a.boundary = side == exact::Side::Boundary;
+  a.acai = consistent_acai(scan.min_margin, side, band.margin);
   return a;
 }
 
-Assessment assess_unbounded(const EffectivenessMatrix& B, const Eigen::Vector4d& G) {
+/// Upper limits standing in for "unbounded" when measuring the distance of G
+/// to a flat cone: rotor k may give |G| / (rho |b_k|), the hover force divided
+/// by the volume band (rho at least 1e-12, so that the limits stay finite and
+/// the least-squares tolerances meaningful).
+Eigen::VectorXd cone_caps(const EffectivenessMatrix& B, const Eigen::Vector4d& G, double rho) {
+  Eigen::VectorXd caps(B.cols());
+  const double g = G.norm() > 0.0 ? G.norm() : 1.0;
+  for (int k = 0; k < B.cols(); ++k) {
+    const double norm = B.col(k).norm();
+    caps(k) = norm > 0.0 ? g / (std::max(rho, 1e-12) * norm) : 1.0;
+  }
+  return caps;
+}
+
+Assessment assess_unbounded(const EffectivenessMatrix& B, const Eigen::Vector4d& G, const VerdictBand& band) {
   Assessment a;
   const int S = static_cast<int>(B.cols());
-  if (S < 4) {
-    a.rank = rank_of(B, a.exact);
-    return a;
+  const ConeScan scan = S >= 4 ? scan_cone(B, G, band) : ConeScan{};
+  bool full_rank = scan.full_rank;
+  exact::Side side = scan.min_distance > band.margin    ? exact::Side::Interior
+                     : scan.min_distance < -band.margin ? exact::Side::Exterior
+                                                        : exact::Side::Boundary;
+  if (scan.uncertain || (!full_rank && band.volume == 0.0)) {
+    a.exact = true;
+    const exact::Verdict v = exact::cone_side(colmajor(B), S, std::span<const double, 4>(G.data(), 4), exact_band(band));
+    full_rank = v.full_rank;
+    side = v.side;
   }
-  Eigen::VectorXd norms(S);
-  for (int k = 0; k < S; ++k) norms(k) = B.col(k).norm();
-  const double g_tol = kMarginTolerance * G.norm();
-
-  bool uncertain = false;     // some decision was within rounding error
-  bool rank4_certified = false;
-  bool exterior = false;
-  for (int i = 0; i < S && !exterior; ++i) {
-    for (int j = i + 1; j < S && !exterior; ++j) {
-      for (int k = j + 1; k < S && !exterior; ++k) {
-        const double P = norms(i) * norms(j) * norms(k);
-        if (P == 0.0) continue;
-        const Eigen::Vector4d n = cross4(B.col(i), B.col(j), B.col(k));
-        const double nn = n.norm();
-        if (!(nn > kConditioning * P)) {
-          uncertain = true;
-          continue;
-        }
-        const Eigen::Vector4d xi = n / nn;
-        bool pos = false, neg = false, ambiguous = false;
-        for (int c = 0; c < S && !(pos && neg); ++c) {
-          if (c == i || c == j || c == k) continue;  // exactly on the hyperplane
-          const double s = xi.dot(B.col(c));
-          const double e = kMarginTolerance * norms(c);
-          pos = pos || s > e;
-          neg = neg || s < -e;
-          ambiguous = ambiguous || std::abs(s) <= e;
-        }
-        rank4_certified = rank4_certified || pos || neg;
-        if (pos && neg) continue;  // certainly not a supporting hyperplane
-        if (!pos && !neg) {
-          uncertain = true;  // every column within rounding of the hyperplane
-          continue;
-        }
-        const double g = (pos ? 1.0 : -1.0) * xi.dot(G);
-        if (g > g_tol) continue;  // satisfied whether or not it is a facet
-        if (ambiguous || g >= -g_tol) {
-          uncertain = true;
-          continue;
-        }
-        exterior = true;  // a certain facet with G certainly on the wrong side
-      }
+  if (!full_rank) {
+    a.rank = flat_rank(B, band.volume, a.exact);
+    if (band.volume > 0.0) {
+      const double dist = distance_to_zonotope(B, cone_caps(B, G, band.volume), G);
+      side = dist <= band.margin ? exact::Side::Boundary : exact::Side::Exterior;
     }
-  }
-  if (!exterior && !uncertain && rank4_certified) {
-    a.rank = 4;
-    a.controllable = true;
+    a.boundary = side == exact::Side::Boundary;
     return a;
   }
-  a.rank = rank_of(B, a.exact);
-  if (exterior) return a;
-  a.exact = true;
-  const exact::Side side = exact::cone_side(std::span<const double>(B.data(), static_cast<std::size_t>(4 * S)), S,
-                                            std::span<const double, 4>(G.data(), 4));
+  a.rank = 4;
   a.controllable = side == exact::Side::Interior;
-  if (a.controllable) a.rank = 4;
+  a.boundary = side == exact::Side::Boundary;
   return a;
 }
 
@@ -247,7 +368,7 @@ Assessment assess_unbounded(const EffectivenessMatrix& B, const Eigen::Vector4d&
 
 double acai(const EffectivenessMatrix& B, const Eigen::VectorXd& u_min, const Eigen::VectorXd& u_max,
             const Eigen::Vector4d& G) {
-  check_matrix(B, G, "hamr::controllability::acai");
+  check_data(B, G, "hamr::controllability::acai");
   const int S = static_cast<int>(B.cols());
   if (u_min.size() != S || u_max.size() != S) {
     throw std::invalid_argument("hamr::controllability::acai: B has " + std::to_string(S) +
@@ -270,33 +391,33 @@ double acai(const EffectivenessMatrix& B, const Eigen::VectorXd& u_min, const Ei
     }
   }
   bool used_exact = false;
-  if (rank_of(Ba, used_exact) < 4) return 0.0;
-  double ill_margin = std::numeric_limits<double>::infinity();
-  const auto on_ill = [&](int i, int j, int k, double m) {
-    if (!(m < ill_margin)) return;
+  if (exact_rank(Ba, used_exact) < 4) return 0.0;
+  // No band: a triple of nearly dependent columns is a facet iff it has rank 3 exactly.
+  const auto rank_three = [&](int i, int j, int k, double) {
     EffectivenessMatrix T(4, 3);
     T << Ba.col(i), Ba.col(j), Ba.col(k);
-    if (exact::rank4(std::span<const double>(T.data(), 12), 3) == 3) ill_margin = m;
+    return exact::rank4(colmajor(T), 3) == 3;
   };
-  const ZonotopeScan scan = scan_zonotope(Ba, w, delta, on_ill);
-  return std::min(scan.min_margin, ill_margin);
+  return scan_zonotope(Ba, w, delta, 1.0, VerdictBand::exact(), rank_three).min_margin;
 }
 
 Assessment assess(const EffectivenessMatrix& B, const Eigen::VectorXd& u_max, const Eigen::Vector4d& G,
-                  ThrustLimit limit) {
-  check_matrix(B, G, "hamr::controllability::assess");
-  if (limit == ThrustLimit::Unbounded) return assess_unbounded(B, G);
+                  ThrustLimit limit, const VerdictBand& band) {
+  check_data(B, G, "hamr::controllability::assess");
+  check_band(band, "hamr::controllability::assess");
+  if (limit == ThrustLimit::Unbounded) return assess_unbounded(B, G, band);
   if (u_max.size() != B.cols()) {
     throw std::invalid_argument("hamr::controllability::assess: B has " + std::to_string(B.cols()) +
                                 " columns but u_max has " + std::to_string(u_max.size()) + " entries");
   }
-  if (u_max.size() > 0 && !(u_max.allFinite() && u_max.minCoeff() > 0.0)) {
-    throw std::invalid_argument("hamr::controllability::assess: u_max must be positive and finite");
+  if (u_max.size() > 0 &&
+      !(u_max.allFinite() && u_max.minCoeff() > 0.0 && u_max.maxCoeff() <= exact::kMaxMagnitude)) {
+    throw std::invalid_argument("hamr::controllability::assess: u_max must be positive, finite and <= 2^100");
   }
-  return assess_rated(B, u_max, G);
+  return assess_rated(B, u_max, G, band);
 }
 
-Assessment assess(const Airframe& airframe, RotorSet healthy, ThrustLimit limit) {
+Assessment assess(const Airframe& airframe, RotorSet healthy, ThrustLimit limit, const VerdictBand& band) {
   const int n = airframe.rotor_count();
   if (airframe.B_str.cols() != n) {
     throw std::invalid_argument("hamr::controllability::assess: airframe '" + airframe.name +
@@ -317,7 +438,11 @@ Assessment assess(const Airframe& airframe, RotorSet healthy, ThrustLimit limit)
     B.col(c) = airframe.B_str.col(i);
     u(c++) = airframe.rotors[static_cast<std::size_t>(i)].u_max;
   }
-  return assess(B, u, airframe.hover_point(), limit);
+  return assess(B, u, airframe.hover_point(), limit, band);
+}
+
+Assessment assess(const Airframe& airframe, RotorSet healthy, ThrustLimit limit) {
+  return assess(airframe, healthy, limit, default_band(airframe));
 }
 
 }  // namespace hamr::controllability

@@ -67,29 +67,48 @@ void check_rotor_count(int n, const char* where) {
 
 }  // namespace
 
-StructureSets enumerate_structure(const Airframe& airframe, ThrustLimit limit) {
+StructureSets enumerate_structure(const Airframe& airframe, ThrustLimit limit, const VerdictBand& band) {
   const int n = airframe.rotor_count();
   check_rotor_count(n, "hamr::controllability::enumerate_structure");
   StructureSets out;
+  const auto boundary = [&](RotorSet s) { return assess(airframe, s, limit, band).boundary; };
   // Fewer than 4 rotors have rank < 4 and are never controllable.
   out.min_path_sets =
-      minimal_true_sets(n, 4, [&](RotorSet s) { return assess(airframe, s, limit).controllable; });
+      minimal_true_sets(n, 4, [&](RotorSet s) { return assess(airframe, s, limit, band).controllable; });
   out.min_cut_sets = minimal_transversals(out.min_path_sets, n);
+  for (RotorSet p : out.min_path_sets) {
+    bool b = false;
+    for (RotorSet t = p; t != 0 && !b; t &= t - 1u) b = boundary(p & ~(t & (~t + 1u)));
+    out.min_path_set_boundary.push_back(b);
+  }
+  const RotorSet all = all_rotors(n);
+  for (RotorSet c : out.min_cut_sets) out.min_cut_set_boundary.push_back(boundary(all & ~c));
+  return out;
+}
+
+StructureSets enumerate_structure(const Airframe& airframe, ThrustLimit limit) {
+  return enumerate_structure(airframe, limit, default_band(airframe));
+}
+
+QuadrotorSets quadrotor_sets(const Airframe& airframe, const VerdictBand& band) {
+  const int n = airframe.rotor_count();
+  if (n > kMaxRotors) {
+    throw std::invalid_argument("hamr::controllability::quadrotor_sets: " + std::to_string(n) +
+                                " rotors; at most " + std::to_string(kMaxRotors) + " are supported");
+  }
+  QuadrotorSets out;
+  for_each_k_subset(n, 4, [&](RotorSet s) {
+    const Assessment a = assess(airframe, s, ThrustLimit::Rated, band);
+    if (a.controllable) out.controllable.push_back(s);
+    if (a.boundary) out.boundary.push_back(s);
+  });
+  sort_lexicographic(out.controllable);
+  sort_lexicographic(out.boundary);
   return out;
 }
 
 std::vector<RotorSet> controllable_quadrotors(const Airframe& airframe) {
-  const int n = airframe.rotor_count();
-  if (n > kMaxRotors) {
-    throw std::invalid_argument("hamr::controllability::controllable_quadrotors: " + std::to_string(n) +
-                                " rotors; at most " + std::to_string(kMaxRotors) + " are supported");
-  }
-  std::vector<RotorSet> out;
-  for_each_k_subset(n, 4, [&](RotorSet s) {
-    if (assess(airframe, s, ThrustLimit::Rated).controllable) out.push_back(s);
-  });
-  sort_lexicographic(out);
-  return out;
+  return quadrotor_sets(airframe, default_band(airframe)).controllable;
 }
 
 std::vector<RotorSet> minimal_transversals(const std::vector<RotorSet>& sets, int n) {

@@ -1,20 +1,24 @@
 // The only translation unit of hamr that includes CGAL.
 //
 // Exact versions of the attainable-set predicates of Du, Quan, Yang and Cai
-// (J. Guid. Control Dyn. 38(5), 2015). Every double is converted to the
+// (J. Guid. Control Dyn. 38(5), 2015) under the verdict rule of
+// docs/verdict_rule.md (the band (epsilon, rho) is a parameter; see
+// exact_predicates.hpp for the rule). Every double is converted to the
 // rational number it represents (CGAL::Exact_rational), facet normals are the
-// unnormalised cofactor vectors (generalised cross products), so every sign
-// computed here is exact for the given data.
+// unnormalised cofactor vectors (generalised cross products) n of column
+// triples, and every comparison of the rule is made without square roots:
+// a + r sqrt(b) is compared with 0 through the signs of a, r and a^2 - r^2 b.
 //
 // Facets. The zonotope Omega = sum_k [0, u_k] b_k, full-dimensional in R^r,
 // is the intersection of the slabs lo(n) <= n.x <= hi(n) over the normals n of
 // the hyperplanes spanned by r-1 independent generators, lo / hi the sums of
-// the negative / positive n.b_k u_k. The cone {B u : u >= 0} is the
-// intersection of the half-spaces n.x >= 0 over those n that have every
-// generator on one side (oriented towards them); none at all means the cone is
-// R^r.
+// the negative / positive n.b_k u_k; the facet margin (hi - lo)/2 - |n.x -
+// (hi + lo)/2| divided by |n| is Du et al.'s d_j - |xi_j.(G - f_c)|. The cone
+// {B u : u >= 0} is the intersection of the half-spaces n.x >= 0 over those n
+// that have every generator on one side (oriented towards them); none at all
+// means the cone is R^r.
 //
-// Reduction to full dimension: when rank(B) = r < 4 the set lies in the column
+// Flat sets with a zero band: when rank(B) = r < 4 the set lies in the column
 // space V of B. G outside V is exterior. Otherwise we pick r rows R of B whose
 // r x S submatrix B_R has rank r; the coordinate projection onto R is then
 // injective on V, so it maps the set (and G) bijectively onto a
@@ -22,12 +26,11 @@
 // < 4 has no interior in R^4, so a point inside it is on the boundary.
 //
 // Filter. Rationals are slow (a fraction of a microsecond per operation), so
-// for rank 4 each facet is first evaluated in interval arithmetic
-// (CGAL::Interval_nt with the rounding mode set towards +inf, so each interval
-// certainly contains the exact value). Only the facets whose signs the
-// intervals leave open are recomputed with rationals, and everything is
-// recomputed with rationals when the intervals do not certify rank 4. The
-// answer is the exact one either way.
+// each triple is first evaluated in interval arithmetic (CGAL::Interval_nt
+// with the rounding mode set towards +inf, so each interval certainly contains
+// the exact value). Only the triples for which some comparison is left open
+// by the intervals are recomputed with rationals. The answer is the exact one
+// either way.
 #include "hamr/exact/exact_predicates.hpp"
 
 #include <CGAL/Exact_rational.h>
@@ -184,99 +187,157 @@ bool is_member(int k, const std::array<int, 3>& cols, int count) {
   return false;
 }
 
+/// sign(a + r sqrt(b)) for b >= 0 and any real r, without square roots.
+template <class T>
+int sign_plus_root(const T& a, const T& b, double r) {
+  const int sa = sign_of(a);
+  if (r == 0.0) return sa;
+  const int sb = sign_of(b);
+  if (sa == kUnknown || sb == kUnknown || sb < 0) return kUnknown;
+  const int st = sb == 0 ? 0 : (r > 0.0 ? 1 : -1);  // sign of r sqrt(b)
+  if (sa == 0) return st;
+  if (st == 0 || st == sa) return sa;
+  const T rr = T(r) * T(r);
+  const int d = sign_of(T(a * a - rr * b));  // |a| against |r| sqrt(b)
+  if (d == kUnknown) return kUnknown;
+  return d == 0 ? 0 : (d > 0 ? sa : st);
+}
+
 /// Outcome of one facet test.
 enum class Facet {
-  None,       ///< not a facet (dependent columns, or not supporting for the cone)
-  Inside,     ///< G strictly on the inner side
-  On,         ///< G exactly on the facet hyperplane (rationals only)
-  Outside,    ///< G strictly outside: exterior
-  Undecided,  ///< the intervals cannot tell
+  None,     ///< not a facet (dependent within the band, or not supporting for the cone)
+  Inside,   ///< G beyond the band on the inner side
+  On,       ///< G within the band
+  Outside,  ///< G beyond the band on the outer side: exterior
 };
 
-/// Classifies the normal n; returns false (and sets f) when it decides already.
-template <class T>
-bool normal_is_nonzero(const Vec4<T>& n, int r, Facet& f) {
-  bool all_zero = true, certain_nonzero = false;
-  for (int i = 0; i < r; ++i) {
-    const int s = sign_of(n[static_cast<std::size_t>(i)]);
-    all_zero = all_zero && s == 0;
-    certain_nonzero = certain_nonzero || s == 1 || s == -1;
-  }
-  if (all_zero) {
-    f = Facet::None;
-    return false;
-  }
-  if (!certain_nonzero) {
-    f = Facet::Undecided;
-    return false;
-  }
-  return true;
-}
+/// The rule's decisions for one column triple.
+struct TripleVerdict {
+  bool undecided = false;  ///< the intervals left a comparison open: recompute with rationals
+  bool evidence = false;   ///< independent, and some other column is off its hyperplane beyond the band
+  Facet facet = Facet::None;
+};
 
-/// Zonotope facet from the columns `cols` (r-1 of them). `rank4` is set when
-/// some generator is certainly off the hyperplane (then the r columns are
-/// independent).
+/// The data of one predicate in the number type T (r rows, r <= 4).
 template <class T>
-Facet zonotope_facet(const Matrix<T>& B, const std::vector<T>& u, const Vec4<T>& G, const std::array<int, 3>& cols,
-                     bool& rank_full) {
-  const int r = B.rows;
-  const Vec4<T> n = cofactor_normal(B, cols);
-  Facet early = Facet::None;
-  if (!normal_is_nonzero(n, r, early)) return early;
-  T lo(0), hi(0);
-  for (int k = 0; k < B.cols; ++k) {
-    if (is_member(k, cols, r - 1)) continue;  // n.b_k = 0 exactly
-    const T s = dot_col(n, B, k);
-    const int sg = sign_of(s);
-    if (sg == 1 || sg == -1) rank_full = true;
-    if constexpr (std::is_same_v<T, I>) {
-      // max(s, 0) and min(s, 0) are monotone: evaluate them on the bounds.
-      hi += I(std::max(s.inf(), 0.0), std::max(s.sup(), 0.0)) * u[static_cast<std::size_t>(k)];
-      lo += I(std::min(s.inf(), 0.0), std::min(s.sup(), 0.0)) * u[static_cast<std::size_t>(k)];
-    } else {
-      if (sg > 0) hi += s * u[static_cast<std::size_t>(k)];
-      if (sg < 0) lo += s * u[static_cast<std::size_t>(k)];
+struct Data {
+  Matrix<T> B{0, 0};
+  std::vector<T> b2;  ///< squared column norms
+  std::vector<T> u;   ///< zonotope: thrust limits
+  Vec4<T> G{T(0), T(0), T(0), T(0)};
+  Vec4<T> delta{T(0), T(0), T(0), T(0)};  ///< zonotope: G - B u / 2
+};
+
+template <class T>
+Data<T> make_data(const Matrix<T>& B, const Vec4<T>& G, const std::vector<T>* u) {
+  Data<T> d;
+  d.B = B;
+  d.G = G;
+  for (int j = 0; j < B.cols; ++j) {
+    T s(0);
+    for (int i = 0; i < B.rows; ++i) s += B(i, j) * B(i, j);
+    d.b2.push_back(s);
+  }
+  if (u) {
+    d.u = *u;
+    d.delta = G;
+    for (int j = 0; j < B.cols; ++j) {
+      for (int i = 0; i < B.rows; ++i) {
+        d.delta[static_cast<std::size_t>(i)] -= T(0.5) * B(i, j) * d.u[static_cast<std::size_t>(j)];
+      }
     }
   }
-  const T g = dot_vec(n, G, r);
-  const int below = sign_of(T(g - lo));  // > 0: strictly above the lower face
-  const int above = sign_of(T(hi - g));  // > 0: strictly below the upper face
-  if (below == -1 || above == -1) return Facet::Outside;
-  if (below == 1 && above == 1) return Facet::Inside;
-  if (below == kUnknown || above == kUnknown) return Facet::Undecided;
-  return Facet::On;
+  return d;
 }
 
-/// Cone facet candidate from the columns `cols` (r-1 of them).
+/// Common part of both triple tests: the cofactor normal n and the
+/// independence of the triple (|n| > rho P). Returns false when the triple is
+/// dependent within the band or undecided (v says which).
 template <class T>
-Facet cone_facet(const Matrix<T>& B, const Vec4<T>& G, const std::array<int, 3>& cols, bool& rank_full) {
-  const int r = B.rows;
-  const Vec4<T> n = cofactor_normal(B, cols);
-  Facet early = Facet::None;
-  if (!normal_is_nonzero(n, r, early)) return early;
-  bool pos = false, neg = false, unknown = false;
-  for (int k = 0; k < B.cols && !(pos && neg); ++k) {
-    if (is_member(k, cols, r - 1)) continue;
-    const int s = sign_of(dot_col(n, B, k));
-    pos = pos || s == 1;
-    neg = neg || s == -1;
-    unknown = unknown || s == kUnknown;
-  }
-  rank_full = rank_full || pos || neg;
-  if (pos && neg) return Facet::None;  // not a supporting hyperplane
-  const int g = sign_of(dot_vec(n, G, r));
-  if (unknown) {
-    // Supporting or not, a G certainly on the generators' side satisfies it.
-    if ((pos && g == 1) || (neg && g == -1)) return Facet::Inside;
-    return Facet::Undecided;
-  }
-  if (!pos && !neg) return Facet::None;  // every generator on the hyperplane: no facet
-  if (g == kUnknown) return Facet::Undecided;
-  const int side = pos ? g : -g;
-  if (side == 1) return Facet::Inside;
-  if (side == -1) return Facet::Outside;
-  return Facet::On;
+bool independent_triple(const Data<T>& d, const std::array<int, 3>& cols, double rho, Vec4<T>& n, T& nn2, T& P2,
+                        TripleVerdict& v) {
+  const int r = d.B.rows;
+  n = cofactor_normal(d.B, cols);
+  nn2 = dot_vec(n, n, r);
+  P2 = T(1);
+  for (int j = 0; j < r - 1; ++j) P2 *= d.b2[static_cast<std::size_t>(cols[static_cast<std::size_t>(j)])];
+  const T rr = T(rho) * T(rho);
+  const int s = sign_of(T(nn2 - rr * P2));
+  if (s == kUnknown) v.undecided = true;
+  return s == 1;
 }
+
+/// Zonotope facet margin of the triple against the band.
+template <class T>
+TripleVerdict zonotope_triple(const Data<T>& d, const std::array<int, 3>& cols, const Band& band) {
+  TripleVerdict v;
+  Vec4<T> n;
+  T nn2, P2;
+  if (!independent_triple(d, cols, band.volume, n, nn2, P2, v)) return v;
+  const int r = d.B.rows;
+  const T rr = T(band.volume) * T(band.volume);
+  T width(0);  // sum_c |n.b_c| u_c = hi - lo
+  for (int c = 0; c < d.B.cols; ++c) {
+    if (is_member(c, cols, r - 1)) continue;  // n.b_c = 0 exactly
+    const T s = dot_col(n, d.B, c);
+    const int e = sign_of(T(s * s - rr * P2 * d.b2[static_cast<std::size_t>(c)]));
+    if (e == kUnknown) v.undecided = true;
+    v.evidence = v.evidence || e == 1;
+    width += CGAL::abs(s) * d.u[static_cast<std::size_t>(c)];
+  }
+  const T X = T(0.5) * width - CGAL::abs(dot_vec(n, d.delta, r));  // |n| times the facet margin
+  const int over = sign_plus_root(X, nn2, -band.margin);            // margin - epsilon
+  const int under = sign_plus_root(X, nn2, band.margin);            // margin + epsilon
+  if (over == kUnknown || under == kUnknown) v.undecided = true;
+  if (v.undecided) return v;
+  v.facet = over == 1 ? Facet::Inside : (under == -1 ? Facet::Outside : Facet::On);
+  return v;
+}
+
+/// Cone facet candidate from the triple against the band.
+template <class T>
+TripleVerdict cone_triple(const Data<T>& d, const std::array<int, 3>& cols, const Band& band) {
+  TripleVerdict v;
+  Vec4<T> n;
+  T nn2, P2;
+  if (!independent_triple(d, cols, band.volume, n, nn2, P2, v)) return v;
+  const int r = d.B.rows;
+  bool pos = false, neg = false;
+  for (int c = 0; c < d.B.cols; ++c) {
+    if (is_member(c, cols, r - 1)) continue;
+    const T s = dot_col(n, d.B, c);
+    const T t = P2 * d.b2[static_cast<std::size_t>(c)];
+    const int above = sign_plus_root(s, t, -band.volume);  // n.b_c > rho P |b_c|
+    const int below = sign_plus_root(s, t, band.volume);   // n.b_c < -rho P |b_c|
+    if (above == kUnknown || below == kUnknown) v.undecided = true;
+    pos = pos || above == 1;
+    neg = neg || below == -1;
+  }
+  v.evidence = pos || neg;
+  if (v.undecided || pos == neg) return v;  // both sides: not supporting; neither: no facet
+  const T g = pos ? dot_vec(n, d.G, r) : T(-dot_vec(n, d.G, r));  // |n| times the distance of G
+  const int over = sign_plus_root(g, nn2, -band.margin);
+  const int under = sign_plus_root(g, nn2, band.margin);
+  if (over == kUnknown || under == kUnknown) {
+    v.undecided = true;
+    return v;
+  }
+  v.facet = over == 1 ? Facet::Inside : (under == -1 ? Facet::Outside : Facet::On);
+  return v;
+}
+
+/// Outcome over all triples.
+struct Scan {
+  bool full_rank = false;
+  bool on = false;
+  bool outside = false;
+  void add(const TripleVerdict& v) {
+    full_rank = full_rank || v.evidence;
+    on = on || v.facet == Facet::On;
+    outside = outside || v.facet == Facet::Outside;
+  }
+  bool exterior() const { return full_rank && outside; }
+};
 
 /// The data reduced to full dimension r (see the file comment).
 struct Reduced {
@@ -324,8 +385,11 @@ Reduced reduce(const Matrix<Q>& B, const Vec4<Q>& G) {
   throw std::logic_error("hamr::exact: no row subset of full rank (impossible)");
 }
 
-void check_finite(double v, const char* what) {
-  if (!std::isfinite(v)) throw std::invalid_argument(std::string("hamr::exact: ") + what + " is not finite");
+void check_number(double v, const char* what) {
+  if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude) {
+    throw std::invalid_argument(std::string("hamr::exact: ") + what +
+                                " is not a finite number of magnitude <= 2^100");
+  }
 }
 
 /// Validated copy of B (4 x columns, column-major).
@@ -334,13 +398,21 @@ std::vector<double> checked_matrix(std::span<const double> B_colmajor, int colum
     throw std::invalid_argument("hamr::exact: B must hold 4 x " + std::to_string(columns) + " values, got " +
                                 std::to_string(B_colmajor.size()));
   }
-  for (double v : B_colmajor) check_finite(v, "B entry");
+  for (double v : B_colmajor) check_number(v, "B entry");
   return {B_colmajor.begin(), B_colmajor.end()};
 }
 
 Vec checked_point(std::span<const double, 4> G) {
-  for (double v : G) check_finite(v, "G");
+  for (double v : G) check_number(v, "G");
   return {G[0], G[1], G[2], G[3]};
+}
+
+void check_band(const Band& band) {
+  check_number(band.margin, "band margin");
+  if (band.margin < 0.0) throw std::invalid_argument("hamr::exact: band margin must be >= 0");
+  if (!(band.volume >= 0.0 && band.volume < 1.0)) {
+    throw std::invalid_argument("hamr::exact: band volume must lie in [0, 1)");
+  }
 }
 
 template <class T>
@@ -356,73 +428,60 @@ Vec4<T> to_vec(const Vec& g) {
   return {T(g[0]), T(g[1]), T(g[2]), T(g[3])};
 }
 
-/// Shared driver: filtered pass for rank 4, then rationals for the undecided
-/// facets, or the full rational computation when rank 4 is not certified.
-/// FacetFn(matrix, G, cols, rank_full) -> Facet for T in {I, Q}.
-template <class FacetI, class FacetQ>
-Side decide(const std::vector<double>& b, int S, const Vec& G, FacetI&& facet_i, FacetQ&& facet_q) {
+/// Shared driver: every triple in intervals, the undecided ones with
+/// rationals; for a set that is flat within a zero band, the exact reduction.
+/// triple(data, cols, band) -> TripleVerdict for T in {I, Q}; u: the
+/// zonotope's limits (nullptr for the cone).
+template <class Triple>
+Verdict decide(const std::vector<double>& b, int S, const Vec& G, const std::vector<double>* u, const Band& band,
+               Triple&& triple) {
+  Scan scan;
   std::vector<std::array<int, 3>> undecided;
-  bool rank4 = false;
   if (S >= 4) {
     const CGAL::Protect_FPU_rounding<true> upward;
-    const Matrix<I> BI = to_matrix<I>(b, S);
-    const Vec4<I> GI = to_vec<I>(G);
-    bool outside = false;
+    std::vector<I> ui;
+    if (u) ui.assign(u->begin(), u->end());  // point intervals: exact in any rounding mode
+    const Data<I> d = make_data(to_matrix<I>(b, S), to_vec<I>(G), u ? &ui : nullptr);
     for_each_subset(S, 3, [&](const std::array<int, 3>& cols) {
-      if (outside) return;
-      switch (facet_i(BI, GI, cols, rank4)) {
-        case Facet::Outside:
-          outside = true;
-          break;
-        case Facet::Undecided:
-        case Facet::On:
-          undecided.push_back(cols);
-          break;
-        case Facet::None:
-        case Facet::Inside:
-          break;
+      if (scan.exterior()) return;
+      const TripleVerdict v = triple(d, cols, band);
+      if (v.undecided) {
+        undecided.push_back(cols);
+      } else {
+        scan.add(v);
       }
     });
-    if (outside) return Side::Exterior;
+    if (scan.exterior()) return {Side::Exterior, true};
   }
   const Matrix<Q> BQ = to_matrix<Q>(b, S);
   const Vec4<Q> GQ = to_vec<Q>(G);
-  bool on = false, outside = false;
-  const auto visit = [&](const Matrix<Q>& M, const Vec4<Q>& g, const std::array<int, 3>& cols) {
-    bool unused = false;
-    switch (facet_q(M, g, cols, unused)) {
-      case Facet::Outside:
-        outside = true;
-        break;
-      case Facet::On:
-        on = true;
-        break;
-      default:
-        break;
-    }
-  };
-  if (rank4) {
+  std::vector<Q> uq;
+  if (u) uq.assign(u->begin(), u->end());
+  if (!undecided.empty()) {
+    const Data<Q> d = make_data(BQ, GQ, u ? &uq : nullptr);
     for (const auto& cols : undecided) {
-      visit(BQ, GQ, cols);
-      if (outside) return Side::Exterior;
+      scan.add(triple(d, cols, band));
+      if (scan.exterior()) return {Side::Exterior, true};
     }
-    return on ? Side::Boundary : Side::Interior;
   }
+  if (scan.full_rank) return {scan.on ? Side::Boundary : Side::Interior, true};
+  if (band.volume > 0.0) return {Side::Boundary, false};  // flat within the band: the caller measures
   const Reduced red = reduce(BQ, GQ);
-  if (!red.in_span) return Side::Exterior;
-  if (red.rank == 0) return Side::Boundary;  // the set is {0} and G = 0
+  if (!red.in_span) return {Side::Exterior, false};
+  if (red.rank == 0) return {Side::Boundary, false};  // the set is {0} and G = 0
+  const Data<Q> d = make_data(red.B, red.G, u ? &uq : nullptr);
+  bool outside = false;
   for_each_subset(S, red.rank - 1, [&](const std::array<int, 3>& cols) {
-    if (!outside) visit(red.B, red.G, cols);
+    if (!outside) outside = triple(d, cols, Band{}).facet == Facet::Outside;
   });
-  if (outside) return Side::Exterior;
-  if (red.rank < 4 || on) return Side::Boundary;
-  return Side::Interior;
+  return {outside ? Side::Exterior : Side::Boundary, false};
 }
 
 }  // namespace
 
-Side zonotope_side(std::span<const double> B_colmajor, std::span<const double> u_max,
-                   std::span<const double, 4> G) {
+Verdict zonotope_side(std::span<const double> B_colmajor, std::span<const double> u_max,
+                      std::span<const double, 4> G, Band band) {
+  check_band(band);
   const int S_all = static_cast<int>(u_max.size());
   const std::vector<double> b_all = checked_matrix(B_colmajor, S_all);
   const Vec g = checked_point(G);
@@ -430,37 +489,23 @@ Side zonotope_side(std::span<const double> B_colmajor, std::span<const double> u
   std::vector<double> b, u;
   for (int j = 0; j < S_all; ++j) {
     const double uj = u_max[static_cast<std::size_t>(j)];
-    if (!(std::isfinite(uj) && uj >= 0.0)) {
-      throw std::invalid_argument("hamr::exact::zonotope_side: u_max must be finite and >= 0");
-    }
+    check_number(uj, "u_max");
+    if (uj < 0.0) throw std::invalid_argument("hamr::exact::zonotope_side: u_max must be >= 0");
     if (uj == 0.0) continue;
     b.insert(b.end(), b_all.begin() + 4 * j, b_all.begin() + 4 * j + 4);
     u.push_back(uj);
   }
   const int S = static_cast<int>(u.size());
-  const std::vector<Q> uq(u.begin(), u.end());
-  const std::vector<I> ui(u.begin(), u.end());  // point intervals: exact in any rounding mode
-  return decide(
-      b, S, g,
-      [&](const Matrix<I>& B, const Vec4<I>& GI, const std::array<int, 3>& cols, bool& rank4) {
-        return zonotope_facet(B, ui, GI, cols, rank4);
-      },
-      [&](const Matrix<Q>& B, const Vec4<Q>& GQ, const std::array<int, 3>& cols, bool& rank4) {
-        return zonotope_facet(B, uq, GQ, cols, rank4);
-      });
+  return decide(b, S, g, &u, band,
+                [](const auto& d, const std::array<int, 3>& cols, const Band& bd) { return zonotope_triple(d, cols, bd); });
 }
 
-Side cone_side(std::span<const double> B_colmajor, int columns, std::span<const double, 4> G) {
+Verdict cone_side(std::span<const double> B_colmajor, int columns, std::span<const double, 4> G, Band band) {
+  check_band(band);
   const std::vector<double> b = checked_matrix(B_colmajor, columns);
   const Vec g = checked_point(G);
-  return decide(
-      b, columns, g,
-      [](const Matrix<I>& B, const Vec4<I>& GI, const std::array<int, 3>& cols, bool& rank4) {
-        return cone_facet(B, GI, cols, rank4);
-      },
-      [](const Matrix<Q>& B, const Vec4<Q>& GQ, const std::array<int, 3>& cols, bool& rank4) {
-        return cone_facet(B, GQ, cols, rank4);
-      });
+  return decide(b, columns, g, nullptr, band,
+                [](const auto& d, const std::array<int, 3>& cols, const Band& bd) { return cone_triple(d, cols, bd); });
 }
 
 int rank4(std::span<const double> B_colmajor, int columns) {
@@ -469,8 +514,13 @@ int rank4(std::span<const double> B_colmajor, int columns) {
 
 double exact_sum(std::span<const double> values) {
   Q sum(0);
-  for (double v : values) sum += Q(v);
-  return CGAL::to_double(sum);
+  for (double v : values) {
+    if (!std::isfinite(v)) throw std::invalid_argument("hamr::exact::exact_sum: a value is not finite");
+    sum += Q(v);
+  }
+  const double out = CGAL::to_double(sum);
+  if (!std::isfinite(out)) throw std::overflow_error("hamr::exact::exact_sum: the sum overflows a double");
+  return out;
 }
 
 }  // namespace hamr::exact

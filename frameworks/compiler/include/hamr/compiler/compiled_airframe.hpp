@@ -10,6 +10,9 @@
 ///   4. the reliability block diagram of Section 5.1: path sets = controllable
 ///      quadrotor subsets (eq. (38)), structure function (39) expanded into
 ///      (40), its minimal cut sets and its meshes (series modules).
+/// Every verdict follows one rule with one band per airframe
+/// (docs/verdict_rule.md, hamr/controllability/verdict_band.hpp): the
+/// default band, or the one of CompileOptions::margin.
 /// Everything here is data: the compiled airframe never changes in flight.
 
 #include <optional>
@@ -32,12 +35,23 @@ enum class RbdSource {
 };
 const char* to_string(RbdSource s);
 
+/// Options of the compiler.
+struct CompileOptions {
+  /// epsilon [N] of the verdict rule (hamr compile --margin); empty: the
+  /// default 6 delta F of verdict_band.hpp.
+  std::optional<double> margin;
+};
+
 struct CompiledAirframe {
   Airframe airframe;
+
+  controllability::VerdictBand band;                            ///< the band every verdict below used
+  bool margin_overridden = false;                               ///< band from CompileOptions::margin
 
   controllability::Assessment healthy;                          ///< all rotors
   std::vector<controllability::Assessment> single_failure;      ///< rotor i removed
   std::vector<RotorSet> controllable_quadrotors;                ///< lexicographic
+  std::vector<RotorSet> boundary_quadrotors;                    ///< 4-rotor sets on the boundary, lexicographic
   controllability::StructureSets rated;                         ///< u in [0, u_max]
   controllability::StructureSets unbounded;                     ///< u in [0, inf)
 
@@ -51,11 +65,14 @@ struct CompiledAirframe {
 };
 
 /// Compiles a loaded airframe. Uncontrollable airframes are valid results.
-/// Throws hamr::InputError (naming airframe.source_file) for more than 20 rotors:
-/// the path/cut-set enumeration visits up to 2^n rotor subsets.
-CompiledAirframe compile_airframe(Airframe airframe);
+/// Throws hamr::InputError (naming airframe.source_file) for more than 20 rotors
+/// (the path/cut-set enumeration visits up to 2^n rotor subsets), for numbers
+/// outside the verdicts' domain (B_str, u_max or m g not finite or above
+/// 2^100 in magnitude) and for a margin outside [0, F/4).
+CompiledAirframe compile_airframe(Airframe airframe, const CompileOptions& options = {});
 
 /// Loads (hamr::load_airframe) and compiles; throws hamr::InputError on bad input.
-CompiledAirframe compile_airframe_file(const std::string& urdf_path, const LoadOptions& options = {});
+CompiledAirframe compile_airframe_file(const std::string& urdf_path, const LoadOptions& options = {},
+                                       const CompileOptions& compile = {});
 
 }  // namespace hamr

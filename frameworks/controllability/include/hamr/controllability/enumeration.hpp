@@ -21,16 +21,33 @@ namespace hamr::controllability {
 struct StructureSets {
   std::vector<RotorSet> min_path_sets;  ///< minimal controllable rotor sets, lexicographic
   std::vector<RotorSet> min_cut_sets;   ///< minimal sets whose loss makes the rest uncontrollable
+  /// Per minimal path set P: its minimality rests on a boundary decision (some
+  /// P \ {i} is on the boundary, Assessment::boundary).
+  std::vector<bool> min_path_set_boundary;
+  /// Per minimal cut set C: the rotors left after losing C are on the boundary.
+  std::vector<bool> min_cut_set_boundary;
 };
 
-/// All minimal path and cut sets of phi for the given thrust limit.
-/// Requires airframe.rotor_count() <= 20 (std::invalid_argument otherwise;
-/// the enumeration visits up to 2^n subsets). When the full set is not
-/// controllable, there are no path sets and the only cut set is {}.
+/// All minimal path and cut sets of phi for the given thrust limit under the
+/// band (every verdict by assess(airframe, S, limit, band)), with their
+/// boundary flags. Requires airframe.rotor_count() <= 20
+/// (std::invalid_argument otherwise; the enumeration visits up to 2^n
+/// subsets). When the full set is not controllable, there are no path sets
+/// and the only cut set is {}.
+StructureSets enumerate_structure(const Airframe& airframe, ThrustLimit limit, const VerdictBand& band);
+
+/// The same under the airframe's default band.
 StructureSets enumerate_structure(const Airframe& airframe, ThrustLimit limit);
 
-/// The controllable 4-rotor subsets at the rated limit (the paper's quadrotor
+/// The 4-rotor subsets at the rated limit (the paper's quadrotor
 /// configurations, eq. (38) for the reference airframe), lexicographic.
+struct QuadrotorSets {
+  std::vector<RotorSet> controllable;  ///< controllable
+  std::vector<RotorSet> boundary;      ///< not controllable by a boundary decision (e.g. rank 3 within the band)
+};
+QuadrotorSets quadrotor_sets(const Airframe& airframe, const VerdictBand& band);
+
+/// The controllable 4-rotor subsets under the airframe's default band.
 std::vector<RotorSet> controllable_quadrotors(const Airframe& airframe);
 
 /// Minimal cut sets = minimal transversals of the minimal path sets: the
