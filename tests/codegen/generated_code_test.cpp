@@ -247,7 +247,9 @@ void check_generated() {
     EXPECT_EQ(G::kSingleFailureBoundary[i], c.single_failure[i].boundary);
     // The rule as stated in the header: controllable iff ACAI > kVerdictMargin, 0 on the boundary.
     EXPECT_EQ(G::kSingleFailureControllable[i], G::kAcaiSingleFailure[i] > G::kVerdictMargin);
-    if (G::kSingleFailureBoundary[i]) EXPECT_EQ(G::kAcaiSingleFailure[i], 0.0);
+    if (G::kSingleFailureBoundary[i]) {
+      EXPECT_EQ(G::kAcaiSingleFailure[i], 0.0);
+    }
   }
   EXPECT_EQ(G::kVerdictMargin, c.band.margin);
   EXPECT_EQ(G::kVolumeTolerance, c.band.volume);

@@ -265,7 +265,9 @@ TEST(Pipeline, ReprFilesGiveTheVerdictsOfTheirSymmetricTwins) {
     }
     EXPECT_EQ(a.rbd_source, b.rbd_source);
     ASSERT_EQ(a.structure.has_value(), b.structure.has_value());
-    if (a.structure) EXPECT_EQ(a.structure->min_path_sets(), b.structure->min_path_sets());
+    if (a.structure) {
+      EXPECT_EQ(a.structure->min_path_sets(), b.structure->min_path_sets());
+    }
     ASSERT_EQ(a.meshes.size(), b.meshes.size());
     for (std::size_t m = 0; m < a.meshes.size(); ++m) EXPECT_EQ(a.meshes[m].rotors, b.meshes[m].rotors);
   }

@@ -352,7 +352,9 @@ TEST_P(EveryAirframe, BoundaryFlagsAndCounts) {
     const auto a = controllability::assess(c.airframe, all & ~(RotorSet{1} << i), controllability::ThrustLimit::Rated, band);
     EXPECT_EQ(single[static_cast<std::size_t>(i)], a.boundary) << "rotor " << i + 1;
     // A boundary decision has ACAI exactly 0 and is never controllable.
-    if (a.boundary) EXPECT_EQ(j.at("acai").at("single_failure").at(static_cast<std::size_t>(i)).get<double>(), 0.0);
+    if (a.boundary) {
+      EXPECT_EQ(j.at("acai").at("single_failure").at(static_cast<std::size_t>(i)).get<double>(), 0.0);
+    }
     total += a.boundary ? 1 : 0;
   }
   test::expect_lexicographic_set_list(j.at("boundary_quadrotors"), n, "boundary_quadrotors");

@@ -113,7 +113,9 @@ TEST(ReferenceOctorotor, Eq38QuadrotorsAtExactlyHoverThrustAreOnTheBoundary) {
         EXPECT_EQ(b.boundary, std::abs(e.acai) <= epsilon);
         EXPECT_EQ(b.acai, b.boundary ? 0.0 : e.acai);
         ++outcomes[b.controllable ? 2 : (b.boundary ? 1 : 0)];
-        if (d == 1e-9) EXPECT_TRUE(b.boundary);
+        if (d == 1e-9) {
+          EXPECT_TRUE(b.boundary);
+        }
       }
     }
     EXPECT_GT(outcomes[0], 0) << to_string(s);

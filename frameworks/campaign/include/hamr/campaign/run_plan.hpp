@@ -4,8 +4,9 @@
 ///   fault sets x fault times x detection delays x R^0 samples x cases,
 /// enumerated in that order (the case varies fastest), run i = plan.runs[i].
 /// Beside every fault set, the compiler's prediction: are the remaining rotors
-/// controllable at the rated thrust limit (ACAI of Du et al. 2015 > 0 and
-/// rank 4, hamr::controllability::assess)? For the reference octorotor a
+/// controllable at the rated thrust limit (rank 4 and ACAI of Du et al. 2015 >
+/// epsilon, hamr::controllability::assess under the compiled airframe's band:
+/// the verdict rule of docs/verdict_rule.md)? For the reference octorotor a
 /// double failure is predicted uncontrollable exactly when it contains a
 /// minimal cut set of eq. (47) (paper Section 5.1).
 /// The plan is a pure function of its inputs; its normalised text
@@ -26,7 +27,7 @@ namespace hamr::campaign {
 /// The compiler's verdict on a fault set (controllability::Assessment at ThrustLimit::Rated).
 struct Prediction {
   bool controllable = false;  ///< rank 4 and hover point strictly inside the attainable set
-  double acai = 0.0;          ///< > 0 iff controllable; 0 on the boundary
+  double acai = 0.0;          ///< > epsilon iff controllable; exactly 0 on the boundary
   int rank = 0;               ///< rank of the effective columns of B_str
   bool exact = false;         ///< exact (rational) arithmetic decided
 };
