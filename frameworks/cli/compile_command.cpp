@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -20,6 +21,7 @@ void add_compile_command(CLI::App& app) {
     std::string urdf;
     std::string out = ".";
     double gravity = 9.81;
+    std::optional<double> margin;
     bool quiet = false;
     bool svg = true;
   };
@@ -32,6 +34,10 @@ void add_compile_command(CLI::App& app) {
   cmd->add_option("-g,--gravity", opt->gravity, "Gravity [m/s^2]")
       ->capture_default_str()
       ->transform(real_in(limits::kGravity));
+  cmd->add_option("--margin", opt->margin,
+                  "Verdict margin epsilon [N]: a rotor set is controllable iff rank 4 and ACAI > epsilon "
+                  "(default 6 delta F, docs/verdict_rule.md; 0: exact verdicts on the numbers as given)")
+      ->transform(real_in(limits::kNonNegative));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   cmd->add_flag("!--no-svg", opt->svg, "Do not render the RBD to SVG");
   cmd->callback([opt] {
@@ -40,7 +46,9 @@ void add_compile_command(CLI::App& app) {
     AtomicOutput out(opt->out);
     LoadOptions load;
     load.gravity = opt->gravity;
-    const CompiledAirframe c = compile_airframe_file(opt->urdf, load);
+    CompileOptions compile;
+    compile.margin = opt->margin;
+    const CompiledAirframe c = compile_airframe_file(opt->urdf, load, compile);
     const codegen::WrittenOutputs w = codegen::write_outputs(c, out, opt->svg);
     out.commit();
     if (w.dot_missing) {
