@@ -4,10 +4,10 @@
   Flat PPNNPPNN octorotor, arm l = 0.4 m, rotor 1 on +x, rotors numbered clockwise seen from above,
   45 deg apart: rotor i at angle -(i-1)*45 deg (rotor 3 on -y). P rotors (1, 2, 5, 6) spin clockwise
   seen from above (RotorS 'cw': +k_d/k_b yaw torque per newton), N rotors (3, 4, 7, 8) 'ccw'.
-  Numbers (Table 1 and the paper reading notes (NOTES.md)):
+  Numbers (Table 1 and docs/readings.md):
     composite mass m = 8 kg, composite inertia diag(Jxx, Jyy, Jzz) = diag(0.15, 0.15, 0.4) kg m^2,
     J_p = 104e-6 kg m^2, k_b = 54.2e-6 N s^2 (motorConstant), k_d = 813e-9 N m s^2, i.e.
-    momentConstant = k_d/k_b = 0.015 m, max rotor speed 670 rad/s (not in the paper, NOTES.md):
+    momentConstant = k_d/k_b = 0.015 m, max rotor speed 670 rad/s (not in the paper, docs/readings.md "The rotor thrust limit"):
     u_max = k_b 670^2 = 24.33 N per rotor, thrust-to-weight 2.480.
   Mass split (a modelling choice that keeps the composite exact): each rotor link (propeller + motor
   bell) is a thin disc of 0.05 kg with izz = J_p, ixx = iyy = J_p/2; the base link carries the rest,

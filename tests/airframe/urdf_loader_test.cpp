@@ -88,7 +88,7 @@ TEST(ReferenceOctorotor, Table1MassPropertiesAndRotorConstants) {
     EXPECT_EQ(af.rotors[static_cast<std::size_t>(i)].number, i + 1);
     EXPECT_EQ(af.rotors[static_cast<std::size_t>(i)].spin, expected[i]) << "rotor " << i + 1;
   }
-  // Rotor 3 on -y (NOTES.md: numbered clockwise seen from above).
+  // Rotor 3 on -y (docs/conventions.md "Numbering": numbered clockwise seen from above).
   EXPECT_EQ(af.rotors[2].position, Eigen::Vector3d(0.0, -0.4, 0.0));
 }
 
@@ -96,7 +96,7 @@ TEST(ReferenceOctorotor, Table1MassPropertiesAndRotorConstants) {
 
 // hexa_tilted: rotor joint rpy = (+-15 deg, 0, arm angle), R = Rz(arm) Rx(tilt).
 // Hand computation: a = Rz(theta) (0, -sin(alpha), cos(alpha)), torque column
-// r x a + s kappa a (NOTES.md), r = p - c with c = 0 (symmetric hexarotor).
+// r x a + s kappa a (docs/conventions.md "The effectiveness matrix B_str"), r = p - c with c = 0 (symmetric hexarotor).
 TEST(TiltedRotors, AxisAndTorqueColumnMatchHandComputation) {
   const Airframe af = load_airframe(kAirframes + "hexa_tilted.urdf");
   ASSERT_EQ(af.rotor_count(), 6);

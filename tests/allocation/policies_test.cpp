@@ -115,7 +115,7 @@ TEST(Policies, RoundingIsClampedOutOfRangeIsRejected) {
   EXPECT_THROW(weights_case_A(Eigen::VectorXd::Zero(3), out2), std::invalid_argument);
 }
 
-// NOTES.md: the starred cases use Algorithm 1 with (44) and the redefinition,
+// docs/readings.md "Which allocation each case uses": the starred cases use Algorithm 1 with (44) and the redefinition,
 // the unstarred ones the clamped generalized inverse.
 TEST(Policies, StarredCasesRedefineOnBounds) {
   EXPECT_FALSE(default_options(Policy::Nominal).redefine_on_bounds);

@@ -74,7 +74,7 @@ TEST(ReportReference, RequiredKeys) {
   }
 }
 
-// Table 1 and the rotor layout of NOTES.md: rotor i at angle -(i-1) 45 deg, arm 0.4 m,
+// Table 1 and the rotor layout of docs/conventions.md "Numbering": rotor i at angle -(i-1) 45 deg, arm 0.4 m,
 // P rotors 1, 2, 5, 6 = `cw`, k_b = 54.2e-6, k_d/k_b = 0.015 m, u_max = k_b 670^2.
 TEST(ReportReference, RotorsTable1) {
   const json& rotors = reference_report().at("rotors");
@@ -172,7 +172,7 @@ TEST(ReportReference, UnboundedCutSetsEquation47) {
   EXPECT_EQ(u.at("min_path_sets").get<Sets>(), sorted(expected_paths));
 }
 
-// At the rated limit (u_max = 24.33 N, NOTES.md) the 4-rotor minimal path sets are exactly (38);
+// At the rated limit (u_max = 24.33 N, docs/readings.md "The rotor thrust limit") the 4-rotor minimal path sets are exactly (38);
 // larger minimal path sets may exist. Cut sets = minimal transversals of the path sets.
 TEST(ReportReference, RatedSets) {
   const json& r = reference_report().at("controllability").at("rated");

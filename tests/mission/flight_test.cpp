@@ -150,7 +150,7 @@ double relative_difference(double a, double b) {
   return scale == 0.0 ? 0.0 : std::abs(a - b) / scale;
 }
 
-// The RK4 plant step (NOTES.md: the continuous model (7)-(18) needs a step
+// The RK4 plant step (docs/readings.md, Sampling: the continuous model (7)-(18) needs a step
 // finer than t_s_i) is converged: halving it changes the mission results of
 // the reference Nominal (fault-free) and B* (faulty) runs by less than 0.1 %.
 TEST(Flight, HalvingTheIntegrationStepChangesResultsByLessThanATenthOfAPercent) {

@@ -30,7 +30,7 @@ InputError load_error(const std::string& path) {
   return expect_input_error([&] { (void)load_mission(path); });
 }
 
-// ---- The reference file (Section 7, Table 3, NOTES.md) -------------------
+// ---- The reference file (Section 7, Table 3, docs/readings.md) -------------------
 
 TEST(MissionConfig, ReferenceFileHasTable3Values) {
   const MissionConfig m = load_mission(kReferenceMission);
@@ -47,7 +47,7 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   EXPECT_EQ(m.controller.R_in, (std::vector<double>{1, 1, 1, 1}));
   EXPECT_EQ(m.controller.Q_o, (std::vector<double>{1, 1, 1, 1}));
   EXPECT_EQ(m.controller.R_o, (std::vector<double>{1, 1}));
-  // The plant step is finer than the inner sample (NOTES.md "Table 3").
+  // The plant step is finer than the inner sample (docs/readings.md "Printed ambiguities", Sampling).
   EXPECT_LT(m.integration_step, m.controller.inner_sample);
 
   // Table 3: rotor parameters; initial reliabilities in rotor order 1..8.
@@ -66,7 +66,7 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   EXPECT_DOUBLE_EQ(m.trajectory.field_length * m.trajectory.field_width, 3000.0);
   EXPECT_DOUBLE_EQ(m.trajectory.altitude, 10.0);
 
-  // Cases of Section 6 / 7.2 (NOTES.md "Which allocation each case uses").
+  // Cases of Section 6 / 7.2 (docs/readings.md "Which allocation each case uses").
   ASSERT_EQ(m.cases.size(), 7u);
   auto expect_case = [&](const std::string& name, const std::string& policy, bool alg2, bool redefine) {
     const CaseConfig& c = m.case_named(name);

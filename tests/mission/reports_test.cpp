@@ -76,7 +76,7 @@ TEST(Reports, Table2JsonHasThePaperLayout) {
   }
 }
 
-// t_m is the first time R_i reaches R_th (NOTES.md): a rotor with a reported
+// t_m is the first time R_i reaches R_th (docs/readings.md "Maintenance time"): a rotor with a reported
 // t_m ends below R_th, one without stays above it.
 TEST(Reports, MaintenanceTimesMatchTheReliabilityTrace) {
   const ReferenceRuns& rr = reference_runs();

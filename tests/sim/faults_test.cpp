@@ -15,7 +15,7 @@
 namespace hamr::sim {
 namespace {
 
-// Section 7.3 / NOTES.md: rotor 1 (index 0) produces no thrust from t = 120 s.
+// Section 7.3 / docs/readings.md "The fault and its diagnosis": rotor 1 (index 0) produces no thrust from t = 120 s.
 TEST(Faults, PaperScenarioRotor1BlockedAt120sReportedAt121s) {
   const FaultInjector inj(8, {{0, 120.0, 0.0}});
   const FaultDetector fdd(inj, 1.0);

@@ -20,7 +20,7 @@ Eigen::Matrix<double, 6, 1> wrench_column(const Rotor& r, const Eigen::Vector3d&
   Eigen::Matrix<double, 6, 1> w;
   w.head<3>() = r.axis;
   // Torque about c per newton: moment arm plus the reaction (drag) torque of
-  // the spinning rotor along its axis, s * kappa (NOTES.md, eq. (29)).
+  // the spinning rotor along its axis, s * kappa (docs/conventions.md "The effectiveness matrix B_str", eq. (29)).
   w.tail<3>() = (r.position - c).cross(r.axis) + r.reaction_sign() * r.yaw_ratio * r.axis;
   return w;
 }

@@ -59,7 +59,7 @@ loss_of_control:             # stated criterion: any of these ends the run
   max_unallocated: 1.0       # |u_v - B_CA u_T| above 1 (N, N m) ...
   unallocated_duration: 2.0  # ... for 2 s in a row
 
-cases:                       # Section 6; NOTES.md "Which allocation each case uses"
+cases:                       # Section 6; docs/readings.md "Which allocation each case uses"
   Nominal: {policy: Nominal}                      # W_inv = I, generalized inverse (27)
   A:   {policy: A}                                # (42), one weight matrix, (27)
   A*:  {policy: A*}                               # Algorithm 1, (44): W1 (42), W2 (45)

@@ -4,7 +4,7 @@
 /// from an airframe description (URDF + RotorS motor blocks) and composed into
 /// the base-link frame.
 ///
-/// Frames and signs (paper Section 2, NOTES.md): body frame x forward, y left,
+/// Frames and signs (paper Section 2, docs/conventions.md): body frame x forward, y left,
 /// z up. Per newton of thrust a rotor at r = p - c (c the centre of mass) with
 /// unit thrust axis a produces the force a and the torque r x a + s kappa a,
 /// where kappa = k_d/k_b (RotorS `momentConstant`, m) and s = +1 for a rotor

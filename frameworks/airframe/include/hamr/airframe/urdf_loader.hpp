@@ -10,7 +10,7 @@
 /// of mass and inertia are the composite of all links. J_p is the rotor link's
 /// inertia about the rotor axis.
 ///
-/// The model, precisely (frames as in airframe.hpp, NOTES.md):
+/// The model, precisely (frames as in airframe.hpp, docs/conventions.md):
 ///  - Base frame = the URDF root link's frame. A joint places its child frame
 ///    at T_parent * T(origin), T(origin) = (R, xyz), R = Rz(yaw) Ry(pitch)
 ///    Rx(roll). Unrotated origins (rpy = 0 0 0) are composed by additions only,

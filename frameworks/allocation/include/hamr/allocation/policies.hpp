@@ -14,7 +14,7 @@
 /// Algorithm 1 with the partition (44) (u_v,1 = [T 0 0 0] weighted by W_1_inv,
 /// u_v,2 = [0 tau_x tau_y tau_z] by W_2_inv) and the redefinition W = I when
 /// (33) is violated; the unstarred cases use one matrix (W_1 = W_2) in the
-/// generalized inverse (27) clamped by the rotor limits (NOTES.md, Section
+/// generalized inverse (27) clamped by the rotor limits (docs/readings.md "Which allocation each case uses", Section
 /// 7.2 of the paper). default_options() encodes that choice; callers may
 /// override it.
 ///

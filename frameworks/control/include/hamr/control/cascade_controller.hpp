@@ -7,7 +7,7 @@
 /// discrete LQR designs on the zero-order-hold discretisation of the
 /// continuous linearised models around hover.
 ///
-/// Conventions (paper Section 3, NOTES.md): world frame z up, body x forward,
+/// Conventions (paper Section 3, docs/conventions.md): world frame z up, body x forward,
 /// y left. State x = [x y z phi theta psi vx vy vz p q r]. Errors are
 /// reference minus state (21), (24); the corrections are Delta u = +K e.
 

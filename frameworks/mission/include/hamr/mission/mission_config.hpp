@@ -55,7 +55,7 @@ struct FaultConfig {
   double effectiveness = 0.0;    ///< remaining effectiveness xi (0 = blocked)
 };
 
-/// How one case allocates (paper Section 6, NOTES.md "Which allocation each case uses").
+/// How one case allocates (paper Section 6, docs/readings.md "Which allocation each case uses").
 struct CaseConfig {
   std::string name;              ///< e.g. "A*2"
   std::string policy;            ///< Nominal | A | A* | B | B*

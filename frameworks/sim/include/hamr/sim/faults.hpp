@@ -1,7 +1,7 @@
 #pragma once
 /// @file faults.hpp
 /// Actuator faults and the fault detection and diagnosis (FDD) model
-/// (paper Section 7.3, NOTES.md "The fault").
+/// (paper Section 7.3, docs/readings.md "The fault and its diagnosis").
 ///
 /// A fault is a loss of effectiveness of one rotor from a given time on: the
 /// rotor delivers xi_i * u_i instead of u_i (the effectiveness matrix Xi of

@@ -1,7 +1,7 @@
 #pragma once
 /// @file integrator.hpp
 /// Fixed-step integration of the plant (7)-(19) over one control interval
-/// with zero-order-hold thrusts (paper Table 3 / NOTES.md: the controller runs
+/// with zero-order-hold thrusts (paper Table 3 / docs/readings.md, Sampling: the controller runs
 /// at 0.05 s, the continuous plant needs a finer step).
 ///
 ///   x(t0 + dt) = Phi_RK4^N (x(t0)),  N = ceil(dt / h_max),  h = dt / N,
