@@ -3,9 +3,12 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
+#include "hamr/core/input_limits.hpp"
+#include "option_checks.hpp"
 #include "hamr/codegen/report.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/atomic_output.hpp"
@@ -18,6 +21,7 @@ void add_compile_command(CLI::App& app) {
     std::string urdf;
     std::string out = ".";
     double gravity = 9.81;
+    std::optional<double> margin;
     bool quiet = false;
     bool svg = true;
   };
@@ -29,19 +33,11 @@ void add_compile_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("-g,--gravity", opt->gravity, "Gravity [m/s^2]")
       ->capture_default_str()
-      ->check(CLI::Validator(
-          [](std::string& s) -> std::string {
-            double g = 0.0;
-            std::size_t used = 0;
-            try {
-              g = std::stod(s, &used);
-            } catch (const std::exception&) {
-              used = 0;
-            }
-            if (used != s.size() || !std::isfinite(g) || g <= 0.0) return "must be a finite number > 0, not '" + s + "'";
-            return "";
-          },
-          "POSITIVE FINITE"));
+      ->transform(real_in(limits::kGravity));
+  cmd->add_option("--margin", opt->margin,
+                  "Verdict margin epsilon [N]: a rotor set is controllable iff rank 4 and ACAI > epsilon "
+                  "(default 6 delta F, docs/verdict_rule.md; 0: exact verdicts on the numbers as given)")
+      ->transform(real_in(limits::kNonNegative));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   cmd->add_flag("!--no-svg", opt->svg, "Do not render the RBD to SVG");
   cmd->callback([opt] {
@@ -50,7 +46,9 @@ void add_compile_command(CLI::App& app) {
     AtomicOutput out(opt->out);
     LoadOptions load;
     load.gravity = opt->gravity;
-    const CompiledAirframe c = compile_airframe_file(opt->urdf, load);
+    CompileOptions compile;
+    compile.margin = opt->margin;
+    const CompiledAirframe c = compile_airframe_file(opt->urdf, load, compile);
     const codegen::WrittenOutputs w = codegen::write_outputs(c, out, opt->svg);
     out.commit();
     if (w.dot_missing) {

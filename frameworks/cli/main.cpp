@@ -11,6 +11,7 @@
 // mpirun only rank 0 prints; the other ranks exit with the same status).
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
 #include "hamr/core/error.hpp"
@@ -31,14 +32,18 @@ int main(int argc, char** argv) {
   hamr::cli::add_compile_command(app);
   hamr::cli::add_mission_command(app);
   hamr::cli::add_campaign_command(app);
+  hamr::cli::add_calibrate_command(app);
   hamr::cli::add_export_command(app);
   try {
     if (argc > 1 && argv[1][0] != '-') {
       bool known = false;
-      for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->check_name(argv[1]);
+      std::string names;
+      for (const CLI::App* sub : app.get_subcommands({})) {
+        known = known || sub->check_name(argv[1]);
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
       if (!known) {
-        return fail(2, ("unknown command '" + hamr::printable(argv[1]) + "' (the commands: compile, mission, campaign)")
-                           .c_str());
+        return fail(2, ("unknown command '" + hamr::printable(argv[1]) + "' (the commands: " + names + ")").c_str());
       }
     }
     app.parse(argc, argv);

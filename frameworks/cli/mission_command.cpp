@@ -6,6 +6,8 @@
 #include <string>
 
 #include "commands.hpp"
+#include "hamr/core/input_limits.hpp"
+#include "option_checks.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/atomic_output.hpp"
 #include "hamr/core/escape.hpp"
@@ -52,7 +54,7 @@ void add_mission_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("-j,--threads", opt->threads, "Flights and gnuplot processes at once (0 = hardware concurrency)")
       ->capture_default_str()
-      ->check(count_at_most(1024));
+      ->transform(whole_in(0, limits::kMaxThreads));
   cmd->add_flag("!--no-plots", opt->plots, "Do not render the figures with gnuplot");
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors");
   cmd->callback([opt] {
@@ -63,6 +65,7 @@ void add_mission_command(CLI::App& app) {
     load.gravity = m.gravity;
     const CompiledAirframe compiled = compile_airframe_file(m.airframe, load);
     mission::validate_for(m, compiled.rotor_count());
+    mission::check_controller(m, compiled.airframe);
     mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
     (void)mission::run_file_names(m);
     // Then the output directory: created and writable, before the flights.

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -33,13 +32,14 @@ RampState ramp(double V, double Ta, double t) {
 
 }  // namespace
 
-// ---------------------------------------------------------------- SmoothProfile
+// ---------------------------------------------------------------- RateProfile
 
-SmoothProfile SmoothProfile::plan(double distance, double max_rate, double max_accel) {
-  require_non_negative(distance, "SmoothProfile: distance");
-  require_positive(max_rate, "SmoothProfile: maximum rate");
-  require_positive(max_accel, "SmoothProfile: maximum acceleration");
-  SmoothProfile p;
+RateProfile RateProfile::cosine(double distance, double max_rate, double max_accel) {
+  require_non_negative(distance, "RateProfile: distance");
+  require_positive(max_rate, "RateProfile: maximum rate");
+  require_positive(max_accel, "RateProfile: maximum acceleration");
+  RateProfile p;
+  p.shape = Shape::Cosine;
   p.distance = distance;
   if (distance == 0.0) return p;
   // Each ramp covers V T_a / 2 with T_a = pi V / (2 a): both ramps cover pi V^2 / (2 a).
@@ -56,23 +56,69 @@ SmoothProfile SmoothProfile::plan(double distance, double max_rate, double max_a
   return p;
 }
 
-double SmoothProfile::position(double t) const {
+RateProfile RateProfile::linear(double distance, double rate, double ramp_time) {
+  require_non_negative(distance, "RateProfile: distance");
+  require_positive(rate, "RateProfile: rate");
+  require_non_negative(ramp_time, "RateProfile: ramp time");
+  RateProfile p;
+  p.shape = Shape::Linear;
+  p.distance = distance;
+  if (distance == 0.0) return p;
+  // Both ramps together cover V T_r.
+  if (distance >= rate * ramp_time) {
+    p.peak_rate = rate;
+    p.ramp_time = ramp_time;
+    p.duration = distance / rate + ramp_time;  // 2 T_r + (D - V T_r) / V
+  } else {
+    p.peak_rate = std::sqrt(distance * rate / ramp_time);  // acceleration V / T_r kept
+    p.ramp_time = ramp_time * p.peak_rate / rate;
+    p.duration = 2.0 * p.ramp_time;
+  }
+  return p;
+}
+
+RateProfile RateProfile::step(double distance) {
+  require_non_negative(distance, "RateProfile: distance");
+  RateProfile p;
+  p.shape = Shape::Step;
+  p.distance = distance;
+  return p;
+}
+
+double RateProfile::position(double t) const {
+  if (shape == Shape::Step) return t >= 0.0 ? distance : 0.0;
   if (duration <= 0.0 || t <= 0.0) return 0.0;
   if (t >= duration) return distance;
+  if (shape == Shape::Linear) {
+    const double a = ramp_time > 0.0 ? peak_rate / ramp_time : 0.0;
+    if (t < ramp_time) return 0.5 * a * t * t;
+    if (t > duration - ramp_time) return distance - 0.5 * a * (duration - t) * (duration - t);
+    return peak_rate * (t - 0.5 * ramp_time);
+  }
   if (t < ramp_time) return ramp(peak_rate, ramp_time, t).s;
   if (t > duration - ramp_time) return distance - ramp(peak_rate, ramp_time, duration - t).s;
   return 0.5 * peak_rate * ramp_time + peak_rate * (t - ramp_time);
 }
 
-double SmoothProfile::rate(double t) const {
-  if (duration <= 0.0 || t <= 0.0 || t >= duration) return 0.0;
+double RateProfile::rate(double t) const {
+  if (shape == Shape::Step || duration <= 0.0 || t < 0.0 || t >= duration) return 0.0;
+  if (shape == Shape::Linear) {
+    if (t < ramp_time) return peak_rate * t / ramp_time;
+    if (t > duration - ramp_time) return peak_rate * (duration - t) / ramp_time;
+    return peak_rate;
+  }
   if (t < ramp_time) return ramp(peak_rate, ramp_time, t).v;
   if (t > duration - ramp_time) return ramp(peak_rate, ramp_time, duration - t).v;
   return peak_rate;
 }
 
-double SmoothProfile::acceleration(double t) const {
-  if (duration <= 0.0 || t <= 0.0 || t >= duration) return 0.0;
+double RateProfile::acceleration(double t) const {
+  if (shape == Shape::Step || duration <= 0.0 || t < 0.0 || t >= duration) return 0.0;
+  if (shape == Shape::Linear) {
+    if (t < ramp_time) return peak_rate / ramp_time;
+    if (t > duration - ramp_time) return -peak_rate / ramp_time;
+    return 0.0;
+  }
   if (t < ramp_time) return ramp(peak_rate, ramp_time, t).a;
   if (t > duration - ramp_time) return -ramp(peak_rate, ramp_time, duration - t).a;
   return 0.0;
@@ -128,16 +174,26 @@ void Trajectory::move_to(const Eigen::Vector3d& target, double max_speed, double
   if (!target.allFinite()) throw std::invalid_argument("Trajectory::move_to: target must be finite");
   require_positive(max_speed, "Trajectory::move_to: maximum speed");
   require_positive(max_accel, "Trajectory::move_to: maximum acceleration");
-  const Eigen::Vector3d d = target - end_;
-  const double D = d.norm();
-  if (D == 0.0) return;
+  const double D = (target - end_).norm();
+  if (D > 0.0) push_motion(target, RateProfile::cosine(D, max_speed, max_accel));
+}
+
+void Trajectory::move_at(const Eigen::Vector3d& target, double speed, double ramp_time) {
+  if (!target.allFinite()) throw std::invalid_argument("Trajectory::move_at: target must be finite");
+  require_positive(speed, "Trajectory::move_at: speed");
+  require_non_negative(ramp_time, "Trajectory::move_at: ramp time");
+  const double D = (target - end_).norm();
+  if (D > 0.0) push_motion(target, RateProfile::linear(D, speed, ramp_time));
+}
+
+void Trajectory::push_motion(const Eigen::Vector3d& target, const RateProfile& profile) {
   Segment s;
-  s.kind = d.head<2>().norm() == 0.0 ? Segment::Kind::Climb : Segment::Kind::Move;
+  s.kind = (target - end_).head<2>().norm() == 0.0 ? Segment::Kind::Climb : Segment::Kind::Move;
   s.from = end_;
   s.to = target;
   s.yaw_from = s.yaw_to = end_yaw_;
-  s.profile = SmoothProfile::plan(D, max_speed, max_accel);
-  s.duration = s.profile.duration;
+  s.profile = profile;
+  s.duration = profile.duration;
   push(s);
   end_ = target;
 }
@@ -153,13 +209,25 @@ void Trajectory::turn_to(double yaw, double max_yaw_rate, double max_yaw_accel) 
   require_positive(max_yaw_accel, "Trajectory::turn_to: maximum yaw acceleration");
   const double D = std::abs(yaw - end_yaw_);
   if (D == 0.0) return;
+  push_turn(yaw, RateProfile::cosine(D, max_yaw_rate, max_yaw_accel));
+}
+
+void Trajectory::turn_within(double yaw, double transition_time) {
+  require_finite(yaw, "Trajectory::turn_within: yaw");
+  require_non_negative(transition_time, "Trajectory::turn_within: transition time");
+  const double D = std::abs(yaw - end_yaw_);
+  if (D == 0.0) return;
+  push_turn(yaw, transition_time > 0.0 ? RateProfile::linear(D, D / transition_time, 0.0) : RateProfile::step(D));
+}
+
+void Trajectory::push_turn(double yaw, const RateProfile& profile) {
   Segment s;
   s.kind = Segment::Kind::Turn;
   s.from = s.to = end_;
   s.yaw_from = end_yaw_;
   s.yaw_to = yaw;
-  s.profile = SmoothProfile::plan(D, max_yaw_rate, max_yaw_accel);
-  s.duration = s.profile.duration;
+  s.profile = profile;
+  s.duration = profile.duration;
   push(s);
   end_yaw_ = yaw;
 }
@@ -171,7 +239,7 @@ void Trajectory::turn_toward(double heading, double max_yaw_rate, double max_yaw
 Reference Trajectory::at(double t) const {
   require_finite(t, "Trajectory::at: time");
   Reference r;
-  if (segments_.empty() || t <= 0.0) {
+  if (segments_.empty() || t < 0.0) {
     r.position = start_;
     r.yaw = start_yaw_;
     return r;
@@ -220,90 +288,5 @@ double Trajectory::max_yaw_rate() const {
   }
   return w;
 }
-
-// ---------------------------------------------------------------- lawnmower
-
-namespace {
-
-void validate(const LawnmowerSpec& s) {
-  require_positive(s.length, "LawnmowerSpec: length");
-  require_non_negative(s.width, "LawnmowerSpec: width");
-  require_positive(s.lane_spacing, "LawnmowerSpec: lane_spacing");
-  require_positive(s.altitude, "LawnmowerSpec: altitude");
-  if (!s.start.allFinite()) throw std::invalid_argument("LawnmowerSpec: start must be finite");
-  require_finite(s.start_yaw, "LawnmowerSpec: start_yaw");
-  require_positive(s.total_duration, "LawnmowerSpec: total_duration");
-  require_positive(s.max_accel, "LawnmowerSpec: max_accel");
-  require_positive(s.max_speed, "LawnmowerSpec: max_speed");
-  require_positive(s.climb_speed, "LawnmowerSpec: climb_speed");
-  require_positive(s.yaw_rate, "LawnmowerSpec: yaw_rate");
-  require_positive(s.yaw_accel, "LawnmowerSpec: yaw_accel");
-  require_non_negative(s.hold, "LawnmowerSpec: hold");
-  if (s.width / s.lane_spacing > 1e5) throw std::invalid_argument("LawnmowerSpec: too many lanes");
-}
-
-Trajectory build_lawnmower(const LawnmowerSpec& s, double V) {
-  const int lanes = s.width == 0.0 ? 1 : static_cast<int>(std::ceil(s.width / s.lane_spacing * (1.0 - 1e-12))) + 1;
-  const double dy = lanes > 1 ? s.width / (lanes - 1) : 0.0;
-  const double z = s.start.z() + s.altitude;
-  const double x0 = s.start.x(), y0 = s.start.y();
-
-  Trajectory T(s.start, s.start_yaw);
-  const auto turn = [&](double heading) {
-    const double before = T.end_yaw();
-    T.turn_toward(heading, s.yaw_rate, s.yaw_accel);
-    if (T.end_yaw() != before) T.hold(s.hold);
-  };
-  T.climb_to(z, s.climb_speed, s.max_accel);
-  T.hold(s.hold);
-  for (int k = 0; k < lanes; ++k) {
-    const bool forward = k % 2 == 0;
-    const double y = y0 + k * dy;
-    turn(forward ? 0.0 : kPi);
-    T.move_to(Eigen::Vector3d(forward ? x0 + s.length : x0, y, z), V, s.max_accel);
-    if (k + 1 < lanes) {
-      turn(kPi / 2.0);
-      T.move_to(Eigen::Vector3d(T.end_position().x(), y + dy, z), V, s.max_accel);
-    }
-  }
-  // Return to the point above the start.
-  const Eigen::Vector3d home(x0, y0, z);
-  const Eigen::Vector3d back = home - T.end_position();
-  if (back.norm() > 0.0) {
-    turn(std::atan2(back.y(), back.x()));
-    T.move_to(home, V, s.max_accel);
-  }
-  const double before = T.end_yaw();
-  T.turn_toward(s.start_yaw, s.yaw_rate, s.yaw_accel);
-  if (T.end_yaw() != before) T.hold(s.hold);
-  T.climb_to(s.start.z(), s.climb_speed, s.max_accel);
-  return T;
-}
-
-}  // namespace
-
-double lawnmower_cruise_speed(const LawnmowerSpec& spec) {
-  validate(spec);
-  const double fastest = build_lawnmower(spec, spec.max_speed).duration();
-  if (fastest > spec.total_duration) {
-    std::ostringstream os;
-    os << "lawnmower: total duration " << spec.total_duration << " s is infeasible: the path takes at least "
-       << fastest << " s at max_speed = " << spec.max_speed << " m/s";
-    throw std::invalid_argument(os.str());
-  }
-  // The duration is continuous and non-increasing in V (strictly decreasing
-  // while any leg reaches its cruise speed) and unbounded as V -> 0: bisect.
-  double lo = spec.max_speed * 1e-9, hi = spec.max_speed;
-  if (build_lawnmower(spec, lo).duration() < spec.total_duration) {
-    throw std::invalid_argument("lawnmower: total duration is too long for the path");
-  }
-  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (build_lawnmower(spec, mid).duration() > spec.total_duration ? lo : hi) = mid;
-  }
-  return hi;
-}
-
-Trajectory lawnmower(const LawnmowerSpec& spec) { return build_lawnmower(spec, lawnmower_cruise_speed(spec)); }
 
 }  // namespace hamr::sim

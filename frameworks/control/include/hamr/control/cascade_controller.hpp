@@ -7,7 +7,7 @@
 /// discrete LQR designs on the zero-order-hold discretisation of the
 /// continuous linearised models around hover.
 ///
-/// Conventions (paper Section 3, NOTES.md): world frame z up, body x forward,
+/// Conventions (paper Section 3, docs/conventions.md): world frame z up, body x forward,
 /// y left. State x = [x y z phi theta psi vx vy vz p q r]. Errors are
 /// reference minus state (21), (24); the corrections are Delta u = +K e.
 
@@ -93,7 +93,8 @@ class CascadeController {
   ///      positive and finite; 0 < max_tilt < pi/2; the weights satisfy the
   ///      preconditions of solve_dare (Q >= 0 symmetric, R > 0 symmetric).
   /// @throws std::invalid_argument on a violated precondition (the message names
-  ///         the loop), hamr::NumericalError if a Riccati solve fails.
+  ///         the loop), hamr::NumericalError if a Riccati solve fails (the
+  ///         message names the loop too).
   CascadeController(double mass, double gravity, const Eigen::Vector3d& inertia_diag,
                     const CascadeGains& gains = CascadeGains{});
 
