@@ -1,14 +1,17 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "hamr/autopilot/export.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/atomic_output.hpp"
 #include "hamr/core/escape.hpp"
+#include "hamr/core/input_limits.hpp"
 
 namespace hamr::cli {
 
@@ -18,6 +21,7 @@ void add_export_command(CLI::App& app) {
     std::string format;
     std::string out = ".";
     double gravity = 9.81;
+    std::optional<double> margin;
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
@@ -28,7 +32,9 @@ void add_export_command(CLI::App& app) {
   cmd->add_option("-o,--output", opt->out, "Output directory (created if needed)")->capture_default_str();
   cmd->add_option("-g,--gravity", opt->gravity, "Gravity [m/s^2] (hover point of the failure verdicts)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->transform(real_in(limits::kGravity));
+  cmd->add_option("--margin", opt->margin, "Verdict margin epsilon [N] of hamr's verdicts, as for hamr compile")
+      ->transform(real_in(limits::kNonNegative));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   cmd->callback([opt] {
     // The output directory first (created and writable, removed again on bad
@@ -37,7 +43,9 @@ void add_export_command(CLI::App& app) {
     AtomicOutput out(opt->out);
     LoadOptions load;
     load.gravity = opt->gravity;
-    const CompiledAirframe c = compile_airframe_file(opt->urdf, load);
+    CompileOptions compile;
+    compile.margin = opt->margin;
+    const CompiledAirframe c = compile_airframe_file(opt->urdf, load, compile);
     const autopilot::ExportedFile file = autopilot::export_airframe(c, target);
     out.write(file.file_name, file.text);
     const std::vector<std::filesystem::path> written = out.commit();

@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "hamr/codegen/report.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/controllability/acai.hpp"
+#include "hamr/core/input_limits.hpp"
 
 namespace hamr::python {
 namespace {
@@ -40,6 +42,13 @@ RotorSet rotor_set_of(const CompiledAirframe& c, const std::vector<int>& rotors)
     s |= RotorSet{1} << (r - 1);
   }
   return s;
+}
+
+/// The verdict on the healthy rotors under the airframe's band (the one its
+/// compilation used, CompileOptions::margin included).
+controllability::Assessment assessment(const CompiledAirframe& c, const std::vector<int>& healthy_rotors,
+                                       const std::string& limit) {
+  return controllability::assess(c.airframe, rotor_set_of(c, healthy_rotors), thrust_limit(limit), c.band);
 }
 
 /// R as a vector of the airframe's size (the structure function checks the values).
@@ -93,6 +102,20 @@ void bind_airframe(py::module_& m) {
                                for (const auto& s : c.single_failure) v.push_back(s.controllable);
                                return v;
                              })
+      .def_property_readonly("healthy_boundary", [](const CompiledAirframe& c) { return c.healthy.boundary; })
+      .def_property_readonly("single_failure_boundary",
+                             [](const CompiledAirframe& c) {
+                               std::vector<bool> v;
+                               for (const auto& s : c.single_failure) v.push_back(s.boundary);
+                               return v;
+                             })
+      .def_property_readonly(
+          "margin", [](const CompiledAirframe& c) { return c.band.margin; },
+          "epsilon [N] of the verdict rule: controllable iff rank 4 and ACAI > epsilon (docs/verdict_rule.md)")
+      .def_property_readonly("volume_tolerance", [](const CompiledAirframe& c) { return c.band.volume; })
+      .def_property_readonly(
+          "boundary_quadrotors", [](const CompiledAirframe& c) { return rotor_sets(c.boundary_quadrotors); },
+          "4-rotor sets on the boundary (|ACAI| <= margin)")
       .def_property_readonly(
           "controllable_quadrotors", [](const CompiledAirframe& c) { return rotor_sets(c.controllable_quadrotors); },
           "controllable 4-rotor sets at rated thrust (eq. (38) for the reference)")
@@ -108,6 +131,20 @@ void bind_airframe(py::module_& m) {
             return rotor_sets(structure_sets(c, limit).min_cut_sets);
           },
           py::arg("limit") = "rated", "minimal rotor sets whose loss leaves the rest uncontrollable (eq. (47))")
+      .def(
+          "min_path_sets_boundary",
+          [](const CompiledAirframe& c, const std::string& limit) {
+            return structure_sets(c, limit).min_path_set_boundary;
+          },
+          py::arg("limit") = "rated",
+          "per set of min_path_sets(limit), in that order: its minimality rests on a boundary decision")
+      .def(
+          "min_cut_sets_boundary",
+          [](const CompiledAirframe& c, const std::string& limit) {
+            return structure_sets(c, limit).min_cut_set_boundary;
+          },
+          py::arg("limit") = "rated",
+          "per set of min_cut_sets(limit), in that order: the rotors left after losing it are on the boundary")
       .def_property_readonly("rbd_source", [](const CompiledAirframe& c) { return std::string(to_string(c.rbd_source)); })
       .def_property_readonly(
           "rbd_path_sets",
@@ -144,12 +181,19 @@ void bind_airframe(py::module_& m) {
       .def(
           "assess",
           [](const CompiledAirframe& c, const std::vector<int>& healthy_rotors, const std::string& limit) {
-            const controllability::Assessment v =
-                controllability::assess(c.airframe, rotor_set_of(c, healthy_rotors), thrust_limit(limit));
+            const controllability::Assessment v = assessment(c, healthy_rotors, limit);
             return py::make_tuple(v.controllable, v.acai, v.rank);
           },
           py::arg("healthy_rotors"), py::arg("limit") = "rated",
-          "(controllable, acai, rank) of the healthy rotors (1-based numbers), the others removed")
+          "(controllable, acai, rank) of the healthy rotors (1-based numbers), the others removed, under the "
+          "airframe's verdict rule (margin)")
+      .def(
+          "on_boundary",
+          [](const CompiledAirframe& c, const std::vector<int>& healthy_rotors, const std::string& limit) {
+            return assessment(c, healthy_rotors, limit).boundary;
+          },
+          py::arg("healthy_rotors"), py::arg("limit") = "rated",
+          "True when the verdict on those rotors is a boundary decision (|ACAI| <= margin: not controllable)")
       .def(
           "report", [](const CompiledAirframe& c) { return to_python(codegen::report_json(c)); },
           "the JSON report of `hamr compile` as a dict")
@@ -166,13 +210,16 @@ void bind_airframe(py::module_& m) {
 
   m.def(
       "compile",
-      [](const std::string& path, double gravity) {
+      [](const std::string& path, double gravity, std::optional<double> margin) {
         LoadOptions load;
-        load.gravity = gravity;
-        return std::make_shared<CompiledAirframe>(compile_airframe_file(path, load));
+        load.gravity = argument_within("gravity", gravity, limits::kGravity);
+        CompileOptions compile;
+        if (margin) compile.margin = argument_within("margin", *margin, limits::kNonNegative);
+        return std::make_shared<CompiledAirframe>(compile_airframe_file(path, load, compile));
       },
-      py::arg("path"), py::arg("gravity") = 9.81,
-      "Compiles an airframe file (URDF with RotorS motor blocks), as `hamr compile`. Raises hamr.InputError.");
+      py::arg("path"), py::arg("gravity") = 9.81, py::arg("margin") = py::none(),
+      "Compiles an airframe file (URDF with RotorS motor blocks), as `hamr compile` (margin: epsilon [N] of the "
+      "verdict rule, as --margin; None: the default). Raises hamr.InputError.");
 }
 
 }  // namespace hamr::python

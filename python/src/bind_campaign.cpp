@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bindings.hpp"
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
+#include "hamr/core/input_limits.hpp"
 
 namespace hamr::python {
 namespace {
@@ -39,6 +41,7 @@ class InterruptScope {
   InterruptScope(const InterruptScope&) = delete;
   InterruptScope& operator=(const InterruptScope&) = delete;
   const std::atomic<bool>* flag() const { return active_ ? &g_campaign_interrupted : nullptr; }
+  bool interrupted() const { return active_ && g_campaign_interrupted.load(); }
 
  private:
   bool active_ = false;
@@ -71,8 +74,12 @@ class ScratchDirectory {
 void bind_campaign(py::module_& m) {
   m.def(
       "campaign",
-      [](const std::string& path, int threads, const std::optional<std::string>& output, std::size_t max_runs) {
-        if (threads < 0) throw py::value_error("threads must be >= 0 (0 = one per core)");
+      [](const std::string& path, int threads, const std::optional<std::string>& output, std::size_t max_runs,
+         bool force) {
+        if (threads < 0 || threads > limits::kMaxThreads) {
+          throw py::value_error("threads: must lie in [0, " + std::to_string(limits::kMaxThreads) + "] (0 = one per core), got " +
+                                std::to_string(threads));
+        }
         const campaign::Campaign c = campaign::load_campaign(path);
         campaign::RunOptions options;
         options.threads = threads;
@@ -80,14 +87,24 @@ void bind_campaign(py::module_& m) {
         std::optional<ScratchDirectory> scratch;
         if (!output) scratch.emplace();
         const fs::path dir = output ? fs::path(*output) : scratch->path();
+        options.force = force;
+        std::vector<std::string> warnings;  // told while the GIL is released, warned after
+        options.warning = [&warnings](const std::string& w) { warnings.push_back(w); };
         campaign::CampaignStatus status;
+        bool interrupted = false;
         {
           InterruptScope interrupt;
           options.cancel = interrupt.flag();
-          py::gil_scoped_release release;
-          status = campaign::run_campaign(c, dir, options);
+          {
+            py::gil_scoped_release release;
+            status = campaign::run_campaign(c, dir, options);
+          }
+          interrupted = interrupt.interrupted();
         }
-        if (g_campaign_interrupted.exchange(false)) {
+        for (const std::string& w : warnings) {
+          if (PyErr_WarnEx(PyExc_RuntimeWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+        }
+        if (interrupted) {
           PyErr_SetNone(PyExc_KeyboardInterrupt);  // the finished runs stay in `output`, resumable
           throw py::error_already_set();
         }
@@ -99,11 +116,13 @@ void bind_campaign(py::module_& m) {
         return py::object(std::move(partial));
       },
       py::arg("path"), py::arg("threads") = 0, py::arg("output") = py::none(), py::arg("max_runs") = 0,
+      py::arg("force") = false,
       "Flies a campaign file as `hamr campaign` does and returns summary.json as a dict. output: directory for "
       "results.csv and summary.json (resumed when it holds partial results); None: a temporary directory, "
-      "removed afterwards. max_runs > 0 stops after that many new runs and returns {'complete': False, 'total', "
-      "'finished'}. Ctrl-C stops after the runs in flight (KeyboardInterrupt; resumable from `output`). Raises "
-      "hamr.InputError for bad input.");
+      "removed afterwards; force: replace what another campaign left in `output` (as --force) instead of raising. "
+      "max_runs > 0 stops after that many new runs and returns {'complete': False, 'total', "
+      "'finished'}. Ctrl-C stops after the runs in flight (KeyboardInterrupt; resumable from `output`). A directory "
+      "that cannot be locked is a RuntimeWarning. Raises hamr.InputError for bad input.");
 }
 
 }  // namespace hamr::python

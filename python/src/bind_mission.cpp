@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/core/input_limits.hpp"
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/reports.hpp"
 #include "hamr/mission/run.hpp"
@@ -84,6 +85,17 @@ void bind_mission(py::module_& m) {
       [](const std::string& mission_file, const std::string& scenario, const std::string& case_name,
           double integration_step) {
         const mission::MissionConfig config = mission::load_mission(mission_file);
+        if (integration_step != 0.0) {  // the checks the mission file's simulation.integration_step gets
+          argument_within("integration_step", integration_step, limits::kTimeStep);
+          if (integration_step > config.controller.inner_sample) {
+            throw py::value_error("integration_step: must not exceed controller.inner_sample (" +
+                                  number_text(config.controller.inner_sample) + " s)");
+          }
+          if (config.trajectory.duration / integration_step > limits::kMaxPlantSteps) {
+            throw py::value_error("integration_step: more than " + number_text(limits::kMaxPlantSteps) +
+                                  " plant steps over trajectory.duration");
+          }
+        }
         LoadOptions load;
         load.gravity = config.gravity;
         const CompiledAirframe compiled = compile_airframe_file(config.airframe, load);
@@ -94,7 +106,7 @@ void bind_mission(py::module_& m) {
       py::arg("mission"), py::arg("scenario") = "fault_free", py::arg("case") = "Nominal",
       py::arg("integration_step") = 0.0,
       "Flies one case of one scenario of a mission file, as `hamr mission` does (integration_step > 0 overrides "
-      "the plant step). Returns a hamr.Run. Raises hamr.InputError for bad input.");
+      "the plant step, within the limits of simulation.integration_step). Returns a hamr.Run. Raises hamr.InputError for bad input.");
 }
 
 }  // namespace hamr::python

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
 
 namespace hamr::python {
@@ -37,6 +38,11 @@ py::list rotor_sets(std::vector<RotorSet> sets);
 
 /// A rotor set as a tuple of 1-based rotor numbers, ascending.
 py::tuple rotor_tuple(RotorSet s);
+
+/// A keyword argument checked against the limit the CLI applies to its
+/// option (hamr/core/input_limits.hpp): returns v, or raises ValueError
+/// "NAME: must lie in [...], got V" ("NAME: nan is not a finite number").
+double argument_within(const char* name, double v, const Bounds& b);
 
 /// A JSON document as Python objects (dict, list, str, int, float, bool, None).
 py::object to_python(const nlohmann::json& j);

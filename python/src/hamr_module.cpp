@@ -1,6 +1,9 @@
 // The Python module `hamr`: see bindings.hpp.
 #include <pybind11/pybind11.h>
 
+#include <cmath>
+#include <string>
+
 #include "bindings.hpp"
 #include "hamr/core/error.hpp"
 
@@ -18,6 +21,15 @@ py::list rotor_sets(std::vector<RotorSet> sets) {
   py::list out;
   for (RotorSet s : sets) out.append(rotor_tuple(s));
   return out;
+}
+
+double argument_within(const char* name, double v, const Bounds& b) {
+  if (!std::isfinite(v)) {
+    throw py::value_error(std::string(name) + ": " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf") +
+                          " is not a finite number");
+  }
+  if (!b.contains(v)) throw py::value_error(std::string(name) + ": " + b.violation(v));
+  return v;
 }
 
 py::object to_python(const nlohmann::json& j) {

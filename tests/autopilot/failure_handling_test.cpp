@@ -35,7 +35,7 @@ struct TableRow {
 };
 
 std::vector<TableRow> header_table(const std::string& text) {
-  const std::regex row(R"(^(?:#|--)\s+(\d+)\s+(controllable|uncontrollable) \(ACAI [^)]+\)\s+(hover|no hover)?\s*(survives|lost)$)");
+  const std::regex row(R"(^(?:#|--)\s+(\d+)\s+(controllable|boundary|uncontrollable) \(ACAI [^)]+\)\s+(hover|no hover)?\s*(survives|lost)$)");
   std::vector<TableRow> rows;
   for (const std::string& line : test::lines_of(text)) {
     std::smatch m;
@@ -126,13 +126,23 @@ TEST(FailureHandling, ReferenceOctorotorAndQuadrotorOutcomes) {
 
 TEST(FailureHandling, HexarotorOnTheBoundaryIsNoHover) {
   // PNPNPN: after any single failure the hover point lies exactly on the boundary of the
-  // attainable set (README: exact verdicts), so no command keeps every motor inside (0, 1).
+  // attainable set (Du et al. 2015; docs/verdict_rule.md), so no command keeps every motor
+  // inside (0, 1); the header names hamr's verdict "boundary" for every rotor.
   const CompiledAirframe c = compile_airframe_file(test::airframe_path("hexa_pnpnpn"));
   const auto mix = autopilot::autopilot_mix(c, autopilot::Autopilot::ArduPilot);
   for (const auto& f : autopilot::single_failures(c, autopilot::Autopilot::ArduPilot, mix)) {
     EXPECT_FALSE(f.hamr.controllable) << f.rotor;
+    EXPECT_TRUE(f.hamr.boundary) << f.rotor;
     EXPECT_FALSE(f.fixed_mix_hover) << f.rotor;
   }
+  const std::string text = autopilot::ardupilot_script(c);
+  for (int k = 1; k <= 6; ++k) {
+    const std::regex row("^--\\s+" + std::to_string(k) + "\\s+boundary \\(ACAI 0\\)\\s+no hover\\s+lost$");
+    bool found = false;
+    for (const std::string& line : test::lines_of(text)) found = found || std::regex_match(line, row);
+    EXPECT_TRUE(found) << "rotor " << k << " in\n" << text;
+  }
+  EXPECT_NE(text.find("hamr: on the boundary after losing one of "), std::string::npos) << text;
 }
 
 }  // namespace

@@ -88,9 +88,49 @@ def test_sets_as_in_the_report(path):
         assert a.min_path_sets(limit) == sets(j["controllability"][limit]["min_path_sets"])
         assert a.min_cut_sets(limit=limit) == sets(j["controllability"][limit]["min_cut_sets"])
     assert a.meshes == sets(j["rbd"]["meshes"])
+    # The verdict rule's band and boundary flags (docs/verdict_rule.md), in the report's order.
+    assert a.margin == j["verdict_rule"]["margin"] and a.volume_tolerance == j["verdict_rule"]["volume_tolerance"]
+    assert a.healthy_boundary == j["acai"]["healthy_boundary"]
+    assert a.single_failure_boundary == j["acai"]["single_failure_boundary"]
+    assert a.boundary_quadrotors == sets(j["boundary_quadrotors"])
+    for limit in ("rated", "unbounded"):
+        assert a.min_path_sets_boundary(limit) == j["controllability"][limit]["min_path_sets_boundary"]
+        assert a.min_cut_sets_boundary(limit=limit) == j["controllability"][limit]["min_cut_sets_boundary"]
     assert a.rbd_path_sets == sets(j["rbd"]["path_sets"])
     for s in a.min_cut_sets() + a.controllable_quadrotors:
         assert list(s) == sorted(s) and all(1 <= r <= a.rotor_count for r in s)
+
+
+def test_boundary_verdicts_of_the_pnpnpn_hexarotor():
+    # Du et al. 2015: a PNPNPN hexarotor survives no single failure, its hover point is on the
+    # boundary (ACAI exactly 0); by symmetry every rotor gets the same verdict (docs/verdict_rule.md).
+    for name in ("hexa_pnpnpn", "hexa_pnpnpn_repr"):  # the second: positions written as repr(0.3*cos(a))
+        a = hamr.compile(airframe(name))
+        assert a.single_failure_controllable == [False] * 6, name
+        assert a.single_failure_boundary == [True] * 6, name
+        np.testing.assert_array_equal(a.acai_single_failure, np.zeros(6))
+        assert a.min_cut_sets() == [(1,), (2,), (3,), (4,), (5,), (6,)], name
+        assert a.min_cut_sets_boundary() == [True] * 6, name
+        assert a.controllable_quadrotors == [], name
+        assert a.boundary_quadrotors == [(1, 2, 4, 5), (1, 3, 4, 6), (2, 3, 5, 6)], name
+        assert a.on_boundary([2, 3, 4, 5, 6]) and a.assess([2, 3, 4, 5, 6]) == (False, 0.0, 4)
+        assert not a.on_boundary(range(1, 7)) and a.assess(range(1, 7))[0]
+    # margin=0 is `hamr compile --margin 0`: exact verdicts on the file's doubles, where the last
+    # digit decides (rotors 1-4 tolerable, 5 and 6 fatal): the report's own figures for the band.
+    exact = hamr.compile(airframe("hexa_pnpnpn_repr"), margin=0.0)
+    assert exact.margin == 0.0 and exact.report()["verdict_rule"]["margin_source"] == "--margin"
+    assert exact.single_failure_controllable == [True, True, True, True, False, False]
+    assert exact.single_failure_boundary == [False] * 6
+
+
+def test_bad_arguments():
+    quad = airframe("quad_x")
+    for kwargs, message in [({"gravity": float("nan")}, "gravity: nan is not a finite number"),
+                            ({"gravity": 1e6}, "gravity: must lie in"),
+                            ({"margin": -1.0}, "margin: must lie in"),
+                            ({"margin": float("inf")}, "margin: inf is not a finite number")]:
+        with pytest.raises(ValueError, match=message):
+            hamr.compile(quad, **kwargs)
 
 
 def test_export(octo):

@@ -46,6 +46,20 @@ def test_output_directory_and_partial_runs(small_campaign, tmp_path):
     assert read_json(out / "summary.json") == summary
 
 
+def test_another_campaigns_directory_needs_force(small_campaign, tmp_path):
+    # The campaign directory contract of `hamr campaign` (docs/campaigns.md): the finished results
+    # of another campaign are refused with the CLI's message, force=True (--force) replaces them.
+    out = tmp_path / "shared"
+    hamr.campaign(str(small_campaign), threads=1, output=str(out))
+    other = tmp_path / "other.yaml"
+    other.write_text(small_campaign.read_text(encoding="utf-8").replace("[120.0]", "[200.0]"), encoding="utf-8")
+    with pytest.raises(hamr.InputError, match="--force"):
+        hamr.campaign(str(other), threads=1, output=str(out))
+    replaced = hamr.campaign(str(other), threads=1, output=str(out), force=True)
+    assert replaced["plan"]["runs"] == 2 and read_json(out / "summary.json") == replaced
+    assert replaced == hamr.campaign(str(other), threads=1)
+
+
 def test_bad_campaign(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text(f"mission: {MISSION}\nfault_times: [120.0]\npolicies: [Z]\n", encoding="utf-8")

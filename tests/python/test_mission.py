@@ -48,3 +48,13 @@ def test_bad_scenario_and_case():
         hamr.fly(str(MISSION), scenario="faulty", case="C")
     with pytest.raises(hamr.InputError):
         hamr.fly(str(MISSION.parent / "missing.yaml"))
+
+
+def test_bad_integration_step():
+    # The limits the mission file's simulation.integration_step gets (docs/input_limits.md).
+    with pytest.raises(ValueError, match="integration_step: must lie in"):
+        hamr.fly(str(MISSION), integration_step=-1e-3)
+    with pytest.raises(ValueError, match="integration_step: nan is not a finite number"):
+        hamr.fly(str(MISSION), integration_step=float("nan"))
+    with pytest.raises(ValueError, match="must not exceed controller.inner_sample"):
+        hamr.fly(str(MISSION), integration_step=1.0)

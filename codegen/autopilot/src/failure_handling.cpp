@@ -99,7 +99,8 @@ std::string failure_comment(const std::vector<SingleFailure>& failures, Autopilo
   std::string s;
   auto line = [&](const std::string& text) { detail::comment_line(s, prefix, text); };
   line("Single rotor failures. hamr: the other rotors at rated thrust keep the hover point controllable");
-  line("(ACAI > 0 and rank 4, the compiler's single-failure verdicts).");
+  line("(rank 4 and ACAI > margin epsilon, the compiler's single-failure verdicts; boundary: |ACAI| <= epsilon,");
+  line("not controllable).");
   std::string text = handling_text(autopilot);
   for (std::size_t at = 0; at != std::string::npos;) {
     const std::size_t nl = text.find('\n', at);
@@ -108,23 +109,25 @@ std::string failure_comment(const std::vector<SingleFailure>& failures, Autopilo
   }
   const bool mix_column = autopilot != Autopilot::PX4;
   line(std::string("  rotor  hamr                          ") + (mix_column ? "fixed mix  " : "") + display_name(autopilot));
-  std::vector<int> hamr_ok, autopilot_ok, differ;
+  std::vector<int> hamr_ok, hamr_boundary, autopilot_ok, differ;
   for (const SingleFailure& f : failures) {
     char buf[160];
     char verdict[64];
-    std::snprintf(verdict, sizeof verdict, "%s (ACAI %.4g)", f.hamr.controllable ? "controllable" : "uncontrollable",
-                  f.hamr.acai);
+    const char* label = f.hamr.controllable ? "controllable" : f.hamr.boundary ? "boundary" : "uncontrollable";
+    std::snprintf(verdict, sizeof verdict, "%s (ACAI %.4g)", label, f.hamr.acai == 0.0 ? 0.0 : f.hamr.acai);  // no -0
     std::snprintf(buf, sizeof buf, "  %5d  %-30s%s%s", f.rotor, verdict,
                   mix_column ? (f.fixed_mix_hover ? "hover      " : "no hover   ") : "",
                   f.autopilot_survives ? "survives" : "lost");
     line(buf);
     if (f.hamr.controllable) hamr_ok.push_back(f.rotor);
+    if (f.hamr.boundary) hamr_boundary.push_back(f.rotor);
     if (f.autopilot_survives) autopilot_ok.push_back(f.rotor);
     if (f.hamr.controllable != f.autopilot_survives) differ.push_back(f.rotor);
   }
   const std::string n = std::to_string(failures.size());
   line("hamr: controllable after losing one of " + rotor_list(hamr_ok) + " (" + std::to_string(hamr_ok.size()) +
        " of " + n + " rotors).");
+  if (!hamr_boundary.empty()) line("hamr: on the boundary after losing one of " + rotor_list(hamr_boundary) + ".");
   line(std::string(display_name(autopilot)) + ": survives losing one of " + rotor_list(autopilot_ok) + " (" +
        std::to_string(autopilot_ok.size()) + " of " + n + " rotors).");
   line(differ.empty() ? std::string("They agree on every rotor.") : "They differ on " + rotor_list(differ) + ".");
