@@ -6,17 +6,10 @@
 #include <utility>
 
 #include "hamr/controllability/acai.hpp"
+#include "hamr/controllability/enumeration.hpp"
 #include "hamr/core/error.hpp"
 
 namespace hamr {
-namespace {
-
-/// enumerate_structure (hamr/controllability/enumeration.hpp) visits up to 2^n rotor subsets
-/// and accepts at most 20 rotors.
-constexpr int kMaxCompiledRotors = 20;
-
-}  // namespace
-
 const char* to_string(RbdSource s) {
   switch (s) {
     case RbdSource::ControllableQuadrotors: return "controllable_quadrotors";
@@ -60,12 +53,12 @@ CompiledAirframe compile_airframe(Airframe airframe, const CompileOptions& optio
   c.airframe = std::move(airframe);
   const Airframe& a = c.airframe;
   const int n = a.rotor_count();
-  if (n > kMaxCompiledRotors) {
+  if (n > controllability::kMaxEnumeratedRotors) {
     // A property of the input (the loader accepts any rotor count >= 4): report it as bad input
     // naming the file, not as an internal std::invalid_argument from the enumeration.
     throw InputError(a.source_file, "robot '" + a.name + "'",
                      "has " + std::to_string(n) + " rotors; the airframe compiler handles at most " +
-                         std::to_string(kMaxCompiledRotors) + " (it enumerates rotor subsets)");
+                         std::to_string(controllability::kMaxEnumeratedRotors) + " (it enumerates rotor subsets)");
   }
   check_verdict_domain(a);
   if (options.margin) {

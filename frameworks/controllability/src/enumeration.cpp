@@ -10,8 +10,6 @@ namespace hamr::controllability {
 
 namespace {
 
-constexpr int kMaxEnumeratedRotors = 20;
-
 /// Calls f(s) for every k-subset s of {0, ..., n-1} (Gosper's hack), n <= 31.
 template <class F>
 void for_each_k_subset(int n, int k, F&& f) {

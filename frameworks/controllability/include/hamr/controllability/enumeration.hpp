@@ -18,6 +18,9 @@
 
 namespace hamr::controllability {
 
+/// The most rotors the enumeration accepts: it visits up to 2^n rotor subsets.
+inline constexpr int kMaxEnumeratedRotors = 20;
+
 struct StructureSets {
   std::vector<RotorSet> min_path_sets;  ///< minimal controllable rotor sets, lexicographic
   std::vector<RotorSet> min_cut_sets;   ///< minimal sets whose loss makes the rest uncontrollable
@@ -30,7 +33,7 @@ struct StructureSets {
 
 /// All minimal path and cut sets of phi for the given thrust limit under the
 /// band (every verdict by assess(airframe, S, limit, band)), with their
-/// boundary flags. Requires airframe.rotor_count() <= 20
+/// boundary flags. Requires airframe.rotor_count() <= kMaxEnumeratedRotors
 /// (std::invalid_argument otherwise; the enumeration visits up to 2^n
 /// subsets). When the full set is not controllable, there are no path sets
 /// and the only cut set is {}.
