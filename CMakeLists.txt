@@ -87,7 +87,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 include(codegen/cmake/HamrAirframe.cmake)
-include(cmake/HamrInstall.cmake)
+include(codegen/cmake/HamrInstall.cmake)
 
 add_subdirectory(frameworks)      # the libraries (hamr::core ... hamr::campaign)
 add_subdirectory(codegen)         # the generated-code backend (hamr::codegen)
@@ -113,7 +113,7 @@ elseif(HAMR_PYTHON)
   find_package(pybind11 2.10 CONFIG)
   if(Python3_FOUND AND pybind11_FOUND)
     message(STATUS "hamr: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
-    add_subdirectory(python)
+    add_subdirectory(frameworks/python)
   else()
     message(STATUS "hamr: Python module not built: Python3 development files or pybind11 not found "
                    "(Debian: python3-dev pybind11-dev python3-pybind11)")

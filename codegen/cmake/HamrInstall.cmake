@@ -52,7 +52,7 @@ function(hamr_install_package)
           RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/hamr)
   install(EXPORT hamrTargets NAMESPACE hamr:: DESTINATION ${config_dir})
-  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hamrConfig.cmake.in
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/codegen/cmake/hamrConfig.cmake.in
                                 ${PROJECT_BINARY_DIR}/cmake/hamrConfig.cmake INSTALL_DESTINATION ${config_dir})
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/hamrConfigVersion.cmake
                                    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
