@@ -1,6 +1,7 @@
 add_library(hamr_allocation
   src/generalized_inverse.cpp
   src/bounded_least_squares.cpp
+  src/prioritized_desaturation.cpp
   src/algorithm1.cpp
   src/policies.cpp
   src/control_allocator.cpp)

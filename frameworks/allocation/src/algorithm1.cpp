@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "hamr/allocation/prioritized_desaturation.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/rotor_set.hpp"
 
@@ -69,6 +70,17 @@ const char* to_string(AllocationStage s) {
     case AllocationStage::IdentityWeights: return "identity-weights";
     case AllocationStage::Clamped: return "clamped";
     case AllocationStage::BoundedLeastSquares: return "bounded-least-squares";
+    case AllocationStage::Prioritized: return "prioritized";
+  }
+  return "?";
+}
+
+const char* to_string(Desaturation d) {
+  switch (d) {
+    case Desaturation::Paper: return "paper";
+    case Desaturation::Clamp: return "clamp";
+    case Desaturation::BoundedLeastSquares: return "least_squares";
+    case Desaturation::Prioritized: return "prioritized";
   }
   return "?";
 }
@@ -170,6 +182,7 @@ void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
   }
 
   bool last_singular = out.policy_singular;
+  const Desaturation d = options.desaturation;
   if (options.redefine_on_bounds) {
     // Stage 2: Algorithm 1's redefinition W_i_inv = I (sum of (31) = (27) of u_v).
     const InverseReport r = solve_generalized_inverse(B_CA, workspace.identity, u_v, u,
@@ -179,19 +192,30 @@ void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
       finish(AllocationStatus::RedefinedWeights, AllocationStage::IdentityWeights);
       return;
     }
-  } else if (!out.policy_singular) {
+  }
+  const bool clamp = d == Desaturation::Clamp || (d == Desaturation::Paper && !options.redefine_on_bounds);
+  if (clamp && !last_singular) {
     // Stage 3: the generalized inverse limited by the rotors.
     finish(AllocationStatus::Saturated, AllocationStage::Clamped);
     return;
   }
 
+  const AllocationStatus status = last_singular ? AllocationStatus::Singular : AllocationStatus::Saturated;
+  if (d == Desaturation::Prioritized) {
+    // Stage 5: lexicographic bounded solve, roll/pitch > thrust > yaw.
+    const PrioritizedReport p = prioritized_bounded_least_squares(B_CA, u_v, u_min, u_max, u, kAttitudeThrustYaw,
+                                                                  options.rcond_threshold);
+    out.bls_solves = p.solves;
+    out.bls_converged = p.converged;
+    finish(status, AllocationStage::Prioritized);
+    return;
+  }
   // Stage 4: bounded least squares (exact whenever (26) has a bounded solution).
   const BoundedLeastSquaresReport bls =
       bounded_least_squares(B_CA, u_v, u_min, u_max, u, options.rcond_threshold);
   out.bls_solves = bls.solves;
   out.bls_converged = bls.converged;
-  finish(last_singular ? AllocationStatus::Singular : AllocationStatus::Saturated,
-         AllocationStage::BoundedLeastSquares);
+  finish(status, AllocationStage::BoundedLeastSquares);
 }
 
 }  // namespace hamr::allocation

@@ -55,32 +55,45 @@ Eigen::Vector4d residual(const Eigen::Ref<const EffectivenessMatrix>& B, const E
 
 }  // namespace
 
+namespace detail {
+
+void check_bounded_problem(const Eigen::Ref<const EffectivenessMatrix>& B, const Eigen::Vector4d& u_v,
+                           const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                           const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size,
+                           double rcond_threshold, const char* who) {
+  const Eigen::Index n = B.cols();
+  const auto w = [who] { return std::string(who); };  // built only for a message: no allocation otherwise
+  if (n < 1 || n > kMaxRotors) {
+    throw std::invalid_argument(w() + "rotor count " + std::to_string(n) + " outside [1, " +
+                                std::to_string(kMaxRotors) + "]");
+  }
+  if (u_min.size() != n || u_max.size() != n || u_size != n) {
+    throw std::invalid_argument(w() + "u_min/u_max/u have " + std::to_string(u_min.size()) + "/" +
+                                std::to_string(u_max.size()) + "/" + std::to_string(u_size) +
+                                " entries, B_CA has " + std::to_string(n) + " columns");
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!(std::isfinite(u_min[i]) && std::isfinite(u_max[i]) && u_min[i] <= 0.0 && u_max[i] >= 0.0 &&
+          u_min[i] < u_max[i])) {
+      throw std::invalid_argument(w() + "bounds of rotor " + std::to_string(i + 1) +
+                                  " must be finite with u_min <= 0 <= u_max, u_min < u_max");
+    }
+  }
+  if (!u_v.allFinite() || !B.allFinite()) throw std::invalid_argument(w() + "u_v or B_CA is not finite");
+  if (!(rcond_threshold > 0.0 && rcond_threshold < 1.0)) {
+    throw std::invalid_argument(w() + "rcond_threshold must be in (0, 1)");
+  }
+}
+
+}  // namespace detail
+
 BoundedLeastSquaresReport bounded_least_squares(const Eigen::Ref<const EffectivenessMatrix>& B,
                                                 const Eigen::Vector4d& u_v,
                                                 const Eigen::Ref<const Eigen::VectorXd>& u_min,
                                                 const Eigen::Ref<const Eigen::VectorXd>& u_max,
                                                 Eigen::Ref<Eigen::VectorXd> u, double rcond_threshold) {
   const Eigen::Index n = B.cols();
-  if (n < 1 || n > kMaxRotors) {
-    throw std::invalid_argument(std::string(kWho) + "rotor count " + std::to_string(n) + " outside [1, " +
-                                std::to_string(kMaxRotors) + "]");
-  }
-  if (u_min.size() != n || u_max.size() != n || u.size() != n) {
-    throw std::invalid_argument(std::string(kWho) + "u_min/u_max/u have " + std::to_string(u_min.size()) + "/" +
-                                std::to_string(u_max.size()) + "/" + std::to_string(u.size()) +
-                                " entries, B_CA has " + std::to_string(n) + " columns");
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!(std::isfinite(u_min[i]) && std::isfinite(u_max[i]) && u_min[i] <= 0.0 && u_max[i] >= 0.0 &&
-          u_min[i] < u_max[i])) {
-      throw std::invalid_argument(std::string(kWho) + "bounds of rotor " + std::to_string(i + 1) +
-                                  " must be finite with u_min <= 0 <= u_max, u_min < u_max");
-    }
-  }
-  if (!u_v.allFinite() || !B.allFinite()) throw std::invalid_argument(std::string(kWho) + "u_v or B_CA is not finite");
-  if (!(rcond_threshold > 0.0 && rcond_threshold < 1.0)) {
-    throw std::invalid_argument(std::string(kWho) + "rcond_threshold must be in (0, 1)");
-  }
+  detail::check_bounded_problem(B, u_v, u_min, u_max, u.size(), rcond_threshold, kWho);
 
   // Start: the clamped minimum-norm solution; rotors with a zero column fixed at 0.
   std::array<Bound, kMaxRotors> state{};

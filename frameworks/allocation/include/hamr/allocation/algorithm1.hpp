@@ -34,6 +34,17 @@
 ///     it fails). Otherwise it gives the attainable virtual control closest
 ///     to u_v. Status Singular when the last exact stage tried (2 with
 ///     redefinition, 1 without) was singular, Saturated otherwise.
+///  5. Prioritized (AllocationOptions::desaturation = Prioritized, instead of
+///     3 and 4): the lexicographic bounded solve of
+///     prioritized_desaturation.hpp, roll and pitch torque first, then total
+///     thrust, yaw last. Exact like 4 whenever u_v is attainable; otherwise
+///     the error goes to the lowest priority that can take it. Status as 4.
+///
+/// Which of 3, 4, 5 handles a bound violation is AllocationOptions::
+/// desaturation: Paper (default) is the paper's choice above (3 without
+/// redefinition, 4 with it or after a singular stage); Clamp, BoundedLeast-
+/// Squares and Prioritized force one of them (Clamp still falls back to 4
+/// when the last exact stage was singular, there being nothing to clamp).
 ///
 /// Bounds test (33): the paper's strict inequalities are read as the closed
 /// bounds u_min - tol <= u_T <= u_max + tol, tol = bound_tolerance (default
@@ -75,7 +86,19 @@ enum class AllocationStage {
   IdentityWeights,  ///< (27) with W = I (Algorithm 1's redefinition)
   Clamped,          ///< policy-weight (27) clamped into the bounds
   BoundedLeastSquares,  ///< bounded least squares (bounded_least_squares.hpp)
+  Prioritized,      ///< prioritised desaturation (prioritized_desaturation.hpp)
 };
+
+/// What resolves a violation of (33) (stages 3-5 of the file comment).
+enum class Desaturation {
+  Paper,                ///< the paper's: clamp without redefinition, bounded least squares with it
+  Clamp,                ///< the last regular exact stage clamped into the bounds
+  BoundedLeastSquares,  ///< bounded least squares (Euclidean norm of the virtual control)
+  Prioritized,          ///< lexicographic: roll/pitch torque, then thrust, then yaw
+};
+
+/// "paper", "clamp", "least_squares", "prioritized".
+const char* to_string(Desaturation d);
 
 const char* to_string(AllocationStatus s);
 const char* to_string(AllocationStage s);
@@ -87,6 +110,7 @@ struct AllocationOptions {
   /// the bounds (Nominal, A, B). Both fall back to bounded least squares when
   /// M is singular.
   bool redefine_on_bounds = true;
+  Desaturation desaturation = Desaturation::Paper;  ///< stages 3-5 of the file comment
   double rcond_threshold = kDefaultRcondThreshold;  ///< see generalized_inverse.hpp
   double bound_tolerance = 1e-9;                    ///< [N], closed-bound tolerance of (33)
 };
@@ -100,8 +124,8 @@ struct AllocationResult {
   AllocationStage stage = AllocationStage::BoundedLeastSquares;
   bool policy_singular = false;  ///< some (31) of stage 1 had a singular M
   double policy_rcond = 0.0;     ///< smallest rcond estimate over the (31) of stage 1
-  int bls_solves = 0;            ///< least-squares steps of stage 4 (0 when not used)
-  bool bls_converged = true;     ///< stage 4 met its KKT conditions (true when not used)
+  int bls_solves = 0;            ///< least-squares steps of stage 4 or 5 (0 when not used)
+  bool bls_converged = true;     ///< stage 4 or 5 met its KKT conditions (true when not used)
 };
 
 /// One sub-vector u_v,i of the partition (30) with its weights W_i_inv (the

@@ -63,4 +63,13 @@ BoundedLeastSquaresReport bounded_least_squares(const Eigen::Ref<const Effective
                                                 Eigen::Ref<Eigen::VectorXd> u,
                                                 double rcond_threshold = kDefaultRcondThreshold);
 
+namespace detail {
+/// The checks of the preconditions above (u of size u_size), shared with
+/// prioritized_bounded_least_squares(); `who` prefixes the messages.
+void check_bounded_problem(const Eigen::Ref<const EffectivenessMatrix>& B_CA, const Eigen::Vector4d& u_v,
+                           const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                           const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size,
+                           double rcond_threshold, const char* who);
+}  // namespace detail
+
 }  // namespace hamr::allocation
