@@ -5,6 +5,7 @@ add_library(hamr_sim
   src/multirotor_model.cpp
   src/integrator.cpp
   src/faults.cpp
+  src/motor_dynamics.cpp
   src/trajectory.cpp)
 add_library(hamr::sim ALIAS hamr_sim)
 target_include_directories(hamr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -185,6 +185,23 @@ TEST(LoaderErrors, BadMotorConstants) {
   }
 }
 
+// The optional motor time constants are checked like the required constants.
+TEST(LoaderErrors, BadMotorTimeConstants) {
+  const std::string base = with(quad_urdf(), "<timeConstantUp>0.0125</timeConstantUp>", "");  // motor_0 has none
+  for (const std::string tag : {"timeConstantUp", "timeConstantDown"}) {
+    const auto element = [&](const char* v) { return "<" + tag + ">" + v + "</" + tag + ">"; };
+    for (const char* bad : {"0", "-0.01", "nan", "0.01s"}) {
+      SCOPED_TRACE(tag + " = '" + bad + "'");
+      const std::string xml =
+          with(base, "<maxRotVelocity>1000</maxRotVelocity>", "<maxRotVelocity>1000</maxRotVelocity>" + element(bad));
+      expect_input_error(xml, {"plugin 'motor_0'", tag});
+    }
+    const std::string twice = with(base, "<maxRotVelocity>1000</maxRotVelocity>",
+                                   "<maxRotVelocity>1000</maxRotVelocity>" + element("0.01") + element("0.01"));
+    expect_input_error(twice, {"plugin 'motor_0'", "has more than one <" + tag + ">"});
+  }
+}
+
 TEST(LoaderErrors, ThrustLimitOverflows) {
   expect_input_error(with(quad_urdf(), "<maxRotVelocity>1000</maxRotVelocity>", "<maxRotVelocity>1e200</maxRotVelocity>"),
                      {"plugin 'motor_0'", "thrust limit", "is not a positive finite number"});

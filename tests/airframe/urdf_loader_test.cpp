@@ -304,6 +304,28 @@ TEST(Loader, ContinuousJointWithoutMotorBlockIsNotARotor) {
 
 // ----------------------------------------------------------------- RotorS
 
+// The motor time constants are optional: absent, RotorS's defaults 1/80 s
+// (up) and 1/40 s (down) of gazebo_motor_model.h; present, the file's values
+// (the test quadrotor gives timeConstantUp 0.0125 s and no timeConstantDown).
+TEST(RotorS, MotorTimeConstantsDefaultAndOverride) {
+  const Airframe plain = load_airframe_from_string(test::quad_urdf(), "quad.urdf");
+  for (const Rotor& r : plain.rotors) {
+    EXPECT_EQ(r.time_constant_up, 0.0125);
+    EXPECT_EQ(r.time_constant_down, 1.0 / 40.0);
+  }
+  const Airframe none = load_airframe_from_string(
+      test::with_all(test::quad_urdf(), "<timeConstantUp>0.0125</timeConstantUp>", ""), "quad.urdf");
+  EXPECT_EQ(none.rotors[2].time_constant_up, 1.0 / 80.0);
+  const std::string xml =
+      with(test::quad_urdf(), "<timeConstantUp>0.0125</timeConstantUp>",
+           "<timeConstantUp>0.02</timeConstantUp><timeConstantDown>0.05</timeConstantDown>");
+  const Airframe timed = load_airframe_from_string(xml, "quad.urdf");
+  EXPECT_EQ(timed.rotors[0].time_constant_up, 0.02);
+  EXPECT_EQ(timed.rotors[0].time_constant_down, 0.05);
+  EXPECT_EQ(timed.rotors[1].time_constant_up, 0.0125);
+  EXPECT_EQ(timed.rotors[1].time_constant_down, 1.0 / 40.0);
+}
+
 // A RotorS firefly after xacro expansion (tests/airframe/data) loads unchanged:
 // namespaced names, empty base_link + fixed base_link_inertia, IMU on a
 // revolute joint, other Gazebo plugins and the extra motor-model children.
@@ -328,6 +350,8 @@ TEST(RotorS, FireflyLoadsUnchanged) {
     EXPECT_EQ(r.max_rot_velocity, 838.0);
     EXPECT_DOUBLE_EQ(r.u_max, 8.54858e-06 * 838.0 * 838.0);
     EXPECT_DOUBLE_EQ(r.J_p, 0.005 / 12.0 * (0.1 * 0.1 + 0.015 * 0.015));  // box inertia, z
+    EXPECT_EQ(r.time_constant_up, 0.0125);   // <timeConstantUp> of the file
+    EXPECT_EQ(r.time_constant_down, 0.025);  // <timeConstantDown>
   }
   // Composite: body 1.5 + 6 rotors 0.005 (at z = 0.037) + IMU 0.015.
   EXPECT_NEAR(af.mass, 1.545, 1e-15);

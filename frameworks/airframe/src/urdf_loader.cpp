@@ -377,6 +377,8 @@ struct MotorBlock {
   double k_b = 0.0;
   double moment_constant = 0.0;
   double max_rot_velocity = 0.0;
+  double time_constant_up = kDefaultTimeConstantUp;
+  double time_constant_down = kDefaultTimeConstantDown;
   std::optional<long> motor_number;
 };
 
@@ -443,6 +445,11 @@ std::vector<MotorBlock> read_motor_blocks(const std::string& file, const XMLElem
       b.k_b = positive_constant(file, b, "motorConstant", "N s^2");
       b.moment_constant = positive_constant(file, b, "momentConstant", "m");
       b.max_rot_velocity = positive_constant(file, b, "maxRotVelocity", "rad/s");
+      // Optional: the first-order rotor-speed response (RotorS defaults when absent).
+      if (single_child(file, b, "timeConstantUp")) b.time_constant_up = positive_constant(file, b, "timeConstantUp", "s");
+      if (single_child(file, b, "timeConstantDown")) {
+        b.time_constant_down = positive_constant(file, b, "timeConstantDown", "s");
+      }
       if (const XMLElement* n = single_child(file, b, "motorNumber")) {
         const char* t = n->GetText();
         const std::string text(trim(t ? t : ""));
@@ -626,6 +633,8 @@ Airframe load_airframe_from_string(const std::string& urdf_xml, const std::strin
     r.k_b = b.k_b;
     r.yaw_ratio = b.moment_constant;
     r.max_rot_velocity = b.max_rot_velocity;
+    r.time_constant_up = b.time_constant_up;
+    r.time_constant_down = b.time_constant_down;
     r.u_max = b.k_b * (b.max_rot_velocity * b.max_rot_velocity);
     if (!(std::isfinite(r.u_max) && r.u_max > 0.0)) {
       throw InputError(file, b.element,

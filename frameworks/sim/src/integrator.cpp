@@ -102,6 +102,28 @@ void advance_eigen_state(const MultirotorModel& model, State& x, const Eigen::Ve
 
 }  // namespace detail
 
+void advance(const MultirotorModel& model, State& x, const ThrustProfile& profile, Eigen::VectorXd& scratch,
+             double dt, double h_max, double t0) {
+  if (scratch.size() != model.rotor_count()) scratch.resize(model.rotor_count());
+  profile.thrust_at(0.0, scratch);
+  validate(model, scratch, dt, h_max, t0);
+  if (!x.allFinite()) diverged(t0, "state is not finite");
+  const int N = step_count(dt, h_max);
+  const double h = dt / N;
+  State s = x;
+  // Odeint passes the absolute time of each stage; the profile wants the time into the interval.
+  auto rhs = [&model, &profile, &scratch, t0](const State& xs, State& dxs, double t) {
+    profile.thrust_at(t - t0, scratch);
+    model.derivative(xs, scratch, dxs);
+  };
+  odeint::runge_kutta4<State, double, State, double, odeint::vector_space_algebra> stepper;
+  for (int k = 0; k < N; ++k) {
+    stepper.do_step(rhs, s, t0 + k * h, h);
+    if (!s.allFinite()) diverged(t0 + (k + 1) * h, "state became non-finite (reduce the step or check the input)");
+    x = s;
+  }
+}
+
 void advance(const MultirotorModel& model, State& x, const Eigen::VectorXd& u_delivered, double dt, double h_max,
              double t0) {
   detail::advance_eigen_state(model, x, u_delivered, dt, h_max, t0);

@@ -26,6 +26,10 @@ enum class Spin { CW, CCW };
 /// "cw" / "ccw".
 const char* to_string(Spin s);
 
+/// RotorS's defaults of the motor time constants (gazebo_motor_model.h) [s].
+inline constexpr double kDefaultTimeConstantUp = 1.0 / 80.0;
+inline constexpr double kDefaultTimeConstantDown = 1.0 / 40.0;
+
 /// One rotor, in the base-link frame.
 struct Rotor {
   int number = 0;              ///< 1-based rotor number (RotorS motorNumber + 1, or file order)
@@ -39,6 +43,13 @@ struct Rotor {
   double max_rot_velocity = 0.0;  ///< [rad/s] (maxRotVelocity)
   double u_max = 0.0;          ///< rated thrust limit k_b * maxRotVelocity^2 [N]
   double J_p = 0.0;            ///< rotating-part inertia about the axis [kg m^2]
+  /// First-order rotor-speed response (RotorS timeConstantUp / timeConstantDown
+  /// [s], optional in the motor block): the time constant while the speed
+  /// rises / falls. Defaults are RotorS's own (gazebo_motor_model.h:
+  /// kDefaultTimeConstantUp = 1/80 s, kDefaultTimeConstantDown = 1/40 s).
+  /// Used only by the plant with motor dynamics (hamr::sim::MotorBank).
+  double time_constant_up = kDefaultTimeConstantUp;
+  double time_constant_down = kDefaultTimeConstantDown;
 
   /// +1 for CW (P rotors: positive reaction torque along the axis), -1 for CCW (N).
   double reaction_sign() const { return spin == Spin::CW ? 1.0 : -1.0; }

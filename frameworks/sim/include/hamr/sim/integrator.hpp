@@ -37,6 +37,22 @@ int step_count(double dt, double h_max);
 void advance(const MultirotorModel& model, State& x, const Eigen::VectorXd& u_delivered, double dt,
              double h_max, double t0 = 0.0);
 
+/// A thrust that varies within the control interval (rotor dynamics): u(s)
+/// for s in [0, dt] from the interval's start.
+class ThrustProfile {
+ public:
+  virtual ~ThrustProfile() = default;
+  /// Writes the delivered thrusts at s (finite, >= 0) into u (sized n).
+  virtual void thrust_at(double s, Eigen::VectorXd& u) const = 0;
+};
+
+/// As advance() above with the thrust u(s) of `profile` evaluated at every
+/// Runge-Kutta stage time instead of held; `scratch` holds u (resized to n
+/// once). Same preconditions and errors; the thrusts are checked at s = 0.
+/// No heap allocation once scratch has n entries.
+void advance(const MultirotorModel& model, State& x, const ThrustProfile& profile, Eigen::VectorXd& scratch,
+             double dt, double h_max, double t0 = 0.0);
+
 namespace detail {
 /// The two Odeint state representations, exposed for the benchmark that
 /// picks advance()'s one. Same contract as advance().
