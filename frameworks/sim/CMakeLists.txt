@@ -6,6 +6,7 @@ add_library(hamr_sim
   src/integrator.cpp
   src/faults.cpp
   src/motor_dynamics.cpp
+  src/sensors.cpp
   src/trajectory.cpp)
 add_library(hamr::sim ALIAS hamr_sim)
 target_include_directories(hamr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
