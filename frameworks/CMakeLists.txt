@@ -17,10 +17,11 @@ add_subdirectory(reliability)     # hamr::reliability     structure function, me
 add_subdirectory(compiler)        # hamr::compiler        the compiled airframe (airframe -> controllability -> reliability)
 add_subdirectory(control)         # hamr::control         DARE, LQR, cascade controller
 add_subdirectory(allocation)      # hamr::allocation      generalized inverse, Algorithm 1, policies
-add_subdirectory(sim)             # hamr::sim             nonlinear model, faults, FDD
+add_subdirectory(sim)             # hamr::sim             nonlinear model, motors, sensors, faults, FDD
+add_subdirectory(estimation)      # hamr::estimation      state estimator, residual fault detector
 add_subdirectory(mission)         # hamr::mission         mission files, runs, reports
 add_subdirectory(campaign)        # hamr::campaign        fault campaigns: plan, executor, results
 
-foreach(lib core exact airframe controllability reliability compiler control allocation sim mission campaign)
+foreach(lib core exact airframe controllability reliability compiler control allocation sim estimation mission campaign)
   hamr_framework(hamr_${lib})
 endforeach()

@@ -24,6 +24,6 @@ add_subdirectory(support)
 
 # One folder per framework (exact is tested under controllability, whose
 # verdicts use it), then the codegen backend and the cross-module properties.
-foreach(dir airframe controllability reliability control allocation sim mission campaign codegen properties)
+foreach(dir airframe controllability reliability control allocation sim estimation mission campaign codegen properties)
   add_subdirectory(${dir})
 endforeach()

@@ -114,17 +114,6 @@ TEST(Sensors, BiasSpreadOverRuns) {
   EXPECT_NEAR(stddev(process) / expected, 1.0, 0.15);
 }
 
-TEST(Sensors, HeadingIsWrapped) {
-  SensorParameters p;
-  p.heading.sigma = 0.0;
-  SensorModel s(p, kT, 1);
-  State x = State::Zero();
-  x(idx::psi) = 3.0 * std::numbers::pi / 2.0;
-  Measurement y;
-  s.measure(x, Eigen::Vector3d::Zero(), y);
-  EXPECT_NEAR(y.attitude(2), -std::numbers::pi / 2.0, 1e-12);
-}
-
 TEST(Sensors, ExactMeasurementIsTheState) {
   const State x = sample_state();
   Measurement y;

@@ -26,11 +26,6 @@ void check_imu(const ImuNoise& n, const char* which) {
   }
 }
 
-double wrap_angle(double a) {
-  a = std::remainder(a, 2.0 * std::numbers::pi);  // in [-pi, pi]
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
-
 }  // namespace
 
 ImuNoise adis16448_gyroscope() {
@@ -112,7 +107,6 @@ void SensorModel::measure(const State& x, const Eigen::Vector3d& specific_force,
     const double sigma = i < 2 ? p_.tilt.sigma : p_.heading.sigma;
     y.attitude(i) = x(idx::phi + i) + attitude_on_(i) + sigma * normal();
   }
-  y.attitude(2) = wrap_angle(y.attitude(2));
 }
 
 }  // namespace hamr::sim

@@ -35,7 +35,9 @@
 /// velocity 0.05 m/s, navigation rate up to 20 Hz): sigma = 0.01 m per axis,
 /// 0.05 m/s per axis, no bias; an attitude reference of the VectorNav VN-100
 /// class (data sheet: pitch/roll 0.5 deg, magnetic heading 2 deg RMS): sigma
-/// = 0.5 deg (roll, pitch), 2 deg (heading, wrapped to (-pi, pi]), no bias.
+/// = 0.5 deg (roll, pitch), 2 deg (heading), no bias. The heading is reported
+/// as the same (unwrapped) angle as the state's psi; estimators compare
+/// angles through their wrapped difference.
 /// The data-sheet figures are total accuracies and are modelled as white
 /// noise; the bias terms are parameters (0 by default).
 ///
@@ -92,7 +94,7 @@ struct Measurement {
   Eigen::Vector3d accelerometer = Eigen::Vector3d::Zero();  ///< specific force, body [m/s^2], mean over the last interval
   Eigen::Vector3d position = Eigen::Vector3d::Zero();       ///< inertial [m]
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();       ///< inertial [m/s]
-  Eigen::Vector3d attitude = Eigen::Vector3d::Zero();       ///< [phi theta psi] [rad], psi in (-pi, pi]
+  Eigen::Vector3d attitude = Eigen::Vector3d::Zero();       ///< [phi theta psi] [rad]
 };
 
 /// The exact measurement of a state (no noise): what `sensors: none` feeds.

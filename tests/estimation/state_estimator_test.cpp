@@ -1,0 +1,111 @@
+// Tests of the state estimator (state_estimator.hpp): its steady-state gains
+// are the limit of the Kalman covariance recursion, it is exact on exact
+// data, it reduces the measurement noise and it learns the IMU biases.
+
+#include "hamr/estimation/state_estimator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+
+#include "malloc_counter.hpp"
+
+namespace hamr::estimation {
+namespace {
+
+constexpr double kT = 0.05;
+constexpr double kG = 9.81;
+
+/// A level flight at constant velocity with a slow yaw: the truth at t.
+sim::State truth(double t) {
+  sim::State x = sim::State::Zero();
+  x(sim::idx::x) = 0.8 * t;
+  x(sim::idx::y) = -0.3 * t;
+  x(sim::idx::z) = 10.0;
+  x(sim::idx::psi) = 0.05 * t;
+  x(sim::idx::vx) = 0.8;
+  x(sim::idx::vy) = -0.3;
+  x(sim::idx::r) = 0.05;
+  return x;
+}
+
+// The time-varying Kalman filter of the attitude model, iterated to
+// convergence, has the gain the DARE gave.
+TEST(StateEstimator, GainsAreTheLimitOfTheKalmanRecursion) {
+  const sim::SensorParameters s;
+  const StateEstimator e(s, kT, kG);
+  Eigen::Matrix2d A, Q, P = Eigen::Matrix2d::Identity();
+  A << 1.0, -kT, 0.0, 1.0;
+  Q << kT * std::pow(s.gyroscope.noise_density, 2), 0.0, 0.0, std::pow(s.gyroscope.random_walk, 2) * kT;
+  const double R = s.tilt.sigma * s.tilt.sigma;
+  Eigen::Vector2d K = Eigen::Vector2d::Zero();
+  for (int k = 0; k < 200000; ++k) {
+    K = P.col(0) / (P(0, 0) + R);
+    const Eigen::Matrix2d posterior = P - K * P.row(0);
+    P = A * posterior * A.transpose() + Q;
+  }
+  EXPECT_NEAR(e.tilt_gain()(0), K(0), 1e-6 * std::abs(K(0)));
+  EXPECT_NEAR(e.tilt_gain()(1), K(1), 1e-4 * std::abs(K(1)));
+  EXPECT_GT(e.tilt_gain()(0), 0.0);
+  EXPECT_LT(e.tilt_gain()(0), 1.0);
+  EXPECT_LT(e.tilt_gain()(1), 0.0);  // a too small bias estimate shows as a too large angle
+}
+
+TEST(StateEstimator, ExactOnExactData) {
+  StateEstimator e(sim::SensorParameters{}, kT, kG);
+  sim::State x_hat;
+  for (int k = 0; k <= 400; ++k) {
+    sim::Measurement y;
+    sim::exact_measurement(truth(k * kT), Eigen::Vector3d(0.0, 0.0, kG), y);
+    e.update(y, x_hat);
+  }
+  // The mean-rate strapdown of a constant yaw rate is exact; so is constant velocity.
+  EXPECT_LT((x_hat - truth(400 * kT)).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// With the default sensors (white noise and turn-on biases) over 200 s the
+// estimate is closer to the truth than the raw measurements, and the gyroscope
+// bias is learnt.
+TEST(StateEstimator, FiltersNoiseAndLearnsBiases) {
+  const sim::SensorParameters s;
+  sim::SensorModel sensors(s, kT, 11);
+  StateEstimator e(s, kT, kG);
+  sim::State x_hat;
+  double att_est = 0.0, att_raw = 0.0, vel_est = 0.0, vel_raw = 0.0;
+  int count = 0;
+  for (int k = 0; k <= 4000; ++k) {
+    const sim::State x = truth(k * kT);
+    sim::Measurement y;
+    sensors.measure(x, Eigen::Vector3d(0.0, 0.0, kG), y);
+    e.update(y, x_hat);
+    if (k < 1000) continue;  // 50 s to settle
+    att_est += (x_hat.segment<2>(sim::idx::phi) - x.segment<2>(sim::idx::phi)).squaredNorm();
+    att_raw += (y.attitude.head<2>() - x.segment<2>(sim::idx::phi)).squaredNorm();
+    vel_est += (x_hat.segment<3>(sim::idx::vx) - x.segment<3>(sim::idx::vx)).squaredNorm();
+    vel_raw += (y.velocity - x.segment<3>(sim::idx::vx)).squaredNorm();
+    ++count;
+  }
+  EXPECT_LT(std::sqrt(att_est / count), 0.5 * std::sqrt(att_raw / count));
+  EXPECT_LT(std::sqrt(vel_est / count), 0.5 * std::sqrt(vel_raw / count));
+  EXPECT_LT((e.gyroscope_bias() - sensors.gyroscope_bias()).norm(), 0.2 * sensors.gyroscope_bias().norm());
+}
+
+TEST(StateEstimator, UpdateDoesNoHeapAllocation) {
+  if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting unavailable";
+  const sim::SensorParameters s;
+  sim::SensorModel sensors(s, kT, 2);
+  StateEstimator e(s, kT, kG);
+  sim::State x_hat;
+  sim::Measurement y;
+  hamr::test::MallocCounter counter;
+  for (int k = 0; k < 100; ++k) {
+    sensors.measure(truth(k * kT), Eigen::Vector3d(0.0, 0.0, kG), y);
+    e.update(y, x_hat);
+  }
+  EXPECT_EQ(counter.count(), 0);
+}
+
+}  // namespace
+}  // namespace hamr::estimation
