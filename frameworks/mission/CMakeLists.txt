@@ -1,8 +1,10 @@
-add_library(hamr_mission src/yaml_reader.cpp src/mission_config.cpp src/run.cpp src/reports.cpp)
+add_library(hamr_mission src/yaml_reader.cpp src/mission_config.cpp src/closed_loop.cpp src/loop_components.cpp
+                         src/run.cpp src/reports.cpp)
 add_library(hamr::mission ALIAS hamr_mission)
 hamr_fuzz_coverage(src/yaml_reader.cpp src/mission_config.cpp)  # the loaders the fuzz targets drive (tests/fuzz)
 target_include_directories(hamr_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hamr_mission
-  PUBLIC hamr::compiler hamr::sim hamr::control hamr::allocation hamr::reliability nlohmann_json::nlohmann_json
+  PUBLIC hamr::compiler hamr::sim hamr::estimation hamr::control hamr::allocation hamr::reliability
+         nlohmann_json::nlohmann_json
          yaml-cpp)  # public: include/hamr/mission/yaml_reader.hpp (shared with hamr::campaign) includes it

@@ -10,10 +10,12 @@
 
 #include <Eigen/Geometry>
 #include <boost/math/special_functions/erf.hpp>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "hamr/sim/sensors.hpp"
+#include "linalg.hpp"
 #include "malloc_counter.hpp"
 #include "test_airframes.hpp"
 
@@ -60,21 +62,32 @@ ResidualNoise noise_of(const SyntheticHover& v) {
 
 Eigen::VectorXd hover_commands(const Airframe& a) { return Eigen::VectorXd::Constant(8, a.mass * a.gravity / 8.0); }
 
+/// A minimal flight computer for the synthetic vehicle: hover thrust and a
+/// rate damper tau = -J omega / 0.1 s, allocated by the minimum-norm inverse of
+/// B_str diag(xi_hat) (eq. (27)-(28) with W = I) with the effectiveness the
+/// detector reports, clamped to [0, u_max].
+Eigen::VectorXd damped_hover_commands(const SyntheticHover& v, const Eigen::VectorXd& xi_hat) {
+  const Airframe& a = v.airframe;
+  Eigen::Vector4d u_v;
+  u_v << a.mass * a.gravity, -(v.model.inertia() * v.omega) / 0.1;
+  const Eigen::MatrixXd B = a.B_str * xi_hat.asDiagonal();
+  Eigen::VectorXd u = hamr::test::min_norm_least_squares(B, u_v);
+  for (int i = 0; i < 8; ++i) u(i) = xi_hat(i) == 0.0 ? 0.0 : std::clamp(u(i), 0.0, a.rotors[0].u_max);
+  return u;
+}
+
 /// Hovers 3 s (warm-up 2 s), then the fault xi from t = 3 s for `after`
-/// samples; returns the detector.
+/// samples, the commands from damped_hover_commands(); returns the detector.
 ResidualDetector fly_fault(std::uint64_t seed, const Eigen::VectorXd& xi_fault, int after,
                            const ResidualDetectorParameters& p = {}) {
   SyntheticHover v(seed);
   ResidualDetector d(v.airframe, p, noise_of(v), kT);
-  const Eigen::VectorXd u = hover_commands(v.airframe), ones = Eigen::VectorXd::Ones(8);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(8);
+  Eigen::VectorXd u = hover_commands(v.airframe);
   d.step(0.0, v.step(u, ones).gyroscope, Eigen::Vector3d::Zero(), u);  // stores omega only
-  int k = 1;
-  for (; k <= 60; ++k) {
-    const sim::Measurement y = v.step(u, ones);
-    d.step(k * kT, y.gyroscope, y.accelerometer, u);
-  }
-  for (int j = 0; j < after; ++j, ++k) {
-    const sim::Measurement y = v.step(u, xi_fault);
+  for (int k = 1; k <= 60 + after; ++k) {
+    u = damped_hover_commands(v, d.diagnosis().effectiveness);
+    const sim::Measurement y = v.step(u, k > 60 ? xi_fault : ones);
     d.step(k * kT, y.gyroscope, y.accelerometer, u);
   }
   return d;
@@ -146,23 +159,22 @@ TEST(ResidualDetector, IsolatesTwoRotorsAtOnce) {
 // {1,5} and {2,6} of the PPNNPPNN octorotor remove the same wrench at equal
 // thrusts (b_1 + b_5 = b_2 + b_6 = [2, 0, 0, 2 kappa], eq. (29)): at hover the
 // two are indistinguishable. Once the allocation leaves the declared rotors
-// at zero thrust and loads the others, the revision window tells them apart.
+// at zero thrust and loads the others (damped_hover_commands()), the revision
+// window tells them apart.
 TEST(ResidualDetector, RevisionResolvesWrenchEquivalentPairs) {
   for (const RotorSet lost : {RotorSet{0b00010001}, RotorSet{0b00100010}, RotorSet{0b01000100}}) {
     SCOPED_TRACE("lost " + to_string(lost));
     SyntheticHover v(77);
     ResidualDetector d(v.airframe, {}, noise_of(v), kT);
-    const Eigen::VectorXd hover = hover_commands(v.airframe), ones = Eigen::VectorXd::Ones(8);
-    Eigen::VectorXd xi = ones, u = hover;
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(8);
+    Eigen::VectorXd xi = ones, u = hover_commands(v.airframe);
     for (int i = 0; i < 8; ++i) {
       if (contains(lost, i)) xi(i) = 0.0;
     }
     for (int k = 0; k <= 90; ++k) {
       const sim::Measurement y = v.step(u, k > 60 ? xi : ones);
       d.step(k * kT, y.gyroscope, y.accelerometer, u);
-      // A simple allocation: nothing to the declared rotors, the weight shared by the rest.
-      const int believed = 8 - set_size(d.diagnosis().declared);
-      for (int i = 0; i < 8; ++i) u(i) = contains(d.diagnosis().declared, i) ? 0.0 : hover(i) * 8.0 / believed;
+      u = damped_hover_commands(v, d.diagnosis().effectiveness);
     }
     EXPECT_EQ(d.diagnosis().confirmed, lost);
     EXPECT_EQ(d.diagnosis().declared, lost);

@@ -6,7 +6,7 @@ hamr_add_gtest(mission_test
 # The flight and report tests share the reference mission's eleven flights
 # (reference_runs(), flown once per process): one process for all of them.
 hamr_add_gtest(mission_flight_test ONE_PROCESS
-  SOURCES flight_test.cpp reports_test.cpp
+  SOURCES flight_test.cpp closed_loop_test.cpp reports_test.cpp
   LIBS hamr::mission hamr::compiler yaml-cpp hamr_test_files)
 foreach(t mission_test mission_flight_test)
   target_compile_definitions(${t} PRIVATE

@@ -4,6 +4,8 @@
 // problem.
 
 #include <cmath>
+#include <functional>
+#include <vector>
 #include <string>
 
 #include "mission_test_support.hpp"
@@ -411,6 +413,101 @@ TEST(MissionConfig, NegativeDetectionDelay) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["fdd"]["detection_delay"] = -0.5; });
   expect_names(load_error(p), p, "fdd.detection_delay", "non-negative");
+}
+
+
+// ---- Sensors, plant, FDD and saturation (docs/fault_tolerance.md) --------
+
+TEST(MissionConfig, ReferenceDefaultsAreThePapers) {
+  const MissionConfig m = load_mission(kReferenceMission);
+  EXPECT_FALSE(m.sensors.enabled);
+  EXPECT_EQ(m.plant.motor_dynamics, "none");
+  EXPECT_EQ(m.fdd.type, "fixed_delay");
+  EXPECT_EQ(m.case_named("B*").saturation, "paper");
+}
+
+TEST(MissionConfig, SensorsPlantResidualFddAndSaturationLoad) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
+    r["sensors"]["type"] = "imu_gnss";
+    r["sensors"]["seed"] = 7;
+    r["sensors"]["estimator"] = "direct";
+    r["sensors"]["gyroscope"]["noise_density"] = 1e-4;
+    r["sensors"]["position"]["sigma"] = 0.02;
+    r["plant"]["motor_dynamics"] = "first_order";
+    r["plant"]["max_rotor_acceleration"] = 20000.0;
+    r["fdd"] = YAML::Load("{type: residual, false_alarm_rate: 0.01, confirmation_samples: 3, min_loss: 0.2}");
+    r["cases"]["FT"] = YAML::Load("{policy: B*, saturation: prioritized}");
+    r["scenarios"]["faulty"]["cases"].push_back("FT");
+    r["scenarios"]["faulty"]["fdd"] = YAML::Load("{type: fixed_delay, detection_delay: 0.5}");
+    r["scenarios"]["faulty"]["sensors"] = "none";
+  });
+  const MissionConfig m = load_mission(p);
+  EXPECT_TRUE(m.sensors.enabled);
+  EXPECT_EQ(m.sensors.seed, 7u);
+  EXPECT_EQ(m.sensors.estimator, "direct");
+  EXPECT_EQ(m.sensors.parameters.gyroscope.noise_density, 1e-4);
+  EXPECT_EQ(m.sensors.parameters.gyroscope.random_walk, sim::adis16448_gyroscope().random_walk);  // default kept
+  EXPECT_EQ(m.sensors.parameters.position.sigma, 0.02);
+  EXPECT_EQ(m.plant.motor_dynamics, "first_order");
+  EXPECT_EQ(m.plant.max_rotor_acceleration, 20000.0);
+  EXPECT_EQ(m.fdd.type, "residual");
+  EXPECT_EQ(m.fdd.residual.false_alarm_rate, 0.01);
+  EXPECT_EQ(m.fdd.residual.confirmation_samples, 3);
+  EXPECT_EQ(m.fdd.residual.min_loss, 0.2);
+  EXPECT_EQ(m.case_named("FT").saturation, "prioritized");
+  EXPECT_TRUE(m.case_named("FT").redefine_on_bounds);
+  const FlightSettings faulty = flight_settings(m, scenario_named(m, "faulty"));
+  EXPECT_EQ(faulty.fdd.type, "fixed_delay");
+  EXPECT_EQ(faulty.detection_delay, 0.5);
+  EXPECT_FALSE(faulty.sensors.enabled);
+  EXPECT_EQ(faulty.plant.motor_dynamics, "first_order");  // the mission's
+  const FlightSettings fault_free = flight_settings(m, scenario_named(m, "fault_free"));
+  EXPECT_EQ(fault_free.fdd.type, "residual");
+  EXPECT_TRUE(fault_free.sensors.enabled);
+}
+
+TEST(MissionConfig, BadSensorsPlantFddAndSaturation) {
+  TempDir dir("cfg");
+  struct Case {
+    std::function<void(YAML::Node&)> edit;
+    std::string key, problem;
+  };
+  const std::vector<Case> cases = {
+      {[](YAML::Node& r) { r["sensors"] = "perfect"; }, "sensors", "'none' or a map"},
+      {[](YAML::Node& r) { r["sensors"]["type"] = "lidar"; }, "sensors.type", "unknown sensors type"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, estimator: ekf}"); }, "sensors.estimator",
+       "unknown estimator"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, seed: -1}"); }, "sensors.seed", "whole number"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, gyroscope: {noise_density: -1}}"); },
+       "sensors.gyroscope.noise_density", "non-negative"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, accelerometer: {bias_correlation_time: 0}}"); },
+       "sensors.accelerometer.bias_correlation_time", "positive"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, tilt: {sigma: -0.1}}"); }, "sensors.tilt.sigma",
+       "non-negative"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, magnetometer: {}}"); }, "sensors.magnetometer",
+       "unknown key"},
+      {[](YAML::Node& r) { r["plant"]["motor_dynamics"] = "second_order"; }, "plant.motor_dynamics", "unknown"},
+      {[](YAML::Node& r) { r["plant"]["max_rotor_acceleration"] = 1000.0; }, "plant.max_rotor_acceleration",
+       "first_order"},
+      {[](YAML::Node& r) { r["fdd"]["type"] = "oracle"; }, "fdd.type", "unknown fdd type"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: residual, detection_delay: 1}"); }, "fdd.detection_delay",
+       "unknown key"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: residual, min_loss: 1.5}"); }, "fdd.min_loss", "(0, 1)"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: residual, confirmation_samples: 2.5}"); },
+       "fdd.confirmation_samples", "whole number"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: residual, false_alarm_rate: 1e9}"); }, "fdd",
+       "false_alarm_rate"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: fixed_delay}"); }, "fdd.detection_delay", "missing"},
+      {[](YAML::Node& r) { r["cases"]["B*"]["saturation"] = "soft"; }, "cases.B*.saturation", "unknown saturation"},
+      {[](YAML::Node& r) { r["scenarios"]["faulty"]["fdd"] = YAML::Load("{type: residual, warmup_time: -1}"); },
+       "scenarios.faulty.fdd.warmup_time", "non-negative"},
+  };
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    SCOPED_TRACE(cases[k].key);
+    const std::string p = write_variant(dir, "m" + std::to_string(k) + ".yaml", cases[k].edit);
+    expect_names(load_error(p), p, cases[k].key, cases[k].problem);
+  }
 }
 
 }  // namespace

@@ -72,8 +72,8 @@ ResidualDetector::ResidualDetector(const Airframe& airframe, const ResidualDetec
   whitening_.topLeftCorner<3, 3>() = Eigen::Matrix3d::Identity() / (model_.mass() * noise.accelerometer);
   whitening_.bottomRightCorner<3, 3>() = (T_ / (std::sqrt(2.0) * noise.gyroscope)) * model_.inertia_inverse();
   W_whitened_ = whitening_ * model_.wrench();
-  column_norm_ = W_whitened_.colwise().norm().transpose();
-  P_ = W_whitened_.transpose() * W_whitened_;
+  columns_ = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, n_);
+  momentum_ = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n_);
   d_.effectiveness = Eigen::VectorXd::Ones(n_);
   xi0_ = Eigen::VectorXd::Ones(n_);
   ones_ = Eigen::VectorXd::Ones(n_);
@@ -201,15 +201,20 @@ void ResidualDetector::step(double t, const Eigen::Vector3d& omega, const Eigen:
   } else {
     for (int i = 0; i < n_; ++i) u_bar_(i) = std::clamp(commanded(i), 0.0, model_.u_max()(i));
   }
-  // Measured wrench (1), (5) averaged over the interval, minus the predicted one.
+  // Measured wrench (1), (5) averaged over the interval, minus the predicted one
+  // (thrusts xi0 u_bar, their rotors' momentum h_r).
   const Eigen::Vector3d w = 0.5 * (omega_prev_ + omega);
-  // The rotors' momentum with the thrusts the current diagnosis expects (a lost rotor's speed is gone).
-  for (int i = 0; i < n_; ++i) scale_(i) = d_.effectiveness(i) * u_bar_(i);
-  const Eigen::Vector3d h_r = model_.rotor_momentum(scale_);
+  Eigen::Vector3d h_r = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n_; ++i) {
+    scale_(i) = xi0_(i) * u_bar_(i);
+    momentum_.col(i) = (model_.J_p()(i) * model_.spin_sign()(i) * std::sqrt(scale_(i) / model_.k_b()(i))) *
+                       model_.axes().col(i);
+    h_r += momentum_.col(i);
+  }
   Eigen::Matrix<double, 6, 1> r;
   r.head<3>() = model_.mass() * f;
   r.tail<3>() = model_.inertia() * ((omega - omega_prev_) / T_) + w.cross(model_.inertia() * w + h_r);
-  for (int i = 0; i < n_; ++i) r.noalias() -= model_.wrench().col(i) * (xi0_(i) * u_bar_(i));
+  for (int i = 0; i < n_; ++i) r.noalias() -= model_.wrench().col(i) * scale_(i);
   omega_prev_ = omega;
 
   if (t < p_.warmup_time) {
@@ -218,12 +223,17 @@ void ResidualDetector::step(double t, const Eigen::Vector3d& omega, const Eigen:
     baseline_ += (r - baseline_) / static_cast<double>(warmup_samples_);
     return;
   }
+  // Whitened loss columns a~_i: the wrench rotor i stops producing when lost,
+  // its thrust and (linear in theta, exact at 0 and 1) its share w x h_i of the
+  // gyroscopic term.
   const Eigen::Matrix<double, 6, 1> white = whitening_ * (r - baseline_);
   last_z_ = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < n_; ++i) {
-    q_(i) = W_whitened_.col(i).dot(white);
-    scale_(i) = xi0_(i) * u_bar_(i);
-    if (scale_(i) > 0.0 && column_norm_(i) > 0.0) last_z_ = std::max(last_z_, -q_(i) / column_norm_(i));
+    columns_.col(i) = W_whitened_.col(i) * scale_(i);
+    columns_.col(i).tail<3>().noalias() -= whitening_.bottomRightCorner<3, 3>() * w.cross(momentum_.col(i));
+    q_(i) = columns_.col(i).dot(white);
+    const double norm = columns_.col(i).norm();
+    if (scale_(i) > 0.0 && norm > 0.0) last_z_ = std::max(last_z_, -q_(i) / norm);
   }
   if (!episode_) {
     if (!(last_z_ > h_)) {
@@ -234,10 +244,8 @@ void ResidualDetector::step(double t, const Eigen::Vector3d& omega, const Eigen:
   }
   // Episode: grow the sums, isolate, confirm, revise.
   ++episode_samples_;
-  for (int j = 0; j < n_; ++j) {
-    c_(j) += scale_(j) * q_(j);
-    for (int i = 0; i < n_; ++i) G_(i, j) += scale_(i) * scale_(j) * P_(i, j);
-  }
+  c_ += q_;
+  G_.noalias() += columns_.transpose() * columns_;
   RotorSet candidates = 0;
   for (int i = 0; i < n_; ++i) {
     if (xi0_(i) > 0.0) candidates |= RotorSet{1} << i;

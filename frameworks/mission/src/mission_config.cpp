@@ -13,6 +13,7 @@ namespace {
 using detail::YamlMap;
 
 const std::set<std::string> kPolicies = {"Nominal", "A", "A*", "B", "B*"};
+const std::set<std::string> kSaturations = {"paper", "clamp", "least_squares", "prioritized"};
 
 void check_size(const YamlMap& m, const std::string& key, const std::vector<double>& v, std::size_t n) {
   if (v.size() != n) m.fail(key, "must have " + std::to_string(n) + " entries, has " + std::to_string(v.size()));
@@ -91,6 +92,108 @@ reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vecto
   return p;
 }
 
+sim::ImuNoise read_imu(const YamlMap& m, sim::ImuNoise n) {
+  n.noise_density = m.number("noise_density", n.noise_density);
+  n.random_walk = m.number("random_walk", n.random_walk);
+  n.bias_correlation_time = m.positive("bias_correlation_time", n.bias_correlation_time);
+  n.turn_on_bias_sigma = m.number("turn_on_bias_sigma", n.turn_on_bias_sigma);
+  m.reject_unknown();
+  if (n.noise_density < 0.0) m.fail("noise_density", "must be non-negative");
+  if (n.random_walk < 0.0) m.fail("random_walk", "must be non-negative");
+  if (n.turn_on_bias_sigma < 0.0) m.fail("turn_on_bias_sigma", "must be non-negative");
+  return n;
+}
+
+sim::WhiteNoise read_white(const YamlMap& m, sim::WhiteNoise w) {
+  w.sigma = m.number("sigma", w.sigma);
+  w.turn_on_bias_sigma = m.number("turn_on_bias_sigma", w.turn_on_bias_sigma);
+  m.reject_unknown();
+  if (w.sigma < 0.0) m.fail("sigma", "must be non-negative");
+  if (w.turn_on_bias_sigma < 0.0) m.fail("turn_on_bias_sigma", "must be non-negative");
+  return w;
+}
+
+/// `sensors: none` or `sensors: {type: imu_gnss, ...}`.
+SensorsConfig read_sensors(const YamlMap& parent, const std::string& key) {
+  SensorsConfig c;
+  const YAML::Node v = parent.raw(key);
+  if (v.IsScalar()) {
+    if (v.Scalar() != "none") parent.fail(key, "must be 'none' or a map with type: imu_gnss");
+    return c;
+  }
+  const YamlMap m = parent.map(key);
+  const std::string type = m.string("type");
+  if (type == "none") {
+    m.reject_unknown();
+    return c;
+  }
+  if (type != "imu_gnss") m.fail("type", "unknown sensors type '" + type + "' (known: none, imu_gnss)");
+  c.enabled = true;
+  const double seed = m.number("seed", 1.0);
+  if (seed < 0.0 || std::floor(seed) != seed || seed > 9007199254740992.0) {
+    m.fail("seed", "must be a whole number in [0, 2^53]");
+  }
+  c.seed = static_cast<std::uint64_t>(seed);
+  c.estimator = m.string("estimator", c.estimator);
+  if (c.estimator != "kalman" && c.estimator != "direct") {
+    m.fail("estimator", "unknown estimator '" + c.estimator + "' (known: kalman, direct)");
+  }
+  sim::SensorParameters& p = c.parameters;
+  if (m.has("gyroscope")) p.gyroscope = read_imu(m.map("gyroscope"), p.gyroscope);
+  if (m.has("accelerometer")) p.accelerometer = read_imu(m.map("accelerometer"), p.accelerometer);
+  if (m.has("position")) p.position = read_white(m.map("position"), p.position);
+  if (m.has("velocity")) p.velocity = read_white(m.map("velocity"), p.velocity);
+  if (m.has("tilt")) p.tilt = read_white(m.map("tilt"), p.tilt);
+  if (m.has("heading")) p.heading = read_white(m.map("heading"), p.heading);
+  m.reject_unknown();
+  return c;
+}
+
+PlantConfig read_plant(const YamlMap& m) {
+  PlantConfig p;
+  p.motor_dynamics = m.string("motor_dynamics", p.motor_dynamics);
+  if (p.motor_dynamics != "none" && p.motor_dynamics != "first_order") {
+    m.fail("motor_dynamics", "unknown motor dynamics '" + p.motor_dynamics + "' (known: none, first_order)");
+  }
+  if (m.has("max_rotor_acceleration")) {
+    if (p.motor_dynamics != "first_order") m.fail("max_rotor_acceleration", "needs motor_dynamics: first_order");
+    p.max_rotor_acceleration = m.positive("max_rotor_acceleration");
+  }
+  m.reject_unknown();
+  return p;
+}
+
+/// The fdd map; the delay is read for type fixed_delay (required there when `delay_required`).
+FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_required) {
+  FddConfig f;
+  f.type = m.string("type", f.type);
+  if (f.type == "fixed_delay") {
+    if (delay_required || m.has("detection_delay")) {
+      delay = m.number("detection_delay");
+      if (*delay < 0.0) m.fail("detection_delay", "must be non-negative");
+    }
+  } else if (f.type == "residual") {
+    estimation::ResidualDetectorParameters& r = f.residual;
+    r.false_alarm_rate = m.positive("false_alarm_rate", r.false_alarm_rate);
+    const double samples = m.number("confirmation_samples", r.confirmation_samples);
+    if (samples < 1.0 || samples > 100.0 || std::floor(samples) != samples) {
+      m.fail("confirmation_samples", "must be a whole number in [1, 100]");
+    }
+    r.confirmation_samples = static_cast<int>(samples);
+    r.revision_time = m.number("revision_time", r.revision_time);
+    if (r.revision_time < 0.0) m.fail("revision_time", "must be non-negative");
+    r.warmup_time = m.number("warmup_time", r.warmup_time);
+    if (r.warmup_time < 0.0) m.fail("warmup_time", "must be non-negative");
+    r.baseline_time_constant = m.positive("baseline_time_constant", r.baseline_time_constant);
+    r.min_loss = m.number("min_loss", r.min_loss);
+    if (!(r.min_loss > 0.0 && r.min_loss < 1.0)) m.fail("min_loss", "must lie in (0, 1)");
+  } else {
+    m.fail("type", "unknown fdd type '" + f.type + "' (known: fixed_delay, residual)");
+  }
+  m.reject_unknown();
+  return f;
+}
+
 LossOfControlConfig read_loss(const YamlMap& m) {
   LossOfControlConfig l;
   l.max_attitude = m.positive("max_attitude", l.max_attitude);
@@ -147,11 +250,19 @@ MissionConfig load_mission(const std::string& path) {
   m.reliability = read_reliability(root.map("reliability"), m.initial_reliability);
   m.loss_of_control = root.has("loss_of_control") ? read_loss(root.map("loss_of_control")) : LossOfControlConfig{};
   {
-    YamlMap fdd = root.map("fdd");
-    m.detection_delay = fdd.number("detection_delay");
-    if (m.detection_delay < 0.0) fdd.fail("detection_delay", "must be non-negative");
-    fdd.reject_unknown();
+    std::optional<double> delay;
+    m.fdd = read_fdd(root.map("fdd"), delay, true);
+    m.detection_delay = delay.value_or(0.0);
+    if (m.fdd.type == "residual") {
+      try {
+        estimation::validate(m.fdd.residual, m.controller.inner_sample);
+      } catch (const std::invalid_argument& e) {
+        root.fail("fdd", e.what());
+      }
+    }
   }
+  if (root.has("sensors")) m.sensors = read_sensors(root, "sensors");
+  if (root.has("plant")) m.plant = read_plant(root.map("plant"));
 
   {
     YamlMap cases = root.map("cases");
@@ -163,6 +274,10 @@ MissionConfig load_mission(const std::string& path) {
       if (!kPolicies.count(cc.policy)) c.fail("policy", "unknown policy '" + cc.policy + "' (known: Nominal, A, A*, B, B*)");
       cc.algorithm2 = c.boolean("algorithm2", false);
       cc.redefine_on_bounds = c.boolean("redefine_on_bounds", cc.policy == "A*" || cc.policy == "B*");
+      cc.saturation = c.string("saturation", cc.saturation);
+      if (!kSaturations.count(cc.saturation)) {
+        c.fail("saturation", "unknown saturation '" + cc.saturation + "' (known: paper, clamp, least_squares, prioritized)");
+      }
       c.reject_unknown();
       m.cases.push_back(cc);
     }
@@ -189,6 +304,19 @@ MissionConfig load_mission(const std::string& path) {
         sc.faults.push_back(fc);
       }
       sc.cases = s.strings("cases");
+      if (s.has("sensors")) sc.sensors = read_sensors(s, "sensors");
+      if (s.has("plant")) sc.plant = read_plant(s.map("plant"));
+      if (s.has("fdd")) {
+        sc.fdd = read_fdd(s.map("fdd"), sc.detection_delay, false);
+        if (sc.fdd->type == "fixed_delay" && !sc.detection_delay) sc.detection_delay = m.detection_delay;
+        if (sc.fdd->type == "residual") {
+          try {
+            estimation::validate(sc.fdd->residual, m.controller.inner_sample);
+          } catch (const std::invalid_argument& e) {
+            s.fail("fdd", e.what());
+          }
+        }
+      }
       s.reject_unknown();
       for (std::size_t k = 0; k < sc.cases.size(); ++k) {
         const std::string& cname = sc.cases[k];
@@ -203,6 +331,15 @@ MissionConfig load_mission(const std::string& path) {
   }
   root.reject_unknown();
   return m;
+}
+
+FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s) {
+  FlightSettings f;
+  f.sensors = s.sensors.value_or(m.sensors);
+  f.plant = s.plant.value_or(m.plant);
+  f.fdd = s.fdd.value_or(m.fdd);
+  f.detection_delay = s.detection_delay.value_or(m.detection_delay);
+  return f;
 }
 
 void validate_for(const MissionConfig& m, int rotor_count) {

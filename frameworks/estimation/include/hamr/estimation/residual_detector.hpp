@@ -18,8 +18,8 @@
 ///   F_meas   = m f_k,
 ///   tau_meas = J (omega_k - omega_{k-1}) / T + w x (J w + h_r),
 ///   w = (omega_{k-1} + omega_k) / 2,
-/// h_r the rotors' angular momentum (multirotor_model.hpp) for the thrusts
-/// xi_hat_i u_bar_i of the current diagnosis,
+/// h_r = sum_i h_i the rotors' angular momentum (multirotor_model.hpp,
+/// h_i = J_p,i s_i Omega_i a_i) at the thrusts xi0_i u_bar_i,
 /// and with W the 6 x n wrench map and xi0 the effectiveness believed
 /// before the current diagnosis episode,
 ///   r_k = [F_meas; tau_meas] - W diag(xi0) u_bar - r_base,
@@ -27,16 +27,19 @@
 /// baseline_time_constant, frozen while an alarm is being examined) that
 /// absorbs the accelerometer's bias. A rotor that keeps the fraction
 /// 1 - theta_i of its effectiveness changes the wrench by
-///   r_k = -sum_i theta_i a_{i,k},   a_{i,k} = w_i xi0_i u_bar_{i,k},
-/// plus the sensor noise. The noise covariance Sigma is that of the sensor
+///   r_k = -sum_i theta_i a_{i,k},
+///   a_{i,k} = w_i xi0_i u_bar_{i,k} - [0; w x h_i]
+/// plus the sensor noise: the thrust it no longer produces and its share of
+/// the gyroscopic term (h_i taken linear in theta_i, exact for theta_i = 0 and
+/// 1; the rotor speed goes as sqrt(1 - theta_i)). The noise covariance Sigma is that of the sensor
 /// model: (m sigma_a)^2 I on the force, 2 (sigma_g / T)^2 J J^T on the torque
 /// (sigma_a, sigma_g the per-sample white noise of accelerometer and
 /// gyroscope); everything below is in the whitened space
 /// r~ = Sigma^{-1/2} r, a~ = Sigma^{-1/2} a.
 ///
-/// Detection (every sample): z_i = -(w~_i . r~_k) / |w~_i| (w~ the whitened
-/// column of W), the normalised projection of the residual on rotor i's loss
-/// direction; under no fault z_i ~ N(0, 1). Alarm when max_i z_i > h, over
+/// Detection (every sample): z_i = -(a~_i . r~_k) / |a~_i|, the normalised
+/// projection of the residual on rotor i's loss direction; under no fault
+/// z_i ~ N(0, 1). Alarm when max_i z_i > h, over
 /// the rotors with u_bar_i > 0. The onset threshold h is set from the stated
 /// false-alarm rate lambda_FA [per flight hour]: n Q(h) = lambda_FA T / 3600
 /// (Q the standard normal tail, a union bound over the rotors), so that an
@@ -46,8 +49,7 @@
 /// Isolation and estimation (an episode, from the first alarm on). The
 /// sums over the episode's samples
 ///   G = sum_k A~_k^T A~_k,   c = sum_k A~_k^T r~_k
-/// (A~_k the whitened columns a~_{i,k}; with P = W~^T W~ constant,
-/// G_ij += xi0_i u_bar_i xi0_j u_bar_j P_ij) give for every hypothesis S of
+/// (A~_k the whitened columns a~_{i,k}) give for every hypothesis S of
 /// one or two lost rotors the least-squares losses
 ///   theta_S = argmin_{theta in [0, 1]^S} sum_k |r~_k + A~_{S,k} theta|^2
 /// (a 1 x 1 or 2 x 2 box-constrained quadratic: the interior solution or the
@@ -158,8 +160,8 @@ class ResidualDetector {
   std::optional<sim::MotorBank> motors_;  ///< own copy of the plant's motor model, or none
   Eigen::Matrix<double, 6, Eigen::Dynamic> W_whitened_;  ///< Sigma^{-1/2} W
   Eigen::Matrix<double, 6, 6> whitening_;                 ///< Sigma^{-1/2}
-  Eigen::VectorXd column_norm_;                           ///< |w~_i|
-  Eigen::MatrixXd P_;                                     ///< W~^T W~
+  Eigen::Matrix<double, 6, Eigen::Dynamic> columns_;      ///< a~_i of the current sample
+  Eigen::Matrix<double, 3, Eigen::Dynamic> momentum_;     ///< h_i of the current sample
   // state
   Diagnosis d_;
   Eigen::VectorXd xi0_, ones_, u_bar_, scale_, q_;

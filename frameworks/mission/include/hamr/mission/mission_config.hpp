@@ -5,10 +5,15 @@
 /// See examples/octorotor_reference/mission.yaml for the reference mission of
 /// Salazar et al. 2020, Section 7, and README.md for every key.
 
+#include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "hamr/estimation/residual_detector.hpp"
 #include "hamr/reliability/component_reliability.hpp"
+#include "hamr/sim/sensors.hpp"
 
 namespace hamr::mission {
 
@@ -56,12 +61,43 @@ struct CaseConfig {
   std::string policy;            ///< Nominal | A | A* | B | B*
   bool algorithm2 = false;       ///< I_B by Algorithm 2 (relaxed meshes)
   bool redefine_on_bounds = false;  ///< Algorithm 1's weight redefinition when (33) fails
+  /// What resolves a violation of (33): paper (default: clamp without the
+  /// redefinition, bounded least squares with it) | clamp | least_squares |
+  /// prioritized (roll/pitch, then thrust, then yaw; docs/fault_tolerance.md).
+  std::string saturation = "paper";
+};
+
+/// The sensors and the state estimator (docs/fault_tolerance.md). Disabled
+/// (`sensors: none`, the paper's setting): the controller and the detector
+/// read the exact state.
+struct SensorsConfig {
+  bool enabled = false;
+  sim::SensorParameters parameters;  ///< defaults: sim::SensorParameters
+  std::uint64_t seed = 1;            ///< of the noise of a run
+  std::string estimator = "kalman";  ///< kalman (state_estimator.hpp) | direct (the raw measurements)
+};
+
+/// The plant beyond (7)-(19).
+struct PlantConfig {
+  std::string motor_dynamics = "none";  ///< none (the paper's) | first_order (motor_dynamics.hpp)
+  double max_rotor_acceleration = std::numeric_limits<double>::infinity();  ///< [rad/s^2], first_order only
+};
+
+/// The fault detection and diagnosis.
+struct FddConfig {
+  std::string type = "fixed_delay";  ///< fixed_delay (the paper's oracle, detection_delay) | residual
+  estimation::ResidualDetectorParameters residual;  ///< type residual
 };
 
 struct ScenarioConfig {
   std::string name;              ///< "fault_free", "faulty", ...
   std::vector<FaultConfig> faults;
   std::vector<std::string> cases;  ///< names of CaseConfig entries
+  /// Per-scenario settings; unset: the mission's.
+  std::optional<SensorsConfig> sensors = std::nullopt;
+  std::optional<PlantConfig> plant = std::nullopt;
+  std::optional<FddConfig> fdd = std::nullopt;
+  std::optional<double> detection_delay = std::nullopt;  ///< with fdd of type fixed_delay
 };
 
 struct MissionConfig {
@@ -70,7 +106,10 @@ struct MissionConfig {
   double gravity = 9.81;
   double integration_step = 0.005;  ///< RK4 step of the plant [s]
   double output_sample = 0.25;   ///< CSV / plot sample [s]
-  double detection_delay = 1.0;  ///< FDD delay [s]
+  double detection_delay = 1.0;  ///< FDD delay [s] (fdd.type fixed_delay)
+  SensorsConfig sensors;
+  PlantConfig plant;
+  FddConfig fdd;
   ControllerConfig controller;
   TrajectoryConfig trajectory;
   reliability::ReliabilityParameters reliability;
@@ -81,6 +120,15 @@ struct MissionConfig {
 
   const CaseConfig& case_named(const std::string& name) const;
 };
+
+/// The settings a scenario flies with: its own where it gives them, the mission's otherwise.
+struct FlightSettings {
+  SensorsConfig sensors;
+  PlantConfig plant;
+  FddConfig fdd;
+  double detection_delay = 1.0;
+};
+FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s);
 
 /// Reads and validates a mission file. Rotor-count checks (initial
 /// reliabilities, fault rotors) need the airframe: call validate_for().

@@ -1,9 +1,11 @@
 #pragma once
 /// @file run.hpp
-/// One closed-loop flight of a compiled airframe: trajectory -> cascade LQR
-/// (Section 3) -> health-aware allocation (Sections 4, 6, Algorithms 1 and 2)
-/// -> nonlinear plant (7)-(19) with faults -> prognostics (34)-(37), R_S (40).
-/// The data flows one way; the compiled airframe is read-only.
+/// One closed-loop flight of a compiled airframe: trajectory -> (sensors ->
+/// state estimator) -> cascade LQR (Section 3) -> fault detection and
+/// diagnosis -> health-aware allocation (Sections 4, 6, Algorithms 1 and 2)
+/// -> nonlinear plant (7)-(19) with faults (and motors) -> prognostics
+/// (34)-(37), R_S (40). The components and their loop: closed_loop.hpp,
+/// loop_components.hpp. The compiled airframe is read-only.
 
 #include <Eigen/Core>
 #include <optional>
@@ -36,12 +38,13 @@ struct RunResult {
   double final_time = 0.0;              ///< t_f, or the loss-of-control time
   double R_s_tf = 0.0;                  ///< R_S at the end of the run
   std::vector<std::optional<double>> t_m;  ///< first R_i <= R_th; empty when after the end
-  RotorSet faulty = 0;                  ///< rotors declared faulty by the FDD
+  RotorSet faulty = 0;                  ///< rotors declared faulty by the FDD at the end (the isolated rotors)
+  RotorSet diagnosed = 0;               ///< of those, the ones whose diagnosis was final
   std::optional<double> lost_control_at;  ///< loss of control (criterion in reason)
   std::string lost_control_reason;
   double rms_position_error = 0.0, max_position_error = 0.0;   ///< [m], whole run
   double rms_yaw_error = 0.0, max_yaw_error = 0.0;             ///< [rad]
-  std::optional<double> detection_time;  ///< first fault reported by the FDD
+  std::optional<double> detection_time;  ///< first fault reported by the FDD (first declaration)
   std::optional<double> recovered_at;    ///< from then on the position error stays < 1 m
   int steps = 0, steps_redefined = 0, steps_saturated = 0, steps_singular = 0;  ///< allocator outcomes
   double max_unallocated = 0.0;

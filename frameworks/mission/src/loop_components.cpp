@@ -1,0 +1,490 @@
+#include "hamr/mission/loop_components.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "hamr/allocation/control_allocator.hpp"
+#include "hamr/allocation/policies.hpp"
+#include "hamr/control/cascade_controller.hpp"
+#include "hamr/core/error.hpp"
+#include "hamr/estimation/residual_detector.hpp"
+#include "hamr/estimation/state_estimator.hpp"
+#include "hamr/reliability/component_reliability.hpp"
+#include "hamr/sim/faults.hpp"
+#include "hamr/sim/integrator.hpp"
+#include "hamr/sim/motor_dynamics.hpp"
+
+namespace hamr::mission {
+
+double grid_time(double t) { return std::round(t * 1e9) / 1e9; }
+
+namespace {
+
+control::CascadeGains gains_of(const ControllerConfig& c) {
+  control::CascadeGains g;
+  g.Q_in = Eigen::Map<const Eigen::Matrix<double, 8, 1>>(c.Q_in.data()).asDiagonal();
+  g.R_in = Eigen::Map<const Eigen::Vector4d>(c.R_in.data()).asDiagonal();
+  g.Q_o = Eigen::Map<const Eigen::Vector4d>(c.Q_o.data()).asDiagonal();
+  g.R_o = Eigen::Map<const Eigen::Vector2d>(c.R_o.data()).asDiagonal();
+  g.t_s_in = c.inner_sample;
+  g.t_s_o = c.outer_sample;
+  g.max_tilt = c.max_tilt;
+  return g;
+}
+
+/// Running RMS and maximum.
+struct ErrorStats {
+  double sum_sq = 0.0, max = 0.0;
+  int count = 0;
+  void add(double e) {
+    sum_sq += e * e;
+    max = std::max(max, e);
+    ++count;
+  }
+  double rms() const { return count ? std::sqrt(sum_sq / count) : 0.0; }
+};
+
+void lose_control(LoopSignals& s, double t, std::string why) {
+  s.result->lost_control_at = grid_time(t);
+  s.result->lost_control_reason = std::move(why);
+  s.stop = true;
+}
+
+// ---------------------------------------------------------------- plant
+
+/// The motors of the plant as the integrator's thrust profile, scaled by the
+/// true effectiveness.
+struct MotorThrust final : sim::ThrustProfile {
+  const sim::MotorBank* motors = nullptr;
+  const Eigen::VectorXd* xi = nullptr;
+  void thrust_at(double s, Eigen::VectorXd& u) const override { motors->thrust_at(s, *xi, u); }
+};
+
+/// Rigid body (7)-(19), the rotors and the true faults (the injector).
+class Plant final : public LoopComponent {
+ public:
+  const char* role() const override { return "plant"; }
+  Plant(const Airframe& af, const sim::FaultInjector& injector, const PlantConfig& p, double h)
+      : model_(af), injector_(injector), h_(h), xi_true_(Eigen::VectorXd::Ones(af.rotor_count())) {
+    if (p.motor_dynamics == "first_order") {
+      motors_.emplace(af, p.max_rotor_acceleration);
+      mean_ = Eigen::VectorXd::Zero(af.rotor_count());
+      scratch_ = Eigen::VectorXd::Zero(af.rotor_count());
+      profile_.motors = &*motors_;
+      profile_.xi = &xi_true_;
+    }
+  }
+  const sim::MultirotorModel& model() const { return model_; }
+  const sim::MotorBank* motors() const { return motors_ ? &*motors_ : nullptr; }
+
+  void advance(LoopSignals& s) override {
+    injector_.true_effectiveness(s.t, xi_true_);
+    const Eigen::VectorXd* force_thrust = &s.u_delivered;
+    try {
+      if (!motors_) {
+        model_.delivered_thrust(s.allocation.u_T, xi_true_, s.u_delivered);
+        sim::advance(model_, s.x, s.u_delivered, s.dt, h_, s.t);
+      } else {
+        motors_->command(s.allocation.u_T);
+        sim::advance(model_, s.x, profile_, scratch_, s.dt, h_, s.t);
+        motors_->mean_thrust(s.dt, xi_true_, mean_);
+        motors_->thrust_at(s.dt, xi_true_, s.u_delivered);
+        motors_->finish(s.dt);
+        force_thrust = &mean_;
+      }
+    } catch (const NumericalError& e) {
+      lose_control(s, s.t, std::string("simulation diverged: ") + e.what());
+      return;
+    }
+    s.specific_force = (model_.wrench().topRows<3>() * *force_thrust) / model_.mass();
+  }
+
+ private:
+  sim::MultirotorModel model_;
+  sim::FaultInjector injector_;
+  double h_;
+  Eigen::VectorXd xi_true_;
+  std::optional<sim::MotorBank> motors_;
+  MotorThrust profile_;
+  Eigen::VectorXd mean_, scratch_;
+};
+
+// ---------------------------------------------------------------- sensors, estimators
+
+class ExactSensors final : public LoopComponent {
+ public:
+  const char* role() const override { return "sensors"; }
+  void sample(LoopSignals& s) override { sim::exact_measurement(s.x, s.specific_force, s.y); }
+};
+
+class NoisySensors final : public LoopComponent {
+ public:
+  const char* role() const override { return "sensors"; }
+  NoisySensors(const sim::SensorParameters& p, double dt, std::uint64_t seed) : sensors_(p, dt, seed) {}
+  const sim::SensorModel& model() const { return sensors_; }
+  void sample(LoopSignals& s) override { sensors_.measure(s.x, s.specific_force, s.y); }
+
+ private:
+  sim::SensorModel sensors_;
+};
+
+/// `sensors: none`: the controller reads the exact state (the paper's setting).
+class ExactState final : public LoopComponent {
+ public:
+  const char* role() const override { return "estimator"; }
+  void sample(LoopSignals& s) override { s.x_hat = s.x; }
+};
+
+/// estimator: direct: the raw measurements.
+class DirectEstimate final : public LoopComponent {
+ public:
+  const char* role() const override { return "estimator"; }
+  void sample(LoopSignals& s) override {
+    s.x_hat.segment<3>(sim::idx::x) = s.y.position;
+    s.x_hat.segment<3>(sim::idx::phi) = s.y.attitude;
+    s.x_hat.segment<3>(sim::idx::vx) = s.y.velocity;
+    s.x_hat.segment<3>(sim::idx::p) = s.y.gyroscope;
+  }
+};
+
+/// estimator: kalman (state_estimator.hpp).
+class KalmanEstimate final : public LoopComponent {
+ public:
+  const char* role() const override { return "estimator"; }
+  KalmanEstimate(const sim::SensorParameters& p, double dt, double gravity) : estimator_(p, dt, gravity) {}
+  void sample(LoopSignals& s) override { estimator_.update(s.y, s.x_hat); }
+
+ private:
+  estimation::StateEstimator estimator_;
+};
+
+// ---------------------------------------------------------------- controller
+
+/// Cascade LQR (Section 3): outer loop every t_s_o, inner loop every t_s_i.
+class Controller final : public LoopComponent {
+ public:
+  const char* role() const override { return "controller"; }
+  Controller(const Airframe& af, const ControllerConfig& c, const sim::Trajectory& trajectory, double dt)
+      : controller_(af.mass, af.gravity, af.inertia.diagonal(), gains_of(c)),
+        trajectory_(trajectory),
+        outer_every_(static_cast<int>(std::lround(c.outer_sample / dt))) {}
+
+  void sample(LoopSignals& s) override {
+    s.ref = trajectory_.at(s.t);
+    if (s.k % outer_every_ == 0) {
+      tilt_ref_ = controller_.outer(s.x_hat, {s.ref.position.x(), s.ref.position.y(), s.ref.velocity.x(),
+                                              s.ref.velocity.y()});
+    }
+    s.u_v = controller_.inner(s.x_hat, {s.ref.position.z(), tilt_ref_(0), tilt_ref_(1), s.ref.yaw, s.ref.velocity.z()});
+  }
+
+ private:
+  control::CascadeController controller_;
+  const sim::Trajectory& trajectory_;
+  int outer_every_;
+  Eigen::Vector2d tilt_ref_ = Eigen::Vector2d::Zero();
+};
+
+// ---------------------------------------------------------------- fault detection and diagnosis
+
+/// fdd: fixed_delay: the paper's FDD (Section 7.3), an oracle that reports
+/// each fault of the injector a fixed delay later, with its effectiveness.
+class FixedDelayDiagnosis final : public LoopComponent {
+ public:
+  const char* role() const override { return "fdd"; }
+  FixedDelayDiagnosis(const sim::FaultInjector& injector, double delay) : fdd_(injector, delay) {}
+  void sample(LoopSignals& s) override {
+    const RotorSet detected = fdd_.detected(s.t);
+    if ((detected & ~s.declared) && !s.result->detection_time) s.result->detection_time = grid_time(s.t);
+    s.declared = detected;
+    s.diagnosed = detected;
+    fdd_.reported_effectiveness(s.t, s.xi_hat);
+  }
+
+ private:
+  sim::FaultDetector fdd_;
+};
+
+/// fdd: residual: the model-based detector, from the sensors and the
+/// commands of the last interval (never the injector).
+class ResidualDiagnosis final : public LoopComponent {
+ public:
+  const char* role() const override { return "fdd"; }
+  ResidualDiagnosis(const Airframe& af, const estimation::ResidualDetectorParameters& p,
+                    const estimation::ResidualNoise& noise, double dt, const sim::MotorBank* motors)
+      : detector_(af, p, noise, dt, motors) {}
+  void sample(LoopSignals& s) override {
+    detector_.step(s.t, s.y.gyroscope, s.y.accelerometer, s.allocation.u_T);
+    const estimation::Diagnosis& d = detector_.diagnosis();
+    s.xi_hat = d.effectiveness;
+    s.declared = d.declared;
+    s.diagnosed = d.confirmed;
+    if (d.first_declaration && !s.result->detection_time) s.result->detection_time = grid_time(*d.first_declaration);
+  }
+
+ private:
+  estimation::ResidualDetector detector_;
+};
+
+// ---------------------------------------------------------------- prognostics, allocator
+
+/// (34)-(37) integrated every inner sample; a diagnosed rotor has R_i = 0.
+class Prognostics final : public LoopComponent {
+ public:
+  const char* role() const override { return "prognostics"; }
+  Prognostics(const MissionConfig& m, const Airframe& af, const reliability::StructureFunction& phi)
+      : health_(m.reliability, Eigen::Map<const Eigen::VectorXd>(m.initial_reliability.data(), af.rotor_count()),
+                af.u_max()),
+        phi_(phi) {}
+  void start(LoopSignals& s) override { s.R = &health_.R(); }
+  void sample(LoopSignals& s) override {
+    for (int i = 0; i < static_cast<int>(health_.R().size()); ++i) {
+      if (contains(s.diagnosed, i) && !contains(applied_, i)) {
+        health_.set_faulty(i);
+        applied_ |= RotorSet{1} << i;
+      }
+    }
+    s.R = &health_.R();
+  }
+  void advance(LoopSignals& s) override { health_.step(s.dt, s.u_delivered); }
+  void finish(LoopSignals& s) override {
+    const int n = static_cast<int>(health_.R().size());
+    s.result->R_s_tf = phi_.reliability({health_.R().data(), static_cast<std::size_t>(n)});
+    s.result->t_m.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const double tm = health_.maintenance_time(i);
+      if (tm >= 0.0) s.result->t_m[static_cast<std::size_t>(i)] = tm;
+    }
+  }
+
+ private:
+  reliability::ComponentReliability health_;
+  const reliability::StructureFunction& phi_;
+  RotorSet applied_ = 0;
+};
+
+allocation::Desaturation desaturation_of(const std::string& s) {
+  if (s == "clamp") return allocation::Desaturation::Clamp;
+  if (s == "least_squares") return allocation::Desaturation::BoundedLeastSquares;
+  if (s == "prioritized") return allocation::Desaturation::Prioritized;
+  return allocation::Desaturation::Paper;
+}
+
+/// Health-aware weights (Section 6), I_B (41) or Algorithm 2 with Ms (48),
+/// and Algorithm 1.
+class Allocator final : public LoopComponent {
+ public:
+  const char* role() const override { return "allocator"; }
+  Allocator(const CompiledAirframe& ca, const CaseConfig& c, double R_th)
+      : ca_(ca),
+        allocator_(ca.airframe.B_str, ca.airframe.u_max()),
+        policy_(allocation::policy_from_string(c.policy)),
+        options_(allocation::default_options(policy_)),
+        algorithm2_(c.algorithm2),
+        R_th_(R_th),
+        weights_{Eigen::VectorXd::Ones(ca.rotor_count()), Eigen::VectorXd::Ones(ca.rotor_count()), false},
+        I_B_(ca.rotor_count()),
+        scratch_(ca.rotor_count()) {
+    options_.redefine_on_bounds = c.redefine_on_bounds;
+    options_.desaturation = desaturation_of(c.saturation);
+  }
+  allocation::AllocationResult make_result() const { return allocator_.make_result(); }
+
+  void sample(LoopSignals& s) override {
+    const int n = ca_.rotor_count();
+    const Eigen::VectorXd& R = *s.R;
+    const std::span<const double> R_span(R.data(), static_cast<std::size_t>(n));
+    if (algorithm2_) {
+      RotorSet down = s.declared;
+      for (int i = 0; i < n; ++i) {
+        if (R(i) <= R_th_) down |= RotorSet{1} << i;
+      }
+      reliability::relaxed_importance(*ca_.structure, ca_.meshes, R_span, down,
+                                      {scratch_.data(), static_cast<std::size_t>(n)},
+                                      {I_B_.data(), static_cast<std::size_t>(n)});
+    } else {
+      ca_.structure->birnbaum(R_span, {I_B_.data(), static_cast<std::size_t>(n)});
+    }
+    allocation::policy_weights(policy_, I_B_, R, weights_);
+    allocator_.allocate(s.u_v, s.xi_hat, weights_, options_, s.allocation);
+    RunResult& r = *s.result;
+    ++r.steps;
+    switch (s.allocation.status) {
+      case allocation::AllocationStatus::Exact: break;
+      case allocation::AllocationStatus::RedefinedWeights: ++r.steps_redefined; break;
+      case allocation::AllocationStatus::Saturated: ++r.steps_saturated; break;
+      case allocation::AllocationStatus::Singular: ++r.steps_singular; break;
+    }
+    r.max_unallocated = std::max(r.max_unallocated, s.allocation.unallocated.norm());
+  }
+
+ private:
+  const CompiledAirframe& ca_;
+  allocation::ControlAllocator allocator_;
+  allocation::Policy policy_;
+  allocation::AllocationOptions options_;
+  bool algorithm2_;
+  double R_th_;
+  allocation::AllocationWeights weights_;
+  Eigen::VectorXd I_B_, scratch_;
+};
+
+// ---------------------------------------------------------------- monitor
+
+/// Tracking, the loss-of-control criterion and the recorded samples.
+class Monitor final : public LoopComponent {
+ public:
+  const char* role() const override { return "monitor"; }
+  Monitor(const MissionConfig& m, const sim::Trajectory& trajectory, const reliability::StructureFunction& phi)
+      : m_(m),
+        trajectory_(trajectory),
+        phi_(phi),
+        output_every_(std::max(1, static_cast<int>(std::lround(m.output_sample / m.controller.inner_sample)))) {}
+
+  void start(LoopSignals& s) override {
+    const int steps = static_cast<int>(std::lround(m_.trajectory.duration / m_.controller.inner_sample));
+    s.result->samples.reserve(static_cast<std::size_t>(steps / output_every_ + 2));
+    record(s, 0.0, trajectory_.at(0.0), 0.0, 0.0);
+  }
+
+  void advance(LoopSignals& s) override {
+    const double t = (s.k + 1) * s.dt;
+    const sim::Reference now = trajectory_.at(t);
+    const double e_pos = (s.x.head<3>() - now.position).norm();
+    const double e_yaw = std::abs(control::wrap_to_pi(now.yaw - s.x(sim::idx::psi)));
+    const double unalloc = s.allocation.unallocated.norm();
+    pos_err_.add(e_pos);
+    yaw_err_.add(e_yaw);
+    if (e_pos >= 1.0) last_large_error_ = t;
+    if (unalloc > m_.loss_of_control.max_unallocated) {
+      if (unallocated_since_ < 0.0) unallocated_since_ = t;
+    } else {
+      unallocated_since_ = -1.0;
+    }
+    const bool on_grid = (s.k + 1) % output_every_ == 0;
+    if (on_grid) record(s, t, now, e_pos, unalloc);
+    const LossOfControlConfig& l = m_.loss_of_control;
+    if (!s.x.allFinite()) {
+      lose_control(s, t, "non-finite state");
+    } else if (std::max(std::abs(s.x(sim::idx::phi)), std::abs(s.x(sim::idx::theta))) > l.max_attitude) {
+      lose_control(s, t, "attitude limit exceeded");
+    } else if (e_pos > l.max_position_error) {
+      lose_control(s, t, "position error limit exceeded");
+    } else if (unallocated_since_ >= 0.0 && t - unallocated_since_ >= l.unallocated_duration) {
+      lose_control(s, t, "allocation infeasible");
+    }
+    if (s.stop && !on_grid) record(s, t, now, e_pos, unalloc);
+  }
+
+  void finish(LoopSignals& s) override {
+    RunResult& r = *s.result;
+    r.rms_position_error = pos_err_.rms();
+    r.max_position_error = pos_err_.max;
+    r.rms_yaw_error = yaw_err_.rms();
+    r.max_yaw_error = yaw_err_.max;
+    if (r.detection_time && !r.lost_control_at) r.recovered_at = std::max(*r.detection_time, grid_time(last_large_error_));
+  }
+
+ private:
+  void record(LoopSignals& s, double t, const sim::Reference& ref, double e_pos, double unalloc) {
+    Sample smp;
+    smp.t = grid_time(t);
+    smp.x = s.x;
+    smp.position_ref = ref.position;
+    smp.yaw_ref = ref.yaw;
+    smp.u = s.u_delivered;
+    smp.R = *s.R;
+    smp.R_S = phi_.reliability({s.R->data(), static_cast<std::size_t>(s.R->size())});
+    smp.position_error = e_pos;
+    smp.unallocated = unalloc;
+    s.result->samples.push_back(std::move(smp));
+  }
+
+  const MissionConfig& m_;
+  const sim::Trajectory& trajectory_;
+  const reliability::StructureFunction& phi_;
+  int output_every_;
+  ErrorStats pos_err_, yaw_err_;
+  double unallocated_since_ = -1.0;
+  double last_large_error_ = -1.0;  // last time the position error was >= 1 m
+};
+
+}  // namespace
+
+ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& scenario, const CaseConfig& c,
+                             double integration_step, LoopSignals& s) {
+  const CompiledAirframe& ca = *ctx.airframe;
+  const MissionConfig& m = *ctx.config;
+  const Airframe& af = ca.airframe;
+  const int n = af.rotor_count();
+  if (!ca.structure) {
+    throw InputError(m.file, "airframe", "airframe '" + af.name + "' has no controllable rotor set; nothing to fly");
+  }
+  const FlightSettings f = flight_settings(m, scenario);
+  const double dt = m.controller.inner_sample;
+  const double h = integration_step > 0.0 ? integration_step : m.integration_step;
+  std::vector<sim::RotorFault> faults;
+  for (const FaultConfig& fc : scenario.faults) faults.push_back({fc.rotor - 1, fc.time, fc.effectiveness});
+  const sim::FaultInjector injector(n, faults);
+
+  s.dt = dt;
+  s.x = sim::State::Zero();
+  s.u_delivered = Eigen::VectorXd::Zero(n);
+  s.xi_hat = Eigen::VectorXd::Ones(n);
+  s.declared = s.diagnosed = 0;
+  s.stop = false;
+
+  ClosedLoop loop;
+  auto plant = std::make_unique<Plant>(af, injector, f.plant, h);
+  std::unique_ptr<LoopComponent> sensors;
+  const NoisySensors* noisy = nullptr;
+  if (f.sensors.enabled) {
+    auto ns = std::make_unique<NoisySensors>(f.sensors.parameters, dt, f.sensors.seed);
+    noisy = ns.get();
+    sensors = std::move(ns);
+  } else {
+    sensors = std::make_unique<ExactSensors>();
+  }
+  std::unique_ptr<LoopComponent> estimator;
+  if (!f.sensors.enabled) {
+    estimator = std::make_unique<ExactState>();
+  } else if (f.sensors.estimator == "direct") {
+    estimator = std::make_unique<DirectEstimate>();
+  } else {
+    estimator = std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity);
+  }
+  auto controller = std::make_unique<Controller>(af, m.controller, ctx.trajectory, dt);
+  std::unique_ptr<LoopComponent> fdd;
+  if (f.fdd.type == "residual") {
+    // Thresholds from the noise of the sensors (of the default sensors when the state is exact).
+    const sim::SensorParameters& p = f.sensors.enabled ? f.sensors.parameters : sim::SensorParameters{};
+    const estimation::ResidualNoise noise{noisy ? noisy->model().accelerometer_sigma()
+                                                : p.accelerometer.noise_density / std::sqrt(dt),
+                                          noisy ? noisy->model().gyroscope_sigma()
+                                                : p.gyroscope.noise_density / std::sqrt(dt)};
+    fdd = std::make_unique<ResidualDiagnosis>(af, f.fdd.residual, noise, dt, plant->motors());
+  } else {
+    fdd = std::make_unique<FixedDelayDiagnosis>(injector, f.detection_delay);
+  }
+  auto prognostics = std::make_unique<Prognostics>(m, af, *ca.structure);
+  auto allocator = std::make_unique<Allocator>(ca, c, m.reliability.R_th);
+  s.allocation = allocator->make_result();
+  auto monitor = std::make_unique<Monitor>(m, ctx.trajectory, *ca.structure);
+
+  loop.sample_order = {sensors.get(), estimator.get(), controller.get(), fdd.get(), prognostics.get(), allocator.get()};
+  loop.advance_order = {plant.get(), prognostics.get(), monitor.get()};
+  // start() and finish(): prognostics before the monitor (its first sample reads R).
+  loop.components.push_back(std::move(plant));
+  loop.components.push_back(std::move(sensors));
+  loop.components.push_back(std::move(estimator));
+  loop.components.push_back(std::move(controller));
+  loop.components.push_back(std::move(fdd));
+  loop.components.push_back(std::move(prognostics));
+  loop.components.push_back(std::move(allocator));
+  loop.components.push_back(std::move(monitor));
+  return loop;
+}
+
+}  // namespace hamr::mission
