@@ -49,8 +49,15 @@ reliability:                 # Section 5, eqs. (34)-(37), Table 3
   tau_u: 25293.2             # [s]
   tau_du: 11.4104            # [s]
 
-fdd:
+fdd:                         # fault detection and diagnosis
+  type: fixed_delay          # the paper's: an oracle reporting each fault a fixed delay later
   detection_delay: 1.0       # the FDD reports a fault 1 s after it occurs (Section 7.3)
+
+# Beyond the paper (docs/fault_tolerance.md). These are the defaults: the
+# paper's exact-state, instant-rotor model.
+sensors: none                # or {type: imu_gnss, ...}: IMU, RTK GNSS, attitude reference + Kalman filters
+plant:
+  motor_dynamics: none       # or first_order: RotorS's timeConstantUp/Down from the airframe file
 
 loss_of_control:             # stated criterion: any of these ends the run
   max_attitude: 1.0          # |phi| or |theta| above 1 rad
@@ -66,6 +73,7 @@ cases:                       # Section 6; NOTES.md "Which allocation each case u
   B*:  {policy: B*}                               # Algorithm 1, (44): W1 (43), W2 (46)
   A2:  {policy: A, algorithm2: true}              # Case A with I_B from Algorithm 2
   A*2: {policy: A*, algorithm2: true}             # Case A* with I_B from Algorithm 2
+  FT:  {policy: B*, saturation: prioritized}      # beyond the paper: B*'s weights, prioritised desaturation
 
 scenarios:
   fault_free:
@@ -74,4 +82,17 @@ scenarios:
   faulty:
     faults:
       - {rotor: 1, time: 120.0, effectiveness: 0.0}   # rotor 1 blocked at 120 s
-    cases: [Nominal, A, A2, A*2, B, B*]
+    cases: [Nominal, A, A2, A*2, B, B*, FT]
+  # Beyond the paper: the same flights with noisy sensors, the Kalman filters
+  # and the residual detector instead of the exact state and the oracle.
+  fault_free_detector:
+    faults: []
+    sensors: {type: imu_gnss, seed: 1}
+    fdd: {type: residual}
+    cases: [B*, FT]
+  faulty_detector:
+    faults:
+      - {rotor: 1, time: 120.0, effectiveness: 0.0}
+    sensors: {type: imu_gnss, seed: 1}
+    fdd: {type: residual}
+    cases: [B*, FT]

@@ -215,6 +215,30 @@ TEST(Flight, FaultyScenarioRecoversExceptCaseA) {
   }
 }
 
+// Beyond the paper: FT (B*'s weights with prioritised desaturation) keeps
+// control with the paper's fixed 1 s delay; with the noisy sensors and the
+// residual detector rotor 1 is found 0.1 s after the fault (the confirmation
+// rule: two samples) and nothing is declared in the fault-free flight.
+TEST(Flight, FaultToleranceCaseAndDetectorScenarios) {
+  const ReferenceRuns& rr = reference_runs();
+  const RunResult& ft = rr.get("faulty", "FT");
+  EXPECT_FALSE(ft.lost_control_at) << ft.lost_control_reason;
+  EXPECT_EQ(ft.faulty, RotorSet{1});
+  for (const char* c : {"B*", "FT"}) {
+    SCOPED_TRACE(c);
+    const RunResult& d = rr.get("faulty_detector", c);
+    EXPECT_FALSE(d.lost_control_at) << d.lost_control_reason;
+    ASSERT_TRUE(d.detection_time);
+    EXPECT_NEAR(*d.detection_time, 120.1, 1e-9);
+    EXPECT_EQ(d.faulty, RotorSet{1});
+    EXPECT_EQ(d.diagnosed, RotorSet{1});
+    const RunResult& n = rr.get("fault_free_detector", c);
+    EXPECT_FALSE(n.lost_control_at) << n.lost_control_reason;
+    EXPECT_FALSE(n.detection_time);
+    EXPECT_EQ(n.faulty, 0u);
+  }
+}
+
 // The mechanism of Case A's loss of control (Section 7.3). With R_1 = 0 the
 // paths through rotor 1 are gone and rotor 2 is among the most important, so
 // Case A (42) restricts it: W_inv,2 = 1 - I_B,2 -> 0. Rotors 1 and 2 form the

@@ -65,7 +65,7 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   EXPECT_DOUBLE_EQ(m.trajectory.altitude, 10.0);
 
   // Cases of Section 6 / 7.2 (NOTES.md "Which allocation each case uses").
-  ASSERT_EQ(m.cases.size(), 7u);
+  ASSERT_EQ(m.cases.size(), 8u);
   auto expect_case = [&](const std::string& name, const std::string& policy, bool alg2, bool redefine) {
     const CaseConfig& c = m.case_named(name);
     EXPECT_EQ(c.policy, policy) << name;
@@ -80,8 +80,15 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   expect_case("A2", "A", true, false);
   expect_case("A*2", "A*", true, true);
 
-  // Scenarios: fault-free, and rotor 1 blocked at 120 s (Section 7.3).
-  ASSERT_EQ(m.scenarios.size(), 2u);
+  // Beyond the paper: FT = B*'s weights with prioritised desaturation.
+  expect_case("FT", "B*", false, true);
+  EXPECT_EQ(m.case_named("FT").saturation, "prioritized");
+  for (const char* paper : {"Nominal", "A", "A*", "B", "B*", "A2", "A*2"})
+    EXPECT_EQ(m.case_named(paper).saturation, "paper") << paper;  // the paper's allocation, Table 2
+
+  // Scenarios: fault-free, and rotor 1 blocked at 120 s (Section 7.3); the
+  // same two with noisy sensors and the residual detector.
+  ASSERT_EQ(m.scenarios.size(), 4u);
   const ScenarioConfig& ff = scenario_named(m, "fault_free");
   EXPECT_TRUE(ff.faults.empty());
   EXPECT_EQ(ff.cases, (std::vector<std::string>{"Nominal", "A", "A*", "B", "B*"}));
@@ -90,7 +97,16 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   EXPECT_EQ(f.faults[0].rotor, 1);
   EXPECT_DOUBLE_EQ(f.faults[0].time, 120.0);
   EXPECT_DOUBLE_EQ(f.faults[0].effectiveness, 0.0);
-  EXPECT_EQ(f.cases, (std::vector<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*"}));
+  EXPECT_EQ(f.cases, (std::vector<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*", "FT"}));
+  EXPECT_FALSE(f.fdd);  // the mission's: the fixed 1 s delay
+  for (const char* name : {"fault_free_detector", "faulty_detector"}) {
+    const ScenarioConfig& d = scenario_named(m, name);
+    const FlightSettings fs_d = flight_settings(m, d);
+    EXPECT_TRUE(fs_d.sensors.enabled) << name;
+    EXPECT_EQ(fs_d.fdd.type, "residual") << name;
+    EXPECT_EQ(d.cases, (std::vector<std::string>{"B*", "FT"})) << name;
+  }
+  EXPECT_EQ(scenario_named(m, "faulty_detector").faults.size(), 1u);
 
   EXPECT_NO_THROW(validate_for(m, 8));
 }
@@ -301,7 +317,7 @@ TEST(MissionConfig, FaultOnRotorZero) {
 TEST(MissionConfig, ScenarioNamesUnknownCase) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["cases"].push_back("C2"); });
-  expect_names(load_error(p), p, "scenarios.faulty.cases[6]", "no case named 'C2'");
+  expect_names(load_error(p), p, "scenarios.faulty.cases[7]", "no case named 'C2'");
 }
 
 TEST(MissionConfig, UnknownPolicy) {
@@ -429,16 +445,13 @@ TEST(MissionConfig, ReferenceDefaultsAreThePapers) {
 TEST(MissionConfig, SensorsPlantResidualFddAndSaturationLoad) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
-    r["sensors"]["type"] = "imu_gnss";
-    r["sensors"]["seed"] = 7;
-    r["sensors"]["estimator"] = "direct";
-    r["sensors"]["gyroscope"]["noise_density"] = 1e-4;
-    r["sensors"]["position"]["sigma"] = 0.02;
+    r["sensors"] = YAML::Load("{type: imu_gnss, seed: 7, estimator: direct, gyroscope: {noise_density: 1e-4}, "
+                              "position: {sigma: 0.02}}");
     r["plant"]["motor_dynamics"] = "first_order";
     r["plant"]["max_rotor_acceleration"] = 20000.0;
     r["fdd"] = YAML::Load("{type: residual, false_alarm_rate: 0.01, confirmation_samples: 3, min_loss: 0.2}");
-    r["cases"]["FT"] = YAML::Load("{policy: B*, saturation: prioritized}");
-    r["scenarios"]["faulty"]["cases"].push_back("FT");
+    r["cases"]["P"] = YAML::Load("{policy: A*, saturation: prioritized}");
+    r["scenarios"]["faulty"]["cases"].push_back("P");
     r["scenarios"]["faulty"]["fdd"] = YAML::Load("{type: fixed_delay, detection_delay: 0.5}");
     r["scenarios"]["faulty"]["sensors"] = "none";
   });
@@ -455,8 +468,8 @@ TEST(MissionConfig, SensorsPlantResidualFddAndSaturationLoad) {
   EXPECT_EQ(m.fdd.residual.false_alarm_rate, 0.01);
   EXPECT_EQ(m.fdd.residual.confirmation_samples, 3);
   EXPECT_EQ(m.fdd.residual.min_loss, 0.2);
-  EXPECT_EQ(m.case_named("FT").saturation, "prioritized");
-  EXPECT_TRUE(m.case_named("FT").redefine_on_bounds);
+  EXPECT_EQ(m.case_named("P").saturation, "prioritized");
+  EXPECT_TRUE(m.case_named("P").redefine_on_bounds);
   const FlightSettings faulty = flight_settings(m, scenario_named(m, "faulty"));
   EXPECT_EQ(faulty.fdd.type, "fixed_delay");
   EXPECT_EQ(faulty.detection_delay, 0.5);
@@ -475,7 +488,7 @@ TEST(MissionConfig, BadSensorsPlantFddAndSaturation) {
   };
   const std::vector<Case> cases = {
       {[](YAML::Node& r) { r["sensors"] = "perfect"; }, "sensors", "'none' or a map"},
-      {[](YAML::Node& r) { r["sensors"]["type"] = "lidar"; }, "sensors.type", "unknown sensors type"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: lidar}"); }, "sensors.type", "unknown sensors type"},
       {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, estimator: ekf}"); }, "sensors.estimator",
        "unknown estimator"},
       {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, seed: -1}"); }, "sensors.seed", "whole number"},

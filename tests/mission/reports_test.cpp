@@ -40,9 +40,10 @@ std::set<std::string> keys_of(const Map& m) {
 TEST(Reports, Table2JsonHasThePaperLayout) {
   const ReferenceRuns& rr = reference_runs();
   const json j = table2_json(rr.runs);
-  EXPECT_EQ(keys_of(j), (std::set<std::string>{"fault_free", "faulty"}));
+  EXPECT_EQ(keys_of(j), (std::set<std::string>{"fault_free", "faulty", "fault_free_detector", "faulty_detector"}));
   EXPECT_EQ(keys_of(j.at("fault_free")), (std::set<std::string>{"Nominal", "A", "A*", "B", "B*"}));
-  EXPECT_EQ(keys_of(j.at("faulty")), (std::set<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*"}));
+  EXPECT_EQ(keys_of(j.at("faulty")), (std::set<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*", "FT"}));
+  EXPECT_EQ(keys_of(j.at("faulty_detector")), (std::set<std::string>{"B*", "FT"}));
   for (const RunResult& r : rr.runs) {
     SCOPED_TRACE(r.scenario + "/" + r.case_name);
     const json& run = j.at(r.scenario).at(r.case_name);
@@ -58,7 +59,7 @@ TEST(Reports, Table2JsonHasThePaperLayout) {
     ASSERT_EQ(t_m.size(), 8u);
     for (std::size_t i = 0; i < 8; ++i) {
       const json& v = t_m[i];
-      if (r.scenario == "faulty" && i == 0) {
+      if (r.scenario.rfind("faulty", 0) == 0 && i == 0) {
         EXPECT_EQ(v, json("faulty")) << "rotor 1 is blocked at 120 s (Section 7.3)";
       } else if (r.t_m[i]) {
         ASSERT_TRUE(v.is_number()) << "rotor " << i + 1;
@@ -71,8 +72,10 @@ TEST(Reports, Table2JsonHasThePaperLayout) {
     }
   }
   // Fault-free: no rotor is declared faulty, so no "faulty" entries.
-  for (const auto& [name, run] : j.at("fault_free").items()) {
-    for (const json& v : run.at("t_m")) EXPECT_FALSE(v.is_string()) << name;
+  for (const char* scenario : {"fault_free", "fault_free_detector"}) {
+    for (const auto& [name, run] : j.at(scenario).items()) {
+      for (const json& v : run.at("t_m")) EXPECT_FALSE(v.is_string()) << scenario << "/" << name;
+    }
   }
 }
 
