@@ -60,6 +60,35 @@ TEST(CampaignConfig, DefaultsAndExplicitSets) {
   EXPECT_EQ(r.random_initial_reliability.max, 0.9);
 }
 
+// The per-flight settings (the mission file's keys sensors, plant, fdd):
+// unset they are the mission's; given, they replace them for every run.
+TEST(CampaignConfig, SensorsPlantAndFddReplaceTheMissions) {
+  TempDir dir("config");
+  const CampaignConfig d = load_campaign_config(write_campaign(dir, "d.yaml", "fault_times: [120]\n"));
+  EXPECT_FALSE(d.sensors);
+  EXPECT_FALSE(d.plant);
+  EXPECT_FALSE(d.fdd);
+  const std::string p = write_campaign(dir, "s.yaml",
+                                       "fault_times: [120]\nsensors: {type: imu_gnss, seed: 3, position: {sigma: 0.02}}\n"
+                                       "plant: {motor_dynamics: first_order}\nfdd: {type: residual, min_loss: 0.2}\n");
+  const CampaignConfig c = load_campaign_config(p);
+  ASSERT_TRUE(c.sensors && c.plant && c.fdd);
+  EXPECT_TRUE(c.sensors->enabled);
+  EXPECT_EQ(c.sensors->seed, 3u);
+  EXPECT_EQ(c.sensors->parameters.position.sigma, 0.02);
+  EXPECT_EQ(c.sensors->parameters.velocity.sigma, sim::SensorParameters{}.velocity.sigma);  // default kept
+  EXPECT_EQ(c.plant->motor_dynamics, "first_order");
+  EXPECT_EQ(c.fdd->type, "residual");
+  EXPECT_EQ(c.fdd->residual.min_loss, 0.2);
+  EXPECT_NO_THROW(validate_for(c, short_mission(), 8));
+  const CampaignConfig n = load_campaign_config(
+      write_campaign(dir, "n.yaml", "fault_times: [120]\nsensors: none\nfdd: {type: fixed_delay}\ndetection_delays: [0.5]\n"));
+  ASSERT_TRUE(n.sensors && n.fdd);
+  EXPECT_FALSE(n.sensors->enabled);
+  EXPECT_EQ(n.fdd->type, "fixed_delay");
+  EXPECT_NO_THROW(validate_for(n, short_mission(), 8));
+}
+
 struct BadCase {
   std::string body;  ///< after "mission: ..."
   std::string key;   ///< the element the error must name
@@ -117,6 +146,14 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
       {t + "fault_sets: [[9]]\n", "fault_sets[0][0]", "rotor 9 does not exist"},
       {t + "policies: [Nominal, C]\n", "policies[1]", "no case named 'C'"},
       {t + "policies: [a]\n", "policies[0]", "no case named 'a'"},  // names are case-sensitive
+      // per-flight settings (the mission file's readers), and against the mission
+      {t + "sensors: perfect\n", "sensors", "'none' or a map"},
+      {t + "sensors: {type: lidar}\n", "sensors.type", "unknown sensors type"},
+      {t + "plant: {motor_dynamics: second_order}\n", "plant.motor_dynamics", "unknown"},
+      {t + "fdd: {type: oracle}\n", "fdd.type", "unknown fdd type"},
+      {t + "fdd: {type: fixed_delay, detection_delay: 0.5}\n", "fdd.detection_delay", "detection_delays"},
+      {t + "fdd: {type: residual}\ndetection_delays: [1]\n", "detection_delays", "fixed_delay only"},
+      {t + "fdd: {type: residual, false_alarm_rate: 1e9}\n", "fdd", "false_alarm_rate"},
   };
   TempDir dir("config");
   int k = 0;

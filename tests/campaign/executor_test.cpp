@@ -144,6 +144,41 @@ TEST(Executor, RunIsTheMissionFlightOfItsScenario) {
   EXPECT_EQ(r.effectiveness, 0.3);
 }
 
+// The campaign's sensors, plant and fdd replace the mission's in every run:
+// the run is the mission flight of a scenario carrying them. With the
+// residual detector rotor 1 is found from the measured accelerations well
+// before the paper's 1 s (the confirmation rule needs two inner samples).
+TEST(Executor, CampaignFlightSettingsReachTheFlight) {
+  TempDir dir("settings");
+  const Campaign c = load_campaign(write_campaign(
+      dir, "s.yaml",
+      "fault_sets: [[1]]\nfault_times: [120]\npolicies: [B*]\nsensors: {type: imu_gnss, seed: 4}\n"
+      "plant: {motor_dynamics: first_order}\nfdd: {type: residual}\n"));
+  ASSERT_EQ(c.plan.size(), 1u);
+  const RunRecord r = fly_run(c, 0);
+  ASSERT_EQ(r.outcome, Outcome::KeptControl) << r.lost_control_reason << r.error;
+  ASSERT_TRUE(r.detection_time);
+  EXPECT_GT(*r.detection_time, 120.0);
+  EXPECT_LT(*r.detection_time, 120.5);
+  EXPECT_EQ(r.declared_faulty, from_numbers({1}, 8));
+
+  mission::ScenarioConfig s{"by_hand", {{1, 120.0, 0.0}}, {"B*"}};
+  s.sensors = c.config.sensors;
+  s.plant = c.config.plant;
+  s.fdd = c.config.fdd;
+  const mission::MissionContext ctx{&c.airframe, &c.mission, c.trajectory};
+  const mission::RunResult f = mission::fly(ctx, s, c.mission.case_named("B*"));
+  EXPECT_EQ(r.R_s_tf, f.R_s_tf);
+  EXPECT_EQ(r.rms_position_error, f.rms_position_error);
+  EXPECT_EQ(r.detection_time, f.detection_time);
+  // Not the mission's own settings (exact state, instant rotors, 1 s delay).
+  const mission::RunResult plain = mission::fly(ctx, mission::ScenarioConfig{"plain", {{1, 120.0, 0.0}}, {"B*"}},
+                                                c.mission.case_named("B*"));
+  ASSERT_TRUE(plain.detection_time);
+  EXPECT_NEAR(*plain.detection_time, 121.0, 1e-9);
+  EXPECT_NE(r.rms_position_error, plain.rms_position_error);
+}
+
 TEST(Executor, ResultsAreIdenticalForOneAndTwoThreads) {
   TempDir dir("threads");
   const Campaign c = load_campaign(small_campaign());

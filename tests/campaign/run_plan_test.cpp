@@ -253,6 +253,19 @@ TEST(RunPlan, FingerprintIdentifiesThePlanAndItsInputs) {
   const Campaign other_mission = load_campaign(write_campaign(dir, "m2.yaml", body, m2.string()));
   EXPECT_NE(same_mission.fingerprint, other_mission.fingerprint);
   EXPECT_EQ(canonical_text(same_mission.plan), canonical_text(other_mission.plan));
+  // The campaign's per-flight settings are part of the plan; without them
+  // the plan text has no settings lines (older plans keep their fingerprint).
+  EXPECT_EQ(canonical_text(a.plan).find("\nsensors "), std::string::npos);
+  const Campaign sensors = load_campaign(write_campaign(dir, "s.yaml", body + "sensors: {type: imu_gnss}\n"));
+  const Campaign seed = load_campaign(write_campaign(dir, "s2.yaml", body + "sensors: {type: imu_gnss, seed: 2}\n"));
+  const Campaign residual = load_campaign(write_campaign(dir, "r.yaml", body + "fdd: {type: residual}\n"));
+  const Campaign motors = load_campaign(write_campaign(dir, "mo.yaml", body + "plant: {motor_dynamics: first_order}\n"));
+  const std::set<std::string> prints = {a.fingerprint, sensors.fingerprint, seed.fingerprint, residual.fingerprint,
+                                        motors.fingerprint};
+  EXPECT_EQ(prints.size(), 5u);
+  EXPECT_NE(canonical_text(sensors.plan).find("\nsensors imu_gnss seed 1 estimator kalman gyroscope "), std::string::npos);
+  EXPECT_NE(canonical_text(residual.plan).find("\nfdd residual "), std::string::npos);
+  EXPECT_NE(canonical_text(motors.plan).find("\nplant first_order inf\n"), std::string::npos);
   EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");   // FNV-1a offset basis
   EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");  // published FNV-1a 64 test vector
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <stdexcept>
 
 #include "hamr/core/error.hpp"
 #include "hamr/mission/yaml_reader.hpp"
@@ -162,6 +163,13 @@ CampaignConfig load_campaign_config(const std::string& path) {
     if (r.max < 0.0 || r.max > 1.0) m.fail("max", "must lie in [0, 1]");
     if (r.min > r.max) m.fail("min", "must not exceed max");
   }
+  if (root.has("sensors")) c.sensors = mission::detail::read_sensors(root, "sensors");
+  if (root.has("plant")) c.plant = mission::detail::read_plant(root.map("plant"));
+  if (root.has("fdd")) {
+    std::optional<double> delay;
+    c.fdd = mission::detail::read_fdd(root.map("fdd"), delay, false);
+    if (delay) root.fail("fdd.detection_delay", "give the fixed delays as detection_delays");
+  }
   root.reject_unknown();
   return c;
 }
@@ -187,6 +195,18 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
                                                      " does not exist (the airframe has " +
                                                      std::to_string(rotor_count) + " rotors)");
       }
+    }
+  }
+  const mission::FddConfig& fdd = c.fdd ? *c.fdd : m.fdd;
+  if (fdd.type != "fixed_delay" && !c.detection_delays.empty()) {
+    fail("detection_delays", "applies to the fdd type fixed_delay only; this campaign flies the " + fdd.type +
+                                 " detector");
+  }
+  if (c.fdd && c.fdd->type == "residual") {
+    try {
+      estimation::validate(c.fdd->residual, m.controller.inner_sample);
+    } catch (const std::invalid_argument& e) {
+      fail("fdd", e.what());
     }
   }
   for (std::size_t k = 0; k < c.policies.size(); ++k) {

@@ -47,6 +47,9 @@ RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight) {
     mission::ScenarioConfig s;
     s.name = "campaign";
     s.cases = {cc.name};
+    s.sensors = c.plan.sensors;
+    s.plant = c.plan.plant;
+    s.fdd = c.plan.fdd;
     for (int i : indices(r.fault_set)) s.faults.push_back({i + 1, r.fault_time, r.effectiveness});
     const mission::MissionContext ctx{&c.airframe, &m, c.trajectory};
     const mission::RunResult f = flight ? flight(ctx, s, cc) : mission::fly(ctx, s, cc);

@@ -19,6 +19,52 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+/// The campaign's per-flight settings as plan lines (every parameter), one
+/// word at a time.
+struct SettingsLine {
+  std::string text;
+  SettingsLine& operator<<(const std::string& word) {
+    if (!text.empty() && text.back() != '\n') text += ' ';
+    text += word;
+    return *this;
+  }
+  SettingsLine& operator<<(double d) { return *this << detail::number(d); }
+  SettingsLine& operator<<(const sim::ImuNoise& n) {
+    return *this << n.noise_density << n.random_walk << n.bias_correlation_time << n.turn_on_bias_sigma;
+  }
+  SettingsLine& operator<<(const sim::WhiteNoise& w) { return *this << w.sigma << w.turn_on_bias_sigma; }
+  void end() { text += '\n'; }
+};
+
+std::string flight_settings_text(const RunPlan& p) {
+  SettingsLine s;
+  if (p.sensors) {
+    const mission::SensorsConfig& c = *p.sensors;
+    s << "sensors" << (c.enabled ? "imu_gnss" : "none");
+    if (c.enabled) {
+      const sim::SensorParameters& q = c.parameters;
+      s << "seed" << std::to_string(c.seed) << "estimator" << c.estimator << "gyroscope" << q.gyroscope
+        << "accelerometer" << q.accelerometer << "position" << q.position << "velocity" << q.velocity << "tilt"
+        << q.tilt << "heading" << q.heading;
+    }
+    s.end();
+  }
+  if (p.plant) {
+    s << "plant" << p.plant->motor_dynamics << p.plant->max_rotor_acceleration;
+    s.end();
+  }
+  if (p.fdd) {
+    s << "fdd" << p.fdd->type;
+    if (p.fdd->type == "residual") {
+      const estimation::ResidualDetectorParameters& r = p.fdd->residual;
+      s << r.false_alarm_rate << std::to_string(r.confirmation_samples) << r.revision_time << r.warmup_time
+        << r.baseline_time_constant << r.min_loss;
+    }
+    s.end();
+  }
+  return s.text;
+}
+
 }  // namespace
 
 Prediction predict(const CompiledAirframe& ca, RotorSet failed, double effectiveness) {
@@ -113,6 +159,9 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
   } else {
     p.initial_reliabilities.push_back(m.initial_reliability);
   }
+  p.sensors = c.sensors;
+  p.plant = c.plant;
+  p.fdd = c.fdd;
   if (c.policies.empty()) {
     p.cases = m.cases;
   } else {
@@ -158,6 +207,7 @@ std::string canonical_text(const RunPlan& p) {
     s += "case " + c.name + " " + c.policy + " " + (c.algorithm2 ? "1" : "0") + " " + (c.redefine_on_bounds ? "1" : "0") +
          "\n";
   }
+  s += flight_settings_text(p);
   for (const PlannedRun& r : p.runs) {
     s += "run " + std::to_string(r.index) + " " + std::to_string(r.fault_set) + " " + std::to_string(r.fault_time) + " " +
          std::to_string(r.delay) + " " + std::to_string(r.sample) + " " + std::to_string(r.case_index) + "\n";

@@ -113,7 +113,10 @@ sim::WhiteNoise read_white(const YamlMap& m, sim::WhiteNoise w) {
   return w;
 }
 
-/// `sensors: none` or `sensors: {type: imu_gnss, ...}`.
+}  // namespace
+
+namespace detail {
+
 SensorsConfig read_sensors(const YamlMap& parent, const std::string& key) {
   SensorsConfig c;
   const YAML::Node v = parent.raw(key);
@@ -163,7 +166,6 @@ PlantConfig read_plant(const YamlMap& m) {
   return p;
 }
 
-/// The fdd map; the delay is read for type fixed_delay (required there when `delay_required`).
 FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_required) {
   FddConfig f;
   f.type = m.string("type", f.type);
@@ -193,6 +195,14 @@ FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_re
   m.reject_unknown();
   return f;
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::read_fdd;
+using detail::read_plant;
+using detail::read_sensors;
 
 LossOfControlConfig read_loss(const YamlMap& m) {
   LossOfControlConfig l;

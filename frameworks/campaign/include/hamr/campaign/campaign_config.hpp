@@ -5,11 +5,13 @@
 /// initial reliabilities. The campaign flies the mission of
 /// `mission:` (airframe, controller, trajectory, reliability model and case
 /// definitions come from it; its scenarios are not used) once per point of
-///   fault sets x fault times x detection delays x R^0 samples x cases.
+///   fault sets x fault times x detection delays x R^0 samples x cases,
+/// with the mission's sensors, plant and FDD or the campaign's own.
 /// Example: examples/octorotor_reference/campaign.yaml; README.md "Fault
 /// campaigns" lists every key.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,13 @@ struct CampaignConfig {
   double effectiveness = 0.0;           ///< remaining effectiveness of a failed rotor, in [0, 1)
   std::vector<std::string> policies;    ///< case names of the mission; empty: all its cases
   RandomInitialReliability random_initial_reliability;
+  /// Per-flight settings replacing the mission file's top-level ones for
+  /// every run (the keys `sensors`, `plant`, `fdd` of a mission file;
+  /// docs/fault_tolerance.md); unset: the mission's. The fixed FDD delay is
+  /// not given in `fdd` but as detection_delays.
+  std::optional<mission::SensorsConfig> sensors;
+  std::optional<mission::PlantConfig> plant;
+  std::optional<mission::FddConfig> fdd;
 };
 
 /// Reads a campaign file and checks everything that does not need the
@@ -50,7 +59,9 @@ CampaignConfig load_campaign_config(const std::string& path);
 
 /// Checks the parts that depend on the mission and the airframe: fault times
 /// inside the mission [0, t_f), fault-set sizes in [1, n], rotor numbers in
-/// [1, n], policies naming cases of the mission. Throws hamr::InputError
+/// [1, n], policies naming cases of the mission, the residual detector's
+/// parameters against the mission's inner sample, detection_delays only
+/// with the fixed-delay FDD. Throws hamr::InputError
 /// naming the campaign file and the key.
 void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count);
 

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,10 @@ struct RunPlan {
   bool random_initial_reliability = false;     ///< false: the one sample is the mission's R^0
   std::vector<std::vector<double>> initial_reliabilities;  ///< one R^0 per sample
   std::vector<mission::CaseConfig> cases;
+  /// The campaign's per-flight settings (CampaignConfig); unset: the mission's.
+  std::optional<mission::SensorsConfig> sensors;
+  std::optional<mission::PlantConfig> plant;
+  std::optional<mission::FddConfig> fdd;
   std::vector<PlannedRun> runs;
 
   std::size_t size() const { return runs.size(); }
@@ -84,8 +89,8 @@ inline constexpr std::uint64_t kMaxRuns = 10'000'000;
 /// have more than kMaxRuns runs.
 RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, const CompiledAirframe& ca);
 
-/// The normalised text of the plan: every table and every run, numbers in
-/// shortest round-trip form. Two plans fly the same runs iff their texts agree.
+/// The normalised text of the plan: every table, the campaign's per-flight
+/// settings (only when given) and every run, numbers in shortest round-trip form. Two plans fly the same runs iff their texts agree.
 std::string canonical_text(const RunPlan& plan);
 
 /// 64-bit FNV-1a hash as 16 lowercase hex digits.

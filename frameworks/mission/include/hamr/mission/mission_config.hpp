@@ -138,4 +138,16 @@ MissionConfig load_mission(const std::string& path);
 /// Checks the parts that depend on the airframe's rotor count.
 void validate_for(const MissionConfig& m, int rotor_count);
 
+namespace detail {
+class YamlMap;
+/// Readers of the per-flight settings, shared by the mission file (top level
+/// and scenarios) and the campaign file: `KEY: none` or `KEY: {type: imu_gnss,
+/// ...}` of `parent`; the `plant` map; the `fdd` map, whose detection_delay
+/// (type fixed_delay) goes to `delay` (required when `delay_required`).
+/// Throw hamr::InputError naming the file and the key.
+SensorsConfig read_sensors(const YamlMap& parent, const std::string& key);
+PlantConfig read_plant(const YamlMap& m);
+FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_required);
+}  // namespace detail
+
 }  // namespace hamr::mission
