@@ -3,7 +3,7 @@
 # gtest_discover_tests (one process per test), or, with ONE_PROCESS, as one
 # CTest test running the whole executable: for programs whose tests share
 # process-wide fixtures that are expensive to build (the reference mission's
-# fifteen flights, a campaign flown once), which one process per test would
+# sixteen flights, a campaign flown once), which one process per test would
 # rebuild for every test. HAMR_SOURCE_DIR is available to the tests as a macro.
 function(hamr_add_gtest name)
   cmake_parse_arguments(T "ONE_PROCESS" "" "SOURCES;LIBS" ${ARGN})
