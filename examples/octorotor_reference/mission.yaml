@@ -85,14 +85,18 @@ scenarios:
     cases: [Nominal, A, A2, A*2, B, B*, FT]
   # Beyond the paper: the same flights with noisy sensors, the Kalman filters
   # and the residual detector instead of the exact state and the oracle.
+  # Their runs and table rows are written; their figures only with plots: true
+  # (each scenario's 6-7 figures double the command's time).
   fault_free_detector:
     faults: []
     sensors: {type: imu_gnss, seed: 1}
     fdd: {type: residual}
     cases: [B*, FT]
+    plots: false
   faulty_detector:
     faults:
       - {rotor: 1, time: 120.0, effectiveness: 0.0}
     sensors: {type: imu_gnss, seed: 1}
     fdd: {type: residual}
     cases: [B*, FT]
+    plots: false

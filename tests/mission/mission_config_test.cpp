@@ -105,7 +105,10 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
     EXPECT_TRUE(fs_d.sensors.enabled) << name;
     EXPECT_EQ(fs_d.fdd.type, "residual") << name;
     EXPECT_EQ(d.cases, (std::vector<std::string>{"B*", "FT"})) << name;
+    EXPECT_FALSE(d.plots) << name;  // the main command draws the paper's figures only
   }
+  EXPECT_TRUE(ff.plots);
+  EXPECT_TRUE(f.plots);
   EXPECT_EQ(scenario_named(m, "faulty_detector").faults.size(), 1u);
 
   EXPECT_NO_THROW(validate_for(m, 8));
@@ -331,6 +334,12 @@ TEST(MissionConfig, NonBooleanAlgorithm2) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["cases"]["A2"]["algorithm2"] = "sometimes"; });
   expect_names(load_error(p), p, "cases.A2.algorithm2", "true or false");
+}
+
+TEST(MissionConfig, NonBooleanPlots) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["plots"] = "some"; });
+  expect_names(load_error(p), p, "scenarios.faulty.plots", "true or false");
 }
 
 // ---- Files ----------------------------------------------------------------

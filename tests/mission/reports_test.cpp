@@ -140,6 +140,29 @@ TEST(Reports, RunCsvHasHeaderAndOneRowPerSample) {
   }
 }
 
+// The figures of a scenario with `plots: false` are not drawn; the paper's
+// two scenarios keep their 7 and 6 figures (Figs. 5-13 and the extra
+// altitude and tracking-error plots; recovery only with a fault).
+TEST(Reports, ScenariosWithoutPlotsHaveNoFigures) {
+  const ReferenceRuns& rr = reference_runs();
+  const auto scripts = plot_scripts(rr.runs, rr.ctx);
+  std::size_t fault_free = 0, faulty = 0;
+  for (const auto& [name, text] : scripts) {
+    EXPECT_EQ(name.find("_detector"), std::string::npos) << name;
+    const bool ff = name.size() > 14 && name.compare(name.size() - 14, 14, "_fault_free.gp") == 0;
+    const bool f = name.size() > 10 && name.compare(name.size() - 10, 10, "_faulty.gp") == 0;
+    EXPECT_TRUE(ff || f) << name;
+    fault_free += ff;
+    faulty += f;
+  }
+  EXPECT_EQ(fault_free, 6u);
+  EXPECT_EQ(faulty, 7u);
+  MissionConfig all = *rr.ctx.config;
+  for (ScenarioConfig& s : all.scenarios) s.plots = true;
+  const MissionContext ctx_all{rr.ctx.airframe, &all, rr.ctx.trajectory};
+  EXPECT_EQ(plot_scripts(rr.runs, ctx_all).size(), 26u);
+}
+
 TEST(Reports, RunStemsSpellTheStar) {
   const ReferenceRuns& rr = reference_runs();
   EXPECT_EQ(run_stem(rr.get("faulty", "A*2")), "faulty_Astar2");

@@ -314,6 +314,7 @@ MissionConfig load_mission(const std::string& path) {
         sc.faults.push_back(fc);
       }
       sc.cases = s.strings("cases");
+      sc.plots = s.boolean("plots", sc.plots);
       if (s.has("sensors")) sc.sensors = read_sensors(s, "sensors");
       if (s.has("plant")) sc.plant = read_plant(s.map("plant"));
       if (s.has("fdd")) {

@@ -43,6 +43,15 @@ std::string owner_of(const std::string& scenario, const std::string* case_name =
   return out;
 }
 
+/// Whether the mission file asks for the figures of scenario s (its key
+/// `plots`; a scenario the file does not name: yes).
+bool scenario_plotted(const MissionConfig& m, const std::string& s) {
+  for (const ScenarioConfig& sc : m.scenarios) {
+    if (sc.name == s) return sc.plots;
+  }
+  return true;
+}
+
 /// Runs of one scenario, in file order.
 std::vector<const RunResult*> of_scenario(const std::vector<RunResult>& runs, const std::string& s) {
   std::vector<const RunResult*> out;
@@ -266,7 +275,7 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
 
   for (const std::string& s : scenario_names(runs)) {
     const auto rs = of_scenario(runs, s);
-    if (rs.empty()) continue;
+    if (rs.empty() || !scenario_plotted(*ctx.config, s)) continue;
     const std::string part = file_name_part(s, file, "scenarios." + printable(s));
     const std::string named = "scenario '" + printable(s) + "'";  // comments: one line, ends in a quote
     const std::string title_s = "'('." + q(s) + ".')'";            // "(S)" as a gnuplot expression

@@ -98,6 +98,7 @@ struct ScenarioConfig {
   std::optional<PlantConfig> plant = std::nullopt;
   std::optional<FddConfig> fdd = std::nullopt;
   std::optional<double> detection_delay = std::nullopt;  ///< with fdd of type fixed_delay
+  bool plots = true;  ///< draw the scenario's figures (hamr mission); its runs and table rows are written always
 };
 
 struct MissionConfig {
