@@ -69,6 +69,24 @@ TEST(CliCompile, NonPositiveGravityIsRejectedBeforeWriting) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The option's text in hamr's number syntax and within limits::kGravity,
+// named in the message; nothing written.
+TEST(CliCompile, GravityOptionIsChecked) {
+  TempDir tmp;
+  const fs::path out = tmp / "out";
+  for (const auto& [value, problem] : std::vector<std::pair<std::string, std::string>>{
+           {"nan", "--gravity: 'nan' is not a finite number"},
+           {"inf", "--gravity: 'inf' is not a finite number"},
+           {"9.81x", "--gravity: '9.81x' is not a number"},
+           {"1e6", "--gravity: must lie in [0.01, 1000] m/s^2, got 1e+06"}}) {
+    SCOPED_TRACE(value);
+    const auto r = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "--gravity", value}, tmp);
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.err.find(problem), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 struct BadInput {
   std::string name;     ///< test label and file stem
   std::string xml;      ///< file contents ("" with `path` set: use that file)
@@ -127,7 +145,8 @@ std::vector<BadInput> bad_inputs() {
       {"duplicate_rotor", with(q, "<jointName>rotor_3_joint<", "<jointName>rotor_1_joint<"), "",
        "duplicate rotor"},
       {"missing_constant", without_element(q, "motorConstant", "motor_1"), "", "missing required <motorConstant>"},
-      {"negative_constant", with(q, "<momentConstant>0.016<", "<momentConstant>-0.016<"), "", "must be positive"},
+      {"negative_constant", with(q, "<momentConstant>0.016<", "<momentConstant>-0.016<"), "",
+       "momentConstant must lie in [1e-12, 1000] m, got -0.016"},
       {"unknown_direction", with(q, "<turningDirection>ccw<", "<turningDirection>clockwise<"), "",
        "unknown turningDirection 'clockwise'"},
       {"nan_constant", with(q, "<motorConstant>1e-5<", "<motorConstant>nan<"), "", "is not a finite number"},
@@ -135,6 +154,15 @@ std::vector<BadInput> bad_inputs() {
       {"three_rotors", three_rotors, "", "at least 4 are needed"},
       {"cannot_hover", with_all(q, "<motorConstant>1e-5<", "<motorConstant>1e-7<"), "", "cannot hover"},
       {"nonexistent", "", kAirframeData + "no_such_airframe.urdf", "cannot be opened"},
+      // Hostile inputs (hamr/core/input_file.hpp, input_limits.hpp): not regular files, finite but huge
+      // numbers (a joint at 1e200 m crashed the exact arithmetic with SIGFPE).
+      {"directory", "", kAirframeData, "file: is a directory, not a regular file"},
+      {"dev_zero", "", "/dev/zero", "file: is a character device, not a regular file"},
+      {"huge_joint_origin", with(q, "<origin xyz=\"0 -0.2 0\"", "<origin xyz=\"0 1e200 0\""), "",
+       "joint 'rotor_1_joint' <origin> (line "},
+      {"huge_inertial_origin", with(q, "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <mass",
+                                    "<origin xyz=\"1e160 0 0\" rpy=\"0 0 0\"/>\n      <mass"),
+       "", "must lie in [-1000, 1000] m, got 1e+160"},
       // Loadable, but beyond the subset enumeration of the compiler (at most 20 rotors).
       {"too_many_rotors", ring_urdf(21), "", "robot 'ring': has 21 rotors; the airframe compiler handles at most 20"},
   };
@@ -191,6 +219,48 @@ TEST(CliCompile, UncontrollableAirframeIsNotAnError) {
   EXPECT_TRUE(j.at("controllable_quadrotors").empty());
   EXPECT_TRUE(fs::is_regular_file(out / "test_quad.hpp"));
   EXPECT_TRUE(fs::is_regular_file(out / "test_quad_rbd.dot"));
+}
+
+// --margin N sets the verdict margin epsilon (docs/verdict_rule.md): in the report and the summary.
+TEST(CliCompile, MarginOption) {
+  TempDir tmp;
+  const auto r = hamr_cli({"compile", test::airframe_path("hexa_pnpnpn_repr"), "-o", tmp.path().string(),
+                           "--no-svg", "--margin", "0.01"}, tmp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("verdict margin 0.01 N (--margin)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("boundary decisions: 23"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(tmp / "hexa_pnpnpn_repr.json"));
+  EXPECT_EQ(j.at("verdict_rule").at("margin").get<double>(), 0.01);
+  EXPECT_EQ(j.at("verdict_rule").at("margin_source"), "--margin");
+  for (const auto& b : j.at("acai").at("single_failure_boundary")) EXPECT_TRUE(b.get<bool>());
+  // The default is stated too.
+  const auto d = hamr_cli({"compile", test::airframe_path("hexa_pnpnpn_repr"), "-o", tmp.path().string(), "--no-svg"},
+                          tmp);
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_NE(d.out.find("(default)"), std::string::npos) << d.out;
+  // Out of range: a negative margin is an option error, one above F/4 bad input naming the file.
+  const fs::path out = tmp / "out";
+  const auto neg = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "--margin", "-1"}, tmp);
+  EXPECT_NE(neg.status, 0);
+  const auto big = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "--margin", "1e6"}, tmp);
+  EXPECT_EQ(big.status, 2) << big.err;
+  EXPECT_EQ(count_lines(big.err), 1) << big.err;
+  EXPECT_NE(big.err.find("--margin"), std::string::npos) << big.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// A joint origin of 1e160 used to end the process with SIGFPE inside GMP (an infinity reached
+// the exact arithmetic); now the process exits normally with one line on stderr and no output.
+TEST(CliCompile, HugeNumbersEndInAnErrorNotASignal) {
+  TempDir tmp;
+  const fs::path urdf = tmp / "far.urdf";
+  test::write_text(urdf, test::with(test::quad_urdf(), "<origin xyz=\"0.2 0 0\"", "<origin xyz=\"1e160 0 0\""));
+  const fs::path out = tmp / "out";
+  const auto r = hamr_cli({"compile", urdf.string(), "-o", out.string()}, tmp);
+  EXPECT_TRUE(r.status == 1 || r.status == 2) << "status " << r.status << ": " << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("hamr: error: ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 // Not bad input (the output cannot be written): a different status, still one line, no stdout.

@@ -74,12 +74,13 @@ Prediction predict(const CompiledAirframe& ca, RotorSet failed, double effective
   const Airframe& af = ca.airframe;
   const int n = af.rotor_count();
   controllability::Assessment a;
+  // The compiled airframe's band: the same verdict rule as the compiler's (docs/verdict_rule.md).
   if (effectiveness == 0.0) {
-    a = controllability::assess(af, all_rotors(n) & ~failed, controllability::ThrustLimit::Rated);
+    a = controllability::assess(af, all_rotors(n) & ~failed, controllability::ThrustLimit::Rated, ca.band);
   } else {
     Eigen::VectorXd u_max = af.u_max();
     for (int i : indices(failed)) u_max(i) *= effectiveness;
-    a = controllability::assess(af.B_str, u_max, af.hover_point(), controllability::ThrustLimit::Rated);
+    a = controllability::assess(af.B_str, u_max, af.hover_point(), controllability::ThrustLimit::Rated, ca.band);
   }
   return {a.controllable, a.acai, a.rank, a.exact};
 }
@@ -130,16 +131,7 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
   p.effectiveness = c.effectiveness;
 
   // Count first: never enumerate an absurd campaign.
-  std::uint64_t sets = c.fault_sets.size();
-  for (int s : c.fault_set_sizes) sets += binomial(n, s);
-  const std::uint64_t samples = static_cast<std::uint64_t>(std::max(1, c.random_initial_reliability.samples));
-  const std::uint64_t cases = c.policies.empty() ? m.cases.size() : c.policies.size();
-  const std::uint64_t delays = c.detection_delays.empty() ? 1 : c.detection_delays.size();
-  const long double total = static_cast<long double>(sets) * c.fault_times.size() * delays * samples * cases;
-  if (total > static_cast<long double>(kMaxRuns)) {
-    throw InputError(c.file, "fault_sets", "the campaign would have " + std::to_string(static_cast<double>(total)) +
-                                               " runs, more than the limit " + std::to_string(kMaxRuns));
-  }
+  check_plan_size(c, m, n);
 
   for (int s : c.fault_set_sizes) {
     const auto sub = subsets_of_size(n, s);
@@ -168,7 +160,8 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
     for (const auto& name : c.policies) p.cases.push_back(m.case_named(name));
   }
 
-  p.runs.reserve(static_cast<std::size_t>(total));
+  p.runs.reserve(p.fault_sets.size() * p.fault_times.size() * p.detection_delays.size() *
+                 p.initial_reliabilities.size() * p.cases.size());
   for (std::size_t f = 0; f < p.fault_sets.size(); ++f) {
     for (std::size_t t = 0; t < p.fault_times.size(); ++t) {
       for (std::size_t d = 0; d < p.detection_delays.size(); ++d) {

@@ -20,8 +20,6 @@ namespace hamr::mission {
 
 double grid_time(double t) { return std::round(t * 1e9) / 1e9; }
 
-namespace {
-
 control::CascadeGains gains_of(const ControllerConfig& c) {
   control::CascadeGains g;
   g.Q_in = Eigen::Map<const Eigen::Matrix<double, 8, 1>>(c.Q_in.data()).asDiagonal();
@@ -33,6 +31,8 @@ control::CascadeGains gains_of(const ControllerConfig& c) {
   g.max_tilt = c.max_tilt;
   return g;
 }
+
+namespace {
 
 /// Running RMS and maximum.
 struct ErrorStats {

@@ -4,14 +4,16 @@
 #include <stdexcept>
 
 #include "hamr/core/error.hpp"
+#include "hamr/control/cascade_controller.hpp"
 #include "hamr/mission/closed_loop.hpp"
+#include "hamr/mission/lawnmower.hpp"
 #include "hamr/mission/loop_components.hpp"
 
 namespace hamr::mission {
 
 sim::Trajectory make_trajectory(const MissionConfig& m) {
   const TrajectoryConfig& t = m.trajectory;
-  sim::LawnmowerSpec spec;
+  LawnmowerSpec spec;
   spec.length = t.field_length;
   spec.width = t.field_width;
   spec.lane_spacing = t.lane_spacing;
@@ -21,10 +23,23 @@ sim::Trajectory make_trajectory(const MissionConfig& m) {
   spec.climb_speed = t.climb_speed;
   spec.yaw_rate = t.yaw_rate;
   spec.hold = t.hold;
+  spec.corners = t.corners;
+  spec.corner_yaw = t.corner_yaw;
+  spec.corner_time = t.corner_time;
   try {
-    return sim::lawnmower(spec);
+    return lawnmower(spec);
   } catch (const std::invalid_argument& e) {
     throw InputError(m.file, "trajectory", e.what());
+  }
+}
+
+void check_controller(const MissionConfig& m, const Airframe& af) {
+  try {
+    const control::CascadeController controller(af.mass, af.gravity, af.inertia.diagonal(), gains_of(m.controller));
+  } catch (const std::exception& e) {  // NumericalError, std::invalid_argument
+    throw InputError(m.file, "controller",
+                     "no cascade LQR for airframe '" + af.name + "' (" + af.source_file + ") with these weights and "
+                     "samples: " + e.what());
   }
 }
 

@@ -31,6 +31,7 @@
 /// fixed_delay}` the loop does exactly the arithmetic of the paper's model
 /// (the flight of hamr before the components, bit for bit).
 
+#include "hamr/control/cascade_controller.hpp"
 #include "hamr/mission/closed_loop.hpp"
 #include "hamr/mission/run.hpp"
 
@@ -40,6 +41,9 @@ namespace hamr::mission {
 /// nanosecond, so that 2467 x 0.05 s reads 123.35 and not
 /// 123.35000000000001. Reports only; the simulation uses k dt itself.
 double grid_time(double t);
+
+/// The cascade LQR's weights and samples of the mission's controller keys (Table 3).
+control::CascadeGains gains_of(const ControllerConfig& c);
 
 /// The components of one flight of case `c` in `scenario` (with the
 /// scenario's flight settings), wired to s (sized here for the airframe).
