@@ -15,7 +15,7 @@
 namespace hamr::estimation {
 namespace {
 
-constexpr double kT = 0.05;
+constexpr double kEstimatorSample = 0.05;
 constexpr double kG = 9.81;
 
 /// A level flight at constant velocity with a slow yaw: the truth at t.
@@ -35,10 +35,10 @@ sim::State truth(double t) {
 // convergence, has the gain the DARE gave.
 TEST(StateEstimator, GainsAreTheLimitOfTheKalmanRecursion) {
   const sim::SensorParameters s;
-  const StateEstimator e(s, kT, kG);
+  const StateEstimator e(s, kEstimatorSample, kG);
   Eigen::Matrix2d A, Q, P = Eigen::Matrix2d::Identity();
-  A << 1.0, -kT, 0.0, 1.0;
-  Q << kT * std::pow(s.gyroscope.noise_density, 2), 0.0, 0.0, std::pow(s.gyroscope.random_walk, 2) * kT;
+  A << 1.0, -kEstimatorSample, 0.0, 1.0;
+  Q << kEstimatorSample * std::pow(s.gyroscope.noise_density, 2), 0.0, 0.0, std::pow(s.gyroscope.random_walk, 2) * kEstimatorSample;
   const double R = s.tilt.sigma * s.tilt.sigma;
   Eigen::Vector2d K = Eigen::Vector2d::Zero();
   for (int k = 0; k < 200000; ++k) {
@@ -54,15 +54,15 @@ TEST(StateEstimator, GainsAreTheLimitOfTheKalmanRecursion) {
 }
 
 TEST(StateEstimator, ExactOnExactData) {
-  StateEstimator e(sim::SensorParameters{}, kT, kG);
+  StateEstimator e(sim::SensorParameters{}, kEstimatorSample, kG);
   sim::State x_hat;
   for (int k = 0; k <= 400; ++k) {
     sim::Measurement y;
-    sim::exact_measurement(truth(k * kT), Eigen::Vector3d(0.0, 0.0, kG), y);
+    sim::exact_measurement(truth(k * kEstimatorSample), Eigen::Vector3d(0.0, 0.0, kG), y);
     e.update(y, x_hat);
   }
   // The mean-rate strapdown of a constant yaw rate is exact; so is constant velocity.
-  EXPECT_LT((x_hat - truth(400 * kT)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((x_hat - truth(400 * kEstimatorSample)).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 // With the default sensors (white noise and turn-on biases) over 200 s the
@@ -70,13 +70,13 @@ TEST(StateEstimator, ExactOnExactData) {
 // bias is learnt.
 TEST(StateEstimator, FiltersNoiseAndLearnsBiases) {
   const sim::SensorParameters s;
-  sim::SensorModel sensors(s, kT, 11);
-  StateEstimator e(s, kT, kG);
+  sim::SensorModel sensors(s, kEstimatorSample, 11);
+  StateEstimator e(s, kEstimatorSample, kG);
   sim::State x_hat;
   double att_est = 0.0, att_raw = 0.0, vel_est = 0.0, vel_raw = 0.0;
   int count = 0;
   for (int k = 0; k <= 4000; ++k) {
-    const sim::State x = truth(k * kT);
+    const sim::State x = truth(k * kEstimatorSample);
     sim::Measurement y;
     sensors.measure(x, Eigen::Vector3d(0.0, 0.0, kG), y);
     e.update(y, x_hat);
@@ -95,13 +95,13 @@ TEST(StateEstimator, FiltersNoiseAndLearnsBiases) {
 TEST(StateEstimator, UpdateDoesNoHeapAllocation) {
   if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting unavailable";
   const sim::SensorParameters s;
-  sim::SensorModel sensors(s, kT, 2);
-  StateEstimator e(s, kT, kG);
+  sim::SensorModel sensors(s, kEstimatorSample, 2);
+  StateEstimator e(s, kEstimatorSample, kG);
   sim::State x_hat;
   sim::Measurement y;
   hamr::test::MallocCounter counter;
   for (int k = 0; k < 100; ++k) {
-    sensors.measure(truth(k * kT), Eigen::Vector3d(0.0, 0.0, kG), y);
+    sensors.measure(truth(k * kEstimatorSample), Eigen::Vector3d(0.0, 0.0, kG), y);
     e.update(y, x_hat);
   }
   EXPECT_EQ(counter.count(), 0);
