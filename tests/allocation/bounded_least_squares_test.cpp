@@ -14,10 +14,13 @@
 #include <stdexcept>
 
 #include "linalg.hpp"
+#include "random_effectiveness.hpp"
 #include "reference_octorotor.hpp"
 
 namespace hamr::allocation {
 namespace {
+
+using test::random_B;
 
 using test::kGravity;
 using test::kMass;
@@ -80,14 +83,6 @@ double brute_force_min(const EffectivenessMatrix& B, const Eigen::Vector4d& u_v,
     best = std::min(best, r.norm());
   }
   return best;
-}
-
-EffectivenessMatrix random_B(std::mt19937_64& rng, int n) {
-  std::uniform_real_distribution<double> pos(-0.5, 0.5);
-  std::bernoulli_distribution spin(0.5);
-  EffectivenessMatrix B(4, n);
-  for (int i = 0; i < n; ++i) B.col(i) << 1.0, pos(rng), pos(rng), spin(rng) ? 0.015 : -0.015;
-  return B;
 }
 
 // Attainable virtual controls (u_v = B u0, u0 in the box): the minimum is 0,

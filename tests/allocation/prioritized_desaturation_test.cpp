@@ -20,10 +20,13 @@
 #include "hamr/allocation/control_allocator.hpp"
 #include "linalg.hpp"
 #include "malloc_counter.hpp"
+#include "random_effectiveness.hpp"
 #include "reference_octorotor.hpp"
 
 namespace hamr::allocation {
 namespace {
+
+using test::random_B;
 
 /// A "+" quadrotor, arm 0.5 m, yaw ratio 0.05 m: rotor 1 on +x (cw), 2 on +y
 /// (ccw), 3 on -x (cw), 4 on -y (ccw); columns [1, y, -x, s kappa] (eq. (29)
@@ -154,14 +157,6 @@ double brute_force_stage(const EffectivenessMatrix& B, const Eigen::Vector4d& v,
     best = std::min(best, rows(L, v - B * u).norm());
   }
   return best;
-}
-
-EffectivenessMatrix random_B(std::mt19937_64& rng, int n) {
-  std::uniform_real_distribution<double> pos(-0.5, 0.5);
-  std::bernoulli_distribution spin(0.5);
-  EffectivenessMatrix B(4, n);
-  for (int i = 0; i < n; ++i) B.col(i) << 1.0, pos(rng), pos(rng), spin(rng) ? 0.015 : -0.015;
-  return B;
 }
 
 // Random airframes with 4-6 rotors and mostly unattainable demands: every
