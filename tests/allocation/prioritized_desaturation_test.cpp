@@ -118,6 +118,7 @@ double brute_force_stage(const EffectivenessMatrix& B, const Eigen::Vector4d& v,
   double best = std::numeric_limits<double>::infinity();
   const auto rows = [&](const std::vector<int>& R, const Eigen::MatrixXd& M) {
     Eigen::MatrixXd out(static_cast<Eigen::Index>(R.size()), M.cols());
+    if (M.cols() == 0) return out;  // no free rotor: nothing to copy (and no block of a null pointer)
     for (std::size_t k = 0; k < R.size(); ++k) out.row(static_cast<Eigen::Index>(k)) = M.row(R[k]);
     return out;
   };
