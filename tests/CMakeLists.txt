@@ -3,7 +3,7 @@
 # gtest_discover_tests (one process per test), or, with ONE_PROCESS, as one
 # CTest test running the whole executable: for programs whose tests share
 # process-wide fixtures that are expensive to build (the reference mission's
-# eleven flights, a campaign flown once), which one process per test would
+# sixteen flights, a campaign flown once), which one process per test would
 # rebuild for every test. HAMR_SOURCE_DIR is available to the tests as a macro.
 function(hamr_add_gtest name)
   cmake_parse_arguments(T "ONE_PROCESS" "" "SOURCES;LIBS" ${ARGN})
@@ -24,7 +24,8 @@ add_subdirectory(support)
 
 # One folder per framework (core: its output components; exact is tested under controllability, whose
 # verdicts use it), then the codegen backend, the autopilot exports and the cross-module properties.
-foreach(dir core airframe controllability reliability control allocation sim mission campaign codegen autopilot properties)
+foreach(dir core airframe controllability reliability control allocation sim estimation mission campaign codegen autopilot
+            properties)
   add_subdirectory(${dir})
 endforeach()
 

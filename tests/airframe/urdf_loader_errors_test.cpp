@@ -272,6 +272,24 @@ TEST(LoaderErrors, BadMotorConstants) {
   }
 }
 
+// The optional motor time constants are checked like the required constants.
+TEST(LoaderErrors, BadMotorTimeConstants) {
+  const std::string base = with(quad_urdf(), "<timeConstantUp>0.0125</timeConstantUp>", "");  // motor_0 has none
+  for (const std::string tag : {"timeConstantUp", "timeConstantDown"}) {
+    const auto element = [&](const char* v) { return "<" + tag + ">" + v + "</" + tag + ">"; };
+    for (const char* bad : {"0", "-0.01", "2000", "nan", "0.01s"}) {
+      SCOPED_TRACE(tag + " = '" + bad + "'");
+      const std::string xml =
+          with(base, "<maxRotVelocity>1000</maxRotVelocity>", "<maxRotVelocity>1000</maxRotVelocity>" + element(bad));
+      const bool number = std::string(bad) != "nan" && std::string(bad) != "0.01s";
+      expect_input_error(xml, {"plugin 'motor_0'", number ? tag + " must lie in [1e-06, 1000] s, got " : tag});
+    }
+    const std::string twice = with(base, "<maxRotVelocity>1000</maxRotVelocity>",
+                                   "<maxRotVelocity>1000</maxRotVelocity>" + element("0.01") + element("0.01"));
+    expect_input_error(twice, {"plugin 'motor_0'", "has more than one <" + tag + ">"});
+  }
+}
+
 // Each constant within its limit, their product u_max = k_b w^2 too (1e3 N s^2 x (1e5 rad/s)^2 = 1e13 N).
 TEST(LoaderErrors, ThrustLimitOutOfRange) {
   expect_input_error(with(with(quad_urdf(), "<maxRotVelocity>1000</maxRotVelocity>", "<maxRotVelocity>1e5</maxRotVelocity>"),

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <vector>
 #include <string>
 
 #include "mission_test_support.hpp"
@@ -67,7 +68,7 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   EXPECT_DOUBLE_EQ(m.trajectory.altitude, 10.0);
 
   // Cases of Section 6 / 7.2 (docs/readings.md "Which allocation each case uses").
-  ASSERT_EQ(m.cases.size(), 7u);
+  ASSERT_EQ(m.cases.size(), 8u);
   auto expect_case = [&](const std::string& name, const std::string& policy, bool alg2, bool redefine) {
     const CaseConfig& c = m.case_named(name);
     EXPECT_EQ(c.policy, policy) << name;
@@ -82,8 +83,15 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   expect_case("A2", "A", true, false);
   expect_case("A*2", "A*", true, true);
 
-  // Scenarios: fault-free, and rotor 1 blocked at 120 s (Section 7.3).
-  ASSERT_EQ(m.scenarios.size(), 2u);
+  // Beyond the paper: FT = B*'s weights with prioritised desaturation.
+  expect_case("FT", "B*", false, true);
+  EXPECT_EQ(m.case_named("FT").saturation, "prioritized");
+  for (const char* paper : {"Nominal", "A", "A*", "B", "B*", "A2", "A*2"})
+    EXPECT_EQ(m.case_named(paper).saturation, "paper") << paper;  // the paper's allocation, Table 2
+
+  // Scenarios: fault-free, and rotor 1 blocked at 120 s (Section 7.3); the
+  // same two with noisy sensors and the residual detector.
+  ASSERT_EQ(m.scenarios.size(), 4u);
   const ScenarioConfig& ff = scenario_named(m, "fault_free");
   EXPECT_TRUE(ff.faults.empty());
   EXPECT_EQ(ff.cases, (std::vector<std::string>{"Nominal", "A", "A*", "B", "B*"}));
@@ -92,7 +100,19 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   EXPECT_EQ(f.faults[0].rotor, 1);
   EXPECT_DOUBLE_EQ(f.faults[0].time, 120.0);
   EXPECT_DOUBLE_EQ(f.faults[0].effectiveness, 0.0);
-  EXPECT_EQ(f.cases, (std::vector<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*"}));
+  EXPECT_EQ(f.cases, (std::vector<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*", "FT"}));
+  EXPECT_FALSE(f.fdd);  // the mission's: the fixed 1 s delay
+  for (const char* name : {"fault_free_detector", "faulty_detector"}) {
+    const ScenarioConfig& d = scenario_named(m, name);
+    const FlightSettings fs_d = flight_settings(m, d);
+    EXPECT_TRUE(fs_d.sensors.enabled) << name;
+    EXPECT_EQ(fs_d.fdd.type, "residual") << name;
+    EXPECT_EQ(d.cases, (std::vector<std::string>{"B*", "FT"})) << name;
+    EXPECT_FALSE(d.plots) << name;  // the main command draws the paper's figures only
+  }
+  EXPECT_TRUE(ff.plots);
+  EXPECT_TRUE(f.plots);
+  EXPECT_EQ(scenario_named(m, "faulty_detector").faults.size(), 1u);
 
   EXPECT_NO_THROW(validate_for(m, 8));
 }
@@ -397,7 +417,7 @@ TEST(MissionConfig, FaultOnRotorZero) {
 TEST(MissionConfig, ScenarioNamesUnknownCase) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["cases"].push_back("C2"); });
-  expect_names(load_error(p), p, "scenarios.faulty.cases[6]", "no case named 'C2'");
+  expect_names(load_error(p), p, "scenarios.faulty.cases[7]", "no case named 'C2'");
 }
 
 TEST(MissionConfig, UnknownPolicy) {
@@ -411,6 +431,12 @@ TEST(MissionConfig, NonBooleanAlgorithm2) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["cases"]["A2"]["algorithm2"] = "sometimes"; });
   expect_names(load_error(p), p, "cases.A2.algorithm2", "true or false");
+}
+
+TEST(MissionConfig, NonBooleanPlots) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["plots"] = "some"; });
+  expect_names(load_error(p), p, "scenarios.faulty.plots", "true or false");
 }
 
 // ---- Files ----------------------------------------------------------------
@@ -664,14 +690,14 @@ TEST(MissionConfig, TooManyPlantStepsNameBothKeys) {
 }
 
 // limits::kMaxRecordedSamples, over all runs of `hamr mission`: a day at a
-// 0.05 s output sample is 1.7e6 samples per run, 11 runs 1.9e7.
+// 0.05 s output sample is 1.7e6 samples per run, the reference's 16 runs 2.8e7.
 TEST(MissionConfig, TooManyRecordedSamples) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
     r["trajectory"]["duration"] = 86400;
     r["simulation"]["output_sample"] = 0.05;
   });
-  expect_names(load_error(p), p, "simulation.output_sample", "11 runs record 19008011 samples together, more than the limit 4e+06");
+  expect_names(load_error(p), p, "simulation.output_sample", "16 runs record 27648016 samples together, more than the limit 4e+06");
 }
 
 // limits::kMaxMissionRuns: 1000 runs of `hamr mission`.
@@ -680,7 +706,7 @@ TEST(MissionConfig, TooManyRuns) {
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
     for (int k = 0; k < 200; ++k) r["scenarios"]["s" + std::to_string(k)]["cases"] = YAML::Load("[Nominal, A, B, A*, B*]");
   });
-  expect_names(load_error(p), p, "scenarios", "name 1011 runs (cases of all scenarios together), more than the limit 1000");
+  expect_names(load_error(p), p, "scenarios", "name 1016 runs (cases of all scenarios together), more than the limit 1000");
 }
 
 // A controller design that fails (within the weights' limits, Q/R = 1e18 makes
@@ -697,6 +723,98 @@ TEST(MissionConfig, ControllerSynthesisFailureNamesTheController) {
   expect_names(e, p, "controller", "no cascade LQR for airframe 'octo_ppnnppnn'");
   EXPECT_NE(e.problem().find("CascadeController inner loop: solve_dare:"), std::string::npos) << e.problem();
   EXPECT_NO_THROW(check_controller(reference_config(), reference_airframe().airframe));
+}
+
+
+// ---- Sensors, plant, FDD and saturation (docs/fault_tolerance.md) --------
+
+TEST(MissionConfig, ReferenceDefaultsAreThePapers) {
+  const MissionConfig m = load_mission(kReferenceMission);
+  EXPECT_FALSE(m.sensors.enabled);
+  EXPECT_EQ(m.plant.motor_dynamics, "none");
+  EXPECT_EQ(m.fdd.type, "fixed_delay");
+  EXPECT_EQ(m.case_named("B*").saturation, "paper");
+}
+
+TEST(MissionConfig, SensorsPlantResidualFddAndSaturationLoad) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
+    r["sensors"] = YAML::Load("{type: imu_gnss, seed: 7, estimator: direct, gyroscope: {noise_density: 1e-4}, "
+                              "position: {sigma: 0.02}}");
+    r["plant"]["motor_dynamics"] = "first_order";
+    r["plant"]["max_rotor_acceleration"] = 20000.0;
+    r["fdd"] = YAML::Load("{type: residual, false_alarm_rate: 0.01, confirmation_samples: 3, min_loss: 0.2}");
+    r["cases"]["P"] = YAML::Load("{policy: A*, saturation: prioritized}");
+    r["scenarios"]["faulty"]["cases"].push_back("P");
+    r["scenarios"]["faulty"]["fdd"] = YAML::Load("{type: fixed_delay, detection_delay: 0.5}");
+    r["scenarios"]["faulty"]["sensors"] = "none";
+  });
+  const MissionConfig m = load_mission(p);
+  EXPECT_TRUE(m.sensors.enabled);
+  EXPECT_EQ(m.sensors.seed, 7u);
+  EXPECT_EQ(m.sensors.estimator, "direct");
+  EXPECT_EQ(m.sensors.parameters.gyroscope.noise_density, 1e-4);
+  EXPECT_EQ(m.sensors.parameters.gyroscope.random_walk, sim::adis16448_gyroscope().random_walk);  // default kept
+  EXPECT_EQ(m.sensors.parameters.position.sigma, 0.02);
+  EXPECT_EQ(m.plant.motor_dynamics, "first_order");
+  EXPECT_EQ(m.plant.max_rotor_acceleration, 20000.0);
+  EXPECT_EQ(m.fdd.type, "residual");
+  EXPECT_EQ(m.fdd.residual.false_alarm_rate, 0.01);
+  EXPECT_EQ(m.fdd.residual.confirmation_samples, 3);
+  EXPECT_EQ(m.fdd.residual.min_loss, 0.2);
+  EXPECT_EQ(m.case_named("P").saturation, "prioritized");
+  EXPECT_TRUE(m.case_named("P").redefine_on_bounds);
+  const FlightSettings faulty = flight_settings(m, scenario_named(m, "faulty"));
+  EXPECT_EQ(faulty.fdd.type, "fixed_delay");
+  EXPECT_EQ(faulty.detection_delay, 0.5);
+  EXPECT_FALSE(faulty.sensors.enabled);
+  EXPECT_EQ(faulty.plant.motor_dynamics, "first_order");  // the mission's
+  const FlightSettings fault_free = flight_settings(m, scenario_named(m, "fault_free"));
+  EXPECT_EQ(fault_free.fdd.type, "residual");
+  EXPECT_TRUE(fault_free.sensors.enabled);
+}
+
+TEST(MissionConfig, BadSensorsPlantFddAndSaturation) {
+  TempDir dir("cfg");
+  struct Case {
+    std::function<void(YAML::Node&)> edit;
+    std::string key, problem;
+  };
+  const std::vector<Case> cases = {
+      {[](YAML::Node& r) { r["sensors"] = "perfect"; }, "sensors", "'none' or a map"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: lidar}"); }, "sensors.type", "unknown sensors type"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, estimator: ekf}"); }, "sensors.estimator",
+       "unknown estimator"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, seed: -1}"); }, "sensors.seed", "must lie in [0, 1000000000]"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, gyroscope: {noise_density: -1}}"); },
+       "sensors.gyroscope.noise_density", "non-negative"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, accelerometer: {bias_correlation_time: 0}}"); },
+       "sensors.accelerometer.bias_correlation_time", "must lie in [1e-09, 1e+09]"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, tilt: {sigma: -0.1}}"); }, "sensors.tilt.sigma",
+       "non-negative"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, magnetometer: {}}"); }, "sensors.magnetometer",
+       "unknown key"},
+      {[](YAML::Node& r) { r["plant"]["motor_dynamics"] = "second_order"; }, "plant.motor_dynamics", "unknown"},
+      {[](YAML::Node& r) { r["plant"]["max_rotor_acceleration"] = 1000.0; }, "plant.max_rotor_acceleration",
+       "first_order"},
+      {[](YAML::Node& r) { r["fdd"]["type"] = "oracle"; }, "fdd.type", "unknown fdd type"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: residual, detection_delay: 1}"); }, "fdd.detection_delay",
+       "unknown key"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: residual, min_loss: 1.5}"); }, "fdd.min_loss", "(0, 1)"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: residual, confirmation_samples: 2.5}"); },
+       "fdd.confirmation_samples", "whole number"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: residual, false_alarm_rate: 1e9}"); }, "fdd",
+       "false_alarm_rate"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: fixed_delay}"); }, "fdd.detection_delay", "missing"},
+      {[](YAML::Node& r) { r["cases"]["B*"]["saturation"] = "soft"; }, "cases.B*.saturation", "unknown saturation"},
+      {[](YAML::Node& r) { r["scenarios"]["faulty"]["fdd"] = YAML::Load("{type: residual, warmup_time: -1}"); },
+       "scenarios.faulty.fdd.warmup_time", "non-negative"},
+  };
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    SCOPED_TRACE(cases[k].key);
+    const std::string p = write_variant(dir, "m" + std::to_string(k) + ".yaml", cases[k].edit);
+    expect_names(load_error(p), p, cases[k].key, cases[k].problem);
+  }
 }
 
 }  // namespace

@@ -469,6 +469,8 @@ struct MotorBlock {
   double k_b = 0.0;
   double moment_constant = 0.0;
   double max_rot_velocity = 0.0;
+  double time_constant_up = kDefaultTimeConstantUp;
+  double time_constant_down = kDefaultTimeConstantDown;
   std::optional<long long> motor_number;
 };
 
@@ -543,6 +545,13 @@ std::vector<MotorBlock> read_motor_blocks(const UrdfDocument& doc) {
     b.k_b = motor_constant(file, b, "motorConstant", limits::kMotorConstant);
     b.moment_constant = motor_constant(file, b, "momentConstant", limits::kMomentConstant);
     b.max_rot_velocity = motor_constant(file, b, "maxRotVelocity", limits::kMaxRotVelocity);
+    // Optional: the first-order rotor-speed response (RotorS defaults when absent).
+    if (single_child(file, b, "timeConstantUp")) {
+      b.time_constant_up = motor_constant(file, b, "timeConstantUp", limits::kMotorTimeConstant);
+    }
+    if (single_child(file, b, "timeConstantDown")) {
+      b.time_constant_down = motor_constant(file, b, "timeConstantDown", limits::kMotorTimeConstant);
+    }
     if (const XMLElement* n = single_child(file, b, "motorNumber")) {
       const char* t = n->GetText();
       const std::string text(trim(t ? t : ""));
@@ -689,6 +698,8 @@ std::vector<Rotor> make_rotors(const UrdfDocument& doc, const urdf::ModelInterfa
     r.k_b = b.k_b;
     r.yaw_ratio = b.moment_constant;
     r.max_rot_velocity = b.max_rot_velocity;
+    r.time_constant_up = b.time_constant_up;
+    r.time_constant_down = b.time_constant_down;
     r.u_max = b.k_b * (b.max_rot_velocity * b.max_rot_velocity);
     require_within(r.u_max, limits::kThrustLimit, file, b.element, "thrust limit motorConstant * maxRotVelocity^2 ");
     // J_p = a^T I a, the rotor link's inertia about its CoM, in its own frame.

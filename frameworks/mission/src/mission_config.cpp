@@ -17,6 +17,7 @@ using detail::YamlMap;
 namespace lim = hamr::limits;
 
 const std::set<std::string> kPolicies = {"Nominal", "A", "A*", "B", "B*"};
+const std::set<std::string> kSaturations = {"paper", "clamp", "least_squares", "prioritized"};
 
 void check_size(const YamlMap& m, const std::string& key, const std::vector<double>& v, std::size_t n) {
   if (v.size() != n) m.fail(key, "must have " + std::to_string(n) + " entries, has " + std::to_string(v.size()));
@@ -138,6 +139,109 @@ reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vecto
   return p;
 }
 
+sim::ImuNoise read_imu(const YamlMap& m, sim::ImuNoise n) {
+  n.noise_density = m.number("noise_density", n.noise_density);
+  n.random_walk = m.number("random_walk", n.random_walk);
+  n.bias_correlation_time = m.positive("bias_correlation_time", n.bias_correlation_time);
+  n.turn_on_bias_sigma = m.number("turn_on_bias_sigma", n.turn_on_bias_sigma);
+  m.reject_unknown();
+  if (n.noise_density < 0.0) m.fail("noise_density", "must be non-negative");
+  if (n.random_walk < 0.0) m.fail("random_walk", "must be non-negative");
+  if (n.turn_on_bias_sigma < 0.0) m.fail("turn_on_bias_sigma", "must be non-negative");
+  return n;
+}
+
+sim::WhiteNoise read_white(const YamlMap& m, sim::WhiteNoise w) {
+  w.sigma = m.number("sigma", w.sigma);
+  w.turn_on_bias_sigma = m.number("turn_on_bias_sigma", w.turn_on_bias_sigma);
+  m.reject_unknown();
+  if (w.sigma < 0.0) m.fail("sigma", "must be non-negative");
+  if (w.turn_on_bias_sigma < 0.0) m.fail("turn_on_bias_sigma", "must be non-negative");
+  return w;
+}
+
+}  // namespace
+
+namespace detail {
+
+SensorsConfig read_sensors(const YamlMap& parent, const std::string& key) {
+  SensorsConfig c;
+  const YAML::Node v = parent.raw(key);
+  if (v.IsScalar()) {
+    if (v.Scalar() != "none") parent.fail(key, "must be 'none' or a map with type: imu_gnss");
+    return c;
+  }
+  const YamlMap m = parent.map(key);
+  const std::string type = m.string("type");
+  if (type == "none") {
+    m.reject_unknown();
+    return c;
+  }
+  if (type != "imu_gnss") m.fail("type", "unknown sensors type " + quote(type) + " (known: none, imu_gnss)");
+  c.enabled = true;
+  c.seed = static_cast<std::uint64_t>(m.whole("seed", 0, lim::kMaxWhole, static_cast<long long>(c.seed)));
+  c.estimator = m.string("estimator", c.estimator);
+  if (c.estimator != "kalman" && c.estimator != "direct") {
+    m.fail("estimator", "unknown estimator " + quote(c.estimator) + " (known: kalman, direct)");
+  }
+  sim::SensorParameters& p = c.parameters;
+  if (m.has("gyroscope")) p.gyroscope = read_imu(m.map("gyroscope"), p.gyroscope);
+  if (m.has("accelerometer")) p.accelerometer = read_imu(m.map("accelerometer"), p.accelerometer);
+  if (m.has("position")) p.position = read_white(m.map("position"), p.position);
+  if (m.has("velocity")) p.velocity = read_white(m.map("velocity"), p.velocity);
+  if (m.has("tilt")) p.tilt = read_white(m.map("tilt"), p.tilt);
+  if (m.has("heading")) p.heading = read_white(m.map("heading"), p.heading);
+  m.reject_unknown();
+  return c;
+}
+
+PlantConfig read_plant(const YamlMap& m) {
+  PlantConfig p;
+  p.motor_dynamics = m.string("motor_dynamics", p.motor_dynamics);
+  if (p.motor_dynamics != "none" && p.motor_dynamics != "first_order") {
+    m.fail("motor_dynamics", "unknown motor dynamics " + quote(p.motor_dynamics) + " (known: none, first_order)");
+  }
+  if (m.has("max_rotor_acceleration")) {
+    if (p.motor_dynamics != "first_order") m.fail("max_rotor_acceleration", "needs motor_dynamics: first_order");
+    p.max_rotor_acceleration = m.positive("max_rotor_acceleration");
+  }
+  m.reject_unknown();
+  return p;
+}
+
+FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_required) {
+  FddConfig f;
+  f.type = m.string("type", f.type);
+  if (f.type == "fixed_delay") {
+    if (delay_required || m.has("detection_delay")) {
+      delay = m.number("detection_delay", lim::kDelay);
+    }
+  } else if (f.type == "residual") {
+    estimation::ResidualDetectorParameters& r = f.residual;
+    r.false_alarm_rate = m.positive("false_alarm_rate", r.false_alarm_rate);
+    r.confirmation_samples = static_cast<int>(m.whole("confirmation_samples", 1, 100, r.confirmation_samples));
+    r.revision_time = m.number("revision_time", r.revision_time);
+    if (r.revision_time < 0.0) m.fail("revision_time", "must be non-negative");
+    r.warmup_time = m.number("warmup_time", r.warmup_time);
+    if (r.warmup_time < 0.0) m.fail("warmup_time", "must be non-negative");
+    r.baseline_time_constant = m.positive("baseline_time_constant", r.baseline_time_constant);
+    r.min_loss = m.number("min_loss", r.min_loss);
+    if (!(r.min_loss > 0.0 && r.min_loss < 1.0)) m.fail("min_loss", "must lie in (0, 1)");
+  } else {
+    m.fail("type", "unknown fdd type " + quote(f.type) + " (known: fixed_delay, residual)");
+  }
+  m.reject_unknown();
+  return f;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::read_fdd;
+using detail::read_plant;
+using detail::read_sensors;
+
 LossOfControlConfig read_loss(const YamlMap& m) {
   LossOfControlConfig l;
   l.max_attitude = m.positive("max_attitude", l.max_attitude);
@@ -227,10 +331,19 @@ MissionConfig load_mission(const std::string& path) {
   m.reliability = read_reliability(root.map("reliability"), m.initial_reliability);
   m.loss_of_control = root.has("loss_of_control") ? read_loss(root.map("loss_of_control")) : LossOfControlConfig{};
   {
-    YamlMap fdd = root.map("fdd");
-    m.detection_delay = fdd.number("detection_delay", lim::kDelay);
-    fdd.reject_unknown();
+    std::optional<double> delay;
+    m.fdd = read_fdd(root.map("fdd"), delay, true);
+    m.detection_delay = delay.value_or(0.0);
+    if (m.fdd.type == "residual") {
+      try {
+        estimation::validate(m.fdd.residual, m.controller.inner_sample);
+      } catch (const std::invalid_argument& e) {
+        root.fail("fdd", e.what());
+      }
+    }
   }
+  if (root.has("sensors")) m.sensors = read_sensors(root, "sensors");
+  if (root.has("plant")) m.plant = read_plant(root.map("plant"));
 
   {
     YamlMap cases = root.map("cases");
@@ -242,6 +355,10 @@ MissionConfig load_mission(const std::string& path) {
       if (!kPolicies.count(cc.policy)) c.fail("policy", "unknown policy " + quote(cc.policy) + " (known: Nominal, A, A*, B, B*)");
       cc.algorithm2 = c.boolean("algorithm2", false);
       cc.redefine_on_bounds = c.boolean("redefine_on_bounds", cc.policy == "A*" || cc.policy == "B*");
+      cc.saturation = c.string("saturation", cc.saturation);
+      if (!kSaturations.count(cc.saturation)) {
+        c.fail("saturation", "unknown saturation " + quote(cc.saturation) + " (known: paper, clamp, least_squares, prioritized)");
+      }
       c.reject_unknown();
       m.cases.push_back(cc);
     }
@@ -269,6 +386,20 @@ MissionConfig load_mission(const std::string& path) {
         sc.faults.push_back(fc);
       }
       sc.cases = s.strings("cases");
+      sc.plots = s.boolean("plots", sc.plots);
+      if (s.has("sensors")) sc.sensors = read_sensors(s, "sensors");
+      if (s.has("plant")) sc.plant = read_plant(s.map("plant"));
+      if (s.has("fdd")) {
+        sc.fdd = read_fdd(s.map("fdd"), sc.detection_delay, false);
+        if (sc.fdd->type == "fixed_delay" && !sc.detection_delay) sc.detection_delay = m.detection_delay;
+        if (sc.fdd->type == "residual") {
+          try {
+            estimation::validate(sc.fdd->residual, m.controller.inner_sample);
+          } catch (const std::invalid_argument& e) {
+            s.fail("fdd", e.what());
+          }
+        }
+      }
       s.reject_unknown();
       for (std::size_t k = 0; k < sc.cases.size(); ++k) {
         if (!case_names.count(sc.cases[k])) {
@@ -283,6 +414,15 @@ MissionConfig load_mission(const std::string& path) {
   check_mission_work(root, m);
   root.reject_unknown();
   return m;
+}
+
+FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s) {
+  FlightSettings f;
+  f.sensors = s.sensors.value_or(m.sensors);
+  f.plant = s.plant.value_or(m.plant);
+  f.fdd = s.fdd.value_or(m.fdd);
+  f.detection_delay = s.detection_delay.value_or(m.detection_delay);
+  return f;
 }
 
 void validate_for(const MissionConfig& m, int rotor_count) {

@@ -68,6 +68,8 @@ inline constexpr Bounds kMotorConstant = closed(1e-12, 1e3, "N s^2");
 inline constexpr Bounds kMomentConstant = closed(1e-12, 1e3, "m");
 /// RotorS maxRotVelocity [rad/s] (1e5 rad/s is about 950 000 rpm).
 inline constexpr Bounds kMaxRotVelocity = closed(1e-3, 1e5, "rad/s");
+/// RotorS timeConstantUp / timeConstantDown [s] (RotorS models: 1/80 s, 1/40 s).
+inline constexpr Bounds kMotorTimeConstant = closed(1e-6, 1e3, "s");
 /// The thrust limit u_max = k_b w_max^2 of one rotor [N].
 inline constexpr Bounds kThrustLimit = closed(1e-9, 1e9, "N");
 /// RotorS motorNumber (0-based).

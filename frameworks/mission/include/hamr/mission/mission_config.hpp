@@ -5,11 +5,16 @@
 /// See examples/octorotor_reference/mission.yaml for the reference mission of
 /// Salazar et al. 2020, Section 7, and README.md for every key.
 
+#include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "hamr/estimation/residual_detector.hpp"
 #include "hamr/mission/lawnmower.hpp"
 #include "hamr/reliability/component_reliability.hpp"
+#include "hamr/sim/sensors.hpp"
 
 namespace hamr::mission {
 
@@ -61,12 +66,44 @@ struct CaseConfig {
   std::string policy;            ///< Nominal | A | A* | B | B*
   bool algorithm2 = false;       ///< I_B by Algorithm 2 (relaxed meshes)
   bool redefine_on_bounds = false;  ///< Algorithm 1's weight redefinition when (33) fails
+  /// What resolves a violation of (33): paper (default: clamp without the
+  /// redefinition, bounded least squares with it) | clamp | least_squares |
+  /// prioritized (roll/pitch, then thrust, then yaw; docs/fault_tolerance.md).
+  std::string saturation = "paper";
+};
+
+/// The sensors and the state estimator (docs/fault_tolerance.md). Disabled
+/// (`sensors: none`, the paper's setting): the controller and the detector
+/// read the exact state.
+struct SensorsConfig {
+  bool enabled = false;
+  sim::SensorParameters parameters;  ///< defaults: sim::SensorParameters
+  std::uint64_t seed = 1;            ///< of the noise of a run
+  std::string estimator = "kalman";  ///< kalman (state_estimator.hpp) | direct (the raw measurements)
+};
+
+/// The plant beyond (7)-(19).
+struct PlantConfig {
+  std::string motor_dynamics = "none";  ///< none (the paper's) | first_order (motor_dynamics.hpp)
+  double max_rotor_acceleration = std::numeric_limits<double>::infinity();  ///< [rad/s^2], first_order only
+};
+
+/// The fault detection and diagnosis.
+struct FddConfig {
+  std::string type = "fixed_delay";  ///< fixed_delay (the paper's oracle, detection_delay) | residual
+  estimation::ResidualDetectorParameters residual;  ///< type residual
 };
 
 struct ScenarioConfig {
   std::string name;              ///< "fault_free", "faulty", ...
   std::vector<FaultConfig> faults;
   std::vector<std::string> cases;  ///< names of CaseConfig entries
+  /// Per-scenario settings; unset: the mission's.
+  std::optional<SensorsConfig> sensors = std::nullopt;
+  std::optional<PlantConfig> plant = std::nullopt;
+  std::optional<FddConfig> fdd = std::nullopt;
+  std::optional<double> detection_delay = std::nullopt;  ///< with fdd of type fixed_delay
+  bool plots = true;  ///< draw the scenario's figures (hamr mission); its runs and table rows are written always
 };
 
 struct MissionConfig {
@@ -75,7 +112,10 @@ struct MissionConfig {
   double gravity = 9.81;
   double integration_step = 0.005;  ///< RK4 step of the plant [s]
   double output_sample = 0.25;   ///< CSV / plot sample [s]
-  double detection_delay = 1.0;  ///< FDD delay [s]
+  double detection_delay = 1.0;  ///< FDD delay [s] (fdd.type fixed_delay)
+  SensorsConfig sensors;
+  PlantConfig plant;
+  FddConfig fdd;
   ControllerConfig controller;
   TrajectoryConfig trajectory;
   reliability::ReliabilityParameters reliability;
@@ -87,6 +127,15 @@ struct MissionConfig {
   const CaseConfig& case_named(const std::string& name) const;
 };
 
+/// The settings a scenario flies with: its own where it gives them, the mission's otherwise.
+struct FlightSettings {
+  SensorsConfig sensors;
+  PlantConfig plant;
+  FddConfig fdd;
+  double detection_delay = 1.0;
+};
+FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s);
+
 /// Reads and validates a mission file. Rotor-count checks (initial
 /// reliabilities, fault rotors) need the airframe: call validate_for().
 /// Throws hamr::InputError naming the file, the key and the problem.
@@ -94,5 +143,17 @@ MissionConfig load_mission(const std::string& path);
 
 /// Checks the parts that depend on the airframe's rotor count.
 void validate_for(const MissionConfig& m, int rotor_count);
+
+namespace detail {
+class YamlMap;
+/// Readers of the per-flight settings, shared by the mission file (top level
+/// and scenarios) and the campaign file: `KEY: none` or `KEY: {type: imu_gnss,
+/// ...}` of `parent`; the `plant` map; the `fdd` map, whose detection_delay
+/// (type fixed_delay) goes to `delay` (required when `delay_required`).
+/// Throw hamr::InputError naming the file and the key.
+SensorsConfig read_sensors(const YamlMap& parent, const std::string& key);
+PlantConfig read_plant(const YamlMap& m);
+FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_required);
+}  // namespace detail
 
 }  // namespace hamr::mission
