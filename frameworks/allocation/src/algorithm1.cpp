@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "hamr/allocation/bounded_least_squares.hpp"
 #include "hamr/allocation/prioritized_desaturation.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/rotor_set.hpp"
@@ -13,27 +14,6 @@
 namespace hamr::allocation {
 
 namespace {
-
-void check_bounds(const Eigen::Ref<const Eigen::VectorXd>& u_min,
-                  const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index n,
-                  const char* who) {
-  if (n < 1 || n > kMaxRotors) {
-    throw std::invalid_argument(std::string(who) + ": rotor count " + std::to_string(n) +
-                                " outside [1, " + std::to_string(kMaxRotors) + "]");
-  }
-  if (u_min.size() != n || u_max.size() != n) {
-    throw std::invalid_argument(std::string(who) + ": u_min/u_max have " +
-                                std::to_string(u_min.size()) + "/" + std::to_string(u_max.size()) +
-                                " entries, B_CA has " + std::to_string(n) + " columns");
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (!(u_min[i] <= 0.0 && u_max[i] >= 0.0 && u_min[i] < u_max[i] && std::isfinite(u_min[i]) &&
-          std::isfinite(u_max[i]))) {
-      throw std::invalid_argument(std::string(who) + ": bounds of rotor " + std::to_string(i + 1) +
-                                  " must be finite with u_min <= 0 <= u_max, u_min < u_max");
-    }
-  }
-}
 
 bool zero_column(const Eigen::Ref<const EffectivenessMatrix>& B, Eigen::Index i) {
   return (B.col(i).array() == 0.0).all();
@@ -113,7 +93,7 @@ void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
                 const Eigen::Ref<const Eigen::VectorXd>& u_max, const AllocationOptions& options,
                 Algorithm1Workspace& workspace, AllocationResult& out) {
   const Eigen::Index n = B_CA.cols();
-  check_bounds(u_min, u_max, n, "Algorithm 1");
+  detail::check_rotor_bounds(n, u_min, u_max, -1, "Algorithm 1: ");
   if (parts.empty()) throw std::invalid_argument("Algorithm 1: no sub-vectors u_v,i (30)");
   if (workspace.rotor_count() != n) {
     throw std::invalid_argument("Algorithm 1: workspace made for " +

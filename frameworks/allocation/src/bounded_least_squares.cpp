@@ -57,20 +57,19 @@ Eigen::Vector4d residual(const Eigen::Ref<const EffectivenessMatrix>& B, const E
 
 namespace detail {
 
-void check_bounded_problem(const Eigen::Ref<const EffectivenessMatrix>& B, const Eigen::Vector4d& u_v,
-                           const Eigen::Ref<const Eigen::VectorXd>& u_min,
-                           const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size,
-                           double rcond_threshold, const char* who) {
-  const Eigen::Index n = B.cols();
+void check_rotor_bounds(Eigen::Index n, const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                        const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size, const char* who) {
   const auto w = [who] { return std::string(who); };  // built only for a message: no allocation otherwise
   if (n < 1 || n > kMaxRotors) {
     throw std::invalid_argument(w() + "rotor count " + std::to_string(n) + " outside [1, " +
                                 std::to_string(kMaxRotors) + "]");
   }
-  if (u_min.size() != n || u_max.size() != n || u_size != n) {
-    throw std::invalid_argument(w() + "u_min/u_max/u have " + std::to_string(u_min.size()) + "/" +
-                                std::to_string(u_max.size()) + "/" + std::to_string(u_size) +
-                                " entries, B_CA has " + std::to_string(n) + " columns");
+  const bool with_u = u_size >= 0;
+  if (u_min.size() != n || u_max.size() != n || (with_u && u_size != n)) {
+    throw std::invalid_argument(w() + (with_u ? "u_min/u_max/u have " : "u_min/u_max have ") +
+                                std::to_string(u_min.size()) + "/" + std::to_string(u_max.size()) +
+                                (with_u ? "/" + std::to_string(u_size) : std::string()) + " entries, B_CA has " +
+                                std::to_string(n) + " columns");
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!(std::isfinite(u_min[i]) && std::isfinite(u_max[i]) && u_min[i] <= 0.0 && u_max[i] >= 0.0 &&
@@ -79,6 +78,14 @@ void check_bounded_problem(const Eigen::Ref<const EffectivenessMatrix>& B, const
                                   " must be finite with u_min <= 0 <= u_max, u_min < u_max");
     }
   }
+}
+
+void check_bounded_problem(const Eigen::Ref<const EffectivenessMatrix>& B, const Eigen::Vector4d& u_v,
+                           const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                           const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size,
+                           double rcond_threshold, const char* who) {
+  check_rotor_bounds(B.cols(), u_min, u_max, u_size, who);
+  const auto w = [who] { return std::string(who); };
   if (!u_v.allFinite() || !B.allFinite()) throw std::invalid_argument(w() + "u_v or B_CA is not finite");
   if (!(rcond_threshold > 0.0 && rcond_threshold < 1.0)) {
     throw std::invalid_argument(w() + "rcond_threshold must be in (0, 1)");

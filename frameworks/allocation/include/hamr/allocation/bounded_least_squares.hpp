@@ -64,6 +64,13 @@ BoundedLeastSquaresReport bounded_least_squares(const Eigen::Ref<const Effective
                                                 double rcond_threshold = kDefaultRcondThreshold);
 
 namespace detail {
+/// The rotor-bound preconditions every allocator shares: 1 <= n <= kMaxRotors,
+/// u_min and u_max (and u, when u_size >= 0) of size n, finite bounds with
+/// u_min <= 0 <= u_max and u_min < u_max. `who` prefixes the messages
+/// (std::invalid_argument).
+void check_rotor_bounds(Eigen::Index n, const Eigen::Ref<const Eigen::VectorXd>& u_min,
+                        const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size, const char* who);
+
 /// The checks of the preconditions above (u of size u_size), shared with
 /// prioritized_bounded_least_squares(); `who` prefixes the messages.
 void check_bounded_problem(const Eigen::Ref<const EffectivenessMatrix>& B_CA, const Eigen::Vector4d& u_v,
