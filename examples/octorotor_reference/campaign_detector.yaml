@@ -2,8 +2,12 @@
 # noisy sensors (IMU, RTK GNSS, attitude reference; Kalman filters) feed the
 # controller, and the residual detector finds and isolates the failed rotors
 # from the measured accelerations (docs/fault_tolerance.md). 36 fault sets x
-# 7 cases (the paper's and FT) = 252 runs; every run draws the same sensor
-# noise (seed 1). The detection_delay column is unused with this detector.
+# 7 cases (the paper's and FT) = 252 faulty runs, every one with the sensor
+# noise of seed 1; then 50 fault-free runs x 7 cases = 350 runs, fault-free
+# run k with the noise of seed 1 + k, to count the detector's false alarms:
+# 602 runs. summary.json "detection" counts false alarms, missed faults,
+# wrong rotors and the detection times (docs/campaigns.md "Detection"). The
+# detection_delay column is unused with this detector.
 #
 #   build/bin/hamr campaign examples/octorotor_reference/campaign_detector.yaml -j2 -o out/campaign_detector
 
@@ -14,3 +18,4 @@ effectiveness: 0.0
 policies: [Nominal, A, A2, A*2, B, B*, FT]
 sensors: {type: imu_gnss, seed: 1}
 fdd: {type: residual}
+fault_free: {runs: 50, first_seed: 1}   # seeds 1 .. 50, each flown under every case

@@ -118,7 +118,20 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
       {"fault_times: []\n", "fault_times", "must not be empty"},
       {t + "policies: []\n", "policies", "must not be empty"},
       {t + "fault_sets: []\n", "fault_sets", "at least one"},
-      {t + "fault_sets: [[]]\n", "fault_sets[0]", "at least one rotor"},
+      {t + "fault_sets: {sets: [[], [1], []]}\n", "fault_sets.sets[2]", "repeats the rotor set of fault_sets.sets[0]"},
+      {t + "fault_sets: [{}]\n", "fault_sets[0]", "or [] for no fault"},
+      // fault-free runs: the key, its range, the seeds' range, sensors
+      {t + "fault_free: 50\n", "fault_free", "map"},
+      {t + "fault_free: {}\n", "fault_free.runs", "is missing"},
+      {t + "fault_free: {runs: 0}\n", "fault_free.runs", "must lie in [1, 100000], got 0"},
+      {t + "fault_free: {runs: 100001}\n", "fault_free.runs", "must lie in [1, 100000], got 100001"},
+      {t + "fault_free: {runs: 2.5}\n", "fault_free.runs", "whole number"},
+      {t + "fault_free: {runs: 2, first_seed: -1}\n", "fault_free.first_seed", "must lie in [0, 1000000000]"},
+      {t + "fault_free: {runs: 3, first_seed: 999999999}\n", "fault_free.first_seed",
+       "the seeds 999999999 .. 1000000001 of the fault-free runs must not exceed 1000000000"},
+      {t + "fault_free: {runs: 2, seed: 1}\n", "fault_free.seed", "unknown key"},
+      {t + "fault_free: {runs: 2}\n", "fault_free.runs", "needs sensors"},
+      {t + "sensors: none\nfault_free: {runs: 2}\n", "fault_free.runs", "needs sensors"},
       {t + "fault_sets: {}\n", "fault_sets", "sizes"},
       {t + "fault_sets: {sizes: [1], sets: [[1]]}\n", "fault_sets", "not both"},
       // ranges (file only)
@@ -206,6 +219,34 @@ TEST(CampaignConfig, RunLimitBlamesTheLargestFactor) {
   for (int k = 0; k < 3000; ++k) times += (k ? ", " : "") + std::to_string(k * 0.05);
   const std::string t = write_campaign(dir, "t.yaml", "fault_times: [" + times + "]\n");
   EXPECT_EQ(expect_input_error([&] { load_and_validate(t); }).element(), "fault_times");
+  // The fault-free runs count too, and can be the largest factor.
+  const std::string f = write_campaign(
+      dir, "f.yaml", "fault_times: [120]\nsensors: {type: imu_gnss}\nfault_free: {runs: 20000}\nrun_limit: 1000\n");
+  const InputError ef = expect_input_error([&] { load_and_validate(f); });
+  EXPECT_EQ(ef.element(), "fault_free.runs");
+  EXPECT_EQ(ef.problem(), "36 fault sets x 1 fault times x 1 detection delays x 1 R0 samples x 7 cases + 20000 "
+                          "fault-free runs x 1 R0 samples x 7 cases = 140252 runs, more than run_limit 1000 (set "
+                          "run_limit: N, at most 10000000, to fly a campaign this large)");
+}
+
+// The empty fault set is a set like any other, alone or beside others; the
+// fault-free runs are read with their seeds.
+TEST(CampaignConfig, EmptyFaultSetAndFaultFreeRuns) {
+  TempDir dir("config");
+  const CampaignConfig a = load_campaign_config(write_campaign(dir, "a.yaml", "fault_times: [120]\nfault_sets: {sets: [[]]}\n"));
+  EXPECT_EQ(a.fault_sets, (std::vector<std::vector<int>>{{}}));
+  const CampaignConfig b =
+      load_campaign_config(write_campaign(dir, "b.yaml", "fault_times: [120]\nfault_sets: [[1], [], [2, 3]]\n"));
+  EXPECT_EQ(b.fault_sets, (std::vector<std::vector<int>>{{1}, {}, {2, 3}}));
+  EXPECT_EQ(b.fault_free.runs, 0);
+  const std::string cp = write_campaign(dir, "c.yaml", "fault_times: [120]\nsensors: {type: imu_gnss}\n"
+                                                       "fault_free: {runs: 50, first_seed: 7}\n");
+  const CampaignConfig c = load_campaign_config(cp);
+  EXPECT_EQ(c.fault_free.runs, 50);
+  EXPECT_EQ(c.fault_free.first_seed, 7u);
+  EXPECT_NO_THROW(load_and_validate(cp));
+  // One fault-free run needs no sensors (the detector on the exact state).
+  EXPECT_NO_THROW(load_and_validate(write_campaign(dir, "d.yaml", "fault_times: [120]\nfault_free: {runs: 1}\n")));
 }
 
 TEST(CampaignConfig, SyntaxErrorNamesTheLine) {

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <mutex>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -178,6 +180,71 @@ TEST(Executor, CampaignFlightSettingsReachTheFlight) {
   ASSERT_TRUE(plain.detection_time);
   EXPECT_NEAR(*plain.detection_time, 121.0, 1e-9);
   EXPECT_NE(r.rms_position_error, plain.rms_position_error);
+}
+
+// A closed-loop campaign with the empty fault set, fault-free seeded runs,
+// sensors and the residual detector: an empty-set run injects nothing, each
+// fault-free run flies its own seed (and differs from the others), the
+// records are the same flown by hand, the detection block counts them, and
+// one or two threads give byte-identical files.
+TEST(Executor, EmptySetAndFaultFreeRunsWithTheResidualDetector) {
+  TempDir dir("fault_free");
+  const Campaign c = load_campaign(write_campaign(
+      dir, "f.yaml",
+      "fault_sets: {sets: [[], [1]]}\nfault_times: [120]\npolicies: [B*]\nsensors: {type: imu_gnss, seed: 4}\n"
+      "fdd: {type: residual}\nfault_free: {runs: 2, first_seed: 20}\n"));
+  ASSERT_EQ(c.plan.size(), 4u);  // [], [1], then the fault-free runs with seeds 20 and 21
+  std::vector<std::pair<std::size_t, std::uint64_t>> seen;  // fault count, seed of each flight
+  std::mutex m;
+  const Flight spy = [&](const mission::MissionContext& ctx, const mission::ScenarioConfig& s,
+                         const mission::CaseConfig& cc) {
+    {
+      const std::lock_guard<std::mutex> lock(m);
+      seen.emplace_back(s.faults.size(), s.sensors->seed);
+    }
+    return mission::fly(ctx, s, cc);
+  };
+  std::vector<RunRecord> rs;
+  for (std::size_t i = 0; i < c.plan.size(); ++i) rs.push_back(fly_run(c, i, spy));
+  EXPECT_EQ(seen, (std::vector<std::pair<std::size_t, std::uint64_t>>{{0, 4}, {1, 4}, {0, 20}, {0, 21}}));
+  for (std::size_t i : {0u, 2u, 3u}) {
+    SCOPED_TRACE(i);
+    const RunRecord& r = rs[i];
+    EXPECT_EQ(r.fault_set, RotorSet{0});
+    EXPECT_TRUE(r.prediction.controllable);
+    ASSERT_NE(r.outcome, Outcome::Error) << r.error;
+    EXPECT_FALSE(r.detection_latency());  // no fault: no latency, whatever was declared
+  }
+  EXPECT_EQ(rs[2].sensor_seed, std::optional<std::uint64_t>(20));
+  EXPECT_EQ(rs[3].sensor_seed, std::optional<std::uint64_t>(21));
+  EXPECT_NE(rs[2].rms_position_error, rs[3].rms_position_error);  // other noise, other flight
+  // Run 2 is the mission flown by hand with no fault and seed 20.
+  mission::ScenarioConfig s{"by_hand", {}, {"B*"}};
+  s.sensors = c.config.sensors;
+  s.sensors->seed = 20;
+  s.fdd = c.config.fdd;
+  const mission::MissionContext ctx{&c.airframe, &c.mission, c.trajectory};
+  const mission::RunResult f = mission::fly(ctx, s, c.mission.case_named("B*"));
+  EXPECT_EQ(rs[2].rms_position_error, f.rms_position_error);
+  EXPECT_EQ(rs[2].declared_faulty, f.faulty);
+  EXPECT_EQ(rs[2].detection_time, f.detection_time);
+  // The files: one thread and two give the same bytes; the detection block
+  // counts every flown run, by fault-set size.
+  RunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const CampaignStatus a = run_campaign(c, dir.path() / "one", one);
+  const CampaignStatus b = run_campaign(c, dir.path() / "two", two);
+  ASSERT_TRUE(a.complete && b.complete);
+  EXPECT_TRUE(read_text(dir.path() / "one" / "results.csv") == read_text(dir.path() / "two" / "results.csv"));
+  EXPECT_TRUE(read_text(dir.path() / "one" / "summary.json") == read_text(dir.path() / "two" / "summary.json"));
+  const nlohmann::json& d = a.summary["detection"];
+  EXPECT_EQ(d["all"]["runs"], 4);
+  EXPECT_EQ(d["by_fault_count"]["0"]["runs"], 3);
+  DetectionSummary expected;
+  for (const RunRecord& r : rs) expected.add(r);
+  EXPECT_EQ(d["all"], expected.to_json());
+  EXPECT_EQ(a.summary["plan"]["fault_free"]["runs"], 2);
 }
 
 TEST(Executor, ResultsAreIdenticalForOneAndTwoThreads) {

@@ -141,6 +141,20 @@ TEST(PartialStore, FileOfAnotherCampaignIsRefused) {
   e = expect_input_error([&] { store.read(file); });
   EXPECT_EQ(e.element(), "line 2");
   EXPECT_NE(e.problem().find("without row checksums"), std::string::npos) << e.problem();
+  // A file of an earlier hamr with other columns (before sensor_seed,
+  // detection_latency and isolated; the header is part of the fingerprint,
+  // so line 1 differs too): refused for its columns, not read.
+  std::string old_header = csv_header(8);
+  for (const std::string col : {",sensor_seed", ",detection_latency", ",isolated"}) {
+    old_header.erase(old_header.find(col), col.size());
+  }
+  const std::string old_row = quick_runs(c, {0})[0].case_name;  // any content: never read
+  write_text(file, "# hamr campaign partial results; fingerprint 0123456789abcdef; runs 12\n" + old_header +
+                       ",row_checksum\n" + old_row + "\n");
+  e = expect_input_error([&] { store.read(file); });
+  EXPECT_EQ(e.element(), "line 2");
+  EXPECT_NE(e.problem().find("other results columns than this hamr writes"), std::string::npos) << e.problem();
+  EXPECT_NE(e.problem().find("--force"), std::string::npos) << e.problem();
 }
 
 /// `line` with the first `from` replaced by `to` (which must be there).
@@ -207,6 +221,13 @@ TEST(PartialStore, RowsNotOfThePlanOrContradictingEachOtherAreRefused) {
   write_text(file, head + csv + "," + store.row_checksum(csv) + "\n");
   InputError e = expect_input_error([&] { store.read(file); });
   EXPECT_EQ(e.element(), "line 3");
+  EXPECT_NE(e.problem().find("not a run of this campaign's plan"), std::string::npos) << e.problem();
+  // The sensor seed is part of a run's identity (this plan flies without sensors).
+  r = quick_runs(c, {3})[0];
+  r.sensor_seed = 5;
+  csv = csv_line(r);
+  write_text(file, head + csv + "," + store.row_checksum(csv) + "\n");
+  e = expect_input_error([&] { store.read(file); });
   EXPECT_NE(e.problem().find("not a run of this campaign's plan"), std::string::npos) << e.problem();
 
   r = quick_runs(c, {3})[0];

@@ -46,8 +46,9 @@ RunRecord flown_record() {
 TEST(Results, ColumnsAreFixed) {
   const std::vector<std::string> expected = {
       "index", "fault_set", "fault_count", "fault_time", "detection_delay", "effectiveness", "case", "policy",
-      "algorithm2", "sample", "R0_1", "R0_2", "predicted", "acai", "rank", "exact", "outcome", "agrees",
-      "lost_control_at", "lost_control_reason", "detection_time", "recovered_at", "final_time", "R_s_tf", "t_m_1",
+      "algorithm2", "sample", "sensor_seed", "R0_1", "R0_2", "predicted", "acai", "rank", "exact", "outcome", "agrees",
+      "lost_control_at", "lost_control_reason", "detection_time", "detection_latency", "isolated", "recovered_at",
+      "final_time", "R_s_tf", "t_m_1",
       "t_m_2", "rms_position_error", "max_position_error", "max_unallocated", "steps", "steps_saturated",
       "steps_singular", "steps_redefined", "error"};
   EXPECT_EQ(csv_columns(2), expected);
@@ -78,6 +79,59 @@ TEST(Results, LineReadsBackExactly) {
   EXPECT_NE(line.find("\"attitude limit exceeded, \"\"phi\"\"\""), std::string::npos) << line;
   EXPECT_NE(line.find(",1+3,2,120,"), std::string::npos) << line;
   EXPECT_NE(line.find(",F,459.75,F,"), std::string::npos) << line;  // t_m: rotors 1 and 3 declared faulty
+  EXPECT_NE(line.find(",121,1,1+3,,"), std::string::npos) << line;  // detection_time, latency, isolated, recovered_at
+  EXPECT_NE(line.find(",A*,1,2,,0.83,"), std::string::npos) << line;  // no sensors: blank sensor_seed
+}
+
+// The detection columns: a seed, an empty fault set with nothing declared
+// (blank latency and isolated set), a fault-free false alarm (declared, but
+// no latency: there is no fault), a wrong rotor; each line reads back
+// byte-identically, and the isolated set must agree with the t_m "F" marks.
+TEST(Results, DetectionColumnsReadBack) {
+  RunRecord r = flown_record();
+  r.sensor_seed = 4000000000ull;  // beyond 32 bits
+  r.fault_set = 0;
+  r.declared_faulty = 0;
+  r.detection_time.reset();
+  r.outcome = Outcome::KeptControl;
+  r.lost_control_at.reset();
+  r.lost_control_reason.clear();
+  std::string line = csv_line(r);
+  EXPECT_EQ(line.rfind("17,,0,120,", 0), 0u) << line;  // the empty fault set: blank, 0 rotors
+  EXPECT_NE(line.find(",2,4000000000,0.83,"), std::string::npos) << line;
+  // Nothing lost, declared, isolated or recovered: six blank fields.
+  EXPECT_NE(line.find(",kept_control,1,,,,,,,121.30000000000001,"), std::string::npos) << line;
+  auto back = parse_csv_line(line, 3);
+  ASSERT_TRUE(back) << line;
+  EXPECT_EQ(csv_line(*back), line);
+  EXPECT_EQ(back->sensor_seed, r.sensor_seed);
+  EXPECT_EQ(back->fault_set, RotorSet{0});
+  EXPECT_EQ(back->declared_faulty, RotorSet{0});
+  EXPECT_FALSE(back->detection_latency());
+
+  r.detection_time = 30.5;  // fault-free false alarm on rotor 2
+  r.declared_faulty = from_numbers({2}, 3);
+  line = csv_line(r);
+  EXPECT_NE(line.find(",30.5,,2,"), std::string::npos) << line;
+  back = parse_csv_line(line, 3);
+  ASSERT_TRUE(back) << line;
+  EXPECT_EQ(csv_line(*back), line);
+  EXPECT_EQ(back->declared_faulty, from_numbers({2}, 3));
+
+  r.fault_set = from_numbers({1}, 3);  // wrong rotor, 0.25 s after the fault
+  r.detection_time = 120.25;
+  line = csv_line(r);
+  EXPECT_NE(line.find(",120.25,0.25,2,"), std::string::npos) << line;
+  ASSERT_TRUE(parse_csv_line(line, 3)) << line;
+  std::string s = line;
+  s.replace(s.find(",0.25,2,"), 8, ",0.25,1+2,");  // isolated disagrees with the t_m marks
+  EXPECT_FALSE(parse_csv_line(s, 3));
+  s = line;
+  s.replace(s.find(",0.25,2,"), 8, ",0.5,2,");  // latency is derived
+  EXPECT_FALSE(parse_csv_line(s, 3));
+  s = line;
+  s.replace(s.find(",2,4000000000,"), 14, ",2,4e9,");
+  EXPECT_FALSE(parse_csv_line(s, 3));
 }
 
 TEST(Results, ErrorRecordsKeepThePlanAndTheMessage) {
@@ -210,6 +264,73 @@ TEST(Results, SummaryCountsPredictionAgainstOutcome) {
   EXPECT_EQ(s["by_case"]["B"]["uncontrollable"]["kept_control"], 1);
   EXPECT_EQ(s["by_fault_count"]["1"]["controllable"]["lost_control"], 1);
   EXPECT_EQ(s["by_fault_count"]["2"]["uncontrollable"]["lost_control"], 1);
+}
+
+/// A flown record for the detection tally: fault set, the first
+/// declaration's time (or none) and the declared set.
+RunRecord detected(std::size_t index, const std::string& c, std::vector<int> fault, std::optional<double> at,
+                   std::vector<int> declared) {
+  RunRecord r = simple(index, 0, c, true, Outcome::KeptControl);
+  r.fault_set = from_numbers(fault, 4);
+  r.fault_time = 10.0;
+  r.detection_time = at;
+  r.declared_faulty = from_numbers(declared, 4);
+  return r;
+}
+
+TEST(Results, DetectionCountsFalseAlarmsMissesWrongRotorsAndTheMedian) {
+  const std::vector<RunRecord> rs = {
+      detected(0, "A", {}, std::nullopt, {}),      // fault-free, quiet: correct, no latency
+      detected(1, "A", {}, 3.0, {2}),              // fault-free, declared: false alarm
+      detected(2, "A", {1}, 9.5, {1}),             // declared before the fault: false alarm
+      detected(3, "A", {1}, std::nullopt, {}),     // never declared: missed
+      detected(4, "A", {1, 2}, 10.25, {1}),        // one of two: wrong rotor
+      detected(5, "A", {3}, 10.5, {4}),            // another rotor: wrong rotor
+      detected(6, "A", {1}, 10.1, {1}),            // correct, 0.1 s (odd count for A: 0.1, 0.3, 0.2)
+      detected(7, "A", {2}, 10.3, {2}),
+      detected(8, "A", {1, 3}, 10.2, {1, 3}),
+      detected(9, "B", {1}, 10.4, {1}),            // even count for B: 0.4, 0.1 -> median 0.25
+      detected(10, "B", {4}, 10.1, {4}),
+      simple(11, 1, "B", true, Outcome::Error),     // not flown: not counted
+  };
+  EXPECT_EQ(classify_detection(rs[0]), Detection::Correct);
+  EXPECT_EQ(classify_detection(rs[1]), Detection::FalseAlarm);
+  EXPECT_EQ(classify_detection(rs[2]), Detection::FalseAlarm);
+  EXPECT_EQ(classify_detection(rs[3]), Detection::Missed);
+  EXPECT_EQ(classify_detection(rs[4]), Detection::WrongRotor);
+  EXPECT_EQ(classify_detection(rs[11]), Detection::NotFlown);
+  const nlohmann::json d = summary_json(rs)["detection"];
+  const nlohmann::json& a = d["by_case"]["A"];
+  EXPECT_EQ(a["runs"], 9);
+  EXPECT_EQ(a["false_alarms"], 2);
+  EXPECT_EQ(a["missed"], 1);
+  EXPECT_EQ(a["wrong_rotor"], 2);
+  EXPECT_EQ(a["correct"], 4);
+  EXPECT_NEAR(a["detection_time"]["min"].get<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(a["detection_time"]["median"].get<double>(), 0.2, 1e-12);
+  EXPECT_NEAR(a["detection_time"]["max"].get<double>(), 0.3, 1e-12);
+  const nlohmann::json& b = d["by_case"]["B"];
+  EXPECT_EQ(b["runs"], 2);
+  EXPECT_EQ(b["correct"], 2);
+  EXPECT_NEAR(b["detection_time"]["median"].get<double>(), 0.25, 1e-12);
+  EXPECT_EQ(d["all"]["runs"], 11);
+  EXPECT_EQ(d["all"]["false_alarms"], 2);
+  EXPECT_NEAR(d["all"]["detection_time"]["median"].get<double>(), 0.2, 1e-12);  // 0.1 0.1 0.2 0.3 0.4
+  // By fault-set size: the fault-free runs are size 0, with no detection time.
+  const nlohmann::json& n0 = d["by_fault_count"]["0"];
+  EXPECT_EQ(n0["runs"], 2);
+  EXPECT_EQ(n0["false_alarms"], 1);
+  EXPECT_EQ(n0["correct"], 1);
+  EXPECT_TRUE(n0["detection_time"]["min"].is_null());
+  EXPECT_TRUE(n0["detection_time"]["median"].is_null());
+  EXPECT_TRUE(n0["detection_time"]["max"].is_null());
+  EXPECT_EQ(d["by_fault_count"]["2"]["wrong_rotor"], 1);
+  EXPECT_EQ(d["by_fault_count"]["2"]["correct"], 1);
+  EXPECT_EQ(d["by_fault_count"]["1"]["runs"], 7);
+  EXPECT_EQ(d["by_fault_count"]["1"]["missed"], 1);
+  EXPECT_FALSE(median({}));
+  EXPECT_EQ(median({3.0}).value(), 3.0);
+  EXPECT_EQ(median({4.0, 1.0, 3.0, 2.0}).value(), 2.5);
 }
 
 }  // namespace

@@ -260,7 +260,7 @@ TEST(RunPlan, FingerprintIdentifiesThePlanAndItsInputs) {
   EXPECT_NE(same_mission.fingerprint, other_mission.fingerprint);
   EXPECT_EQ(canonical_text(same_mission.plan), canonical_text(other_mission.plan));
   // The campaign's per-flight settings are part of the plan; without them
-  // the plan text has no settings lines (older plans keep their fingerprint).
+  // the plan text has no settings lines.
   EXPECT_EQ(canonical_text(a.plan).find("\nsensors "), std::string::npos);
   const Campaign sensors = load_campaign(write_campaign(dir, "s.yaml", body + "sensors: {type: imu_gnss}\n"));
   const Campaign seed = load_campaign(write_campaign(dir, "s2.yaml", body + "sensors: {type: imu_gnss, seed: 2}\n"));
@@ -274,6 +274,65 @@ TEST(RunPlan, FingerprintIdentifiesThePlanAndItsInputs) {
   EXPECT_NE(canonical_text(motors.plan).find("\nplant first_order inf\n"), std::string::npos);
   EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");   // FNV-1a offset basis
   EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");  // published FNV-1a 64 test vector
+}
+
+// The empty fault set is predicted by the same rule as every other set: the
+// healthy airframe's assessment (all rotors, rated thrust, the compiled band).
+TEST(RunPlan, EmptyFaultSetIsTheHealthyAirframe) {
+  TempDir dir("plan");
+  const Campaign c = load_campaign(
+      write_campaign(dir, "e.yaml", "fault_times: [120]\nfault_sets: {sets: [[], [1, 2]]}\npolicies: [Nominal, B]\n"));
+  const RunPlan& p = c.plan;
+  ASSERT_EQ(p.fault_sets.size(), 2u);
+  EXPECT_EQ(p.fault_sets[0], RotorSet{0});
+  const controllability::Assessment healthy = controllability::assess(
+      c.airframe.airframe, all_rotors(8), controllability::ThrustLimit::Rated, c.airframe.band);
+  EXPECT_TRUE(healthy.controllable);
+  EXPECT_EQ(p.predictions[0].controllable, healthy.controllable);
+  EXPECT_EQ(p.predictions[0].acai, healthy.acai);
+  EXPECT_EQ(p.predictions[0].rank, 4);
+  EXPECT_GT(p.predictions[0].acai, p.predictions[1].acai);
+  EXPECT_FALSE(p.predictions[1].controllable);  // C_1 of (47)
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p.runs[0].fault_set, 0u);
+  EXPECT_EQ(p.runs[1].fault_set, 0u);
+  EXPECT_FALSE(p.runs[0].sensor_seed);  // the short mission flies without sensors
+}
+
+// Fault-free runs follow the Cartesian product: seeds x R0 samples x cases,
+// the empty set added to the tables once (or the listed one reused), run k
+// with seed first_seed + k; the other runs carry the settings' own seed.
+TEST(RunPlan, FaultFreeRunsHaveOneSeedEach) {
+  TempDir dir("plan");
+  const std::string head = "fault_times: [120]\npolicies: [Nominal, B]\nsensors: {type: imu_gnss, seed: 4}\n";
+  const Campaign c = load_campaign(write_campaign(dir, "f.yaml", head + "fault_sets: [[1]]\n"
+                                                  "fault_free: {runs: 3, first_seed: 10}\n"
+                                                  "random_initial_reliability: {samples: 2}\n"));
+  const RunPlan& p = c.plan;
+  ASSERT_EQ(p.fault_sets.size(), 2u);
+  EXPECT_EQ(p.fault_sets[1], RotorSet{0});
+  EXPECT_EQ(p.predictions[1].acai, predict(c.airframe, 0, 0.0).acai);
+  ASSERT_EQ(p.size(), 2u * 2u + 3u * 2u * 2u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(p.runs[i].fault_set, 0u);
+    EXPECT_EQ(p.runs[i].sensor_seed, std::optional<std::uint64_t>(4));
+  }
+  for (std::size_t i = 4; i < p.size(); ++i) {
+    const std::size_t k = (i - 4) / 4;  // 2 samples x 2 cases per seed
+    EXPECT_EQ(p.runs[i].index, i);
+    EXPECT_EQ(p.runs[i].fault_set, 1u);
+    EXPECT_EQ(p.runs[i].sample, ((i - 4) / 2) % 2);
+    EXPECT_EQ(p.runs[i].case_index, (i - 4) % 2);
+    EXPECT_EQ(p.runs[i].sensor_seed, std::optional<std::uint64_t>(10 + k));
+  }
+  // A listed empty set is reused; the fault-free runs change the fingerprint.
+  const Campaign listed = load_campaign(write_campaign(dir, "l.yaml", head + "fault_sets: [[], [1]]\n"
+                                                       "fault_free: {runs: 3, first_seed: 10}\n"));
+  EXPECT_EQ(listed.plan.fault_sets.size(), 2u);
+  EXPECT_EQ(listed.plan.runs.back().fault_set, 0u);
+  const Campaign other = load_campaign(write_campaign(dir, "o.yaml", head + "fault_sets: [[], [1]]\n"
+                                                      "fault_free: {runs: 3, first_seed: 11}\n"));
+  EXPECT_NE(listed.fingerprint, other.fingerprint);
 }
 
 }  // namespace

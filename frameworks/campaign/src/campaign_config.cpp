@@ -53,8 +53,8 @@ std::vector<double> distinct_numbers(const YamlMap& m, const std::string& key, c
   return v;
 }
 
-/// An explicit list of rotor sets: [[1], [1, 2], ...], 1-based, each non-empty,
-/// no rotor twice in a set, no set twice (as sets).
+/// An explicit list of rotor sets: [[1], [1, 2], ...], 1-based, [] the empty
+/// set (no fault), no rotor twice in a set, no set twice (as sets).
 std::vector<std::vector<int>> rotor_sets(const YamlMap& m, const std::string& key, const YAML::Node& v) {
   if (!v.IsSequence()) m.fail(key, "must be a list of rotor sets, e.g. [[1], [1, 2]]");
   if (v.size() == 0) m.fail(key, "must list at least one rotor set");
@@ -62,8 +62,7 @@ std::vector<std::vector<int>> rotor_sets(const YamlMap& m, const std::string& ke
   std::map<std::vector<int>, std::size_t> first;  // sorted set -> its first index
   for (std::size_t k = 0; k < v.size(); ++k) {
     const YAML::Node s = v[k];
-    if (!s.IsSequence()) m.fail(item(key, k), "must be a list of rotor numbers, e.g. [1, 2]");
-    if (s.size() == 0) m.fail(item(key, k), "must name at least one rotor");
+    if (!s.IsSequence()) m.fail(item(key, k), "must be a list of rotor numbers, e.g. [1, 2], or [] for no fault");
     if (s.size() > static_cast<std::size_t>(kMaxRotors)) {
       m.fail(item(key, k), "names " + std::to_string(s.size()) + " rotors, more than " + std::to_string(kMaxRotors));
     }
@@ -81,6 +80,23 @@ std::vector<std::vector<int>> rotor_sets(const YamlMap& m, const std::string& ke
     out.push_back(set);
   }
   return out;
+}
+
+/// `fault_free: {runs: N, first_seed: S}`: N in [1, kMaxFaultFreeRuns], the
+/// seeds S .. S + N - 1 within the sensor seeds' range [0, kMaxWhole].
+FaultFreeRuns fault_free_runs(const YamlMap& root) {
+  const YamlMap m = root.map("fault_free");
+  FaultFreeRuns f;
+  f.runs = static_cast<int>(m.whole("runs", 1, lim::kMaxFaultFreeRuns));
+  f.first_seed = static_cast<std::uint64_t>(m.whole("first_seed", 0, lim::kMaxWhole, static_cast<long long>(f.first_seed)));
+  m.reject_unknown();
+  const std::uint64_t last = f.first_seed + static_cast<std::uint64_t>(f.runs) - 1;
+  if (last > static_cast<std::uint64_t>(lim::kMaxWhole)) {
+    m.fail("first_seed", "the seeds " + std::to_string(f.first_seed) + " .. " + std::to_string(last) +
+                             " of the fault-free runs must not exceed " + std::to_string(lim::kMaxWhole) +
+                             " (the range of sensors.seed)");
+  }
+  return f;
 }
 
 }  // namespace
@@ -145,6 +161,7 @@ CampaignConfig load_campaign_config(const std::string& path) {
     m.reject_unknown();
     if (r.min > r.max) m.fail("min", "must not exceed max");
   }
+  if (root.has("fault_free")) c.fault_free = fault_free_runs(root);
   if (root.has("sensors")) c.sensors = mission::detail::read_sensors(root, "sensors");
   if (root.has("plant")) c.plant = mission::detail::read_plant(root.map("plant"));
   if (root.has("fdd")) {
@@ -191,6 +208,11 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
       fail("fdd", e.what());
     }
   }
+  const mission::SensorsConfig& sensors = c.sensors ? *c.sensors : m.sensors;
+  if (c.fault_free.runs > 1 && !sensors.enabled) {
+    fail("fault_free.runs", "more than one fault-free run needs sensors (sensors: {type: imu_gnss}): without "
+                            "sensor noise every fault-free run is the same flight");
+  }
   std::set<std::string> cases;
   std::string known;
   for (const auto& cc : m.cases) {
@@ -216,26 +238,39 @@ void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, i
   long double sets = static_cast<long double>(c.fault_sets.size());
   for (int s : c.fault_set_sizes) sets += static_cast<long double>(binomial(rotor_count, s));
   const bool all_cases = c.policies.empty();
-  const Factor factors[] = {
+  const Factor samples{static_cast<long double>(std::max(1, c.random_initial_reliability.samples)),
+                       "random_initial_reliability.samples", "R0 samples"};
+  const Factor cases{static_cast<long double>(all_cases ? m.cases.size() : c.policies.size()), "policies", "cases"};
+  const Factor faulty[] = {
       {sets, c.fault_sets_key, "fault sets"},
       {static_cast<long double>(c.fault_times.size()), "fault_times", "fault times"},
       {static_cast<long double>(c.detection_delays.empty() ? 1 : c.detection_delays.size()), "detection_delays",
        "detection delays"},
-      {static_cast<long double>(std::max(1, c.random_initial_reliability.samples)), "random_initial_reliability.samples",
-       "R0 samples"},
-      {static_cast<long double>(all_cases ? m.cases.size() : c.policies.size()), "policies", "cases"},
+      samples,
+      cases,
   };
-  long double total = 1.0L;
-  const Factor* largest = &factors[0];
-  std::string product;
-  for (const Factor& f : factors) {
-    total *= f.count;
-    if (f.count > largest->count) largest = &f;
-    if (!product.empty()) product += " x ";
-    product += approx_text(static_cast<double>(f.count)) + " " + f.what;
+  const Factor fault_free[] = {{static_cast<long double>(c.fault_free.runs), "fault_free.runs", "fault-free runs"},
+                               samples, cases};
+  const Factor* largest = &faulty[0];
+  // "a x b x c" and its product; the largest factor so far in `largest`.
+  const auto product = [&](const auto& factors, std::string& text) {
+    long double total = 1.0L;
+    for (const Factor& f : factors) {
+      total *= f.count;
+      if (f.count > largest->count) largest = &f;
+      if (!text.empty()) text += " x ";
+      text += approx_text(static_cast<double>(f.count)) + " " + f.what;
+    }
+    return total;
+  };
+  std::string text, free_text;
+  long double total = product(faulty, text);
+  if (c.fault_free.runs > 0) {
+    total += product(fault_free, free_text);
+    text += " + " + free_text;
   }
   if (total <= static_cast<long double>(c.run_limit)) return;
-  const std::string why = product + " = " + approx_text(static_cast<double>(total)) + " runs, more than ";
+  const std::string why = text + " = " + approx_text(static_cast<double>(total)) + " runs, more than ";
   const std::string& key = largest->key;
   if (c.run_limit < limits::kMaxCampaignRuns) {
     throw InputError(c.file, key,

@@ -151,6 +151,7 @@ nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>&
                {"effectiveness", p.effectiveness},
                {"initial_reliability_samples", p.random_initial_reliability ? p.initial_reliabilities.size() : 0},
                {"cases", cases},
+               {"fault_free", {{"runs", p.fault_free.runs}, {"first_seed", p.fault_free.first_seed}}},
                {"runs", p.size()}};
   return j;
 }

@@ -1,7 +1,9 @@
 #include "hamr/campaign/disagreement.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -16,8 +18,10 @@ std::string format(const char* fmt, double a, double b = 0.0) {
 }
 
 /// The runs that differ from r only in detection delay and case.
-using SiblingKey = std::tuple<RotorSet, double, double, std::size_t>;
-SiblingKey key_of(const RunRecord& r) { return {r.fault_set, r.fault_time, r.effectiveness, r.sample}; }
+using SiblingKey = std::tuple<RotorSet, double, double, std::size_t, std::optional<std::uint64_t>>;
+SiblingKey key_of(const RunRecord& r) {
+  return {r.fault_set, r.fault_time, r.effectiveness, r.sample, r.sensor_seed};
+}
 
 Explanation explain(const RunRecord& r, const std::vector<const RunRecord*>& siblings) {
   if (!r.prediction.controllable) {
@@ -26,6 +30,10 @@ Explanation explain(const RunRecord& r, const std::vector<const RunRecord*>& sib
                    r.final_time, r.prediction.acai)};
   }
   const double lost = r.lost_control_at.value_or(r.final_time);
+  if (r.fault_set == 0) {
+    return {DisagreementCause::Unexplained,
+            format("lost control at %.6g s without a fault", lost) + " (" + r.lost_control_reason + ")"};
+  }
   // The FDD reports at fault time + delay; a run that ended earlier has no report.
   const double report = r.detection_time.value_or(r.fault_time + r.detection_delay);
   if (lost < report) {

@@ -27,6 +27,7 @@ RunRecord planned_record(const Campaign& c, std::size_t index) {
   r.policy = cc.policy;
   r.algorithm2 = cc.algorithm2;
   r.sample = run.sample;
+  r.sensor_seed = run.sensor_seed;
   r.initial_reliability = p.initial_reliabilities[run.sample];
   r.prediction = p.predictions[run.fault_set];
   return r;
@@ -48,6 +49,10 @@ RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight) {
     s.name = "campaign";
     s.cases = {cc.name};
     s.sensors = c.plan.sensors;
+    if (r.sensor_seed) {  // the run's own noise (fault-free runs: one seed each)
+      s.sensors = c.plan.sensors.value_or(c.mission.sensors);
+      s.sensors->seed = *r.sensor_seed;
+    }
     s.plant = c.plan.plant;
     s.fdd = c.plan.fdd;
     for (int i : indices(r.fault_set)) s.faults.push_back({i + 1, r.fault_time, r.effectiveness});

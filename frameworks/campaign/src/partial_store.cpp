@@ -55,7 +55,7 @@ bool matches_plan(const Campaign& c, const RunRecord& r) {
   return r.fault_set == p.fault_sets[run.fault_set] && r.fault_time == p.fault_times[run.fault_time] &&
          r.detection_delay == p.detection_delays[run.delay] && r.effectiveness == p.effectiveness &&
          r.case_name == cc.name && r.policy == cc.policy && r.algorithm2 == cc.algorithm2 && r.sample == run.sample &&
-         r.initial_reliability == p.initial_reliabilities[run.sample] && r.prediction.controllable == q.controllable &&
+         r.sensor_seed == run.sensor_seed && r.initial_reliability == p.initial_reliabilities[run.sample] && r.prediction.controllable == q.controllable &&
          r.prediction.acai == q.acai && r.prediction.rank == q.rank && r.prediction.exact == q.exact;
 }
 
@@ -128,6 +128,12 @@ std::optional<ForeignFile> PartialStore::foreign_partial(const fs::path& file, c
   const std::string ours = "fingerprint " + c_.fingerprint + ", runs " + std::to_string(c_.plan.size());
   if (first != tag()) {
     const std::string head = std::string(kPartialTag) + "; ";
+    // The header is part of the fingerprint: a file of other columns is told apart first.
+    if (first.rfind(head, 0) == 0 && second && *second != row_header() && second->rfind("index,", 0) == 0) {
+      return ForeignFile{file, "line 2",
+                         "has other results columns than this hamr writes (an earlier hamr, or another airframe), "
+                         "so its rows cannot be read"};
+    }
     if (first.rfind(head, 0) == 0) {
       return ForeignFile{file, "line 1",
                          "holds partial results of another campaign (" + first.substr(head.size()) +

@@ -2,9 +2,10 @@
 
 #include "hamr/campaign/disagreement.hpp"
 
+#include <algorithm>
 #include <limits>
-#include <utility>
 #include <map>
+#include <utility>
 
 #include "text.hpp"
 
@@ -89,9 +90,10 @@ bool parse_opt(const std::string& s, std::optional<double>& v) {
   return v.has_value();
 }
 
+/// "1+2" as written by detail::rotor_list; "" is the empty set.
 bool parse_rotors(const std::string& s, int n, RotorSet& set) {
   set = 0;
-  if (s.empty()) return false;
+  if (s.empty()) return true;
   std::size_t i = 0;
   int last = 0;
   while (i <= s.size()) {
@@ -193,6 +195,16 @@ const CsvColumn kCsvColumns[] = {
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_flag(s, r.algorithm2); }},
     {"sample", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.sample); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.sample); }},
+    {"sensor_seed", false, CsvPresence::Always,  // blank: no sensors
+     [](const RunRecord& r, std::size_t) { return r.sensor_seed ? std::to_string(*r.sensor_seed) : std::string(); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) {
+       r.sensor_seed.reset();
+       if (s.empty()) return true;
+       std::uint64_t v = 0;
+       if (!parse_whole(s, v)) return false;
+       r.sensor_seed = v;
+       return true;
+     }},
     {"R0", true, CsvPresence::Always, [](const RunRecord& r, std::size_t i) { return number(r.initial_reliability[i]); },
      [](const std::string& s, std::size_t i, int, RunRecord& r) { return parse_double(s, r.initial_reliability[i]); }},
     {"predicted", false, CsvPresence::Always,
@@ -214,6 +226,11 @@ const CsvColumn kCsvColumns[] = {
     optional_column<&RunRecord::lost_control_at>("lost_control_at"),
     text_column<&RunRecord::lost_control_reason, true>("lost_control_reason", CsvPresence::Flown),
     optional_column<&RunRecord::detection_time>("detection_time"),
+    {"detection_latency", false, CsvPresence::Flown,
+     [](const RunRecord& r, std::size_t) { return opt_number(r.detection_latency()); }, nullptr},
+    {"isolated", false, CsvPresence::Flown,  // the declared rotors, as fault_set; the t_m_i "F" agree
+     [](const RunRecord& r, std::size_t) { return detail::rotor_list(r.declared_faulty); },
+     [](const std::string& s, std::size_t, int n, RunRecord& r) { return parse_rotors(s, n, r.declared_faulty); }},
     optional_column<&RunRecord::recovered_at>("recovered_at"),
     number_column<&RunRecord::final_time>("final_time", CsvPresence::Flown),
     number_column<&RunRecord::R_s_tf>("R_s_tf", CsvPresence::Flown),
@@ -270,6 +287,49 @@ const char* to_string(Outcome o) {
 bool RunRecord::agrees() const {
   if (outcome == Outcome::Error) return false;
   return prediction.controllable == (outcome == Outcome::KeptControl);
+}
+
+std::optional<double> RunRecord::detection_latency() const {
+  if (outcome == Outcome::Error || fault_set == 0 || !detection_time) return std::nullopt;
+  return *detection_time - fault_time;
+}
+
+Detection classify_detection(const RunRecord& r) {
+  if (r.outcome == Outcome::Error) return Detection::NotFlown;
+  const bool declared = r.detection_time.has_value() || r.declared_faulty != 0;
+  if (r.fault_set == 0) return declared ? Detection::FalseAlarm : Detection::Correct;
+  if (r.detection_time && *r.detection_time < r.fault_time) return Detection::FalseAlarm;
+  if (!declared) return Detection::Missed;
+  return r.declared_faulty == r.fault_set ? Detection::Correct : Detection::WrongRotor;
+}
+
+void DetectionSummary::add(const RunRecord& r) {
+  const Detection d = classify_detection(r);
+  if (d == Detection::NotFlown) return;
+  ++runs;
+  false_alarms += d == Detection::FalseAlarm;
+  missed += d == Detection::Missed;
+  wrong_rotor += d == Detection::WrongRotor;
+  correct += d == Detection::Correct;
+  if (d == Detection::Correct && r.detection_latency()) latencies.push_back(*r.detection_latency());
+}
+
+std::optional<double> median(std::vector<double> v) {
+  if (v.empty()) return std::nullopt;
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  return v.size() % 2 ? v[h] : (v[h - 1] + v[h]) / 2.0;
+}
+
+nlohmann::json DetectionSummary::to_json() const {
+  nlohmann::json t = {{"min", nullptr}, {"median", nullptr}, {"max", nullptr}};
+  if (!latencies.empty()) {
+    t["min"] = *std::min_element(latencies.begin(), latencies.end());
+    t["median"] = *median(latencies);
+    t["max"] = *std::max_element(latencies.begin(), latencies.end());
+  }
+  return {{"runs", runs},           {"false_alarms", false_alarms}, {"missed", missed},
+          {"wrong_rotor", wrong_rotor}, {"correct", correct},       {"detection_time", t}};
 }
 
 std::vector<std::string> csv_columns(int n) {
@@ -358,6 +418,7 @@ nlohmann::json run_brief(const RunRecord& r) {
                       {"detection_delay", r.detection_delay},
                       {"case", r.case_name},
                       {"sample", r.sample},
+                      {"sensor_seed", r.sensor_seed ? nlohmann::json(*r.sensor_seed) : nlohmann::json(nullptr)},
                       {"predicted", r.prediction.controllable ? "controllable" : "uncontrollable"},
                       {"acai", r.prediction.acai},
                       {"outcome", to_string(r.outcome)}};
@@ -373,10 +434,37 @@ nlohmann::json run_brief(const RunRecord& r) {
   return j;
 }
 
+namespace {
+
+/// A summary statistic (ConfusionMatrix, DetectionSummary) over all runs, by
+/// case (in the order of first appearance) and by fault-set size.
+template <class Stat>
+struct Grouped {
+  Stat all;
+  std::map<std::string, Stat> by_case;
+  std::map<int, Stat> by_count;
+  void add(const RunRecord& r) {
+    all.add(r);
+    by_case[r.case_name].add(r);
+    by_count[set_size(r.fault_set)].add(r);
+  }
+  nlohmann::json case_json(const std::vector<std::string>& case_order) const {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& name : case_order) j[name] = by_case.at(name).to_json();
+    return j;
+  }
+  nlohmann::json count_json() const {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [count, m] : by_count) j[std::to_string(count)] = m.to_json();
+    return j;
+  }
+};
+
+}  // namespace
+
 nlohmann::json summary_json(const std::vector<RunRecord>& records) {
-  ConfusionMatrix all;
-  std::map<std::string, ConfusionMatrix> by_case;
-  std::map<int, ConfusionMatrix> by_count;
+  Grouped<ConfusionMatrix> matrix;
+  Grouped<DetectionSummary> detection;
   std::vector<std::string> case_order;
   nlohmann::json disagreeing = nlohmann::json::array(), errors = nlohmann::json::array();
   const std::map<std::size_t, Explanation> explanations = explain_disagreements(records);
@@ -388,10 +476,9 @@ nlohmann::json summary_json(const std::vector<RunRecord>& records) {
   }
   std::size_t kept = 0, lost = 0;
   for (const RunRecord& r : records) {
-    all.add(r);
-    if (!by_case.count(r.case_name)) case_order.push_back(r.case_name);
-    by_case[r.case_name].add(r);
-    by_count[set_size(r.fault_set)].add(r);
+    if (!matrix.by_case.count(r.case_name)) case_order.push_back(r.case_name);
+    matrix.add(r);
+    detection.add(r);
     kept += r.outcome == Outcome::KeptControl;
     lost += r.outcome == Outcome::LostControl;
     if (r.outcome == Outcome::Error) {
@@ -405,6 +492,7 @@ nlohmann::json summary_json(const std::vector<RunRecord>& records) {
       ++causes[to_string(e.cause)];
     }
   }
+  const ConfusionMatrix& all = matrix.all;
   nlohmann::json j;
   j["runs"] = records.size();
   j["kept_control"] = kept;
@@ -413,11 +501,11 @@ nlohmann::json summary_json(const std::vector<RunRecord>& records) {
   j["agreements"] = all.agreements();
   j["disagreements"] = all.disagreements();
   j["confusion_matrix"] = all.to_json();
-  nlohmann::json bc = nlohmann::json::object(), bn = nlohmann::json::object();
-  for (const auto& name : case_order) bc[name] = by_case[name].to_json();
-  for (const auto& [count, m] : by_count) bn[std::to_string(count)] = m.to_json();
-  j["by_case"] = bc;
-  j["by_fault_count"] = bn;
+  j["by_case"] = matrix.case_json(case_order);
+  j["by_fault_count"] = matrix.count_json();
+  j["detection"] = {{"all", detection.all.to_json()},
+                    {"by_case", detection.case_json(case_order)},
+                    {"by_fault_count", detection.count_json()}};
   j["disagreement_causes"] = causes;
   j["disagreeing_runs"] = disagreeing;
   j["error_runs"] = errors;

@@ -124,6 +124,33 @@ std::vector<double> initial_reliability_sample(std::uint64_t seed, std::uint64_t
   return R;
 }
 
+namespace {
+
+/// Appends the fault-free runs (seeds x R0 samples x cases) to p.runs: the
+/// empty fault set (added to the tables unless listed), fault time and
+/// delay index 0, run k's sensor seed f.first_seed + k (`seed` maps it to
+/// unset when the flights have no sensors).
+template <class Seed>
+void add_fault_free_runs(RunPlan& p, const FaultFreeRuns& f, const CompiledAirframe& ca, const Seed& seed) {
+  p.fault_free = f;
+  if (f.runs == 0) return;
+  auto empty = std::find(p.fault_sets.begin(), p.fault_sets.end(), RotorSet{0});
+  const std::size_t e = static_cast<std::size_t>(empty - p.fault_sets.begin());
+  if (empty == p.fault_sets.end()) {
+    p.fault_sets.push_back(0);
+    p.predictions.push_back(predict(ca, 0, p.effectiveness));
+  }
+  for (int k = 0; k < f.runs; ++k) {
+    for (std::size_t s = 0; s < p.initial_reliabilities.size(); ++s) {
+      for (std::size_t c = 0; c < p.cases.size(); ++c) {
+        p.runs.push_back({p.runs.size(), e, 0, 0, s, c, seed(f.first_seed + static_cast<std::uint64_t>(k))});
+      }
+    }
+  }
+}
+
+}  // namespace
+
 RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, const CompiledAirframe& ca) {
   RunPlan p;
   const int n = ca.rotor_count();
@@ -160,19 +187,24 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
     for (const auto& name : c.policies) p.cases.push_back(m.case_named(name));
   }
 
-  p.runs.reserve(p.fault_sets.size() * p.fault_times.size() * p.detection_delays.size() *
-                 p.initial_reliabilities.size() * p.cases.size());
-  for (std::size_t f = 0; f < p.fault_sets.size(); ++f) {
+  const mission::SensorsConfig& sensors = c.sensors ? *c.sensors : m.sensors;
+  const auto seed = [&](std::uint64_t s) { return sensors.enabled ? std::optional<std::uint64_t>(s) : std::nullopt; };
+  const std::size_t listed = p.fault_sets.size();
+  p.runs.reserve(listed * p.fault_times.size() * p.detection_delays.size() * p.initial_reliabilities.size() *
+                     p.cases.size() +
+                 static_cast<std::size_t>(c.fault_free.runs) * p.initial_reliabilities.size() * p.cases.size());
+  for (std::size_t f = 0; f < listed; ++f) {
     for (std::size_t t = 0; t < p.fault_times.size(); ++t) {
       for (std::size_t d = 0; d < p.detection_delays.size(); ++d) {
         for (std::size_t s = 0; s < p.initial_reliabilities.size(); ++s) {
           for (std::size_t k = 0; k < p.cases.size(); ++k) {
-            p.runs.push_back({p.runs.size(), f, t, d, s, k});
+            p.runs.push_back({p.runs.size(), f, t, d, s, k, seed(sensors.seed)});
           }
         }
       }
     }
   }
+  add_fault_free_runs(p, c.fault_free, ca, seed);
   return p;
 }
 
@@ -201,9 +233,13 @@ std::string canonical_text(const RunPlan& p) {
          "\n";
   }
   s += flight_settings_text(p);
+  if (p.fault_free.runs > 0) {
+    s += "fault_free " + std::to_string(p.fault_free.runs) + " " + std::to_string(p.fault_free.first_seed) + "\n";
+  }
   for (const PlannedRun& r : p.runs) {
     s += "run " + std::to_string(r.index) + " " + std::to_string(r.fault_set) + " " + std::to_string(r.fault_time) + " " +
-         std::to_string(r.delay) + " " + std::to_string(r.sample) + " " + std::to_string(r.case_index) + "\n";
+         std::to_string(r.delay) + " " + std::to_string(r.sample) + " " + std::to_string(r.case_index) + " " +
+         (r.sensor_seed ? std::to_string(*r.sensor_seed) : std::string("-")) + "\n";
   }
   return s;
 }

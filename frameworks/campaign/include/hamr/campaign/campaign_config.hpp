@@ -6,7 +6,8 @@
 /// `mission:` (airframe, controller, trajectory, reliability model and case
 /// definitions come from it; its scenarios are not used) once per point of
 ///   fault sets x fault times x detection delays x R^0 samples x cases,
-/// with the mission's sensors, plant and FDD or the campaign's own.
+/// with the mission's sensors, plant and FDD or the campaign's own, followed
+/// by the fault-free runs (FaultFreeRuns) when the file asks for them.
 /// Example: examples/octorotor_reference/campaign.yaml; README.md "Fault
 /// campaigns" lists every key.
 
@@ -30,13 +31,24 @@ struct RandomInitialReliability {
   double max = 1.0;
 };
 
+/// Fault-free runs (`fault_free: {runs: N, first_seed: S}`): the empty fault
+/// set flown N times per R0 sample and case, run k (0-based) with the sensor
+/// noise seed S + k, after the runs of the Cartesian product. They count the
+/// detector's false alarms. runs = 0: none.
+struct FaultFreeRuns {
+  int runs = 0;
+  std::uint64_t first_seed = 1;
+};
+
 struct CampaignConfig {
   std::string file;                     ///< the campaign file
   std::string mission;                  ///< mission file, resolved relative to the campaign file
   /// Fault sets: either every rotor subset of these sizes (`fault_sets:
   /// {sizes: [1, 2]}`, the default) or the explicit list below.
   std::vector<int> fault_set_sizes{1, 2};
-  std::vector<std::vector<int>> fault_sets;  ///< explicit sets, 1-based rotor numbers, file order
+  /// Explicit sets, 1-based rotor numbers, file order; [] is the empty set
+  /// (no fault: the healthy airframe, flown once per plan point).
+  std::vector<std::vector<int>> fault_sets;
   /// Key path of the fault sets in the file: "fault_sets" (also when absent),
   /// "fault_sets.sets" or "fault_sets.sizes".
   std::string fault_sets_key = "fault_sets";
@@ -45,6 +57,7 @@ struct CampaignConfig {
   double effectiveness = 0.0;           ///< remaining effectiveness of a failed rotor, in [0, 1)
   std::vector<std::string> policies;    ///< case names of the mission; empty: all its cases
   RandomInitialReliability random_initial_reliability;
+  FaultFreeRuns fault_free;             ///< `fault_free`
   /// Per-flight settings replacing the mission file's top-level ones for
   /// every run (the keys `sensors`, `plant`, `fdd` of a mission file;
   /// docs/fault_tolerance.md); unset: the mission's. The fixed FDD delay is
@@ -68,14 +81,15 @@ CampaignConfig load_campaign_config(const std::string& path);
 /// inside the mission [0, t_f), fault-set sizes in [1, n], rotor numbers in
 /// [1, n], policies naming cases of the mission, the residual detector's
 /// parameters against the mission's inner sample, detection_delays only
-/// with the fixed-delay FDD, and check_plan_size().
+/// with the fixed-delay FDD, fault_free.runs > 1 only with sensors (else
+/// every fault-free run is the same flight), and check_plan_size().
 /// Throws hamr::InputError naming the campaign file and the key.
 void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count);
 
 /// The plan's size before anything is enumerated: fault sets x fault times x
-/// detection delays x R0 samples x cases must not exceed c.run_limit. The
-/// error names the key of the largest factor (the one to reduce) and the
-/// whole product.
+/// detection delays x R0 samples x cases, plus fault-free runs x R0 samples
+/// x cases, must not exceed c.run_limit. The error names the key of the
+/// largest factor (the one to reduce) and the whole count.
 void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count);
 
 }  // namespace hamr::campaign

@@ -7,6 +7,7 @@
 /// confusion matrix prediction x outcome and the runs where they disagree.
 
 #include <array>
+#include <cstdint>
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -34,6 +35,7 @@ struct RunRecord {
   std::string case_name, policy;
   bool algorithm2 = false;
   std::size_t sample = 0;
+  std::optional<std::uint64_t> sensor_seed;  ///< PlannedRun::sensor_seed (unset: no sensors)
   std::vector<double> initial_reliability;  ///< R^0, one per rotor
   Prediction prediction;
   // The flight (blank in the CSV when outcome is Error).
@@ -52,7 +54,35 @@ struct RunRecord {
   /// Prediction and outcome agree: controllable and kept control, or
   /// uncontrollable and lost control. False for Error.
   bool agrees() const;
+  /// Time from the fault to the first declaration, detection_time -
+  /// fault_time [s] (negative: declared before the fault); unset without a
+  /// declaration, for the empty fault set and for Error.
+  std::optional<double> detection_latency() const;
 };
+
+/// How a flown run's FDD did (docs/campaigns.md "Detection"). In this order:
+/// a declaration without a fault or before it is a false alarm; a fault never
+/// declared is missed; a declared set (at the end) other than the fault set
+/// is a wrong rotor; otherwise the run is correct (a fault-free run without a
+/// declaration, or the fault set declared at or after the fault).
+enum class Detection { NotFlown, FalseAlarm, Missed, WrongRotor, Correct };
+Detection classify_detection(const RunRecord& r);
+
+/// The detection block of summary.json for a group of runs.
+struct DetectionSummary {
+  std::size_t runs = 0;  ///< flown runs (Error excluded)
+  std::size_t false_alarms = 0, missed = 0, wrong_rotor = 0, correct = 0;
+  std::vector<double> latencies;  ///< detection_latency() of the correct faulty runs
+  void add(const RunRecord& r);
+  /// {"runs", "false_alarms", "missed", "wrong_rotor", "correct",
+  ///  "detection_time": {"min", "median", "max"} (each null without a
+  ///  correct faulty run)}
+  nlohmann::json to_json() const;
+};
+
+/// The median of v (the mean of the two middle values for an even count);
+/// nullopt for an empty v.
+std::optional<double> median(std::vector<double> v);
 
 /// The CSV columns for n rotors, in their fixed order.
 std::vector<std::string> csv_columns(int rotor_count);
@@ -81,13 +111,14 @@ struct ConfusionMatrix {
 /// The summary of the finished runs (records sorted by index):
 /// {"runs", "kept_control", "lost_control", "errors", "agreements",
 ///  "disagreements", "confusion_matrix", "by_case": {CASE: matrix},
-///  "by_fault_count": {"1": matrix, ...}, "disagreement_causes": {CAUSE:
-///  count}, "disagreeing_runs": [run_brief + "cause", "cause_detail"],
-///  "error_runs": [...]} (causes: disagreement.hpp).
+///  "by_fault_count": {"1": matrix, ...}, "detection": {"all":
+///  DetectionSummary, "by_case": {CASE: ...}, "by_fault_count": {"0": ...}},
+///  "disagreement_causes": {CAUSE: count}, "disagreeing_runs": [run_brief +
+///  "cause", "cause_detail"], "error_runs": [...]} (causes: disagreement.hpp).
 nlohmann::json summary_json(const std::vector<RunRecord>& records);
 
 /// A short description of a run for reports: {"index", "fault_set" (1-based
-/// list), "fault_time", "detection_delay", "case", "sample", "predicted",
+/// list), "fault_time", "detection_delay", "case", "sample", "sensor_seed", "predicted",
 /// "acai", "outcome", "lost_control_at", "lost_control_reason", "R_s_tf", "error"}.
 nlohmann::json run_brief(const RunRecord& r);
 

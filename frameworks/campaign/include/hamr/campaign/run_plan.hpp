@@ -2,7 +2,11 @@
 /// @file run_plan.hpp
 /// The run plan of a fault campaign: the Cartesian product
 ///   fault sets x fault times x detection delays x R^0 samples x cases,
-/// enumerated in that order (the case varies fastest), run i = plan.runs[i].
+/// enumerated in that order (the case varies fastest), then the fault-free
+/// runs (CampaignConfig::fault_free) as
+///   seeds x R^0 samples x cases,
+/// run i = plan.runs[i]. The empty fault set (no fault) is a fault set like
+/// any other: predicted by the same rule (the healthy airframe).
 /// Beside every fault set, the compiler's prediction: are the remaining rotors
 /// controllable at the rated thrust limit (rank 4 and ACAI of Du et al. 2015 >
 /// epsilon, hamr::controllability::assess under the compiled airframe's band:
@@ -61,6 +65,10 @@ struct PlannedRun {
   std::size_t delay = 0;      ///< into RunPlan::detection_delays
   std::size_t sample = 0;     ///< into RunPlan::initial_reliabilities
   std::size_t case_index = 0; ///< into RunPlan::cases
+  /// The seed of the run's sensor noise: the flight settings' sensors.seed,
+  /// or first_seed + k for fault-free run k; unset when the run flies
+  /// without sensors.
+  std::optional<std::uint64_t> sensor_seed;
 };
 
 struct RunPlan {
@@ -77,12 +85,15 @@ struct RunPlan {
   std::optional<mission::SensorsConfig> sensors;
   std::optional<mission::PlantConfig> plant;
   std::optional<mission::FddConfig> fdd;
+  FaultFreeRuns fault_free;                    ///< the fault-free runs at the end of `runs`
   std::vector<PlannedRun> runs;
 
   std::size_t size() const { return runs.size(); }
 };
 
-/// Builds the plan. Requires validate_for(c, m, ca.rotor_count()) to have
+/// Builds the plan. A fault-free run's fault set is the empty set (added to
+/// fault_sets after the campaign's sets unless they list it) and its
+/// fault_time and delay are index 0 (nothing is injected). Requires validate_for(c, m, ca.rotor_count()) to have
 /// passed; throws hamr::InputError (check_plan_size(): the key of the largest
 /// factor) when the campaign would have more than c.run_limit runs.
 RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, const CompiledAirframe& ca);

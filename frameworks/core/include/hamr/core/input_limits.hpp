@@ -128,6 +128,12 @@ inline constexpr std::uint64_t kDefaultCampaignRuns = 100'000;
 /// in memory: about 1 kB per run).
 inline constexpr std::uint64_t kMaxCampaignRuns = 10'000'000;
 
+/// Fault-free runs of a campaign per R0 sample and case (`fault_free.runs`),
+/// each with its own sensor noise seed: enough for a false-alarm rate of
+/// 1e-5 per run, small enough that the run count alone cannot exhaust
+/// run_limit's memory budget.
+inline constexpr long long kMaxFaultFreeRuns = 100'000;
+
 /// Worker threads per process (`hamr campaign -j`).
 inline constexpr long long kMaxThreads = 1024;
 
