@@ -65,28 +65,45 @@ TEST(CampaignConfig, DefaultsAndExplicitSets) {
 TEST(CampaignConfig, SensorsPlantAndFddReplaceTheMissions) {
   TempDir dir("config");
   const CampaignConfig d = load_campaign_config(write_campaign(dir, "d.yaml", "fault_times: [120]\n"));
-  EXPECT_FALSE(d.sensors);
-  EXPECT_FALSE(d.plant);
-  EXPECT_FALSE(d.fdd);
+  EXPECT_TRUE(d.sensors.empty());
+  EXPECT_TRUE(d.plant.empty());
+  EXPECT_TRUE(d.fdd.empty());
   const std::string p = write_campaign(dir, "s.yaml",
                                        "fault_times: [120]\nsensors: {type: imu_gnss, seed: 3, position: {sigma: 0.02}}\n"
                                        "plant: {motor_dynamics: first_order}\nfdd: {type: residual, min_loss: 0.2}\n");
   const CampaignConfig c = load_campaign_config(p);
-  ASSERT_TRUE(c.sensors && c.plant && c.fdd);
-  EXPECT_TRUE(c.sensors->enabled);
-  EXPECT_EQ(c.sensors->seed, 3u);
-  EXPECT_EQ(c.sensors->parameters.position.sigma, 0.02);
-  EXPECT_EQ(c.sensors->parameters.velocity.sigma, sim::SensorParameters{}.velocity.sigma);  // default kept
-  EXPECT_EQ(c.plant->motor_dynamics, "first_order");
-  EXPECT_EQ(c.fdd->type, "residual");
-  EXPECT_EQ(c.fdd->residual.min_loss, 0.2);
+  ASSERT_TRUE(c.sensors.size() == 1 && c.plant.size() == 1 && c.fdd.size() == 1);
+  EXPECT_TRUE(c.sensors[0].enabled);
+  EXPECT_EQ(c.sensors[0].seed, 3u);
+  EXPECT_EQ(c.sensors[0].parameters.position.sigma, 0.02);
+  EXPECT_EQ(c.sensors[0].parameters.velocity.sigma, sim::SensorParameters{}.velocity.sigma);  // default kept
+  EXPECT_EQ(c.plant[0].motor_dynamics, "first_order");
+  EXPECT_EQ(c.fdd[0].type, "residual");
+  EXPECT_EQ(c.fdd[0].residual.min_loss, 0.2);
   EXPECT_NO_THROW(validate_for(c, short_mission(), 8));
   const CampaignConfig n = load_campaign_config(
       write_campaign(dir, "n.yaml", "fault_times: [120]\nsensors: none\nfdd: {type: fixed_delay}\ndetection_delays: [0.5]\n"));
-  ASSERT_TRUE(n.sensors && n.fdd);
-  EXPECT_FALSE(n.sensors->enabled);
-  EXPECT_EQ(n.fdd->type, "fixed_delay");
+  ASSERT_TRUE(n.sensors.size() == 1 && n.fdd.size() == 1);
+  EXPECT_FALSE(n.sensors[0].enabled);
+  EXPECT_EQ(n.fdd[0].type, "fixed_delay");
   EXPECT_NO_THROW(validate_for(n, short_mission(), 8));
+}
+
+// Each of the settings may be a list: one run per combination.
+TEST(CampaignConfig, SettingsListsAreDimensions) {
+  TempDir dir("config");
+  const std::string p = write_campaign(dir, "l.yaml",
+                                       "fault_times: [120]\nsensors: [none, {type: imu_gnss, seed: 2}]\n"
+                                       "plant: [{motor_dynamics: none}, {motor_dynamics: first_order}]\n"
+                                       "fdd: [{type: residual}]\n");
+  const CampaignConfig c = load_campaign_config(p);
+  ASSERT_EQ(c.sensors.size(), 2u);
+  EXPECT_FALSE(c.sensors[0].enabled);
+  EXPECT_EQ(c.sensors[1].seed, 2u);
+  ASSERT_EQ(c.plant.size(), 2u);
+  EXPECT_EQ(c.plant[1].motor_dynamics, "first_order");
+  ASSERT_EQ(c.fdd.size(), 1u);
+  EXPECT_NO_THROW(validate_for(c, short_mission(), 8));
 }
 
 struct BadCase {
@@ -184,6 +201,18 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
       {t + "fdd: {type: fixed_delay, detection_delay: 0.5}\n", "fdd.detection_delay", "detection_delays"},
       {t + "fdd: {type: residual}\ndetection_delays: [1]\n", "detection_delays", "fixed_delay only"},
       {t + "fdd: {type: residual, false_alarm_rate: 1e9}\n", "fdd", "false_alarm_rate"},
+      // settings as lists: every item checked by the same readers, named by its index
+      {t + "sensors: []\n", "sensors", "must not be an empty list of settings"},
+      {t + "sensors: [none, {type: lidar}]\n", "sensors[1].type", "unknown sensors type"},
+      {t + "sensors: [{type: imu_gnss}, {type: imu_gnss, seed: 1}]\n", "sensors[1]", "repeats the setting of sensors[0]"},
+      {t + "plant: [{motor_dynamics: first_order}, {motor_dynamics: second_order}]\n", "plant[1].motor_dynamics",
+       "unknown"},
+      {t + "plant: [3]\n", "plant[0]", "map"},
+      {t + "fdd: [{type: fixed_delay, detection_delay: 0.5}]\n", "fdd[0].detection_delay", "detection_delays"},
+      {t + "fdd: [{type: residual}, {type: residual, false_alarm_rate: 1e9}]\n", "fdd[1]", "false_alarm_rate"},
+      {t + "fdd: [{type: fixed_delay}, {type: residual}]\ndetection_delays: [1]\n", "detection_delays",
+       "fixed_delay only"},
+      {t + "sensors: [{type: imu_gnss}, none]\nfault_free: {runs: 2}\n", "fault_free.runs", "sensors[1] has none"},
   };
   TempDir dir("config");
   int k = 0;

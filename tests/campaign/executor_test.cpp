@@ -166,9 +166,9 @@ TEST(Executor, CampaignFlightSettingsReachTheFlight) {
   EXPECT_EQ(r.declared_faulty, from_numbers({1}, 8));
 
   mission::ScenarioConfig s{"by_hand", {{1, 120.0, 0.0}}, {"B*"}};
-  s.sensors = c.config.sensors;
-  s.plant = c.config.plant;
-  s.fdd = c.config.fdd;
+  s.sensors = c.config.sensors.at(0);
+  s.plant = c.config.plant.at(0);
+  s.fdd = c.config.fdd.at(0);
   const mission::MissionContext ctx{&c.airframe, &c.mission, c.trajectory};
   const mission::RunResult f = mission::fly(ctx, s, c.mission.case_named("B*"));
   EXPECT_EQ(r.R_s_tf, f.R_s_tf);
@@ -220,9 +220,9 @@ TEST(Executor, EmptySetAndFaultFreeRunsWithTheResidualDetector) {
   EXPECT_NE(rs[2].rms_position_error, rs[3].rms_position_error);  // other noise, other flight
   // Run 2 is the mission flown by hand with no fault and seed 20.
   mission::ScenarioConfig s{"by_hand", {}, {"B*"}};
-  s.sensors = c.config.sensors;
+  s.sensors = c.config.sensors.at(0);
   s.sensors->seed = 20;
-  s.fdd = c.config.fdd;
+  s.fdd = c.config.fdd.at(0);
   const mission::MissionContext ctx{&c.airframe, &c.mission, c.trajectory};
   const mission::RunResult f = mission::fly(ctx, s, c.mission.case_named("B*"));
   EXPECT_EQ(rs[2].rms_position_error, f.rms_position_error);
@@ -245,6 +245,38 @@ TEST(Executor, EmptySetAndFaultFreeRunsWithTheResidualDetector) {
   for (const RunRecord& r : rs) expected.add(r);
   EXPECT_EQ(d["all"], expected.to_json());
   EXPECT_EQ(a.summary["plan"]["fault_free"]["runs"], 2);
+}
+
+// Each run flies its own combination of the settings lists and records it.
+TEST(Executor, EachRunFliesItsSetting) {
+  TempDir dir("settings_lists");
+  const Campaign c = load_campaign(write_campaign(
+      dir, "l.yaml",
+      "fault_sets: [[1]]\nfault_times: [120]\npolicies: [B]\nsensors: [none, {type: imu_gnss, seed: 9}]\n"
+      "plant: [{motor_dynamics: none}, {motor_dynamics: first_order}]\nfdd: [{type: residual}]\n"));
+  ASSERT_EQ(c.plan.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    SCOPED_TRACE(i);
+    mission::ScenarioConfig flown;
+    const Flight spy = [&](const mission::MissionContext& ctx, const mission::ScenarioConfig& s,
+                           const mission::CaseConfig& cc) {
+      flown = s;
+      return quick_flight()(ctx, s, cc);
+    };
+    const RunRecord r = fly_run(c, i, spy);
+    const bool sensors = i >= 2;
+    const std::string motors = i % 2 ? "first_order" : "none";
+    ASSERT_TRUE(flown.sensors && flown.plant && flown.fdd);
+    EXPECT_EQ(flown.sensors->enabled, sensors);
+    EXPECT_EQ(flown.plant->motor_dynamics, motors);
+    EXPECT_EQ(flown.fdd->type, "residual");
+    EXPECT_EQ(r.setting, i);
+    EXPECT_EQ(r.sensors, sensors ? "imu_gnss" : "none");
+    EXPECT_EQ(r.motor_dynamics, motors);
+    EXPECT_EQ(r.fdd, "residual");
+    EXPECT_EQ(r.sensor_seed, sensors ? std::optional<std::uint64_t>(9) : std::nullopt);
+    ASSERT_TRUE(parse_csv_line(csv_line(r), 8));
+  }
 }
 
 TEST(Executor, ResultsAreIdenticalForOneAndTwoThreads) {

@@ -23,6 +23,10 @@ RunRecord flown_record() {
   r.policy = "A*";
   r.algorithm2 = true;
   r.sample = 2;
+  r.setting = 1;
+  r.sensors = "none";
+  r.motor_dynamics = "first_order";
+  r.fdd = "fixed_delay";
   r.initial_reliability = {0.83, 1.0 / 3.0, 0.72};
   r.prediction = {true, 0.54432, 4, true};
   r.outcome = Outcome::LostControl;
@@ -46,7 +50,7 @@ RunRecord flown_record() {
 TEST(Results, ColumnsAreFixed) {
   const std::vector<std::string> expected = {
       "index", "fault_set", "fault_count", "fault_time", "detection_delay", "effectiveness", "case", "policy",
-      "algorithm2", "sample", "sensor_seed", "R0_1", "R0_2", "predicted", "acai", "rank", "exact", "outcome", "agrees",
+      "algorithm2", "sample", "setting", "sensors", "motor_dynamics", "fdd", "sensor_seed", "R0_1", "R0_2", "predicted", "acai", "rank", "exact", "outcome", "agrees",
       "lost_control_at", "lost_control_reason", "detection_time", "detection_latency", "isolated", "recovered_at",
       "final_time", "R_s_tf", "t_m_1",
       "t_m_2", "rms_position_error", "max_position_error", "max_unallocated", "steps", "steps_saturated",
@@ -80,7 +84,8 @@ TEST(Results, LineReadsBackExactly) {
   EXPECT_NE(line.find(",1+3,2,120,"), std::string::npos) << line;
   EXPECT_NE(line.find(",F,459.75,F,"), std::string::npos) << line;  // t_m: rotors 1 and 3 declared faulty
   EXPECT_NE(line.find(",121,1,1+3,,"), std::string::npos) << line;  // detection_time, latency, isolated, recovered_at
-  EXPECT_NE(line.find(",A*,1,2,,0.83,"), std::string::npos) << line;  // no sensors: blank sensor_seed
+  EXPECT_NE(line.find(",A*,1,2,1,none,first_order,fixed_delay,,0.83,"), std::string::npos)
+      << line;  // the setting; no sensors: blank sensor_seed
 }
 
 // The detection columns: a seed, an empty fault set with nothing declared
@@ -98,7 +103,7 @@ TEST(Results, DetectionColumnsReadBack) {
   r.lost_control_reason.clear();
   std::string line = csv_line(r);
   EXPECT_EQ(line.rfind("17,,0,120,", 0), 0u) << line;  // the empty fault set: blank, 0 rotors
-  EXPECT_NE(line.find(",2,4000000000,0.83,"), std::string::npos) << line;
+  EXPECT_NE(line.find(",fixed_delay,4000000000,0.83,"), std::string::npos) << line;
   // Nothing lost, declared, isolated or recovered: six blank fields.
   EXPECT_NE(line.find(",kept_control,1,,,,,,,121.30000000000001,"), std::string::npos) << line;
   auto back = parse_csv_line(line, 3);
@@ -130,8 +135,10 @@ TEST(Results, DetectionColumnsReadBack) {
   s.replace(s.find(",0.25,2,"), 8, ",0.5,2,");  // latency is derived
   EXPECT_FALSE(parse_csv_line(s, 3));
   s = line;
-  s.replace(s.find(",2,4000000000,"), 14, ",2,4e9,");
+  s.replace(s.find(",4000000000,"), 12, ",4e9,");
   EXPECT_FALSE(parse_csv_line(s, 3));
+  EXPECT_EQ(back->setting, 1u);
+  EXPECT_EQ(back->motor_dynamics, "first_order");
 }
 
 TEST(Results, ErrorRecordsKeepThePlanAndTheMessage) {

@@ -259,9 +259,10 @@ TEST(RunPlan, FingerprintIdentifiesThePlanAndItsInputs) {
   const Campaign other_mission = load_campaign(write_campaign(dir, "m2.yaml", body, m2.string()));
   EXPECT_NE(same_mission.fingerprint, other_mission.fingerprint);
   EXPECT_EQ(canonical_text(same_mission.plan), canonical_text(other_mission.plan));
-  // The campaign's per-flight settings are part of the plan; without them
-  // the plan text has no settings lines.
-  EXPECT_EQ(canonical_text(a.plan).find("\nsensors "), std::string::npos);
+  // The per-flight settings are part of the plan; without the campaign's
+  // the plan text has the mission's.
+  EXPECT_NE(canonical_text(a.plan).find("\nsetting 0\nsensors none\nplant none inf\nfdd fixed_delay\n"),
+            std::string::npos);
   const Campaign sensors = load_campaign(write_campaign(dir, "s.yaml", body + "sensors: {type: imu_gnss}\n"));
   const Campaign seed = load_campaign(write_campaign(dir, "s2.yaml", body + "sensors: {type: imu_gnss, seed: 2}\n"));
   const Campaign residual = load_campaign(write_campaign(dir, "r.yaml", body + "fdd: {type: residual}\n"));
@@ -333,6 +334,38 @@ TEST(RunPlan, FaultFreeRunsHaveOneSeedEach) {
   const Campaign other = load_campaign(write_campaign(dir, "o.yaml", head + "fault_sets: [[], [1]]\n"
                                                       "fault_free: {runs: 3, first_seed: 11}\n"));
   EXPECT_NE(listed.fingerprint, other.fingerprint);
+}
+
+// Settings lists are a dimension: sensors x plant x fdd (fdd fastest)
+// between the R0 samples and the cases; each run's sensor seed is its
+// setting's (unset without sensors).
+TEST(RunPlan, SettingsListsMultiplyTheRuns) {
+  TempDir dir("plan");
+  const Campaign c = load_campaign(write_campaign(
+      dir, "s.yaml",
+      "fault_times: [120]\nfault_sets: [[1], [2]]\npolicies: [Nominal, B]\n"
+      "sensors: [none, {type: imu_gnss, seed: 5}]\nfdd: [{type: fixed_delay}, {type: residual}]\n"));
+  const RunPlan& p = c.plan;
+  ASSERT_EQ(p.settings.size(), 4u);
+  EXPECT_FALSE(p.settings[0].sensors.enabled);
+  EXPECT_EQ(p.settings[1].fdd.type, "residual");
+  EXPECT_TRUE(p.settings[2].sensors.enabled);
+  EXPECT_EQ(p.settings[2].fdd.type, "fixed_delay");
+  EXPECT_EQ(p.settings[3].plant.motor_dynamics, c.mission.plant.motor_dynamics);  // the mission's plant
+  ASSERT_EQ(p.size(), 2u * 4u * 2u);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(p.runs[i].fault_set, i / 8);
+    EXPECT_EQ(p.runs[i].setting, (i / 2) % 4);
+    EXPECT_EQ(p.runs[i].case_index, i % 2);
+    EXPECT_EQ(p.runs[i].sensor_seed.has_value(), p.runs[i].setting >= 2);
+  }
+  EXPECT_EQ(p.runs[4].sensor_seed, std::optional<std::uint64_t>(5));
+  // The order of a list is part of the plan.
+  const Campaign swapped = load_campaign(write_campaign(
+      dir, "w.yaml",
+      "fault_times: [120]\nfault_sets: [[1], [2]]\npolicies: [Nominal, B]\n"
+      "sensors: [{type: imu_gnss, seed: 5}, none]\nfdd: [{type: fixed_delay}, {type: residual}]\n"));
+  EXPECT_NE(swapped.fingerprint, c.fingerprint);
 }
 
 }  // namespace

@@ -82,6 +82,27 @@ std::vector<std::vector<int>> rotor_sets(const YamlMap& m, const std::string& ke
   return out;
 }
 
+/// `KEY: SETTING` or `KEY: [SETTING, ...]`, each SETTING read by
+/// read(parent, key) (a list item as the key "KEY[k]" of a map of its own,
+/// so that errors name it); no setting twice (settings_text()). Missing: empty.
+template <class T, class Read>
+std::vector<T> settings_list(const YamlMap& root, const std::string& key, const Read& read) {
+  if (!root.has(key)) return {};
+  const YAML::Node v = root.raw(key);
+  if (!v.IsSequence()) return {read(root, key)};
+  if (v.size() == 0) root.fail(key, "must not be an empty list of settings");
+  std::vector<T> out;
+  std::map<std::string, std::size_t> first;  // settings_text -> index
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    YAML::Node one(YAML::NodeType::Map);
+    one[item(key, k)] = v[k];
+    out.push_back(read(YamlMap(one, root.file(), ""), item(key, k)));
+    const auto [dup, fresh] = first.emplace(settings_text(out.back()), k);
+    if (!fresh) root.fail(item(key, k), "repeats the setting of " + item(key, dup->second));
+  }
+  return out;
+}
+
 /// `fault_free: {runs: N, first_seed: S}`: N in [1, kMaxFaultFreeRuns], the
 /// seeds S .. S + N - 1 within the sensor seeds' range [0, kMaxWhole].
 FaultFreeRuns fault_free_runs(const YamlMap& root) {
@@ -162,13 +183,19 @@ CampaignConfig load_campaign_config(const std::string& path) {
     if (r.min > r.max) m.fail("min", "must not exceed max");
   }
   if (root.has("fault_free")) c.fault_free = fault_free_runs(root);
-  if (root.has("sensors")) c.sensors = mission::detail::read_sensors(root, "sensors");
-  if (root.has("plant")) c.plant = mission::detail::read_plant(root.map("plant"));
-  if (root.has("fdd")) {
+  c.sensors = settings_list<mission::SensorsConfig>(
+      root, "sensors", [](const YamlMap& parent, const std::string& key) {
+        return mission::detail::read_sensors(parent, key);
+      });
+  c.plant = settings_list<mission::PlantConfig>(root, "plant", [](const YamlMap& parent, const std::string& key) {
+    return mission::detail::read_plant(parent.map(key));
+  });
+  c.fdd = settings_list<mission::FddConfig>(root, "fdd", [](const YamlMap& parent, const std::string& key) {
     std::optional<double> delay;
-    c.fdd = mission::detail::read_fdd(root.map("fdd"), delay, false);
-    if (delay) root.fail("fdd.detection_delay", "give the fixed delays as detection_delays");
-  }
+    mission::FddConfig f = mission::detail::read_fdd(parent.map(key), delay, false);
+    if (delay) parent.fail(key + ".detection_delay", "give the fixed delays as detection_delays");
+    return f;
+  });
   root.reject_unknown();
   return c;
 }
@@ -196,22 +223,29 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
       }
     }
   }
-  const mission::FddConfig& fdd = c.fdd ? *c.fdd : m.fdd;
-  if (fdd.type != "fixed_delay" && !c.detection_delays.empty()) {
-    fail("detection_delays", "applies to the fdd type fixed_delay only; this campaign flies the " + fdd.type +
-                                 " detector");
-  }
-  if (c.fdd && c.fdd->type == "residual") {
-    try {
-      estimation::validate(c.fdd->residual, m.controller.inner_sample);
-    } catch (const std::invalid_argument& e) {
-      fail("fdd", e.what());
+  const std::vector<mission::FddConfig> fdds = c.fdd.empty() ? std::vector<mission::FddConfig>{m.fdd} : c.fdd;
+  for (std::size_t k = 0; k < fdds.size(); ++k) {
+    if (fdds[k].type != "fixed_delay" && !c.detection_delays.empty()) {
+      fail("detection_delays", "applies to the fdd type fixed_delay only; this campaign flies the " + fdds[k].type +
+                                   " detector");
     }
   }
-  const mission::SensorsConfig& sensors = c.sensors ? *c.sensors : m.sensors;
-  if (c.fault_free.runs > 1 && !sensors.enabled) {
-    fail("fault_free.runs", "more than one fault-free run needs sensors (sensors: {type: imu_gnss}): without "
-                            "sensor noise every fault-free run is the same flight");
+  for (std::size_t k = 0; k < c.fdd.size(); ++k) {
+    if (c.fdd[k].type != "residual") continue;
+    try {
+      estimation::validate(c.fdd[k].residual, m.controller.inner_sample);
+    } catch (const std::invalid_argument& e) {
+      fail(c.fdd.size() > 1 ? item("fdd", k) : "fdd", e.what());
+    }
+  }
+  const std::vector<mission::SensorsConfig> sensors =
+      c.sensors.empty() ? std::vector<mission::SensorsConfig>{m.sensors} : c.sensors;
+  for (std::size_t k = 0; k < sensors.size(); ++k) {
+    if (c.fault_free.runs > 1 && !sensors[k].enabled) {
+      const std::string which = c.sensors.size() > 1 ? " (" + item("sensors", k) + " has none)" : "";
+      fail("fault_free.runs", "more than one fault-free run needs sensors (sensors: {type: imu_gnss})" + which +
+                                  ": without sensor noise every fault-free run is the same flight");
+    }
   }
   std::set<std::string> cases;
   std::string known;
@@ -234,6 +268,7 @@ void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, i
     long double count;
     std::string key;   ///< the key that sets it
     const char* what;  ///< plural noun
+    bool omitted_when_one = false;  ///< left out of the message when 1 (the settings lists)
   };
   long double sets = static_cast<long double>(c.fault_sets.size());
   for (int s : c.fault_set_sizes) sets += static_cast<long double>(binomial(rotor_count, s));
@@ -241,16 +276,23 @@ void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, i
   const Factor samples{static_cast<long double>(std::max(1, c.random_initial_reliability.samples)),
                        "random_initial_reliability.samples", "R0 samples"};
   const Factor cases{static_cast<long double>(all_cases ? m.cases.size() : c.policies.size()), "policies", "cases"};
+  const auto count = [](std::size_t n) { return static_cast<long double>(std::max<std::size_t>(n, 1)); };
+  const Factor settings[] = {{count(c.sensors.size()), "sensors", "sensors settings", true},
+                             {count(c.plant.size()), "plant", "plant settings", true},
+                             {count(c.fdd.size()), "fdd", "fdd settings", true}};
   const Factor faulty[] = {
       {sets, c.fault_sets_key, "fault sets"},
       {static_cast<long double>(c.fault_times.size()), "fault_times", "fault times"},
       {static_cast<long double>(c.detection_delays.empty() ? 1 : c.detection_delays.size()), "detection_delays",
        "detection delays"},
       samples,
+      settings[0],
+      settings[1],
+      settings[2],
       cases,
   };
   const Factor fault_free[] = {{static_cast<long double>(c.fault_free.runs), "fault_free.runs", "fault-free runs"},
-                               samples, cases};
+                               samples, settings[0], settings[1], settings[2], cases};
   const Factor* largest = &faulty[0];
   // "a x b x c" and its product; the largest factor so far in `largest`.
   const auto product = [&](const auto& factors, std::string& text) {
@@ -258,6 +300,7 @@ void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, i
     for (const Factor& f : factors) {
       total *= f.count;
       if (f.count > largest->count) largest = &f;
+      if (f.count == 1.0L && f.omitted_when_one) continue;
       if (!text.empty()) text += " x ";
       text += approx_text(static_cast<double>(f.count)) + " " + f.what;
     }

@@ -139,6 +139,14 @@ nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>&
                     {"rank", q.rank},
                     {"exact", q.exact}});
   }
+  nlohmann::json settings = nlohmann::json::array();
+  for (const FlightSetting& g : p.settings) {
+    settings.push_back({{"sensors", sensors_type(g.sensors)},
+                        {"sensor_seed", g.sensors.enabled ? nlohmann::json(g.sensors.seed) : nlohmann::json(nullptr)},
+                        {"motor_dynamics", g.plant.motor_dynamics},
+                        {"fdd", g.fdd.type},
+                        {"parameters", {settings_text(g.sensors), settings_text(g.plant), settings_text(g.fdd)}}});
+  }
   nlohmann::json j = summary_json(records);
   j["campaign"] = c.config.file;
   j["mission"] = c.mission.file;
@@ -150,6 +158,7 @@ nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>&
                {"detection_delays", p.detection_delays},
                {"effectiveness", p.effectiveness},
                {"initial_reliability_samples", p.random_initial_reliability ? p.initial_reliabilities.size() : 0},
+               {"settings", settings},
                {"cases", cases},
                {"fault_free", {{"runs", p.fault_free.runs}, {"first_seed", p.fault_free.first_seed}}},
                {"runs", p.size()}};

@@ -18,9 +18,9 @@ std::string format(const char* fmt, double a, double b = 0.0) {
 }
 
 /// The runs that differ from r only in detection delay and case.
-using SiblingKey = std::tuple<RotorSet, double, double, std::size_t, std::optional<std::uint64_t>>;
+using SiblingKey = std::tuple<RotorSet, double, double, std::size_t, std::size_t, std::optional<std::uint64_t>>;
 SiblingKey key_of(const RunRecord& r) {
-  return {r.fault_set, r.fault_time, r.effectiveness, r.sample, r.sensor_seed};
+  return {r.fault_set, r.fault_time, r.effectiveness, r.sample, r.setting, r.sensor_seed};
 }
 
 Explanation explain(const RunRecord& r, const std::vector<const RunRecord*>& siblings) {

@@ -28,6 +28,11 @@ RunRecord planned_record(const Campaign& c, std::size_t index) {
   r.algorithm2 = cc.algorithm2;
   r.sample = run.sample;
   r.sensor_seed = run.sensor_seed;
+  r.setting = run.setting;
+  const FlightSetting& g = p.settings[run.setting];
+  r.sensors = sensors_type(g.sensors);
+  r.motor_dynamics = g.plant.motor_dynamics;
+  r.fdd = g.fdd.type;
   r.initial_reliability = p.initial_reliabilities[run.sample];
   r.prediction = p.predictions[run.fault_set];
   return r;
@@ -48,13 +53,11 @@ RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight) {
     mission::ScenarioConfig s;
     s.name = "campaign";
     s.cases = {cc.name};
-    s.sensors = c.plan.sensors;
-    if (r.sensor_seed) {  // the run's own noise (fault-free runs: one seed each)
-      s.sensors = c.plan.sensors.value_or(c.mission.sensors);
-      s.sensors->seed = *r.sensor_seed;
-    }
-    s.plant = c.plan.plant;
-    s.fdd = c.plan.fdd;
+    const FlightSetting& g = c.plan.settings[c.plan.runs[index].setting];
+    s.sensors = g.sensors;
+    if (r.sensor_seed) s.sensors->seed = *r.sensor_seed;  // the run's own noise (fault-free runs: one seed each)
+    s.plant = g.plant;
+    s.fdd = g.fdd;
     for (int i : indices(r.fault_set)) s.faults.push_back({i + 1, r.fault_time, r.effectiveness});
     const mission::MissionContext ctx{&c.airframe, &m, c.trajectory};
     const mission::RunResult f = flight ? flight(ctx, s, cc) : mission::fly(ctx, s, cc);

@@ -52,7 +52,10 @@ bool matches_plan(const Campaign& c, const RunRecord& r) {
   const PlannedRun& run = p.runs[r.index];
   const mission::CaseConfig& cc = p.cases[run.case_index];
   const Prediction& q = p.predictions[run.fault_set];
-  return r.fault_set == p.fault_sets[run.fault_set] && r.fault_time == p.fault_times[run.fault_time] &&
+  const FlightSetting& g = p.settings[run.setting];
+  const bool same_setting = r.setting == run.setting && r.sensors == sensors_type(g.sensors) &&
+                            r.motor_dynamics == g.plant.motor_dynamics && r.fdd == g.fdd.type;
+  return same_setting && r.fault_set == p.fault_sets[run.fault_set] && r.fault_time == p.fault_times[run.fault_time] &&
          r.detection_delay == p.detection_delays[run.delay] && r.effectiveness == p.effectiveness &&
          r.case_name == cc.name && r.policy == cc.policy && r.algorithm2 == cc.algorithm2 && r.sample == run.sample &&
          r.sensor_seed == run.sensor_seed && r.initial_reliability == p.initial_reliabilities[run.sample] && r.prediction.controllable == q.controllable &&

@@ -195,6 +195,11 @@ const CsvColumn kCsvColumns[] = {
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_flag(s, r.algorithm2); }},
     {"sample", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.sample); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.sample); }},
+    {"setting", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.setting); },
+     [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.setting); }},
+    text_column<&RunRecord::sensors, false>("sensors", CsvPresence::Always),
+    text_column<&RunRecord::motor_dynamics, false>("motor_dynamics", CsvPresence::Always),
+    text_column<&RunRecord::fdd, false>("fdd", CsvPresence::Always),
     {"sensor_seed", false, CsvPresence::Always,  // blank: no sensors
      [](const RunRecord& r, std::size_t) { return r.sensor_seed ? std::to_string(*r.sensor_seed) : std::string(); },
      [](const std::string& s, std::size_t, int, RunRecord& r) {
@@ -418,6 +423,7 @@ nlohmann::json run_brief(const RunRecord& r) {
                       {"detection_delay", r.detection_delay},
                       {"case", r.case_name},
                       {"sample", r.sample},
+                      {"setting", r.setting},
                       {"sensor_seed", r.sensor_seed ? nlohmann::json(*r.sensor_seed) : nlohmann::json(nullptr)},
                       {"predicted", r.prediction.controllable ? "controllable" : "uncontrollable"},
                       {"acai", r.prediction.acai},
@@ -443,19 +449,23 @@ struct Grouped {
   Stat all;
   std::map<std::string, Stat> by_case;
   std::map<int, Stat> by_count;
+  std::map<std::size_t, Stat> by_setting;
   void add(const RunRecord& r) {
     all.add(r);
     by_case[r.case_name].add(r);
     by_count[set_size(r.fault_set)].add(r);
+    by_setting[r.setting].add(r);
   }
   nlohmann::json case_json(const std::vector<std::string>& case_order) const {
     nlohmann::json j = nlohmann::json::object();
     for (const auto& name : case_order) j[name] = by_case.at(name).to_json();
     return j;
   }
-  nlohmann::json count_json() const {
+  /// {"K": stat} for the keys K of `by` (fault-set sizes, setting indices).
+  template <class Key>
+  static nlohmann::json keyed_json(const std::map<Key, Stat>& by) {
     nlohmann::json j = nlohmann::json::object();
-    for (const auto& [count, m] : by_count) j[std::to_string(count)] = m.to_json();
+    for (const auto& [key, m] : by) j[std::to_string(key)] = m.to_json();
     return j;
   }
 };
@@ -502,10 +512,12 @@ nlohmann::json summary_json(const std::vector<RunRecord>& records) {
   j["disagreements"] = all.disagreements();
   j["confusion_matrix"] = all.to_json();
   j["by_case"] = matrix.case_json(case_order);
-  j["by_fault_count"] = matrix.count_json();
+  j["by_fault_count"] = matrix.keyed_json(matrix.by_count);
+  j["by_setting"] = matrix.keyed_json(matrix.by_setting);
   j["detection"] = {{"all", detection.all.to_json()},
                     {"by_case", detection.case_json(case_order)},
-                    {"by_fault_count", detection.count_json()}};
+                    {"by_fault_count", detection.keyed_json(detection.by_count)},
+                    {"by_setting", detection.keyed_json(detection.by_setting)}};
   j["disagreement_causes"] = causes;
   j["disagreeing_runs"] = disagreeing;
   j["error_runs"] = errors;

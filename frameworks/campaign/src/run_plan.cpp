@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <random>
 #include <stdexcept>
+#include <type_traits>
 
 #include "hamr/controllability/acai.hpp"
 #include "hamr/core/error.hpp"
@@ -19,8 +20,7 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-/// The campaign's per-flight settings as plan lines (every parameter), one
-/// word at a time.
+/// A flight setting as one line of words (every parameter), one word at a time.
 struct SettingsLine {
   std::string text;
   SettingsLine& operator<<(const std::string& word) {
@@ -33,39 +33,40 @@ struct SettingsLine {
     return *this << n.noise_density << n.random_walk << n.bias_correlation_time << n.turn_on_bias_sigma;
   }
   SettingsLine& operator<<(const sim::WhiteNoise& w) { return *this << w.sigma << w.turn_on_bias_sigma; }
-  void end() { text += '\n'; }
 };
 
-std::string flight_settings_text(const RunPlan& p) {
+}  // namespace
+
+const char* sensors_type(const mission::SensorsConfig& s) { return s.enabled ? "imu_gnss" : "none"; }
+
+std::string settings_text(const mission::SensorsConfig& c) {
   SettingsLine s;
-  if (p.sensors) {
-    const mission::SensorsConfig& c = *p.sensors;
-    s << "sensors" << (c.enabled ? "imu_gnss" : "none");
-    if (c.enabled) {
-      const sim::SensorParameters& q = c.parameters;
-      s << "seed" << std::to_string(c.seed) << "estimator" << c.estimator << "gyroscope" << q.gyroscope
-        << "accelerometer" << q.accelerometer << "position" << q.position << "velocity" << q.velocity << "tilt"
-        << q.tilt << "heading" << q.heading;
-    }
-    s.end();
-  }
-  if (p.plant) {
-    s << "plant" << p.plant->motor_dynamics << p.plant->max_rotor_acceleration;
-    s.end();
-  }
-  if (p.fdd) {
-    s << "fdd" << p.fdd->type;
-    if (p.fdd->type == "residual") {
-      const estimation::ResidualDetectorParameters& r = p.fdd->residual;
-      s << r.false_alarm_rate << std::to_string(r.confirmation_samples) << r.revision_time << r.warmup_time
-        << r.baseline_time_constant << r.min_loss;
-    }
-    s.end();
+  s << "sensors" << sensors_type(c);
+  if (c.enabled) {
+    const sim::SensorParameters& q = c.parameters;
+    s << "seed" << std::to_string(c.seed) << "estimator" << c.estimator << "gyroscope" << q.gyroscope
+      << "accelerometer" << q.accelerometer << "position" << q.position << "velocity" << q.velocity << "tilt" << q.tilt
+      << "heading" << q.heading;
   }
   return s.text;
 }
 
-}  // namespace
+std::string settings_text(const mission::PlantConfig& p) {
+  SettingsLine s;
+  s << "plant" << p.motor_dynamics << p.max_rotor_acceleration;
+  return s.text;
+}
+
+std::string settings_text(const mission::FddConfig& f) {
+  SettingsLine s;
+  s << "fdd" << f.type;
+  if (f.type == "residual") {
+    const estimation::ResidualDetectorParameters& r = f.residual;
+    s << r.false_alarm_rate << std::to_string(r.confirmation_samples) << r.revision_time << r.warmup_time
+      << r.baseline_time_constant << r.min_loss;
+  }
+  return s.text;
+}
 
 Prediction predict(const CompiledAirframe& ca, RotorSet failed, double effectiveness) {
   if (!(effectiveness >= 0.0 && effectiveness < 1.0)) {
@@ -126,12 +127,38 @@ std::vector<double> initial_reliability_sample(std::uint64_t seed, std::uint64_t
 
 namespace {
 
-/// Appends the fault-free runs (seeds x R0 samples x cases) to p.runs: the
-/// empty fault set (added to the tables unless listed), fault time and
-/// delay index 0, run k's sensor seed f.first_seed + k (`seed` maps it to
-/// unset when the flights have no sensors).
+/// The combinations sensors x plant x fdd (the fdd fastest), the mission's
+/// setting where the campaign gives none.
+std::vector<FlightSetting> flight_settings(const CampaignConfig& c, const mission::MissionConfig& m) {
+  const auto or_mission = [](const auto& list, const auto& own) {
+    return list.empty() ? std::vector<std::decay_t<decltype(own)>>{own} : list;
+  };
+  std::vector<FlightSetting> out;
+  for (const auto& s : or_mission(c.sensors, m.sensors)) {
+    for (const auto& p : or_mission(c.plant, m.plant)) {
+      for (const auto& f : or_mission(c.fdd, m.fdd)) out.push_back({s, p, f});
+    }
+  }
+  return out;
+}
+
+/// Appends the runs R0 samples x settings x cases of fault set f, fault time
+/// t and delay d; seed(setting) is the sensor seed (unset without sensors).
 template <class Seed>
-void add_fault_free_runs(RunPlan& p, const FaultFreeRuns& f, const CompiledAirframe& ca, const Seed& seed) {
+void add_runs(RunPlan& p, std::size_t f, std::size_t t, std::size_t d, const Seed& seed) {
+  for (std::size_t s = 0; s < p.initial_reliabilities.size(); ++s) {
+    for (std::size_t g = 0; g < p.settings.size(); ++g) {
+      const FlightSetting& fs = p.settings[g];
+      const auto sensor_seed = fs.sensors.enabled ? std::optional<std::uint64_t>(seed(fs)) : std::nullopt;
+      for (std::size_t k = 0; k < p.cases.size(); ++k) p.runs.push_back({p.runs.size(), f, t, d, s, g, k, sensor_seed});
+    }
+  }
+}
+
+/// Appends the fault-free runs (seeds x R0 samples x settings x cases) to
+/// p.runs: the empty fault set (added to the tables unless listed), fault
+/// time and delay index 0, run k's sensor seed f.first_seed + k.
+void add_fault_free_runs(RunPlan& p, const FaultFreeRuns& f, const CompiledAirframe& ca) {
   p.fault_free = f;
   if (f.runs == 0) return;
   auto empty = std::find(p.fault_sets.begin(), p.fault_sets.end(), RotorSet{0});
@@ -141,11 +168,7 @@ void add_fault_free_runs(RunPlan& p, const FaultFreeRuns& f, const CompiledAirfr
     p.predictions.push_back(predict(ca, 0, p.effectiveness));
   }
   for (int k = 0; k < f.runs; ++k) {
-    for (std::size_t s = 0; s < p.initial_reliabilities.size(); ++s) {
-      for (std::size_t c = 0; c < p.cases.size(); ++c) {
-        p.runs.push_back({p.runs.size(), e, 0, 0, s, c, seed(f.first_seed + static_cast<std::uint64_t>(k))});
-      }
-    }
+    add_runs(p, e, 0, 0, [&](const FlightSetting&) { return f.first_seed + static_cast<std::uint64_t>(k); });
   }
 }
 
@@ -178,33 +201,25 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
   } else {
     p.initial_reliabilities.push_back(m.initial_reliability);
   }
-  p.sensors = c.sensors;
-  p.plant = c.plant;
-  p.fdd = c.fdd;
+  p.settings = flight_settings(c, m);
   if (c.policies.empty()) {
     p.cases = m.cases;
   } else {
     for (const auto& name : c.policies) p.cases.push_back(m.case_named(name));
   }
 
-  const mission::SensorsConfig& sensors = c.sensors ? *c.sensors : m.sensors;
-  const auto seed = [&](std::uint64_t s) { return sensors.enabled ? std::optional<std::uint64_t>(s) : std::nullopt; };
   const std::size_t listed = p.fault_sets.size();
-  p.runs.reserve(listed * p.fault_times.size() * p.detection_delays.size() * p.initial_reliabilities.size() *
-                     p.cases.size() +
-                 static_cast<std::size_t>(c.fault_free.runs) * p.initial_reliabilities.size() * p.cases.size());
+  const std::size_t per_point = p.initial_reliabilities.size() * p.settings.size() * p.cases.size();
+  p.runs.reserve(listed * p.fault_times.size() * p.detection_delays.size() * per_point +
+                 static_cast<std::size_t>(c.fault_free.runs) * per_point);
   for (std::size_t f = 0; f < listed; ++f) {
     for (std::size_t t = 0; t < p.fault_times.size(); ++t) {
       for (std::size_t d = 0; d < p.detection_delays.size(); ++d) {
-        for (std::size_t s = 0; s < p.initial_reliabilities.size(); ++s) {
-          for (std::size_t k = 0; k < p.cases.size(); ++k) {
-            p.runs.push_back({p.runs.size(), f, t, d, s, k, seed(sensors.seed)});
-          }
-        }
+        add_runs(p, f, t, d, [&](const FlightSetting& g) { return g.sensors.seed; });
       }
     }
   }
-  add_fault_free_runs(p, c.fault_free, ca, seed);
+  add_fault_free_runs(p, c.fault_free, ca);
   return p;
 }
 
@@ -232,13 +247,18 @@ std::string canonical_text(const RunPlan& p) {
     s += "case " + c.name + " " + c.policy + " " + (c.algorithm2 ? "1" : "0") + " " + (c.redefine_on_bounds ? "1" : "0") +
          "\n";
   }
-  s += flight_settings_text(p);
+  for (std::size_t g = 0; g < p.settings.size(); ++g) {
+    const FlightSetting& fs = p.settings[g];
+    s += "setting " + std::to_string(g) + "\n" + settings_text(fs.sensors) + "\n" + settings_text(fs.plant) + "\n" +
+         settings_text(fs.fdd) + "\n";
+  }
   if (p.fault_free.runs > 0) {
     s += "fault_free " + std::to_string(p.fault_free.runs) + " " + std::to_string(p.fault_free.first_seed) + "\n";
   }
   for (const PlannedRun& r : p.runs) {
     s += "run " + std::to_string(r.index) + " " + std::to_string(r.fault_set) + " " + std::to_string(r.fault_time) + " " +
-         std::to_string(r.delay) + " " + std::to_string(r.sample) + " " + std::to_string(r.case_index) + " " +
+         std::to_string(r.delay) + " " + std::to_string(r.sample) + " " + std::to_string(r.setting) + " " +
+         std::to_string(r.case_index) + " " +
          (r.sensor_seed ? std::to_string(*r.sensor_seed) : std::string("-")) + "\n";
   }
   return s;

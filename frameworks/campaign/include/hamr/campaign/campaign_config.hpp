@@ -58,13 +58,15 @@ struct CampaignConfig {
   std::vector<std::string> policies;    ///< case names of the mission; empty: all its cases
   RandomInitialReliability random_initial_reliability;
   FaultFreeRuns fault_free;             ///< `fault_free`
-  /// Per-flight settings replacing the mission file's top-level ones for
-  /// every run (the keys `sensors`, `plant`, `fdd` of a mission file;
-  /// docs/fault_tolerance.md); unset: the mission's. The fixed FDD delay is
-  /// not given in `fdd` but as detection_delays.
-  std::optional<mission::SensorsConfig> sensors;
-  std::optional<mission::PlantConfig> plant;
-  std::optional<mission::FddConfig> fdd;
+  /// Per-flight settings replacing the mission file's top-level ones (the
+  /// keys `sensors`, `plant`, `fdd` of a mission file;
+  /// docs/fault_tolerance.md), each one setting or a list of settings: the
+  /// campaign flies every combination (sensors x plant x fdd, the fdd
+  /// varying fastest). Empty: the mission's. The fixed FDD delay is not given
+  /// in `fdd` but as detection_delays.
+  std::vector<mission::SensorsConfig> sensors;
+  std::vector<mission::PlantConfig> plant;
+  std::vector<mission::FddConfig> fdd;
   /// The most runs the campaign may have (`run_limit`, at most
   /// limits::kMaxCampaignRuns): a campaign of millions of runs starts only
   /// when its file asks for it.
@@ -81,14 +83,16 @@ CampaignConfig load_campaign_config(const std::string& path);
 /// inside the mission [0, t_f), fault-set sizes in [1, n], rotor numbers in
 /// [1, n], policies naming cases of the mission, the residual detector's
 /// parameters against the mission's inner sample, detection_delays only
-/// with the fixed-delay FDD, fault_free.runs > 1 only with sensors (else
-/// every fault-free run is the same flight), and check_plan_size().
+/// when every FDD setting is the fixed delay, fault_free.runs > 1 only when
+/// every sensors setting has sensors (else every fault-free run is the same
+/// flight), and check_plan_size().
 /// Throws hamr::InputError naming the campaign file and the key.
 void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count);
 
 /// The plan's size before anything is enumerated: fault sets x fault times x
-/// detection delays x R0 samples x cases, plus fault-free runs x R0 samples
-/// x cases, must not exceed c.run_limit. The error names the key of the
+/// detection delays x R0 samples x settings x cases, plus fault-free runs x
+/// R0 samples x settings x cases (settings = sensors x plant x fdd), must not
+/// exceed c.run_limit. The error names the key of the
 /// largest factor (the one to reduce) and the whole count.
 void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count);
 

@@ -35,6 +35,8 @@ struct RunRecord {
   std::string case_name, policy;
   bool algorithm2 = false;
   std::size_t sample = 0;
+  std::size_t setting = 0;                  ///< PlannedRun::setting
+  std::string sensors, motor_dynamics, fdd; ///< that setting's sensors type, plant.motor_dynamics, fdd.type
   std::optional<std::uint64_t> sensor_seed;  ///< PlannedRun::sensor_seed (unset: no sensors)
   std::vector<double> initial_reliability;  ///< R^0, one per rotor
   Prediction prediction;
@@ -111,14 +113,15 @@ struct ConfusionMatrix {
 /// The summary of the finished runs (records sorted by index):
 /// {"runs", "kept_control", "lost_control", "errors", "agreements",
 ///  "disagreements", "confusion_matrix", "by_case": {CASE: matrix},
-///  "by_fault_count": {"1": matrix, ...}, "detection": {"all":
-///  DetectionSummary, "by_case": {CASE: ...}, "by_fault_count": {"0": ...}},
+///  "by_fault_count": {"1": matrix, ...}, "by_setting": {"0": matrix, ...},
+///  "detection": {"all": DetectionSummary, "by_case": {CASE: ...},
+///  "by_fault_count": {"0": ...}, "by_setting": {"0": ...}},
 ///  "disagreement_causes": {CAUSE: count}, "disagreeing_runs": [run_brief +
 ///  "cause", "cause_detail"], "error_runs": [...]} (causes: disagreement.hpp).
 nlohmann::json summary_json(const std::vector<RunRecord>& records);
 
 /// A short description of a run for reports: {"index", "fault_set" (1-based
-/// list), "fault_time", "detection_delay", "case", "sample", "sensor_seed", "predicted",
+/// list), "fault_time", "detection_delay", "case", "sample", "setting", "sensor_seed", "predicted",
 /// "acai", "outcome", "lost_control_at", "lost_control_reason", "R_s_tf", "error"}.
 nlohmann::json run_brief(const RunRecord& r);
 

@@ -1,10 +1,11 @@
 #pragma once
 /// @file run_plan.hpp
 /// The run plan of a fault campaign: the Cartesian product
-///   fault sets x fault times x detection delays x R^0 samples x cases,
+///   fault sets x fault times x detection delays x R^0 samples x flight
+///   settings x cases,
 /// enumerated in that order (the case varies fastest), then the fault-free
 /// runs (CampaignConfig::fault_free) as
-///   seeds x R^0 samples x cases,
+///   seeds x R^0 samples x flight settings x cases,
 /// run i = plan.runs[i]. The empty fault set (no fault) is a fault set like
 /// any other: predicted by the same rule (the healthy airframe).
 /// Beside every fault set, the compiler's prediction: are the remaining rotors
@@ -57,6 +58,24 @@ std::uint64_t binomial(int n, int k);
 /// not on the platform, the thread count or the other samples.
 std::vector<double> initial_reliability_sample(std::uint64_t seed, std::uint64_t k, int n, double min, double max);
 
+/// One combination of the per-flight settings (the campaign's, or the
+/// mission's where the campaign gives none).
+struct FlightSetting {
+  mission::SensorsConfig sensors;
+  mission::PlantConfig plant;
+  mission::FddConfig fdd;
+};
+
+/// "imu_gnss" with sensors, "none" without (the key `sensors.type`).
+const char* sensors_type(const mission::SensorsConfig& s);
+
+/// Every parameter of a setting as one line of words (numbers in shortest
+/// round-trip form): two settings fly alike iff their texts agree. For the
+/// plan's text and the campaign file's repeat checks.
+std::string settings_text(const mission::SensorsConfig& s);
+std::string settings_text(const mission::PlantConfig& p);
+std::string settings_text(const mission::FddConfig& f);
+
 /// One run: indices into the plan's tables.
 struct PlannedRun {
   std::size_t index = 0;      ///< position in RunPlan::runs
@@ -64,6 +83,7 @@ struct PlannedRun {
   std::size_t fault_time = 0; ///< into RunPlan::fault_times
   std::size_t delay = 0;      ///< into RunPlan::detection_delays
   std::size_t sample = 0;     ///< into RunPlan::initial_reliabilities
+  std::size_t setting = 0;    ///< into RunPlan::settings
   std::size_t case_index = 0; ///< into RunPlan::cases
   /// The seed of the run's sensor noise: the flight settings' sensors.seed,
   /// or first_seed + k for fault-free run k; unset when the run flies
@@ -81,10 +101,9 @@ struct RunPlan {
   bool random_initial_reliability = false;     ///< false: the one sample is the mission's R^0
   std::vector<std::vector<double>> initial_reliabilities;  ///< one R^0 per sample
   std::vector<mission::CaseConfig> cases;
-  /// The campaign's per-flight settings (CampaignConfig); unset: the mission's.
-  std::optional<mission::SensorsConfig> sensors;
-  std::optional<mission::PlantConfig> plant;
-  std::optional<mission::FddConfig> fdd;
+  /// Every combination sensors x plant x fdd of the campaign's settings
+  /// (the mission's where it gives none; fdd fastest); at least one.
+  std::vector<FlightSetting> settings;
   FaultFreeRuns fault_free;                    ///< the fault-free runs at the end of `runs`
   std::vector<PlannedRun> runs;
 
@@ -98,8 +117,7 @@ struct RunPlan {
 /// factor) when the campaign would have more than c.run_limit runs.
 RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, const CompiledAirframe& ca);
 
-/// The normalised text of the plan: every table, the campaign's per-flight
-/// settings (only when given) and every run, numbers in shortest round-trip form. Two plans fly the same runs iff their texts agree.
+/// The normalised text of the plan: every table, every flight setting and every run, numbers in shortest round-trip form. Two plans fly the same runs iff their texts agree.
 std::string canonical_text(const RunPlan& plan);
 
 /// 64-bit FNV-1a hash as 16 lowercase hex digits.
