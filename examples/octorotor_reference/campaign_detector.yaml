@@ -18,4 +18,4 @@ effectiveness: 0.0
 policies: [Nominal, A, A2, A*2, B, B*, FT]
 sensors: {type: imu_gnss, seed: 1}
 fdd: {type: residual}
-fault_free: {runs: 50, first_seed: 1}   # seeds 1 .. 50, each flown under every case
+fault_free: {first_seed: 1, runs: 50}   # seeds 1 .. 50, each flown under every case
