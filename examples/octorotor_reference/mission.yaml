@@ -59,11 +59,12 @@ sensors: none                # or {type: imu_gnss, ...}: IMU, RTK GNSS, attitude
 plant:
   motor_dynamics: none       # or first_order: RotorS's timeConstantUp/Down from the airframe file
 
-loss_of_control:             # stated criterion: any of these ends the run
+loss_of_control:             # stated criterion on the vehicle's state: any of these ends the run
   max_attitude: 1.0          # |phi| or |theta| above 1 rad
   max_position_error: 10.0   # [m]
-  max_unallocated: 1.0       # |u_v - B_CA u_T| above 1 (N, N m) ...
-  unallocated_duration: 2.0  # ... for 2 s in a row
+  # An allocation criterion (max_unallocated: N, unallocated_duration: S) can be
+  # added; it is off here because it judges the allocator, not the vehicle
+  # (docs/readings.md, "Loss of control").
 
 cases:                       # Section 6; docs/readings.md "Which allocation each case uses"
   Nominal: {policy: Nominal}                      # W_inv = I, generalized inverse (27)

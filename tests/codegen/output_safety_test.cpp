@@ -99,8 +99,8 @@ TEST(CompileNames, GeneratedHeadersOfKeywordAndMacroNamesCompile) {
   std::string checks;
   for (std::size_t k = 0; k < names.size(); ++k) {
     SCOPED_TRACE(names[k]);
-    const std::string urdf = robot_urdf(tmp, "r" + std::to_string(k) + ".urdf", names[k]);
-    const fs::path out = tmp / ("out" + std::to_string(k));
+    const std::string urdf = robot_urdf(tmp, std::string("r") + std::to_string(k) + ".urdf", names[k]);
+    const fs::path out = tmp / (std::string("out") + std::to_string(k));
     const auto r = hamr_cli({"compile", urdf, "-o", out.string(), "-q", "--no-svg"}, tmp);
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string id = codegen::identifier(names[k]);

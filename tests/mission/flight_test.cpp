@@ -190,11 +190,9 @@ TEST(Flight, HalvingTheIntegrationStepChangesResultsByLessThanATenthOfAPercent) 
 
 // Rotor 1 blocked at 120 s, reported by the FDD 1 s later: Nominal, A2, A*2, B
 // and B* recover ("the controller is able to stabilize the system as soon as
-// the fault is detected", Section 7.3): the position error is back under 1 m
-// within 10 s of the detection and stays there while the run lasts. A later
-// loss of control of one of them is a wear-out, not the fault's: it comes only
-// once most of its healthy rotors are past R_th (t_m before the loss), when
-// Section 6's predictive maintenance would have been due.
+// the fault is detected", Section 7.3; only Case A "becomes uncontrollable"):
+// none of them loses control, the position error is back under 1 m within
+// 10 s of the detection, and recovered_at says from when on it stays there.
 TEST(Flight, FaultyScenarioRecoversExceptCaseA) {
   const ReferenceRuns& rr = reference_runs();
   const FaultConfig& fault = scenario_named(reference_config(), "faulty").faults.at(0);
@@ -203,33 +201,44 @@ TEST(Flight, FaultyScenarioRecoversExceptCaseA) {
     const RunResult& r = rr.get("faulty", c);
     ASSERT_TRUE(r.detection_time);
     EXPECT_NEAR(*r.detection_time, fault.time + reference_config().detection_delay, 1e-9);
-    // The last sample at or above 1 m after the detection (recovered_at, also
-    // for a run that stops later).
+    EXPECT_FALSE(r.lost_control_at) << "lost control at " << *r.lost_control_at << " (" << r.lost_control_reason << ")";
+    // The last sample at or above 1 m after the detection.
     double last_large = *r.detection_time;
     for (const Sample& s : r.samples) {
       if (s.t >= *r.detection_time && s.position_error >= 1.0) last_large = s.t;
     }
     EXPECT_LE(last_large - *r.detection_time, 10.0);
     RecordProperty(std::string("recovery_") + c, std::to_string(last_large - *r.detection_time));
-    if (r.lost_control_at) {
-      RecordProperty(std::string("late_loss_") + c, std::to_string(*r.lost_control_at) + " " + r.lost_control_reason);
-      int worn = 0, healthy = 0;
-      for (std::size_t i = 1; i < r.t_m.size(); ++i) {
-        ++healthy;
-        if (r.t_m[i] && *r.t_m[i] < *r.lost_control_at) ++worn;
-      }
-      EXPECT_GT(2 * worn, healthy) << "lost control at " << *r.lost_control_at << " (" << r.lost_control_reason << ") with "
-                                   << worn << " of " << healthy << " healthy rotors past R_th";
-    } else {
-      // recovered_at is what it claims: from then on every sample is under 1 m.
-      ASSERT_TRUE(r.recovered_at);
-      EXPECT_GE(*r.recovered_at, *r.detection_time);
-      EXPECT_LE(*r.recovered_at - *r.detection_time, 10.0);
-      EXPECT_GE(*r.recovered_at, last_large);
-    }
+    // recovered_at is what it claims: from then on every sample is under 1 m.
+    ASSERT_TRUE(r.recovered_at);
+    EXPECT_GE(*r.recovered_at, *r.detection_time);
+    EXPECT_LE(*r.recovered_at - *r.detection_time, 10.0);
+    EXPECT_GE(*r.recovered_at, last_large);
     EXPECT_EQ(r.faulty, RotorSet{1});  // rotor 1 (bit 0) declared faulty
     EXPECT_EQ(r.samples.back().R(0), 0.0);
   }
+}
+
+// The optional allocation criterion (loss_of_control.max_unallocated for
+// unallocated_duration) judges the allocator, not the vehicle, which is why the
+// reference mission leaves it off (docs/readings.md, "Loss of control"): on the
+// faulty Case B it ends the run while the vehicle is on its path and level.
+TEST(Flight, AllocationCriterionEndsRunsTheVehicleSurvives) {
+  MissionConfig m = reference_config();
+  ASSERT_FALSE(m.loss_of_control.unallocated);
+  m.loss_of_control.unallocated = UnallocatedLimit{1.0, 2.0};
+  const MissionContext ctx{&reference_airframe(), &m, make_trajectory(m)};
+  const RunResult with = fly(ctx, scenario_named(m, "faulty"), m.case_named("B"));
+  ASSERT_TRUE(with.lost_control_at);
+  EXPECT_EQ(with.lost_control_reason, "allocation infeasible");
+  const Sample& last = with.samples.back();
+  EXPECT_DOUBLE_EQ(last.t, *with.lost_control_at);
+  EXPECT_LT(last.position_error, 1.0);
+  EXPECT_LT(std::max(std::abs(last.x(phi)), std::abs(last.x(theta))), 0.1);
+  EXPECT_GT(last.unallocated, 1.0);
+  RecordProperty("case_B_allocation_criterion_at", std::to_string(*with.lost_control_at));
+  // Without the criterion the same run flies to t_f (FaultyScenarioRecoversExceptCaseA).
+  EXPECT_FALSE(reference_runs().get("faulty", "B").lost_control_at);
 }
 
 // Beyond the paper: FT (B*'s weights with prioritised desaturation) keeps

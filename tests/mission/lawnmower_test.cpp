@@ -266,7 +266,9 @@ TEST(LawnmowerCorners, YawStepsWithTheVelocity) {
   }
   // Between the first leg's start and the return's end it never stops.
   for (const auto& [t, r] : sample_path(T, 1e-2)) {
-    if (t > first && t < last) ASSERT_GT(r.velocity.head<2>().norm(), 0.0) << "t = " << t;
+    if (t > first && t < last) {
+      ASSERT_GT(r.velocity.head<2>().norm(), 0.0) << "t = " << t;
+    }
   }
   for (const Segment& seg : T.segments()) {
     if (seg.kind == Segment::Kind::Turn) {

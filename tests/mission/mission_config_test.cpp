@@ -248,6 +248,30 @@ TEST(MissionConfig, UnknownReading) {
   expect_names(load_error(p), p, "reliability.reading", "unknown load reading 'cumulative'");
 }
 
+// ---- Loss of control: the allocation criterion is opt-in, both keys or neither --
+
+TEST(MissionConfig, AllocationCriterionIsOffUnlessBothKeysAreGiven) {
+  TempDir dir("cfg");
+  EXPECT_FALSE(reference_config().loss_of_control.unallocated);
+  const std::string both = write_variant(dir, "both.yaml", [](YAML::Node& r) {
+    r["loss_of_control"]["max_unallocated"] = 1.5;
+    r["loss_of_control"]["unallocated_duration"] = 0.5;
+  });
+  const MissionConfig m = load_mission(both);
+  ASSERT_TRUE(m.loss_of_control.unallocated);
+  EXPECT_DOUBLE_EQ(m.loss_of_control.unallocated->max_norm, 1.5);
+  EXPECT_DOUBLE_EQ(m.loss_of_control.unallocated->duration, 0.5);
+  const std::string norm = write_variant(dir, "norm.yaml", [](YAML::Node& r) { r["loss_of_control"]["max_unallocated"] = 1.0; });
+  expect_names(load_error(norm), norm, "loss_of_control.max_unallocated", "unallocated_duration is missing");
+  const std::string dur = write_variant(dir, "dur.yaml", [](YAML::Node& r) { r["loss_of_control"]["unallocated_duration"] = 2.0; });
+  expect_names(load_error(dur), dur, "loss_of_control.unallocated_duration", "max_unallocated is missing");
+  const std::string neg = write_variant(dir, "neg.yaml", [](YAML::Node& r) {
+    r["loss_of_control"]["max_unallocated"] = -1.0;
+    r["loss_of_control"]["unallocated_duration"] = 2.0;
+  });
+  expect_names(load_error(neg), neg, "loss_of_control.max_unallocated", "");
+}
+
 // ---- The corners of the path: keys the chosen corners do not use are errors --
 
 TEST(MissionConfig, CornersAndTheirKeys) {
@@ -673,7 +697,7 @@ TEST(MissionConfig, HugeWeightsAndTimesAreRejected) {
   int k = 0;
   for (const Case& c : cases) {
     SCOPED_TRACE(c.key);
-    const std::string p = write_variant(dir, "m" + std::to_string(k++) + ".yaml", c.edit);
+    const std::string p = write_variant(dir, std::string("m") + std::to_string(k++) + ".yaml", c.edit);
     expect_names(load_error(p), p, c.key, c.problem);
   }
 }
@@ -704,7 +728,11 @@ TEST(MissionConfig, TooManyRecordedSamples) {
 TEST(MissionConfig, TooManyRuns) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
-    for (int k = 0; k < 200; ++k) r["scenarios"]["s" + std::to_string(k)]["cases"] = YAML::Load("[Nominal, A, B, A*, B*]");
+    for (int k = 0; k < 200; ++k) {
+      std::string name = "s";
+      name += std::to_string(k);
+      r["scenarios"][name]["cases"] = YAML::Load("[Nominal, A, B, A*, B*]");
+    }
   });
   expect_names(load_error(p), p, "scenarios", "name 1016 runs (cases of all scenarios together), more than the limit 1000");
 }
@@ -812,7 +840,7 @@ TEST(MissionConfig, BadSensorsPlantFddAndSaturation) {
   };
   for (std::size_t k = 0; k < cases.size(); ++k) {
     SCOPED_TRACE(cases[k].key);
-    const std::string p = write_variant(dir, "m" + std::to_string(k) + ".yaml", cases[k].edit);
+    const std::string p = write_variant(dir, std::string("m") + std::to_string(k) + ".yaml", cases[k].edit);
     expect_names(load_error(p), p, cases[k].key, cases[k].problem);
   }
 }

@@ -52,7 +52,9 @@ TEST(HotPaths, NoHeapAllocation) {
   EXPECT_EQ(allocations, 0);
   for (int i = 0; i < 8; ++i) {
     EXPECT_GT(cr.maintenance_time(i), 0.0) << "rotor " << i + 1 << " crossed R_th inside the loop";
-    if (i != 3) EXPECT_GT(cr2.maintenance_time(i), 0.0) << "rotor " << i + 1;
+    if (i != 3) {
+      EXPECT_GT(cr2.maintenance_time(i), 0.0) << "rotor " << i + 1;
+    }
   }
   EXPECT_GT(sum, 0.0);
   // The counter works: a vector allocates.

@@ -358,7 +358,8 @@ class Monitor final : public LoopComponent {
     pos_err_.add(e_pos);
     yaw_err_.add(e_yaw);
     if (e_pos >= 1.0) last_large_error_ = t;
-    if (unalloc > m_.loss_of_control.max_unallocated) {
+    const std::optional<UnallocatedLimit>& alloc = m_.loss_of_control.unallocated;
+    if (alloc && unalloc > alloc->max_norm) {
       if (unallocated_since_ < 0.0) unallocated_since_ = t;
     } else {
       unallocated_since_ = -1.0;
@@ -372,7 +373,7 @@ class Monitor final : public LoopComponent {
       lose_control(s, t, "attitude limit exceeded");
     } else if (e_pos > l.max_position_error) {
       lose_control(s, t, "position error limit exceeded");
-    } else if (unallocated_since_ >= 0.0 && t - unallocated_since_ >= l.unallocated_duration) {
+    } else if (alloc && unallocated_since_ >= 0.0 && t - unallocated_since_ >= alloc->duration) {
       lose_control(s, t, "allocation infeasible");
     }
     if (s.stop && !on_grid) record(s, t, now, e_pos, unalloc);

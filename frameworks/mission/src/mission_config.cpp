@@ -246,8 +246,14 @@ LossOfControlConfig read_loss(const YamlMap& m) {
   LossOfControlConfig l;
   l.max_attitude = m.positive("max_attitude", l.max_attitude);
   l.max_position_error = m.positive("max_position_error", l.max_position_error);
-  l.max_unallocated = m.positive("max_unallocated", l.max_unallocated);
-  l.unallocated_duration = m.positive("unallocated_duration", l.unallocated_duration);
+  // The allocation criterion is off unless both of its keys are given.
+  const bool norm = m.has("max_unallocated"), duration = m.has("unallocated_duration");
+  if (norm != duration) {
+    m.fail(norm ? "max_unallocated" : "unallocated_duration",
+           std::string("the allocation criterion needs both max_unallocated and unallocated_duration; ") +
+               (norm ? "unallocated_duration" : "max_unallocated") + " is missing");
+  }
+  if (norm) l.unallocated = UnallocatedLimit{m.positive("max_unallocated"), m.positive("unallocated_duration")};
   m.reject_unknown();
   return l;
 }

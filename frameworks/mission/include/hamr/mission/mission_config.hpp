@@ -46,12 +46,21 @@ struct TrajectoryConfig {
   double corner_time = 0.0;     ///< ramp corners only: duration of each ramp [s]
 };
 
-/// Stated loss-of-control criterion: any of these ends the run.
+/// An optional allocation criterion: the allocator's unallocated virtual
+/// control |u_v - B_CA u_T| above max_norm for duration seconds in a row.
+/// It reports the allocator, not the vehicle: a saturated allocation can
+/// leave the vehicle on its path (docs/readings.md, "Loss of control").
+struct UnallocatedLimit {
+  double max_norm = 1.0;  ///< mixed units (N and N m), as u_v
+  double duration = 2.0;  ///< [s]
+};
+
+/// Stated loss-of-control criterion, on the vehicle's state: any of these
+/// ends the run (a non-finite state always does).
 struct LossOfControlConfig {
   double max_attitude = 1.0;            ///< |phi| or |theta| above this [rad]
   double max_position_error = 10.0;     ///< |position - reference| above this [m]
-  double max_unallocated = 1.0;         ///< |unallocated virtual control| (N or N m) above this ...
-  double unallocated_duration = 2.0;    ///< ... for longer than this [s]
+  std::optional<UnallocatedLimit> unallocated;  ///< off unless the mission file gives it
 };
 
 struct FaultConfig {
