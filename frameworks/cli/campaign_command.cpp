@@ -23,6 +23,22 @@
 namespace hamr::cli {
 namespace {
 
+/// One line of the summary's detection block (docs/campaigns.md "Detection").
+void print_detection(const nlohmann::json& d) {
+  const auto& t = d["detection_time"];
+  const auto seconds = [](const nlohmann::json& v) {
+    if (v.is_null()) return std::string("-");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v.get<double>());
+    return std::string(buf);
+  };
+  std::printf("detection over %zu flown runs: %zu false alarms, %zu missed, %zu wrong rotor, %zu correct; detection "
+              "time min / median / max %s / %s / %s s\n",
+              d["runs"].get<std::size_t>(), d["false_alarms"].get<std::size_t>(), d["missed"].get<std::size_t>(),
+              d["wrong_rotor"].get<std::size_t>(), d["correct"].get<std::size_t>(), seconds(t["min"]).c_str(),
+              seconds(t["median"]).c_str(), seconds(t["max"]).c_str());
+}
+
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int) { g_interrupted = true; }
 
@@ -75,10 +91,13 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
   if (talk) {
     std::printf("campaign %s: mission %s, airframe %s (%d rotors), t_f %.0f s\n", c.config.file.c_str(),
                 c.mission.file.c_str(), c.airframe.airframe.name.c_str(), p.rotor_count, c.mission.trajectory.duration);
-    std::printf("  %zu fault sets x %zu fault times x %zu detection delays x %zu R0 samples x %zu cases = %zu runs, "
-                "%s\n",
-                p.fault_sets.size(), p.fault_times.size(), p.detection_delays.size(), p.initial_reliabilities.size(),
-                p.cases.size(), p.size(), workers.c_str());
+    const std::size_t fault_free = static_cast<std::size_t>(p.fault_free.runs);
+    std::printf("  %zu fault sets x %zu fault times x %zu detection delays x %zu R0 samples x %zu flight settings x "
+                "%zu cases",
+                p.listed_fault_sets, p.fault_times.size(), p.detection_delays.size(), p.initial_reliabilities.size(),
+                p.settings.size(), p.cases.size());
+    if (fault_free > 0) std::printf(" + %zu fault-free runs x the same R0 samples, settings and cases", fault_free);
+    std::printf(" = %zu runs, %s\n", p.size(), workers.c_str());
     std::fflush(stdout);
   }
 
@@ -137,6 +156,7 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
     std::printf("  %-15s %12zu  %12zu  %5zu\n", row, m[row]["kept_control"].get<std::size_t>(),
                 m[row]["lost_control"].get<std::size_t>(), m[row]["error"].get<std::size_t>());
   }
+  print_detection(st.summary["detection"]["all"]);
   // The causes the summary attributed (campaign_summary: explain_disagreements).
   std::map<std::size_t, std::string> cause_of;
   for (const auto& d : st.summary["disagreeing_runs"]) cause_of[d["index"].get<std::size_t>()] = d["cause"].get<std::string>();

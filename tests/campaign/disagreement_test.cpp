@@ -93,5 +93,22 @@ TEST(Disagreement, SiblingsShareFaultSetTimeAndSample) {
   EXPECT_EQ(e.at(3).cause, DisagreementCause::Unexplained);
 }
 
+// A fault-free run (the empty set) that loses control has no fault to blame
+// and no blind interval, whatever the other fault-free runs did.
+TEST(Disagreement, FaultFreeLossIsUnexplained) {
+  RunRecord lost = run(0, "B", 1.0, 300.0);
+  lost.fault_set = 0;
+  lost.detection_time.reset();
+  lost.sensor_seed = 1;
+  RunRecord other_seed = run(1, "A", 1.0, -1.0);  // kept under another case (and seed)
+  other_seed.fault_set = 0;
+  other_seed.detection_time.reset();
+  other_seed.sensor_seed = 2;
+  const auto e = explain_disagreements({lost, other_seed});
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e.at(0).cause, DisagreementCause::Unexplained);
+  EXPECT_NE(e.at(0).detail.find("without a fault"), std::string::npos) << e.at(0).detail;
+}
+
 }  // namespace
 }  // namespace hamr::campaign::test

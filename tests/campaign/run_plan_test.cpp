@@ -311,6 +311,7 @@ TEST(RunPlan, FaultFreeRunsHaveOneSeedEach) {
                                                   "random_initial_reliability: {samples: 2}\n"));
   const RunPlan& p = c.plan;
   ASSERT_EQ(p.fault_sets.size(), 2u);
+  EXPECT_EQ(p.listed_fault_sets, 1u);
   EXPECT_EQ(p.fault_sets[1], RotorSet{0});
   EXPECT_EQ(p.predictions[1].acai, predict(c.airframe, 0, 0.0).acai);
   ASSERT_EQ(p.size(), 2u * 2u + 3u * 2u * 2u);
@@ -330,6 +331,7 @@ TEST(RunPlan, FaultFreeRunsHaveOneSeedEach) {
   const Campaign listed = load_campaign(write_campaign(dir, "l.yaml", head + "fault_sets: [[], [1]]\n"
                                                        "fault_free: {runs: 3, first_seed: 10}\n"));
   EXPECT_EQ(listed.plan.fault_sets.size(), 2u);
+  EXPECT_EQ(listed.plan.listed_fault_sets, 2u);
   EXPECT_EQ(listed.plan.runs.back().fault_set, 0u);
   const Campaign other = load_campaign(write_campaign(dir, "o.yaml", head + "fault_sets: [[], [1]]\n"
                                                       "fault_free: {runs: 3, first_seed: 11}\n"));

@@ -208,7 +208,7 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
     for (const auto& name : c.policies) p.cases.push_back(m.case_named(name));
   }
 
-  const std::size_t listed = p.fault_sets.size();
+  const std::size_t listed = p.listed_fault_sets = p.fault_sets.size();
   const std::size_t per_point = p.initial_reliabilities.size() * p.settings.size() * p.cases.size();
   p.runs.reserve(listed * p.fault_times.size() * p.detection_delays.size() * per_point +
                  static_cast<std::size_t>(c.fault_free.runs) * per_point);

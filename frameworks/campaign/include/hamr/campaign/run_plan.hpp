@@ -95,6 +95,9 @@ struct RunPlan {
   int rotor_count = 0;
   double effectiveness = 0.0;
   std::vector<RotorSet> fault_sets;
+  /// The campaign's own fault sets are fault_sets[0, listed_fault_sets);
+  /// the empty set of the fault-free runs may follow.
+  std::size_t listed_fault_sets = 0;
   std::vector<Prediction> predictions;         ///< one per fault set
   std::vector<double> fault_times;
   std::vector<double> detection_delays;
