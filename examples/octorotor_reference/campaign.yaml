@@ -4,7 +4,7 @@
 # every allocation case of the faulty scenario: 36 x 6 = 216 runs of 684 s.
 # For each run the compiler's prediction (the remaining rotors controllable
 # at rated thrust, ACAI > 0) is set beside the flight's outcome. Every key is
-# documented in README.md ("Fault campaigns"). Paths are relative to this file.
+# documented in docs/campaigns.md ("The campaign file"). Paths are relative to this file.
 #
 #   build/bin/hamr campaign examples/octorotor_reference/campaign.yaml -o out/campaign
 

@@ -5,11 +5,13 @@
 /// initial reliabilities. The campaign flies the mission of
 /// `mission:` (airframe, controller, trajectory, reliability model and case
 /// definitions come from it; its scenarios are not used) once per point of
-///   fault sets x fault times x detection delays x R^0 samples x cases,
-/// with the mission's sensors, plant and FDD or the campaign's own, followed
-/// by the fault-free runs (FaultFreeRuns) when the file asks for them.
-/// Example: examples/octorotor_reference/campaign.yaml; README.md "Fault
-/// campaigns" lists every key.
+///   fault sets x fault times x detection delays x R^0 samples x flight
+///   settings x cases,
+/// the flight settings being the mission's sensors, plant and FDD or the
+/// campaign's own (each one setting or a list), followed by the fault-free
+/// runs (FaultFreeRuns) when the file asks for them. Example:
+/// examples/octorotor_reference/campaign.yaml; docs/campaigns.md ("The
+/// campaign file") lists every key.
 
 #include <cstdint>
 #include <optional>
