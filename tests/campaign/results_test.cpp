@@ -61,6 +61,19 @@ TEST(Results, ColumnsAreFixed) {
   EXPECT_EQ(csv_header(2), joined);
 }
 
+// A residual detector reports on the inner-sample grid: 120.1 - 120 in
+// doubles is 0.09999999999999432; the latency is reported, like every time,
+// on the nanosecond grid, and reads 0.1.
+TEST(Results, DetectionLatencyIsOnTheReportedGrid) {
+  RunRecord r = flown_record();
+  r.fault_time = 120.0;
+  r.detection_time = 120.1;
+  ASSERT_NE(*r.detection_time - r.fault_time, 0.1);
+  ASSERT_TRUE(r.detection_latency());
+  EXPECT_EQ(*r.detection_latency(), 0.1);
+  EXPECT_NE(csv_line(r).find(",120.1,0.1,"), std::string::npos) << csv_line(r);
+}
+
 TEST(Results, LineReadsBackExactly) {
   const RunRecord r = flown_record();
   const std::string line = csv_line(r);

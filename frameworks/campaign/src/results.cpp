@@ -7,6 +7,8 @@
 #include <map>
 #include <utility>
 
+#include "hamr/mission/loop_components.hpp"
+
 #include "text.hpp"
 
 namespace hamr::campaign {
@@ -296,7 +298,9 @@ bool RunRecord::agrees() const {
 
 std::optional<double> RunRecord::detection_latency() const {
   if (outcome == Outcome::Error || fault_set == 0 || !detection_time) return std::nullopt;
-  return *detection_time - fault_time;
+  // Both times are on the reported (nanosecond) grid; so is their difference,
+  // which reads 0.1 and not 0.09999999999999432.
+  return mission::grid_time(*detection_time - fault_time);
 }
 
 Detection classify_detection(const RunRecord& r) {

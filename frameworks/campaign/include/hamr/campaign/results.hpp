@@ -57,8 +57,9 @@ struct RunRecord {
   /// uncontrollable and lost control. False for Error.
   bool agrees() const;
   /// Time from the fault to the first declaration, detection_time -
-  /// fault_time [s] (negative: declared before the fault); unset without a
-  /// declaration, for the empty fault set and for Error.
+  /// fault_time [s] rounded to the nanosecond like every reported time
+  /// (mission::grid_time; negative: declared before the fault); unset
+  /// without a declaration, for the empty fault set and for Error.
   std::optional<double> detection_latency() const;
 };
 
