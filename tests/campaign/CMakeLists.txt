@@ -1,13 +1,13 @@
 # Tests of hamr::campaign (campaign files, run plan, executor, results,
 # resume) and of the `hamr campaign` command.
-hamr_add_gtest(campaign_test
+hamr_add_gtest(campaign_test LONG
   SOURCES campaign_config_test.cpp run_plan_test.cpp results_test.cpp disagreement_test.cpp work_sharing_test.cpp
           partial_store_test.cpp campaign_driver_test.cpp group_scheduler_test.cpp campaign_directory_test.cpp
           cli_test.cpp
   LIBS hamr::campaign hamr::mission hamr::compiler hamr_test_files)
 # The executor tests compare against one uninterrupted flight of a small
 # campaign (uninterrupted(), flown once per process): one process for all.
-hamr_add_gtest(campaign_executor_test ONE_PROCESS
+hamr_add_gtest(campaign_executor_test ONE_PROCESS LONG
   SOURCES executor_test.cpp
   LIBS hamr::campaign hamr::mission hamr::compiler hamr_test_files)
 foreach(t campaign_test campaign_executor_test)
@@ -30,9 +30,10 @@ if(HAMR_MPI)
     HAMR_MPIEXEC="${MPIEXEC_EXECUTABLE}"
     $<$<BOOL:${HAMR_SANITIZE}>:HAMR_SANITIZE>)
   add_dependencies(campaign_mpi_test hamr)
-  # One variable per property: gtest_discover_tests (CMake 3.25) splits a
+  # COST 100: started first, like hamr_add_gtest(... LONG). One variable per
+  # property: gtest_discover_tests (CMake 3.25) splits a
   # list value such as "A=1;B=1" into separate arguments.
   gtest_discover_tests(campaign_mpi_test DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 600 ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1
+    PROPERTIES TIMEOUT 600 COST 100 ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1
                ENVIRONMENT_MODIFICATION OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=set:1)
 endif()
