@@ -1,9 +1,12 @@
 # hamr::estimation -- what the flight stack infers from its sensors: the state
 # estimator that feeds the controller and the model-based rotor-fault detector
-# (residual of the measured wrench against the compiled wrench map).
+# (residual of the measured wrench against the compiled wrench map) and the
+# ESC-telemetry speed detector.
 add_library(hamr_estimation
   src/state_estimator.cpp
-  src/residual_detector.cpp)
+  src/diagnosis.cpp
+  src/residual_detector.cpp
+  src/rpm_detector.cpp)
 add_library(hamr::estimation ALIAS hamr_estimation)
 target_include_directories(hamr_estimation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 if(TARGET Boost::headers)

@@ -7,6 +7,7 @@ add_library(hamr_sim
   src/faults.cpp
   src/motor_dynamics.cpp
   src/sensors.cpp
+  src/esc_telemetry.cpp
   src/trajectory.cpp)
 add_library(hamr::sim ALIAS hamr_sim)
 target_include_directories(hamr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

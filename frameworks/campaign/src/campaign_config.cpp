@@ -160,6 +160,12 @@ CampaignConfig load_campaign_config(const std::string& path) {
   c.fault_times = distinct_numbers(root, "fault_times", kFaultTime);
   if (root.has("detection_delays")) c.detection_delays = distinct_numbers(root, "detection_delays", lim::kDelay);
   c.effectiveness = root.number("effectiveness", kEffectiveness, 0.0);
+  if (root.has("fault_kind")) {
+    const std::string kind = root.string("fault_kind");
+    const std::optional<sim::FaultKind> k = sim::fault_kind_from_string(kind);
+    if (!k) root.fail("fault_kind", "unknown fault kind " + quote(kind) + " (known: motor, propeller)");
+    c.fault_kind = *k;
+  }
   c.run_limit = static_cast<std::uint64_t>(
       root.whole("run_limit", 1, static_cast<long long>(lim::kMaxCampaignRuns), static_cast<long long>(c.run_limit)));
 
@@ -231,9 +237,8 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
     }
   }
   for (std::size_t k = 0; k < c.fdd.size(); ++k) {
-    if (c.fdd[k].type != "residual") continue;
     try {
-      estimation::validate(c.fdd[k].residual, m.controller.inner_sample);
+      mission::detail::validate_fdd(c.fdd[k], m.controller.inner_sample);
     } catch (const std::invalid_argument& e) {
       fail(c.fdd.size() > 1 ? item("fdd", k) : "fdd", e.what());
     }

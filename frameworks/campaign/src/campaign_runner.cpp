@@ -157,6 +157,7 @@ nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>&
                {"fault_times", p.fault_times},
                {"detection_delays", p.detection_delays},
                {"effectiveness", p.effectiveness},
+               {"fault_kind", sim::to_string(p.fault_kind)},
                {"initial_reliability_samples", p.random_initial_reliability ? p.initial_reliabilities.size() : 0},
                {"settings", settings},
                {"cases", cases},

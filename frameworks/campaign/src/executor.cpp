@@ -58,7 +58,7 @@ RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight) {
     if (r.sensor_seed) s.sensors->seed = *r.sensor_seed;  // the run's own noise (fault-free runs: one seed each)
     s.plant = g.plant;
     s.fdd = g.fdd;
-    for (int i : indices(r.fault_set)) s.faults.push_back({i + 1, r.fault_time, r.effectiveness});
+    for (int i : indices(r.fault_set)) s.faults.push_back({i + 1, r.fault_time, r.effectiveness, c.plan.fault_kind});
     const mission::MissionContext ctx{&c.airframe, &m, c.trajectory};
     const mission::RunResult f = flight ? flight(ctx, s, cc) : mission::fly(ctx, s, cc);
     r.outcome = f.lost_control_at ? Outcome::LostControl : Outcome::KeptControl;

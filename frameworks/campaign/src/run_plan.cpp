@@ -179,6 +179,7 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
   const int n = ca.rotor_count();
   p.rotor_count = n;
   p.effectiveness = c.effectiveness;
+  p.fault_kind = c.fault_kind;
 
   // Count first: never enumerate an absurd campaign.
   check_plan_size(c, m, n);
@@ -227,6 +228,8 @@ std::string canonical_text(const RunPlan& p) {
   using detail::number;
   std::string s = "hamr campaign plan v1\nrotors " + std::to_string(p.rotor_count) + "\neffectiveness " +
                   number(p.effectiveness) + "\n";
+  // Motor faults (the default) add no line: the plans of earlier campaigns keep their text.
+  if (p.fault_kind != sim::FaultKind::Motor) s += std::string("fault_kind ") + sim::to_string(p.fault_kind) + "\n";
   for (std::size_t f = 0; f < p.fault_sets.size(); ++f) {
     const Prediction& q = p.predictions[f];
     s += "fault_set " + std::to_string(f) + " " + detail::rotor_list(p.fault_sets[f]) + " predicted " +

@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <boost/math/special_functions/erf.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -11,9 +10,6 @@
 namespace hamr::estimation {
 
 namespace {
-
-/// Q^{-1}(p): the z with P(N(0,1) > z) = p, for p in (0, 1/2].
-double normal_upper_quantile(double p) { return std::sqrt(2.0) * boost::math::erfc_inv(2.0 * p); }
 
 /// The 1-D box problem of one rotor: maximise -2 c t - g t^2 over t in [lo, hi].
 double best_on_segment(double c, double g, double lo, double hi) {

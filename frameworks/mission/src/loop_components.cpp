@@ -10,8 +10,10 @@
 #include "hamr/control/cascade_controller.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/estimation/residual_detector.hpp"
+#include "hamr/estimation/rpm_detector.hpp"
 #include "hamr/estimation/state_estimator.hpp"
 #include "hamr/reliability/component_reliability.hpp"
+#include "hamr/sim/esc_telemetry.hpp"
 #include "hamr/sim/faults.hpp"
 #include "hamr/sim/integrator.hpp"
 #include "hamr/sim/motor_dynamics.hpp"
@@ -67,7 +69,14 @@ class Plant final : public LoopComponent {
  public:
   const char* role() const override { return "plant"; }
   Plant(const Airframe& af, const sim::FaultInjector& injector, const PlantConfig& p, double h)
-      : model_(af), injector_(injector), h_(h), xi_true_(Eigen::VectorXd::Ones(af.rotor_count())) {
+      : model_(af),
+        injector_(injector),
+        h_(h),
+        xi_true_(Eigen::VectorXd::Ones(af.rotor_count())),
+        speed_factor_(Eigen::VectorXd::Ones(af.rotor_count())),
+        k_b_(af.rotor_count()),
+        u_max_(af.u_max()) {
+    for (int i = 0; i < af.rotor_count(); ++i) k_b_(i) = af.rotors[static_cast<std::size_t>(i)].k_b;
     if (p.motor_dynamics == "first_order") {
       motors_.emplace(af, p.max_rotor_acceleration);
       mean_ = Eigen::VectorXd::Zero(af.rotor_count());
@@ -81,17 +90,22 @@ class Plant final : public LoopComponent {
 
   void advance(LoopSignals& s) override {
     injector_.true_effectiveness(s.t, xi_true_);
+    injector_.speed_factor(s.t, speed_factor_);
     const Eigen::VectorXd* force_thrust = &s.u_delivered;
     try {
       if (!motors_) {
         model_.delivered_thrust(s.allocation.u_T, xi_true_, s.u_delivered);
         sim::advance(model_, s.x, s.u_delivered, s.dt, h_, s.t);
+        for (int i = 0; i < model_.rotor_count(); ++i) {
+          s.rotor_speed(i) = speed_factor_(i) * std::sqrt(std::clamp(s.allocation.u_T(i), 0.0, u_max_(i)) / k_b_(i));
+        }
       } else {
         motors_->command(s.allocation.u_T);
         sim::advance(model_, s.x, profile_, scratch_, s.dt, h_, s.t);
         motors_->mean_thrust(s.dt, xi_true_, mean_);
         motors_->thrust_at(s.dt, xi_true_, s.u_delivered);
         motors_->finish(s.dt);
+        s.rotor_speed = speed_factor_.cwiseProduct(motors_->speeds());
         force_thrust = &mean_;
       }
     } catch (const NumericalError& e) {
@@ -105,7 +119,7 @@ class Plant final : public LoopComponent {
   sim::MultirotorModel model_;
   sim::FaultInjector injector_;
   double h_;
-  Eigen::VectorXd xi_true_;
+  Eigen::VectorXd xi_true_, speed_factor_, k_b_, u_max_;
   std::optional<sim::MotorBank> motors_;
   MotorThrust profile_;
   Eigen::VectorXd mean_, scratch_;
@@ -128,6 +142,26 @@ class NoisySensors final : public LoopComponent {
 
  private:
   sim::SensorModel sensors_;
+};
+
+/// ESC speed telemetry (esc_telemetry.hpp): noisy and quantised with the
+/// sensors on, the exact rotor speeds with `sensors: none`.
+class EscTelemetry final : public LoopComponent {
+ public:
+  const char* role() const override { return "telemetry"; }
+  EscTelemetry(int n, const sim::EscTelemetryParameters& p, std::optional<std::uint64_t> seed) {
+    if (seed) esc_.emplace(n, p, *seed);
+  }
+  void sample(LoopSignals& s) override {
+    if (esc_) {
+      esc_->measure(s.rotor_speed, s.esc_speed);
+    } else {
+      s.esc_speed = s.rotor_speed;
+    }
+  }
+
+ private:
+  std::optional<sim::EscTelemetry> esc_;
 };
 
 /// `sensors: none`: the controller reads the exact state (the paper's setting).
@@ -207,6 +241,14 @@ class FixedDelayDiagnosis final : public LoopComponent {
   sim::FaultDetector fdd_;
 };
 
+/// A detector's diagnosis to the loop's signals and the run's detection time.
+void report(const estimation::Diagnosis& d, LoopSignals& s) {
+  s.xi_hat = d.effectiveness;
+  s.declared = d.declared;
+  s.diagnosed = d.confirmed;
+  if (d.first_declaration && !s.result->detection_time) s.result->detection_time = grid_time(*d.first_declaration);
+}
+
 /// fdd: residual: the model-based detector, from the sensors and the
 /// commands of the last interval (never the injector).
 class ResidualDiagnosis final : public LoopComponent {
@@ -217,15 +259,28 @@ class ResidualDiagnosis final : public LoopComponent {
       : detector_(af, p, noise, dt, motors) {}
   void sample(LoopSignals& s) override {
     detector_.step(s.t, s.y.gyroscope, s.y.accelerometer, s.allocation.u_T);
-    const estimation::Diagnosis& d = detector_.diagnosis();
-    s.xi_hat = d.effectiveness;
-    s.declared = d.declared;
-    s.diagnosed = d.confirmed;
-    if (d.first_declaration && !s.result->detection_time) s.result->detection_time = grid_time(*d.first_declaration);
+    report(detector_.diagnosis(), s);
   }
 
  private:
   estimation::ResidualDetector detector_;
+};
+
+/// fdd: rpm: the ESC-telemetry detector, from the telemetry and the commands
+/// of the last interval (never the injector).
+class RpmDiagnosis final : public LoopComponent {
+ public:
+  const char* role() const override { return "fdd"; }
+  RpmDiagnosis(const Airframe& af, const estimation::RpmDetectorParameters& p, const estimation::RpmNoise& noise,
+               double dt, const sim::MotorBank* motors)
+      : detector_(af, p, noise, dt, motors) {}
+  void sample(LoopSignals& s) override {
+    detector_.step(s.t, s.esc_speed, s.allocation.u_T);
+    report(detector_.diagnosis(), s);
+  }
+
+ private:
+  estimation::RpmDetector detector_;
 };
 
 // ---------------------------------------------------------------- prognostics, allocator
@@ -427,12 +482,14 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
   const double dt = m.controller.inner_sample;
   const double h = integration_step > 0.0 ? integration_step : m.integration_step;
   std::vector<sim::RotorFault> faults;
-  for (const FaultConfig& fc : scenario.faults) faults.push_back({fc.rotor - 1, fc.time, fc.effectiveness});
+  for (const FaultConfig& fc : scenario.faults) faults.push_back({fc.rotor - 1, fc.time, fc.effectiveness, fc.kind});
   const sim::FaultInjector injector(n, faults);
 
   s.dt = dt;
   s.x = sim::State::Zero();
   s.u_delivered = Eigen::VectorXd::Zero(n);
+  s.rotor_speed = Eigen::VectorXd::Zero(n);
+  s.esc_speed = Eigen::VectorXd::Zero(n);
   s.xi_hat = Eigen::VectorXd::Ones(n);
   s.declared = s.diagnosed = 0;
   s.stop = false;
@@ -457,7 +514,7 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
     estimator = std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity);
   }
   auto controller = std::make_unique<Controller>(af, m.controller, ctx.trajectory, dt);
-  std::unique_ptr<LoopComponent> fdd;
+  std::unique_ptr<LoopComponent> fdd, telemetry;
   if (f.fdd.type == "residual") {
     // Thresholds from the noise of the sensors (of the default sensors when the state is exact).
     const sim::SensorParameters& p = f.sensors.enabled ? f.sensors.parameters : sim::SensorParameters{};
@@ -466,6 +523,13 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
                                           noisy ? noisy->model().gyroscope_sigma()
                                                 : p.gyroscope.noise_density / std::sqrt(dt)};
     fdd = std::make_unique<ResidualDiagnosis>(af, f.fdd.residual, noise, dt, plant->motors());
+  } else if (f.fdd.type == "rpm") {
+    // Thresholds from the telemetry's noise figures (also when the telemetry is exact, sensors: none).
+    const sim::EscTelemetryParameters esc;
+    telemetry = std::make_unique<EscTelemetry>(
+        n, esc, f.sensors.enabled ? std::optional<std::uint64_t>(f.sensors.seed) : std::nullopt);
+    fdd = std::make_unique<RpmDiagnosis>(af, f.fdd.rpm, estimation::RpmNoise{esc.relative_noise, esc.pole_pairs}, dt,
+                                         plant->motors());
   } else {
     fdd = std::make_unique<FixedDelayDiagnosis>(injector, f.detection_delay);
   }
@@ -475,10 +539,12 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
   auto monitor = std::make_unique<Monitor>(m, ctx.trajectory, *ca.structure);
 
   loop.sample_order = {sensors.get(), estimator.get(), controller.get(), fdd.get(), prognostics.get(), allocator.get()};
+  if (telemetry) loop.sample_order.insert(loop.sample_order.begin() + 1, telemetry.get());
   loop.advance_order = {plant.get(), prognostics.get(), monitor.get()};
   // start() and finish(): prognostics before the monitor (its first sample reads R).
   loop.components.push_back(std::move(plant));
   loop.components.push_back(std::move(sensors));
+  if (telemetry) loop.components.push_back(std::move(telemetry));
   loop.components.push_back(std::move(estimator));
   loop.components.push_back(std::move(controller));
   loop.components.push_back(std::move(fdd));

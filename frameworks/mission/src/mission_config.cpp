@@ -227,11 +227,24 @@ FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_re
     r.baseline_time_constant = m.positive("baseline_time_constant", r.baseline_time_constant);
     r.min_loss = m.number("min_loss", r.min_loss);
     if (!(r.min_loss > 0.0 && r.min_loss < 1.0)) m.fail("min_loss", "must lie in (0, 1)");
+  } else if (f.type == "rpm") {
+    estimation::RpmDetectorParameters& r = f.rpm;
+    r.false_alarm_rate = m.positive("false_alarm_rate", r.false_alarm_rate);
+    r.confirmation_samples = static_cast<int>(m.whole("confirmation_samples", 1, 100, r.confirmation_samples));
+    r.revision_time = m.number("revision_time", r.revision_time);
+    if (r.revision_time < 0.0) m.fail("revision_time", "must be non-negative");
+    r.min_speed = m.number("min_speed", r.min_speed);
+    if (!(r.min_speed > 0.0 && r.min_speed < 1.0)) m.fail("min_speed", "must lie in (0, 1)");
   } else {
-    m.fail("type", "unknown fdd type " + quote(f.type) + " (known: fixed_delay, residual)");
+    m.fail("type", "unknown fdd type " + quote(f.type) + " (known: fixed_delay, residual, rpm)");
   }
   m.reject_unknown();
   return f;
+}
+
+void validate_fdd(const FddConfig& f, double inner_sample) {
+  if (f.type == "residual") estimation::validate(f.residual, inner_sample);
+  if (f.type == "rpm") estimation::validate(f.rpm, inner_sample);
 }
 
 }  // namespace detail
@@ -340,12 +353,10 @@ MissionConfig load_mission(const std::string& path) {
     std::optional<double> delay;
     m.fdd = read_fdd(root.map("fdd"), delay, true);
     m.detection_delay = delay.value_or(0.0);
-    if (m.fdd.type == "residual") {
-      try {
-        estimation::validate(m.fdd.residual, m.controller.inner_sample);
-      } catch (const std::invalid_argument& e) {
-        root.fail("fdd", e.what());
-      }
+    try {
+      detail::validate_fdd(m.fdd, m.controller.inner_sample);
+    } catch (const std::invalid_argument& e) {
+      root.fail("fdd", e.what());
     }
   }
   if (root.has("sensors")) m.sensors = read_sensors(root, "sensors");
@@ -384,6 +395,10 @@ MissionConfig load_mission(const std::string& path) {
         fc.rotor = static_cast<int>(f.whole("rotor", 1, kMaxRotors));
         fc.time = f.number("time");
         fc.effectiveness = f.number("effectiveness", kEffectiveness, 0.0);
+        const std::string kind = f.string("kind", "motor");
+        const std::optional<sim::FaultKind> k = sim::fault_kind_from_string(kind);
+        if (!k) f.fail("kind", "unknown fault kind " + quote(kind) + " (known: motor, propeller)");
+        fc.kind = *k;
         f.reject_unknown();
         if (fc.time < 0.0 || fc.time >= m.trajectory.duration) {
           f.fail("time", "must lie inside the mission [0, " + number_text(m.trajectory.duration) + ") s, got " +
@@ -398,12 +413,10 @@ MissionConfig load_mission(const std::string& path) {
       if (s.has("fdd")) {
         sc.fdd = read_fdd(s.map("fdd"), sc.detection_delay, false);
         if (sc.fdd->type == "fixed_delay" && !sc.detection_delay) sc.detection_delay = m.detection_delay;
-        if (sc.fdd->type == "residual") {
-          try {
-            estimation::validate(sc.fdd->residual, m.controller.inner_sample);
-          } catch (const std::invalid_argument& e) {
-            s.fail("fdd", e.what());
-          }
+        try {
+          detail::validate_fdd(*sc.fdd, m.controller.inner_sample);
+        } catch (const std::invalid_argument& e) {
+          s.fail("fdd", e.what());
         }
       }
       s.reject_unknown();

@@ -7,6 +7,14 @@
 
 namespace hamr::sim {
 
+const char* to_string(FaultKind k) { return k == FaultKind::Motor ? "motor" : "propeller"; }
+
+std::optional<FaultKind> fault_kind_from_string(const std::string& s) {
+  if (s == "motor") return FaultKind::Motor;
+  if (s == "propeller") return FaultKind::Propeller;
+  return std::nullopt;
+}
+
 FaultInjector::FaultInjector(int rotor_count, std::vector<RotorFault> faults)
     : n_(rotor_count), faults_(std::move(faults)) {
   if (n_ < 1 || n_ > kMaxRotors) {
@@ -46,6 +54,15 @@ void FaultInjector::true_effectiveness(double t, Eigen::VectorXd& xi) const {
   for (const RotorFault& f : faults_) {
     if (!(f.time <= t)) break;
     xi(f.rotor) = f.effectiveness;
+  }
+}
+
+void FaultInjector::speed_factor(double t, Eigen::VectorXd& f) const {
+  f.resize(n_);
+  f.setOnes();
+  for (const RotorFault& r : faults_) {
+    if (!(r.time <= t)) break;
+    f(r.rotor) = r.kind == FaultKind::Motor ? std::sqrt(r.effectiveness) : 1.0;
   }
 }
 

@@ -57,6 +57,9 @@ struct CampaignConfig {
   std::vector<double> fault_times;      ///< every rotor of a set fails at this time [s]
   std::vector<double> detection_delays; ///< FDD delays [s]; empty: the mission's fdd.detection_delay
   double effectiveness = 0.0;           ///< remaining effectiveness of a failed rotor, in [0, 1)
+  /// What failed (`fault_kind`; the thrust is the same, the ESC telemetry is
+  /// not: sim/faults.hpp): every fault of the campaign.
+  sim::FaultKind fault_kind = sim::FaultKind::Motor;
   std::vector<std::string> policies;    ///< case names of the mission; empty: all its cases
   RandomInitialReliability random_initial_reliability;
   FaultFreeRuns fault_free;             ///< `fault_free`

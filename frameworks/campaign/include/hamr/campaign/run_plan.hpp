@@ -94,6 +94,7 @@ struct PlannedRun {
 struct RunPlan {
   int rotor_count = 0;
   double effectiveness = 0.0;
+  sim::FaultKind fault_kind = sim::FaultKind::Motor;  ///< of every fault (CampaignConfig::fault_kind)
   std::vector<RotorSet> fault_sets;
   /// The campaign's own fault sets are fault_sets[0, listed_fault_sets);
   /// the empty set of the fault-free runs may follow.

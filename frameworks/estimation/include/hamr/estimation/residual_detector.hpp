@@ -81,6 +81,7 @@
 
 #include "hamr/airframe/airframe.hpp"
 #include "hamr/core/rotor_set.hpp"
+#include "hamr/estimation/diagnosis.hpp"
 #include "hamr/sim/motor_dynamics.hpp"
 #include "hamr/sim/multirotor_model.hpp"
 
@@ -107,14 +108,6 @@ struct ResidualNoise {
 
 /// The onset threshold h of the file comment: n Q(h) = lambda_FA T / 3600.
 double onset_threshold(double false_alarm_rate, double sample_time, int rotor_count);
-
-/// What the detector believes after a sample.
-struct Diagnosis {
-  Eigen::VectorXd effectiveness;  ///< xi_hat per rotor, in [0, 1]
-  RotorSet declared = 0;          ///< rotors with xi_hat < 1 (reported to the allocator)
-  RotorSet confirmed = 0;         ///< rotors whose diagnosis is final
-  std::optional<double> first_declaration;  ///< time of the first declaration [s]
-};
 
 class ResidualDetector {
  public:

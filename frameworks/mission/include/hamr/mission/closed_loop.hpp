@@ -42,8 +42,12 @@ struct LoopSignals {
   sim::State x = sim::State::Zero();
   Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();  ///< F_B / m, mean over the last interval
   Eigen::VectorXd u_delivered;  ///< rotor thrusts at the end of the last interval [N]
+  /// Rotor speeds at the end of the last interval [rad/s] (the motor state or
+  /// the speed of the held command, times the faults' speed factor).
+  Eigen::VectorXd rotor_speed;
   // The flight computer's signals.
   sim::Measurement y;                        ///< sensors at t_k
+  Eigen::VectorXd esc_speed;                 ///< ESC speed telemetry at t_k [rad/s] (fdd: rpm only)
   sim::State x_hat = sim::State::Zero();     ///< state estimate at t_k (the controller's input)
   sim::Reference ref;                        ///< trajectory at t_k
   Eigen::Vector4d u_v = Eigen::Vector4d::Zero();  ///< virtual control [T tau_x tau_y tau_z]

@@ -6,6 +6,9 @@
 /// Sample schedule (at t_k), each reading the signals of those before it:
 ///   sensors      y_k from the plant's truth: exact (`sensors: none`) or the
 ///                sensor models of sensors.hpp (`sensors: {type: imu_gnss}`);
+///   telemetry    (fdd: rpm only) the ESC speed telemetry of esc_telemetry.hpp
+///                from the plant's rotor speeds: noisy and quantised with
+///                the sensors on, exact with `sensors: none`;
 ///   estimator    x_hat_k: the exact state (sensors none), the raw
 ///                measurements (estimator: direct) or the Kalman filters of
 ///                state_estimator.hpp (estimator: kalman);
@@ -14,7 +17,8 @@
 ///   fdd          xi_hat and the reported rotors: fixed_delay (the paper's
 ///                oracle, sim::FaultDetector, reads the fault injector) or
 ///                residual (residual_detector.hpp: reads y and the commands
-///                of the last interval only);
+///                of the last interval only) or rpm (rpm_detector.hpp: reads
+///                the telemetry and the commands of the last interval only);
 ///   prognostics  R_i = 0 for newly diagnosed rotors (Section 7.3), R to the
 ///                allocator;
 ///   allocator    I_B (41) (Algorithm 2 when the case says so), the policy

@@ -12,8 +12,10 @@
 #include <vector>
 
 #include "hamr/estimation/residual_detector.hpp"
+#include "hamr/estimation/rpm_detector.hpp"
 #include "hamr/mission/lawnmower.hpp"
 #include "hamr/reliability/component_reliability.hpp"
+#include "hamr/sim/faults.hpp"
 #include "hamr/sim/sensors.hpp"
 
 namespace hamr::mission {
@@ -67,6 +69,7 @@ struct FaultConfig {
   int rotor = 0;                 ///< 1-based rotor number
   double time = 0.0;             ///< fault time [s]
   double effectiveness = 0.0;    ///< remaining effectiveness xi (0 = blocked)
+  sim::FaultKind kind = sim::FaultKind::Motor;  ///< what the ESC telemetry sees (`kind: motor | propeller`)
 };
 
 /// How one case allocates (paper Section 6, docs/readings.md "Which allocation each case uses").
@@ -99,8 +102,9 @@ struct PlantConfig {
 
 /// The fault detection and diagnosis.
 struct FddConfig {
-  std::string type = "fixed_delay";  ///< fixed_delay (the paper's oracle, detection_delay) | residual
+  std::string type = "fixed_delay";  ///< fixed_delay (the paper's oracle, detection_delay) | residual | rpm
   estimation::ResidualDetectorParameters residual;  ///< type residual
+  estimation::RpmDetectorParameters rpm;            ///< type rpm
 };
 
 struct ScenarioConfig {
@@ -163,6 +167,9 @@ class YamlMap;
 SensorsConfig read_sensors(const YamlMap& parent, const std::string& key);
 PlantConfig read_plant(const YamlMap& m);
 FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_required);
+/// The detector's parameters against the inner sample (residual, rpm);
+/// throws std::invalid_argument.
+void validate_fdd(const FddConfig& f, double inner_sample);
 }  // namespace detail
 
 }  // namespace hamr::mission

@@ -9,23 +9,45 @@
 /// several faults hit the same rotor, the most recent one (largest time <= t)
 /// sets its effectiveness, so a fault can escalate (0.5 at t1, then 0 at t2).
 ///
+/// The loss has a physical cause (FaultKind), which the thrust does not see
+/// (a motor fault and a propeller fault of the same xi deliver the same
+/// thrust xi u: the plant's physics is the same for both) but the rotor's
+/// speed does: a degraded or stopped motor turns at Omega = sqrt(xi)
+/// Omega_cmd (k_b unchanged, so the thrust is xi u), a damaged or lost
+/// propeller lets the motor turn at the commanded speed (a real unloaded
+/// motor turns faster; modelled as the commanded speed) while producing xi u.
+/// What the ESC telemetry reads (esc_telemetry.hpp) is speed_factor().
+///
 /// The FDD model is deterministic, as in the paper: a fault occurring at t0 is
 /// reported at t0 + delay (1 s in the paper) with its effectiveness estimated
 /// exactly. Before that the controller/allocator does not know (it keeps the
 /// previously reported value).
 
 #include <Eigen/Core>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "hamr/core/rotor_set.hpp"
 
 namespace hamr::sim {
 
+/// The physical cause of a loss of effectiveness.
+enum class FaultKind {
+  Motor,      ///< motor/ESC degraded or stopped: Omega = sqrt(xi) Omega_cmd (the paper's blocked rotor)
+  Propeller,  ///< propeller damaged or lost: Omega = Omega_cmd, thrust xi u
+};
+/// "motor" | "propeller".
+const char* to_string(FaultKind k);
+/// The kind named s, or nullopt.
+std::optional<FaultKind> fault_kind_from_string(const std::string& s);
+
 /// One rotor fault.
 struct RotorFault {
   int rotor = 0;              ///< rotor index, 0-based (rotor number rotor + 1)
   double time = 0.0;          ///< occurrence time [s], >= 0
   double effectiveness = 0.0; ///< remaining effectiveness xi in [0, 1]; 0 = blocked
+  FaultKind kind = FaultKind::Motor;
 };
 
 /// The true faults of a run.
@@ -47,6 +69,10 @@ class FaultInjector {
   /// with time <= t otherwise. xi is resized to rotor_count() (no allocation
   /// when it already has that size).
   void true_effectiveness(double t, Eigen::VectorXd& xi) const;
+  /// Rotor speed over the speed of the command at t: sqrt(xi_i) for a
+  /// rotor whose most recent fault is of kind Motor, 1 otherwise. f is
+  /// resized to rotor_count() (no allocation when it already has that size).
+  void speed_factor(double t, Eigen::VectorXd& f) const;
   /// Rotors with a fault active at t (time <= t).
   RotorSet faulty(double t) const;
 

@@ -1,0 +1,25 @@
+#pragma once
+/// @file diagnosis.hpp
+/// What a rotor-fault detector reports (residual_detector.hpp,
+/// rpm_detector.hpp) and the Gaussian tail quantile their thresholds are
+/// derived from.
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "hamr/core/rotor_set.hpp"
+
+namespace hamr::estimation {
+
+/// What the detector believes after a sample.
+struct Diagnosis {
+  Eigen::VectorXd effectiveness;  ///< xi_hat per rotor, in [0, 1]
+  RotorSet declared = 0;          ///< rotors with xi_hat < 1 (reported to the allocator)
+  RotorSet confirmed = 0;         ///< rotors whose diagnosis is final
+  std::optional<double> first_declaration;  ///< time of the first declaration [s]
+};
+
+/// Q^{-1}(p): the z with P(N(0,1) > z) = p, for p in (0, 1/2].
+double normal_upper_quantile(double p);
+
+}  // namespace hamr::estimation
