@@ -1,3 +1,3 @@
 hamr_add_gtest(estimation_test
-  SOURCES residual_detector_test.cpp state_estimator_test.cpp
+  SOURCES residual_detector_test.cpp rpm_detector_test.cpp state_estimator_test.cpp
   LIBS hamr::estimation hamr_test_support)

@@ -30,16 +30,18 @@ struct Flight {
   sim::Trajectory trajectory = hover_flight();
   ScenarioConfig scenario{"test", {}, {"B*"}};
   Flight() { m.trajectory.duration = trajectory.duration(); }
-  Flight& fault(int rotor, double effectiveness = 0.0) {
-    scenario.faults.push_back({rotor, kFaultTime, effectiveness});
+  Flight& fault(int rotor, double effectiveness = 0.0, sim::FaultKind kind = sim::FaultKind::Motor) {
+    scenario.faults.push_back({rotor, kFaultTime, effectiveness, kind});
     return *this;
   }
-  Flight& residual() {
+  Flight& detector(const std::string& type) {
     FddConfig f;
-    f.type = "residual";
+    f.type = type;
     scenario.fdd = f;
     return *this;
   }
+  Flight& residual() { return detector("residual"); }
+  Flight& rpm() { return detector("rpm"); }
   Flight& sensors(std::uint64_t seed) {
     SensorsConfig s;
     s.enabled = true;
@@ -113,6 +115,49 @@ TEST(ClosedLoop, ResidualDetectorWithMotorDynamics) {
   EXPECT_EQ(r.faulty, RotorSet{1} << 2);
   const RunResult none = Flight().residual().sensors(8).motors().fly();
   EXPECT_FALSE(none.detection_time);
+}
+
+// The ESC-telemetry detector: a blocked motor is isolated alone, on the exact
+// telemetry (sensors: none) M = 2 samples after the first slow sample, and
+// on the noisy, quantised telemetry with first-order motors; nothing is
+// declared without a fault.
+TEST(ClosedLoop, RpmDetectorIsolatesABlockedRotor) {
+  for (const int rotor : {1, 4, 7}) {
+    SCOPED_TRACE("rotor " + std::to_string(rotor));
+    const RunResult r = Flight().fault(rotor).rpm().fly();
+    ASSERT_FALSE(r.lost_control_at) << r.lost_control_reason;
+    ASSERT_TRUE(r.detection_time);
+    EXPECT_NEAR(*r.detection_time - kFaultTime, 0.10, 1e-9);
+    EXPECT_EQ(r.faulty, RotorSet{1} << (rotor - 1));
+    EXPECT_EQ(r.diagnosed, r.faulty);
+  }
+  const RunResult noisy = Flight().fault(3).rpm().sensors(8).motors().fly();
+  ASSERT_FALSE(noisy.lost_control_at) << noisy.lost_control_reason;
+  ASSERT_TRUE(noisy.detection_time);
+  EXPECT_LE(*noisy.detection_time - kFaultTime, 0.15 + 1e-9);
+  EXPECT_EQ(noisy.faulty, RotorSet{1} << 2);
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    const RunResult none = Flight().rpm().sensors(seed).motors().fly();
+    EXPECT_FALSE(none.detection_time) << "seed " << seed;
+    EXPECT_EQ(none.faulty, 0u);
+  }
+}
+
+// A lost propeller: the same thrust loss as a blocked motor (the plant flies
+// the same), but the motor keeps its speed. The rpm detector is blind to it
+// (nothing declared: the oracle-free allocator never learns it); the
+// residual detector, which sees the wrench, isolates it.
+TEST(ClosedLoop, PropellerLossUndetectedByRpmDetectedByResidual) {
+  const RunResult rpm = Flight().fault(2, 0.0, sim::FaultKind::Propeller).rpm().sensors(4).fly();
+  EXPECT_FALSE(rpm.detection_time);
+  EXPECT_EQ(rpm.faulty, 0u);
+  const RunResult residual = Flight().fault(2, 0.0, sim::FaultKind::Propeller).residual().sensors(4).fly();
+  ASSERT_TRUE(residual.detection_time);
+  EXPECT_EQ(residual.faulty, RotorSet{1} << 1);
+  // The kind changes nothing the thrust sees: the residual run of a motor fault is the same flight.
+  const RunResult motor = Flight().fault(2, 0.0, sim::FaultKind::Motor).residual().sensors(4).fly();
+  EXPECT_EQ(motor.detection_time, residual.detection_time);
+  EXPECT_EQ(motor.rms_position_error, residual.rms_position_error);
 }
 
 // The controller is fed from the measurements: noisy runs differ from the
