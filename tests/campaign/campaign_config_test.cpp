@@ -81,6 +81,14 @@ TEST(CampaignConfig, SensorsPlantAndFddReplaceTheMissions) {
   EXPECT_EQ(c.fdd[0].type, "residual");
   EXPECT_EQ(c.fdd[0].residual.min_loss, 0.2);
   EXPECT_NO_THROW(validate_for(c, short_mission(), 8));
+  EXPECT_EQ(c.fault_kind, sim::FaultKind::Motor);  // the default
+  const CampaignConfig r = load_campaign_config(write_campaign(
+      dir, "r.yaml", "fault_times: [120]\nfault_kind: propeller\nfdd: [{type: residual}, {type: rpm, min_speed: 0.2}]\n"));
+  EXPECT_EQ(r.fault_kind, sim::FaultKind::Propeller);
+  ASSERT_EQ(r.fdd.size(), 2u);
+  EXPECT_EQ(r.fdd[1].type, "rpm");
+  EXPECT_EQ(r.fdd[1].rpm.min_speed, 0.2);
+  EXPECT_NO_THROW(validate_for(r, short_mission(), 8));
   const CampaignConfig n = load_campaign_config(
       write_campaign(dir, "n.yaml", "fault_times: [120]\nsensors: none\nfdd: {type: fixed_delay}\ndetection_delays: [0.5]\n"));
   ASSERT_TRUE(n.sensors.size() == 1 && n.fdd.size() == 1);
@@ -201,6 +209,10 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
       {t + "fdd: {type: fixed_delay, detection_delay: 0.5}\n", "fdd.detection_delay", "detection_delays"},
       {t + "fdd: {type: residual}\ndetection_delays: [1]\n", "detection_delays", "fixed_delay only"},
       {t + "fdd: {type: residual, false_alarm_rate: 1e9}\n", "fdd", "false_alarm_rate"},
+      {t + "fdd: {type: rpm, min_speed: 0}\n", "fdd.min_speed", "(0, 1)"},
+      {t + "fdd: {type: rpm, false_alarm_rate: 1e9}\n", "fdd", "false_alarm_rate"},
+      {t + "fault_kind: blade\n", "fault_kind", "unknown fault kind 'blade' (known: motor, propeller)"},
+      {t + "fault_kind: [motor]\n", "fault_kind", "string"},
       // settings as lists: every item checked by the same readers, named by its index
       {t + "sensors: []\n", "sensors", "must not be an empty list of settings"},
       {t + "sensors: [none, {type: lidar}]\n", "sensors[1].type", "unknown sensors type"},

@@ -802,6 +802,26 @@ TEST(MissionConfig, SensorsPlantResidualFddAndSaturationLoad) {
   EXPECT_TRUE(fault_free.sensors.enabled);
 }
 
+TEST(MissionConfig, RpmFddAndFaultKindLoad) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
+    r["fdd"] = YAML::Load("{type: rpm, false_alarm_rate: 0.01, confirmation_samples: 3, revision_time: 0.2, min_speed: 0.2}");
+    r["scenarios"]["faulty"]["faults"][0]["kind"] = "propeller";
+  });
+  const MissionConfig m = load_mission(p);
+  EXPECT_EQ(m.fdd.type, "rpm");
+  EXPECT_EQ(m.fdd.rpm.false_alarm_rate, 0.01);
+  EXPECT_EQ(m.fdd.rpm.confirmation_samples, 3);
+  EXPECT_EQ(m.fdd.rpm.revision_time, 0.2);
+  EXPECT_EQ(m.fdd.rpm.min_speed, 0.2);
+  const ScenarioConfig& faulty = scenario_named(m, "faulty");
+  ASSERT_FALSE(faulty.faults.empty());
+  EXPECT_EQ(faulty.faults[0].kind, sim::FaultKind::Propeller);
+  for (std::size_t k = 1; k < faulty.faults.size(); ++k) EXPECT_EQ(faulty.faults[k].kind, sim::FaultKind::Motor);
+  const MissionConfig reference = load_mission(write_variant(dir, "r.yaml", [](YAML::Node&) {}));
+  for (const FaultConfig& f : scenario_named(reference, "faulty").faults) EXPECT_EQ(f.kind, sim::FaultKind::Motor);
+}
+
 TEST(MissionConfig, BadSensorsPlantFddAndSaturation) {
   TempDir dir("cfg");
   struct Case {
@@ -834,6 +854,13 @@ TEST(MissionConfig, BadSensorsPlantFddAndSaturation) {
       {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: residual, false_alarm_rate: 1e9}"); }, "fdd",
        "false_alarm_rate"},
       {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: fixed_delay}"); }, "fdd.detection_delay", "missing"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: rpm, min_speed: 1.5}"); }, "fdd.min_speed", "(0, 1)"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: rpm, confirmation_samples: 0}"); },
+       "fdd.confirmation_samples", "[1, 100]"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: rpm, min_loss: 0.1}"); }, "fdd.min_loss", "unknown key"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: rpm, false_alarm_rate: 1e9}"); }, "fdd", "false_alarm_rate"},
+      {[](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["kind"] = "blade"; }, "scenarios.faulty.faults[0].kind",
+       "unknown fault kind 'blade' (known: motor, propeller)"},
       {[](YAML::Node& r) { r["cases"]["B*"]["saturation"] = "soft"; }, "cases.B*.saturation", "unknown saturation"},
       {[](YAML::Node& r) { r["scenarios"]["faulty"]["fdd"] = YAML::Load("{type: residual, warmup_time: -1}"); },
        "scenarios.faulty.fdd.warmup_time", "non-negative"},
