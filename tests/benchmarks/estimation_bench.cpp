@@ -4,17 +4,23 @@
 //    only data of the sensor model at hover), target < 1 us;
 //  - the isolation kernel it adds to every sample of an alarm episode (the
 //    best single rotor and pair of the 8, box-constrained least squares);
-//  - one update of the Kalman state estimator.
+//  - one update of the Kalman state estimator;
+//  - one step of the rpm detector on noisy, quantised ESC telemetry at hover
+//    with the first-order motor model (no alarm), target < 1 us.
 // The measurements are drawn before the timed loop.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <random>
 #include <vector>
 
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/estimation/residual_detector.hpp"
+#include "hamr/estimation/rpm_detector.hpp"
 #include "hamr/estimation/state_estimator.hpp"
+#include "hamr/sim/esc_telemetry.hpp"
+#include "hamr/sim/motor_dynamics.hpp"
 #include "hamr/sim/multirotor_model.hpp"
 #include "hamr/sim/sensors.hpp"
 
@@ -79,6 +85,26 @@ void BM_ResidualDetectorIsolate8Rotors(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ResidualDetectorIsolate8Rotors)->Unit(benchmark::kNanosecond);
+
+void BM_RpmDetectorStep8Rotors(benchmark::State& state) {
+  const HoverData& d = hover();
+  const hamr::sim::EscTelemetryParameters esc;
+  hamr::sim::EscTelemetry telemetry(8, esc, 1);
+  Eigen::VectorXd speed(8);
+  for (int i = 0; i < 8; ++i) speed(i) = std::sqrt(d.u(i) / d.airframe.rotors[static_cast<std::size_t>(i)].k_b);
+  std::vector<Eigen::VectorXd> measured(kSamples, Eigen::VectorXd(8));
+  for (auto& m : measured) telemetry.measure(speed, m);
+  const hamr::sim::MotorBank motors(d.airframe);
+  hamr::estimation::RpmDetector det(d.airframe, {}, {esc.relative_noise, esc.pole_pairs}, kSample, &motors);
+  int k = 0;
+  for (auto _ : state) {
+    det.step(k * kSample, measured[static_cast<std::size_t>(k % kSamples)], d.u);
+    benchmark::DoNotOptimize(det.ratios().data());
+    ++k;
+  }
+  state.counters["alarms"] = det.diagnosis().first_declaration ? 1.0 : 0.0;
+}
+BENCHMARK(BM_RpmDetectorStep8Rotors)->Unit(benchmark::kNanosecond);
 
 void BM_StateEstimatorUpdate(benchmark::State& state) {
   const HoverData& d = hover();

@@ -64,6 +64,9 @@ std::string settings_text(const mission::FddConfig& f) {
     const estimation::ResidualDetectorParameters& r = f.residual;
     s << r.false_alarm_rate << std::to_string(r.confirmation_samples) << r.revision_time << r.warmup_time
       << r.baseline_time_constant << r.min_loss;
+  } else if (f.type == "rpm") {
+    const estimation::RpmDetectorParameters& r = f.rpm;
+    s << r.false_alarm_rate << std::to_string(r.confirmation_samples) << r.revision_time << r.min_speed;
   }
   return s.text;
 }
