@@ -19,15 +19,7 @@ double best_on_segment(double c, double g, double lo, double hi) {
 }  // namespace
 
 void validate(const ResidualDetectorParameters& p, double sample_time) {
-  if (!(std::isfinite(sample_time) && sample_time > 0.0)) {
-    throw std::invalid_argument("residual detector: sample time must be finite and > 0");
-  }
-  if (!(p.false_alarm_rate > 0.0 && p.false_alarm_rate * sample_time / 3600.0 < 0.5)) {
-    throw std::invalid_argument("residual detector: false_alarm_rate must be > 0 and below 1800 / sample time per hour");
-  }
-  if (p.confirmation_samples < 1 || p.confirmation_samples > 100) {
-    throw std::invalid_argument("residual detector: confirmation_samples must lie in [1, 100]");
-  }
+  validate_confirmation("residual detector", p.false_alarm_rate, p.confirmation_samples, sample_time);
   for (const auto& [v, name] : {std::pair{p.revision_time, "revision_time"}, std::pair{p.warmup_time, "warmup_time"}}) {
     if (!(std::isfinite(v) && v >= 0.0)) {
       throw std::invalid_argument(std::string("residual detector: ") + name + " must be finite and >= 0");

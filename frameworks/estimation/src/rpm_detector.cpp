@@ -10,15 +10,7 @@
 namespace hamr::estimation {
 
 void validate(const RpmDetectorParameters& p, double sample_time) {
-  if (!(std::isfinite(sample_time) && sample_time > 0.0)) {
-    throw std::invalid_argument("rpm detector: sample time must be finite and > 0");
-  }
-  if (!(p.false_alarm_rate > 0.0 && p.false_alarm_rate * sample_time / 3600.0 < 0.5)) {
-    throw std::invalid_argument("rpm detector: false_alarm_rate must be > 0 and below 1800 / sample time per hour");
-  }
-  if (p.confirmation_samples < 1 || p.confirmation_samples > 100) {
-    throw std::invalid_argument("rpm detector: confirmation_samples must lie in [1, 100]");
-  }
+  validate_confirmation("rpm detector", p.false_alarm_rate, p.confirmation_samples, sample_time);
   if (!(std::isfinite(p.revision_time) && p.revision_time >= 0.0)) {
     throw std::invalid_argument("rpm detector: revision_time must be finite and >= 0");
   }

@@ -209,6 +209,19 @@ PlantConfig read_plant(const YamlMap& m) {
   return p;
 }
 
+namespace {
+
+/// The keys the residual and rpm detectors share: false_alarm_rate, confirmation_samples, revision_time.
+template <class Parameters>
+void read_confirmation(const YamlMap& m, Parameters& r) {
+  r.false_alarm_rate = m.positive("false_alarm_rate", r.false_alarm_rate);
+  r.confirmation_samples = static_cast<int>(m.whole("confirmation_samples", 1, 100, r.confirmation_samples));
+  r.revision_time = m.number("revision_time", r.revision_time);
+  if (r.revision_time < 0.0) m.fail("revision_time", "must be non-negative");
+}
+
+}  // namespace
+
 FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_required) {
   FddConfig f;
   f.type = m.string("type", f.type);
@@ -218,10 +231,7 @@ FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_re
     }
   } else if (f.type == "residual") {
     estimation::ResidualDetectorParameters& r = f.residual;
-    r.false_alarm_rate = m.positive("false_alarm_rate", r.false_alarm_rate);
-    r.confirmation_samples = static_cast<int>(m.whole("confirmation_samples", 1, 100, r.confirmation_samples));
-    r.revision_time = m.number("revision_time", r.revision_time);
-    if (r.revision_time < 0.0) m.fail("revision_time", "must be non-negative");
+    read_confirmation(m, r);
     r.warmup_time = m.number("warmup_time", r.warmup_time);
     if (r.warmup_time < 0.0) m.fail("warmup_time", "must be non-negative");
     r.baseline_time_constant = m.positive("baseline_time_constant", r.baseline_time_constant);
@@ -229,10 +239,7 @@ FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_re
     if (!(r.min_loss > 0.0 && r.min_loss < 1.0)) m.fail("min_loss", "must lie in (0, 1)");
   } else if (f.type == "rpm") {
     estimation::RpmDetectorParameters& r = f.rpm;
-    r.false_alarm_rate = m.positive("false_alarm_rate", r.false_alarm_rate);
-    r.confirmation_samples = static_cast<int>(m.whole("confirmation_samples", 1, 100, r.confirmation_samples));
-    r.revision_time = m.number("revision_time", r.revision_time);
-    if (r.revision_time < 0.0) m.fail("revision_time", "must be non-negative");
+    read_confirmation(m, r);
     r.min_speed = m.number("min_speed", r.min_speed);
     if (!(r.min_speed > 0.0 && r.min_speed < 1.0)) m.fail("min_speed", "must lie in (0, 1)");
   } else {

@@ -22,4 +22,11 @@ struct Diagnosis {
 /// Q^{-1}(p): the z with P(N(0,1) > z) = p, for p in (0, 1/2].
 double normal_upper_quantile(double p);
 
+/// The checks every detector's parameters share: sample_time finite and > 0,
+/// false_alarm_rate [per hour] > 0 and below 1800 / sample_time,
+/// confirmation_samples in [1, 100]. Throws std::invalid_argument whose text
+/// starts with `detector` ("residual detector: ...").
+void validate_confirmation(const char* detector, double false_alarm_rate, int confirmation_samples,
+                           double sample_time);
+
 }  // namespace hamr::estimation
