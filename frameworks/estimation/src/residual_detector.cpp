@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <boost/math/special_functions/erf.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -12,9 +11,6 @@ namespace hamr::estimation {
 
 namespace {
 
-/// Q^{-1}(p): the z with P(N(0,1) > z) = p, for p in (0, 1/2].
-double normal_upper_quantile(double p) { return std::sqrt(2.0) * boost::math::erfc_inv(2.0 * p); }
-
 /// The 1-D box problem of one rotor: maximise -2 c t - g t^2 over t in [lo, hi].
 double best_on_segment(double c, double g, double lo, double hi) {
   return g > 0.0 ? std::clamp(-c / g, lo, hi) : (c < 0.0 ? hi : lo);
@@ -23,15 +19,7 @@ double best_on_segment(double c, double g, double lo, double hi) {
 }  // namespace
 
 void validate(const ResidualDetectorParameters& p, double sample_time) {
-  if (!(std::isfinite(sample_time) && sample_time > 0.0)) {
-    throw std::invalid_argument("residual detector: sample time must be finite and > 0");
-  }
-  if (!(p.false_alarm_rate > 0.0 && p.false_alarm_rate * sample_time / 3600.0 < 0.5)) {
-    throw std::invalid_argument("residual detector: false_alarm_rate must be > 0 and below 1800 / sample time per hour");
-  }
-  if (p.confirmation_samples < 1 || p.confirmation_samples > 100) {
-    throw std::invalid_argument("residual detector: confirmation_samples must lie in [1, 100]");
-  }
+  validate_confirmation("residual detector", p.false_alarm_rate, p.confirmation_samples, sample_time);
   for (const auto& [v, name] : {std::pair{p.revision_time, "revision_time"}, std::pair{p.warmup_time, "warmup_time"}}) {
     if (!(std::isfinite(v) && v >= 0.0)) {
       throw std::invalid_argument(std::string("residual detector: ") + name + " must be finite and >= 0");
