@@ -4,8 +4,8 @@
 # compiler's prediction and the flights (summary.json "disagreement_causes"):
 # a run lost with the 1 s delay that keeps control with a shorter one is
 # attributed to the detection delay, a run lost with every delay while
-# another case keeps control to the allocation policy (README.md, "Fault
-# campaigns").
+# another case keeps control to the allocation policy (docs/campaigns.md,
+# summary.json `disagreement_causes`).
 #
 #   build/bin/hamr campaign examples/octorotor_reference/campaign_delays.yaml -o out/campaign_delays
 

@@ -1,6 +1,6 @@
 # The reference mission of Salazar et al. 2020 (Section 7): the PPNNPPNN
 # octorotor flies a cornfield survey, fault-free and with rotor 1 blocked.
-# Every key is documented in README.md ("The mission file"). Paths are
+# Every key is documented in docs/mission.md ("The mission file"). Paths are
 # relative to this file.
 
 airframe: ../../airframes/octo_ppnnppnn.urdf

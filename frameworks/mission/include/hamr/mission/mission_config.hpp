@@ -3,7 +3,8 @@
 /// A mission file (YAML): the airframe, the controller, the reference path,
 /// the reliability model, the fault scenarios and the allocation cases.
 /// See examples/octorotor_reference/mission.yaml for the reference mission of
-/// Salazar et al. 2020, Section 7, and README.md for every key.
+/// Salazar et al. 2020, Section 7, and docs/mission.md ("The mission file")
+/// for every key.
 
 #include <cstdint>
 #include <limits>
