@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "airframe_arguments.hpp"
 #include "commands.hpp"
 #include "hamr/core/input_limits.hpp"
 #include "option_checks.hpp"
@@ -18,23 +19,21 @@ namespace hamr::cli {
 
 void add_compile_command(CLI::App& app) {
   struct Options {
-    std::string urdf;
+    AirframeArguments airframe;
     std::string out = ".";
-    double gravity = 9.81;
-    std::optional<double> margin;
     bool quiet = false;
     bool svg = true;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("compile", "Compile an airframe URDF into B_str, controllability, "
                                                 "path/cut sets, meshes, RBD and generated C++");
-  cmd->add_option("urdf", opt->urdf, "Airframe description (URDF with RotorS motor blocks)")->required();
+  cmd->add_option("urdf", opt->airframe.urdf, "Airframe description (URDF with RotorS motor blocks)")->required();
   cmd->add_option("-o,--output", opt->out, "Output directory (created if needed; written all at once at the end)")
       ->capture_default_str();
-  cmd->add_option("-g,--gravity", opt->gravity, "Gravity [m/s^2]")
+  cmd->add_option("-g,--gravity", opt->airframe.gravity, "Gravity [m/s^2]")
       ->capture_default_str()
       ->transform(real_in(limits::kGravity));
-  cmd->add_option("--margin", opt->margin,
+  cmd->add_option("--margin", opt->airframe.margin,
                   "Verdict margin epsilon [N]: a rotor set is controllable iff rank 4 and ACAI > epsilon "
                   "(default 6 delta F, docs/verdict_rule.md; 0: exact verdicts on the numbers as given)")
       ->transform(real_in(limits::kNonNegative));
@@ -44,11 +43,7 @@ void add_compile_command(CLI::App& app) {
     // The output directory first: created and writable before the compilation
     // (removed again when the input turns out to be bad).
     AtomicOutput out(opt->out);
-    LoadOptions load;
-    load.gravity = opt->gravity;
-    CompileOptions compile;
-    compile.margin = opt->margin;
-    const CompiledAirframe c = compile_airframe_file(opt->urdf, load, compile);
+    const CompiledAirframe c = compile_airframe(opt->airframe);
     const codegen::WrittenOutputs w = codegen::write_outputs(c, out, opt->svg);
     out.commit();
     if (w.dot_missing) {

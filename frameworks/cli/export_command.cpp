@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "airframe_arguments.hpp"
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "hamr/autopilot/export.hpp"
@@ -17,23 +18,21 @@ namespace hamr::cli {
 
 void add_export_command(CLI::App& app) {
   struct Options {
-    std::string urdf;
+    AirframeArguments airframe;
     std::string format;
     std::string out = ".";
-    double gravity = 9.81;
-    std::optional<double> margin;
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("export", "Export an airframe to an autopilot: PX4 parameters, an ArduPilot "
                                                "motor-matrix script or a Betaflight custom mixer");
-  cmd->add_option("urdf", opt->urdf, "Airframe description (URDF with RotorS motor blocks)")->required();
+  cmd->add_option("urdf", opt->airframe.urdf, "Airframe description (URDF with RotorS motor blocks)")->required();
   cmd->add_option("-f,--format", opt->format, "px4 | ardupilot | betaflight")->required();
   cmd->add_option("-o,--output", opt->out, "Output directory (created if needed)")->capture_default_str();
-  cmd->add_option("-g,--gravity", opt->gravity, "Gravity [m/s^2] (hover point of the failure verdicts)")
+  cmd->add_option("-g,--gravity", opt->airframe.gravity, "Gravity [m/s^2] (hover point of the failure verdicts)")
       ->capture_default_str()
       ->transform(real_in(limits::kGravity));
-  cmd->add_option("--margin", opt->margin, "Verdict margin epsilon [N] of hamr's verdicts, as for hamr compile")
+  cmd->add_option("--margin", opt->airframe.margin, "Verdict margin epsilon [N] of hamr's verdicts, as for hamr compile")
       ->transform(real_in(limits::kNonNegative));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   cmd->callback([opt] {
@@ -41,11 +40,7 @@ void add_export_command(CLI::App& app) {
     // input), then everything is produced before the file is put in place.
     const autopilot::Autopilot target = autopilot::parse_autopilot(opt->format);
     AtomicOutput out(opt->out);
-    LoadOptions load;
-    load.gravity = opt->gravity;
-    CompileOptions compile;
-    compile.margin = opt->margin;
-    const CompiledAirframe c = compile_airframe_file(opt->urdf, load, compile);
+    const CompiledAirframe c = compile_airframe(opt->airframe);
     const autopilot::ExportedFile file = autopilot::export_airframe(c, target);
     out.write(file.file_name, file.text);
     const std::vector<std::filesystem::path> written = out.commit();
