@@ -7,7 +7,7 @@
 #include <map>
 #include <utility>
 
-#include "hamr/mission/loop_components.hpp"
+#include "hamr/mission/run.hpp"
 
 #include "text.hpp"
 

@@ -20,8 +20,6 @@
 
 namespace hamr::mission {
 
-double grid_time(double t) { return std::round(t * 1e9) / 1e9; }
-
 control::CascadeGains gains_of(const ControllerConfig& c) {
   control::CascadeGains g;
   g.Q_in = Eigen::Map<const Eigen::Matrix<double, 8, 1>>(c.Q_in.data()).asDiagonal();

@@ -11,6 +11,8 @@
 
 namespace hamr::mission {
 
+double grid_time(double t) { return std::round(t * 1e9) / 1e9; }
+
 sim::Trajectory make_trajectory(const MissionConfig& m) {
   const TrajectoryConfig& t = m.trajectory;
   LawnmowerSpec spec;

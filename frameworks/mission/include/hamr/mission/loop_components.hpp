@@ -41,11 +41,6 @@
 
 namespace hamr::mission {
 
-/// A time of the sample grid t = k dt as reported: k dt rounded to the
-/// nanosecond, so that 2467 x 0.05 s reads 123.35 and not
-/// 123.35000000000001. Reports only; the simulation uses k dt itself.
-double grid_time(double t);
-
 /// The cascade LQR's weights and samples of the mission's controller keys (Table 3).
 control::CascadeGains gains_of(const ControllerConfig& c);
 

@@ -50,6 +50,11 @@ struct RunResult {
   double max_unallocated = 0.0;
 };
 
+/// A time of the sample grid t = k dt as reported in a RunResult: k dt
+/// rounded to the nanosecond, so that 2467 x 0.05 s reads 123.35 and not
+/// 123.35000000000001. Reports only; the simulation uses k dt itself.
+double grid_time(double t);
+
 /// Everything a run needs that does not change between cases.
 struct MissionContext {
   const CompiledAirframe* airframe = nullptr;
