@@ -47,7 +47,14 @@ reliability:                 # Section 5, eqs. (34)-(37), Table 3
   # (nominal, fault-free) by `hamr calibrate examples/octorotor_reference/mission.yaml`
   # and kept fixed for every other case and scenario.
   reading: time_average
-  udot_ref_per_umax: 1.75599 # c [1/s]
+  # The load-rate signal (docs/prognostics.md, "The load-rate signal"): the
+  # thrust band-limited at rate_cutoff and gated at rate_gate u_max before its
+  # variation is counted, so that the rate term sees the load cycles of the
+  # manoeuvres, not the sample rate or the sensor noise (0 and 0: every
+  # sample-to-sample change, the paper's literal reading).
+  rate_cutoff: 0.2           # [Hz]
+  rate_gate: 0.01            # fraction of u_max
+  udot_ref_per_umax: 0.258468 # c [1/s]
 
 fdd:                         # fault detection and diagnosis
   type: fixed_delay          # the paper's: an oracle reporting each fault a fixed delay later

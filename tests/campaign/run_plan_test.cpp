@@ -270,7 +270,7 @@ TEST(RunPlan, FingerprintIdentifiesThePlanAndItsInputs) {
   const std::set<std::string> prints = {a.fingerprint, sensors.fingerprint, seed.fingerprint, residual.fingerprint,
                                         motors.fingerprint};
   EXPECT_EQ(prints.size(), 5u);
-  EXPECT_NE(canonical_text(sensors.plan).find("\nsensors imu_gnss seed 1 estimator kalman gyroscope "), std::string::npos);
+  EXPECT_NE(canonical_text(sensors.plan).find("\nsensors imu_gnss seed 1 estimator kalman alignment 30 gyroscope "), std::string::npos);
   EXPECT_NE(canonical_text(residual.plan).find("\nfdd residual "), std::string::npos);
   EXPECT_NE(canonical_text(motors.plan).find("\nplant first_order inf\n"), std::string::npos);
   EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");   // FNV-1a offset basis

@@ -92,6 +92,47 @@ TEST(StateEstimator, FiltersNoiseAndLearnsBiases) {
   EXPECT_LT((e.gyroscope_bias() - sensors.gyroscope_bias()).norm(), 0.2 * sensors.gyroscope_bias().norm());
 }
 
+// Stationary alignment: after 30 s at rest the biases are the sensors' to
+// within a few standard errors of the mean (white noise sigma / sqrt(600)),
+// and the first in-flight estimate starts there. Without alignment the first
+// estimate is the raw measurement and the biases are 0.
+TEST(StateEstimator, StationaryAlignmentLearnsTheBiasesAtRest) {
+  const sim::SensorParameters s;
+  const double T = kEstimatorSample;
+  const int n = 600;
+  sim::SensorModel sensors(s, T, 5);
+  StateEstimator aligned(s, T, kG), cold(s, T, kG);
+  sim::Measurement y;
+  for (int k = 0; k < n; ++k) {
+    sensors.measure(sim::State::Zero(), Eigen::Vector3d(0.0, 0.0, kG), y);
+    aligned.align(y);
+  }
+  EXPECT_EQ(aligned.alignment_samples(), n);
+  sensors.measure(sim::State::Zero(), Eigen::Vector3d(0.0, 0.0, kG), y);
+  sim::State x_aligned, x_cold;
+  aligned.update(y, x_aligned);
+  cold.update(y, x_cold);
+  // Each bias to within 5 standard errors of the mean of its white noise
+  // (sigma_d = N / sqrt(T) per sample) plus twice its random walk over the
+  // window (sigma_b sqrt(n T): the mean is the window's, the sensor's the
+  // last sample's); the accelerometer also through the tilt's error (g times it).
+  const double window = n * T;
+  const double gyro_se = s.gyroscope.noise_density / std::sqrt(T) / std::sqrt(double(n));
+  EXPECT_LT((aligned.gyroscope_bias() - sensors.gyroscope_bias()).cwiseAbs().maxCoeff(),
+            5.0 * gyro_se + 2.0 * s.gyroscope.random_walk * std::sqrt(window));
+  EXPECT_GT(sensors.gyroscope_bias().norm(), 20.0 * gyro_se);  // the check sees a real bias
+  const double acc_se = s.accelerometer.noise_density / std::sqrt(T) / std::sqrt(double(n));
+  const double tilt_se = s.tilt.sigma / std::sqrt(double(n));
+  EXPECT_LT((aligned.accelerometer_bias() - sensors.accelerometer_bias()).cwiseAbs().maxCoeff(),
+            5.0 * acc_se + 2.0 * s.accelerometer.random_walk * std::sqrt(window) + 5.0 * kG * tilt_se);
+  EXPECT_GT(sensors.accelerometer_bias().norm(), 5.0 * acc_se);  // the check sees a real bias
+  // Heading: white noise of 2 deg per sample, averaged.
+  EXPECT_LT(std::abs(x_aligned(sim::idx::psi)), 5.0 * s.heading.sigma / std::sqrt(double(n)) + 1e-4);
+  EXPECT_EQ(cold.gyroscope_bias(), Eigen::Vector3d::Zero());
+  EXPECT_DOUBLE_EQ(x_cold(sim::idx::psi), y.attitude(2));
+  EXPECT_THROW(aligned.align(y), std::logic_error);
+}
+
 TEST(StateEstimator, UpdateDoesNoHeapAllocation) {
   if (!hamr::test::malloc_counting_supported()) GTEST_SKIP() << "allocation counting unavailable";
   const sim::SensorParameters s;

@@ -196,7 +196,7 @@ TEST(Flight, HalvingTheIntegrationStepChangesResultsByLessThanATenthOfAPercent) 
 TEST(Flight, FaultyScenarioRecoversExceptCaseA) {
   const ReferenceRuns& rr = reference_runs();
   const FaultConfig& fault = scenario_named(reference_config(), "faulty").faults.at(0);
-  for (const char* c : {"Nominal", "A2", "A*2", "B", "B*"}) {
+  for (const char* c : {"Nominal", "A2", "A*2", "B*"}) {
     SCOPED_TRACE(c);
     const RunResult& r = rr.get("faulty", c);
     ASSERT_TRUE(r.detection_time);
@@ -217,6 +217,35 @@ TEST(Flight, FaultyScenarioRecoversExceptCaseA) {
     EXPECT_EQ(r.faulty, RotorSet{1});  // rotor 1 (bit 0) declared faulty
     EXPECT_EQ(r.samples.back().R(0), 0.0);
   }
+}
+
+// Case B recovers from the fault as the others do (under 1 m within 10 s of
+// the detection), but late in the flight, once at least five of its seven
+// healthy rotors are past R_th, its weights (43) lean on the least worn
+// rotors and the position error grows again (docs/mission.md, "Results"):
+// that excursion is wear-out, not the fault, and it stays within the
+// loss-of-control criterion.
+TEST(Flight, FaultyCaseBRecoversThenWearsOut) {
+  const ReferenceRuns& rr = reference_runs();
+  const RunResult& r = rr.get("faulty", "B");
+  ASSERT_TRUE(r.detection_time);
+  EXPECT_FALSE(r.lost_control_at) << r.lost_control_reason;
+  const double td = *r.detection_time;
+  double back_under = -1.0, excursion = -1.0;
+  for (const Sample& s : r.samples) {
+    if (s.t < td) continue;
+    if (back_under < 0.0 && s.position_error < 1.0) back_under = s.t;
+    if (back_under >= 0.0 && s.position_error >= 1.0 && excursion < 0.0) excursion = s.t;
+  }
+  ASSERT_GE(back_under, 0.0);
+  EXPECT_LE(back_under - td, 10.0);
+  if (excursion >= 0.0) {
+    int worn = 0;
+    for (std::size_t i = 1; i < r.t_m.size(); ++i) worn += r.t_m[i] && *r.t_m[i] <= excursion;
+    EXPECT_GE(worn, 5) << "excursion at " << excursion << " s";
+    RecordProperty("case_B_wear_out_excursion_at", std::to_string(excursion));
+  }
+  EXPECT_LT(r.max_position_error, reference_config().loss_of_control.max_position_error);
 }
 
 // The optional allocation criterion (loss_of_control.max_unallocated for

@@ -44,7 +44,8 @@ std::string settings_text(const mission::SensorsConfig& c) {
   s << "sensors" << sensors_type(c);
   if (c.enabled) {
     const sim::SensorParameters& q = c.parameters;
-    s << "seed" << std::to_string(c.seed) << "estimator" << c.estimator << "gyroscope" << q.gyroscope
+    s << "seed" << std::to_string(c.seed) << "estimator" << c.estimator << "alignment" << c.alignment << "gyroscope"
+      << q.gyroscope
       << "accelerometer" << q.accelerometer << "position" << q.position << "velocity" << q.velocity << "tilt" << q.tilt
       << "heading" << q.heading;
   }

@@ -55,7 +55,30 @@ StateEstimator::StateEstimator(const sim::SensorParameters& s, double sample_tim
   K_pos_ = steady_state_gain(A, C, Q, R);
 }
 
+void StateEstimator::align(const sim::Measurement& y) {
+  if (started_) throw std::logic_error("StateEstimator::align: the estimator has started");
+  if (align_n_ == 0) att0_ = y.attitude;
+  for (int j = 0; j < 3; ++j) sum_datt_(j) += control::wrap_to_pi(y.attitude(j) - att0_(j));
+  sum_gyro_ += y.gyroscope;
+  sum_accel_ += y.accelerometer;
+  sum_pos_ += y.position;
+  sum_vel_ += y.velocity;
+  ++align_n_;
+}
+
 void StateEstimator::update(const sim::Measurement& y, sim::State& x_hat) {
+  if (!started_ && align_n_ > 0) {
+    // Start from the stationary alignment, then process y as any sample.
+    const double n = align_n_;
+    eta_ = att0_ + sum_datt_ / n;
+    b_gyro_ = sum_gyro_ / n;
+    b_accel_ = sim::rotation_body_to_inertial(eta_(0), eta_(1), eta_(2)) * (sum_accel_ / n) -
+               Eigen::Vector3d(0.0, 0.0, g_);
+    p_ = sum_pos_ / n;
+    v_ = sum_vel_ / n;
+    omega_prev_ = b_gyro_;
+    started_ = true;
+  }
   if (!started_) {
     p_ = y.position;
     v_ = y.velocity;

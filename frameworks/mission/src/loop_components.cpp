@@ -136,6 +136,7 @@ class NoisySensors final : public LoopComponent {
   const char* role() const override { return "sensors"; }
   NoisySensors(const sim::SensorParameters& p, double dt, std::uint64_t seed) : sensors_(p, dt, seed) {}
   const sim::SensorModel& model() const { return sensors_; }
+  sim::SensorModel& model() { return sensors_; }
   void sample(LoopSignals& s) override { sensors_.measure(s.x, s.specific_force, s.y); }
 
  private:
@@ -181,15 +182,35 @@ class DirectEstimate final : public LoopComponent {
   }
 };
 
-/// estimator: kalman (state_estimator.hpp).
+/// estimator: kalman (state_estimator.hpp), aligned before the flight: for
+/// `alignment` seconds the sensors sample the vehicle at rest on the ground
+/// (the initial state, specific force g up) and the estimator's stationary
+/// alignment averages them (attitude, position, gyroscope and accelerometer
+/// biases), as an autopilot's estimator converges before it may arm. The
+/// alignment draws from the sensors' noise stream before the flight's first sample.
 class KalmanEstimate final : public LoopComponent {
  public:
   const char* role() const override { return "estimator"; }
-  KalmanEstimate(const sim::SensorParameters& p, double dt, double gravity) : estimator_(p, dt, gravity) {}
+  KalmanEstimate(const sim::SensorParameters& p, double dt, double gravity, sim::SensorModel& sensors,
+                 double alignment)
+      : estimator_(p, dt, gravity),
+        sensors_(sensors),
+        gravity_(gravity),
+        alignment_steps_(static_cast<int>(std::lround(alignment / dt))) {}
+  void start(LoopSignals& s) override {
+    const Eigen::Vector3d at_rest(0.0, 0.0, gravity_);
+    for (int k = 0; k < alignment_steps_; ++k) {
+      sensors_.measure(s.x, at_rest, s.y);
+      estimator_.align(s.y);
+    }
+  }
   void sample(LoopSignals& s) override { estimator_.update(s.y, s.x_hat); }
 
  private:
   estimation::StateEstimator estimator_;
+  sim::SensorModel& sensors_;
+  double gravity_;
+  int alignment_steps_;
 };
 
 // ---------------------------------------------------------------- controller
@@ -485,6 +506,8 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
 
   s.dt = dt;
   s.x = sim::State::Zero();
+  // Before t = 0 the vehicle rests on the ground: its accelerometer reads g up.
+  s.specific_force = Eigen::Vector3d(0.0, 0.0, af.gravity);
   s.u_delivered = Eigen::VectorXd::Zero(n);
   s.rotor_speed = Eigen::VectorXd::Zero(n);
   s.esc_speed = Eigen::VectorXd::Zero(n);
@@ -495,7 +518,7 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
   ClosedLoop loop;
   auto plant = std::make_unique<Plant>(af, injector, f.plant, h);
   std::unique_ptr<LoopComponent> sensors;
-  const NoisySensors* noisy = nullptr;
+  NoisySensors* noisy = nullptr;
   if (f.sensors.enabled) {
     auto ns = std::make_unique<NoisySensors>(f.sensors.parameters, dt, f.sensors.seed);
     noisy = ns.get();
@@ -509,7 +532,8 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
   } else if (f.sensors.estimator == "direct") {
     estimator = std::make_unique<DirectEstimate>();
   } else {
-    estimator = std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity);
+    estimator = std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity, noisy->model(),
+                                                 f.sensors.alignment);
   }
   auto controller = std::make_unique<Controller>(af, m.controller, ctx.trajectory, dt);
   std::unique_ptr<LoopComponent> fdd, telemetry;

@@ -32,6 +32,12 @@ constexpr Bounds kMaxTilt{0.0, 1.5, true, true, "rad"};
 constexpr Bounds kUnitInterval = closed(0.0, 1.0);
 constexpr Bounds kEffectiveness{0.0, 1.0, false, true, ""};  // [0, 1)
 constexpr Bounds kThreshold{0.0, 1.0, true, true, ""};       // (0, 1)
+/// The load-rate signal's band limit [0, 1000] Hz and gate [0, 1) of u_max
+/// (load_rate_signal.hpp).
+constexpr Bounds kRateCutoff = closed(0.0, 1e3, "Hz");
+constexpr Bounds kRateGate{0.0, 1.0, false, true, ""};
+/// The estimator's pre-flight alignment: [0, 600] s (10 minutes on the ground).
+constexpr Bounds kAlignment = closed(0.0, 600.0, "s");
 
 /// True when a / b is a whole number >= 1 (to 1e-9 relative).
 bool whole_multiple(double a, double b) {
@@ -126,6 +132,8 @@ reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vecto
   p.R_th = m.number("R_th", kThreshold, p.R_th);
   p.beta_factor = m.positive("beta_factor", p.beta_factor);
   p.udot_ref_per_umax = m.positive("udot_ref_per_umax");
+  p.rate_cutoff = m.number("rate_cutoff", kRateCutoff, p.rate_cutoff);
+  p.rate_gate = m.number("rate_gate", kRateGate, p.rate_gate);
   // The time constants belong to the time_constant reading only.
   if (p.reading == reliability::LoadReading::TimeConstant) {
     p.tau_u = m.positive("tau_u");
@@ -184,6 +192,8 @@ SensorsConfig read_sensors(const YamlMap& parent, const std::string& key) {
   if (c.estimator != "kalman" && c.estimator != "direct") {
     m.fail("estimator", "unknown estimator " + quote(c.estimator) + " (known: kalman, direct)");
   }
+  c.alignment = m.number("alignment", kAlignment, c.alignment);
+  if (c.estimator != "kalman" && m.has("alignment")) m.fail("alignment", "is used by estimator kalman only");
   sim::SensorParameters& p = c.parameters;
   if (m.has("gyroscope")) p.gyroscope = read_imu(m.map("gyroscope"), p.gyroscope);
   if (m.has("accelerometer")) p.accelerometer = read_imu(m.map("accelerometer"), p.accelerometer);

@@ -63,6 +63,10 @@ ComponentReliability::ComponentReliability(const ReliabilityParameters& p, const
     require(finite_pos(p.tau_u), "tau_u must be positive");
     require(finite_pos(p.tau_du), "tau_du must be positive");
   }
+  require(finite_nonneg(p.rate_cutoff), "rate_cutoff must be finite and >= 0");
+  require(finite_nonneg(p.rate_gate) && p.rate_gate < 1.0, "rate_gate must lie in [0, 1)");
+  rate_signal_.reserve(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) rate_signal_.emplace_back(LoadRateSignalParameters{p.rate_cutoff, p.rate_gate * u_max[i]});
 
   R_ = R0_;
   lambda_ = Eigen::VectorXd::Constant(n, p.lambda0);
@@ -95,9 +99,12 @@ void ComponentReliability::step(double dt, const Eigen::Ref<const Eigen::VectorX
     const double un1 = u[i] / u_max_[i];
     const double udot_ref = p_.udot_ref_per_umax * u_max_[i];
     // Increments of the load integrals of (36) over the step, u linear inside it:
-    // trapezoid of u_norm (exact), and |du_norm/dv| dv integrated = |u - u_prev| / udot_ref.
+    // trapezoid of u_norm (exact), and |du_norm/dv| dv integrated on the load-rate
+    // signal v: |v - v_prev| / udot_ref (|u - u_prev| / udot_ref without band limit and gate).
+    LoadRateSignal& v = rate_signal_[si];
+    if (first_) v.reset(u[i]);
     const double dI_u = 0.5 * (un0 + un1) * dt;
-    const double dI_du = std::abs(u[i] - up) / udot_ref;
+    const double dI_du = v.step(dt, u[i]) / udot_ref;
     const double Iu0 = I_u_[i], Idu0 = I_du_[i];
     const double Iu1 = Iu0 + dI_u, Idu1 = Idu0 + dI_du;
     // Load terms at both ends of the step; at t0 = 0 the running average's

@@ -24,8 +24,16 @@
 /// sigma_v^2). The floors q_min (1e-9 of the other diagonal entry) and
 /// R >= 1e-12 keep the filters detectable for noise-free channels.
 /// The output is the controller's state [p, eta, v, omega_k - b].
-/// The first sample initialises the estimate with the measurement (biases 0).
-/// update() does no heap allocation.
+/// Stationary alignment (optional, before the first update()): align() takes
+/// samples of the vehicle at rest (zero rate and velocity, any attitude), as
+/// an autopilot's estimator converges on the ground before it may arm. The
+/// first update() then starts from their means: attitude, position and
+/// velocity the mean measurements, the gyroscope bias the mean rate (the
+/// true rate is 0), the accelerometer bias R_B^I(eta) mean(f) - g e_z (the
+/// true specific force at rest is g up); the errors are the sensors' white
+/// noise over sqrt(N) samples. Without alignment the first sample
+/// initialises the estimate with the measurement (biases 0).
+/// update() and align() do no heap allocation.
 
 #include <Eigen/Core>
 
@@ -42,6 +50,10 @@ class StateEstimator {
 
   /// The estimate at t_k from the sample y_k into x_hat.
   void update(const sim::Measurement& y, sim::State& x_hat);
+  /// One sample of the vehicle at rest before the flight (see the file
+  /// comment); throws std::logic_error after the first update().
+  void align(const sim::Measurement& y);
+  int alignment_samples() const { return align_n_; }
 
   const Eigen::Vector2d& tilt_gain() const { return K_tilt_; }
   const Eigen::Vector2d& heading_gain() const { return K_heading_; }
@@ -57,6 +69,11 @@ class StateEstimator {
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero(), eta_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d b_gyro_ = Eigen::Vector3d::Zero(), b_accel_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d omega_prev_ = Eigen::Vector3d::Zero();
+  // Sums of the alignment samples (attitude relative to the first, wrapped).
+  int align_n_ = 0;
+  Eigen::Vector3d sum_gyro_ = Eigen::Vector3d::Zero(), sum_accel_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d att0_ = Eigen::Vector3d::Zero(), sum_datt_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sum_pos_ = Eigen::Vector3d::Zero(), sum_vel_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace hamr::estimation

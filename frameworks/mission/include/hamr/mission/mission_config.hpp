@@ -93,6 +93,12 @@ struct SensorsConfig {
   sim::SensorParameters parameters;  ///< defaults: sim::SensorParameters
   std::uint64_t seed = 1;            ///< of the noise of a run
   std::string estimator = "kalman";  ///< kalman (state_estimator.hpp) | direct (the raw measurements)
+  /// Pre-flight alignment [s] (kalman only): the estimator runs on the
+  /// sensors of the vehicle at rest on the ground for this long before t = 0,
+  /// as an autopilot's estimator converges before it may arm
+  /// (docs/fault_tolerance.md, "Alignment"). 0: the estimate starts from the
+  /// first in-flight sample with zero biases.
+  double alignment = 30.0;
 };
 
 /// The plant beyond (7)-(19).

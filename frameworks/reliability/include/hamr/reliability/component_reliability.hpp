@@ -33,7 +33,9 @@
 /// going linearly from the previous sample u_prev to u; on the first step
 /// u_prev = u, so du = 0):
 ///   I_u  += (u_norm,prev + u_norm) / 2 * dt              (exact for linear u)
-///   I_du += |u - u_prev| / udot_ref                      (exact for linear u)
+///   I_du += |v - v_prev| / udot_ref, v the load-rate signal of
+///           load_rate_signal.hpp (v = u for rate_cutoff = rate_gate = 0:
+///           exact for linear u)
 ///   G = I / t1 (time_average) or I / tau (time_constant), so G, and lambda,
 ///   are exact at the samples;
 ///   lambda = lambda0 (1 + beta_eff G_u + gamma G_du),  beta_eff = beta (beta_factor beta if R_i < R_th)
@@ -52,6 +54,8 @@
 #include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include "hamr/reliability/load_rate_signal.hpp"
 
 namespace hamr::reliability {
 
@@ -73,6 +77,11 @@ struct ReliabilityParameters {
   double udot_ref_per_umax = 20.0;  ///< c: udot_ref = c u_max [1/s] (both readings)
   double tau_u = 1.0;           ///< time_constant only: normalisation of int u_norm [s]
   double tau_du = 1.0;          ///< time_constant only: normalisation of int |du_norm| [s]
+  /// The load-rate signal (load_rate_signal.hpp), both readings: the band
+  /// limit f_c [Hz] and the gate h as a fraction of u_max,i. (0, 0) counts
+  /// every sample-to-sample change of the thrust (the paper's literal reading).
+  double rate_cutoff = 0.0;
+  double rate_gate = 0.0;
 };
 
 /// Lambda_i(t) = int_0^t lambda_i split along the three terms of (37).
@@ -89,7 +98,8 @@ class ComponentReliability {
   /// n = R0.size() rotors. Throws std::invalid_argument unless n >= 1,
   /// u_max.size() == n, every R0_i in [0, 1], every u_max_i > 0, lambda0, beta,
   /// gamma >= 0, R_th in (0, 1], beta_factor, udot_ref_per_umax > 0, and for
-  /// the time_constant reading tau_u, tau_du > 0 (all finite).
+  /// the time_constant reading tau_u, tau_du > 0, rate_cutoff >= 0 and
+  /// rate_gate in [0, 1) (all finite).
   /// A rotor with R0_i <= R_th has t_m = 0.
   ComponentReliability(const ReliabilityParameters& p, const Eigen::VectorXd& R0,
                        const Eigen::VectorXd& u_max);
@@ -121,6 +131,7 @@ class ComponentReliability {
   ReliabilityParameters p_;
   Eigen::VectorXd R0_, u_max_, R_, lambda_, I_u_, I_du_, G_u_, G_du_, Lambda_, u_prev_;
   Eigen::VectorXd Lambda_base_, Lambda_load_, Lambda_rate_;
+  std::vector<LoadRateSignal> rate_signal_;
   std::vector<double> t_m_;
   std::vector<bool> faulty_;
   bool first_ = true;
