@@ -2,7 +2,9 @@
 # control-allocation parameters, an ArduPilot scripted motor matrix and a
 # Betaflight custom mixer, each a pure function from a compiled airframe to
 # text, with the autopilot's own single-failure handling beside hamr's
-# verdicts in the header (docs/export.md).
+# verdicts in the header (docs/export.md); and the inverse for PX4 (hamr
+# import): a QGroundControl parameter file read into a parameter set, and the
+# airframe URDF of a parameter set.
 add_library(hamr_autopilot
   src/autopilot_frames.cpp
   src/motor_mix.cpp
@@ -11,7 +13,9 @@ add_library(hamr_autopilot
   src/px4_parameters.cpp
   src/ardupilot_script.cpp
   src/betaflight_cli.cpp
-  src/export.cpp)
+  src/export.cpp
+  src/qgc_parameter_file.cpp
+  src/px4_import.cpp)
 add_library(hamr::autopilot ALIAS hamr_autopilot)
 target_include_directories(hamr_autopilot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hamr_autopilot PUBLIC hamr::compiler PRIVATE hamr::core)

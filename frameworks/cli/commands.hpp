@@ -16,6 +16,9 @@ void add_mission_command(CLI::App& app);
 /// `hamr export FILE.urdf --format px4|ardupilot|betaflight -o DIR`: autopilot files.
 void add_export_command(CLI::App& app);
 
+/// `hamr import --format px4 FILE.params -o DIR`: an airframe URDF from PX4 parameters.
+void add_import_command(CLI::App& app);
+
 /// `hamr campaign CAMPAIGN.yaml -o DIR`: fault campaigns (prediction vs outcome).
 void add_campaign_command(CLI::App& app);
 

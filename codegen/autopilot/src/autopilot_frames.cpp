@@ -33,6 +33,8 @@ Autopilot parse_autopilot(const std::string& name) {
 
 Eigen::Vector3d to_frd(const Eigen::Vector3d& v) { return {v.x(), -v.y(), -v.z()}; }
 
+Eigen::Vector3d from_frd(const Eigen::Vector3d& v) { return to_frd(v); }
+
 Eigen::Vector4d mixer_axes_signs(Autopilot autopilot) {
   switch (autopilot) {
     case Autopilot::ArduPilot: return {1.0, 1.0, -1.0, -1.0};

@@ -11,18 +11,15 @@
 namespace hamr::autopilot {
 namespace {
 
-constexpr double kPx4MaxCt = 100.0;        ///< module.yaml CA_ROTOR${i}_CT max
-constexpr double kPx4MaxKm = 1.0;          ///< module.yaml CA_ROTOR${i}_KM min/max
-constexpr double kPx4MaxPosition = 100.0;  ///< module.yaml CA_ROTOR${i}_PX/PY/PZ min/max
-
-constexpr int kMavParamInt32 = 6;
-constexpr int kMavParamReal32 = 9;
-
 std::string param_line(const std::string& name, const std::string& value, int type) {
   return "1\t1\t" + name + "\t" + value + "\t" + std::to_string(type) + "\n";
 }
 
 }  // namespace
+
+double px4_km(const Rotor& r) { return -r.reaction_sign() * r.yaw_ratio; }
+
+Spin px4_spin(double km) { return km > 0.0 ? Spin::CCW : Spin::CW; }
 
 std::string px4_parameters(const CompiledAirframe& c) {
   const Airframe& a = c.airframe;
@@ -37,7 +34,7 @@ std::string px4_parameters(const CompiledAirframe& c) {
     const std::string which = "rotor " + std::to_string(i + 1) + ": ";
     const Eigen::Vector3d pos = to_frd(r.position - a.com);
     const Eigen::Vector3d axis = to_frd(r.axis);
-    const double km = -r.reaction_sign() * r.yaw_ratio;
+    const double km = px4_km(r);
     if (pos.cwiseAbs().maxCoeff() > kPx4MaxPosition) refuse(which + "position beyond PX4's +-100 m (CA_ROTOR*_PX/PY/PZ)");
     if (r.u_max > kPx4MaxCt) {
       refuse(which + "u_max " + detail::float32_text(r.u_max) + " N is above PX4's CA_ROTOR*_CT maximum of 100");

@@ -50,6 +50,10 @@ Autopilot parse_autopilot(const std::string& name);
 /// FRD (x forward, y right, z down).
 Eigen::Vector3d to_frd(const Eigen::Vector3d& v);
 
+/// A point or direction in FRD in hamr's body frame: the inverse of to_frd
+/// (diag(1, -1, -1) is its own inverse, so the same map).
+Eigen::Vector3d from_frd(const Eigen::Vector3d& v);
+
 /// Per-motor mixer factors, one row per rotor (rotor number = row + 1),
 /// columns throttle, roll, pitch, yaw in the autopilot's axes.
 using MotorMix = Eigen::Matrix<double, Eigen::Dynamic, 4>;

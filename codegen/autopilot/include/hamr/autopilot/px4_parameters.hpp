@@ -39,6 +39,28 @@ namespace hamr::autopilot {
 /// PX4's limit on CA_ROTOR_COUNT (ActuatorEffectivenessRotors::NUM_ROTORS_MAX).
 inline constexpr int kPx4MaxRotors = 12;
 
+/// The ranges of the rotor parameters in PX4's src/modules/control_allocator/
+/// module.yaml, which the export refuses to exceed and the import
+/// (px4_import.hpp) accepts: CA_ROTOR{i}_PX/PY/PZ and _AX/AY/AZ within
+/// [-100, 100], _CT within [0, 100], _KM within [-1, 1].
+inline constexpr double kPx4MaxPosition = 100.0;
+inline constexpr double kPx4MaxAxisComponent = 100.0;
+inline constexpr double kPx4MaxCt = 100.0;
+inline constexpr double kPx4MaxKm = 1.0;
+
+/// The MAVLink parameter types (MAV_PARAM_TYPE) of PX4's parameters in a
+/// QGroundControl parameter file: INT32 and REAL32.
+inline constexpr int kMavParamInt32 = 6;
+inline constexpr int kMavParamReal32 = 9;
+
+/// CA_ROTOR{i}_KM of a rotor: -s kappa (s = Rotor::reaction_sign(), +1 for
+/// Spin::CW; kappa = Rotor::yaw_ratio).
+double px4_km(const Rotor& r);
+
+/// The inverse for a non-zero km: Spin::CCW for km > 0, Spin::CW for km < 0
+/// (kappa = |km|).
+Spin px4_spin(double km);
+
 /// The parameter file text. Throws hamr::InputError (the airframe file,
 /// "--format px4", the problem) for what PX4 cannot represent: more than 12
 /// rotors, CT above 100 N, |KM| above 1 m, a position component beyond

@@ -32,6 +32,9 @@ inline constexpr FileLimit kAirframeFile{"a URDF airframe", std::size_t{64} << 2
 /// A mission or campaign YAML file: at most 1 MiB (the reference files are
 /// 1-4 kB).
 inline constexpr FileLimit kYamlFile{"a YAML file", std::size_t{1} << 20};
+/// A QGroundControl parameter file (`hamr import --format px4`): at most
+/// 1 MiB (a full PX4 parameter dump is about 1500 lines, 60 kB).
+inline constexpr FileLimit kParameterFile{"a parameter file", std::size_t{1} << 20};
 
 // ---- Numbers without a limit of their own --------------------------------
 
@@ -62,6 +65,9 @@ inline constexpr Bounds kLinkMass = closed(0.0, 1e6, "kg");
 inline constexpr Bounds kAirframeMass = closed(1e-3, 1e6, "kg");
 /// An entry of a link's inertia tensor [kg m^2] (1e6 kg at 1e3 m).
 inline constexpr Bounds kInertia = closed(-1e12, 1e12, "kg m^2");
+/// A principal moment of inertia given as an option (`hamr import --inertia`)
+/// [kg m^2]: non-negative, within kInertia.
+inline constexpr Bounds kPrincipalInertia = closed(0.0, kInertia.hi, "kg m^2");
 /// RotorS motorConstant k_b [N s^2] (RotorS models: about 1e-5).
 inline constexpr Bounds kMotorConstant = closed(1e-12, 1e3, "N s^2");
 /// RotorS momentConstant k_d / k_b [m] (RotorS models: about 0.016).
