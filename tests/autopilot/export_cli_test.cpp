@@ -67,15 +67,8 @@ TEST(CliExport, BadInputExitsTwoAndWritesNothing) {
       {{"export", (tmp / "missing.urdf").string(), "--format", "px4", "-o", out.string()}, ""},
   };
   for (const Case& k : cases) {
-    const auto r = hamr_cli(k.args, tmp);
-    EXPECT_EQ(r.status, 2) << k.args[3] << ": " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_EQ(r.err.rfind("hamr: error: ", 0), 0u) << r.err;
-    if (!k.message.empty()) {
-      EXPECT_EQ(r.err, k.message);
-    }
-    EXPECT_EQ(r.out, "");
-    EXPECT_FALSE(fs::exists(out));
+    SCOPED_TRACE(k.args[3]);
+    test::expect_bad_input(hamr_cli(k.args, tmp), k.message, out);
   }
 }
 

@@ -52,7 +52,8 @@ TEST(CliImport, WritesTheUrdfThatCompileReads) {
   const std::string urdf = test::read_text(out / "octo_copy.urdf");
   EXPECT_NE(urdf.find("<robot name=\"octo_copy\">"), std::string::npos);
   EXPECT_NE(urdf.find("ixx=\"0.4\" ixy=\"0\" ixz=\"0\" iyy=\"0.4\" iyz=\"0\" izz=\"0.7\""), std::string::npos);
-  const auto compiled = hamr_cli({"compile", (out / "octo_copy.urdf").string(), "-o", (tmp / "compiled").string()}, tmp);
+  const auto compiled =
+      hamr_cli({"compile", (out / "octo_copy.urdf").string(), "-o", (tmp / "compiled").string()}, tmp);
   EXPECT_EQ(compiled.status, 0) << compiled.err;
 }
 
@@ -102,15 +103,7 @@ TEST(CliImport, BadInputExitsTwoAndWritesNothing) {
   };
   for (const Case& k : cases) {
     SCOPED_TRACE(k.args[3] + " " + k.args.back());
-    const auto r = hamr_cli(k.args, tmp);
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_EQ(r.err.rfind("hamr: error: ", 0), 0u) << r.err;
-    if (!k.message.empty()) {
-      EXPECT_EQ(r.err, k.message);
-    }
-    EXPECT_EQ(r.out, "");
-    EXPECT_FALSE(fs::exists(out));
+    test::expect_bad_input(hamr_cli(k.args, tmp), k.message, out);
   }
 }
 

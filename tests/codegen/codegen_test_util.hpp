@@ -34,6 +34,20 @@ inline CommandResult hamr_cli(const std::vector<std::string>& args, const TempDi
   return run_shell(cmd, scratch.path());
 }
 
+/// A run of hamr on bad input: exit status 2, exactly one line "hamr: error: ..."
+/// on stderr (equal to `message` unless that is empty), nothing on stdout, and
+/// the output directory `out` not created.
+inline void expect_bad_input(const CommandResult& r, const std::string& message, const fs::path& out) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("hamr: error: ", 0), 0u) << r.err;
+  if (!message.empty()) {
+    EXPECT_EQ(r.err, message);
+  }
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 inline std::string airframe_path(const std::string& name) {
   return std::string(HAMR_SOURCE_DIR) + "/airframes/" + name + ".urdf";
 }

@@ -173,7 +173,9 @@ double Importer::mass(const std::vector<Px4Rotor>& rotors) const {
   // The upward thrust at full command: sum CT_i a_z,i, a_z the hamr-up share of the unit axis.
   double lift = 0.0;
   for (const Px4Rotor& r : rotors) lift += r.ct * from_frd(r.axis).normalized().z();
-  if (!(lift > 0.0)) refuse("CA_ROTOR*_AZ", "the rotors give no upward thrust (sum of CT times the up share of the axis)");
+  if (!(lift > 0.0)) {
+    refuse("CA_ROTOR*_AZ", "the rotors give no upward thrust (sum of CT times the up share of the axis)");
+  }
   const double g = o_.gravity;
   double m = 0.0;
   std::string element = "--mass";
