@@ -137,4 +137,36 @@ inline constexpr long long kMaxFaultFreeRuns = 100'000;
 /// Worker threads per process (`hamr campaign -j`).
 inline constexpr long long kMaxThreads = 1024;
 
+// ---- ULog flight logs (hamr::flightlog, docs/flightlog.md) -----------------
+
+/// A ULog file: at most 1 GiB. The reader holds the file, its rows and its
+/// strings in memory (at most about 5 times the file size, docs/flightlog.md);
+/// PX4 writes about 1-10 MB per minute with its default logging profile (the
+/// SITL test log: 1.6 MB for 31 s).
+inline constexpr FileLimit kUlogFile{"a ULog flight log", std::size_t{1} << 30};
+/// Formats ('F' messages) of one log: PX4 logs define about 100 (105 in the
+/// SITL test log, 82 in the CubeOrange one).
+inline constexpr std::size_t kMaxUlogFormats = 10'000;
+/// Fields of one format (the largest of the SITL test log has 73), and of all
+/// formats together (that log: 1 427 in 105 formats; each costs about 100
+/// bytes of memory, 25 times its bytes in the file).
+inline constexpr std::size_t kMaxUlogFields = 1'000;
+inline constexpr std::size_t kMaxUlogFieldsTotal = 100'000;
+/// Format nesting (a field whose type is another format): PX4 nests 2 levels
+/// (esc_status -> esc_report). With kMaxUlogName it bounds a flattened column
+/// name ("esc[7].esc_rpm") to about 8 x 136 bytes.
+inline constexpr std::size_t kMaxUlogNesting = 8;
+/// Bytes of a message or field name (PX4's longest: 43).
+inline constexpr std::size_t kMaxUlogName = 128;
+/// Subscriptions ('A' messages; a msg_id is 16 bits): PX4 logs have 70-90.
+inline constexpr std::size_t kMaxUlogSubscriptions = 10'000;
+/// Info and multi-info entries ('I', 'M'; PX4: about 200), initial and
+/// default parameters ('P', 'Q' in the definitions; PX4: about 1000 each).
+inline constexpr std::size_t kMaxUlogInfo = 100'000;
+inline constexpr std::size_t kMaxUlogParameters = 100'000;
+/// Parameter changes, logged strings and dropouts of the data section
+/// (each costs 40-100 bytes of memory; a message of 5 bytes could otherwise
+/// cost 20 times its size).
+inline constexpr std::size_t kMaxUlogEvents = 1'000'000;
+
 }  // namespace hamr::limits
