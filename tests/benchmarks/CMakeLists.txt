@@ -30,3 +30,6 @@ target_compile_definitions(bench_compiler PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOU
 add_executable(bench_campaign campaign_bench.cpp)
 target_link_libraries(bench_campaign PRIVATE hamr::campaign benchmark::benchmark_main)
 target_compile_definitions(bench_campaign PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_flightlog flightlog_bench.cpp)
+target_link_libraries(bench_flightlog PRIVATE hamr::flightlog benchmark::benchmark_main)
+target_compile_definitions(bench_flightlog PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
