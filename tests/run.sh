@@ -6,9 +6,9 @@
 #  3. the `asan` preset (build-asan/, clang -O1, AddressSanitizer +
 #     UndefinedBehaviorSanitizer, libFuzzer targets): build, run the same ctest
 #     suite instrumented;
-#  4. tests/fuzz/run.sh: the four libFuzzer targets (airframe, mission and
-#     campaign loaders, mission reports), FUZZ_SECONDS each (default 45),
-#     side by side.
+#  4. tests/fuzz/run.sh: the five libFuzzer targets (airframe, mission and
+#     campaign loaders, mission reports, ULog reader), FUZZ_SECONDS each
+#     (default 45), side by side.
 # Any failing step fails the script. HAMR_QUICK=1 stops after step 2.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Builds and runs the libFuzzer targets of the file loaders and of the
-# mission reports.
+# Builds and runs the libFuzzer targets of the file loaders, of the ULog
+# reader and of the mission reports.
 #
 #   tests/fuzz/run.sh [SECONDS_PER_TARGET]      (default 45)
 #   tests/fuzz/run.sh --replay BUILD_DIR TARGET
@@ -8,12 +8,12 @@
 # Configures build-asan/ with the `asan` preset of CMakePresets.json (clang,
 # -DHAMR_FUZZ=ON: ASan + UBSan + libFuzzer; the same build directory whose
 # test suite tests/run.sh runs), builds fuzz_airframe, fuzz_mission,
-# fuzz_campaign and fuzz_reports, and runs the four at the same time, each for
-# SECONDS_PER_TARGET of wall time (4 x 45 s: the 180 target-seconds the three
-# loader targets had at 60 s each), on a fresh copy of the seed corpora (the
-# repository's airframes, missions and campaigns, tests/fuzz/seeds/, plus the
-# kept regression inputs). Crashing, leaking or hanging inputs are kept in
-# build-asan/fuzz-artifacts/. Exits non-zero if any target found one.
+# fuzz_campaign, fuzz_reports and fuzz_ulog, and runs the five at the same
+# time, each for SECONDS_PER_TARGET of wall time, on a fresh copy of the seed
+# corpora (the repository's airframes, missions and campaigns,
+# tests/fuzz/seeds/, plus the kept regression inputs). Crashing, leaking or
+# hanging inputs are kept in build-asan/fuzz-artifacts/. Exits non-zero if any
+# target found one.
 # Environment: JOBS (build, default: number of cores).
 #
 # --replay (the ctest fuzz_<target>.corpus of the sanitized build): runs
@@ -32,6 +32,7 @@ seeds() {
     fuzz_mission) echo "$src/examples/octorotor_reference/mission.yaml" "$src/tests/mission/data" "$src/tests/campaign/data" ;;
     fuzz_campaign) echo "$src/examples/octorotor_reference/campaign.yaml" "$src/tests/campaign/data" ;;
     fuzz_reports) echo "$here/seeds/fuzz_reports" ;;
+    fuzz_ulog) echo "$here/seeds/fuzz_ulog" ;;
     *) echo "tests/fuzz/run.sh: no fuzz target '$1'" >&2; return 1 ;;
   esac
   echo "$here/regressions/$1"
@@ -68,7 +69,7 @@ build="$src/build-asan"
 jobs="${JOBS:-$(nproc)}"
 
 (cd "$src" && cmake --preset asan >/dev/null)
-cmake --build "$build" --target fuzz_airframe fuzz_mission fuzz_campaign fuzz_reports -j"$jobs"
+cmake --build "$build" --target fuzz_airframe fuzz_mission fuzz_campaign fuzz_reports fuzz_ulog -j"$jobs"
 
 mkdir -p "$build/fuzz-artifacts"
 
@@ -106,9 +107,11 @@ run fuzz_campaign yaml.dict &
 p3=$!
 run fuzz_reports names.dict &
 p4=$!
+run fuzz_ulog ulog.dict &
+p5=$!
 
 status=0
-for t in "fuzz_airframe $p1" "fuzz_mission $p2" "fuzz_campaign $p3" "fuzz_reports $p4"; do
+for t in "fuzz_airframe $p1" "fuzz_mission $p2" "fuzz_campaign $p3" "fuzz_reports $p4" "fuzz_ulog $p5"; do
   set -- $t
   rc=0
   wait "$2" || rc=$?
