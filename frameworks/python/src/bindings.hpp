@@ -31,6 +31,8 @@ void bind_airframe(py::module_& m);
 void bind_mission(py::module_& m);
 /// hamr.campaign.
 void bind_campaign(py::module_& m);
+/// hamr.read_ulog and the FlightLog class.
+void bind_flightlog(py::module_& m);
 
 /// A list of rotor sets as a Python list of tuples (1-based, ascending),
 /// sorted lexicographically (hamr::sort_lexicographic, as the report).
