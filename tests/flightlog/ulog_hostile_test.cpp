@@ -124,85 +124,54 @@ TEST(Hostile, MessageSizePastTheEndOfTheFile) {
 
 // ---- Formats ------------------------------------------------------------------
 
+/// "ELEMENT: PROBLEM" of the error a log of these formats (and nothing else) gives.
+std::string format_error(std::initializer_list<std::string> formats) {
+  UlogBytes b;
+  for (const std::string& f : formats) b.format(f);
+  const InputError e = refused(b);
+  return e.element() + ": " + e.problem();
+}
+
 TEST(Hostile, FormatThatIncludesItself) {
-  UlogBytes direct;
-  direct.format("a:uint64_t timestamp;a self;").subscribe(0, "a");
-  InputError e = refused(direct);
-  EXPECT_EQ(e.element(), "format 'a'");
-  EXPECT_EQ(e.problem(), "includes itself (a -> a)");
-
-  UlogBytes cycle;
-  cycle.format("a:uint64_t timestamp;b[2] x;").format("b:c y;").format("c:uint8_t k;a z;").subscribe(0, "a");
-  e = refused(cycle);
-  EXPECT_EQ(e.element(), "format 'a'");
-  EXPECT_EQ(e.problem(), "includes itself (a -> b -> c -> a)");
-
-  // A cycle among formats nobody subscribes is refused too (every format is checked).
-  UlogBytes unsubscribed;
-  unsubscribed.format("x:y a;").format("y:x b;");
-  e = refused(unsubscribed);
-  EXPECT_EQ(e.element(), "format 'x'");
-  EXPECT_EQ(e.problem(), "includes itself (x -> y -> x)");
+  EXPECT_EQ(format_error({"a:uint64_t timestamp;a self;"}), "format 'a': includes itself (a -> a)");
+  EXPECT_EQ(format_error({"a:uint64_t timestamp;b[2] x;", "b:c y;", "c:uint8_t k;a z;"}),
+            "format 'a': includes itself (a -> b -> c -> a)");
+  // Subscribed or not, every format is checked.
+  UlogBytes subscribed;
+  subscribed.format("x:uint64_t timestamp;y a;").format("y:x b;").subscribe(0, "x");
+  EXPECT_EQ(refused(subscribed).problem(), "includes itself (x -> y -> x)");
 }
 
 TEST(Hostile, UnknownFieldType) {
-  UlogBytes b;
-  b.format("a:uint64_t timestamp;float32 x;");
-  const InputError e = refused(b);
-  EXPECT_EQ(e.element(), "format 'a', field 'x'");
-  EXPECT_EQ(e.problem(), "has the unknown type 'float32'");
+  EXPECT_EQ(format_error({"a:uint64_t timestamp;float32 x;"}), "format 'a', field 'x': has the unknown type 'float32'");
 }
 
 TEST(Hostile, AbsurdArraySizes) {
-  const auto problem_of = [](const char* format) {
-    UlogBytes b;
-    b.format(format);
-    const InputError e = refused(b);
-    EXPECT_EQ(e.element(), "format 'a'");
-    return e.problem();
-  };
-  EXPECT_EQ(problem_of("a:uint64_t timestamp;float[70000] x;"),
-            "the field 'float[70000] x' is not 'type name' or 'type[N] name' with N from 1 to 65535");
-  EXPECT_EQ(problem_of("a:uint64_t timestamp;float[4294967296] x;"),
-            "the field 'float[4294967296] x' is not 'type name' or 'type[N] name' with N from 1 to 65535");
-  EXPECT_EQ(problem_of("a:uint64_t timestamp;float[0] x;"),
-            "the field 'float[0] x' is not 'type name' or 'type[N] name' with N from 1 to 65535");
-  EXPECT_EQ(problem_of("a:uint64_t timestamp;float[20000] x;"),
-            "is larger than 65535 bytes, the most a ULog message holds (at field 'x')");
-  UlogBytes nested;  // 10 x 40000 bytes: the product overflows the message, not an integer
-  nested.format("b:float[10000] v;").format("a:uint64_t timestamp;b[10] x;");
-  const InputError e = refused(nested);
-  EXPECT_EQ(e.element(), "format 'a'");
-  EXPECT_EQ(e.problem(), "is larger than 65535 bytes, the most a ULog message holds (at field 'x')");
+  for (const char* n : {"70000", "4294967296", "0", ""}) {
+    EXPECT_EQ(format_error({std::string("a:uint64_t timestamp;float[") + n + "] x;"}),
+              std::string("format 'a': the field 'float[") + n +
+                  "] x' is not 'type name' or 'type[N] name' with N from 1 to 65535");
+  }
+  EXPECT_EQ(format_error({"a:uint64_t timestamp;float[20000] x;"}),
+            "format 'a': is larger than 65535 bytes, the most a ULog message holds (at field 'x')");
+  // 10 x 40000 bytes: the product overflows the message, not an integer.
+  EXPECT_EQ(format_error({"b:float[10000] v;", "a:uint64_t timestamp;b[10] x;"}),
+            "format 'a': is larger than 65535 bytes, the most a ULog message holds (at field 'x')");
 }
 
 TEST(Hostile, BadNames) {
-  const auto refused_format = [](const std::string& format) {
-    UlogBytes b;
-    b.format(format);
-    return refused(b);
-  };
-  InputError e = refused_format("a:uint64_t timestamp;float x.y;");
-  EXPECT_EQ(e.element(), "format 'a', field 'x.y'");
-  EXPECT_EQ(e.problem(), "the field name 'x.y' is not a valid name ([a-zA-Z0-9_], not empty)");
-  e = refused_format("float:uint64_t timestamp;");
-  EXPECT_EQ(e.problem(), "has the name of a basic type");
-  e = refused_format("a:uint64_t timestamp;float x;double x;");
-  EXPECT_EQ(e.element(), "format 'a', field 'x'");
-  EXPECT_EQ(e.problem(), "appears twice");
-  e = refused_format("a:");
-  EXPECT_EQ(e.problem(), "has no fields");
-  e = refused_format("a:uint64_t timestamp;float " + std::string(129, 'x') + ";");
-  EXPECT_NE(e.problem().find("is longer than the limit of 128 bytes"), std::string::npos);
+  EXPECT_EQ(format_error({"a:uint64_t timestamp;float x.y;"}),
+            "format 'a', field 'x.y': the field name 'x.y' is not a valid name ([a-zA-Z0-9_], not empty)");
+  EXPECT_EQ(format_error({"float:uint64_t timestamp;"}), "format 'float': has the name of a basic type");
+  EXPECT_EQ(format_error({"a:uint64_t timestamp;float x;double x;"}), "format 'a', field 'x': appears twice");
+  EXPECT_EQ(format_error({"a:"}), "format 'a': has no fields");
+  EXPECT_EQ(format_error({"a:uint64_t timestamp;", "a:uint64_t timestamp;float x;"}), "format 'a': is defined twice");
+  EXPECT_NE(format_error({"a:uint64_t timestamp;float " + std::string(129, 'x') + ";"})
+                .find("is longer than the limit of 128 bytes"),
+            std::string::npos);
   // Control characters, quotes and invalid UTF-8 in a name stay escaped, on one line.
-  e = refused_format(std::string("a\n\x1b[31mred\xff:uint64_t timestamp;"));
-  EXPECT_EQ(e.element(), "format 'a\\n\\x1b[31mred\\xff'");
-
-  UlogBytes twice;
-  twice.format("a:uint64_t timestamp;").format("a:uint64_t timestamp;float x;");
-  e = refused(twice);
-  EXPECT_EQ(e.element(), "format 'a'");
-  EXPECT_EQ(e.problem(), "is defined twice");
+  EXPECT_EQ(format_error({std::string("a\n\x1b[31mred\xff:uint64_t timestamp;")}).substr(0, 29),
+            "format 'a\\n\\x1b[31mred\\xff': ");
 }
 
 TEST(Hostile, NestingDepthLimit) {

@@ -78,7 +78,7 @@ TEST(Layout, FormatTextRoundTrip) {
     SCOPED_TRACE(f.name);
     EXPECT_EQ(parse_format(format_text(f)), f);
   }
-  EXPECT_NO_THROW(Layouts(px4::all_formats()));
+  EXPECT_NO_THROW(Layouts{px4::all_formats()});
   const Format f = parse_format("a:uint64_t timestamp;;float[12] x;");  // empty pieces are skipped
   EXPECT_EQ(f.fields.size(), 2u);
   EXPECT_EQ(f.fields[1], (Field{"float", "x", 12}));

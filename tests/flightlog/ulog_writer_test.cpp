@@ -259,6 +259,8 @@ TEST(Writer, MisuseIsRefusedAndWritesNothing) {
             "UlogWriter: the name 'bad name' is not a valid name ([a-zA-Z0-9_-/])");
   EXPECT_EQ(message([&] { w.add_info("long", std::string(70000, 'x')); }),
             "UlogWriter: the info message of 70017 bytes is longer than the 65535 a ULog message holds");
+  EXPECT_EQ(message([&] { UlogWriter(0).change_parameter("X", 1.0f); }),
+            "UlogWriter: a parameter change needs a subscription or logged string before it");
   EXPECT_EQ(message([&] { w.add_default_parameter("X", 1.0f, 0); }),
             "UlogWriter: default parameter 'X' needs a default type (bit 0 or 1)");
   Row r = w.row(m);

@@ -1,6 +1,7 @@
 #include "hamr/flightlog/ulog_reader.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <set>
 #include <stdexcept>
 #include <utility>

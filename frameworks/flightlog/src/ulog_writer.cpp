@@ -96,6 +96,7 @@ struct UlogWriter::State {
   std::string definitions;  ///< F, I, M, P, Q
   std::string data;         ///< the data section
   bool default_parameters = false;
+  bool data_section = false;  ///< a subscription or logged string was written: the data section has begun
   std::vector<Subscription> subscriptions;  ///< index = msg_id
   std::set<std::pair<int, std::uint8_t>> instances;
   std::vector<std::uint8_t> scratch;  ///< a row being encoded
@@ -164,6 +165,7 @@ std::uint16_t UlogWriter::subscribe(std::string_view format, std::uint8_t multi_
   std::string body(1, static_cast<char>(multi_id));
   put_le(body, msg_id);
   put_message(s_->data, MessageType::Subscription, body.append(format));
+  s_->data_section = true;
   return msg_id;
 }
 
@@ -210,9 +212,12 @@ void UlogWriter::log(LogLevel level, std::uint64_t time_us, std::string_view tex
   if (tag) put_le(body, *tag);
   put_le(body, time_us);
   put_message(s_->data, tag ? MessageType::TaggedLogging : MessageType::Logging, body.append(text));
+  s_->data_section = true;
 }
 
 void UlogWriter::change_parameter(std::string_view name, ParamValue value) {
+  // Before the first subscription or logged string a 'P' message is an initial value.
+  if (!s_->data_section) misuse("a parameter change needs a subscription or logged string before it");
   put_message(s_->data, MessageType::Parameter, key_value_body(name, param_info(value)));
 }
 

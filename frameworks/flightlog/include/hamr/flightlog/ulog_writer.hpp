@@ -107,7 +107,8 @@ class UlogWriter {
   }
   /// A logged string 'L', or 'C' with a tag.
   void log(LogLevel level, std::uint64_t time_us, std::string_view text, std::optional<std::uint16_t> tag = {});
-  /// A parameter change ('P' in the data section).
+  /// A parameter change ('P' in the data section, so after a subscribe() or
+  /// log(): before them a 'P' message is an initial value).
   void change_parameter(std::string_view name, ParamValue value);
   void dropout(std::uint16_t duration_ms);
   void sync();
