@@ -141,8 +141,8 @@ inline constexpr long long kMaxThreads = 1024;
 
 /// A ULog file: at most 1 GiB. The reader holds the file, its rows and its
 /// strings in memory (at most about 5 times the file size, docs/flightlog.md);
-/// PX4 writes about 1-10 MB per minute with its default logging profile (the
-/// SITL test log: 1.6 MB for 31 s).
+/// the PX4 test logs are 1.6 MB for 31 s of SITL and 0.9 MB for a 20-minute
+/// flight.
 inline constexpr FileLimit kUlogFile{"a ULog flight log", std::size_t{1} << 30};
 /// Formats ('F' messages) of one log: PX4 logs define about 100 (105 in the
 /// SITL test log, 82 in the CubeOrange one).

@@ -8,9 +8,9 @@
 /// the fields by size and adds _padding fields, and the log holds the result
 /// (so actuator_motors has control[12] before reversible_flags).
 ///
-///   actuator_motors          timestamp, timestamp_sample, control[12] (normalised
-///                            thrust per motor, NaN when unused), reversible_flags
-///   actuator_outputs         timestamp, noutputs, output[16] (PWM or DShot value)
+///   actuator_motors          timestamp, timestamp_sample, control[12] (thrust per
+///                            motor in [-1, 1]; NaN: stopped or unused), reversible_flags
+///   actuator_outputs         timestamp, noutputs, output[16] (in output units, PWM us)
 ///   vehicle_attitude         timestamp, timestamp_sample, q[4] (Hamilton, w first,
 ///                            body FRD to NED), delta_q_reset[4], quat_reset_counter
 ///   vehicle_local_position   timestamp, ..., x y z (NED, m), vx vy vz (m/s),

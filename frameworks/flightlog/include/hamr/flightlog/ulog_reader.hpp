@@ -38,6 +38,8 @@
 ///    its size;
 ///  - more formats, subscriptions, info entries, parameters or events than
 ///    the limits; a file larger than kUlogFile (read_ulog_file).
+/// A corrupt message is refused, not skipped: unlike pyulog, the reader does
+/// not search for the next sync message ('S' is counted, not used).
 /// What is skipped and counted (FlightLog::skipped): messages of unknown
 /// types (the specification requires it), formats in the data section,
 /// unsubscriptions, and data for a msg_id without a subscription (pyulog
