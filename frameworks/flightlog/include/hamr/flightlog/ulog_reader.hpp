@@ -43,7 +43,7 @@
 /// What is skipped and counted (FlightLog::skipped): messages of unknown
 /// types (the specification requires it), formats in the data section,
 /// unsubscriptions, and data for a msg_id without a subscription (pyulog
-/// and PX4's replay skip it too; a log cut and appended can carry it).
+/// skips it too, with a warning; a log cut and appended can carry it).
 ///
 /// A cut log: a message of the data section cut by the end of the file is
 /// discarded (the specification requires reading logs that end abruptly, as
