@@ -3,6 +3,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
@@ -33,21 +34,26 @@ std::string constants_text(const reliability::ReliabilityParameters& p, const st
 
 void add_calibrate_command(CLI::App& app) {
   struct Options {
-    std::string file, observed, fit;
+    std::string file, fit;
+    std::vector<std::string> observed;
+    std::string table2 = "all";
     bool check = false;
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "calibrate", "Fit the free constants of the prognostics reading (34)-(37) to the given row of Table 2 "
-                   "(nominal, fault-free) or to your own observed maintenance times");
+      "calibrate", "Fit one set of free constants of the prognostics reading (34)-(37) to the given rows of Table 2 "
+                   "(nominal, fault-free and faulty) and to your own observed maintenance times, all at once");
   cmd->add_option("mission", opt->file, "Mission file (YAML)")->required();
   cmd->add_option("--fit", opt->fit,
                   "Constants to fit, comma-separated: c, beta, gamma (time_average) or tau_u, tau_du, beta, gamma "
                   "(time_constant); default: the reading's free constants (c | tau_u,tau_du)");
   cmd->add_option("--observed", opt->observed,
-                  "Observed R_s(t_f) and maintenance times (YAML or CSV, docs/prognostics.md); default: Table 2's "
-                  "nominal fault-free row");
+                  "Observed R_s(t_f) and maintenance times (YAML or CSV, docs/prognostics.md), added to Table 2's "
+                  "rows; repeatable");
+  cmd->add_option("--table2", opt->table2,
+                  "Which given rows of Table 2 to fit: all (default), fault_free, faulty or none (then --observed only)")
+      ->check(CLI::IsMember({"all", "fault_free", "faulty", "none"}));
   cmd->add_flag("--check", opt->check, "Evaluate the constants of the mission file without fitting");
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
   cmd->callback([opt] {
@@ -57,6 +63,9 @@ void add_calibrate_command(CLI::App& app) {
     // Read and check everything before flying.
     const mission::MissionConfig m = mission::load_mission(opt->file);
     if (opt->check && !opt->fit.empty()) throw InputError("command line", "--check", "evaluates without fitting: drop --fit");
+    if (opt->table2 == "none" && opt->observed.empty()) {
+      throw InputError("command line", "--table2", "none needs at least one --observed FILE");
+    }
     std::vector<mission::FreeConstant> free;
     try {
       free = opt->fit.empty() ? mission::default_free_constants(m.reliability.reading)
@@ -69,28 +78,51 @@ void add_calibrate_command(CLI::App& app) {
     const CompiledAirframe compiled = compile_airframe_file(m.airframe, load);
     mission::validate_for(m, compiled.rotor_count());
     const int n = compiled.rotor_count();
-    mission::Observation obs;
-    if (!opt->observed.empty()) {
-      obs = mission::load_observation(opt->observed, n, m.trajectory.duration);
-    } else {
-      obs = mission::table2_nominal_fault_free();
-      if (static_cast<int>(obs.t_m.size()) != n) {
-        throw InputError(m.file, "airframe",
-                         "has " + std::to_string(n) + " rotors; Table 2's row is for 8: give --observed FILE");
-      }
+    std::vector<mission::Observation> observations;
+    for (const std::string& path : opt->observed) {
+      observations.push_back(mission::load_observation(path, n, m.trajectory.duration));
     }
     const mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
-
-    progress("flying the Nominal case of a fault-free scenario once");
-    const mission::NominalFlight flight = mission::nominal_flight(ctx, obs);
-    std::printf("mission %s: reading %s, corners %s; calibration flight: case %s of scenario %s, %ld samples of %g s\n",
-                m.file.c_str(), reliability::to_string(m.reliability.reading), mission::to_string(m.trajectory.corners),
-                flight.case_name.c_str(), flight.scenario.c_str(), static_cast<long>(flight.u.cols()), flight.dt);
+    std::vector<mission::CalibrationPoint> points;
+    if (opt->table2 != "none") {
+      if (n != 8) {
+        throw InputError(m.file, "airframe",
+                         "has " + std::to_string(n) + " rotors; Table 2's rows are for 8: give --observed FILE "
+                         "--table2 none");
+      }
+      std::vector<mission::Observation> rows;
+      if (opt->table2 != "faulty") rows.push_back(mission::table2_nominal_fault_free());
+      if (opt->table2 != "fault_free") rows.push_back(mission::table2_nominal_faulty());
+      for (const mission::Observation& o : rows) {
+        try {
+          progress("flying the Nominal case for " + o.source);
+          points.push_back({o, mission::nominal_flight(ctx, o)});
+        } catch (const InputError& e) {
+          // A mission without the faulty scenario is calibrated on the rows it has.
+          std::printf("note: %s not used (%s)\n", o.source.c_str(), e.what());
+        }
+      }
+      if (points.empty()) throw InputError(m.file, "scenarios", "matches none of Table 2's rows: give --observed FILE");
+    }
+    for (const mission::Observation& o : observations) {
+      progress("flying the Nominal case for " + o.source);
+      points.push_back({o, mission::nominal_flight(ctx, o)});
+    }
+    std::printf("mission %s: reading %s, rate signal (cutoff %g Hz, gate %g u_max), corners %s; %zu calibration "
+                "flight%s:\n",
+                m.file.c_str(), reliability::to_string(m.reliability.reading), m.reliability.rate_cutoff,
+                m.reliability.rate_gate, mission::to_string(m.trajectory.corners), points.size(),
+                points.size() == 1 ? "" : "s");
+    for (const mission::CalibrationPoint& pt : points) {
+      std::printf("  %s: case %s of scenario %s, %ld samples of %g s\n", pt.observation.source.c_str(),
+                  pt.flight.case_name.c_str(), pt.flight.scenario.c_str(), static_cast<long>(pt.flight.u.cols()),
+                  pt.flight.dt);
+    }
     reliability::ReliabilityParameters p = m.reliability;
     if (opt->check) {
       std::printf("constants of the mission file: %s\n\n", constants_text(p, free).c_str());
     } else {
-      const mission::FitResult fit = mission::fit(compiled, flight, obs, p, free, progress);
+      const mission::FitResult fit = mission::fit(compiled, points, p, free, progress);
       p = fit.parameters;
       std::printf("fitted (log10 grid, then pattern search; %d evaluations): %s\n", fit.evaluations,
                   constants_text(p, free).c_str());
@@ -102,8 +134,15 @@ void add_calibrate_command(CLI::App& app) {
       for (const mission::FreeConstant k : free) std::printf(" %s: %.6g", mission_key(k).c_str(), mission::get(p, k));
       std::printf("\n\n");
     }
-    const mission::Replay r = mission::replay(compiled, flight, p);
-    std::fputs(mission::calibration_report(r, obs, flight.t_f).c_str(), stdout);
+    double total = 0.0;
+    for (const mission::CalibrationPoint& pt : points) {
+      const mission::Replay r = mission::replay(compiled, pt.flight, p);
+      std::printf("## %s\n\n", pt.observation.source.c_str());
+      std::fputs(mission::calibration_report(r, pt.observation, pt.flight.t_f).c_str(), stdout);
+      std::printf("\n");
+      total += mission::cost(mission::residuals(r, pt.observation, pt.flight.t_f));
+    }
+    std::printf("total cost over %zu observation%s = %.4g\n", points.size(), points.size() == 1 ? "" : "s", total);
     std::fflush(stdout);
   });
 }

@@ -92,7 +92,8 @@ TEST(Calibration, FitRecoversAKnownConstant) {
   reliability::ReliabilityParameters start = reference_config().reliability;
   start.udot_ref_per_umax = 100.0;
   int lines = 0;
-  const FitResult fitted = fit(reference_airframe(), f, o, start, {FreeConstant::c}, [&](const std::string&) { ++lines; });
+  const FitResult fitted =
+      fit(reference_airframe(), {{o, f}}, start, {FreeConstant::c}, [&](const std::string&) { ++lines; });
   EXPECT_NEAR(fitted.parameters.udot_ref_per_umax, 3.0, 1e-4);
   EXPECT_LT(fitted.cost, 1e-10);
   EXPECT_GT(lines, 0);
@@ -110,7 +111,7 @@ TEST(Calibration, MissionFileHoldsTheFittedConstantOfTable2) {
   const Observation row = table2_nominal_fault_free();
   const reliability::ReliabilityParameters& stored = reference_config().reliability;
   const double stored_cost = cost(residuals(replay(reference_airframe(), f, stored), row, f.t_f));
-  const FitResult fitted = fit(reference_airframe(), f, row, stored, {FreeConstant::c});
+  const FitResult fitted = fit(reference_airframe(), {{row, f}}, stored, {FreeConstant::c});
   EXPECT_NEAR(fitted.parameters.udot_ref_per_umax, stored.udot_ref_per_umax, 1e-4 * stored.udot_ref_per_umax);
   EXPECT_GE(fitted.cost, stored_cost - 1e-9);
   RecordProperty("table2_cost", std::to_string(stored_cost));
@@ -219,11 +220,8 @@ TEST(Calibration, BadObservationFilesAreErrorsNamingTheElement) {
 }
 
 // The flight to calibrate on must be fault-free and Nominal.
-TEST(Calibration, CalibrationFlightMustBeNominalAndFaultFree) {
+TEST(Calibration, CalibrationFlightMustBeNominal) {
   Observation o = table2_nominal_fault_free();
-  o.scenario = "faulty";
-  const InputError faulty = expect_input_error([&] { (void)nominal_flight(reference_runs().ctx, o); });
-  EXPECT_EQ(faulty.element(), "scenarios.faulty");
   o.scenario = "fault_free";
   o.case_name = "B";
   const InputError b = expect_input_error([&] { (void)nominal_flight(reference_runs().ctx, o); });
@@ -231,6 +229,89 @@ TEST(Calibration, CalibrationFlightMustBeNominalAndFaultFree) {
   o.case_name = "C";
   const InputError c = expect_input_error([&] { (void)nominal_flight(reference_runs().ctx, o); });
   EXPECT_EQ(c.element(), "scenarios.fault_free.cases");
+  // A row whose faults no scenario has.
+  Observation other = table2_nominal_faulty();
+  other.faults[0].time = 200.0;
+  const InputError none = expect_input_error([&] { (void)nominal_flight(reference_runs().ctx, other); });
+  EXPECT_EQ(none.element(), "scenarios");
+}
+
+/// The reference mission's faulty Nominal flight, recorded every inner sample, once.
+const NominalFlight& faulty_flight() {
+  static const NominalFlight f = nominal_flight(reference_runs().ctx, table2_nominal_faulty());
+  return f;
+}
+
+// The faulty row (Table 2, Section 7.3): the nominal case with rotor 1
+// failing at 120 s, R_s(t_f) 0.069, t_m r2 443, r5 626, r8 238 s, rotors 3,
+// 4, 6, 7 after t_f; rotor 1 is the faulty one, not observed.
+TEST(Calibration, Table2FaultyRowIsTheGivenRow) {
+  const Observation o = table2_nominal_faulty();
+  ASSERT_TRUE(o.R_s_tf);
+  EXPECT_EQ(*o.R_s_tf, 0.069);
+  ASSERT_EQ(o.faults.size(), 1u);
+  EXPECT_EQ(o.faults[0].rotor, 1);
+  EXPECT_EQ(o.faults[0].time, 120.0);
+  EXPECT_EQ(o.faults[0].effectiveness, 0.0);
+  ASSERT_EQ(o.t_m.size(), 8u);
+  EXPECT_FALSE(o.t_m[0].observed);
+  const std::vector<std::optional<double>> expected = {{}, 443.0, {}, {}, 626.0, {}, {}, 238.0};
+  for (std::size_t i = 1; i < 8; ++i) {
+    EXPECT_TRUE(o.t_m[i].observed);
+    EXPECT_EQ(o.t_m[i].time, expected[i]) << "rotor " << i + 1;
+  }
+  EXPECT_EQ(table2_observations().size(), 2u);
+}
+
+// With a fault, the replay sets the diagnosed rotor faulty at the sample the
+// flight did, and gives bit for bit what fly() computed; the terms before
+// the fault plus the growth after it are the terms at t_f.
+TEST(Calibration, ReplayOfTheFaultyFlightIsWhatTheFlightComputed) {
+  const NominalFlight& f = faulty_flight();
+  EXPECT_EQ(f.scenario, "faulty");
+  EXPECT_EQ(f.case_name, "Nominal");
+  // The oracle reports 1 s after the fault: R_1 = 0 before the step at 121 s.
+  EXPECT_EQ(f.fault_step(), std::lround(121.0 / 0.05));
+  EXPECT_EQ(f.faulty_from[0], f.fault_step());
+  for (std::size_t i = 1; i < 8; ++i) EXPECT_LT(f.faulty_from[i], 0);
+  const RunResult& flown = reference_runs().get("faulty", "Nominal");
+  const Replay r = replay(reference_airframe(), f, reference_config().reliability);
+  EXPECT_EQ(r.R_s_tf, flown.R_s_tf);
+  for (std::size_t i = 1; i < 8; ++i) {
+    if (flown.t_m[i]) {
+      EXPECT_EQ(r.t_m[i], *flown.t_m[i]) << "rotor " << i + 1;
+    } else {
+      EXPECT_LT(r.t_m[i], 0.0) << "rotor " << i + 1;
+    }
+  }
+  EXPECT_DOUBLE_EQ(r.fault_time, 121.0);
+  ASSERT_EQ(r.terms_before_fault.size(), 8u);
+  // Rotor 1 is frozen at the fault; every other rotor keeps wearing.
+  EXPECT_EQ(r.terms_before_fault[0].total(), r.terms[0].total());
+  for (std::size_t i = 1; i < 8; ++i) {
+    EXPECT_GT(r.terms[i].total(), r.terms_before_fault[i].total());
+    EXPECT_NEAR(r.terms_before_fault[i].baseline, reference_config().reliability.lambda0 * 121.0, 1e-12);
+  }
+  const std::string report = calibration_report(r, table2_nominal_faulty(), f.t_f);
+  EXPECT_NE(report.find("Shares of Lambda before the fault (0 .. 121 s)"), std::string::npos);
+}
+
+// One set of constants for every point: the total cost is the sum of the
+// points' costs, and the fit minimises it.
+TEST(Calibration, FitToBothRowsMinimisesTheTotalCost) {
+  const std::vector<CalibrationPoint> points{{table2_nominal_fault_free(), reference_flight()},
+                                             {table2_nominal_faulty(), faulty_flight()}};
+  const reliability::ReliabilityParameters& stored = reference_config().reliability;
+  double sum = 0.0;
+  for (const CalibrationPoint& pt : points) {
+    sum += cost(residuals(replay(reference_airframe(), pt.flight, stored), pt.observation, pt.flight.t_f));
+  }
+  EXPECT_DOUBLE_EQ(total_cost(reference_airframe(), points, stored), sum);
+  const FitResult both = fit(reference_airframe(), points, stored, {FreeConstant::c});
+  EXPECT_LE(both.cost, sum + 1e-12);
+  EXPECT_NEAR(both.cost, total_cost(reference_airframe(), points, both.parameters), 1e-12);
+  EXPECT_THROW((void)fit(reference_airframe(), {}, stored, {FreeConstant::c}), std::invalid_argument);
+  RecordProperty("two_row_cost", std::to_string(both.cost));
 }
 
 }  // namespace

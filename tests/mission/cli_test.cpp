@@ -148,6 +148,16 @@ TEST(Cli, CalibrateCheckPrintsTheResidualTableAndCost) {
   EXPECT_NE(o.out.find("cost (sum of squared relative residuals) = "), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("| rotor | t_m | Lambda(t_f) | baseline |"), std::string::npos) << o.out;
   EXPECT_EQ(o.out.find("fitted"), std::string::npos) << "--check does not fit";
+  // Both given rows by default, each with its table, and the total.
+  EXPECT_NE(o.out.find("## Table 2 (nominal, fault-free)"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("## Table 2 (nominal, faulty)"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("| t_m r2 | 443 |"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("Shares of Lambda before the fault (0 .. 121 s)"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("total cost over 2 observations = "), std::string::npos) << o.out;
+  const Outcome one = run_hamr(dir, "calibrate " + shell_quote(kReferenceMission) + " --check -q --table2 fault_free");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.out.find("(nominal, faulty)"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("total cost over 1 observation = "), std::string::npos) << one.out;
   EXPECT_EQ(o.err.rfind("hamr calibrate: ", 0), 0u) << o.err;
   const Outcome q = run_hamr(dir, "calibrate " + shell_quote(kReferenceMission) + " --check -q");
   EXPECT_TRUE(q.err.empty()) << q.err;
@@ -161,7 +171,7 @@ TEST(Cli, CalibrateFitsToAnObservationFile) {
   const fs::path obs = dir.path() / "observed.csv";
   write_text(obs, "quantity,observed\nR_s_tf,0.5\n");
   const Outcome o = run_hamr(dir, "calibrate " + shell_quote(HAMR_MISSION_TEST_DATA "/short_mission.yaml") +
-                                      " --observed " + shell_quote(obs.string()) + " --fit c,beta");
+                                      " --observed " + shell_quote(obs.string()) + " --table2 none --fit c,beta");
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_NE(o.out.find("fitted (log10 grid, then pattern search; "), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("store in the mission file (reliability): udot_ref_per_umax: "), std::string::npos) << o.out;
@@ -185,6 +195,7 @@ TEST(Cli, CalibrateBadInputExitsWithStatus2) {
   const std::string mission = shell_quote(kReferenceMission);
   expect_calibrate_rejected(dir, mission + " --fit tau_u", "hamr: error: command line: --fit: tau_u is not used");
   expect_calibrate_rejected(dir, mission + " --fit c --check", "hamr: error: command line: --check: ");
+  expect_calibrate_rejected(dir, mission + " --table2 none", "hamr: error: command line: --table2: none needs");
   const fs::path obs = dir.path() / "bad.yaml";
   write_text(obs, "R_s_tf: 2\n");
   expect_calibrate_rejected(dir, mission + " --observed " + shell_quote(obs.string()),

@@ -5,13 +5,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
 
 #include "hamr/core/error.hpp"
+#include "hamr/core/input_file.hpp"
+#include "hamr/core/input_limits.hpp"
+#include "hamr/core/number.hpp"
 #include "hamr/mission/yaml_reader.hpp"
 
 namespace hamr::mission {
@@ -26,14 +28,11 @@ std::string format_number(const char* fmt, double v) {
   return buf;
 }
 
-/// A whole field as a finite double (std::from_chars: no locale, no leading
-/// '+', no trailing text).
+/// A whole field as a finite real in core's one number syntax (number.hpp).
 std::optional<double> parse_finite(const std::string& text) {
-  double v = 0.0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || ptr != end || !std::isfinite(v)) return std::nullopt;
-  return v;
+  const RealLiteral r = parse_real(text);
+  if (!r.ok()) return std::nullopt;
+  return r.value;
 }
 
 std::string trim(const std::string& s) {
@@ -54,7 +53,7 @@ ObservedMaintenance maintenance_value(const std::string& file, const std::string
   m.observed = true;
   if (means_after(text)) return m;
   const auto v = parse_finite(text);
-  if (!v) throw InputError(file, element, "must be a time in seconds, 'after' or '-', got '" + text + "'");
+  if (!v) throw InputError(file, element, "must be a time in seconds, 'after' or '-', got " + quote(text));
   if (*v < 0.0 || *v > t_f) {
     throw InputError(file, element, "must lie in [0, t_f = " + format_number("%g", t_f) + "] s (or be 'after')");
   }
@@ -97,8 +96,7 @@ Observation load_yaml_observation(const std::string& path, int n, double t_f) {
 }
 
 Observation load_csv_observation(const std::string& path, int n, double t_f) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "file", "cannot be opened");
+  std::istringstream in(read_input_file(path, limits::kYamlFile));
   Observation o;
   o.source = path;
   o.t_m.assign(static_cast<std::size_t>(n), {});
@@ -121,46 +119,53 @@ Observation load_csv_observation(const std::string& path, int n, double t_f) {
       header = true;
       continue;
     }
-    if (!seen.insert(key).second) throw InputError(path, where, "repeats the quantity '" + key + "'");
+    if (!seen.insert(key).second) throw InputError(path, where, "repeats the quantity " + quote(key));
     if (key == "scenario") {
       o.scenario = value;
     } else if (key == "case") {
       o.case_name = value;
     } else if (key == "R_s_tf") {
       const auto v = parse_finite(value);
-      if (!v) throw InputError(path, where, "R_s_tf must be a number, got '" + value + "'");
+      if (!v) throw InputError(path, where, "R_s_tf must be a number, got " + quote(value));
       check_R_s(path, where, *v);
       o.R_s_tf = *v;
     } else if (key.rfind("t_m_", 0) == 0) {
       const std::string num = key.substr(4);
       const auto r = parse_finite(num);
       if (!r || *r != std::floor(*r) || *r < 1 || *r > n || num.find_first_not_of("0123456789") != std::string::npos) {
-        throw InputError(path, where, "'" + key + "' names no rotor (t_m_1 .. t_m_" + std::to_string(n) + ")");
+        throw InputError(path, where, quote(key) + " names no rotor (t_m_1 .. t_m_" + std::to_string(n) + ")");
       }
       o.t_m[static_cast<std::size_t>(*r) - 1] = maintenance_value(path, where, value, t_f);
     } else {
-      throw InputError(path, where, "unknown quantity '" + key + "' (known: R_s_tf, t_m_I, scenario, case)");
+      throw InputError(path, where, "unknown quantity " + quote(key) + " (known: R_s_tf, t_m_I, scenario, case)");
     }
   }
   if (!header) throw InputError(path, "document", "is empty (expected the header 'quantity,observed')");
   return o;
 }
 
-/// R_S(t_f) and the reliability state after replaying the flight.
+/// The reliability state after replaying the flight: rotor i is set faulty
+/// before step faulty_from[i], as the loop's prognostics does; the terms of
+/// Lambda at the flight's fault step go to *before_fault.
 reliability::ComponentReliability replay_state(const NominalFlight& f, const ReliabilityParameters& p,
-                                               const Eigen::VectorXd& u_max, Eigen::VectorXd* max_G_du) {
+                                               const Eigen::VectorXd& u_max, Eigen::VectorXd* max_G_du,
+                                               std::vector<reliability::FailureIntegralTerms>* before_fault) {
   reliability::ComponentReliability h(p, f.R0, u_max);
+  const int n = static_cast<int>(f.R0.size());
+  const Eigen::Index fault_step = f.fault_step();
   for (Eigen::Index k = 0; k < f.u.cols(); ++k) {
+    if (k == fault_step && before_fault) {
+      for (int i = 0; i < n; ++i) before_fault->push_back(h.failure_integral_terms(i));
+    }
+    for (int i = 0; i < n && i < static_cast<int>(f.faulty_from.size()); ++i) {
+      if (f.faulty_from[static_cast<std::size_t>(i)] == k) h.set_faulty(i);
+    }
     h.step(f.dt, f.u.col(k));
     if (max_G_du) *max_G_du = max_G_du->cwiseMax(h.G_du());
   }
   return h;
 }
 
-double evaluate(const CompiledAirframe& ca, const NominalFlight& f, const Observation& obs,
-                const ReliabilityParameters& p) {
-  return cost(residuals(replay(ca, f, p), obs, f.t_f));
-}
 
 /// Pattern search in log10 space from x inside the box [lo, hi] (one
 /// coordinate at a time, steps halved when no move improves).
@@ -212,6 +217,29 @@ Observation table2_nominal_fault_free() {
   return o;
 }
 
+Observation table2_nominal_faulty() {
+  Observation o;
+  o.source = "Table 2 (nominal, faulty)";
+  o.faults = {FaultConfig{1, 120.0, 0.0}};
+  o.R_s_tf = 0.069;
+  const std::optional<double> after;
+  o.t_m.push_back({false, after});  // rotor 1: faulty (R_1 = 0 from the FDD's report)
+  for (const auto& t : std::vector<std::optional<double>>{443.0, after, after, 626.0, after, after, 238.0}) {
+    o.t_m.push_back({true, t});
+  }
+  return o;
+}
+
+std::vector<Observation> table2_observations() { return {table2_nominal_fault_free(), table2_nominal_faulty()}; }
+
+Eigen::Index NominalFlight::fault_step() const {
+  Eigen::Index first = -1;
+  for (const Eigen::Index k : faulty_from) {
+    if (k >= 0 && (first < 0 || k < first)) first = k;
+  }
+  return first;
+}
+
 Observation load_observation(const std::string& path, int rotor_count, double t_f) {
   const std::string ext = std::filesystem::path(path).extension().string();
   Observation o;
@@ -226,22 +254,39 @@ Observation load_observation(const std::string& path, int rotor_count, double t_
   return o;
 }
 
+namespace {
+
+bool same_faults(const std::vector<FaultConfig>& a, const std::vector<FaultConfig>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const FaultConfig& x, const FaultConfig& y) {
+           return x.rotor == y.rotor && x.time == y.time && x.effectiveness == y.effectiveness && x.kind == y.kind;
+         });
+}
+
+std::string faults_text(const std::vector<FaultConfig>& faults) {
+  if (faults.empty()) return "without faults";
+  std::string s = "with exactly the faults";
+  for (const FaultConfig& f : faults) {
+    s += " {rotor " + std::to_string(f.rotor) + ", time " + number_text(f.time) + " s, effectiveness " +
+         number_text(f.effectiveness) + "}";
+  }
+  return s;
+}
+
+}  // namespace
+
 NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs) {
   const MissionConfig& m = *ctx.config;
   const ScenarioConfig* scenario = nullptr;
   for (const ScenarioConfig& s : m.scenarios) {
-    if (obs.scenario.empty() ? s.faults.empty() : s.name == obs.scenario) {
+    if (obs.scenario.empty() ? same_faults(s.faults, obs.faults) : s.name == obs.scenario) {
       scenario = &s;
       break;
     }
   }
   if (!scenario) {
     throw InputError(m.file, "scenarios",
-                     obs.scenario.empty() ? "no scenario without faults to calibrate on"
-                                          : "no scenario named '" + obs.scenario + "'");
-  }
-  if (!scenario->faults.empty()) {
-    throw InputError(m.file, "scenarios." + scenario->name, "has faults; the calibration flies a fault-free scenario");
+                     obs.scenario.empty() ? "no scenario " + faults_text(obs.faults) + " to compare " + obs.source + " with"
+                                          : "no scenario named " + quote(obs.scenario));
   }
   const CaseConfig* c = nullptr;
   for (const std::string& name : scenario->cases) {
@@ -254,7 +299,7 @@ NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs) 
   if (!c) {
     throw InputError(m.file, "scenarios." + scenario->name + ".cases",
                      obs.case_name.empty() ? "has no case with policy Nominal"
-                                           : "has no case named '" + obs.case_name + "'");
+                                           : "has no case named " + quote(obs.case_name));
   }
   if (c->policy != "Nominal") {
     throw InputError(m.file, "cases." + c->name,
@@ -278,6 +323,18 @@ NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs) 
   f.R0 = Eigen::Map<const Eigen::VectorXd>(m.initial_reliability.data(), n);
   f.u.resize(n, static_cast<Eigen::Index>(r.samples.size()) - 1);
   for (std::size_t k = 1; k < r.samples.size(); ++k) f.u.col(static_cast<Eigen::Index>(k) - 1) = r.samples[k].u;
+  // A diagnosed rotor's R_i is 0 from the sample of the diagnosis on (the
+  // prognostics sets it before that step; R_i > 0 otherwise, R_i^0 > 0).
+  f.faulty_from.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    if (!contains(r.diagnosed, i) || !(f.R0(i) > 0.0)) continue;
+    for (std::size_t k = 1; k < r.samples.size(); ++k) {
+      if (r.samples[k].R(i) == 0.0) {
+        f.faulty_from[static_cast<std::size_t>(i)] = static_cast<Eigen::Index>(k) - 1;
+        break;
+      }
+    }
+  }
   return f;
 }
 
@@ -285,7 +342,8 @@ Replay replay(const CompiledAirframe& ca, const NominalFlight& f, const Reliabil
   const int n = ca.rotor_count();
   Replay out;
   out.max_G_du = Eigen::VectorXd::Zero(n);
-  const reliability::ComponentReliability h = replay_state(f, p, ca.airframe.u_max(), &out.max_G_du);
+  const reliability::ComponentReliability h = replay_state(f, p, ca.airframe.u_max(), &out.max_G_du, &out.terms_before_fault);
+  if (f.fault_step() >= 0) out.fault_time = static_cast<double>(f.fault_step()) * f.dt;
   out.R_s_tf = ca.system_reliability({h.R().data(), static_cast<std::size_t>(n)});
   for (int i = 0; i < n; ++i) {
     out.t_m.push_back(h.maintenance_time(i));
@@ -397,10 +455,17 @@ void set(ReliabilityParameters& p, FreeConstant k, double v) {
   }
 }
 
-FitResult fit(const CompiledAirframe& ca, const NominalFlight& flight, const Observation& obs,
-              const ReliabilityParameters& start, const std::vector<FreeConstant>& free,
-              const std::function<void(const std::string&)>& progress) {
+double total_cost(const CompiledAirframe& ca, const std::vector<CalibrationPoint>& points,
+                  const ReliabilityParameters& p) {
+  double c = 0.0;
+  for (const CalibrationPoint& pt : points) c += cost(residuals(replay(ca, pt.flight, p), pt.observation, pt.flight.t_f));
+  return c;
+}
+
+FitResult fit(const CompiledAirframe& ca, const std::vector<CalibrationPoint>& points, const ReliabilityParameters& start,
+              const std::vector<FreeConstant>& free, const std::function<void(const std::string&)>& progress) {
   if (free.empty()) throw std::invalid_argument("fit: no constant to fit");
+  if (points.empty()) throw std::invalid_argument("fit: no observation to fit");
   const auto say = [&](const std::string& s) {
     if (progress) progress(s);
   };
@@ -410,7 +475,7 @@ FitResult fit(const CompiledAirframe& ca, const NominalFlight& flight, const Obs
     for (std::size_t j = 0; j < d; ++j) set(p, free[j], std::pow(10.0, x[j]));
     return p;
   };
-  const auto f = [&](const std::vector<double>& x) { return evaluate(ca, flight, obs, params_at(x)); };
+  const auto f = [&](const std::vector<double>& x) { return total_cost(ca, points, params_at(x)); };
 
   // Grid: at most about 1600 points in all, at most 141 per constant.
   const int per_dim = std::clamp(static_cast<int>(std::floor(std::pow(1600.0, 1.0 / static_cast<double>(d)) + 1e-9)), 3, 141);
@@ -479,6 +544,23 @@ std::string calibration_report(const Replay& r, const Observation& obs, double t
       << " | " << format_number("%.3f", r.G_u(static_cast<Eigen::Index>(i))) << " | "
       << format_number("%.3f", r.G_du(static_cast<Eigen::Index>(i))) << " | "
       << format_number("%.3f", r.max_G_du(static_cast<Eigen::Index>(i))) << " |\n";
+  }
+  if (!r.terms_before_fault.empty()) {
+    o << "\nShares of Lambda before the fault (0 .. " << format_number("%g", r.fault_time)
+      << " s) and of its growth after it (to t_f):\n\n"
+         "| rotor | Lambda before | baseline | load | rate | Lambda after | baseline | load | rate |\n"
+         "|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < r.terms.size() && i < r.terms_before_fault.size(); ++i) {
+      const auto& b = r.terms_before_fault[i];
+      const reliability::FailureIntegralTerms a{r.terms[i].baseline - b.baseline, r.terms[i].load - b.load,
+                                                r.terms[i].rate - b.rate};
+      const auto shares = [&](const reliability::FailureIntegralTerms& t) {
+        const double L = t.total();
+        const auto share = [&](double v) { return L > 0.0 ? format_number("%.1f%%", 100.0 * v / L) : std::string("-"); };
+        return format_number("%.4f", L) + " | " + share(t.baseline) + " | " + share(t.load) + " | " + share(t.rate);
+      };
+      o << "| " << i + 1 << " | " << shares(b) << " | " << shares(a) << " |\n";
+    }
   }
   return o.str();
 }

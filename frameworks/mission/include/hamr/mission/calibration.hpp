@@ -4,21 +4,26 @@
 /// against observed maintenance times (docs/prognostics.md "Calibration").
 ///
 /// The paper fixes lambda0, beta, gamma, R_th and R^0 (Table 3) but not the
-/// normalisation of the load terms of (36); the one row of its Table 2 that is
-/// given (nominal case, fault-free: R_s(t_f) = 0.269, t_m r1 448 s, r5 660 s,
-/// r8 279 s, every other rotor after t_f) is the calibration point. The method:
+/// normalisation of the load terms of (36); the two rows of its Table 2 that
+/// are given are the calibration points: the nominal case fault-free (R_s(t_f)
+/// = 0.269, t_m r1 448 s, r5 660 s, r8 279 s, every other rotor after t_f) and
+/// the nominal case with rotor 1 failing at 120 s (R_s(t_f) = 0.069, t_m r2
+/// 443 s, r5 626 s, r8 238 s, rotors 3, 4, 6, 7 after t_f). One set of
+/// constants is fitted to every observation at once. The method:
 ///
 /// 1. A case with policy Nominal allocates with W_inv = I, so its thrusts do
-///    not depend on the reliabilities: a fault-free scenario is flown once
-///    and the thrust delivered at every inner sample recorded (NominalFlight).
+///    not depend on the reliabilities: each observation's scenario is flown
+///    once and the thrust delivered at every inner sample recorded, with the
+///    sample at which the FDD's diagnosis set each faulty rotor's R_i = 0
+///    (NominalFlight).
 /// 2. For a candidate set of constants, (34)-(37) are replayed on those thrusts
-///    (ComponentReliability, the same code fly() runs) and R_S(t_f) taken from
-///    the compiled structure function (40): replay() gives exactly what fly()
-///    would.
+///    (ComponentReliability, the same code fly() runs, rotors set faulty at
+///    the same samples) and R_S(t_f) taken from the compiled structure
+///    function (40): replay() gives exactly what fly() would.
 /// 3. The relative residuals r = (got - observed) / observed of R_S(t_f) and of
 ///    every observed t_m (a t_m after t_f counts as t_f; a rotor observed after
-///    t_f that reaches R_th at t_m < t_f counts (t_m - t_f) / t_f), and the cost
-///    sum r^2.
+///    t_f that reaches R_th at t_m < t_f counts (t_m - t_f) / t_f), the cost of
+///    an observation sum r^2, and the total cost the sum over the observations.
 /// 4. fit(): a grid over the log10 of the fitted constants inside their
 ///    search ranges (log10_range; at most about 1600 points in all), then a
 ///    pattern search in log10 space inside the same box (steps halved from
@@ -43,16 +48,23 @@ struct ObservedMaintenance {
   std::optional<double> time;   ///< t_m [s]; empty: after t_f (Table 2's "-")
 };
 
-/// Observed outcome of a fault-free flight under a Nominal case.
+/// Observed outcome of a flight under a Nominal case.
 struct Observation {
   std::string source;                   ///< for the printed table
-  std::string scenario, case_name;      ///< empty: chosen by nominal_flight()
+  /// The scenario: by name, or (name empty) the first whose faults are
+  /// exactly `faults` (empty: the first without faults).
+  std::string scenario, case_name;      ///< case empty: the scenario's first Nominal case
+  std::vector<FaultConfig> faults;
   std::optional<double> R_s_tf;         ///< R_S(t_f), when observed
-  std::vector<ObservedMaintenance> t_m;  ///< one per rotor
+  std::vector<ObservedMaintenance> t_m;  ///< one per rotor (a faulty rotor is not observed)
 };
 
-/// The given row of the paper's Table 2 (nominal case, fault-free scenario).
+/// The given rows of the paper's Table 2: the nominal case in the fault-free
+/// scenario, and in the faulty one (rotor 1 blocked at 120 s, Section 7.3).
 Observation table2_nominal_fault_free();
+Observation table2_nominal_faulty();
+/// Both, in that order.
+std::vector<Observation> table2_observations();
 
 /// Reads a user's observation (docs/prognostics.md "Your own observations"):
 /// YAML (.yaml, .yml) `{scenario, case, R_s_tf, t_m: [seconds | after | null, ...]}`
@@ -70,13 +82,19 @@ struct NominalFlight {
   double t_f = 0.0;          ///< mission time [s]
   Eigen::MatrixXd u;         ///< n x steps, delivered thrusts at the end of every step [N]
   Eigen::VectorXd R0;        ///< initial reliabilities
+  /// Per rotor, the step before which the FDD's diagnosis set R_i = 0
+  /// (negative: never): replay() calls set_faulty(i) before that step.
+  std::vector<Eigen::Index> faulty_from;
+  /// The first of those steps (negative: none): where the shares of Lambda
+  /// "before the fault" end.
+  Eigen::Index fault_step() const;
 };
 
-/// Flies the observation's scenario and case once (defaults: the first
-/// scenario without faults of the mission file, and its first case with
-/// policy Nominal). Throws InputError when the scenario has faults, the case
-/// is not Nominal or does not exist, and std::runtime_error when the flight
-/// loses control.
+/// Flies the observation's scenario and case once (defaults: the scenario
+/// matching the observation's faults, and its first case with policy
+/// Nominal). Throws InputError when no scenario matches, the case is not
+/// Nominal or does not exist, and std::runtime_error when the flight loses
+/// control.
 NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs);
 
 /// Outcome of (34)-(37) replayed on a flight.
@@ -84,6 +102,9 @@ struct Replay {
   double R_s_tf = 0.0;
   std::vector<double> t_m;   ///< per rotor; negative: after t_f
   std::vector<reliability::FailureIntegralTerms> terms;  ///< Lambda_i(t_f) by term of (37)
+  /// Lambda_i by term up to the flight's fault_step() (empty without a fault).
+  std::vector<reliability::FailureIntegralTerms> terms_before_fault;
+  double fault_time = -1.0;  ///< time of fault_step() [s] (negative: none)
   Eigen::VectorXd G_u, G_du;  ///< load terms of (36) at t_f
   Eigen::VectorXd max_G_du;   ///< largest G_du over the flight (after the first second)
 };
@@ -124,13 +145,25 @@ struct FitResult {
 /// [1e-2, 1e2], gamma [1, 1e5], tau_u and tau_du [0.1, 1e8] s.
 std::pair<double, double> log10_range(FreeConstant k);
 
-/// Fits `free` (see the file comment); progress lines go to `progress` (may be empty).
-FitResult fit(const CompiledAirframe& airframe, const NominalFlight& flight, const Observation& obs,
+/// One observation and the flight it is compared with.
+struct CalibrationPoint {
+  Observation observation;
+  NominalFlight flight;
+};
+
+/// Total cost of the constants p over the points.
+double total_cost(const CompiledAirframe& airframe, const std::vector<CalibrationPoint>& points,
+                  const reliability::ReliabilityParameters& p);
+
+/// Fits `free` to every point at once (see the file comment); progress lines
+/// go to `progress` (may be empty). Throws std::invalid_argument without points.
+FitResult fit(const CompiledAirframe& airframe, const std::vector<CalibrationPoint>& points,
               const reliability::ReliabilityParameters& start, const std::vector<FreeConstant>& free,
               const std::function<void(const std::string&)>& progress = {});
 
 /// Markdown tables: the residuals and cost line, then per rotor Lambda(t_f),
-/// each term's share of it and G_u, G_du at t_f.
+/// each term's share of it and G_u, G_du at t_f; for a flight with a fault
+/// also the shares of Lambda before the fault and of its growth after it.
 std::string calibration_report(const Replay& r, const Observation& obs, double t_f);
 
 }  // namespace hamr::mission
