@@ -7,6 +7,7 @@
 # airframe URDF of a parameter set.
 add_library(hamr_autopilot
   src/autopilot_frames.cpp
+  src/stock_frames.cpp
   src/motor_mix.cpp
   src/failure_handling.cpp
   src/export_text.cpp

@@ -1,11 +1,14 @@
 # hamr_add_airframe(NAME <name> URDF <file> [GRAVITY <g>])
 #
-# Compiles an airframe description at build time with `hamr compile` and
-# exposes the generated header as the INTERFACE library hamr::airframe::<name>
-# (target hamr_airframe_<name>). Consumers include it as
+# Compiles an airframe description at build time with `hamr compile --name
+# <name>` and exposes the generated header as the INTERFACE library
+# hamr::airframe::<name> (target hamr_airframe_<name>). Consumers include it as
 #   #include <hamr/airframes/<name>.hpp>
-# and use namespace hamr::airframes::<name> (the C++ identifier made from the
-# URDF robot name, which should equal <name>).
+# and use namespace hamr::airframes::<name>, whatever the URDF's robot name:
+# <name> decides both. It must pass hamr's name rules unchanged (the file-name
+# part [A-Za-z0-9_-] of hamr/core/file_names.hpp and the C++ identifier of
+# the generated header: letters, digits and single '_', not a keyword); the
+# tool refuses any other with one line "hamr: error: <input>: --name ...".
 #
 # The tool is the imported hamr::hamr of an installed hamr (this file is
 # installed with hamrConfig.cmake: find_package(hamr CONFIG REQUIRED)), or the
@@ -37,7 +40,7 @@ function(hamr_add_airframe)
   set(header "${out_dir}/hamr/airframes/${AF_NAME}.hpp")
   add_custom_command(
     OUTPUT "${header}"
-    COMMAND ${tool} compile "${AF_URDF}" -o "${out_dir}/hamr/airframes" --gravity ${AF_GRAVITY} --quiet --no-svg
+    COMMAND ${tool} compile "${AF_URDF}" -o "${out_dir}/hamr/airframes" --name "${AF_NAME}" --gravity ${AF_GRAVITY} --quiet --no-svg
     DEPENDS ${tool_dependency} "${AF_URDF}"
     COMMENT "hamr compile ${AF_NAME}"
     VERBATIM)

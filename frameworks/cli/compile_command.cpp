@@ -37,6 +37,9 @@ void add_compile_command(CLI::App& app) {
                   "Verdict margin epsilon [N]: a rotor set is controllable iff rank 4 and ACAI > epsilon "
                   "(default 6 delta F, docs/verdict_rule.md; 0: exact verdicts on the numbers as given)")
       ->transform(real_in(limits::kNonNegative));
+  cmd->add_option("--name", opt->airframe.name,
+                  "Airframe name in place of the URDF's robot name: the output file names and the generated "
+                  "header's namespace (hamr_add_airframe's NAME; must pass hamr's name rule unchanged)");
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   cmd->add_flag("!--no-svg", opt->svg, "Do not render the RBD to SVG");
   cmd->callback([opt] {

@@ -72,6 +72,22 @@ std::string lateral_force_comment(const Airframe& a, const MotorMix& M, const st
   return s;
 }
 
+CompiledAirframe in_plan_order(const CompiledAirframe& c, const MotorPlan& plan) {
+  CompiledAirframe out = c;
+  out.airframe = in_motor_order(c.airframe, plan);
+  for (std::size_t k = 0; k < plan.rotor_of_motor.size(); ++k) {
+    out.single_failure[k] = c.single_failure[static_cast<std::size_t>(plan.rotor_of_motor[k])];
+  }
+  return out;
+}
+
+std::vector<SingleFailure> single_failures_by_rotor(const CompiledAirframe& in_order, Autopilot autopilot,
+                                                    const MotorMix& mix) {
+  std::vector<SingleFailure> f = single_failures(in_order, autopilot, mix);
+  for (std::size_t k = 0; k < f.size(); ++k) f[k].rotor = in_order.airframe.rotors[k].number;
+  return f;
+}
+
 std::string source_text(const CompiledAirframe& c) {
   if (c.airframe.source_file.empty()) return "built in memory";
   return "from " + comment_safe(std::filesystem::path(c.airframe.source_file).filename().string());

@@ -5,7 +5,9 @@
 #include <string>
 
 #include "hamr/autopilot/autopilot_frames.hpp"
+#include "hamr/autopilot/failure_handling.hpp"
 #include "hamr/autopilot/motor_mix.hpp"
+#include "hamr/autopilot/stock_frames.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 
 namespace hamr::autopilot::detail {
@@ -40,6 +42,16 @@ void require_rotor_count(const CompiledAirframe& c, Autopilot autopilot, int max
 /// vertical.
 std::string lateral_force_comment(const Airframe& a, const MotorMix& M, const std::string& autopilot,
                                   const std::string& prefix);
+
+/// c with its rotors in the plan's motor order (rotor k = motor k): only the
+/// airframe and the single-failure verdicts are reordered, which is all the
+/// writers use.
+CompiledAirframe in_plan_order(const CompiledAirframe& c, const MotorPlan& plan);
+
+/// The single-failure rows of the autopilot for the airframe in motor order,
+/// each labelled with its URDF rotor number.
+std::vector<SingleFailure> single_failures_by_rotor(const CompiledAirframe& in_order, Autopilot autopilot,
+                                                    const MotorMix& mix = {});
 
 /// Factors below this (relative to 1) are the exact zeros of a symmetric
 /// geometry, off by rounding only; the writers print them as 0.

@@ -7,6 +7,7 @@
 #include "hamr/autopilot/autopilot_frames.hpp"
 #include "hamr/autopilot/failure_handling.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/autopilot/stock_frames.hpp"
 
 namespace hamr::autopilot {
 namespace {
@@ -21,7 +22,20 @@ double px4_km(const Rotor& r) { return -r.reaction_sign() * r.yaw_ratio; }
 
 Spin px4_spin(double km) { return km > 0.0 ? Spin::CCW : Spin::CW; }
 
-std::string px4_parameters(const CompiledAirframe& c) {
+int px4_mav_type(int rotors) {
+  switch (rotors) {
+    case 4: return 2;   // Quadrotor
+    case 6: return 13;  // Hexarotor
+    case 8: return 14;  // Octorotor
+    default: return 2;  // no MAV_TYPE value of PX4's for this count: a multicopter all the same
+  }
+}
+
+int px4_motor_function(int motor) { return 100 + motor; }
+
+std::string px4_parameters(const CompiledAirframe& uc, const ExportOptions& options) {
+  const MotorPlan plan = plan_motors(uc.airframe, Autopilot::PX4, options);
+  const CompiledAirframe c = detail::in_plan_order(uc, plan);
   const Airframe& a = c.airframe;
   const int n = a.rotor_count();
   auto refuse = [&](const std::string& problem) { throw InputError(a.source_file, "--format px4", problem); };
@@ -31,7 +45,7 @@ std::string px4_parameters(const CompiledAirframe& c) {
   for (int i = 0; i < n; ++i) {
     const Rotor& r = a.rotors[static_cast<std::size_t>(i)];
     const std::string p = "CA_ROTOR" + std::to_string(i) + "_";
-    const std::string which = "rotor " + std::to_string(i + 1) + ": ";
+    const std::string which = "rotor " + std::to_string(r.number) + ": ";
     const Eigen::Vector3d pos = to_frd(r.position - a.com);
     const Eigen::Vector3d axis = to_frd(r.axis);
     const double km = px4_km(r);
@@ -56,16 +70,35 @@ std::string px4_parameters(const CompiledAirframe& c) {
   line("written by `hamr export --format px4`. QGroundControl: Vehicle Setup > Parameters > Tools >");
   line("Load from file (vehicle id 1), then reboot.");
   line("Frame: PX4's FRD body frame (x forward, y right, z down), about the centre of mass; hamr's");
-  line("x forward, y left, z up maps as (x, y, z) -> (x, -y, -z). CA_ROTOR<i> is hamr rotor i+1 on the");
-  line("output function Motor i+1. CT = rated thrust u_max [N]; KM = -s kappa [m], positive for rotors");
-  line("spinning counter-clockwise seen from the tip of their thrust axis (RotorS 'ccw').");
+  line("x forward, y left, z up maps as (x, y, z) -> (x, -y, -z). CA_ROTOR<k> is PX4 motor k+1, the");
+  line("output function Motor k+1 (PWM_MAIN_FUNC<k+1> = " + std::to_string(px4_motor_function(1)) +
+       "+k: MAIN output k+1); the table below says which URDF rotor it is.");
+  line("CT = rated thrust u_max [N]; KM = -s kappa [m], positive for rotors spinning counter-clockwise seen");
+  line("from the tip of their thrust axis (RotorS 'ccw').");
   line("");
-  s += failure_comment(single_failures(c, Autopilot::PX4), Autopilot::PX4, "#");
+  s += motor_table_comment(uc.airframe, Autopilot::PX4, plan, "#");
+  line("");
+  line("Also written: MAV_TYPE " + std::to_string(px4_mav_type(n)) +
+       " (MAVLink vehicle type), FD_ACT_EN 1 (motor failure detection from ESC");
+  line("current, needs ESCs that report it), PWM_MAIN_FUNC1.." + std::to_string(n) +
+       " (motors on the MAIN outputs; a board whose motors");
+  line("are on other outputs needs that group's *_FUNC<n> instead, e.g. PWM_AUX_FUNC or UAVCAN_EC_FUNC).");
+  line("Set by hand first: a multicopter airframe (SYS_AUTOSTART" +
+       std::string(plan.match.frame && !plan.match.mirrored ? ", e.g. the one named above" : ", e.g. 4001") +
+       "), reboot, then load this file;");
+  line("ESC protocol and calibration, MPC_THR_HOVER, tuning.");
+  line("");
+  s += failure_comment(detail::single_failures_by_rotor(c, Autopilot::PX4), Autopilot::PX4, "#");
   line("");
   s += "# Vehicle-Id Component-Id Name Value Type\n";
   s += param_line("CA_AIRFRAME", "0", kMavParamInt32);
   s += param_line("CA_FAILURE_MODE", "1", kMavParamInt32);
   s += param_line("CA_ROTOR_COUNT", std::to_string(n), kMavParamInt32);
+  s += param_line("MAV_TYPE", std::to_string(px4_mav_type(n)), kMavParamInt32);
+  s += param_line("FD_ACT_EN", "1", kMavParamInt32);
+  for (int k = 1; k <= n; ++k) {
+    s += param_line("PWM_MAIN_FUNC" + std::to_string(k), std::to_string(px4_motor_function(k)), kMavParamInt32);
+  }
   return s + rows;
 }
 

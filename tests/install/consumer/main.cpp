@@ -27,14 +27,16 @@ void check(bool ok, const char* what) {
 
 int main() {
   const hamr::CompiledAirframe c = hamr::compile_airframe_file(MY_HEXA_URDF);
-  check(c.airframe.name == gen::kName && c.rotor_count() == gen::kRotorCount, "generated header = compiled airframe");
+  // hamr_add_airframe(NAME my_hexa) on a URDF whose robot is hexa_ppnnpn: NAME decides the header and namespace.
+  check(std::string(gen::kName) == "my_hexa" && c.airframe.name == "hexa_ppnnpn", "header and namespace named by NAME");
+  check(c.rotor_count() == gen::kRotorCount, "generated header = compiled airframe");
   gen::Reliabilities R{};
   std::vector<double> r(static_cast<std::size_t>(gen::kRotorCount));
   for (int i = 0; i < gen::kRotorCount; ++i) R[static_cast<std::size_t>(i)] = r[static_cast<std::size_t>(i)] = 0.9 - 0.02 * i;
   check(std::abs(gen::R_S(R) - c.system_reliability(r)) < 1e-12, "R_S of the header = R_S of the library");
   check(hamr::codegen::report_json(c)["rotor_count"] == gen::kRotorCount, "JSON report");
-  const auto px4 = hamr::autopilot::export_airframe(c, hamr::autopilot::Autopilot::PX4);
-  check(px4.file_name == "my_hexa_px4.params" && px4.text.find("CA_ROTOR_COUNT\t6\t6") != std::string::npos,
+  const auto px4 = hamr::autopilot::export_airframe(c, hamr::autopilot::Autopilot::PX4).front();
+  check(px4.file_name == "hexa_ppnnpn_px4.params" && px4.text.find("CA_ROTOR_COUNT\t6\t6") != std::string::npos,
         "PX4 export");
 
   const hamr::mission::MissionConfig m = hamr::mission::load_mission(REFERENCE_MISSION);

@@ -7,7 +7,12 @@
 ///     mmix <i> <throttle> <roll> <pitch> <yaw>     i = 0 .. n-1
 ///     set yaw_motors_reversed = OFF
 ///     save
-/// mmix index i = hamr rotor i + 1 on Betaflight's motor output i + 1. The
+/// or, for a stock frame in stock order whose built-in table equals the
+/// geometry's mix (all but Y6, whose MultiWii table scales roll and pitch
+/// apart): `mixer NAME`, `set yaw_motors_reversed = OFF` (ON for an
+/// airframe with every spin mirrored, exported with allow_mirrored), `save`.
+/// mmix index i = the plan's motor i + 1 (stock_frames.hpp) on Betaflight's
+/// motor output i + 1. The
 /// factors are autopilot_mix(c, Betaflight): the decoupled mix in
 /// Betaflight's mixer axes [throttle, roll, pitch, yaw] = [T, tau_x, tau_y,
 /// -tau_z] of hamr's x forward, y left, z up, which are the axes of
@@ -26,6 +31,7 @@
 
 #include <string>
 
+#include "hamr/autopilot/stock_frames.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 
 namespace hamr::autopilot {
@@ -33,7 +39,10 @@ namespace hamr::autopilot {
 /// Betaflight's default MAX_SUPPORTED_MOTORS.
 inline constexpr int kBetaflightMaxMotors = 8;
 
-/// The CLI text.
-std::string betaflight_cli(const CompiledAirframe& c);
+/// Whether the export of this plan is Betaflight's built-in `mixer NAME`.
+bool betaflight_builtin_mixer(const MotorPlan& plan);
+
+/// The CLI text (refusals as above and plan_motors').
+std::string betaflight_cli(const CompiledAirframe& c, const ExportOptions& options = {});
 
 }  // namespace hamr::autopilot

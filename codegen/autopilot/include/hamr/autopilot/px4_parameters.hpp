@@ -10,8 +10,15 @@
 ///
 /// Parameters (PX4 src/modules/control_allocator/module.yaml):
 ///   CA_AIRFRAME 0 (Multirotor), CA_ROTOR_COUNT n, CA_FAILURE_MODE 1 (remove
-///   the first failed motor from the effectiveness); per rotor i = 0 .. n-1
-///   (hamr rotor i + 1, output function "Motor i+1"):
+///   the first failed motor from the effectiveness); MAV_TYPE 2/13/14 for
+///   4/6/8 rotors (src/modules/mavlink/mavlink_params.c; 2 for other counts,
+///   which PX4 has no value for), FD_ACT_EN 1 (motor failure detection,
+///   failure_detector_params.c), PWM_MAIN_FUNC1..n = 101..100+n (output
+///   function Motor k on MAIN output k: src/lib/mixer_module/
+///   output_functions.yaml, src/drivers/px4io/module.yaml and pwm_out's
+///   param_prefix PWM_MAIN); per motor k = 0 .. n-1 (PX4 motor k + 1, in the
+///   plan's order, stock_frames.hpp: PX4's own numbering for a stock frame
+///   with MotorOrder::Stock, else hamr rotor k + 1):
 ///   CA_ROTOR{i}_PX/PY/PZ  r = position - centre of mass in FRD [m]:
 ///                         (r_x, -r_y, -r_z) of hamr's r (x fwd, y left, z up)
 ///   CA_ROTOR{i}_AX/AY/AZ  the unit thrust axis in FRD, (a_x, -a_y, -a_z);
@@ -32,6 +39,7 @@
 
 #include <string>
 
+#include "hamr/autopilot/stock_frames.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 
 namespace hamr::autopilot {
@@ -61,10 +69,18 @@ double px4_km(const Rotor& r);
 /// (kappa = |km|).
 Spin px4_spin(double km);
 
-/// The parameter file text. Throws hamr::InputError (the airframe file,
+/// MAV_TYPE of an n-rotor multicopter: 2 (Quadrotor), 13 (Hexarotor), 14
+/// (Octorotor); 2 for other counts.
+int px4_mav_type(int rotors);
+
+/// The output function value of PX4 motor k (1-based): 100 + k.
+int px4_motor_function(int motor);
+
+/// The parameter file text, the header with the motor table
+/// (motor_table_comment). Throws hamr::InputError (the airframe file,
 /// "--format px4", the problem) for what PX4 cannot represent: more than 12
 /// rotors, CT above 100 N, |KM| above 1 m, a position component beyond
-/// +-100 m (module.yaml's ranges).
-std::string px4_parameters(const CompiledAirframe& c);
+/// +-100 m (module.yaml's ranges); and plan_motors' refusal of mirrored spins.
+std::string px4_parameters(const CompiledAirframe& c, const ExportOptions& options = {});
 
 }  // namespace hamr::autopilot
