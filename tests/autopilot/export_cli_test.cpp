@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -28,24 +29,31 @@ TEST(CliExport, WritesOneFilePerFormat) {
   const std::string urdf = test::airframe_path("octo_ppnnppnn");
   const CompiledAirframe c = compile_airframe_file(urdf);
   const fs::path out = tmp / "out";
+  // The reference octorotor is no stock frame: the stock order is the URDF's, ArduPilot gets the script.
   const struct {
     const char* format;
-    const char* file;
+    std::vector<std::string> files;
     autopilot::Autopilot autopilot;
-  } cases[] = {{"px4", "octo_ppnnppnn_px4.params", autopilot::Autopilot::PX4},
-               {"ardupilot", "octo_ppnnppnn_ardupilot.lua", autopilot::Autopilot::ArduPilot},
-               {"betaflight", "octo_ppnnppnn_betaflight.txt", autopilot::Autopilot::Betaflight}};
+  } cases[] = {{"px4", {"octo_ppnnppnn_px4.params"}, autopilot::Autopilot::PX4},
+               {"ardupilot", {"octo_ppnnppnn_ardupilot.parm", "octo_ppnnppnn_ardupilot.lua"}, autopilot::Autopilot::ArduPilot},
+               {"betaflight", {"octo_ppnnppnn_betaflight.txt"}, autopilot::Autopilot::Betaflight}};
   for (const auto& k : cases) {
     const auto r = hamr_cli({"export", urdf, "--format", k.format, "-o", out.string()}, tmp);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
-    EXPECT_EQ(r.out, "wrote " + (out / k.file).string() + "\n");
-    const autopilot::ExportedFile f = autopilot::export_airframe(c, k.autopilot);
-    EXPECT_EQ(f.file_name, k.file);
-    EXPECT_EQ(test::read_text(out / k.file), f.text);
+    std::string wrote;
+    for (const std::string& file : k.files) wrote += "wrote " + (out / file).string() + "\n";
+    EXPECT_EQ(r.out, wrote);
+    const std::vector<autopilot::ExportedFile> files = autopilot::export_airframe(c, k.autopilot);
+    ASSERT_EQ(files.size(), k.files.size());
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      EXPECT_EQ(files[i].file_name, k.files[i]);
+      EXPECT_EQ(test::read_text(out / k.files[i]), files[i].text);
+    }
   }
-  EXPECT_EQ(test::listing(out), (std::vector<std::string>{"octo_ppnnppnn_ardupilot.lua",
-                                                         "octo_ppnnppnn_betaflight.txt", "octo_ppnnppnn_px4.params"}));
+  EXPECT_EQ(test::listing(out),
+            (std::vector<std::string>{"octo_ppnnppnn_ardupilot.lua", "octo_ppnnppnn_ardupilot.parm",
+                                      "octo_ppnnppnn_betaflight.txt", "octo_ppnnppnn_px4.params"}));
   const auto quiet = hamr_cli({"export", urdf, "-f", "px4", "-o", out.string(), "-q"}, tmp);
   EXPECT_EQ(quiet.status, 0);
   EXPECT_EQ(quiet.out, "");
@@ -82,7 +90,19 @@ TEST(CliExport, HostileNamesStayInsideComments) {
   for (autopilot::Autopilot ap :
        {autopilot::Autopilot::PX4, autopilot::Autopilot::ArduPilot, autopilot::Autopilot::Betaflight}) {
     SCOPED_TRACE(autopilot::to_string(ap));
-    const autopilot::ExportedFile f = autopilot::export_airframe(c, ap);
+    const std::vector<autopilot::ExportedFile> files = autopilot::export_airframe(c, ap);
+    for (const autopilot::ExportedFile& g : files) {
+      EXPECT_EQ(g.file_name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_."),
+                std::string::npos)
+          << g.file_name;
+      for (const std::string& line : test::lines_of(g.text)) {
+        for (char ch : line) EXPECT_TRUE(ch == '\t' || (ch >= 0x20 && ch <= 0x7e)) << "control character in: " << line;
+        if (ap == autopilot::Autopilot::ArduPilot && g.file_name.ends_with(".parm") && !line.starts_with("#")) {
+          EXPECT_TRUE(std::regex_match(line, std::regex(R"(^[A-Z0-9_]+ -?\d+$)"))) << "not a parameter: " << line;
+        }
+      }
+    }
+    const autopilot::ExportedFile f = files.back();  // the .params, the script, the CLI text
     EXPECT_EQ(f.file_name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_."),
               std::string::npos)
         << f.file_name;
@@ -91,7 +111,7 @@ TEST(CliExport, HostileNamesStayInsideComments) {
     }
     if (ap == autopilot::Autopilot::PX4) {
       const test::Px4File p = test::read_px4(f.text);
-      EXPECT_EQ(p.value.size(), 3u + 8u * 4u);
+      EXPECT_EQ(p.value.size(), 5u + 4u + 8u * 4u);
     } else if (ap == autopilot::Autopilot::ArduPilot) {
       int init_count = 0;
       std::vector<int> order;

@@ -46,7 +46,16 @@ TEST(Px4Parameters, LiteralEffectivenessOfThreeAirframes) {
         EXPECT_EQ(type, 9) << name;  // REAL32
       }
     }
-    EXPECT_EQ(f.value.size(), 3u + 8u * static_cast<std::size_t>(lit.B.cols()));
+    // CA_AIRFRAME, CA_FAILURE_MODE, CA_ROTOR_COUNT, MAV_TYPE, FD_ACT_EN, PWM_MAIN_FUNC1..n, 8 per rotor.
+    const std::size_t n = static_cast<std::size_t>(lit.B.cols());
+    EXPECT_EQ(f.value.size(), 5u + n + 8u * n);
+    EXPECT_EQ(f.value.at("FD_ACT_EN"), 1.0);
+    EXPECT_EQ(f.value.at("MAV_TYPE"), n == 4 ? 2.0 : n == 6 ? 13.0 : 14.0);  // mavlink_params.c MAV_TYPE values
+    for (std::size_t k = 1; k <= n; ++k) {
+      // output_functions.yaml: Motor start 101; pwm_out / px4io param_prefix PWM_MAIN, _FUNC<n>
+      EXPECT_EQ(f.value.at("PWM_MAIN_FUNC" + std::to_string(k)), 100.0 + static_cast<double>(k));
+      EXPECT_EQ(f.type.at("PWM_MAIN_FUNC" + std::to_string(k)), 6);
+    }
 
     const Eigen::MatrixXd px4 = test::px4_effectiveness(f);
     const Eigen::MatrixXd expected = test::in_px4_frame(lit);
