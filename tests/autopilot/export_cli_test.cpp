@@ -128,3 +128,39 @@ TEST(CliExport, HostileNamesStayInsideComments) {
 
 }  // namespace
 }  // namespace hamr
+
+namespace hamr {
+namespace {
+
+TEST(CliExport, NameOptionNamesHeaderAndNamespace) {
+  // hamr_add_airframe(NAME ...) runs `hamr compile --name NAME`: NAME, not the robot name, names the
+  // header and its namespace; a NAME that hamr's name rules would change is refused (nothing written).
+  test::TempDir tmp;
+  const fs::path out = tmp / "out";
+  const std::string urdf = test::airframe_path("quad_x");
+  const auto r = test::hamr_cli({"compile", urdf, "--name", "my_quad", "-o", out.string(), "-q", "--no-svg"}, tmp);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string header = test::read_text(out / "my_quad.hpp");
+  EXPECT_NE(header.find("namespace hamr::airframes::my_quad {"), std::string::npos);
+  EXPECT_NE(header.find("kName[] = \"my_quad\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "quad_x.hpp"));
+  const struct {
+    const char* name;
+    const char* message;
+  } bad[] = {{"my-quad", "hamr: error: <input>: --name my-quad: not a C++ namespace name: hamr's name rule makes it 'my_quad'\n"},
+             {"my quad", "hamr: error: <input>: --name my quad: not a file name: hamr's name rule makes it 'my_quad'\n"},
+             {"int", "hamr: error: <input>: --name int: not a C++ namespace name: hamr's name rule makes it 'int_'\n"}};
+  for (const auto& k : bad) {
+    SCOPED_TRACE(k.name);
+    const fs::path o = tmp / "bad";
+    test::expect_bad_input(test::hamr_cli({"compile", urdf, "--name", k.name, "-o", o.string()}, tmp), k.message, o);
+  }
+  // hamr export --name names the files too.
+  const auto e = test::hamr_cli({"export", urdf, "-f", "px4", "--motor-order", "urdf", "--name", "my_quad", "-o",
+                                 out.string()}, tmp);
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_EQ(e.out, "wrote " + (out / "my_quad_px4.params").string() + "\n");
+}
+
+}  // namespace
+}  // namespace hamr
