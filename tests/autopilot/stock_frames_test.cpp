@@ -54,6 +54,12 @@ using test::Mix;
 
 std::string stock_data_path(const std::string& name) { return std::string(HAMR_AUTOPILOT_DATA) + "/" + name + ".urdf"; }
 
+/// A stock-frame test airframe: tests/autopilot/data/stock_* or a shipped one.
+CompiledAirframe compile_named(const std::string& name) {
+  const bool shipped = name.rfind("stock_", 0) != 0;
+  return compile_airframe_file(shipped ? test::airframe_path(name) : stock_data_path(name));
+}
+
 autopilot::ExportOptions stock_order(bool mirrored = false) {
   autopilot::ExportOptions o;
   o.motor_order = autopilot::MotorOrder::Stock;
@@ -112,8 +118,7 @@ const std::map<std::string, std::vector<Px4Motor>>& px4_tables() {
 TEST(StockFrames, Px4ExportsInPx4sMotorOrder) {
   for (const auto& [name, table] : px4_tables()) {
     SCOPED_TRACE(name);
-    const bool shipped = name.rfind("stock_", 0) != 0;
-    const CompiledAirframe c = compile_airframe_file(shipped ? test::airframe_path(name) : stock_data_path(name));
+    const CompiledAirframe c = compile_named(name);
     const std::string text = autopilot::px4_parameters(c, stock_order());
     const test::Px4File f = test::read_px4(text);
     const int n = static_cast<int>(table.size());
@@ -201,8 +206,7 @@ std::map<std::string, int> read_ardupilot_parm(const std::string& text) {
 TEST(StockFrames, ArduPilotIsItsOwnFrameWithoutScript) {
   for (const auto& [name, table] : ardupilot_tables()) {
     SCOPED_TRACE(name);
-    const bool shipped = name.rfind("stock_", 0) != 0;
-    const CompiledAirframe c = compile_airframe_file(shipped ? test::airframe_path(name) : stock_data_path(name));
+    const CompiledAirframe c = compile_named(name);
     const std::vector<autopilot::ExportedFile> files = autopilot::export_airframe(c, Autopilot::ArduPilot, stock_order());
     ASSERT_EQ(files.size(), 1u) << "a stock frame needs no script";
     const std::map<std::string, int> p = read_ardupilot_parm(files[0].text);
@@ -229,8 +233,7 @@ TEST(StockFrames, ArduPilotTestingOrderGoesClockwiseFromTheFront) {
   // Every stock table's testing order is the clockwise rule applied to its own geometry.
   for (const auto& [name, table] : ardupilot_tables()) {
     SCOPED_TRACE(name);
-    const bool shipped = name.rfind("stock_", 0) != 0;
-    const CompiledAirframe c = compile_airframe_file(shipped ? test::airframe_path(name) : stock_data_path(name));
+    const CompiledAirframe c = compile_named(name);
     const autopilot::MotorPlan plan = autopilot::plan_motors(c.airframe, Autopilot::ArduPilot, stock_order());
     const std::vector<int> cw = autopilot::clockwise_testing_order(c.airframe);
     for (std::size_t k = 0; k < table.motors.size(); ++k) {
@@ -294,8 +297,7 @@ std::vector<std::string> cli_commands(const std::string& text) {
 TEST(StockFrames, BetaflightIsItsBuiltInMixer) {
   for (const auto& [name, frame] : betaflight_tables()) {
     SCOPED_TRACE(name);
-    const bool shipped = name.rfind("stock_", 0) != 0;
-    const CompiledAirframe c = compile_airframe_file(shipped ? test::airframe_path(name) : stock_data_path(name));
+    const CompiledAirframe c = compile_named(name);
     const std::string text = autopilot::betaflight_cli(c, stock_order());
     EXPECT_EQ(cli_commands(text), (std::vector<std::string>{std::string("mixer ") + frame.mixer,
                                                          "set yaw_motors_reversed = OFF", "save"}));

@@ -139,6 +139,19 @@ def test_export(octo):
     assert "1\t1\tCA_ROTOR_COUNT\t8\t6\n" in text
     with pytest.raises(hamr.InputError):
         octo.export("inav")
+    # ArduPilot's custom mix: the .parm (FRAME_CLASS 15) and the script.
+    files = octo.export_files("ardupilot")
+    assert [f for f, _ in files] == ["octo_ppnnppnn_ardupilot.parm", "octo_ppnnppnn_ardupilot.lua"]
+    assert "\nFRAME_CLASS 15\n" in files[0][1]
+
+
+def test_export_mirrored_spins():
+    # airframes/quad_x.urdf spins the mirror of PX4's quad X: refused in stock order unless asked.
+    quad = hamr.compile(airframe("quad_x"))
+    with pytest.raises(hamr.InputError, match="the spins are the mirror of PX4's quad X"):
+        quad.export("px4")
+    assert quad.export("px4", mirrored_spins=True)[0] == "quad_x_px4.params"
+    assert quad.export("px4", motor_order="urdf")[0] == "quad_x_px4.params"
 
 
 @pytest.mark.parametrize("bad", ["not_xml.urdf", "not_urdf.sdf", "missing.urdf"])

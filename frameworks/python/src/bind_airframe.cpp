@@ -60,6 +60,15 @@ std::vector<double> reliabilities_of(const CompiledAirframe& c, const Eigen::Vec
   return {R.data(), R.data() + R.size()};
 }
 
+/// The files of `hamr export --format FORMAT --motor-order MOTOR_ORDER [--mirrored-spins]`.
+std::vector<autopilot::ExportedFile> export_files(const CompiledAirframe& c, const std::string& format,
+                                                  const std::string& motor_order, bool mirrored) {
+  autopilot::ExportOptions options;
+  options.motor_order = autopilot::parse_motor_order(motor_order);
+  options.allow_mirrored = mirrored;
+  return autopilot::export_airframe(c, autopilot::parse_autopilot(format), options);
+}
+
 }  // namespace
 
 void bind_airframe(py::module_& m) {
@@ -199,11 +208,24 @@ void bind_airframe(py::module_& m) {
           "the JSON report of `hamr compile` as a dict")
       .def(
           "export",
-          [](const CompiledAirframe& c, const std::string& format) {
-            const autopilot::ExportedFile f = autopilot::export_airframe(c, autopilot::parse_autopilot(format));
+          [](const CompiledAirframe& c, const std::string& format, const std::string& motor_order, bool mirrored) {
+            const autopilot::ExportedFile f = export_files(c, format, motor_order, mirrored).front();
             return py::make_tuple(f.file_name, f.text);
           },
-          py::arg("format"), "(file name, text) of `hamr export --format px4|ardupilot|betaflight`")
+          py::arg("format"), py::arg("motor_order") = "stock", py::arg("mirrored_spins") = false,
+          "(file name, text) of the main file of `hamr export --format px4|ardupilot|betaflight` (ArduPilot: the "
+          ".parm; export_files gives the script too)")
+      .def(
+          "export_files",
+          [](const CompiledAirframe& c, const std::string& format, const std::string& motor_order, bool mirrored) {
+            py::list files;
+            for (const autopilot::ExportedFile& f : export_files(c, format, motor_order, mirrored)) {
+              files.append(py::make_tuple(f.file_name, f.text));
+            }
+            return files;
+          },
+          py::arg("format"), py::arg("motor_order") = "stock", py::arg("mirrored_spins") = false,
+          "[(file name, text), ...]: every file of `hamr export`")
       .def("__repr__", [](const CompiledAirframe& c) {
         return "<hamr.Airframe '" + c.airframe.name + "': " + std::to_string(c.rotor_count()) + " rotors>";
       });
