@@ -491,5 +491,103 @@ TEST(Flight, FlyingTheSameCaseTwiceGivesIdenticalResults) {
   EXPECT_EQ(a.t_m, c.t_m);
 }
 
+
+// ---- The reading on real signals (docs/prognostics.md, "The load-rate signal") ----
+
+namespace noisy_reading {
+
+/// t_m after t_f counts as t_f (as in the calibration's residuals).
+double t_m_or_tf(const std::optional<double>& t) { return t ? *t : 684.0; }
+
+/// Largest relative change of R_S(t_f) and of a healthy rotor's t_m from `b` to `a`.
+std::pair<double, double> change(const RunResult& a, const RunResult& b) {
+  double d_tm = 0.0;
+  for (std::size_t i = 0; i < a.t_m.size(); ++i) {
+    if (contains(a.faulty, static_cast<int>(i))) continue;
+    d_tm = std::max(d_tm, std::abs(t_m_or_tf(a.t_m[i]) / t_m_or_tf(b.t_m[i]) - 1.0));
+  }
+  return {a.R_s_tf / b.R_s_tf - 1.0, d_tm};
+}
+
+}  // namespace noisy_reading
+
+// With the noisy sensors and the aligned Kalman estimator, the Nominal, B*
+// and FT flights of both reference scenarios end within 25 % of the
+// exact-state flight's R_S(t_f), every t_m within 10 % (issue criteria; the
+// study over seeds 1-20 is examples/octorotor_reference/noise_study.yaml).
+// Under the literal reading of the rate term (rate_cutoff = rate_gate = 0)
+// the same noisy flight ends below 1 % of it.
+TEST(Flight, NoisyFlightsReadAsTheirExactStateFlights) {
+  using noisy_reading::change;
+  const ReferenceRuns& rr = reference_runs();
+  const MissionConfig& m = reference_config();
+  ASSERT_GT(m.reliability.rate_cutoff, 0.0);
+  ASSERT_GT(m.reliability.rate_gate, 0.0);
+  for (const char* name : {"fault_free", "faulty"}) {
+    const ScenarioConfig& exact_state = scenario_named(m, name);
+    ScenarioConfig s = exact_state;
+    for (const char* c : {"Nominal", "B*", "FT"}) {
+      const RunResult exact = fly(rr.ctx, exact_state, m.case_named(c));  // FT is not in the fault-free scenario
+      for (std::uint64_t seed : {2u, 3u}) {
+        SensorsConfig sensors;
+        sensors.enabled = true;
+        sensors.seed = seed;
+        s.sensors = sensors;
+        SCOPED_TRACE(std::string(name) + " seed " + std::to_string(seed) + " " + c);
+        const RunResult noisy = fly(rr.ctx, s, m.case_named(c));
+        ASSERT_FALSE(noisy.lost_control_at) << noisy.lost_control_reason;
+        const auto [d_rs, d_tm] = change(noisy, exact);
+        EXPECT_LT(std::abs(d_rs), 0.25);
+        EXPECT_LT(d_tm, 0.10);
+      }
+    }
+  }
+  // The literal reading on the same noisy fault-free Nominal flight.
+  MissionConfig literal = m;
+  literal.reliability.rate_cutoff = 0.0;
+  literal.reliability.rate_gate = 0.0;
+  literal.reliability.udot_ref_per_umax = 1.75599;  // its fit to the fault-free row
+  const MissionContext ctx{rr.ctx.airframe, &literal, rr.ctx.trajectory};
+  ScenarioConfig s = scenario_named(literal, "fault_free");
+  SensorsConfig sensors;
+  sensors.enabled = true;
+  s.sensors = sensors;
+  const RunResult exact = fly(ctx, scenario_named(literal, "fault_free"), literal.case_named("Nominal"));
+  const RunResult noisy = fly(ctx, s, literal.case_named("Nominal"));
+  EXPECT_LT(noisy.R_s_tf, 0.01 * exact.R_s_tf);
+}
+
+// Halving the controller's inner sample leaves the fault-free flights'
+// reading within 10 % (exact state and sensors). The LQR is designed for the
+// new sample, so this is a different closed loop; the faulty B* and FT
+// flights, whose blind second the faster loop flies differently, move by
+// 8-10 % already without noise (docs/prognostics.md) and are not checked here.
+TEST(Flight, HalvingTheInnerSampleKeepsTheFaultFreeReading) {
+  using noisy_reading::change;
+  const ReferenceRuns& rr = reference_runs();
+  MissionConfig half = reference_config();
+  half.controller.inner_sample = 0.025;
+  const MissionContext ctx{rr.ctx.airframe, &half, rr.ctx.trajectory};
+  ScenarioConfig s = scenario_named(half, "fault_free");
+  for (const char* c : {"Nominal", "B*"}) {
+    SCOPED_TRACE(c);
+    const RunResult exact = fly(ctx, s, half.case_named(c));
+    const auto [d_rs, d_tm] = change(exact, rr.get("fault_free", c));
+    EXPECT_LT(std::abs(d_rs), 0.10);
+    EXPECT_LT(d_tm, 0.10);
+  }
+  ScenarioConfig noisy_full = scenario_named(reference_config(), "fault_free");
+  SensorsConfig sensors;
+  sensors.enabled = true;
+  sensors.seed = 4;
+  noisy_full.sensors = sensors;
+  s.sensors = sensors;
+  const RunResult full = fly(rr.ctx, noisy_full, reference_config().case_named("Nominal"));
+  const RunResult halved = fly(ctx, s, half.case_named("Nominal"));
+  const auto [d_rs, d_tm] = change(halved, full);
+  EXPECT_LT(std::abs(d_rs), 0.10);
+  EXPECT_LT(d_tm, 0.10);
+}
+
 }  // namespace
 }  // namespace hamr::mission::test
