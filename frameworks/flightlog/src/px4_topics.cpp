@@ -56,6 +56,19 @@ Format failure_detector_status() {
       "bool fd_battery;bool fd_imbalanced_prop;bool fd_motor;uint8_t[2] _padding0;");
 }
 
+Format actuator_armed() {
+  return parse_format(
+      "actuator_armed:uint64_t timestamp;bool armed;bool prearmed;bool ready_to_arm;bool lockdown;"
+      "bool manual_lockdown;bool force_failsafe;bool in_esc_calibration_mode;uint8_t[1] _padding0;");
+}
+
+Format vehicle_land_detected() {
+  return parse_format(
+      "vehicle_land_detected:uint64_t timestamp;bool freefall;bool ground_contact;bool maybe_landed;bool landed;"
+      "bool in_ground_effect;bool in_descend;bool has_low_throttle;bool vertical_movement;bool horizontal_movement;"
+      "bool rotational_movement;bool close_to_ground_or_skipped_check;bool at_rest;uint8_t[4] _padding0;");
+}
+
 std::vector<Format> all_formats() {
   return {esc_report(),
           esc_status(),
@@ -63,7 +76,9 @@ std::vector<Format> all_formats() {
           actuator_outputs(),
           vehicle_attitude(),
           vehicle_local_position(),
-          failure_detector_status()};
+          failure_detector_status(),
+          actuator_armed(),
+          vehicle_land_detected()};
 }
 
 }  // namespace hamr::flightlog::px4

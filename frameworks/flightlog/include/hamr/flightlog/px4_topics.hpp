@@ -19,6 +19,9 @@
 ///                            (esc_rpm, esc_voltage, esc_current, failures, ...)
 ///   failure_detector_status  PX4's failure detector: motor_failure_mask (bit i:
 ///                            motor i + 1 failed), fd_motor, fd_roll, fd_pitch, ...
+///   actuator_armed           armed, prearmed, ready_to_arm, lockdown, ...
+///   vehicle_land_detected    landed, maybe_landed, ground_contact, freefall, ...
+///                            (the land detector: landed false = in the air)
 ///
 /// Use: w.add_format(px4::actuator_motors()) (esc_report before esc_status),
 /// msg = w.subscribe("actuator_motors"), then fill a Row by field name
@@ -39,6 +42,8 @@ Format vehicle_local_position();
 Format esc_report();
 Format esc_status();  ///< nests esc_report: add that first
 Format failure_detector_status();
+Format actuator_armed();
+Format vehicle_land_detected();
 
 /// All of the above, nested formats first (ready for UlogWriter::add_format).
 std::vector<Format> all_formats();
