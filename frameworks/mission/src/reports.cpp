@@ -1,18 +1,16 @@
 #include "hamr/mission/reports.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
 #include "hamr/core/escape.hpp"
 #include "hamr/core/file_names.hpp"
+#include "hamr/core/gnuplot_figures.hpp"
 #include "hamr/core/parallel.hpp"
-#include "hamr/core/process.hpp"
 
 namespace hamr::mission {
 namespace {
@@ -216,18 +214,6 @@ std::string table2_markdown(const std::vector<RunResult>& runs, const MissionCon
 
 namespace {
 
-/// A number of a datablock: 6 significant digits (the figures' resolution),
-/// NaN for a non-finite value (gnuplot leaves it out).
-void put_number(std::string& out, double v) {
-  if (!std::isfinite(v)) {
-    out += "NaN";
-    return;
-  }
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
-  out.append(buf, end);
-}
-
 /// The datablock `var` (e.g. "$r1"): one line per sample of r with t in
 /// [from, to], the `count` numbers column(sample, k). Numbers only: the data
 /// of a figure is part of its script, read once for both terminals.
@@ -241,7 +227,7 @@ std::string datablock(const std::string& var, const RunResult& r, int count, Col
     if (s.t < from || s.t > to) continue;
     for (int k = 0; k < count; ++k) {
       if (k > 0) out += ' ';
-      put_number(out, column(s, k));
+      put_plot_number(out, column(s, k));
     }
     out += '\n';
   }
@@ -249,18 +235,6 @@ std::string datablock(const std::string& var, const RunResult& r, int count, Col
 }
 
 std::string block_name(std::size_t k) { return "$r" + std::to_string(k + 1); }
-
-/// The start of the script that renders stem.png and stem.svg: a comment,
-/// the data, then the loop over both terminals (left open).
-std::string script_head(const std::string& comment, const std::string& data, const std::string& stem,
-                        const std::string& size) {
-  return "# " + comment + "\n" + data +
-         "set key outside right top noenhanced\nset grid\n"
-         "do for [fmt in 'png svg'] {\n"
-         "  if (fmt eq 'png') { set terminal pngcairo size " + size + " font ',9' } else { set terminal svg size " +
-         size + " font 'sans,9' }\n"
-         "  set output " + gnuplot_string(stem) + ".'.'.fmt\n";
-}
 
 }  // namespace
 
@@ -289,7 +263,7 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
     {
       const std::string stem = "trajectory_" + part;
       // columns: x y psi x_ref y_ref
-      std::string g = script_head("Fig. 5: reference trajectory and flown paths, " + named,
+      std::string g = gnuplot_script_head("Fig. 5: reference trajectory and flown paths, " + named,
                                   data(5, [](const Sample& x, int c) {
                                     return c < 2 ? x.x(c) : c == 2 ? x.x(5) : x.position_ref(c - 3);
                                   }),
@@ -308,7 +282,7 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
     {
       const std::string stem = "altitude_" + part;
       // columns: t z z_ref
-      std::string g = script_head("altitude vs time, " + named,
+      std::string g = gnuplot_script_head("altitude vs time, " + named,
                                   data(3, [](const Sample& x, int c) {
                                     return c == 0 ? x.t : c == 1 ? x.x(2) : x.position_ref(2);
                                   }),
@@ -324,7 +298,7 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
     // Figs. 6/7: system reliability.
     {
       const std::string stem = "system_reliability_" + part;
-      std::string g = script_head("Figs. 6-7: system reliability R_S, " + named,
+      std::string g = gnuplot_script_head("Figs. 6-7: system reliability R_S, " + named,
                                   data(2, [](const Sample& x, int c) { return c == 0 ? x.t : x.R_S; }), stem,
                                   "900,500");
       g += "  set title 'System reliability R_S '." + title_s + " noenhanced; " + t_label +
@@ -342,7 +316,7 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
       const int rows = static_cast<int>((rs.size() + 1) / 2);
       // columns: t, then R_1..R_n or u_1..u_n
       const auto column = [kind](const Sample& x, int c) { return c == 0 ? x.t : kind == 0 ? x.R(c - 1) : x.u(c - 1); };
-      std::string g = script_head(kind == 0 ? "Figs. 8-9: component reliability R_i per case, " + named
+      std::string g = gnuplot_script_head(kind == 0 ? "Figs. 8-9: component reliability R_i per case, " + named
                                             : "Figs. 12-13: thrust per rotor per case, " + named,
                                   data(n + 1, column), stem, "1200," + std::to_string(320 * rows));
       g += "  set multiplot layout " + std::to_string(rows) + ",2 title " +
@@ -368,7 +342,7 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
       const double td = *faulty->detection_time;
       const std::string stem = "recovery_" + part;
       // columns: t |e| z, the 30 s around the report only
-      std::string g = script_head("Fig. 11: recovery after the fault, " + named,
+      std::string g = gnuplot_script_head("Fig. 11: recovery after the fault, " + named,
                                   data(3,
                                        [](const Sample& x, int c) {
                                          return c == 0 ? x.t : c == 1 ? x.position_error : x.x(2);
@@ -393,14 +367,14 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
       const std::string stem = "tracking_errors_" + part;
       std::string d = "$errors << EOD\n", tics;
       for (std::size_t k = 0; k < rs.size(); ++k) {
-        put_number(d, rs[k]->rms_position_error);
+        put_plot_number(d, rs[k]->rms_position_error);
         d += ' ';
-        put_number(d, rs[k]->max_position_error);
+        put_plot_number(d, rs[k]->max_position_error);
         d += '\n';
         tics += (k ? ", " : "") + q(rs[k]->case_name) + " " + std::to_string(k);
       }
       d += "EOD\nset xtics noenhanced (" + tics + ")\n";
-      std::string g = script_head("tracking errors (RMS, max) per run, " + named, d, stem, "900,450");
+      std::string g = gnuplot_script_head("tracking errors (RMS, max) per run, " + named, d, stem, "900,450");
       g += "  set title 'Position tracking error '." + title_s + " noenhanced; set style data histograms; "
            "set style fill solid 0.6\n  set ylabel '[m]'; set yrange [0:*]\n"
            "  plot $errors using 1 title 'RMS', '' using 2 title 'max'\n  set yrange [*:*]\n}\n";
@@ -420,40 +394,12 @@ ReportSummary write_reports(AtomicOutput& out, const std::vector<RunResult>& run
   // Names that are not UTF-8 are written with U+FFFD (JSON holds text only).
   out.write("table2.json", table2_json(runs).dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   out.write("table2.md", table2_markdown(runs, ctx));
-  const auto scripts = plot_scripts(runs, ctx);
-  for (const auto& [name, text] : scripts) out.write("plots/" + name, text);
-
-  ReportSummary summary;
-  if (!options.render) return summary;
-  const std::optional<fs::path> gnuplot = find_program("gnuplot");
-  if (!gnuplot) {
-    summary.gnuplot_missing = true;
-    return summary;
-  }
-  // Largest scripts (most data) first, so that the last ones to start are short.
-  std::vector<std::size_t> order(scripts.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return scripts[a].second.size() > scripts[b].second.size(); });
-  const fs::path plots = out.staging_dir("plots");
-  std::vector<ProcessResult> results(scripts.size());
-  parallel_for(order.size(), options.threads, [&](std::size_t k) {
-    const std::size_t i = order[k];
-    results[i] = run_process({.argv = {gnuplot->string(), scripts[i].first},
-                              .cwd = plots,
-                              .timeout = std::chrono::duration_cast<std::chrono::milliseconds>(options.gnuplot_timeout)});
-  });
-  for (std::size_t i = 0; i < scripts.size(); ++i) {
-    const std::string& name = scripts[i].first;
-    if (!results[i].ok()) {
-      throw std::runtime_error(printable((out.root() / "plots" / name).string()) + ": gnuplot failed: " + results[i].reason());
-    }
-    const std::string stem = name.substr(0, name.size() - 3);
-    out.adopt("plots/" + stem + ".png");
-    out.adopt("plots/" + stem + ".svg");
-    ++summary.figures;
-  }
-  return summary;
+  FigureOptions figures;
+  figures.render = options.render;
+  figures.threads = options.threads;
+  figures.timeout = options.gnuplot_timeout;
+  const FigureSummary f = write_figures(out, "plots", plot_scripts(runs, ctx), figures);
+  return {f.figures, f.gnuplot_missing};
 }
 
 int write_reports(const fs::path& dir, const std::vector<RunResult>& runs, const MissionContext& ctx, bool render) {
