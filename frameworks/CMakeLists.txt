@@ -19,9 +19,9 @@ add_subdirectory(compiler)        # hamr::compiler        the compiled airframe 
 add_subdirectory(control)         # hamr::control         DARE, LQR, cascade controller
 add_subdirectory(sim)             # hamr::sim             nonlinear model, motors, sensors, faults, FDD
 add_subdirectory(estimation)      # hamr::estimation      state estimator, residual fault detector
+add_subdirectory(flightlog)       # hamr::flightlog       PX4 ULog flight logs: reader, writer, PX4 topic layouts
 add_subdirectory(mission)         # hamr::mission         mission files, runs, reports
 add_subdirectory(campaign)        # hamr::campaign        fault campaigns: plan, executor, results
-add_subdirectory(flightlog)       # hamr::flightlog       PX4 ULog flight logs: reader, writer, PX4 topic layouts
 
 foreach(lib core exact airframe controllability reliability compiler control allocation sim estimation mission campaign
             flightlog)

@@ -411,19 +411,29 @@ class Allocator final : public LoopComponent {
 class Monitor final : public LoopComponent {
  public:
   const char* role() const override { return "monitor"; }
-  Monitor(const MissionConfig& m, const sim::Trajectory& trajectory, const reliability::StructureFunction& phi)
+  Monitor(const MissionConfig& m, const sim::Trajectory& trajectory, const reliability::StructureFunction& phi,
+          bool record_trace)
       : m_(m),
         trajectory_(trajectory),
         phi_(phi),
-        output_every_(std::max(1, static_cast<int>(std::lround(m.output_sample / m.controller.inner_sample)))) {}
+        output_every_(std::max(1, static_cast<int>(std::lround(m.output_sample / m.controller.inner_sample)))),
+        record_trace_(record_trace) {}
 
   void start(LoopSignals& s) override {
     const int steps = static_cast<int>(std::lround(m_.trajectory.duration / m_.controller.inner_sample));
     s.result->samples.reserve(static_cast<std::size_t>(steps / output_every_ + 2));
     record(s, 0.0, trajectory_.at(0.0), 0.0, 0.0);
+    if (record_trace_) {
+      RunTrace& tr = s.result->trace;
+      tr.dt = s.dt;
+      tr.rotors = static_cast<int>(s.u_delivered.size());
+      tr.u.reserve(static_cast<std::size_t>(steps) * static_cast<std::size_t>(tr.rotors));
+      tr.state.reserve(static_cast<std::size_t>(steps) * 12);
+    }
   }
 
   void advance(LoopSignals& s) override {
+    if (record_trace_) trace(s);
     const double t = (s.k + 1) * s.dt;
     const sim::Reference now = trajectory_.at(t);
     const double e_pos = (s.x.head<3>() - now.position).norm();
@@ -477,10 +487,23 @@ class Monitor final : public LoopComponent {
     s.result->samples.push_back(std::move(smp));
   }
 
+  /// The trace of the interval just advanced: the FDD's report of its
+  /// sample (when it changed) and the thrusts and state at its end.
+  void trace(const LoopSignals& s) {
+    RunTrace& tr = s.result->trace;
+    if (tr.fdd.empty() ? (s.declared | s.diagnosed) != 0
+                       : s.declared != tr.fdd.back().declared || s.diagnosed != tr.fdd.back().diagnosed) {
+      tr.fdd.push_back({grid_time(s.t), s.declared, s.diagnosed});
+    }
+    for (Eigen::Index i = 0; i < s.u_delivered.size(); ++i) tr.u.push_back(static_cast<float>(s.u_delivered(i)));
+    for (int k = 0; k < 12; ++k) tr.state.push_back(static_cast<float>(s.x(k)));
+  }
+
   const MissionConfig& m_;
   const sim::Trajectory& trajectory_;
   const reliability::StructureFunction& phi_;
   int output_every_;
+  bool record_trace_;
   ErrorStats pos_err_, yaw_err_;
   double unallocated_since_ = -1.0;
   double last_large_error_ = -1.0;  // last time the position error was >= 1 m
@@ -558,7 +581,7 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
   auto prognostics = std::make_unique<Prognostics>(m, af, *ca.structure);
   auto allocator = std::make_unique<Allocator>(ca, c, m.reliability.R_th);
   s.allocation = allocator->make_result();
-  auto monitor = std::make_unique<Monitor>(m, ctx.trajectory, *ca.structure);
+  auto monitor = std::make_unique<Monitor>(m, ctx.trajectory, *ca.structure, ctx.record_trace);
 
   loop.sample_order = {sensors.get(), estimator.get(), controller.get(), fdd.get(), prognostics.get(), allocator.get()};
   if (telemetry) loop.sample_order.insert(loop.sample_order.begin() + 1, telemetry.get());

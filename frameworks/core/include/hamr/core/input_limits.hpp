@@ -116,6 +116,12 @@ inline constexpr double kMaxPlantSteps = 1e8;
 /// (each holds the state, the references, thrusts and reliabilities: about
 /// 350 bytes for 8 rotors) and over all runs of `hamr mission`.
 inline constexpr double kMaxRecordedSamples = 4e6;
+/// Inner samples per run, trajectory.duration / controller.inner_sample, of
+/// `hamr mission --ulog`: each run is recorded at every inner sample (80 bytes
+/// for 8 rotors, at most 172 for 31) and written as a ULog of about 300 bytes
+/// per sample, so a run's log stays below the reader's kUlogFile (about 600
+/// MB at the limit). The reference run has 13 680.
+inline constexpr double kMaxTraceSamples = 2e6;
 /// Runs of `hamr mission` (the cases of all scenarios together).
 inline constexpr std::size_t kMaxMissionRuns = 1'000;
 
@@ -174,5 +180,15 @@ inline constexpr std::size_t kMaxUlogParameters = 100'000;
 /// (each costs 40-100 bytes of memory; a message of 5 bytes could otherwise
 /// cost 20 times its size).
 inline constexpr std::size_t kMaxUlogEvents = 1'000'000;
+
+// ---- hamr assess (docs/assess.md) ------------------------------------------
+
+/// Thrust samples `hamr assess` replays, read from the log's in-air part or
+/// made by --resample: each keeps n thrusts and n reliabilities (16 n bytes,
+/// 128 for 8 rotors: 512 MB at the limit). An hour at 100 Hz is 360 000; at
+/// 1 kHz 3.6e6.
+inline constexpr double kMaxAssessSamples = 4e6;
+/// `hamr assess --resample HZ`: the rate of the uniform grid [Hz].
+inline constexpr Bounds kResampleRate = closed(1e-3, 1e4, "Hz");
 
 }  // namespace hamr::limits

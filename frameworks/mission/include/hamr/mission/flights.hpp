@@ -18,8 +18,10 @@ namespace hamr::mission {
 std::vector<std::pair<const ScenarioConfig*, const CaseConfig*>> mission_runs(const MissionConfig& m);
 
 /// Called once per finished run, in the order the runs finish, never by two
-/// threads at once: (run index, result, wall seconds of that flight).
-using FlightDone = std::function<void(std::size_t, const RunResult&, double)>;
+/// threads at once: (run index, result, wall seconds of that flight). The
+/// callback may take what it needs out of the result (hamr mission --ulog
+/// writes RunResult::trace and releases it, so that traces do not pile up).
+using FlightDone = std::function<void(std::size_t, RunResult&, double)>;
 
 /// Flies every run of *ctx.config on `threads` threads (0: hardware
 /// concurrency; never more than the runs). Results in file order.

@@ -30,7 +30,8 @@
 ///                first-order motors of motor_dynamics.hpp), RK4 of (7)-(19);
 ///   prognostics  (34)-(37) with the delivered thrusts;
 ///   monitor      tracking errors, the loss-of-control criterion of the
-///                mission file, the recorded samples.
+///                mission file, the recorded samples (and, when
+///                MissionContext::record_trace, RunResult::trace).
 /// With `sensors: none`, `plant.motor_dynamics: none` and `fdd: {type:
 /// fixed_delay}` the loop does exactly the arithmetic of the paper's model
 /// (the flight of hamr before the components, bit for bit).

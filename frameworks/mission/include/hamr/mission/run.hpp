@@ -32,6 +32,28 @@ struct Sample {
   double unallocated = 0.0;   ///< |u_v - B_CA u_T| of the allocator
 };
 
+/// The flight at every inner sample, recorded only when asked
+/// (MissionContext::record_trace: `hamr mission --ulog`), in float32 as a
+/// ULog holds it: sample k is the end of the k-th control interval, t = (k + 1)
+/// dt. Its size is (12 + n) x 4 bytes per inner sample (80 bytes for 8
+/// rotors; the reference run, 13 680 samples: 1.1 MB); `hamr mission` writes
+/// it out and releases it as each run ends, and limits the samples per run
+/// (limits::kMaxTraceSamples).
+struct RunTrace {
+  struct FddChange {
+    double t = 0.0;          ///< the sample at which the FDD's report changed [s]
+    RotorSet declared = 0;   ///< rotors the FDD reports faulty from then on
+    RotorSet diagnosed = 0;  ///< of those, the ones whose diagnosis is final
+  };
+  double dt = 0.0;              ///< inner sample [s]
+  int rotors = 0;
+  std::vector<float> u;         ///< delivered thrusts [N], `rotors` per sample
+  std::vector<float> state;     ///< the 12 states of sim::State per sample
+  std::vector<FddChange> fdd;   ///< every change of the FDD's report, in time order
+  std::size_t samples() const { return state.size() / 12; }
+  bool empty() const { return state.empty(); }
+};
+
 struct RunResult {
   std::string scenario, case_name;
   std::vector<Sample> samples;
@@ -48,6 +70,7 @@ struct RunResult {
   std::optional<double> recovered_at;    ///< from then on the position error stays < 1 m
   int steps = 0, steps_redefined = 0, steps_saturated = 0, steps_singular = 0;  ///< allocator outcomes
   double max_unallocated = 0.0;
+  RunTrace trace;  ///< every inner sample, when MissionContext::record_trace (else empty)
 };
 
 /// A time of the sample grid t = k dt as reported in a RunResult: k dt
@@ -60,6 +83,8 @@ struct MissionContext {
   const CompiledAirframe* airframe = nullptr;
   const MissionConfig* config = nullptr;
   sim::Trajectory trajectory;
+  /// Record RunResult::trace (every inner sample: thrusts, state, FDD changes).
+  bool record_trace = false;
 };
 
 /// Builds the trajectory of the mission file (throws InputError when infeasible).
