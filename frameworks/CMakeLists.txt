@@ -22,8 +22,9 @@ add_subdirectory(estimation)      # hamr::estimation      state estimator, resid
 add_subdirectory(flightlog)       # hamr::flightlog       PX4 ULog flight logs: reader, writer, PX4 topic layouts
 add_subdirectory(mission)         # hamr::mission         mission files, runs, reports
 add_subdirectory(campaign)        # hamr::campaign        fault campaigns: plan, executor, results
+add_subdirectory(assess)          # hamr::assess          reliability assessment of PX4 flight logs (hamr assess)
 
 foreach(lib core exact airframe controllability reliability compiler control allocation sim estimation mission campaign
-            flightlog)
+            flightlog assess)
   hamr_framework(hamr_${lib})
 endforeach()

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   hamr::cli::add_calibrate_command(app);
   hamr::cli::add_export_command(app);
   hamr::cli::add_import_command(app);
+  hamr::cli::add_assess_command(app);
   try {
     if (argc > 1 && argv[1][0] != '-') {
       bool known = false;

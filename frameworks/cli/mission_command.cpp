@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "hamr/core/input_limits.hpp"
 #include "option_checks.hpp"
+#include "hamr/autopilot/px4_log.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/atomic_output.hpp"
 #include "hamr/core/escape.hpp"
@@ -16,9 +17,22 @@
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/reports.hpp"
 #include "hamr/mission/run.hpp"
+#include "hamr/mission/run_ulog.hpp"
 
 namespace hamr::cli {
 namespace {
+
+/// What a run's ULog carries beside the flight: the project version and the
+/// airframe's parameters exactly as `hamr export --format px4` writes them.
+mission::RunUlogOptions ulog_options(const CompiledAirframe& c) {
+  mission::RunUlogOptions o;
+  o.version = HAMR_VERSION;
+  for (const autopilot::Px4Parameter& p : autopilot::px4_log_parameters(c)) {
+    o.parameters.emplace_back(p.name, p.integer ? flightlog::ParamValue(static_cast<std::int32_t>(p.value))
+                                                : flightlog::ParamValue(static_cast<float>(p.value)));
+  }
+  return o;
+}
 
 std::string t_m_text(const mission::RunResult& r) {
   std::string s;
@@ -44,6 +58,7 @@ void add_mission_command(CLI::App& app) {
     std::string out = "hamr-mission";
     bool plots = true;
     bool quiet = false;
+    bool ulog = false;
     int threads = 0;
   };
   auto opt = std::make_shared<Options>();
@@ -56,6 +71,8 @@ void add_mission_command(CLI::App& app) {
       ->capture_default_str()
       ->transform(whole_in(0, limits::kMaxThreads));
   cmd->add_flag("!--no-plots", opt->plots, "Do not render the figures with gnuplot");
+  cmd->add_flag("--ulog", opt->ulog,
+                "Write every run also as a PX4 ULog flight log, runs/SCENARIO_CASE.ulg (docs/assess.md)");
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors");
   cmd->callback([opt] {
     using clock = std::chrono::steady_clock;
@@ -67,7 +84,13 @@ void add_mission_command(CLI::App& app) {
     mission::validate_for(m, compiled.rotor_count());
     mission::check_controller(m, compiled.airframe);
     mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
-    (void)mission::run_file_names(m);
+    const std::vector<std::string> run_names = mission::run_file_names(m);
+    mission::RunUlogOptions ulog;
+    if (opt->ulog) {
+      mission::check_ulog(m, compiled.rotor_count());
+      ulog = ulog_options(compiled);
+      ctx.record_trace = true;
+    }
     // Then the output directory: created and writable, before the flights.
     AtomicOutput out(opt->out);
 
@@ -83,8 +106,12 @@ void add_mission_command(CLI::App& app) {
     std::size_t finished = 0;
     const auto t0 = clock::now();
     const std::vector<mission::RunResult> runs =
-        mission::fly_mission(ctx, threads, [&](std::size_t, const mission::RunResult& r, double secs) {
+        mission::fly_mission(ctx, threads, [&](std::size_t i, mission::RunResult& r, double secs) {
           ++finished;
+          if (opt->ulog) {  // written as each run ends, its trace released
+            out.write(mission::ulog_file_name(run_names[i]), mission::run_ulog(r, ctx, ulog));
+            r.trace = {};
+          }
           if (opt->quiet) return;
           char lost[160] = "";
           if (r.lost_control_at) {
@@ -111,8 +138,9 @@ void add_mission_command(CLI::App& app) {
                    printable((out.root() / "plots").string()).c_str());
     }
     if (!opt->quiet) {
-      std::printf("flew %zu runs in %.2f s; reports in %.2f s (%d figures) -> %s\n", total, sim_secs, report_secs,
-                  reports.figures, printable(out.root().string()).c_str());
+      std::printf("flew %zu runs in %.2f s%s; reports in %.2f s (%d figures) -> %s\n", total, sim_secs,
+                  opt->ulog ? " (and their ULogs)" : "", report_secs, reports.figures,
+                  printable(out.root().string()).c_str());
     }
   });
 }

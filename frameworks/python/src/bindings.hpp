@@ -11,7 +11,7 @@
 ///    "hamr: error: "); hamr::NumericalError becomes hamr.NumericalError (a
 ///    RuntimeError); std::invalid_argument ValueError, std::runtime_error
 ///    RuntimeError (pybind11's defaults).
-/// Long computations (fly, campaign) release the GIL.
+/// Long computations (fly, campaign, assess) release the GIL.
 
 #include <pybind11/pybind11.h>
 
@@ -33,6 +33,8 @@ void bind_mission(py::module_& m);
 void bind_campaign(py::module_& m);
 /// hamr.read_ulog and the FlightLog class.
 void bind_flightlog(py::module_& m);
+/// hamr.assess and the Assessment class.
+void bind_assess(py::module_& m);
 
 /// A list of rotor sets as a Python list of tuples (1-based, ascending),
 /// sorted lexicographically (hamr::sort_lexicographic, as the report).

@@ -59,9 +59,9 @@ py::object to_python(const nlohmann::json& j) {
 PYBIND11_MODULE(hamr, m) {
   namespace hp = hamr::python;
   m.doc() = "hamr: health-aware multirotor control. Airframe compiler (controllability, path and cut sets, "
-            "reliability block diagram), closed-loop flights of mission files, fault campaigns and PX4 ULog flight "
-            "logs; the libraries of the hamr tool, with rotor sets as tuples of 1-based rotor numbers and numpy "
-            "arrays.";
+            "reliability block diagram), closed-loop flights of mission files, fault campaigns, PX4 ULog flight "
+            "logs and their reliability assessment; the libraries of the hamr tool, with rotor sets as tuples of "
+            "1-based rotor numbers and numpy arrays.";
   // Bad input: the CLI's one-line "FILE: ELEMENT: PROBLEM" message, a ValueError.
   // Held for the life of the process (never destroyed: the interpreter may be gone by then).
   static auto* input_error = new pybind11::exception<hamr::InputError>(m, "InputError", PyExc_ValueError);
@@ -85,4 +85,5 @@ PYBIND11_MODULE(hamr, m) {
   hp::bind_mission(m);
   hp::bind_campaign(m);
   hp::bind_flightlog(m);
+  hp::bind_assess(m);
 }
