@@ -97,7 +97,8 @@ void add_assess_command(CLI::App& app) {
     const assess::ReliabilitySource reliability{mission_file, mission::load_mission(mission_file).reliability};
 
     const auto t0 = clock::now();
-    if (std::error_code ec; std::filesystem::file_size(file, ec) > (std::uintmax_t{16} << 20)) {
+    if (std::error_code ec; std::filesystem::is_regular_file(file, ec) &&
+                            std::filesystem::file_size(file, ec) > (std::uintmax_t{16} << 20) && !ec) {
       progress("reading " + printable(file));
     }
     assess::AssessOptions o;

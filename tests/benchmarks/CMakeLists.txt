@@ -33,3 +33,6 @@ target_compile_definitions(bench_campaign PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOU
 add_executable(bench_flightlog flightlog_bench.cpp)
 target_link_libraries(bench_flightlog PRIVATE hamr::flightlog benchmark::benchmark_main)
 target_compile_definitions(bench_flightlog PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_assess assess_bench.cpp)
+target_link_libraries(bench_assess PRIVATE hamr::assess hamr::mission benchmark::benchmark_main)
+target_compile_definitions(bench_assess PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -123,8 +123,8 @@ std::vector<int> channels_of(const FlightLog& log, const ThrustOptions& o, int n
     if (c[i] < 1 || c[i] > available) {
       throw InputError(log.file, "--motors",
                        "rotor " + std::to_string(i + 1) + "'s channel " + std::to_string(c[i]) +
-                           " is outside the log's " + std::to_string(available) + " " + what + " (1 to " +
-                           std::to_string(available) + ")");
+                           " is outside the log's " + std::to_string(available) + " " + what + ": 1 to " +
+                           std::to_string(available));
     }
     for (std::size_t j = 0; j < i; ++j) {
       if (c[j] == c[i]) {
