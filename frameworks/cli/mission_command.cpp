@@ -22,18 +22,6 @@
 namespace hamr::cli {
 namespace {
 
-/// What a run's ULog carries beside the flight: the project version and the
-/// airframe's parameters exactly as `hamr export --format px4` writes them.
-mission::RunUlogOptions ulog_options(const CompiledAirframe& c) {
-  mission::RunUlogOptions o;
-  o.version = HAMR_VERSION;
-  for (const autopilot::Px4Parameter& p : autopilot::px4_log_parameters(c)) {
-    o.parameters.emplace_back(p.name, p.integer ? flightlog::ParamValue(static_cast<std::int32_t>(p.value))
-                                                : flightlog::ParamValue(static_cast<float>(p.value)));
-  }
-  return o;
-}
-
 std::string t_m_text(const mission::RunResult& r) {
   std::string s;
   for (std::size_t i = 0; i < r.t_m.size(); ++i) {
@@ -88,7 +76,8 @@ void add_mission_command(CLI::App& app) {
     mission::RunUlogOptions ulog;
     if (opt->ulog) {
       mission::check_ulog(m, compiled.rotor_count());
-      ulog = ulog_options(compiled);
+      // The project version and the airframe's parameters as `hamr export --format px4` writes them.
+      ulog = {HAMR_VERSION, autopilot::px4_log_parameters(compiled)};
       ctx.record_trace = true;
     }
     // Then the output directory: created and writable, before the flights.

@@ -61,13 +61,7 @@ inline std::string write_short_mission(const fs::path& dir) {
 /// What `hamr mission --ulog` gives a run's log: the project's version and
 /// the airframe's parameters as the export writes them.
 inline mission::RunUlogOptions ulog_options(const CompiledAirframe& c) {
-  mission::RunUlogOptions o;
-  o.version = "test";
-  for (const autopilot::Px4Parameter& p : autopilot::px4_log_parameters(c)) {
-    o.parameters.emplace_back(p.name, p.integer ? flightlog::ParamValue(static_cast<std::int32_t>(p.value))
-                                                : flightlog::ParamValue(static_cast<float>(p.value)));
-  }
-  return o;
+  return {"test", autopilot::px4_log_parameters(c)};
 }
 
 /// The short mission's runs, flown once per test program with their traces,

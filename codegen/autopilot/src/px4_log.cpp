@@ -11,10 +11,10 @@
 
 namespace hamr::autopilot {
 
-std::vector<Px4Parameter> px4_log_parameters(const CompiledAirframe& c) {
+std::vector<std::pair<std::string, flightlog::ParamValue>> px4_log_parameters(const CompiledAirframe& c) {
   const std::string text = px4_parameters(c);
   const Px4ParameterSet values = parse_qgc_parameters(text, c.airframe.source_file);
-  std::vector<Px4Parameter> out;
+  std::vector<std::pair<std::string, flightlog::ParamValue>> out;
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -26,9 +26,14 @@ std::vector<Px4Parameter> px4_log_parameters(const CompiledAirframe& c) {
     std::getline(fields, name, '\t');
     std::getline(fields, value, '\t');
     std::getline(fields, type, '\t');
-    out.push_back({name, values.at(name), type == std::to_string(kMavParamInt32)});
+    const double v = values.at(name);
+    if (type == std::to_string(kMavParamInt32)) {
+      out.emplace_back(name, static_cast<std::int32_t>(v));
+    } else {
+      out.emplace_back(name, static_cast<float>(v));
+    }
   }
-  if (const std::optional<double> h = px4_hover_thrust(c.airframe)) out.push_back({"MPC_THR_HOVER", *h, false});
+  if (const std::optional<double> h = px4_hover_thrust(c.airframe)) out.emplace_back("MPC_THR_HOVER", static_cast<float>(*h));
   return out;
 }
 

@@ -139,7 +139,7 @@ std::vector<int> channels_of(const FlightLog& log, const ThrustOptions& o, int n
 
 /// A PWM limit of output channel c: the first given of the per-output, the
 /// MAIN-wide and the global parameter (a negative value means "not set", as
-/// PX4 up to v1.12 writes -1), else PX4's default.
+/// older PX4 writes -1), else PX4's default.
 std::pair<double, std::string> pwm_limit(const FlightLog& log, const std::string& kind, int c, double fallback) {
   for (const std::string& name : {"PWM_MAIN_" + kind + std::to_string(c), "PWM_MAIN_" + kind, "PWM_" + kind}) {
     const auto it = log.parameters.find(name);

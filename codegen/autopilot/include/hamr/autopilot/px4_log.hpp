@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hamr/assess/log_assessment.hpp"
@@ -15,20 +16,14 @@
 
 namespace hamr::autopilot {
 
-/// One PX4 parameter: INT32 (integer) or REAL32.
-struct Px4Parameter {
-  std::string name;
-  double value = 0.0;
-  bool integer = false;
-};
-
 /// The airframe's parameters exactly as `hamr export --format px4` writes
 /// them (px4_parameters(), its text read back in its order: CA_AIRFRAME,
-/// CA_FAILURE_MODE, CA_ROTOR_COUNT, CA_ROTOR{i}_PX .. _KM; REAL32 values are
-/// float32 in shortest round-trip form, so a float holds each exactly), then
-/// MPC_THR_HOVER (px4_hover_thrust) when it lies in PX4's range. Throws
-/// hamr::InputError as px4_parameters() does.
-std::vector<Px4Parameter> px4_log_parameters(const CompiledAirframe& c);
+/// CA_FAILURE_MODE, CA_ROTOR_COUNT, CA_ROTOR{i}_PX .. _KM; INT32 as int32_t,
+/// REAL32 as the float its shortest round-trip text stands for), then
+/// MPC_THR_HOVER (px4_hover_thrust) when it lies in PX4's range: the initial
+/// parameters of a run's ULog (hamr mission --ulog). Throws hamr::InputError
+/// as px4_parameters() does.
+std::vector<std::pair<std::string, flightlog::ParamValue>> px4_log_parameters(const CompiledAirframe& c);
 
 /// MPC_THR_HOVER of an airframe: the collective thrust that hovers as a
 /// fraction of full thrust, h = m g / sum_i u_max,i a_z,i (a_z,i the upward

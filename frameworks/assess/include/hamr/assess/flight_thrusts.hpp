@@ -15,8 +15,8 @@
 ///      s = clamp((pwm - min_c) / (max_c - min_c), 0, 1),
 ///      u_i = (f s^2 + (1 - f) s) u_max,i,   f = THR_MDL_FAC (0 when absent),
 ///    min_c, max_c the first of PWM_MAIN_MIN{c} / PWM_MAIN_MAX{c} when >= 0
-///    (PX4 v1.13 on; up to v1.12 -1 means "the global one"), PWM_MAIN_MIN /
-///    PWM_MAIN_MAX, PWM_MIN / PWM_MAX (PX4 up to v1.12), 1000 / 2000 us (PX4's
+///    (older PX4 writes -1 there for "the global one"), PWM_MAIN_MIN /
+///    PWM_MAIN_MAX, PWM_MIN / PWM_MAX (older PX4), 1000 / 2000 us (PX4's
 ///    defaults). A disarmed output (PWM_MAIN_DIS, 900 us) reads as 0.
 /// A NaN in a channel read (PX4: a stopped or unused motor) is thrust 0;
 /// values outside [0, 1] are clamped; both counted per rotor.

@@ -32,8 +32,8 @@ struct ReliabilitySource {
 
 /// The mission file given, else the reference mission: examples/
 /// octorotor_reference/mission.yaml of the source tree hamr was built from,
-/// else of the installed data (<prefix>/share/hamr/examples/
-/// octorotor_reference/mission.yaml). Throws InputError(log_file,
+/// else of the installed data (CMAKE_INSTALL_PREFIX/share/hamr/examples/
+/// octorotor_reference/mission.yaml, the prefix of the configure step). Throws InputError(log_file,
 /// "--mission", ...) when none is given and neither exists.
 std::string mission_file_or_default(const std::optional<std::string>& given, const std::string& log_file);
 
