@@ -88,10 +88,7 @@ FlightInterval flight_interval(const FlightLog& log, const Topic& thrust) {
   const Flag& decisive = air.topic ? air : armed;
   if (out.segments == 0) {
     throw InputError(log.file, decisive.topic->name(),
-                     "the log has no flight: never " + std::string(air.topic && armed.topic ? "armed and in the air"
-                                                                   : air.topic            ? "in the air"
-                                                                                          : "armed") +
-                         " (" + out.rule + "): nothing to assess");
+                     "the log has no flight: the vehicle is never " + out.rule + ": nothing to assess");
   }
   out.start_us = first;
   out.end_us = last;
