@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "hamr/core/input_limits.hpp"
 #include "option_checks.hpp"
+#include "hamr/autopilot/px4_log.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/atomic_output.hpp"
 #include "hamr/core/escape.hpp"
@@ -16,6 +17,7 @@
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/reports.hpp"
 #include "hamr/mission/run.hpp"
+#include "hamr/mission/run_ulog.hpp"
 
 namespace hamr::cli {
 namespace {
@@ -44,6 +46,7 @@ void add_mission_command(CLI::App& app) {
     std::string out = "hamr-mission";
     bool plots = true;
     bool quiet = false;
+    bool ulog = false;
     int threads = 0;
   };
   auto opt = std::make_shared<Options>();
@@ -56,6 +59,8 @@ void add_mission_command(CLI::App& app) {
       ->capture_default_str()
       ->transform(whole_in(0, limits::kMaxThreads));
   cmd->add_flag("!--no-plots", opt->plots, "Do not render the figures with gnuplot");
+  cmd->add_flag("--ulog", opt->ulog,
+                "Write every run also as a PX4 ULog flight log, runs/SCENARIO_CASE.ulg (docs/assess.md)");
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors");
   cmd->callback([opt] {
     using clock = std::chrono::steady_clock;
@@ -67,7 +72,14 @@ void add_mission_command(CLI::App& app) {
     mission::validate_for(m, compiled.rotor_count());
     mission::check_controller(m, compiled.airframe);
     mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
-    (void)mission::run_file_names(m);
+    const std::vector<std::string> run_names = mission::run_file_names(m);
+    mission::RunUlogOptions ulog;
+    if (opt->ulog) {
+      mission::check_ulog(m, compiled.rotor_count());
+      // The project version and the airframe's parameters as `hamr export --format px4` writes them.
+      ulog = {HAMR_VERSION, autopilot::px4_log_parameters(compiled)};
+      ctx.record_trace = true;
+    }
     // Then the output directory: created and writable, before the flights.
     AtomicOutput out(opt->out);
 
@@ -83,8 +95,12 @@ void add_mission_command(CLI::App& app) {
     std::size_t finished = 0;
     const auto t0 = clock::now();
     const std::vector<mission::RunResult> runs =
-        mission::fly_mission(ctx, threads, [&](std::size_t, const mission::RunResult& r, double secs) {
+        mission::fly_mission(ctx, threads, [&](std::size_t i, mission::RunResult& r, double secs) {
           ++finished;
+          if (opt->ulog) {  // written as each run ends, its trace released
+            out.write(mission::ulog_file_name(run_names[i]), mission::run_ulog(r, ctx, ulog));
+            r.trace = {};
+          }
           if (opt->quiet) return;
           char lost[160] = "";
           if (r.lost_control_at) {
@@ -111,8 +127,9 @@ void add_mission_command(CLI::App& app) {
                    printable((out.root() / "plots").string()).c_str());
     }
     if (!opt->quiet) {
-      std::printf("flew %zu runs in %.2f s; reports in %.2f s (%d figures) -> %s\n", total, sim_secs, report_secs,
-                  reports.figures, printable(out.root().string()).c_str());
+      std::printf("flew %zu runs in %.2f s%s; reports in %.2f s (%d figures) -> %s\n", total, sim_secs,
+                  opt->ulog ? " (and their ULogs)" : "", report_secs, reports.figures,
+                  printable(out.root().string()).c_str());
     }
   });
 }
