@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "assess_test_support.hpp"
 #include "hamr/assess/log_assessment.hpp"
@@ -104,12 +105,28 @@ TEST(MissionUlog, HoldsTheRunInPx4Topics) {
 TEST(MissionUlog, ParametersAreTheExportsExactly) {
   const test::FlownMission& f = flown_short_mission();
   const flightlog::FlightLog log = flightlog::read_ulog(f.logs[0]);
-  const autopilot::Px4ParameterSet exported = autopilot::parse_qgc_parameters(autopilot::px4_parameters(f.airframe), "x");
+  const std::string text = autopilot::px4_parameters(f.airframe);
+  const autopilot::Px4ParameterSet exported = autopilot::parse_qgc_parameters(text, "x");
+  // The MAVLink type of each parameter, the file's fifth column (6 INT32, 9 REAL32).
+  std::set<std::string> integers;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string vehicle, component, name, value, type;
+    std::getline(fields, vehicle, '\t');
+    std::getline(fields, component, '\t');
+    std::getline(fields, name, '\t');
+    std::getline(fields, value, '\t');
+    std::getline(fields, type, '\t');
+    if (type == std::to_string(autopilot::kMavParamInt32)) integers.insert(name);
+  }
+  EXPECT_TRUE(integers.count("CA_ROTOR_COUNT"));
   for (const auto& [name, value] : exported) {
     SCOPED_TRACE(name);
     ASSERT_EQ(log.parameters.count(name), 1u);
     const flightlog::ParamValue& v = log.parameters.at(name);
-    const bool integer = name == "CA_AIRFRAME" || name == "CA_FAILURE_MODE" || name == "CA_ROTOR_COUNT";
+    const bool integer = integers.count(name) > 0;
     EXPECT_EQ(std::holds_alternative<std::int32_t>(v), integer);
     // The export writes float32 in shortest round-trip text: the log's float is that float.
     if (integer) {
