@@ -7,6 +7,8 @@
 // reading; completing writes results.csv and summary.json and removes every
 // partial file. Flights are the quick stand-in (campaign_test_support.hpp).
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "campaign_test_support.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
 #include "hamr/campaign/partial_store.hpp"
+#include "hamr/core/input_limits.hpp"
 
 namespace hamr::campaign::test {
 namespace {
@@ -305,6 +308,32 @@ TEST(PartialStore, ForeignFilesAreFound) {
   for (const ForeignFile& x : f) PartialStore::remove_file(x.file);
   EXPECT_TRUE(store.foreign_files().empty());
   EXPECT_TRUE(fs::is_directory(store.dir() / "results.partial.7.csv"));
+}
+
+// The store reads its own files back through the input gate: a partial file
+// larger than the memory budget (a sparse file, no disk used) is refused by
+// its size before any of it is read, a FIFO put in place of summary.json is
+// refused by its kind and never blocks.
+TEST(PartialStore, FilesAreReadThroughTheInputGate) {
+  TempDir dir("store");
+  const Campaign c = load_campaign(write_campaign(dir, "c.yaml", kTwelveRuns));
+  const PartialStore store(c, dir.path() / "out");
+  fs::create_directories(store.dir());
+  store.rewrite(store.partial_file(0, 1), quick_runs(c, {0}));
+  fs::resize_file(store.partial_file(0, 1), limits::kCampaignFile.max_bytes + 1);
+  const std::string huge = "is larger than the limit of " + std::to_string(limits::kCampaignFile.max_bytes) +
+                           " bytes for a campaign results file";
+  InputError e = expect_input_error([&] { (void)store.foreign_files(); });
+  EXPECT_EQ(e.file(), store.partial_file(0, 1).string());
+  EXPECT_EQ(e.problem().rfind(huge, 0), 0u) << e.problem();
+  e = expect_input_error([&] { (void)store.read_all(); });
+  EXPECT_EQ(e.problem().rfind(huge, 0), 0u) << e.problem();
+  fs::remove(store.partial_file(0, 1));
+  ASSERT_EQ(::mkfifo(store.summary_file().c_str(), 0600), 0);
+  const std::vector<ForeignFile> f = store.foreign_files();  // returns: nothing blocks
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].file, store.summary_file());
+  EXPECT_EQ(f[0].problem, "is not a regular file");
 }
 
 TEST(PartialStore, CompleteWritesTheFinalFilesAndRemovesThePartialFiles) {

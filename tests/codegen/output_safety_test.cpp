@@ -6,6 +6,7 @@
 /// an error, a missing dot a warning.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <regex>
 #include <string>
@@ -148,6 +149,21 @@ TEST(CompileNames, RobotsSharingFileNamesInOneOutputAreRefused) {
                          "use another -o\n");
     EXPECT_EQ(test::read_text(out / "a_b.json"), before);
   }
+}
+
+// An earlier report is read for its robot name through the input gate: a
+// FIFO planted as NAME.json (which a plain stream would wait on forever) or
+// a file above the report limit is no report, and is replaced.
+TEST(CompileOutput, PlantedFifoAsTheReportIsReplacedWithoutBlocking) {
+  TempDir tmp("fifo");
+  const fs::path out = tmp / "out";
+  fs::create_directories(out);
+  ASSERT_EQ(::mkfifo((out / "quad_x.json").c_str(), 0600), 0);
+  const auto r = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "-q", "--no-svg"}, tmp,
+                          "timeout 60 ");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(out / "quad_x.json")));
+  EXPECT_EQ(nlohmann::json::parse(test::read_text(out / "quad_x.json")).at("name"), "quad_x");
 }
 
 TEST(CompileOutput, AFailingDotIsAnErrorAndLeavesNoOutput) {

@@ -76,5 +76,40 @@ TEST(ReadInputFile, SymbolicLinksAreFollowed) {
   EXPECT_EQ(read_error(to_dev.string()), "is a character device, not a regular file");
 }
 
+
+// A path with a NUL byte (possible from Python or a std::string) is refused
+// before open(2) could read it only up to the NUL: "a.urdf\0x" never reads
+// the file a.urdf.
+TEST(ReadInputFile, PathsThatNoFileCanHave) {
+  TempDir dir("in");
+  const std::string good = (dir / "a.txt").string();
+  test::write_text(good, "abc");
+  const std::string with_nul = good + std::string("\0.yaml", 6);
+  const InputError e = test::expect_input_error([&] { (void)read_input_file(with_nul, {"a test file", 10}); });
+  EXPECT_EQ(e.file(), good + "\\x00.yaml");  // printable: the NUL written out
+  EXPECT_EQ(e.element(), "file");
+  EXPECT_EQ(e.problem(), "the path holds a NUL byte (at byte " + std::to_string(good.size()) +
+                             "), which no file name can hold");
+  const InputError empty = test::expect_input_error([&] { (void)read_input_file("", {"a test file", 10}); });
+  EXPECT_EQ(std::string(empty.what()), "'': file: an empty path names no file");
+}
+
+// The head of a file: the same checks, at most the bytes asked for.
+TEST(ReadInputFile, HeadHasTheSameChecks) {
+  TempDir dir("in");
+  const std::string p = (dir / "ten.txt").string();
+  test::write_text(p, "0123456789");
+  EXPECT_EQ(read_input_head(p, {"a test file", 10}, 4), "0123");
+  EXPECT_EQ(read_input_head(p, {"a test file", 10}, 100), "0123456789");
+  const auto head_error = [&](const std::string& path, std::size_t limit) {
+    return test::expect_input_error([&] { (void)read_input_head(path, {"a test file", limit}, 4); }).problem();
+  };
+  EXPECT_EQ(head_error(p, 9), "is larger than the limit of 9 bytes for a test file (it has 10 bytes)");
+  const std::string fifo = (dir / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(head_error(fifo, 10), "is a FIFO (named pipe), not a regular file");
+  EXPECT_EQ(head_error("/dev/zero", 10), "is a character device, not a regular file");
+}
+
 }  // namespace
 }  // namespace hamr

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -13,6 +12,8 @@
 #include "hamr/core/error.hpp"
 #include "hamr/core/escape.hpp"
 #include "hamr/core/file_names.hpp"
+#include "hamr/core/input_file.hpp"
+#include "hamr/core/input_limits.hpp"
 #include "hamr/core/process.hpp"
 
 namespace hamr::codegen {
@@ -53,11 +54,15 @@ json flags(const std::vector<bool>& v) {
 std::optional<std::string> reported_name(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_symlink(path, ec)) return std::nullopt;  // replaced, never read through
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
-  const json j = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  // Through the input gate: a FIFO, a device or a huge file planted as
+  // NAME.json is no report (it is replaced), and reading it never blocks.
+  std::string text;
+  try {
+    text = read_input_file(path.string(), limits::kReportFile);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  const json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object() || !j.contains("name") || !j["name"].is_string()) return std::nullopt;
   return j["name"].get<std::string>();
 }

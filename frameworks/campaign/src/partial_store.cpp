@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +13,8 @@
 
 #include "hamr/core/atomic_output.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/core/input_file.hpp"
+#include "hamr/core/input_limits.hpp"
 #include "os_reason.hpp"
 
 namespace hamr::campaign {
@@ -26,14 +27,14 @@ namespace fs = std::filesystem;
 constexpr const char* kPartialTag = "# hamr campaign partial results";
 constexpr const char* kRowChecksumColumn = "row_checksum";
 
-std::string read_whole_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot read: " + os_reason(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(p.string() + ": cannot read: " + os_reason(errno));
-  return s.str();
-}
+/// A partial file, results.csv or summary.json of a campaign directory,
+/// through the input gate (hamr::read_input_file: regular files only, never
+/// blocking, at most limits::kCampaignFile).
+std::string read_whole_file(const fs::path& p) { return read_input_file(p.string(), limits::kCampaignFile); }
+
+/// The first two lines of a partial file tell whose it is: at most this much
+/// of it is read for that.
+constexpr std::size_t kPartialHead = 64 * 1024;
 
 /// The complete lines of `text` (whatever follows the last newline was cut off).
 std::vector<std::string> complete_lines(const std::string& text) {
@@ -163,8 +164,7 @@ std::vector<ForeignFile> PartialStore::foreign_files() const {
     if (!is_regular(summary)) {
       problem = "is not a regular file";
     } else {
-      std::ifstream in(summary, std::ios::binary);
-      const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+      const nlohmann::json j = nlohmann::json::parse(read_whole_file(summary), nullptr, false);
       if (j.is_discarded() || !j.is_object() || !j.contains("fingerprint") || !j["fingerprint"].is_string()) {
         problem = "is not the summary of a hamr campaign";
       } else if (j["fingerprint"] != c_.fingerprint) {
@@ -182,7 +182,7 @@ std::vector<ForeignFile> PartialStore::foreign_files() const {
                                     "this campaign's"});
   }
   for (const fs::path& file : partial_files()) {
-    std::ifstream in(file, std::ios::binary);
+    std::istringstream in(read_input_head(file.string(), limits::kCampaignFile, kPartialHead));
     std::string first, second;
     if (!std::getline(in, first)) continue;  // empty: nothing to lose
     const bool has_second = static_cast<bool>(std::getline(in, second));

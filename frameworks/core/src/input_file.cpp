@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "hamr/core/error.hpp"
+#include "hamr/core/escape.hpp"
 
 namespace hamr {
 namespace {
@@ -42,7 +43,18 @@ class Descriptor {
 
 }  // namespace
 
-std::string read_input_file(const std::string& path, const FileLimit& limit) {
+namespace {
+
+/// The gate of every input file: the checks of input_file.hpp, then at most
+/// `keep` bytes of the content (all of it, up to the limit, when keep is
+/// the limit).
+std::string read_checked(const std::string& path, const FileLimit& limit, std::size_t keep) {
+  // A path that no file can have: never truncated at its NUL by open(2).
+  if (path.empty()) throw InputError("''", "file", "an empty path names no file");
+  if (const std::size_t nul = path.find('\0'); nul != std::string::npos) {
+    throw InputError(printable(path), "file",
+                     "the path holds a NUL byte (at byte " + std::to_string(nul) + "), which no file name can hold");
+  }
   const std::size_t max_bytes = limit.max_bytes;
   const Descriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
   if (fd.get() < 0) {
@@ -68,7 +80,9 @@ std::string read_input_file(const std::string& path, const FileLimit& limit) {
   }
   // Read at most max_bytes + 1 bytes: the one more tells a longer file (one
   // that grew, or whose size fstat() does not report) from one at the limit.
-  const std::size_t cap = max_bytes + 1;
+  // A head (keep < max_bytes) stops after keep bytes.
+  const bool head = keep < max_bytes;
+  const std::size_t cap = head ? keep : max_bytes + 1;
   const std::size_t expected = st.st_size > 0 ? static_cast<std::size_t>(st.st_size) + 1 : 4096;
   std::string text(std::min(cap, expected), '\0');
   std::size_t have = 0;
@@ -85,9 +99,19 @@ std::string read_input_file(const std::string& path, const FileLimit& limit) {
     if (got == 0) break;
     have += static_cast<std::size_t>(got);
   }
-  if (have > max_bytes) throw too_large("");
+  if (!head && have > max_bytes) throw too_large("");
   text.resize(have);
   return text;
+}
+
+}  // namespace
+
+std::string read_input_file(const std::string& path, const FileLimit& limit) {
+  return read_checked(path, limit, limit.max_bytes);
+}
+
+std::string read_input_head(const std::string& path, const FileLimit& limit, std::size_t bytes) {
+  return read_checked(path, limit, std::min(bytes, limit.max_bytes));
 }
 
 }  // namespace hamr

@@ -32,6 +32,10 @@ inline constexpr FileLimit kAirframeFile{"a URDF airframe", std::size_t{64} << 2
 /// A mission or campaign YAML file: at most 1 MiB (the reference files are
 /// 1-4 kB).
 inline constexpr FileLimit kYamlFile{"a YAML file", std::size_t{1} << 20};
+/// An earlier report of `hamr compile` in -o (NAME.json), read for the robot
+/// name it holds: at most 64 MiB (the reports are 5-50 kB; a 20-rotor report
+/// with its structure terms is a few MB).
+inline constexpr FileLimit kReportFile{"a hamr compile report", std::size_t{64} << 20};
 /// A QGroundControl parameter file (`hamr import --format px4`): at most
 /// 1 MiB (a full PX4 parameter dump is about 1500 lines, 60 kB).
 inline constexpr FileLimit kParameterFile{"a parameter file", std::size_t{1} << 20};
@@ -130,9 +134,21 @@ inline constexpr std::size_t kMaxYamlDepth = 32;
 
 /// Runs a campaign may have unless its file raises `run_limit`.
 inline constexpr std::uint64_t kDefaultCampaignRuns = 100'000;
-/// The highest `run_limit` (the plan, the records and the summary are held
-/// in memory: about 1 kB per run).
+/// The highest `run_limit`. The count alone is not the bound on memory: the
+/// plan, the records, the results text and the summary are held in memory
+/// (hamr::campaign::campaign_memory estimates them, about 1.6 kB per run of
+/// an octorotor), and that estimate must stay within kMaxCampaignMemory.
 inline constexpr std::uint64_t kMaxCampaignRuns = 10'000'000;
+
+/// The memory a campaign may plan to hold [bytes]: 4 GiB, checked against
+/// hamr::campaign::campaign_memory() before the plan is enumerated (a plan
+/// of 1e7 runs, within run_limit, needs about 16 GB and ended in
+/// std::bad_alloc after minutes). Each MPI rank holds the whole plan.
+inline constexpr std::uint64_t kMaxCampaignMemory = std::uint64_t{4} << 30;
+
+/// A campaign's own files read back on resume (results.partial*.csv,
+/// summary.json): at most the memory budget.
+inline constexpr FileLimit kCampaignFile{"a campaign results file", static_cast<std::size_t>(kMaxCampaignMemory)};
 
 /// Fault-free runs of a campaign per R0 sample and case (`fault_free.runs`),
 /// each with its own sensor noise seed: enough for a false-alarm rate of
