@@ -11,6 +11,8 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <optional>
+#include <sstream>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -145,6 +147,84 @@ TEST(CampaignCli, KilledThenRestartedEqualsOneCall) {
 /// `hamr campaign FILE -o DIR ARGS`.
 Outcome campaign(const TempDir& dir, const std::string& file, const fs::path& out, const std::string& args = "") {
   return run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(out.string()) + " " + args);
+}
+
+/// The short mission with its cases replaced by `cases` (YAML text of the
+/// cases map's entries) and one scenario flying them, written as dir/name.
+std::string mission_with_cases(const TempDir& dir, const std::string& name, const std::string& cases) {
+  std::string m = read_text(kShortMission);
+  m = m.substr(0, m.find("\ncases:"));
+  const std::string airframe = "airframe: ../../../airframes/octo_ppnnppnn.urdf";
+  m.replace(m.find(airframe), airframe.size(), "airframe: " HAMR_SOURCE_DIR "/airframes/octo_ppnnppnn.urdf");
+  const fs::path p = dir.path() / name;
+  write_text(p, m + "\ncases:\n" + cases + "scenarios:\n  s: {faults: [], cases: [Nominal]}\n");
+  return p.string();
+}
+
+// Names with commas, quotes, '#', backslashes, '$', backquotes and non-ASCII
+// letters are written into the partial file and read back by the resume
+// (each row must echo the plan's case name, so a name that did not read back
+// would make the directory unresumable): interrupted and resumed, the results
+// are those of one uninterrupted call and the case column holds the names.
+TEST(CampaignCli, EveryNameItWritesIsReadBackOnResume) {
+  TempDir dir("names");
+  const std::vector<std::string> names = {"Nominal", "a,b", "say \"hi\"", "x #1", "back\\slash", "$(id) `x`",
+                                          "r\xc3\xa9sum\xc3\xa9"};
+  std::string cases, policies;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    std::string quoted = "\"";  // a YAML double-quoted key
+    for (char c : names[k]) quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    quoted += "\"";
+    cases += "  " + quoted + ": {policy: " + (k % 2 ? "B" : "Nominal") + "}\n";
+    policies += (k ? ", " : "") + quoted;
+  }
+  const std::string mission = mission_with_cases(dir, "m.yaml", cases);
+  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1], [3]]\nfault_times: [120]\npolicies: [" +
+                                                             policies + "]\n", mission);
+  const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
+  ASSERT_EQ(campaign(dir, file, whole, "-q -j 2").status, 0);
+  const Outcome a = campaign(dir, file, parts, "-q -j 2 --max-runs 5");
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_TRUE(fs::exists(parts / "results.partial.csv"));
+  const Outcome b = campaign(dir, file, parts, "-j 2");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(b.out.find("5 resumed"), std::string::npos) << b.out;
+  EXPECT_EQ(read_text(parts / "results.csv"), read_text(whole / "results.csv"));
+  EXPECT_EQ(read_text(parts / "summary.json"), read_text(whole / "summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(read_text(parts / "summary.json"));
+  for (const std::string& n : names) EXPECT_TRUE(summary["by_case"].contains(n)) << n;
+  // Every row of results.csv reads back (the campaign's own parser) with its name.
+  std::istringstream rows(read_text(parts / "results.csv"));
+  std::string line;
+  std::getline(rows, line);  // the header
+  std::size_t k = 0;
+  while (std::getline(rows, line)) {
+    const std::optional<RunRecord> r = parse_csv_line(line, 8);
+    ASSERT_TRUE(r.has_value()) << line;
+    EXPECT_EQ(r->case_name, names[k++ % names.size()]);
+  }
+  EXPECT_EQ(k, 2 * names.size());
+}
+
+// A case name holding a line break (valid YAML) cannot be one CSV line: the
+// one name rule refuses it when the mission is read, naming the file.
+TEST(CampaignCli, ANameHoldingALineBreakIsRefusedAtLoad) {
+  TempDir dir("names");
+  const std::string mission =
+      mission_with_cases(dir, "m.yaml", "  Nominal: {policy: Nominal}\n  \"a\\nb\": {policy: B}\n");
+  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1]]\nfault_times: [120]\n", mission);
+  const fs::path out = dir.path() / "out";
+  const Outcome r = campaign(dir, file, out);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err, "hamr: error: " + mission + ": cases: the name 'a\\nb' holds a line feed (U+000A) at byte 1: a name is "
+                   "one line of printable text\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(out));
+  const std::string listed = write_campaign(dir, "p.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [\"x\\u202ey\"]\n");
+  const Outcome p = campaign(dir, listed, out);
+  EXPECT_EQ(p.status, 2) << p.err;
+  EXPECT_EQ(p.err, "hamr: error: " + listed + ": policies[0]: the name 'x\\u202ey' holds a bidirectional formatting "
+                   "character (U+202E) at byte 1: a name is one line of printable text\n");
 }
 
 TEST(CampaignCli, AnotherCampaignsFinishedResultsAreRefusedWithoutForceAndReplacedWithIt) {

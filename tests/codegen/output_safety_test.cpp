@@ -9,6 +9,8 @@
 #include <sys/stat.h>
 
 #include <regex>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,7 @@
 #include "hamr/codegen/generated_header.hpp"
 #include "hamr/core/escape.hpp"
 #include "hamr/core/file_names.hpp"
+#include "hamr/core/names.hpp"
 #include "hamr/core/process.hpp"
 #include "hostile_names.hpp"
 #include "test_urdf.hpp"
@@ -53,6 +56,21 @@ std::string robot_urdf(const TempDir& dir, const std::string& file, const std::s
   return p.string();
 }
 
+/// A translation unit's includes: every C compatibility header and the
+/// common C++ headers of the standard library.
+const std::string kStandardHeaders = [] {
+  std::string tu;
+  for (const char* h : {"cassert", "cctype", "cerrno", "cfenv", "cfloat", "cinttypes", "climits", "clocale", "cmath",
+                        "csetjmp", "csignal", "cstdarg", "cstddef", "cstdint", "cstdio", "cstdlib", "cstring", "ctime",
+                        "cuchar", "cwchar", "cwctype", "algorithm", "array", "atomic", "bit", "chrono", "complex",
+                        "condition_variable", "filesystem", "fstream", "functional", "iostream", "limits", "map",
+                        "memory", "mutex", "numeric", "optional", "random", "regex", "set", "sstream", "string",
+                        "thread", "vector"}) {
+    tu += std::string("#include <") + h + ">\n";
+  }
+  return tu;
+}();
+
 class CompileHostileName : public testing::TestWithParam<test::HostileName> {};
 
 TEST_P(CompileHostileName, FileNamesAreMappedAndNothingRuns) {
@@ -68,9 +86,16 @@ TEST_P(CompileHostileName, FileNamesAreMappedAndNothingRuns) {
   const auto r = hamr_cli({"compile", urdf, "-o", out.string()}, tmp);
   EXPECT_FALSE(fs::exists(canary));
   EXPECT_EQ(valid_utf8(r.out), r.out);
+  // (Line breaks reach the file as &#10;, &#13;: the parser delivers them as written.)
+  if (!valid_name(name)) {  // refused at load by the one name rule, naming the file, nothing written
+    test::expect_bad_input(r, "", out);
+    EXPECT_EQ(r.err.rfind("hamr: error: " + urdf + ": robot name (line 2): the name '", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.find_first_of("\r\x1b"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("\xe2\x80"), std::string::npos) << r.err;
+    return;
+  }
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
-  // The name as the XML parser delivers it (attribute values normalise whitespace).
   const CompiledAirframe c = compile_airframe_file(urdf);
   const std::string base = file_name_part(c.airframe.name, "", "");
   std::vector<std::string> expected = {base + ".hpp", base + ".json", base + "_rbd.dot"};
@@ -93,10 +118,14 @@ INSTANTIATE_TEST_SUITE_P(Names, CompileHostileName, testing::ValuesIn(test::host
 // define one namespace twice: one of each here).
 TEST(CompileNames, GeneratedHeadersOfKeywordAndMacroNamesCompile) {
   TempDir tmp("identifiers");
-  const std::vector<std::string> names = {"int",      "class",    "co_await", "and",    "std",   "linux", "unix",
-                                          "INT8_MAX", "SIZE_MAX", "UINT64_C", "__x",    "_X",    "3dr",   "a b",
-                                          "it's",     "x-y.z",    "$(id)"};
-  std::string tu = "#include <cstdint>\n";
+  const std::vector<std::string> names = {
+      "int",    "class",  "co_await", "and",    "std",      "linux",    "unix",         "INT8_MAX", "SIZE_MAX",
+      "UINT64_C", "__x",  "_X",       "3dr",    "a b",      "it's",     "x-y.z",        "$(id)",    "NULL",
+      "errno",  "EOF",    "assert",   "stdin",  "stdout",   "stderr",   "INFINITY",     "NAN",      "EXIT_SUCCESS",
+      "CHAR_BIT", "NDEBUG", "offsetof", "va_arg", "si_pid", "M_PI",     "SIGINT",       "EDOM"};
+  // The standard library's macros are defined before the headers, as in any
+  // translation unit that includes its own headers first (NDEBUG as -DNDEBUG).
+  std::string tu = kStandardHeaders + "#define NDEBUG\n";
   std::string checks;
   for (std::size_t k = 0; k < names.size(); ++k) {
     SCOPED_TRACE(names[k]);
@@ -120,6 +149,9 @@ TEST(CompileNames, GeneratedHeadersOfKeywordAndMacroNamesCompile) {
   EXPECT_EQ(codegen::identifier("a__b"), "a_b");
   EXPECT_EQ(codegen::identifier("int_"), "int_");
   EXPECT_EQ(codegen::identifier("octo_ppnnppnn"), "octo_ppnnppnn");
+  EXPECT_EQ(codegen::identifier("NULL"), "NULL_");
+  EXPECT_EQ(codegen::identifier("errno"), "errno_");
+  EXPECT_EQ(codegen::identifier("Octo8"), "Octo8");
   test::write_text(tmp / "all.cpp", tu + checks + "int main() { return 0; }\n");
   // GNU mode (CMake's default, where `linux` and `unix` are macros) and strict mode.
   for (const char* standard : {"-std=gnu++20", "-std=c++20"}) {
@@ -128,6 +160,44 @@ TEST(CompileNames, GeneratedHeadersOfKeywordAndMacroNamesCompile) {
                                      tmp.path());
     EXPECT_EQ(c.status, 0) << standard << "\n" << c.err;
   }
+}
+
+// Every macro the compiler defines once the C++ standard library's headers
+// are included (GNU mode, where glibc adds POSIX and GNU macros, and strict
+// mode), as printed by -dM: identifier() maps each one's name to a name that
+// is no macro, so no header included before the generated one can break it.
+TEST(CompileNames, NoMacroOfTheStandardLibraryBecomesANamespace) {
+  TempDir tmp("macros");
+  test::write_text(tmp / "headers.cpp", kStandardHeaders);
+  for (const char* standard : {"-std=gnu++20", "-std=c++20"}) {
+    SCOPED_TRACE(standard);
+    const auto c = test::run_command({HAMR_CXX_COMPILER, standard, "-dM", "-E", (tmp / "headers.cpp").string()}, tmp.path());
+    ASSERT_EQ(c.status, 0) << c.err;
+    std::set<std::string> macros;
+    std::istringstream in(c.out);
+    for (std::string line; std::getline(in, line);) {
+      std::smatch m;
+      if (std::regex_search(line, m, std::regex("^#define ([A-Za-z_][A-Za-z0-9_]*)"))) macros.insert(m[1]);
+    }
+    ASSERT_GT(macros.size(), 1000u);  // glibc and libstdc++ define thousands
+    for (const std::string& macro : macros) {
+      const std::string id = codegen::identifier(macro);
+      EXPECT_EQ(macros.count(id), 0u) << macro << " -> " << id;
+    }
+  }
+}
+
+// A robot name that leaves no identifier is refused naming its file, before
+// anything is written.
+TEST(CompileNames, ANameWithoutALetterOrDigitIsRefusedNamingTheFile) {
+  TempDir tmp("dots");
+  const std::string urdf = robot_urdf(tmp, "dots.urdf", "....");
+  const fs::path out = tmp / "out";
+  const auto r = hamr_cli({"compile", urdf, "-o", out.string()}, tmp);
+  test::expect_bad_input(r,
+                         "hamr: error: " + urdf + ": robot name: '....' cannot be turned into a C++ identifier (the "
+                         "generated header's namespace): give the robot a name with a letter or a digit\n",
+                         out);
 }
 
 // "a b", "a.b" and "a/b" share the file names a_b.*: the second robot compiled

@@ -20,7 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-/// What gnuplot and dot must show for `name`: valid UTF-8, controls as spaces.
+/// What gnuplot and dot must show for `name`: valid UTF-8, controls (C0, DEL, C1, the line and paragraph
+/// separators, the bidirectional formatting characters) as spaces.
 std::string shown_as(const std::string& name) {
   const std::string v = valid_utf8(name);
   std::string out;
@@ -31,6 +32,20 @@ std::string shown_as(const std::string& name) {
     } else if (c == 0xC2 && i + 1 < v.size() && static_cast<unsigned char>(v[i + 1]) < 0xA0) {
       out += ' ';
       ++i;
+    } else if (c == 0xD8 && i + 1 < v.size() && static_cast<unsigned char>(v[i + 1]) == 0x9C) {  // U+061C
+      out += ' ';
+      ++i;
+    } else if (c == 0xE2 && i + 2 < v.size()) {
+      // U+200E, U+200F, U+2028-U+202E, U+2066-U+2069: separators and bidirectional controls.
+      const auto b = static_cast<unsigned char>(v[i + 1]), d = static_cast<unsigned char>(v[i + 2]);
+      const bool control = (b == 0x80 && (d == 0x8E || d == 0x8F || (d >= 0xA8 && d <= 0xAE))) ||
+                           (b == 0x81 && d >= 0xA6 && d <= 0xA9);
+      if (control) {
+        out += ' ';
+        i += 2;
+      } else {
+        out += v[i];
+      }
     } else {
       out += v[i];
     }

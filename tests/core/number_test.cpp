@@ -66,8 +66,13 @@ TEST(Messages, LongLiteralsAreAbbreviated) {
   EXPECT_EQ(quote(digits), "'100000000000000000000000...' (309 characters)");
   EXPECT_EQ(literal_problem(digits + "x", NumberFault::Syntax),
             "'100000000000000000000000...' (310 characters) is not a number");
-  // Control characters never reach a message line.
-  EXPECT_EQ(quote("a\nb"), "'a b'");
+  // Control characters never reach a message line: they are written out.
+  EXPECT_EQ(quote("a\nb"), "'a\\nb'");
+  EXPECT_EQ(quote("\xe2\x80\xae" "evil"), "'\\u202e" "evil'");
+  EXPECT_EQ(quote(std::string(40, 'x') + "\n"), "'" + std::string(24, 'x') + "...' (41 characters)");
+  // A cut never splits a UTF-8 sequence.
+  EXPECT_EQ(quote(std::string(23, 'x') + "\xc3\xa9" + std::string(20, 'y')),
+            "'" + std::string(23, 'x') + "...' (45 characters)");
   // A value is printed in shortest round-trip form, never 309 digits.
   EXPECT_EQ(number_text(1e308), "1e+308");
   EXPECT_EQ(approx_text(0.1 + 0.2), "0.3");

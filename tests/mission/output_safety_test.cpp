@@ -18,6 +18,7 @@
 
 #include "hamr/core/escape.hpp"
 #include "hamr/core/file_names.hpp"
+#include "hamr/core/names.hpp"
 #include "hostile_names.hpp"
 #include "mission_test_support.hpp"
 
@@ -86,6 +87,14 @@ TEST_P(MissionHostileName, NamesReachNoCommandAndEveryFileIsInsideTheOutput) {
   expect_printable_lines(r.out);
   expect_printable_lines(r.err);
   EXPECT_FALSE(fs::exists(canary)) << "a name ran a command";
+  if (!valid_name(name)) {  // the one name rule refuses it at load: one line naming the file, nothing flown or written
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("hamr: error: " + mission + ": cases: the name '", 0), 0u) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_FALSE(fs::exists(out));
+    return;
+  }
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const std::string part = file_name_part(name, "", "");
@@ -169,7 +178,7 @@ TEST(MissionFileNames, OverlongAndEmptyNamesAreBadInput) {
   std::string m = write_short_mission(dir, "m.yaml", {{longest + "x", "A"}}, {{"s", {longest + "x"}}});
   expect_collision(dir, m, "scenarios.s.cases[0]: ", "too long for a file name");
   m = write_short_mission(dir, "m.yaml", {{"A", "A"}}, {{"", {"A"}}});
-  expect_collision(dir, m, "scenarios.: ", "an empty name cannot name an output file");
+  expect_collision(dir, m, "scenarios: ", "is an empty name");
 }
 
 // -o is checked before the first flight: no progress line, the OS reason.

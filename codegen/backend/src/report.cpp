@@ -253,6 +253,7 @@ WrittenOutputs write_outputs(const CompiledAirframe& c, AtomicOutput& out, bool 
   namespace fs = std::filesystem;
   const std::string& name = c.airframe.name;
   const std::string base = file_name_part(name, c.airframe.source_file, "robot name");
+  (void)identifier(name, c.airframe.source_file);  // the header's namespace: refused here, before anything is staged
   // "a b", "a.b" and "a/b" share the file names a_b.*: never replace the
   // outputs of another robot (a case-insensitive file system finds A_B.json too).
   if (const auto earlier = reported_name(out.root() / (base + ".json")); earlier && *earlier != name) {

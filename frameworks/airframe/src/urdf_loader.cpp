@@ -4,7 +4,10 @@
 /// load_airframe_from_string() runs these steps, in this order, each a
 /// function below; each throws hamr::InputError "FILE: ELEMENT: PROBLEM":
 ///  1. parse_xml: tinyxml2 parse (well-formedness, line numbers), the root
-///     must be <robot>; at most LoadOptions::max_links links and joints;
+///     must be <robot>; at most LoadOptions::max_links links and joints; the
+///     robot name and every link and joint name by the one name rule
+///     (hamr::check_name: printable, at most 200 bytes, no control or
+///     bidirectional formatting character); motor plugin names in step 5;
 ///  2. check_numbers: every numeric attribute urdfdom will read for the mass
 ///     model and the kinematics (origins, axes, masses, inertias) in the
 ///     strict syntax of hamr/core/number.hpp and within its plausibility
@@ -52,6 +55,7 @@
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_file.hpp"
 #include "hamr/core/input_limits.hpp"
+#include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
 #include "hamr/exact/exact_predicates.hpp"
@@ -139,6 +143,9 @@ void parse_xml(const std::string& text, std::size_t max_links, UrdfDocument& doc
                      "not a URDF: the root element must be <robot>");
   }
   doc.robot = robot;
+  // Every name of the file by the one rule (hamr/core/names.hpp), before any use.
+  // (A missing name attribute is urdfdom's to report, in step 4.)
+  if (const char* robot_name = robot->Attribute("name")) check_name(robot_name, doc.file, "robot name" + at_line(robot));
   doc.robot_element = "robot " + name_of(robot);
   for (const char* tag : {"joint", "link"}) {
     auto& by_name = std::string_view(tag) == "joint" ? doc.joints : doc.links;
@@ -149,7 +156,10 @@ void parse_xml(const std::string& text, std::size_t max_links, UrdfDocument& doc
                          "has more than " + std::to_string(max_links) + " <" + tag + "> elements (" + line_of(e) +
                              "; a multirotor has tens)");
       }
-      if (const char* n = e->Attribute("name")) by_name.emplace(n, e);
+      if (const char* n = e->Attribute("name")) {
+        check_name(n, doc.file, std::string("<").append(tag).append(">").append(at_line(e)));
+        by_name.emplace(n, e);
+      }
     }
   }
 }
@@ -527,6 +537,7 @@ std::vector<MotorBlock> read_motor_blocks(const UrdfDocument& doc) {
     MotorBlock b;
     b.plugin = p;
     const char* name = p->Attribute("name");
+    if (name && *name) check_name(name, file, "motor plugin #" + std::to_string(index) + at_line(p));
     b.element = (name && *name ? "plugin " + quote(name) : "motor plugin #" + std::to_string(index)) + at_line(p);
     b.joint = required_text(file, b, "jointName");
     if (const XMLElement* l = single_child(file, b, "linkName")) {

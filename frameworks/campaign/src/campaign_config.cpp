@@ -10,6 +10,7 @@
 #include "hamr/campaign/run_plan.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_limits.hpp"
+#include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
 #include "hamr/mission/yaml_reader.hpp"
 
@@ -174,6 +175,7 @@ CampaignConfig load_campaign_config(const std::string& path) {
     if (c.policies.empty()) root.fail("policies", "must not be empty");
     std::set<std::string> seen;
     for (std::size_t k = 0; k < c.policies.size(); ++k) {
+      check_name(c.policies[k], path, item("policies", k));  // case names: the one name rule (names.hpp)
       if (!seen.insert(c.policies[k]).second) root.fail(item("policies", k), "repeats " + quote(c.policies[k]));
     }
   }

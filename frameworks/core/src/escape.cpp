@@ -2,65 +2,26 @@
 
 #include <cstdio>
 
+#include "utf8.hpp"
+
 namespace hamr {
 namespace {
 
 constexpr std::string_view kReplacement = "\xEF\xBF\xBD";  // U+FFFD
 
-bool continuation(unsigned char c) { return (c & 0xC0) == 0x80; }
+using detail::walk_utf8;
 
-/// Length of the valid UTF-8 sequence starting at s[i], 0 when invalid
-/// (RFC 3629: no overlong forms, no surrogates, at most U+10FFFF).
-std::size_t sequence_length(std::string_view s, std::size_t i) {
-  const auto at = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = at(i);
-  const std::size_t left = s.size() - i;
-  if (c < 0x80) return 1;
-  if (c >= 0xC2 && c <= 0xDF) return left >= 2 && continuation(at(i + 1)) ? 2 : 0;
-  if (c >= 0xE0 && c <= 0xEF) {
-    if (left < 3 || !continuation(at(i + 1)) || !continuation(at(i + 2))) return 0;
-    if (c == 0xE0 && at(i + 1) < 0xA0) return 0;  // overlong
-    if (c == 0xED && at(i + 1) > 0x9F) return 0;  // surrogates
-    return 3;
-  }
-  if (c >= 0xF0 && c <= 0xF4) {
-    if (left < 4 || !continuation(at(i + 1)) || !continuation(at(i + 2)) || !continuation(at(i + 3))) return 0;
-    if (c == 0xF0 && at(i + 1) < 0x90) return 0;  // overlong
-    if (c == 0xF4 && at(i + 1) > 0x8F) return 0;  // above U+10FFFF
-    return 4;
-  }
-  return 0;
-}
-
-/// Calls valid(sequence) for every valid UTF-8 sequence of `text` and
-/// invalid(byte) for every byte that starts none.
-template <class Valid, class Invalid>
-void walk_utf8(std::string_view text, Valid&& valid, Invalid&& invalid) {
-  for (std::size_t i = 0; i < text.size();) {
-    const std::size_t n = sequence_length(text, i);
-    if (n == 0) {
-      invalid(static_cast<unsigned char>(text[i]));
-      ++i;
-    } else {
-      valid(text.substr(i, n));
-      i += n;
-    }
-  }
-}
-
-/// C0 controls, DEL and the C1 controls U+0080-U+009F (terminal escapes).
-bool control(std::string_view seq) {
-  const auto c = static_cast<unsigned char>(seq.front());
-  if (seq.size() == 1) return c < 0x20 || c == 0x7F;
-  return seq.size() == 2 && c == 0xC2 && static_cast<unsigned char>(seq[1]) < 0xA0;
-}
+/// A character that never reaches a script or a message raw
+/// (detail::control_code_point: C0, DEL, C1, the line and paragraph
+/// separators, the bidirectional formatting characters).
+bool control(std::string_view seq) { return detail::control_code_point(detail::utf8_code_point(seq)); }
 
 }  // namespace
 
 std::string valid_utf8(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  walk_utf8(text, [&](std::string_view seq) { out += seq; }, [&](unsigned char) { out += kReplacement; });
+  walk_utf8(text, [&](std::string_view seq, std::size_t) { out += seq; }, [&](unsigned char, std::size_t) { out += kReplacement; });
   return out;
 }
 
@@ -78,7 +39,7 @@ std::string gnuplot_string(std::string_view text) {
   };
   walk_utf8(
       text,
-      [&](std::string_view seq) {
+      [&](std::string_view seq, std::size_t) {
         if (seq == "'") {
           close_run();
           if (!out.empty()) out += '.';
@@ -92,7 +53,7 @@ std::string gnuplot_string(std::string_view text) {
           run += seq;
         }
       },
-      [&](unsigned char) {
+      [&](unsigned char, std::size_t) {
         in_run = true;
         run += kReplacement;
       });
@@ -104,7 +65,7 @@ std::string dot_string(std::string_view text) {
   std::string out = "\"";
   walk_utf8(
       text,
-      [&](std::string_view seq) {
+      [&](std::string_view seq, std::size_t) {
         if (control(seq)) {
           out += ' ';
         } else {
@@ -112,7 +73,7 @@ std::string dot_string(std::string_view text) {
           out += seq;
         }
       },
-      [&](unsigned char) { out += kReplacement; });
+      [&](unsigned char, std::size_t) { out += kReplacement; });
   return out + "\"";
 }
 
@@ -128,7 +89,7 @@ std::string escaped(std::string_view text, bool backslash) {
   };
   walk_utf8(
       text,
-      [&](std::string_view seq) {
+      [&](std::string_view seq, std::size_t) {
         if (seq == "\\" && backslash) {
           out += "\\\\";
         } else if (seq == "\n") {
@@ -137,13 +98,17 @@ std::string escaped(std::string_view text, bool backslash) {
           out += "\\r";
         } else if (seq == "\t") {
           out += "\\t";
+        } else if (control(seq) && (seq.size() == 1 || static_cast<unsigned char>(seq[0]) == 0xC2)) {
+          for (char c : seq) hex(static_cast<unsigned char>(c));  // C0, DEL, C1: their bytes
         } else if (control(seq)) {
-          for (char c : seq) hex(static_cast<unsigned char>(c));
+          char buf[16];  // a separator or a bidirectional control: its code point
+          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(detail::utf8_code_point(seq)));
+          out += buf;
         } else {
           out += seq;
         }
       },
-      hex);
+      [&](unsigned char c, std::size_t) { hex(c); });
   return out;
 }
 

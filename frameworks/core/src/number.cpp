@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "hamr/core/error.hpp"
+#include "hamr/core/escape.hpp"
 
 namespace hamr {
 namespace {
@@ -146,15 +147,16 @@ std::string approx_text(double v) {
 
 std::string quote(std::string_view text) {
   constexpr std::size_t kShown = 24, kMaxWhole = 32;
-  bool control = false;
-  for (char c : text) control = control || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
   // Appended piecewise: `"'" + std::string` trips GCC 12's false -Wrestrict.
   std::string out("'");
-  if (text.size() <= kMaxWhole && !control) return out.append(text).append("'");
-  for (char c : text.substr(0, kShown)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? ' ' : c;
-  out += '\'';
-  if (text.size() > kShown) out.insert(out.size() - 1, "...").append(" (").append(std::to_string(text.size())).append(" characters)");
-  return out;
+  if (text.size() <= kMaxWhole) return out.append(printable(text)).append("'");
+  // The first kShown bytes, not cutting a UTF-8 sequence in two.
+  std::size_t cut = kShown;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return out.append(printable(text.substr(0, cut)))
+      .append("...' (")
+      .append(std::to_string(text.size()))
+      .append(" characters)");
 }
 
 std::string literal_problem(std::string_view text, NumberFault fault) {

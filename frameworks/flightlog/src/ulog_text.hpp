@@ -11,7 +11,8 @@
 namespace hamr::flightlog::detail {
 
 /// A name from the file for a message: control characters and invalid UTF-8
-/// escaped, a long name abbreviated, in single quotes.
-inline std::string shown(std::string_view s) { return quote(printable(s)); }
+/// escaped, a long name abbreviated, in single quotes (hamr::quote does all
+/// three; printable() first would escape the escapes again).
+inline std::string shown(std::string_view s) { return quote(s); }
 
 }  // namespace hamr::flightlog::detail

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "hamr/core/input_limits.hpp"
+#include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
 #include "hamr/mission/yaml_reader.hpp"
@@ -382,6 +383,7 @@ MissionConfig load_mission(const std::string& path) {
   {
     YamlMap cases = root.map("cases");
     for (const std::string& name : cases.keys()) {
+      check_name(name, path, "cases");  // the one name rule (hamr/core/names.hpp), before any use
       YamlMap c = cases.map(name);
       CaseConfig cc;
       cc.name = name;
@@ -404,6 +406,7 @@ MissionConfig load_mission(const std::string& path) {
   {
     YamlMap scenarios = root.map("scenarios");
     for (const std::string& name : scenarios.keys()) {
+      check_name(name, path, "scenarios");
       YamlMap s = scenarios.map(name);
       ScenarioConfig sc;
       sc.name = name;

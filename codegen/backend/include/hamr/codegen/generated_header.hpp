@@ -16,10 +16,13 @@ namespace hamr::codegen {
 /// character outside [A-Za-z0-9_] becomes '_', runs of '_' one '_' ("__" is
 /// reserved), "a_" before a leading digit, "a" before a leading "_X"; a C++
 /// keyword or alternative token, `std`, a predefined GNU-mode macro (linux,
-/// unix, i386) or a <cstdint> macro name (INT8_MAX, SIZE_MAX, ...) gets a
-/// trailing '_' (robot "int" -> namespace int_). Throws hamr::InputError if
-/// nothing usable is left.
-std::string identifier(const std::string& name);
+/// unix, i386), a name without a lower-case letter (the spelling of macros:
+/// NULL, EOF, CHAR_BIT, INT8_MAX, NDEBUG, ...) or a lower-case macro of the
+/// standard library or glibc (errno, assert, stdin, offsetof, va_arg, ...)
+/// gets a trailing '_' (robot "int" -> namespace int_, "NULL" -> NULL_).
+/// Throws hamr::InputError(file, "robot name", ...) if nothing usable is
+/// left (robot "....").
+std::string identifier(const std::string& name, const std::string& file = "");
 
 /// The header text.
 std::string generate_header(const CompiledAirframe& c);

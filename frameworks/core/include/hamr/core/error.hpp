@@ -1,11 +1,16 @@
 #pragma once
 /// @file error.hpp
 /// The one exception type hamr throws for bad input. Its message is a single
-/// line "FILE: ELEMENT: PROBLEM" so that the command-line tool can print it as
-/// is and exit non-zero.
+/// line "FILE: ELEMENT: PROBLEM" so that the command-line tool (and the Python
+/// module's hamr.InputError) can print it as is and exit non-zero: the parts
+/// are joined and then made one line (hamr::one_line, escape.hpp), whatever
+/// bytes a file name, a key or a name brought into them; file(), element()
+/// and problem() keep the parts as given.
 
 #include <stdexcept>
 #include <string>
+
+#include "hamr/core/escape.hpp"
 
 namespace hamr {
 
@@ -26,7 +31,7 @@ class InputError : public std::runtime_error {
   static std::string compose(const std::string& f, const std::string& e, const std::string& p) {
     std::string out = f.empty() ? std::string("<input>") : f;
     if (!e.empty()) out += ": " + e;
-    return out + ": " + p;
+    return one_line(out + ": " + p);
   }
   std::string file_, element_, problem_;
 };

@@ -61,9 +61,10 @@ std::string number_text(double v);
 /// 0.39999999999999997 reads 0.4.
 std::string approx_text(double v);
 
-/// `text` in single quotes for a message; a text longer than 32 characters
-/// (or holding control characters) is cut to its first 24 characters and its
-/// length: "'100000000000000000000000...' (309 characters)".
+/// `text` in single quotes for a message, made printable (escape.hpp: a line
+/// feed as \n, U+202E as \u202e, a byte that is not UTF-8 as \xff); a text
+/// longer than 32 bytes is cut to its first 24 and its length:
+/// "'100000000000000000000000...' (309 characters)".
 std::string quote(std::string_view text);
 
 /// The problem sentence for a literal that failed with `fault` (!= None),
