@@ -13,6 +13,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "hamr/mission/flights.hpp"
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
 #include "hamr/campaign/process_group.hpp"
@@ -88,6 +89,9 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
   const int ranks = group.size();
   const std::string workers = ranks > 1 ? std::to_string(ranks) + " ranks x " + std::to_string(threads) + " threads"
                                         : std::to_string(threads) + " threads";
+  if (const auto slow = mission::slow_run_warning(c.airframe); slow && lead) {
+    std::fprintf(stderr, "hamr: warning: %s\n", slow->c_str());
+  }
   if (talk) {
     std::printf("campaign %s: mission %s, airframe %s (%d rotors), t_f %.0f s\n", c.config.file.c_str(),
                 c.mission.file.c_str(), c.airframe.airframe.name.c_str(), p.rotor_count, c.mission.trajectory.duration);

@@ -11,6 +11,8 @@
 // mpirun only rank 0 prints; the other ranks exit with the same status).
 #include <exception>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include "commands.hpp"
@@ -18,6 +20,9 @@
 #include "hamr/core/escape.hpp"
 
 namespace {
+
+/// The subcommand as typed ("campaign"), for a message that names no file.
+std::string command_of(int argc, char** argv) { return hamr::printable(argc > 1 ? argv[1] : "hamr"); }
 
 int fail(int status, const char* message) {
   std::cerr << "hamr: error: " << hamr::one_line(message) << "\n";
@@ -63,6 +68,11 @@ int main(int argc, char** argv) {
     return fail(2, e.what());
   } catch (const hamr::InputError& e) {
     return fail(2, e.what());
+  } catch (const std::bad_alloc&) {  // never "std::bad_alloc" alone: the command, and what to do
+    return fail(1, (command_of(argc, argv) + ": out of memory: the input asks for more memory than this machine "
+                                             "gives (the limits: docs/input_limits.md)").c_str());
+  } catch (const std::logic_error& e) {  // std::length_error, std::out_of_range, ...: hamr's fault, named so
+    return fail(1, (command_of(argc, argv) + ": internal error: " + e.what()).c_str());
   } catch (const std::exception& e) {
     return fail(1, e.what());
   } catch (...) {

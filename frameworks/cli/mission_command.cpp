@@ -68,6 +68,7 @@ void add_mission_command(CLI::App& app) {
     mission::check_controller(m, compiled.airframe);
     mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
     (void)mission::run_file_names(m);
+    if (const auto slow = mission::slow_run_warning(compiled)) std::fprintf(stderr, "hamr: warning: %s\n", slow->c_str());
     // Then the output directory: created and writable, before the flights.
     AtomicOutput out(opt->out);
 

@@ -225,6 +225,11 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
       {t + "fdd: [{type: fixed_delay}, {type: residual}]\ndetection_delays: [1]\n", "detection_delays",
        "fixed_delay only"},
       {t + "sensors: [{type: imu_gnss}, none]\nfault_free: {runs: 2}\n", "fault_free.runs", "sensors[1] has none"},
+      // a setting whose Kalman filter cannot be designed (the estimator's DARE), before any flight
+      {t + "sensors: {type: imu_gnss, gyroscope: {noise_density: 1e-12, random_walk: 0}}\n", "sensors",
+       "no steady-state Kalman filter for these sensor noises (solve_dare: "},
+      {t + "sensors: [none, {type: imu_gnss, accelerometer: {noise_density: 1e-12, random_walk: 0}}]\n", "sensors[1]",
+       "no steady-state Kalman filter"},
   };
   TempDir dir("config");
   int k = 0;
@@ -251,10 +256,19 @@ TEST(CampaignConfig, RunLimitBlamesTheLargestFactor) {
   EXPECT_EQ(e.element(), "random_initial_reliability.samples");
   EXPECT_EQ(e.problem(), "36 fault sets x 1 fault times x 1 detection delays x 5000 R0 samples x 7 cases = 1260000 runs, "
                          "more than run_limit 100000 (set run_limit: N, at most 10000000, to fly a campaign this large)");
-  // Asked for: accepted.
-  const std::string ok = write_campaign(dir, "ok.yaml", body + "run_limit: 2000000\n");
+  // Asked for: accepted, within the memory budget (504 000 runs, about 3.4 GB) ...
+  const std::string ok = write_campaign(dir, "ok.yaml",
+                                        "fault_times: [120]\nrandom_initial_reliability: {samples: 2000}\nrun_limit: 2000000\n");
   EXPECT_NO_THROW(load_and_validate(ok));
   EXPECT_EQ(load_campaign_config(ok).run_limit, 2'000'000u);
+  // ... and beyond it refused, naming the largest factor's key (1 260 000 runs, about 8.5 GB).
+  const std::string more = write_campaign(dir, "more.yaml", body + "run_limit: 2000000\n");
+  const InputError em = expect_input_error([&] { load_and_validate(more); });
+  EXPECT_EQ(em.element(), "random_initial_reliability.samples");
+  EXPECT_EQ(em.problem().rfind("36 fault sets x 1 fault times x 1 detection delays x 5000 R0 samples x 7 cases = "
+                               "1260000 runs need about 8.51 GB of memory", 0),
+            0u)
+      << em.problem();
   // The fault times as the largest factor.
   std::string times;
   for (int k = 0; k < 3000; ++k) times += (k ? ", " : "") + std::to_string(k * 0.05);

@@ -227,6 +227,30 @@ TEST(CampaignCli, ANameHoldingALineBreakIsRefusedAtLoad) {
                    "character (U+202E) at byte 1: a name is one line of printable text\n");
 }
 
+// No std::bad_alloc (or another internal message) reaches the user: a
+// campaign within the memory budget on a machine that gives less (ulimit -v)
+// ends in one line naming the command, exit status 1, nothing written.
+TEST(CampaignCli, OutOfMemoryIsOneLineNamingTheCommand) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit";
+#endif
+#endif
+  TempDir dir("memory");
+  const std::string file = write_campaign(dir, "c.yaml",
+                                          "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\n"
+                                          "run_limit: 1000000\nrandom_initial_reliability: {samples: 400000}\n");
+  const fs::path out = dir.path() / "out";
+  const Outcome r = run_shell(dir, "ulimit -v 200000; " + shell_quote(HAMR_CLI) + " campaign " + shell_quote(file) +
+                                       " -o " + shell_quote(out.string()) + " -q");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.err, "hamr: error: campaign: out of memory: the input asks for more memory than this machine gives (the "
+                   "limits: docs/input_limits.md)\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(CampaignCli, AnotherCampaignsFinishedResultsAreRefusedWithoutForceAndReplacedWithIt) {
   TempDir dir("force");
   const std::string a = write_campaign(dir, "a.yaml", "fault_sets: [[1], [3]]\nfault_times: [120]\npolicies: [Nominal]\n");

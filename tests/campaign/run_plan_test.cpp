@@ -2,7 +2,10 @@
 // product order of the runs, the compiler's predictions against the paper's
 // minimal cut sets (47), seeded initial reliabilities and the fingerprint.
 
+#include <malloc.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <set>
@@ -10,7 +13,11 @@
 #include <vector>
 
 #include "campaign_test_support.hpp"
+#include "hamr/campaign/campaign_runner.hpp"
+#include "hamr/campaign/results.hpp"
 #include "hamr/campaign/run_plan.hpp"
+#include "hamr/core/input_limits.hpp"
+#include "hamr/core/number.hpp"
 #include "hamr/controllability/acai.hpp"
 
 namespace hamr::campaign::test {
@@ -143,6 +150,74 @@ TEST(RunPlan, HugeCampaignsAreRejected) {
                              "17850000 runs, more than the limit of 10000000 runs"),
             std::string::npos)
       << e.problem();
+}
+
+// Within run_limit but beyond memory: the campaign (run_limit and R0
+// samples near their maxima) ended after minutes in std::bad_alloc; it is
+// refused before anything is enumerated, naming the key and the estimate.
+TEST(RunPlan, CampaignsBeyondTheMemoryBudgetAreRefusedBeforeTheWork) {
+  TempDir dir("plan");
+  const std::string p = write_campaign(dir, "big.yaml",
+                                       "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\nrun_limit: 10000000\n"
+                                       "random_initial_reliability: {samples: 9999999, seed: 1, min: 0.7, max: 1.0}\n");
+  const auto start = std::chrono::steady_clock::now();
+  const InputError e = expect_input_error([&] { load_campaign(p); });
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));  // nothing enumerated
+  EXPECT_EQ(e.file(), p);
+  EXPECT_EQ(e.element(), "random_initial_reliability.samples");
+  const std::uint64_t bytes = campaign_memory(9999999, 9999999, 8);
+  EXPECT_GT(bytes, limits::kMaxCampaignMemory);
+  EXPECT_EQ(e.problem().rfind("1 fault sets x 1 fault times x 1 detection delays x 9999999 R0 samples x 1 cases = "
+                              "9999999 runs need about 70.8 GB of memory (6.75 kB per run and 0.328 kB per R0 sample "
+                              "for 8 rotors: ", 0),
+            0u)
+      << e.problem();
+  EXPECT_NE(e.problem().find("more than the limit of 4 GiB; split the campaign"), std::string::npos) << e.problem();
+  // Half a million runs fit (the default run_limit is 100 000).
+  EXPECT_LT(campaign_memory(500000, 500000, 8), limits::kMaxCampaignMemory);
+  EXPECT_EQ(campaign_memory(0, 0, 8), 0u);
+  EXPECT_GT(campaign_memory(1, 0, 31), campaign_memory(1, 0, 8));
+}
+
+/// Bytes the process's heap has in use (glibc's mallinfo2; 0 where it does
+/// not count, under AddressSanitizer).
+std::size_t heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;  // the small blocks and the mmap()ed large ones
+}
+
+// campaign_memory() is an upper estimate of what a campaign holds: measured
+// here for 3000 R0 samples x 8 fault sets = 24000 runs whose flights all
+// fail (so that every run is listed in summary.json, the worst case): the
+// plan, the flown and the merged records, results.csv's and a partial file's
+// text, the summary and its text, all alive at once as at the end of a
+// resumed campaign.
+TEST(RunPlan, MemoryEstimateBoundsWhatACampaignHolds) {
+  if (heap_in_use() == 0) GTEST_SKIP() << "mallinfo2 does not count under this allocator";
+  TempDir dir("plan");
+  const std::string p = write_campaign(dir, "c.yaml",
+                                       "fault_sets: {sizes: [1]}\nfault_times: [120]\npolicies: [B*]\n"
+                                       "random_initial_reliability: {samples: 3000, seed: 1, min: 0.7, max: 1.0}\n");
+  const std::size_t before = heap_in_use();
+  const Campaign c = load_campaign(p);
+  ASSERT_EQ(c.plan.size(), 24000u);
+  const Flight failing = [](const mission::MissionContext&, const mission::ScenarioConfig&, const mission::CaseConfig&)
+      -> mission::RunResult { throw std::runtime_error("the flight failed: a numerical error of the kind that stops a run"); };
+  std::vector<RunRecord> flown;
+  for (std::size_t i = 0; i < c.plan.size(); ++i) flown.push_back(fly_run(c, i, failing));
+  std::vector<RunRecord> merged = flown;
+  std::string results, partial;
+  for (const RunRecord& r : merged) {
+    results += csv_line(r) + "\n";
+    partial += csv_line(r) + ",0123456789abcdef\n";
+  }
+  const nlohmann::json summary = campaign_summary(c, merged);
+  ASSERT_EQ(summary["error_runs"].size(), 24000u);
+  const std::string summary_text = summary.dump(2);
+  const std::size_t held = heap_in_use() - before;
+  const std::uint64_t estimate = campaign_memory(c.plan.size(), 3000, 8);
+  EXPECT_GE(estimate, held) << "estimate " << estimate << " bytes, held " << held << " bytes";
+  EXPECT_LT(estimate, 4 * held) << "an estimate far above the need refuses campaigns that fit";
 }
 
 // Section 5.1: every single failure of the PPNNPPNN octorotor leaves it

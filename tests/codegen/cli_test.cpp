@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "codegen_test_util.hpp"
+#include "ring_urdf.hpp"
 #include "hamr/codegen/generated_header.hpp"
 #include "hamr/codegen/report.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
@@ -103,29 +104,6 @@ std::string without_element(const std::string& xml, const std::string& tag, cons
   return out.erase(b, e - b);
 }
 
-/// A flat ring of n rotors (alternating cw/ccw, 0.3 m arms, 10 N each) on a 1 kg body.
-std::string ring_urdf(int n) {
-  std::string s = "<?xml version=\"1.0\"?>\n<robot name=\"ring\">\n"
-                  "  <link name=\"base_link\"><inertial><origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>"
-                  "<mass value=\"1.0\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" "
-                  "izz=\"0.02\"/></inertial></link>\n";
-  for (int k = 0; k < n; ++k) {
-    const std::string i = std::to_string(k);
-    const double a = -2.0 * 3.14159265358979 * k / n;
-    s += "  <joint name=\"j" + i + "\" type=\"continuous\"><origin xyz=\"" + std::to_string(0.3 * std::cos(a)) +
-         " " + std::to_string(0.3 * std::sin(a)) +
-         " 0\" rpy=\"0 0 0\"/><axis xyz=\"0 0 1\"/><parent link=\"base_link\"/><child link=\"r" + i +
-         "\"/></joint>\n  <link name=\"r" + i +
-         "\"><inertial><mass value=\"0.01\"/><inertia ixx=\"1e-5\" ixy=\"0\" ixz=\"0\" iyy=\"1e-5\" "
-         "iyz=\"0\" izz=\"2e-5\"/></inertial></link>\n  <gazebo><plugin name=\"m" + i +
-         "\" filename=\"librotors_gazebo_motor_model.so\"><jointName>j" + i + "</jointName><turningDirection>" +
-         (k % 2 == 0 ? "cw" : "ccw") +
-         "</turningDirection><motorConstant>1e-5</motorConstant><momentConstant>0.016</momentConstant>"
-         "<maxRotVelocity>1000</maxRotVelocity></plugin></gazebo>\n";
-  }
-  return s + "</robot>\n";
-}
-
 std::vector<BadInput> bad_inputs() {
   using test::quad_urdf;
   using test::with;
@@ -164,7 +142,7 @@ std::vector<BadInput> bad_inputs() {
                                     "<origin xyz=\"1e160 0 0\" rpy=\"0 0 0\"/>\n      <mass"),
        "", "must lie in [-1000, 1000] m, got 1e+160"},
       // Loadable, but beyond the subset enumeration of the compiler (at most 20 rotors).
-      {"too_many_rotors", ring_urdf(21), "", "robot 'ring': has 21 rotors; the airframe compiler handles at most 20"},
+      {"too_many_rotors", test::ring_urdf(21), "", "robot 'ring': has 21 rotors; the airframe compiler handles at most 20"},
   };
 }
 

@@ -10,7 +10,9 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "hamr/mission/flights.hpp"
 #include "mission_test_support.hpp"
+#include "ring_urdf.hpp"
 
 namespace hamr::mission::test {
 namespace {
@@ -53,6 +55,33 @@ TEST(Cli, InfeasibleTrajectoryExitsWithStatus2) {
 TEST(Cli, MissingMissionFileExitsWithStatus2) {
   TempDir dir("cli");
   expect_rejected(dir, (dir.path() / "nope.yaml").string(), "file");
+}
+
+// A run that will be far slower than the reference octorotor's is a warning
+// with the factor (not a refusal): the 16-rotor ring's 56 833 structure
+// terms make each inner step about 10 times as costly (measured 9.6 times).
+TEST(Cli, FarSlowerRunsAreAWarningWithTheFactor) {
+  EXPECT_DOUBLE_EQ(relative_run_cost(reference_airframe()), 1.0);
+  EXPECT_FALSE(slow_run_warning(reference_airframe()).has_value());
+  TempDir dir("cli");
+  hamr::test::write_text(dir.path() / "ring16.urdf", hamr::test::ring_urdf(16));
+  hamr::test::write_text(dir.path() / "ring12.urdf", hamr::test::ring_urdf(12));
+  const CompiledAirframe ring12 = compile_airframe_file((dir.path() / "ring12.urdf").string());
+  EXPECT_FALSE(slow_run_warning(ring12).has_value());  // 2 817 terms: 1.3 times
+  const std::string p = write_variant(dir, "ring.yaml", [&](YAML::Node& r) {
+    r["airframe"] = (dir.path() / "ring16.urdf").string();
+    r["reliability"]["initial"] = YAML::Load("[0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9]");
+    r["trajectory"]["duration"] = 150;
+    r["trajectory"]["field_length"] = 20;
+    r["trajectory"]["field_width"] = 10;
+    r["scenarios"] = YAML::Load("{s: {faults: [], cases: [Nominal]}}");
+  });
+  const Outcome o = run_hamr(dir, "mission " + shell_quote(p) + " -o " + shell_quote((dir.path() / "out").string()) +
+                                      " -q --no-plots");
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.err, "hamr: warning: airframe ring (16 rotors, 56833 terms of the structure function): each run will take "
+                   "about 10 times as long as the reference octorotor's (estimated from terms x rotors, evaluated at "
+                   "every inner step)\n");
 }
 
 TEST(Cli, ShortMissionWritesTheReports) {

@@ -753,6 +753,34 @@ TEST(MissionConfig, ControllerSynthesisFailureNamesTheController) {
   EXPECT_NO_THROW(check_controller(reference_config(), reference_airframe().airframe));
 }
 
+// A sensor channel with a near-zero noise and no random walk leaves the
+// estimator's Riccati equation undetectable: bad input naming the mission
+// file and the sensors key (top level or scenario), when the file is read.
+TEST(MissionConfig, SensorNoisesWithoutAKalmanFilterNameTheSensorsKey) {
+  TempDir dir("cfg");
+  for (const char* noisy : {"{type: imu_gnss, gyroscope: {noise_density: 1e-12, random_walk: 0}}",
+                            "{type: imu_gnss, accelerometer: {noise_density: 1e-12, random_walk: 0}}"}) {
+    SCOPED_TRACE(noisy);
+    const std::string top = write_variant(dir, "m.yaml", [&](YAML::Node& r) { r["sensors"] = YAML::Load(noisy); });
+    InputError e = expect_input_error([&] { (void)load_mission(top); });
+    expect_names(e, top, "sensors", "no steady-state Kalman filter for these sensor noises (solve_dare: ");
+    EXPECT_NE(e.problem().find("or use estimator: direct"), std::string::npos) << e.problem();
+    const std::string scenario = write_variant(dir, "s.yaml", [&](YAML::Node& r) {
+      r["scenarios"]["fault_free"]["sensors"] = YAML::Load(noisy);
+    });
+    e = expect_input_error([&] { (void)load_mission(scenario); });
+    expect_names(e, scenario, "scenarios.fault_free.sensors", "no steady-state Kalman filter");
+  }
+  // The direct estimator has no filter to design; tiny but designable noises load.
+  const std::string direct = write_variant(dir, "d.yaml", [](YAML::Node& r) {
+    r["sensors"] = YAML::Load("{type: imu_gnss, estimator: direct, gyroscope: {noise_density: 1e-12, random_walk: 0}}");
+  });
+  EXPECT_NO_THROW((void)load_mission(direct));
+  const std::string tiny = write_variant(dir, "t.yaml", [](YAML::Node& r) {
+    r["sensors"] = YAML::Load("{type: imu_gnss, gyroscope: {noise_density: 1e-12}, position: {sigma: 1e-12}}");
+  });
+  EXPECT_NO_THROW((void)load_mission(tiny));
+}
 
 // ---- Sensors, plant, FDD and saturation (docs/fault_tolerance.md) --------
 

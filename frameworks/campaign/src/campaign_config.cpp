@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
 
+#include "hamr/campaign/results.hpp"
 #include "hamr/campaign/run_plan.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_limits.hpp"
@@ -245,6 +248,10 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
       fail(c.fdd.size() > 1 ? item("fdd", k) : "fdd", e.what());
     }
   }
+  for (std::size_t k = 0; k < c.sensors.size(); ++k) {
+    mission::detail::check_estimator(c.sensors[k], m.controller.inner_sample, m.gravity, c.file,
+                                     c.sensors.size() > 1 ? item("sensors", k) : "sensors");
+  }
   const std::vector<mission::SensorsConfig> sensors =
       c.sensors.empty() ? std::vector<mission::SensorsConfig>{m.sensors} : c.sensors;
   for (std::size_t k = 0; k < sensors.size(); ++k) {
@@ -319,15 +326,53 @@ void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, i
     total += product(fault_free, free_text);
     text += " + " + free_text;
   }
-  if (total <= static_cast<long double>(c.run_limit)) return;
-  const std::string why = text + " = " + approx_text(static_cast<double>(total)) + " runs, more than ";
   const std::string& key = largest->key;
-  if (c.run_limit < limits::kMaxCampaignRuns) {
-    throw InputError(c.file, key,
-                     why + "run_limit " + std::to_string(c.run_limit) + " (set run_limit: N, at most " +
-                         std::to_string(limits::kMaxCampaignRuns) + ", to fly a campaign this large)");
+  if (total > static_cast<long double>(c.run_limit)) {
+    const std::string why = text + " = " + approx_text(static_cast<double>(total)) + " runs, more than ";
+    if (c.run_limit < limits::kMaxCampaignRuns) {
+      throw InputError(c.file, key,
+                       why + "run_limit " + std::to_string(c.run_limit) + " (set run_limit: N, at most " +
+                           std::to_string(limits::kMaxCampaignRuns) + ", to fly a campaign this large)");
+    }
+    throw InputError(c.file, key, why + "the limit of " + std::to_string(limits::kMaxCampaignRuns) + " runs");
   }
-  throw InputError(c.file, key, why + "the limit of " + std::to_string(limits::kMaxCampaignRuns) + " runs");
+  // Within run_limit (at most 1e7 runs): the memory the plan needs, before it is enumerated.
+  const auto runs = static_cast<std::uint64_t>(total);
+  const auto sample_count = static_cast<std::uint64_t>(samples.count);
+  const std::uint64_t bytes = campaign_memory(runs, sample_count, rotor_count);
+  if (bytes > limits::kMaxCampaignMemory) {
+    const auto kilo = [](double v) {  // three significant digits
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.3g", v / 1e3);
+      return std::string(buf);
+    };
+    const double per_run = static_cast<double>(campaign_memory(1, 0, rotor_count));
+    const double per_sample = static_cast<double>(campaign_memory(0, 1, rotor_count));
+    throw InputError(c.file, key,
+                     text + " = " + approx_text(static_cast<double>(total)) + " runs need about " +
+                         kilo(static_cast<double>(bytes) / 1e6) + " GB of memory (" + kilo(per_run) + " kB per run" +
+                         (sample_count > 1 ? " and " + kilo(per_sample) + " kB per R0 sample" : "") +
+                         " for " + std::to_string(rotor_count) +
+                         " rotors: the plan, the records, the results and the summary are held in memory), more than "
+                         "the limit of " +
+                         std::to_string(limits::kMaxCampaignMemory >> 30) + " GiB; split the campaign");
+  }
+}
+
+std::uint64_t campaign_memory(std::uint64_t runs, std::uint64_t samples, int rotor_count) {
+  const auto n = static_cast<std::uint64_t>(std::max(rotor_count, 0));
+  constexpr std::uint64_t kHeapBlock = 32;  // malloc's overhead and rounding per allocation
+  // A results row: about 40 fields of at most 24 characters, 4 per rotor.
+  const std::uint64_t row = 400 + 4 * 25 * n;
+  const std::uint64_t record = sizeof(RunRecord) + 8 * n + 16 * n + 2 * kHeapBlock + row / 4;  // + strings
+  const std::uint64_t per_run = sizeof(PlannedRun) + 64 +   // the plan, its text line
+                                2 * record +                 // flown (or read back) and merged
+                                2 * (row + kHeapBlock) +     // results.csv's text, a partial file's text and lines
+                                2048;                        // its entry of summary.json (parsed and dumped)
+  const std::uint64_t per_sample = sizeof(std::vector<double>) + 8 * n + kHeapBlock + 25 * n + 8;
+  const std::uint64_t cap = std::numeric_limits<std::uint64_t>::max() / 4;
+  if (runs > cap / per_run || samples > cap / per_sample) return cap;
+  return runs * per_run + samples * per_sample;
 }
 
 }  // namespace hamr::campaign

@@ -1,8 +1,10 @@
 #include "hamr/mission/flights.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <mutex>
 
+#include "hamr/core/escape.hpp"
 #include "hamr/core/parallel.hpp"
 
 namespace hamr::mission {
@@ -29,6 +31,26 @@ std::vector<RunResult> fly_mission(const MissionContext& ctx, int threads, const
     }
   });
   return results;
+}
+
+double relative_run_cost(const CompiledAirframe& airframe) {
+  // Per inner step: a fixed cost (the plant's RK4 steps, the controller, the
+  // allocator) worth kFixed term-rotor products, plus terms x rotors.
+  constexpr double kFixed = 1e5;
+  constexpr double kReference = 9.0 * 8.0;  // the PPNNPPNN octorotor: 9 terms, 8 rotors
+  const double terms = airframe.structure ? static_cast<double>(airframe.structure->terms().size()) : 0.0;
+  return (kFixed + terms * airframe.rotor_count()) / (kFixed + kReference);
+}
+
+std::optional<std::string> slow_run_warning(const CompiledAirframe& airframe) {
+  const double factor = relative_run_cost(airframe);
+  if (factor < 10.0) return std::nullopt;
+  char text[64];
+  std::snprintf(text, sizeof text, "%.0f", factor);
+  return "airframe " + printable(airframe.airframe.name) + " (" + std::to_string(airframe.rotor_count()) + " rotors, " +
+         std::to_string(airframe.structure->terms().size()) + " terms of the structure function): each run will take " +
+         "about " + text + " times as long as the reference octorotor's (estimated from terms x rotors, evaluated " +
+         "at every inner step)";
 }
 
 }  // namespace hamr::mission

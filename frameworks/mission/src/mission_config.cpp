@@ -9,6 +9,7 @@
 #include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
+#include "hamr/estimation/state_estimator.hpp"
 #include "hamr/mission/yaml_reader.hpp"
 
 namespace hamr::mission {
@@ -260,6 +261,19 @@ FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_re
   return f;
 }
 
+void check_estimator(const SensorsConfig& s, double inner_sample, double gravity, const std::string& file,
+                     const std::string& key) {
+  if (!s.enabled || s.estimator != "kalman") return;
+  try {
+    const estimation::StateEstimator design(s.parameters, inner_sample, gravity);
+  } catch (const std::exception& e) {  // NumericalError from the DARE, std::invalid_argument
+    throw InputError(file, key,
+                     std::string("no steady-state Kalman filter for these sensor noises (") + e.what() +
+                         "): give the gyroscope and accelerometer a larger noise_density or a random_walk, or use "
+                         "estimator: direct");
+  }
+}
+
 void validate_fdd(const FddConfig& f, double inner_sample) {
   if (f.type == "residual") estimation::validate(f.residual, inner_sample);
   if (f.type == "rpm") estimation::validate(f.rpm, inner_sample);
@@ -377,7 +391,10 @@ MissionConfig load_mission(const std::string& path) {
       root.fail("fdd", e.what());
     }
   }
-  if (root.has("sensors")) m.sensors = read_sensors(root, "sensors");
+  if (root.has("sensors")) {
+    m.sensors = read_sensors(root, "sensors");
+    detail::check_estimator(m.sensors, m.controller.inner_sample, m.gravity, path, "sensors");
+  }
   if (root.has("plant")) m.plant = read_plant(root.map("plant"));
 
   {
@@ -428,7 +445,10 @@ MissionConfig load_mission(const std::string& path) {
       }
       sc.cases = s.strings("cases");
       sc.plots = s.boolean("plots", sc.plots);
-      if (s.has("sensors")) sc.sensors = read_sensors(s, "sensors");
+      if (s.has("sensors")) {
+        sc.sensors = read_sensors(s, "sensors");
+        detail::check_estimator(*sc.sensors, m.controller.inner_sample, m.gravity, path, s.where("sensors"));
+      }
       if (s.has("plant")) sc.plant = read_plant(s.map("plant"));
       if (s.has("fdd")) {
         sc.fdd = read_fdd(s.map("fdd"), sc.detection_delay, false);

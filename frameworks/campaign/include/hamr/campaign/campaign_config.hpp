@@ -97,8 +97,19 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
 /// The plan's size before anything is enumerated: fault sets x fault times x
 /// detection delays x R0 samples x settings x cases, plus fault-free runs x
 /// R0 samples x settings x cases (settings = sensors x plant x fdd), must not
-/// exceed c.run_limit. The error names the key of the
+/// exceed c.run_limit, and the memory it needs (campaign_memory()) must not
+/// exceed limits::kMaxCampaignMemory. The error names the key of the
 /// largest factor (the one to reduce) and the whole count.
 void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count);
+
+/// The memory a campaign holds at its peak [bytes], estimated from its
+/// counts before anything is enumerated: per run, the planned run and its
+/// line of the plan's text, its record twice (flown and merged, or read back
+/// from a partial file), its results row twice (results.csv and the partial
+/// file's text) and its entry of summary.json (at most every run is listed
+/// there); per R0 sample, the sample and its line of the plan's text. An
+/// upper estimate: tests/campaign/run_plan_test.cpp measures the plan,
+/// records, rows and summary of a campaign against it.
+std::uint64_t campaign_memory(std::uint64_t runs, std::uint64_t samples, int rotor_count);
 
 }  // namespace hamr::campaign

@@ -136,14 +136,15 @@ inline constexpr std::size_t kMaxYamlDepth = 32;
 inline constexpr std::uint64_t kDefaultCampaignRuns = 100'000;
 /// The highest `run_limit`. The count alone is not the bound on memory: the
 /// plan, the records, the results text and the summary are held in memory
-/// (hamr::campaign::campaign_memory estimates them, about 1.6 kB per run of
-/// an octorotor), and that estimate must stay within kMaxCampaignMemory.
+/// (hamr::campaign::campaign_memory estimates them: at most 6.8 kB per run
+/// of an octorotor, when every run is listed in the summary), and that
+/// estimate must stay within kMaxCampaignMemory (about 600 000 runs).
 inline constexpr std::uint64_t kMaxCampaignRuns = 10'000'000;
 
 /// The memory a campaign may plan to hold [bytes]: 4 GiB, checked against
 /// hamr::campaign::campaign_memory() before the plan is enumerated (a plan
-/// of 1e7 runs, within run_limit, needs about 16 GB and ended in
-/// std::bad_alloc after minutes). Each MPI rank holds the whole plan.
+/// of 1e7 runs, within run_limit, needs up to 70 GB and ended in
+/// std::bad_alloc after 20 s). Each MPI rank holds the whole plan.
 inline constexpr std::uint64_t kMaxCampaignMemory = std::uint64_t{4} << 30;
 
 /// A campaign's own files read back on resume (results.partial*.csv,

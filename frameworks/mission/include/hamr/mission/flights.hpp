@@ -8,6 +8,8 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "hamr/mission/run.hpp"
@@ -24,5 +26,21 @@ using FlightDone = std::function<void(std::size_t, const RunResult&, double)>;
 /// Flies every run of *ctx.config on `threads` threads (0: hardware
 /// concurrency; never more than the runs). Results in file order.
 std::vector<RunResult> fly_mission(const MissionContext& ctx, int threads = 0, const FlightDone& done = {});
+
+/// How many times as long as a run of the reference octorotor (8 rotors, 9
+/// terms of the structure function) a run of `airframe` takes, per second of
+/// flight, estimated before any flight: every inner step evaluates the
+/// Birnbaum importance (41) and every output sample R_S (40) over the
+/// structure function's terms, a cost of terms x rotors, beside a fixed cost
+/// of the rest of the loop worth 1e5 of those (measured on the 2-core
+/// reference machine: 40 us per inner step, 0.4 ns per term and rotor; a
+/// 16-rotor ring with 56 833 terms ran 9.6 times, a 20-rotor ring with
+/// 535 469 terms 107 times as long as the octorotor, estimates 10 and 108).
+double relative_run_cost(const CompiledAirframe& airframe);
+
+/// The warning (one line, no "hamr: warning: " prefix) for an airframe whose
+/// runs take at least 10 times as long as the reference octorotor's, with the
+/// factor and its cause; nullopt otherwise. Not a refusal: such airframes fly.
+std::optional<std::string> slow_run_warning(const CompiledAirframe& airframe);
 
 }  // namespace hamr::mission

@@ -177,6 +177,13 @@ FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_re
 /// The detector's parameters against the inner sample (residual, rpm);
 /// throws std::invalid_argument.
 void validate_fdd(const FddConfig& f, double inner_sample);
+/// Designs the Kalman filters of a sensors setting (estimator: kalman) as
+/// the flight will, at the inner sample and gravity: noises the design
+/// cannot take (a near-zero noise density with no random walk makes the
+/// filter's Riccati equation undetectable) are bad input naming `file` and
+/// `key` (InputError), found before any flight.
+void check_estimator(const SensorsConfig& s, double inner_sample, double gravity, const std::string& file,
+                     const std::string& key);
 }  // namespace detail
 
 }  // namespace hamr::mission
