@@ -753,6 +753,30 @@ TEST(MissionConfig, ControllerSynthesisFailureNamesTheController) {
   EXPECT_NO_THROW(check_controller(reference_config(), reference_airframe().airframe));
 }
 
+// The time series of all runs are held in memory until the reports are
+// written: within the sample limits, a day's mission sampled every 50 ms
+// (2 runs, 3.5 million samples) fits for 8 rotors (688 bytes a sample) and
+// is refused for 31 (1.4 kB a sample), naming simulation.output_sample.
+TEST(MissionConfig, TimeSeriesBeyondTheMemoryBudgetAreRefused) {
+  TempDir dir("cfg");
+  const auto day = [&](int rotors) {
+    return write_variant(dir, "day" + std::to_string(rotors) + ".yaml", [&](YAML::Node& r) {
+      r["trajectory"]["duration"] = 86400;
+      r["simulation"]["output_sample"] = 0.05;
+      r["reliability"]["initial"] = std::vector<double>(static_cast<std::size_t>(rotors), 0.9);
+      r["scenarios"] = YAML::Load("{s: {faults: [], cases: [Nominal, B]}}");
+    });
+  };
+  EXPECT_NO_THROW(validate_for(load_mission(day(8)), 8));
+  const std::string p = day(31);
+  const MissionConfig m = load_mission(p);
+  const InputError e = expect_input_error([&] { validate_for(m, 31); });
+  expect_names(e, p, "simulation.output_sample",
+               "2 runs record 3456002 samples of 31 rotors, about 4.92 GB of memory (" +
+                   std::to_string(sample_memory(31)) + " bytes per sample), more than the limit of 4 GiB");
+  EXPECT_EQ(sample_memory(31), 1424u) << "the documented figure";
+}
+
 // A sensor channel with a near-zero noise and no random walk leaves the
 // estimator's Riccati equation undetectable: bad input naming the mission
 // file and the sensors key (top level or scenario), when the file is read.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -10,6 +11,7 @@
 #include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
 #include "hamr/estimation/state_estimator.hpp"
+#include "hamr/mission/run.hpp"
 #include "hamr/mission/yaml_reader.hpp"
 
 namespace hamr::mission {
@@ -484,11 +486,31 @@ FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s) 
   return f;
 }
 
+std::uint64_t sample_memory(int rotor_count) {
+  const auto n = static_cast<std::uint64_t>(std::max(rotor_count, 0));
+  constexpr std::uint64_t kHeapBlock = 32;  // malloc's overhead per allocation
+  return sizeof(Sample) + 2 * (8 * n + kHeapBlock) + 8 * (20 + 2 * n);
+}
+
 void validate_for(const MissionConfig& m, int rotor_count) {
   if (static_cast<int>(m.initial_reliability.size()) != rotor_count) {
     throw InputError(m.file, "reliability.initial",
                      "has " + std::to_string(m.initial_reliability.size()) + " entries but the airframe has " +
                          std::to_string(rotor_count) + " rotors");
+  }
+  // The time series of every run, held until the reports are written.
+  std::size_t runs = 0;
+  for (const ScenarioConfig& s : m.scenarios) runs += s.cases.size();
+  const double samples = static_cast<double>(runs) * (m.trajectory.duration / m.output_sample + 1.0);
+  const double bytes = samples * static_cast<double>(sample_memory(rotor_count));
+  if (bytes > static_cast<double>(lim::kMaxMissionMemory)) {
+    char gb[32];
+    std::snprintf(gb, sizeof gb, "%.3g", bytes / 1e9);
+    throw InputError(m.file, "simulation.output_sample",
+                     std::to_string(runs) + " runs record " + approx_text(samples) + " samples of " +
+                         std::to_string(rotor_count) + " rotors, about " + gb + " GB of memory (" +
+                         std::to_string(sample_memory(rotor_count)) + " bytes per sample), more than the limit of " +
+                         std::to_string(lim::kMaxMissionMemory >> 30) + " GiB (raise output_sample or fly fewer cases)");
   }
   for (const ScenarioConfig& s : m.scenarios) {
     for (std::size_t k = 0; k < s.faults.size(); ++k) {

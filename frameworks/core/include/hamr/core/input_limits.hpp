@@ -120,6 +120,11 @@ inline constexpr double kMaxPlantSteps = 1e8;
 /// (each holds the state, the references, thrusts and reliabilities: about
 /// 350 bytes for 8 rotors) and over all runs of `hamr mission`.
 inline constexpr double kMaxRecordedSamples = 4e6;
+/// The memory the recorded samples of all runs of `hamr mission` (or of one
+/// hamr.fly) may need together [bytes]: 4 GiB (hamr::mission::sample_memory
+/// per sample: 688 bytes for 8 rotors, 1.4 kB for 31, so for many rotors
+/// this binds before kMaxRecordedSamples).
+inline constexpr std::uint64_t kMaxMissionMemory = std::uint64_t{4} << 30;
 /// Runs of `hamr mission` (the cases of all scenarios together).
 inline constexpr std::size_t kMaxMissionRuns = 1'000;
 

@@ -161,8 +161,16 @@ FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s);
 /// Throws hamr::InputError naming the file, the key and the problem.
 MissionConfig load_mission(const std::string& path);
 
-/// Checks the parts that depend on the airframe's rotor count.
+/// Checks the parts that depend on the airframe's rotor count, and the
+/// memory the recorded time series of every run need together
+/// (time_series_memory(), at most limits::kMaxMissionMemory).
 void validate_for(const MissionConfig& m, int rotor_count);
+
+/// Bytes one recorded sample of a run of `rotor_count` rotors holds: the
+/// Sample with its thrust and reliability vectors, and one copy of its
+/// numbers (the run's CSV text while it is written, or the arrays of a
+/// Python hamr.Run).
+std::uint64_t sample_memory(int rotor_count);
 
 namespace detail {
 class YamlMap;
