@@ -192,7 +192,10 @@ TEST(Calibration, BadObservationFilesAreErrorsNamingTheElement) {
     std::string name, text, element, problem;
   };
   const std::vector<Case> cases = {
-      {"a.yaml", "R_s_tf: 1.5\n", "R_s_tf", "[0, 1]"},
+      {"a.yaml", "R_s_tf: 1.5\n", "R_s_tf", "(0, 1]"},
+      // An observed R_s of 0: the cost divides by it (it was a fit of cost inf).
+      {"a0.yaml", "R_s_tf: 0\n", "R_s_tf", "must lie in (0, 1]: the cost divides by it"},
+      {"a0.csv", "quantity,observed\nR_s_tf,0.0\n", "line 2", "must lie in (0, 1]: the cost divides by it"},
       {"b.yaml", "t_m: [1, 2]\n", "t_m", "has 2 entries"},
       {"c.yaml", "t_m: [448, soon, 1, 1, 1, 1, 1, 1]\n", "t_m[1]", "'soon'"},
       {"d.yaml", "t_m: [448, 700, 1, 1, 1, 1, 1, 1]\n", "t_m[1]", "[0, t_f"},

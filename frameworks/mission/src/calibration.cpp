@@ -44,7 +44,7 @@ std::string trim(const std::string& s) {
 bool means_after(const std::string& s) { return s == "after" || s == "-"; }
 
 void check_R_s(const std::string& file, const std::string& element, double v) {
-  if (!(v >= 0.0 && v <= 1.0)) throw InputError(file, element, "must lie in [0, 1]");
+  if (!(v > 0.0 && v <= 1.0)) throw InputError(file, element, "must lie in (0, 1]: the cost divides by it");
 }
 
 ObservedMaintenance maintenance_value(const std::string& file, const std::string& element, const std::string& text,
