@@ -210,15 +210,15 @@ void bind_airframe(py::module_& m) {
 
   m.def(
       "compile",
-      [](const std::string& path, double gravity, std::optional<double> margin) {
+      [](const py::object& path, double gravity, std::optional<double> margin) {
         LoadOptions load;
-        load.gravity = argument_within("gravity", gravity, limits::kGravity);
+        load.gravity = argument_within("hamr.compile", "gravity", gravity, limits::kGravity);
         CompileOptions compile;
-        if (margin) compile.margin = argument_within("margin", *margin, limits::kNonNegative);
-        return std::make_shared<CompiledAirframe>(compile_airframe_file(path, load, compile));
+        if (margin) compile.margin = argument_within("hamr.compile", "margin", *margin, limits::kNonNegative);
+        return std::make_shared<CompiledAirframe>(compile_airframe_file(path_argument("path", path), load, compile));
       },
       py::arg("path"), py::arg("gravity") = 9.81, py::arg("margin") = py::none(),
-      "Compiles an airframe file (URDF with RotorS motor blocks), as `hamr compile` (margin: epsilon [N] of the "
+      "Compiles an airframe file (URDF with RotorS motor blocks; str or os.PathLike), as `hamr compile` (margin: epsilon [N] of the "
       "verdict rule, as --margin; None: the default). Raises hamr.InputError.");
 }
 

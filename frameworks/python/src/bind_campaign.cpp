@@ -14,6 +14,7 @@
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
 #include "hamr/core/input_limits.hpp"
+#include "hamr/mission/flights.hpp"
 
 namespace hamr::python {
 namespace {
@@ -74,13 +75,19 @@ class ScratchDirectory {
 void bind_campaign(py::module_& m) {
   m.def(
       "campaign",
-      [](const std::string& path, int threads, const std::optional<std::string>& output, std::size_t max_runs,
-         bool force) {
-        if (threads < 0 || threads > limits::kMaxThreads) {
-          throw py::value_error("threads: must lie in [0, " + std::to_string(limits::kMaxThreads) + "] (0 = one per core), got " +
-                                std::to_string(threads));
-        }
+      [](const py::object& path_arg, const py::object& threads_arg, const py::object& output_arg,
+         const py::object& max_runs_arg, bool force) {
+        // The CLI's options and limits: -j [0, 1024], --max-runs [0, 1e7].
+        const int threads = static_cast<int>(whole_argument("hamr.campaign", "threads", threads_arg, 0, limits::kMaxThreads));
+        const auto max_runs = static_cast<std::size_t>(whole_argument(
+            "hamr.campaign", "max_runs", max_runs_arg, 0, static_cast<long long>(limits::kMaxCampaignRuns)));
+        const std::string path = path_argument("path", path_arg);
+        const std::optional<std::string> output =
+            output_arg.is_none() ? std::nullopt : std::optional<std::string>(path_argument("output", output_arg));
         const campaign::Campaign c = campaign::load_campaign(path);
+        if (const auto slow = mission::slow_run_warning(c.airframe)) {
+          if (PyErr_WarnEx(PyExc_RuntimeWarning, slow->c_str(), 1) != 0) throw py::error_already_set();
+        }
         campaign::RunOptions options;
         options.threads = threads;
         options.max_runs = max_runs;
@@ -117,12 +124,14 @@ void bind_campaign(py::module_& m) {
       },
       py::arg("path"), py::arg("threads") = 0, py::arg("output") = py::none(), py::arg("max_runs") = 0,
       py::arg("force") = false,
-      "Flies a campaign file as `hamr campaign` does and returns summary.json as a dict. output: directory for "
+      "Flies a campaign file (str or os.PathLike) as `hamr campaign` does and returns summary.json as a dict. "
+      "threads and max_runs as -j and --max-runs (the same limits). output: directory for "
       "results.csv and summary.json (resumed when it holds partial results); None: a temporary directory, "
       "removed afterwards; force: replace what another campaign left in `output` (as --force) instead of raising. "
       "max_runs > 0 stops after that many new runs and returns {'complete': False, 'total', "
       "'finished'}. Ctrl-C stops after the runs in flight (KeyboardInterrupt; resumable from `output`). A directory "
-      "that cannot be locked is a RuntimeWarning. Raises hamr.InputError for bad input.");
+      "that cannot be locked, and an airframe whose runs will be far slower than the reference octorotor's, are "
+      "RuntimeWarnings. Raises hamr.InputError for bad input, bad argument values included.");
 }
 
 }  // namespace hamr::python

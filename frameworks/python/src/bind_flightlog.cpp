@@ -109,7 +109,7 @@ py::dict param_dict(const Map& m) {
 }
 
 std::shared_ptr<FlightLog> read(const py::object& path) {
-  const std::string file = py::str(py::module_::import("os").attr("fsdecode")(path));
+  const std::string file = path_argument("path", path);
   py::gil_scoped_release release;
   return std::make_shared<FlightLog>(flightlog::read_ulog_file(file));
 }

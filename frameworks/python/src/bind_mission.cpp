@@ -9,6 +9,7 @@
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_limits.hpp"
+#include "hamr/mission/flights.hpp"
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/reports.hpp"
 #include "hamr/mission/run.hpp"
@@ -26,7 +27,7 @@ mission::RunResult fly_case(const mission::MissionConfig& m, const CompiledAirfr
   for (const auto& candidate : m.scenarios) {
     if (candidate.name == scenario) s = &candidate;
   }
-  if (s == nullptr) throw InputError(m.file, "scenarios", "no scenario named '" + scenario + "'");
+  if (s == nullptr) throw InputError(m.file, "scenarios", "no scenario named " + quote(scenario));
   const mission::CaseConfig& c = m.case_named(case_name);
   const mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
   py::gil_scoped_release release;
@@ -82,30 +83,37 @@ void bind_mission(py::module_& m) {
                                    "lost_control_at, rms_position_error, ...).");
   m.def(
       "fly",
-      [](const std::string& mission_file, const std::string& scenario, const std::string& case_name,
+      [](const py::object& mission_arg, const std::string& scenario, const std::string& case_name,
           double integration_step) {
-        const mission::MissionConfig config = mission::load_mission(mission_file);
+        const mission::MissionConfig config = mission::load_mission(path_argument("mission", mission_arg));
         if (integration_step != 0.0) {  // the checks the mission file's simulation.integration_step gets
-          argument_within("integration_step", integration_step, limits::kTimeStep);
+          argument_within("hamr.fly", "integration_step", integration_step, limits::kTimeStep);
           if (integration_step > config.controller.inner_sample) {
-            throw py::value_error("integration_step: must not exceed controller.inner_sample (" +
-                                  number_text(config.controller.inner_sample) + " s)");
+            throw InputError("hamr.fly", "integration_step",
+                             "must not exceed controller.inner_sample (" + number_text(config.controller.inner_sample) +
+                                 " s)");
           }
           if (config.trajectory.duration / integration_step > limits::kMaxPlantSteps) {
-            throw py::value_error("integration_step: more than " + number_text(limits::kMaxPlantSteps) +
-                                  " plant steps over trajectory.duration");
+            throw InputError("hamr.fly", "integration_step",
+                             "more than " + number_text(limits::kMaxPlantSteps) +
+                                 " plant steps over trajectory.duration");
           }
         }
         LoadOptions load;
         load.gravity = config.gravity;
         const CompiledAirframe compiled = compile_airframe_file(config.airframe, load);
+        // The checks of `hamr mission` before its flights: the rotor count, the controller, the warning.
         mission::validate_for(config, compiled.rotor_count());
+        mission::check_controller(config, compiled.airframe);
+        if (const auto slow = mission::slow_run_warning(compiled)) {
+          if (PyErr_WarnEx(PyExc_RuntimeWarning, slow->c_str(), 1) != 0) throw py::error_already_set();
+        }
         const mission::RunResult r = fly_case(config, compiled, scenario, case_name, integration_step);
         return run_object(r, compiled.rotor_count());
       },
       py::arg("mission"), py::arg("scenario") = "fault_free", py::arg("case") = "Nominal",
       py::arg("integration_step") = 0.0,
-      "Flies one case of one scenario of a mission file, as `hamr mission` does (integration_step > 0 overrides "
+      "Flies one case of one scenario of a mission file (str or os.PathLike), as `hamr mission` does (integration_step > 0 overrides "
       "the plant step, within the limits of simulation.integration_step). Returns a hamr.Run. Raises hamr.InputError for bad input.");
 }
 

@@ -10,12 +10,17 @@
 ///    is the CLI's "FILE: ELEMENT: PROBLEM" (the CLI prints it after
 ///    "hamr: error: "); hamr::NumericalError becomes hamr.NumericalError (a
 ///    RuntimeError); std::invalid_argument ValueError, std::runtime_error
-///    RuntimeError (pybind11's defaults).
+///    RuntimeError (pybind11's defaults);
+///  - arguments are checked as the CLI checks its options (the same limits;
+///    a bad value is hamr.InputError, a wrong type TypeError), paths may be
+///    str, bytes or os.PathLike and never hold a NUL byte;
+///  - the CLI's warnings are RuntimeWarnings.
 /// Long computations (fly, campaign) release the GIL.
 
 #include <pybind11/pybind11.h>
 
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "hamr/core/number.hpp"
@@ -42,9 +47,24 @@ py::list rotor_sets(std::vector<RotorSet> sets);
 py::tuple rotor_tuple(RotorSet s);
 
 /// A keyword argument checked against the limit the CLI applies to its
-/// option (hamr/core/input_limits.hpp): returns v, or raises ValueError
-/// "NAME: must lie in [...], got V" ("NAME: nan is not a finite number").
+/// option (hamr/core/input_limits.hpp): returns v, or raises
+/// hamr.InputError (a ValueError) "WHERE: NAME: must lie in [...], got V"
+/// ("hamr.compile: gravity: nan is not a finite number"; WHERE "hamr"
+/// unless given).
 double argument_within(const char* name, double v, const Bounds& b);
+double argument_within(const char* where, const char* name, double v, const Bounds& b);
+
+/// A whole-number argument in [lo, hi], as the CLI's option: any Python int
+/// (10**12 included) out of range is hamr.InputError "WHERE: NAME: must lie
+/// in [lo, hi], got V", a float is hamr.InputError "... is not a whole
+/// number"; anything else (a bool, a str, None) is a TypeError.
+long long whole_argument(const char* where, const char* name, const py::handle& v, long long lo, long long hi);
+
+/// A path argument: str, bytes or os.PathLike (os.fspath), as the bytes the
+/// OS gets (os.fsencode). A NUL byte is hamr.InputError naming the path (it
+/// would cut the path short: open(2) reads up to the NUL), another type a
+/// TypeError.
+std::string path_argument(const char* name, const py::handle& path);
 
 /// A JSON document as Python objects (dict, list, str, int, float, bool, None).
 py::object to_python(const nlohmann::json& j);

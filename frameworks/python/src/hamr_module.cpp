@@ -6,6 +6,7 @@
 
 #include "bindings.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/core/escape.hpp"
 
 namespace hamr::python {
 
@@ -23,13 +24,43 @@ py::list rotor_sets(std::vector<RotorSet> sets) {
   return out;
 }
 
-double argument_within(const char* name, double v, const Bounds& b) {
+double argument_within(const char* name, double v, const Bounds& b) { return argument_within("hamr", name, v, b); }
+
+double argument_within(const char* where, const char* name, double v, const Bounds& b) {
   if (!std::isfinite(v)) {
-    throw py::value_error(std::string(name) + ": " + (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf") +
-                          " is not a finite number");
+    throw InputError(where, name, std::string(std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf") + " is not a finite number");
   }
-  if (!b.contains(v)) throw py::value_error(std::string(name) + ": " + b.violation(v));
+  if (!b.contains(v)) throw InputError(where, name, b.violation(v));
   return v;
+}
+
+long long whole_argument(const char* where, const char* name, const py::handle& v, long long lo, long long hi) {
+  if (py::isinstance<py::float_>(v)) {
+    throw InputError(where, name, py::repr(v).cast<std::string>() + " is not a whole number");
+  }
+  if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v)) {
+    throw py::type_error(std::string(name) + ": expected an int, got " + py::repr(py::type::of(v)).cast<std::string>());
+  }
+  // Compared as Python ints: 10**12 and -10**30 are values, not overflows.
+  const py::int_ i = py::reinterpret_borrow<py::int_>(v);
+  if (i < py::int_(lo) || i > py::int_(hi)) {
+    const std::string text = py::str(static_cast<const py::handle&>(i)).cast<std::string>();
+    throw InputError(where, name,
+                     "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                         (text.size() <= 32 ? text : quote(text)));
+  }
+  return i.cast<long long>();
+}
+
+std::string path_argument(const char* name, const py::handle& path) {
+  const py::module_ os = py::module_::import("os");
+  const py::bytes encoded = os.attr("fsencode")(os.attr("fspath")(path));  // TypeError for other types
+  const std::string p = encoded;
+  if (const std::size_t nul = p.find('\0'); nul != std::string::npos) {
+    throw InputError(printable(p), name,
+                     "the path holds a NUL byte (at byte " + std::to_string(nul) + "), which no file name can hold");
+  }
+  return p;
 }
 
 py::object to_python(const nlohmann::json& j) {
