@@ -11,10 +11,12 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "campaign_test_support.hpp"
+#include "hamr/core/atomic_output.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
 #include "hamr/campaign/directory_lock.hpp"
 #include "hamr/campaign/partial_store.hpp"
@@ -167,13 +169,20 @@ TEST(CampaignDirectory, ALockedDirectoryIsRefused) {
 }
 
 // A campaign killed in the middle of an atomic write leaves its staging
-// directory; the next campaign in the directory (holding the lock) clears it.
+// directory (marked .owner, its lock gone with the process); the next
+// campaign in the directory clears it, and only it: the staging directory of
+// a live writer (holding its lock) stays.
 TEST(CampaignDirectory, StagingLeftByAKilledCampaignIsCleared) {
   const Campaigns k;
   ASSERT_FALSE(run_campaign(k.a, k.out("d"), quick(2)).complete);
   fs::create_directories(k.out("d") / ".hamr-staging-Ab12Cd");
+  write_text(k.out("d") / ".hamr-staging-Ab12Cd" / ".owner", "12345\n");
   write_text(k.out("d") / ".hamr-staging-Ab12Cd" / "results.partial.csv", "half");
+  std::optional<AtomicOutput> live(std::in_place, k.out("d"));
+  const fs::path live_staging = live->staging_dir();
   ASSERT_TRUE(run_campaign(k.a, k.out("d"), quick()).complete);
+  EXPECT_TRUE(fs::exists(live_staging / ".owner"));
+  live.reset();
   EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"results.csv", "summary.json"}));
 }
 

@@ -4,11 +4,14 @@
 
 #include "hamr/core/atomic_output.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include <ctime>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,6 +86,59 @@ TEST(AtomicOutput, StagingDirectoriesArePrivateAndUnpredictable) {
   struct stat st {};
   ASSERT_EQ(::stat(sa.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0700u);
+}
+
+// What an interrupted command left is removed by the next one in the same
+// directory, and only that: a staging directory whose owner lives (it holds
+// the directory's flock) is left alone, as is an unmarked one younger than a
+// minute (its owner may be between mkdtemp and its lock), a symbolic link of
+// that name and every other entry.
+TEST(AtomicOutput, StaleStagingDirectoriesAreRemovedAndLiveOnesKept) {
+  TempDir tmp("atomic");
+  const fs::path dir = tmp.path();
+  std::optional<AtomicOutput> live(std::in_place, dir);
+  const fs::path live_staging = live->staging_dir();
+  EXPECT_TRUE(fs::exists(live_staging / ".owner"));
+  // A killed owner's: marked, nobody holds its lock.
+  const fs::path killed = dir / ".hamr-staging-killed";
+  fs::create_directories(killed / "runs");
+  test::write_text(killed / ".owner", "12345\n");
+  test::write_text(killed / "runs" / "a.csv", "half");
+  // Unmarked: fresh (kept) and two minutes old (an older hamr's: removed).
+  const fs::path fresh = dir / ".hamr-staging-fresh", old = dir / ".hamr-staging-old";
+  fs::create_directories(fresh);
+  fs::create_directories(old);
+  const struct timespec times[2] = {{std::time(nullptr) - 120, 0}, {std::time(nullptr) - 120, 0}};
+  ASSERT_EQ(::utimensat(AT_FDCWD, old.c_str(), times, 0), 0);
+  // Not ours: a link named like a staging directory, and a file.
+  const fs::path target = dir / "target";
+  fs::create_directories(target);
+  test::write_text(target / ".owner", "x");
+  fs::create_directory_symlink(target, dir / ".hamr-staging-link");
+  test::write_text(dir / "keep.txt", "x");
+
+  EXPECT_EQ(remove_stale_staging(dir), 2u);
+  EXPECT_FALSE(fs::exists(killed));
+  EXPECT_FALSE(fs::exists(old));
+  EXPECT_TRUE(fs::exists(fresh));
+  EXPECT_TRUE(fs::exists(live_staging / ".owner")) << "a live owner's staging directory was removed";
+  EXPECT_TRUE(fs::is_symlink(dir / ".hamr-staging-link"));
+  EXPECT_TRUE(fs::exists(target / ".owner"));
+  EXPECT_TRUE(fs::exists(dir / "keep.txt"));
+  // A new AtomicOutput does the same on its way in; the live one still commits.
+  fs::create_directories(killed);
+  test::write_text(killed / ".owner", "12345\n");
+  {
+    AtomicOutput next(dir);
+    EXPECT_FALSE(fs::exists(killed));
+    next.write("b.txt", "b");
+    next.commit();
+  }
+  live->write("a.txt", "a");
+  live->commit();
+  live.reset();
+  EXPECT_EQ(read_text(dir / "a.txt"), "a");
+  EXPECT_EQ(read_text(dir / "b.txt"), "b");
 }
 
 // A symbolic link planted where an output goes is replaced, never followed:

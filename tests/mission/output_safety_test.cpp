@@ -8,6 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <regex>
 #include <set>
 #include <sstream>
@@ -194,6 +199,55 @@ TEST(MissionOutput, UnusableOutputDirectoryFailsBeforeFlying) {
     EXPECT_EQ(r.err.rfind("hamr: error: ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
     EXPECT_EQ(r.out, "") << "checked before the flights";
+  }
+}
+
+/// The staging directories in `out`.
+std::vector<fs::path> staging_in(const fs::path& out) {
+  std::vector<fs::path> found;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out, ec)) {
+    if (e.path().filename().string().rfind(".hamr-staging-", 0) == 0) found.push_back(e.path());
+  }
+  return found;
+}
+
+// Ctrl-C (SIGINT) or SIGTERM during `hamr mission` kills it with its staging
+// directory half written; the next command in that -o removes it (it is
+// marked and its owner's lock is gone), and only it.
+TEST(MissionOutput, AnInterruptedMissionsStagingIsRemovedByTheNextRun) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(sig);
+    TempDir dir("interrupt");
+    const fs::path out = dir.path() / "out";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, 1);
+      ::dup2(null, 2);
+      ::execl(HAMR_CLI, HAMR_CLI, "mission", kReferenceMission.c_str(), "-o", out.c_str(), "-j", "1", "--no-plots",
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    // Wait until the staging directory is marked (the flights follow), then interrupt.
+    bool staged = false;
+    for (int k = 0; k < 2000 && !staged; ++k) {
+      const auto found = staging_in(out);
+      staged = found.size() == 1 && fs::exists(found[0] / ".owner");
+      if (!staged) ::usleep(5000);
+    }
+    ASSERT_TRUE(staged) << "no staging directory appeared";
+    ::kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the mission finished before the signal";
+    ASSERT_EQ(staging_in(out).size(), 1u) << "what the issue saw: the staging directory is left behind";
+    const CommandResult r = run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(out.string()) +
+                                              " --no-plots -q");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(staging_in(out).empty());
+    EXPECT_TRUE(fs::exists(out / "table2.md"));
   }
 }
 

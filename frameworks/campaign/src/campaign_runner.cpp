@@ -9,6 +9,7 @@
 #include "hamr/campaign/directory_lock.hpp"
 #include "hamr/campaign/group_scheduler.hpp"
 #include "hamr/campaign/partial_store.hpp"
+#include "hamr/core/atomic_output.hpp"
 
 namespace hamr::campaign {
 namespace {
@@ -25,19 +26,6 @@ std::uint64_t digest(const std::vector<RunRecord>& sorted) {
   return h;
 }
 
-/// Removes what a killed campaign's atomic writes left in dir: the staging
-/// directories ".hamr-staging-XXXXXX" of hamr::AtomicOutput (its documented
-/// name). Only under the directory lock, before any rank of this campaign
-/// writes: then no staging directory in dir is in use.
-void remove_stale_staging(const fs::path& dir) {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.path().filename().string().rfind(".hamr-staging-", 0) == 0 && e.is_directory(ec) && !e.is_symlink(ec)) {
-      fs::remove_all(e.path(), ec);
-    }
-  }
-}
-
 /// Step 0 (rank 0, before any rank reads or writes in the directory): creates
 /// the directory, takes its lock, clears what a killed campaign left of its
 /// atomic writes and refuses (options.force: removes) the files of another
@@ -51,7 +39,8 @@ void claim_directory(const PartialStore& store, const RunOptions& options, std::
     options.warning(store.dir().string() + ": not locked, " + lock->why_not_held() +
                     ": make sure that no other campaign uses this output directory at the same time");
   }
-  if (lock->held()) remove_stale_staging(store.dir());
+  // What a killed campaign's atomic writes left (only what no live process owns).
+  remove_stale_staging(store.dir());
   const std::vector<ForeignFile> foreign = store.foreign_files();
   if (foreign.empty()) return;
   if (!options.force) throw store.refusal(foreign.front());

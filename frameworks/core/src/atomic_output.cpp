@@ -3,12 +3,14 @@
 #include "hamr/core/escape.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
+#include <ctime>
 #include <stdexcept>
 #include <system_error>
 
@@ -91,6 +93,22 @@ void write_all(int fd, std::string_view content, const fs::path& where) {
   }
 }
 
+/// The staging directories' prefix (their documented name) and the marker
+/// an owner creates in its staging directory once it holds its lock.
+constexpr std::string_view kStagingPrefix = ".hamr-staging-";
+constexpr const char* kOwnerMarker = ".owner";
+/// An unmarked staging directory (an older hamr's, or one whose owner died
+/// between mkdtemp and its lock) counts as stale this long after it changed.
+constexpr int kUnmarkedStaleSeconds = 60;
+
+/// flock() retried on EINTR; true when the lock is held.
+bool lock_file(int fd, int operation) {
+  for (;;) {
+    if (::flock(fd, operation) == 0) return true;
+    if (errno != EINTR) return false;
+  }
+}
+
 std::string ascii_lower(std::string s) {
   for (char& c : s) {
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
@@ -116,6 +134,38 @@ const fs::path& AtomicOutput::checked_relative(const fs::path& relative) {
     if (s.size() > NAME_MAX) refuse("has a component longer than " + std::to_string(NAME_MAX) + " bytes");
   }
   return relative;
+}
+
+std::size_t remove_stale_staging(const fs::path& dir) {
+  ScopedFd dir_fd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (dir_fd.get() < 0) return 0;
+  std::vector<std::string> names;
+  {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (name.size() > kStagingPrefix.size() && name.compare(0, kStagingPrefix.size(), kStagingPrefix) == 0) {
+        names.push_back(name);
+      }
+    }
+  }
+  std::size_t removed = 0;
+  for (const std::string& name : names) {
+    // Never through a symbolic link: a link of that name is not ours.
+    ScopedFd fd(::openat(dir_fd.get(), name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
+    if (fd.get() < 0) continue;
+    // A live owner holds the lock for the directory's life (the kernel drops
+    // it when the process ends, however it ends): not ours to touch.
+    if (!lock_file(fd.get(), LOCK_EX | LOCK_NB)) continue;
+    struct stat marker {}, st {};
+    const bool marked = ::fstatat(fd.get(), kOwnerMarker, &marker, AT_SYMLINK_NOFOLLOW) == 0;
+    const bool old = ::fstat(fd.get(), &st) == 0 && std::time(nullptr) - st.st_mtime > kUnmarkedStaleSeconds;
+    if (!marked && !old) continue;  // its owner may be between mkdtemp and its lock: leave it
+    std::error_code ec;
+    fs::remove_all(dir / name, ec);  // while holding its lock
+    if (!ec) ++removed;
+  }
+  return removed;
 }
 
 AtomicOutput::AtomicOutput(fs::path root) {
@@ -151,7 +201,9 @@ AtomicOutput::AtomicOutput(fs::path root) {
     discard();
     fail_os(root_, "cannot open the output directory", err);
   }
-  std::string templ = (root_ / ".hamr-staging-XXXXXX").string();
+  // What an interrupted or killed command left here first (only stale ones).
+  if (created_.empty()) remove_stale_staging(root_);
+  std::string templ = (root_ / (std::string(kStagingPrefix) + "XXXXXX")).string();
   if (::mkdtemp(templ.data()) == nullptr) {
     const int err = errno;
     discard();
@@ -163,6 +215,18 @@ AtomicOutput::AtomicOutput(fs::path root) {
     const int err = errno;
     discard();
     fail_os(staging_, "cannot open the staging directory", err);
+  }
+  // Owned while the lock is held (until the descriptor closes, also at a
+  // kill); the marker says so once the lock is taken. Where the file system
+  // has no locks there is no marker, and no other run can take the lock to
+  // find the directory stale: it stays (remove_stale_staging).
+  if (lock_file(staging_fd_, LOCK_EX)) {
+    const int marker = ::openat(staging_fd_, kOwnerMarker, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+    if (marker >= 0) {
+      const std::string pid = std::to_string(::getpid()) + "\n";
+      (void)!::write(marker, pid.data(), pid.size());
+      ::close(marker);
+    }
   }
 }
 

@@ -20,8 +20,13 @@
 ///    are renamed, so a crash does not leave empty files under final names.
 ///  - Without commit() (an exception, a failed render) the destructor removes
 ///    the staging directory and the directories the constructor created, so a
-///    failure leaves no half output. A process killed by SIGKILL leaves only
-///    its .hamr-staging-* directory.
+///    failure leaves no half output. A process interrupted (Ctrl-C, SIGTERM)
+///    or killed (SIGKILL) leaves only its .hamr-staging-* directory, and the
+///    next AtomicOutput in the same ROOT removes it (remove_stale_staging).
+///  - Ownership of a staging directory: its owner holds an exclusive flock()
+///    on the directory for its whole life (the kernel releases it when the
+///    process ends, however it ends) and, once it holds it, creates the marker
+///    file .owner in it (with its pid, for people).
 ///  - Output paths are relative paths inside ROOT whose components are not
 ///    empty, not "." or "..", do not start with '.', hold no NUL and are at
 ///    most NAME_MAX bytes; two outputs whose paths differ only in ASCII case
@@ -38,6 +43,17 @@
 #include <vector>
 
 namespace hamr {
+
+/// Removes the staging directories in `dir` that no live process owns: for
+/// each entry .hamr-staging-* that is a directory (never a symbolic link),
+/// a non-blocking flock(): held by another process, it is in use and left
+/// alone; taken, the directory is stale when it holds the marker .owner
+/// (its owner locked it and has ended) or, unmarked, when it has not changed
+/// for 60 s (an older hamr's, or an owner that died between mkdtemp and its
+/// lock; a live owner marks its directory microseconds after making it).
+/// Removed while the lock is held. Best effort (errors are ignored); returns
+/// how many were removed. Nothing else in `dir` is looked at.
+std::size_t remove_stale_staging(const std::filesystem::path& dir);
 
 class AtomicOutput {
  public:
