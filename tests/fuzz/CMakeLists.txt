@@ -1,5 +1,6 @@
-# libFuzzer targets of the file loaders, of the ULog reader and of the
-# mission reports (names -> files and scripts) (added by the top-level CMakeLists.txt
+# libFuzzer targets of the file loaders (the observation files of `hamr
+# calibrate --observed` included), of the ULog reader and of the mission
+# reports (names -> files and scripts) (added by the top-level CMakeLists.txt
 # only with -DHAMR_FUZZ=ON, which instruments the whole build with
 # ASan + UBSan, and libFuzzer coverage on the loader sources, see
 # hamr_fuzz_coverage in the top-level CMakeLists.txt). Run with tests/fuzz/run.sh.
@@ -18,13 +19,14 @@ hamr_add_fuzzer(fuzz_mission LIBS hamr::mission)
 hamr_add_fuzzer(fuzz_campaign LIBS hamr::campaign hamr::mission)
 hamr_add_fuzzer(fuzz_reports LIBS hamr::mission)
 hamr_add_fuzzer(fuzz_ulog LIBS hamr::flightlog)
+hamr_add_fuzzer(fuzz_observations LIBS hamr::mission)
 
 # ctest (the sanitized build): each target runs every input of its seed
 # corpus and of its kept regressions (tests/fuzz/regressions/<target>) once
 # (run.sh --replay: the seeds of the timed fuzzing, -runs=0), so a loader
 # change that brings back a crash or a leak fails the suite, not only the
 # timed fuzzing.
-foreach(name fuzz_airframe fuzz_mission fuzz_campaign fuzz_reports fuzz_ulog)
+foreach(name fuzz_airframe fuzz_mission fuzz_campaign fuzz_reports fuzz_ulog fuzz_observations)
   add_test(NAME ${name}.corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh --replay ${PROJECT_BINARY_DIR} ${name})
   set_tests_properties(${name}.corpus PROPERTIES TIMEOUT 300)
 endforeach()

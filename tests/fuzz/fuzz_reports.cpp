@@ -10,7 +10,8 @@
 //    chains of concatenated constants by one, the text is the same, so no
 //    name added a command, a line or a data row;
 //  - table2.md has one line per run plus the fixed lines, table2.json dumps;
-//  - dot_string, gnuplot_string and printable give one valid UTF-8 line.
+//  - dot_string, gnuplot_string and printable give one valid UTF-8 line, and
+//    a name the one name rule accepts (hamr::valid_name) is one already.
 // Anything else (another exception, a crash, a sanitizer report) is a bug.
 
 #include <fuzzer/FuzzedDataProvider.h>
@@ -27,6 +28,7 @@
 
 #include "fuzz_support.hpp"
 #include "hamr/core/escape.hpp"
+#include "hamr/core/names.hpp"
 #include "hamr/mission/reports.hpp"
 
 namespace {
@@ -125,6 +127,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
     if (structure(hamr::gnuplot_string(*text)) != "S") fail("gnuplot_string is not one string expression", *text);
+    // A name the one name rule accepts is already one printable line.
+    if (hamr::valid_name(*text) && hamr::one_line(*text) != *text) fail("a valid name is changed by one_line", *text);
   }
 
   std::vector<std::string> files;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Builds and runs the libFuzzer targets of the file loaders, of the ULog
-# reader and of the mission reports.
+# Builds and runs the libFuzzer targets of the file loaders (observation
+# files included), of the ULog reader and of the mission reports.
 #
 #   tests/fuzz/run.sh [SECONDS_PER_TARGET]      (default 45)
 #   tests/fuzz/run.sh --replay BUILD_DIR TARGET
@@ -8,7 +8,7 @@
 # Configures build-asan/ with the `asan` preset of CMakePresets.json (clang,
 # -DHAMR_FUZZ=ON: ASan + UBSan + libFuzzer; the same build directory whose
 # test suite tests/run.sh runs), builds fuzz_airframe, fuzz_mission,
-# fuzz_campaign, fuzz_reports and fuzz_ulog, and runs the five at the same
+# fuzz_campaign, fuzz_reports, fuzz_ulog and fuzz_observations, and runs the six at the same
 # time, each for SECONDS_PER_TARGET of wall time, on a fresh copy of the seed
 # corpora (the repository's airframes, missions and campaigns,
 # tests/fuzz/seeds/, plus the kept regression inputs). Crashing, leaking or
@@ -28,11 +28,13 @@ src="$(cd "$here/../.." && pwd)"
 # regressions included. The one list for fuzzing and for the replay.
 seeds() {
   case "$1" in
-    fuzz_airframe) echo "$src/airframes" "$src/tests/airframe/data" ;;
-    fuzz_mission) echo "$src/examples/octorotor_reference/mission.yaml" "$src/tests/mission/data" "$src/tests/campaign/data" ;;
+    fuzz_airframe) echo "$src/airframes" "$src/tests/airframe/data" "$here/seeds/fuzz_airframe" ;;
+    fuzz_mission) echo "$src/examples/octorotor_reference/mission.yaml" "$src/tests/mission/data" "$src/tests/campaign/data" \
+      "$here/seeds/fuzz_mission" ;;
     fuzz_campaign) echo "$src/examples/octorotor_reference/campaign.yaml" "$src/tests/campaign/data" ;;
     fuzz_reports) echo "$here/seeds/fuzz_reports" ;;
     fuzz_ulog) echo "$here/seeds/fuzz_ulog" ;;
+    fuzz_observations) echo "$here/seeds/fuzz_observations" ;;
     *) echo "tests/fuzz/run.sh: no fuzz target '$1'" >&2; return 1 ;;
   esac
   echo "$here/regressions/$1"
@@ -69,7 +71,7 @@ build="$src/build-asan"
 jobs="${JOBS:-$(nproc)}"
 
 (cd "$src" && cmake --preset asan >/dev/null)
-cmake --build "$build" --target fuzz_airframe fuzz_mission fuzz_campaign fuzz_reports fuzz_ulog -j"$jobs"
+cmake --build "$build" --target fuzz_airframe fuzz_mission fuzz_campaign fuzz_reports fuzz_ulog fuzz_observations -j"$jobs"
 
 mkdir -p "$build/fuzz-artifacts"
 
@@ -109,9 +111,12 @@ run fuzz_reports names.dict &
 p4=$!
 run fuzz_ulog ulog.dict &
 p5=$!
+run fuzz_observations yaml.dict &
+p6=$!
 
 status=0
-for t in "fuzz_airframe $p1" "fuzz_mission $p2" "fuzz_campaign $p3" "fuzz_reports $p4" "fuzz_ulog $p5"; do
+for t in "fuzz_airframe $p1" "fuzz_mission $p2" "fuzz_campaign $p3" "fuzz_reports $p4" "fuzz_ulog $p5" \
+  "fuzz_observations $p6"; do
   set -- $t
   rc=0
   wait "$2" || rc=$?

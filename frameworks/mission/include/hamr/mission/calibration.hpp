@@ -71,7 +71,7 @@ std::vector<Observation> table2_observations();
 /// or CSV (.csv) rows `quantity,observed` with quantities R_s_tf, t_m_I
 /// (1-based rotor I; value seconds or `after`), scenario, case. Throws
 /// InputError naming the file and the element for anything else, a value out
-/// of range (R_s_tf in [0, 1], t_m in [0, t_f]), a repeated quantity, a rotor
+/// of range (R_s_tf in (0, 1], t_m in [0, t_f]), a repeated quantity, a rotor
 /// outside [1, rotor_count], or nothing observed.
 Observation load_observation(const std::string& path, int rotor_count, double t_f);
 
