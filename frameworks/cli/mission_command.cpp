@@ -80,6 +80,7 @@ void add_mission_command(CLI::App& app) {
       ulog = {HAMR_VERSION, autopilot::px4_log_parameters(compiled)};
       ctx.record_trace = true;
     }
+    if (const auto slow = mission::slow_run_warning(compiled)) std::fprintf(stderr, "hamr: warning: %s\n", slow->c_str());
     // Then the output directory: created and writable, before the flights.
     AtomicOutput out(opt->out);
 

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
 #include "hamr/core/input_limits.hpp"
+#include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
+#include "hamr/estimation/state_estimator.hpp"
+#include "hamr/mission/run.hpp"
 #include "hamr/mission/yaml_reader.hpp"
 
 namespace hamr::mission {
@@ -259,6 +263,19 @@ FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_re
   return f;
 }
 
+void check_estimator(const SensorsConfig& s, double inner_sample, double gravity, const std::string& file,
+                     const std::string& key) {
+  if (!s.enabled || s.estimator != "kalman") return;
+  try {
+    const estimation::StateEstimator design(s.parameters, inner_sample, gravity);
+  } catch (const std::exception& e) {  // NumericalError from the DARE, std::invalid_argument
+    throw InputError(file, key,
+                     std::string("no steady-state Kalman filter for these sensor noises (") + e.what() +
+                         "): give the gyroscope and accelerometer a larger noise_density or a random_walk, or use "
+                         "estimator: direct");
+  }
+}
+
 void validate_fdd(const FddConfig& f, double inner_sample) {
   if (f.type == "residual") estimation::validate(f.residual, inner_sample);
   if (f.type == "rpm") estimation::validate(f.rpm, inner_sample);
@@ -376,12 +393,16 @@ MissionConfig load_mission(const std::string& path) {
       root.fail("fdd", e.what());
     }
   }
-  if (root.has("sensors")) m.sensors = read_sensors(root, "sensors");
+  if (root.has("sensors")) {
+    m.sensors = read_sensors(root, "sensors");
+    detail::check_estimator(m.sensors, m.controller.inner_sample, m.gravity, path, "sensors");
+  }
   if (root.has("plant")) m.plant = read_plant(root.map("plant"));
 
   {
     YamlMap cases = root.map("cases");
     for (const std::string& name : cases.keys()) {
+      check_name(name, path, "cases");  // the one name rule (hamr/core/names.hpp), before any use
       YamlMap c = cases.map(name);
       CaseConfig cc;
       cc.name = name;
@@ -404,6 +425,7 @@ MissionConfig load_mission(const std::string& path) {
   {
     YamlMap scenarios = root.map("scenarios");
     for (const std::string& name : scenarios.keys()) {
+      check_name(name, path, "scenarios");
       YamlMap s = scenarios.map(name);
       ScenarioConfig sc;
       sc.name = name;
@@ -425,7 +447,10 @@ MissionConfig load_mission(const std::string& path) {
       }
       sc.cases = s.strings("cases");
       sc.plots = s.boolean("plots", sc.plots);
-      if (s.has("sensors")) sc.sensors = read_sensors(s, "sensors");
+      if (s.has("sensors")) {
+        sc.sensors = read_sensors(s, "sensors");
+        detail::check_estimator(*sc.sensors, m.controller.inner_sample, m.gravity, path, s.where("sensors"));
+      }
       if (s.has("plant")) sc.plant = read_plant(s.map("plant"));
       if (s.has("fdd")) {
         sc.fdd = read_fdd(s.map("fdd"), sc.detection_delay, false);
@@ -461,11 +486,31 @@ FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s) 
   return f;
 }
 
+std::uint64_t sample_memory(int rotor_count) {
+  const auto n = static_cast<std::uint64_t>(std::max(rotor_count, 0));
+  constexpr std::uint64_t kHeapBlock = 32;  // malloc's overhead per allocation
+  return sizeof(Sample) + 2 * (8 * n + kHeapBlock) + 8 * (20 + 2 * n);
+}
+
 void validate_for(const MissionConfig& m, int rotor_count) {
   if (static_cast<int>(m.initial_reliability.size()) != rotor_count) {
     throw InputError(m.file, "reliability.initial",
                      "has " + std::to_string(m.initial_reliability.size()) + " entries but the airframe has " +
                          std::to_string(rotor_count) + " rotors");
+  }
+  // The time series of every run, held until the reports are written.
+  std::size_t runs = 0;
+  for (const ScenarioConfig& s : m.scenarios) runs += s.cases.size();
+  const double samples = static_cast<double>(runs) * (m.trajectory.duration / m.output_sample + 1.0);
+  const double bytes = samples * static_cast<double>(sample_memory(rotor_count));
+  if (bytes > static_cast<double>(lim::kMaxMissionMemory)) {
+    char gb[32];
+    std::snprintf(gb, sizeof gb, "%.3g", bytes / 1e9);
+    throw InputError(m.file, "simulation.output_sample",
+                     std::to_string(runs) + " runs record " + approx_text(samples) + " samples of " +
+                         std::to_string(rotor_count) + " rotors, about " + gb + " GB of memory (" +
+                         std::to_string(sample_memory(rotor_count)) + " bytes per sample), more than the limit of " +
+                         std::to_string(lim::kMaxMissionMemory >> 30) + " GiB (raise output_sample or fly fewer cases)");
   }
   for (const ScenarioConfig& s : m.scenarios) {
     for (std::size_t k = 0; k < s.faults.size(); ++k) {

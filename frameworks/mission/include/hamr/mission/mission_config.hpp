@@ -161,8 +161,16 @@ FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s);
 /// Throws hamr::InputError naming the file, the key and the problem.
 MissionConfig load_mission(const std::string& path);
 
-/// Checks the parts that depend on the airframe's rotor count.
+/// Checks the parts that depend on the airframe's rotor count, and the
+/// memory the recorded time series of every run need together
+/// (time_series_memory(), at most limits::kMaxMissionMemory).
 void validate_for(const MissionConfig& m, int rotor_count);
+
+/// Bytes one recorded sample of a run of `rotor_count` rotors holds: the
+/// Sample with its thrust and reliability vectors, and one copy of its
+/// numbers (the run's CSV text while it is written, or the arrays of a
+/// Python hamr.Run).
+std::uint64_t sample_memory(int rotor_count);
 
 namespace detail {
 class YamlMap;
@@ -177,6 +185,13 @@ FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_re
 /// The detector's parameters against the inner sample (residual, rpm);
 /// throws std::invalid_argument.
 void validate_fdd(const FddConfig& f, double inner_sample);
+/// Designs the Kalman filters of a sensors setting (estimator: kalman) as
+/// the flight will, at the inner sample and gravity: noises the design
+/// cannot take (a near-zero noise density with no random walk makes the
+/// filter's Riccati equation undetectable) are bad input naming `file` and
+/// `key` (InputError), found before any flight.
+void check_estimator(const SensorsConfig& s, double inner_sample, double gravity, const std::string& file,
+                     const std::string& key);
 }  // namespace detail
 
 }  // namespace hamr::mission
