@@ -33,6 +33,8 @@ int fail(int status, const char* message) {
 
 int main(int argc, char** argv) {
   CLI::App app{"hamr: health-aware multirotor control (airframe compiler and flight stack)", "hamr"};
+  // The one version: CMake's project(VERSION), also hamr.__version__ and a ULog's ver_sw.
+  app.set_version_flag("--version", std::string("hamr ") + HAMR_VERSION);
   app.require_subcommand(1);
   hamr::cli::add_compile_command(app);
   hamr::cli::add_mission_command(app);
@@ -42,7 +44,7 @@ int main(int argc, char** argv) {
   hamr::cli::add_import_command(app);
   hamr::cli::add_assess_command(app);
   try {
-    if (argc > 1 && argv[1][0] != '-') {
+    if (argc > 1 && argv[1][0] != '-') {  // a command word (options such as --version, --help pass)
       bool known = false;
       std::string names;
       for (const CLI::App* sub : app.get_subcommands({})) {

@@ -12,5 +12,6 @@ pybind11_add_module(hamr_python MODULE NO_EXTRAS
 set_target_properties(hamr_python PROPERTIES OUTPUT_NAME hamr LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(hamr_python PRIVATE hamr::campaign hamr::mission hamr::codegen hamr::autopilot hamr::flightlog
                                           hamr::assess)
+target_compile_definitions(hamr_python PRIVATE HAMR_VERSION="${PROJECT_VERSION}")
 install(TARGETS hamr_python LIBRARY DESTINATION lib/python3/dist-packages)
 # Its pytest suite: tests/python/CMakeLists.txt.

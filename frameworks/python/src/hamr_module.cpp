@@ -89,6 +89,7 @@ py::object to_python(const nlohmann::json& j) {
 
 PYBIND11_MODULE(hamr, m) {
   namespace hp = hamr::python;
+  m.attr("__version__") = HAMR_VERSION;  // CMake's project(VERSION), as `hamr --version`
   m.doc() = "hamr: health-aware multirotor control. Airframe compiler (controllability, path and cut sets, "
             "reliability block diagram), closed-loop flights of mission files, fault campaigns, PX4 ULog flight "
             "logs and their reliability assessment; the libraries of the hamr tool, with rotor sets as tuples of "
