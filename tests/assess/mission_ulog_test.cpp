@@ -7,7 +7,6 @@
 #include <cmath>
 #include <random>
 #include <set>
-#include <sstream>
 
 #include "assess_test_support.hpp"
 #include "hamr/assess/log_assessment.hpp"
@@ -105,22 +104,10 @@ TEST(MissionUlog, HoldsTheRunInPx4Topics) {
 TEST(MissionUlog, ParametersAreTheExportsExactly) {
   const test::FlownMission& f = flown_short_mission();
   const flightlog::FlightLog log = flightlog::read_ulog(f.logs[0]);
-  const std::string text = autopilot::px4_parameters(f.airframe);
-  const autopilot::Px4ParameterSet exported = autopilot::parse_qgc_parameters(text, "x");
-  // The MAVLink type of each parameter, the file's fifth column (6 INT32, 9 REAL32).
+  // The MAVLink type of each parameter as the export's file gives it (6 INT32, 9 REAL32).
   std::set<std::string> integers;
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    std::string vehicle, component, name, value, type;
-    std::getline(fields, vehicle, '\t');
-    std::getline(fields, component, '\t');
-    std::getline(fields, name, '\t');
-    std::getline(fields, value, '\t');
-    std::getline(fields, type, '\t');
-    if (type == std::to_string(autopilot::kMavParamInt32)) integers.insert(name);
-  }
+  const autopilot::Px4ParameterSet exported =
+      autopilot::parse_qgc_parameters(autopilot::px4_parameters(f.airframe), "x", &integers);
   EXPECT_TRUE(integers.count("CA_ROTOR_COUNT"));
   for (const auto& [name, value] : exported) {
     SCOPED_TRACE(name);

@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <sstream>
+#include <set>
 
 #include "hamr/autopilot/failure_handling.hpp"
 #include "hamr/autopilot/px4_import.hpp"
@@ -13,21 +13,11 @@ namespace hamr::autopilot {
 
 std::vector<std::pair<std::string, flightlog::ParamValue>> px4_log_parameters(const CompiledAirframe& c) {
   const std::string text = px4_parameters(c);
-  const Px4ParameterSet values = parse_qgc_parameters(text, c.airframe.source_file);
+  std::set<std::string> integers;
+  const Px4ParameterSet values = parse_qgc_parameters(text, c.airframe.source_file, &integers);
   std::vector<std::pair<std::string, flightlog::ParamValue>> out;
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    // VEHICLE_ID COMPONENT_ID NAME VALUE TYPE, tab-separated.
-    std::istringstream fields(line);
-    std::string vehicle, component, name, value, type;
-    std::getline(fields, vehicle, '\t');
-    std::getline(fields, component, '\t');
-    std::getline(fields, name, '\t');
-    std::getline(fields, value, '\t');
-    std::getline(fields, type, '\t');
-    const double v = values.at(name);
-    if (type == std::to_string(kMavParamInt32)) {
+  for (const auto& [name, v] : values) {
+    if (integers.count(name)) {
       out.emplace_back(name, static_cast<std::int32_t>(v));
     } else {
       out.emplace_back(name, static_cast<float>(v));

@@ -37,7 +37,8 @@ std::vector<std::string_view> split_tabs(std::string_view line) {
 
 }  // namespace
 
-Px4ParameterSet parse_qgc_parameters(std::string_view text, const std::string& source) {
+Px4ParameterSet parse_qgc_parameters(std::string_view text, const std::string& source,
+                                     std::set<std::string>* integers) {
   Px4ParameterSet out;
   std::map<std::string, std::size_t> line_of;  // name -> line number
   long long vehicle = 0;
@@ -90,6 +91,7 @@ Px4ParameterSet parse_qgc_parameters(std::string_view text, const std::string& s
       throw InputError(source, at, "repeated: the parameter is also on line " + std::to_string(it->second));
     }
     out.emplace(name, value);
+    if (integers && type == kMavParamInt32) integers->insert(name);
   }
   if (out.empty()) {
     throw InputError(source, "file",

@@ -26,6 +26,7 @@
 /// is refused too.
 
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -39,8 +40,10 @@ using Px4ParameterSet = std::map<std::string, double>;
 inline constexpr std::size_t kMaxParameterName = 16;
 
 /// The parameters of a parameter file's text; `source` names the file in
-/// messages. Throws hamr::InputError as described above.
-Px4ParameterSet parse_qgc_parameters(std::string_view text, const std::string& source);
+/// messages. Throws hamr::InputError as described above. With `integers`,
+/// the names of the INT32 (TYPE 6) parameters are added to it.
+Px4ParameterSet parse_qgc_parameters(std::string_view text, const std::string& source,
+                                     std::set<std::string>* integers = nullptr);
 
 /// The same for the file at `path` (read by hamr::read_input_file).
 Px4ParameterSet read_qgc_parameter_file(const std::string& path);
