@@ -81,6 +81,7 @@ void add_calibrate_command(CLI::App& app) {
     std::vector<mission::Observation> observations;
     for (const std::string& path : opt->observed) {
       observations.push_back(mission::load_observation(path, n, m.trajectory.duration));
+      mission::check_observation(m, observations.back());  // before any flight or output
     }
     const mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
     std::vector<mission::CalibrationPoint> points;

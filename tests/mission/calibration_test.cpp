@@ -229,9 +229,16 @@ TEST(Calibration, CalibrationFlightMustBeNominal) {
   o.case_name = "B";
   const InputError b = expect_input_error([&] { (void)nominal_flight(reference_runs().ctx, o); });
   EXPECT_EQ(b.element(), "cases.B");
+  // A case or scenario the observation names and the mission lacks is the observation's problem.
   o.case_name = "C";
   const InputError c = expect_input_error([&] { (void)nominal_flight(reference_runs().ctx, o); });
-  EXPECT_EQ(c.element(), "scenarios.fault_free.cases");
+  EXPECT_EQ(c.file(), o.source);
+  EXPECT_EQ(c.element(), "case");
+  o.case_name.clear();
+  o.scenario = "nowhere";
+  const InputError s = expect_input_error([&] { check_observation(reference_config(), o); });
+  EXPECT_EQ(s.file(), o.source);
+  EXPECT_EQ(s.element(), "scenario");
   // A row whose faults no scenario has.
   Observation other = table2_nominal_faulty();
   other.faults[0].time = 200.0;

@@ -225,6 +225,11 @@ TEST(Cli, CalibrateBadInputExitsWithStatus2) {
   expect_calibrate_rejected(dir, mission + " --fit tau_u", "hamr: error: command line: --fit: tau_u is not used");
   expect_calibrate_rejected(dir, mission + " --fit c --check", "hamr: error: command line: --check: ");
   expect_calibrate_rejected(dir, mission + " --table2 none", "hamr: error: command line: --table2: none needs");
+  // An observation naming a scenario the mission lacks: one line naming the observation file, before any flight.
+  const fs::path unknown = dir.path() / "unknown.yaml";
+  write_text(unknown, "scenario: nowhere\nR_s_tf: 0.3\n");
+  expect_calibrate_rejected(dir, mission + " --observed " + shell_quote(unknown.string()),
+                            "hamr: error: " + unknown.string() + ": scenario: the mission ");
   const fs::path obs = dir.path() / "bad.yaml";
   write_text(obs, "R_s_tf: 2\n");
   expect_calibrate_rejected(dir, mission + " --observed " + shell_quote(obs.string()),

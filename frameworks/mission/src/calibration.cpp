@@ -13,6 +13,7 @@
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_file.hpp"
 #include "hamr/core/input_limits.hpp"
+#include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
 #include "hamr/mission/yaml_reader.hpp"
 
@@ -73,6 +74,8 @@ Observation load_yaml_observation(const std::string& path, int n, double t_f) {
   detail::YamlMap root(detail::load_yaml_file(path), path, "");
   o.scenario = root.string("scenario", "");
   o.case_name = root.string("case", "");
+  if (!o.scenario.empty()) check_name(o.scenario, path, "scenario");
+  if (!o.case_name.empty()) check_name(o.case_name, path, "case");
   if (root.has("R_s_tf")) {
     o.R_s_tf = root.number("R_s_tf");
     check_R_s(path, "R_s_tf", *o.R_s_tf);
@@ -121,8 +124,10 @@ Observation load_csv_observation(const std::string& path, int n, double t_f) {
     }
     if (!seen.insert(key).second) throw InputError(path, where, "repeats the quantity " + quote(key));
     if (key == "scenario") {
+      check_name(value, path, where);
       o.scenario = value;
     } else if (key == "case") {
+      check_name(value, path, where);
       o.case_name = value;
     } else if (key == "R_s_tf") {
       const auto v = parse_finite(value);
@@ -274,8 +279,13 @@ std::string faults_text(const std::vector<FaultConfig>& faults) {
 
 }  // namespace
 
-NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs) {
-  const MissionConfig& m = *ctx.config;
+namespace {
+
+/// The scenario and the Nominal case an observation is compared with. A
+/// scenario or case the observation names but the mission lacks is the
+/// observation's problem (its file); a row matched by its faults that no
+/// scenario has is the mission's.
+std::pair<const ScenarioConfig*, const CaseConfig*> calibration_flight(const MissionConfig& m, const Observation& obs) {
   const ScenarioConfig* scenario = nullptr;
   for (const ScenarioConfig& s : m.scenarios) {
     if (obs.scenario.empty() ? same_faults(s.faults, obs.faults) : s.name == obs.scenario) {
@@ -284,9 +294,10 @@ NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs) 
     }
   }
   if (!scenario) {
-    throw InputError(m.file, "scenarios",
-                     obs.scenario.empty() ? "no scenario " + faults_text(obs.faults) + " to compare " + obs.source + " with"
-                                          : "no scenario named " + quote(obs.scenario));
+    if (!obs.scenario.empty()) {
+      throw InputError(obs.source, "scenario", "the mission " + m.file + " has no scenario named " + quote(obs.scenario));
+    }
+    throw InputError(m.file, "scenarios", "no scenario " + faults_text(obs.faults) + " to compare " + obs.source + " with");
   }
   const CaseConfig* c = nullptr;
   for (const std::string& name : scenario->cases) {
@@ -297,14 +308,27 @@ NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs) 
     }
   }
   if (!c) {
-    throw InputError(m.file, "scenarios." + scenario->name + ".cases",
-                     obs.case_name.empty() ? "has no case with policy Nominal"
-                                           : "has no case named " + quote(obs.case_name));
+    if (!obs.case_name.empty()) {
+      throw InputError(obs.source, "case",
+                       "the scenario " + quote(scenario->name) + " of " + m.file + " has no case named " +
+                           quote(obs.case_name));
+    }
+    throw InputError(m.file, "scenarios." + scenario->name + ".cases", "has no case with policy Nominal");
   }
   if (c->policy != "Nominal") {
     throw InputError(m.file, "cases." + c->name,
                      "has policy " + c->policy + "; only a Nominal case flies independently of the reliabilities");
   }
+  return {scenario, c};
+}
+
+}  // namespace
+
+void check_observation(const MissionConfig& m, const Observation& obs) { (void)calibration_flight(m, obs); }
+
+NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs) {
+  const MissionConfig& m = *ctx.config;
+  const auto [scenario, c] = calibration_flight(m, obs);
   // Record every inner sample: the thrusts (34)-(37) integrate.
   MissionConfig every_step = m;
   every_step.output_sample = m.controller.inner_sample;

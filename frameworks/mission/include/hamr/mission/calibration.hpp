@@ -97,6 +97,11 @@ struct NominalFlight {
 /// control.
 NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs);
 
+/// The checks of nominal_flight() without the flight: throws the same
+/// InputError (a scenario or case an observation file names and the mission
+/// lacks names the observation file).
+void check_observation(const MissionConfig& m, const Observation& obs);
+
 /// Outcome of (34)-(37) replayed on a flight.
 struct Replay {
   double R_s_tf = 0.0;
