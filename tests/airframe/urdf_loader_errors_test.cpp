@@ -553,6 +553,13 @@ TEST(LoaderErrors, FuzzLoopOfJoints) {
   EXPECT_NE(msg.find("joint 'ab' (line 4): is part of a loop of joints through link 'b'"), std::string::npos) << msg;
 }
 
+TEST(LoaderErrors, FuzzNoRootLink) {
+  // Joints ab: a -> b and ba: "b&" -> a: no loop through the file's links, but
+  // every link is a child, so there is no root (urdfdom leaked on it).
+  const std::string msg = input_error_of(kFuzzRegressions + "no_root_dangling_parent_leak.urdf");
+  EXPECT_NE(msg.find("robot 'loop': has no root link: every link is the child of a joint"), std::string::npos) << msg;
+}
+
 TEST(LoaderErrors, LinkChildOfTwoJoints) {
   const std::string xml = with(quad_urdf(), "</robot>",
                                "<joint name=\"extra\" type=\"fixed\"><parent link=\"base_link\"/>"

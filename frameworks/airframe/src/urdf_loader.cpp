@@ -308,6 +308,14 @@ void check_tree(const UrdfDocument& doc) {
     }
     for (std::string_view l : walk) state[l] = 2;
   }
+  // No loop, but a tree also has a root: a link that is no joint's child. Without one urdfdom
+  // also ties the links into shared_ptr cycles before it fails (a loop whose
+  // closing joint names a link the file does not have: leaked).
+  if (!doc.links.empty() &&
+      std::all_of(doc.links.begin(), doc.links.end(), [&](const auto& l) { return parent_of.count(l.first) > 0; })) {
+    throw InputError(doc.file, doc.robot_element,
+                     "has no root link: every link is the child of a joint; the links must form a tree");
+  }
 }
 
 // ---------------------------------------------------------------------------
