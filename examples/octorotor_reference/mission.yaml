@@ -82,6 +82,7 @@ cases:                       # Section 6; docs/readings.md "Which allocation eac
   A2:  {policy: A, algorithm2: true}              # Case A with I_B from Algorithm 2
   A*2: {policy: A*, algorithm2: true}             # Case A* with I_B from Algorithm 2
   FT:  {policy: B*, saturation: prioritized}      # beyond the paper: B*'s weights, prioritised desaturation
+  FT-INDI: {policy: B*, saturation: prioritized, inner: indi}  # FT with the incremental (INDI) inner loop (docs/indi.md)
 
 scenarios:
   fault_free:

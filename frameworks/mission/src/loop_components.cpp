@@ -8,6 +8,7 @@
 #include "hamr/allocation/control_allocator.hpp"
 #include "hamr/allocation/policies.hpp"
 #include "hamr/control/cascade_controller.hpp"
+#include "hamr/control/incremental_inversion.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/estimation/residual_detector.hpp"
 #include "hamr/estimation/rpm_detector.hpp"
@@ -205,6 +206,7 @@ class KalmanEstimate final : public LoopComponent {
     }
   }
   void sample(LoopSignals& s) override { estimator_.update(s.y, s.x_hat); }
+  const estimation::StateEstimator& estimator() const { return estimator_; }
 
  private:
   estimation::StateEstimator estimator_;
@@ -238,6 +240,72 @@ class Controller final : public LoopComponent {
   const sim::Trajectory& trajectory_;
   int outer_every_;
   Eigen::Vector2d tilt_ref_ = Eigen::Vector2d::Zero();
+};
+
+/// controller.inner: indi (docs/indi.md): the LQR's u_v read as the
+/// accelerations of its design model (20), nu = beta_in u_v, and commanded
+/// through the incremental inversion (incremental_inversion.hpp) with the
+/// allocator's effectiveness B_str Xi_hat of this sample (so it runs after
+/// the FDD, just before the allocator). The actuator state u0 is the held
+/// commands of the last interval (instant rotors) or their mean through a
+/// model of the motors driven by the commands (first-order motors): the
+/// controller's own estimate, blind to faults. The angular acceleration and
+/// the specific force come from the gyroscope and the accelerometer: exact
+/// with `sensors: none` (then unfiltered), otherwise through the filter of
+/// controller.indi_cutoff, the accelerometer corrected by the Kalman
+/// filter's bias estimate (rotated into the body by the estimated attitude).
+/// The thrust row is incremental unless the accelerometer's bias is unknown
+/// (estimator: direct): a bias there would be a thrust offset the altitude
+/// law, which has no integrator, would keep as an altitude error.
+class IndiInnerLoop final : public LoopComponent {
+ public:
+  const char* role() const override { return "inner_loop"; }
+  IndiInnerLoop(const Airframe& af, const ControllerConfig& c, const PlantConfig& p, bool sensors,
+                const estimation::StateEstimator* kalman, bool bias_known)
+      : indi_({af.mass, af.inertia, c.inner_sample, sensors ? c.indi_cutoff : 0.0,
+               bias_known ? control::kThrustAndTorqueRows : control::kTorqueRows},
+              af.rotor_count()),
+        kalman_(kalman),
+        B_str_(af.B_str),
+        B_model_(af.B_str),
+        beta_in_(1.0 / af.mass, 1.0 / af.inertia(0, 0), 1.0 / af.inertia(1, 1), 1.0 / af.inertia(2, 2)),
+        u_mean_(Eigen::VectorXd::Zero(af.rotor_count())),
+        ones_(Eigen::VectorXd::Ones(af.rotor_count())) {
+    if (p.motor_dynamics == "first_order") motors_.emplace(af, p.max_rotor_acceleration);
+  }
+  void sample(LoopSignals& s) override {
+    if (s.k == 0) {
+      indi_.start(s.y.gyroscope);
+    } else {
+      const Eigen::VectorXd& u_cmd = s.allocation.u_T;  // held over the last interval
+      if (motors_) {
+        motors_->command(u_cmd);
+        motors_->mean_thrust(s.dt, ones_, u_mean_);
+        motors_->finish(s.dt);
+      } else {
+        u_mean_ = u_cmd;
+      }
+      Eigen::Vector3d f = s.y.accelerometer;
+      if (kalman_) {
+        // The estimator's bias b_a is inertial (a = R f - g e_z - b_a): in the body R^T b_a.
+        f -= sim::rotation_body_to_inertial(s.x_hat(sim::idx::phi), s.x_hat(sim::idx::theta),
+                                            s.x_hat(sim::idx::psi))
+                 .transpose() *
+             kalman_->accelerometer_bias();
+      }
+      indi_.measure(s.y.gyroscope, f, u_mean_);
+    }
+    for (Eigen::Index i = 0; i < B_str_.cols(); ++i) B_model_.col(i) = B_str_.col(i) * s.xi_hat(i);  // (28)
+    s.u_v = indi_.command(beta_in_.cwiseProduct(s.u_v), B_model_);
+  }
+
+ private:
+  control::IncrementalInversion indi_;
+  const estimation::StateEstimator* kalman_;
+  EffectivenessMatrix B_str_, B_model_;
+  Eigen::Vector4d beta_in_;
+  std::optional<sim::MotorBank> motors_;
+  Eigen::VectorXd u_mean_, ones_;
 };
 
 // ---------------------------------------------------------------- fault detection and diagnosis
@@ -550,13 +618,16 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
     sensors = std::make_unique<ExactSensors>();
   }
   std::unique_ptr<LoopComponent> estimator;
+  const estimation::StateEstimator* kalman = nullptr;
   if (!f.sensors.enabled) {
     estimator = std::make_unique<ExactState>();
   } else if (f.sensors.estimator == "direct") {
     estimator = std::make_unique<DirectEstimate>();
   } else {
-    estimator = std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity, noisy->model(),
-                                                 f.sensors.alignment);
+    auto ke = std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity, noisy->model(),
+                                               f.sensors.alignment);
+    kalman = &ke->estimator();
+    estimator = std::move(ke);
   }
   auto controller = std::make_unique<Controller>(af, m.controller, ctx.trajectory, dt);
   std::unique_ptr<LoopComponent> fdd, telemetry;
@@ -579,12 +650,18 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
     fdd = std::make_unique<FixedDelayDiagnosis>(injector, f.detection_delay);
   }
   auto prognostics = std::make_unique<Prognostics>(m, af, *ca.structure);
+  std::unique_ptr<LoopComponent> inner;
+  if (c.inner.value_or(m.controller.inner) == InnerLoop::Indi) {
+    inner = std::make_unique<IndiInnerLoop>(af, m.controller, f.plant, f.sensors.enabled, kalman,
+                                            !f.sensors.enabled || kalman);
+  }
   auto allocator = std::make_unique<Allocator>(ca, c, m.reliability.R_th);
   s.allocation = allocator->make_result();
   auto monitor = std::make_unique<Monitor>(m, ctx.trajectory, *ca.structure, ctx.record_trace);
 
   loop.sample_order = {sensors.get(), estimator.get(), controller.get(), fdd.get(), prognostics.get(), allocator.get()};
   if (telemetry) loop.sample_order.insert(loop.sample_order.begin() + 1, telemetry.get());
+  if (inner) loop.sample_order.insert(loop.sample_order.end() - 1, inner.get());
   loop.advance_order = {plant.get(), prognostics.get(), monitor.get()};
   // start() and finish(): prognostics before the monitor (its first sample reads R).
   loop.components.push_back(std::move(plant));
@@ -594,6 +671,7 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
   loop.components.push_back(std::move(controller));
   loop.components.push_back(std::move(fdd));
   loop.components.push_back(std::move(prognostics));
+  if (inner) loop.components.push_back(std::move(inner));
   loop.components.push_back(std::move(allocator));
   loop.components.push_back(std::move(monitor));
   return loop;

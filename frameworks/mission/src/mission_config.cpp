@@ -42,11 +42,21 @@ constexpr Bounds kRateCutoff = closed(0.0, 1e3, "Hz");
 constexpr Bounds kRateGate{0.0, 1.0, false, true, ""};
 /// The estimator's pre-flight alignment: [0, 600] s (10 minutes on the ground).
 constexpr Bounds kAlignment = closed(0.0, 600.0, "s");
+/// The INDI filter's cutoff: (0, 1e3] Hz (and below the inner sample's Nyquist frequency).
+constexpr Bounds kIndiCutoff{0.0, 1e3, true, false, "Hz"};
 
 /// True when a / b is a whole number >= 1 (to 1e-9 relative).
 bool whole_multiple(double a, double b) {
   const double ratio = a / b;
   return ratio >= 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) <= 1e-9 * std::max(1.0, ratio);
+}
+
+/// `inner: lqr | indi` of the controller or of a case.
+InnerLoop read_inner_loop(const YamlMap& m) {
+  const std::string s = m.string("inner");
+  if (s == "lqr") return InnerLoop::Lqr;
+  if (s != "indi") m.fail("inner", "unknown inner loop " + quote(s) + " (known: lqr, indi)");
+  return InnerLoop::Indi;
 }
 
 ControllerConfig read_controller(const YamlMap& m) {
@@ -58,12 +68,15 @@ ControllerConfig read_controller(const YamlMap& m) {
   c.Q_o = m.numbers("Q_o", kStateWeight, c.Q_o);
   c.R_o = m.numbers("R_o", kInputWeight, c.R_o);
   c.max_tilt = m.number("max_tilt", kMaxTilt, c.max_tilt);
+  if (m.has("inner")) c.inner = read_inner_loop(m);
+  c.indi_cutoff = m.number("indi_cutoff", kIndiCutoff, c.indi_cutoff);
   m.reject_unknown();
   check_size(m, "Q_in", c.Q_in, 8);
   check_size(m, "R_in", c.R_in, 4);
   check_size(m, "Q_o", c.Q_o, 4);
   check_size(m, "R_o", c.R_o, 2);
   if (!whole_multiple(c.outer_sample, c.inner_sample)) m.fail("outer_sample", "must be a whole multiple of inner_sample");
+  if (!(c.indi_cutoff * c.inner_sample < 0.5)) m.fail("indi_cutoff", "must be below the Nyquist frequency 1 / (2 inner_sample)");
   return c;
 }
 
@@ -414,6 +427,7 @@ MissionConfig load_mission(const std::string& path) {
       if (!kSaturations.count(cc.saturation)) {
         c.fail("saturation", "unknown saturation " + quote(cc.saturation) + " (known: paper, clamp, least_squares, prioritized)");
       }
+      if (c.has("inner")) cc.inner = read_inner_loop(c);
       c.reject_unknown();
       m.cases.push_back(cc);
     }

@@ -21,6 +21,11 @@
 
 namespace hamr::mission {
 
+/// The cascade's inner loop (docs/indi.md): lqr, the paper's (the LQR law on
+/// the inversion of the design model (20)); indi, the same law through the
+/// incremental inversion of incremental_inversion.hpp.
+enum class InnerLoop { Lqr, Indi };
+
 /// Controller of Section 3 (Table 3).
 struct ControllerConfig {
   double inner_sample = 0.05;   ///< t_s_i [s]
@@ -30,6 +35,10 @@ struct ControllerConfig {
   std::vector<double> Q_o{1, 1, 1, 1};
   std::vector<double> R_o{1, 1};
   double max_tilt = 0.35;       ///< limit of the outer loop's attitude references [rad]
+  InnerLoop inner = InnerLoop::Lqr;  ///< `inner`, every case's unless the case says otherwise
+  /// `indi_cutoff`: the INDI filter's cutoff with sensors [Hz] (with `sensors: none` the
+  /// exact interval means are used unfiltered).
+  double indi_cutoff = 5.0;
 };
 
 /// The lawnmower (grid) path over the field (hamr/mission/lawnmower.hpp,
@@ -83,6 +92,7 @@ struct CaseConfig {
   /// redefinition, bounded least squares with it) | clamp | least_squares |
   /// prioritized (roll/pitch, then thrust, then yaw; docs/fault_tolerance.md).
   std::string saturation = "paper";
+  std::optional<InnerLoop> inner;  ///< `inner: lqr | indi`; unset: controller.inner
 };
 
 /// The sensors and the state estimator (docs/fault_tolerance.md). Disabled
