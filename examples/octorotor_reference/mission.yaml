@@ -91,7 +91,7 @@ scenarios:
   faulty:
     faults:
       - {rotor: 1, time: 120.0, effectiveness: 0.0}   # rotor 1 blocked at 120 s
-    cases: [Nominal, A, A2, A*2, B, B*, FT]
+    cases: [Nominal, A, A2, A*2, B, B*, FT, FT-INDI]
   # Beyond the paper: the same flights with noisy sensors, the Kalman filters
   # and the residual detector instead of the exact state and the oracle.
   # Their runs and table rows are written; their figures only with plots: true

@@ -3,7 +3,8 @@
 // simulation only (no file output). Target: < 2 s wall on one core.
 // Beyond the paper (docs/fault_tolerance.md): one mission of B* with and
 // without the sensors, Kalman filters and residual detector (target: within
-// 1.5x), and the faulty mission of FT (prioritised desaturation).
+// 1.5x), and the faulty mission of FT (prioritised desaturation) with the
+// LQR and with the incremental (INDI) inner loop (target: within 1.5x).
 #include <benchmark/benchmark.h>
 
 #include <stdexcept>
@@ -78,5 +79,8 @@ void BM_OneMission_BStarFaultFree_SensorsResidualDetector(benchmark::State& stat
 BENCHMARK(BM_OneMission_BStarFaultFree_SensorsResidualDetector)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_OneMission_FTFaulty(benchmark::State& state) { one_mission(state, "faulty", "FT"); }
 BENCHMARK(BM_OneMission_FTFaulty)->Unit(benchmark::kMillisecond)->UseRealTime();
+// FT with the incremental inner loop (docs/indi.md; target: within 1.5x of FT's LQR inner loop).
+void BM_OneMission_FTINDIFaulty(benchmark::State& state) { one_mission(state, "faulty", "FT-INDI"); }
+BENCHMARK(BM_OneMission_FTINDIFaulty)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

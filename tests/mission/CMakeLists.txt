@@ -3,7 +3,7 @@
 hamr_add_gtest(mission_test LONG
   SOURCES mission_config_test.cpp lawnmower_test.cpp cli_test.cpp output_safety_test.cpp
   LIBS hamr::mission hamr::compiler yaml-cpp hamr_test_files)
-# The flight and report tests share the reference mission's sixteen flights
+# The flight and report tests share the reference mission's seventeen flights
 # (reference_runs(), flown once per process): one process for all of them.
 hamr_add_gtest(mission_flight_test ONE_PROCESS LONG
   SOURCES flight_test.cpp closed_loop_test.cpp reports_test.cpp calibration_test.cpp

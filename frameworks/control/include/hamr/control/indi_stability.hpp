@@ -58,11 +58,16 @@ Eigen::Matrix<double, Eigen::Dynamic, 4> allocation_map(const allocation::Effect
 Eigen::Matrix4d effectiveness_mismatch(const allocation::EffectivenessMatrix& B_model, const Eigen::VectorXd& xi_true,
                                        const Eigen::Matrix<double, Eigen::Dynamic, 4>& A);
 
+/// Margin of the test rho < 1 of (S-2) against rounding: a rank-deficient
+/// Lambda has rho = 1 exactly, which the eigenvalue solver may return as
+/// 1 - 1e-16.
+inline constexpr double kContractionTolerance = 1e-9;
+
 /// (S-2) on the rows S of Lambda.
 struct IncrementContraction {
   Eigen::VectorXcd eigenvalues;  ///< of Lambda_SS
   double spectral_radius = 0.0;  ///< rho((I - Lambda)_SS)
-  bool contracts() const { return spectral_radius < 1.0; }
+  bool contracts() const { return spectral_radius < 1.0 - kContractionTolerance; }
 };
 IncrementContraction increment_contraction(const Eigen::Matrix4d& Lambda, const IncrementRows& rows);
 
