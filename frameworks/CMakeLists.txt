@@ -19,12 +19,13 @@ add_subdirectory(compiler)        # hamr::compiler        the compiled airframe 
 add_subdirectory(control)         # hamr::control         DARE, LQR, cascade controller
 add_subdirectory(sim)             # hamr::sim             nonlinear model, motors, sensors, faults, FDD
 add_subdirectory(estimation)      # hamr::estimation      state estimator, residual fault detector
+add_subdirectory(config)          # hamr::config          YAML input files: strict reader, per-flight settings
 add_subdirectory(flightlog)       # hamr::flightlog       PX4 ULog flight logs: reader, writer, PX4 topic layouts
 add_subdirectory(mission)         # hamr::mission         mission files, runs, reports
 add_subdirectory(campaign)        # hamr::campaign        fault campaigns: plan, executor, results
 add_subdirectory(assess)          # hamr::assess          reliability assessment of PX4 flight logs (hamr assess)
 
-foreach(lib core exact airframe controllability reliability compiler control allocation sim estimation mission campaign
+foreach(lib core exact airframe controllability reliability compiler control allocation sim estimation config mission campaign
             flightlog assess)
   hamr_framework(hamr_${lib})
 endforeach()

@@ -5,6 +5,7 @@
 add_library(hamr_estimation
   src/state_estimator.cpp
   src/diagnosis.cpp
+  src/fixed_delay_detector.cpp
   src/residual_detector.cpp
   src/rpm_detector.cpp)
 add_library(hamr::estimation ALIAS hamr_estimation)

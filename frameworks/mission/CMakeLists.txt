@@ -1,12 +1,11 @@
-add_library(hamr_mission src/yaml_reader.cpp src/mission_config.cpp src/lawnmower.cpp src/closed_loop.cpp
+add_library(hamr_mission src/mission_config.cpp src/lawnmower.cpp src/closed_loop.cpp
                          src/loop_components.cpp src/run.cpp src/flights.cpp src/reports.cpp src/calibration.cpp
                          src/run_ulog.cpp)
 add_library(hamr::mission ALIAS hamr_mission)
-hamr_fuzz_coverage(src/yaml_reader.cpp src/mission_config.cpp src/reports.cpp src/calibration.cpp)  # what the fuzz targets drive (tests/fuzz)
+hamr_fuzz_coverage(src/mission_config.cpp src/reports.cpp src/calibration.cpp)  # what the fuzz targets drive (tests/fuzz)
 target_include_directories(hamr_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hamr_mission
-  PUBLIC hamr::compiler hamr::sim hamr::estimation hamr::control hamr::allocation hamr::reliability hamr::flightlog
-         hamr::core
-         nlohmann_json::nlohmann_json
-         yaml-cpp)  # public: include/hamr/mission/yaml_reader.hpp (shared with hamr::campaign) includes it
+  PUBLIC hamr::config hamr::compiler hamr::sim hamr::estimation hamr::control hamr::allocation hamr::reliability
+         hamr::flightlog hamr::core
+         nlohmann_json::nlohmann_json)

@@ -1,6 +1,5 @@
 # hamr::sim -- the nonlinear multirotor plant (paper Section 2, eqs. (7)-(19)),
-# its fixed-step Boost.Odeint integration, fault injection and the FDD model
-# (Section 7.3), and generic reference trajectories (segments and profiles).
+# its fixed-step Boost.Odeint integration, fault injection (Section 7.3), and generic reference trajectories (segments and profiles).
 add_library(hamr_sim
   src/multirotor_model.cpp
   src/integrator.cpp

@@ -123,11 +123,17 @@ TEST(Policies, StarredCasesRedefineOnBounds) {
   EXPECT_FALSE(default_options(Policy::B).redefine_on_bounds);
   EXPECT_TRUE(default_options(Policy::AStar).redefine_on_bounds);
   EXPECT_TRUE(default_options(Policy::BStar).redefine_on_bounds);
+}
+
+// One spelling per policy, the mission file's (Section 6's names): the table
+// reads back what it writes and nothing else.
+TEST(Policies, NameTableIsTheOneSpelling) {
   for (Policy p : {Policy::Nominal, Policy::A, Policy::AStar, Policy::B, Policy::BStar}) {
-    EXPECT_EQ(policy_from_string(to_string(p)), p);
+    EXPECT_EQ(value_of(kPolicyNames, to_string(p)), p);
   }
-  EXPECT_EQ(policy_from_string("Bstar"), Policy::BStar);
-  EXPECT_THROW(policy_from_string("C"), std::invalid_argument);
+  EXPECT_EQ(std::string(to_string(Policy::BStar)), "B*");
+  for (const char* other : {"nominal", "Bstar", "Astar", "C", ""}) EXPECT_FALSE(value_of(kPolicyNames, other)) << other;
+  EXPECT_EQ(known_names(kPolicyNames), "Nominal, A, A*, B, B*");
 }
 
 }  // namespace

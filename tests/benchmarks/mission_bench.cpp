@@ -41,7 +41,7 @@ void BM_ReferenceRun_11Missions(benchmark::State& state) {
     for (const char* name : {"fault_free", "faulty"}) {
       const auto& s = scenario(r, name);
       for (const auto& c : s.cases) {
-        if (r.config.case_named(c).saturation != "paper") continue;  // the paper's cases only
+        if (r.config.case_named(c).saturation != hamr::allocation::Desaturation::Paper) continue;  // the paper's cases only
         auto result = hamr::mission::fly(r.ctx, s, r.config.case_named(c));
         benchmark::DoNotOptimize(result.R_s_tf);
         ++runs;

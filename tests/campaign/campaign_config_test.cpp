@@ -77,8 +77,8 @@ TEST(CampaignConfig, SensorsPlantAndFddReplaceTheMissions) {
   EXPECT_EQ(c.sensors[0].seed, 3u);
   EXPECT_EQ(c.sensors[0].parameters.position.sigma, 0.02);
   EXPECT_EQ(c.sensors[0].parameters.velocity.sigma, sim::SensorParameters{}.velocity.sigma);  // default kept
-  EXPECT_EQ(c.plant[0].motor_dynamics, "first_order");
-  EXPECT_EQ(c.fdd[0].type, "residual");
+  EXPECT_EQ(c.plant[0].motor_dynamics, config::MotorDynamics::FirstOrder);
+  EXPECT_EQ(c.fdd[0].type, config::FddType::Residual);
   EXPECT_EQ(c.fdd[0].residual.min_loss, 0.2);
   EXPECT_NO_THROW(validate_for(c, short_mission(), 8));
   EXPECT_EQ(c.fault_kind, sim::FaultKind::Motor);  // the default
@@ -86,14 +86,14 @@ TEST(CampaignConfig, SensorsPlantAndFddReplaceTheMissions) {
       dir, "r.yaml", "fault_times: [120]\nfault_kind: propeller\nfdd: [{type: residual}, {type: rpm, min_speed: 0.2}]\n"));
   EXPECT_EQ(r.fault_kind, sim::FaultKind::Propeller);
   ASSERT_EQ(r.fdd.size(), 2u);
-  EXPECT_EQ(r.fdd[1].type, "rpm");
+  EXPECT_EQ(r.fdd[1].type, config::FddType::Rpm);
   EXPECT_EQ(r.fdd[1].rpm.min_speed, 0.2);
   EXPECT_NO_THROW(validate_for(r, short_mission(), 8));
   const CampaignConfig n = load_campaign_config(
       write_campaign(dir, "n.yaml", "fault_times: [120]\nsensors: none\nfdd: {type: fixed_delay}\ndetection_delays: [0.5]\n"));
   ASSERT_TRUE(n.sensors.size() == 1 && n.fdd.size() == 1);
   EXPECT_FALSE(n.sensors[0].enabled);
-  EXPECT_EQ(n.fdd[0].type, "fixed_delay");
+  EXPECT_EQ(n.fdd[0].type, config::FddType::FixedDelay);
   EXPECT_NO_THROW(validate_for(n, short_mission(), 8));
 }
 
@@ -109,7 +109,7 @@ TEST(CampaignConfig, SettingsListsAreDimensions) {
   EXPECT_FALSE(c.sensors[0].enabled);
   EXPECT_EQ(c.sensors[1].seed, 2u);
   ASSERT_EQ(c.plant.size(), 2u);
-  EXPECT_EQ(c.plant[1].motor_dynamics, "first_order");
+  EXPECT_EQ(c.plant[1].motor_dynamics, config::MotorDynamics::FirstOrder);
   ASSERT_EQ(c.fdd.size(), 1u);
   EXPECT_NO_THROW(validate_for(c, short_mission(), 8));
 }
@@ -266,7 +266,7 @@ TEST(CampaignConfig, RunLimitBlamesTheLargestFactor) {
   const InputError em = expect_input_error([&] { load_and_validate(more); });
   EXPECT_EQ(em.element(), "random_initial_reliability.samples");
   EXPECT_EQ(em.problem().rfind("36 fault sets x 1 fault times x 1 detection delays x 5000 R0 samples x 7 cases = "
-                               "1260000 runs need about 8.51 GB of memory", 0),
+                               "1260000 runs need about 8.23 GB of memory", 0),
             0u)
       << em.problem();
   // The fault times as the largest factor.

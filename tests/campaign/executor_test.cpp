@@ -265,15 +265,15 @@ TEST(Executor, EachRunFliesItsSetting) {
     };
     const RunRecord r = fly_run(c, i, spy);
     const bool sensors = i >= 2;
-    const std::string motors = i % 2 ? "first_order" : "none";
+    const config::MotorDynamics motors = i % 2 ? config::MotorDynamics::FirstOrder : config::MotorDynamics::None;
     ASSERT_TRUE(flown.sensors && flown.plant && flown.fdd);
     EXPECT_EQ(flown.sensors->enabled, sensors);
     EXPECT_EQ(flown.plant->motor_dynamics, motors);
-    EXPECT_EQ(flown.fdd->type, "residual");
+    EXPECT_EQ(flown.fdd->type, config::FddType::Residual);
     EXPECT_EQ(r.setting, i);
-    EXPECT_EQ(r.sensors, sensors ? "imu_gnss" : "none");
+    EXPECT_EQ(r.sensors, sensors);
     EXPECT_EQ(r.motor_dynamics, motors);
-    EXPECT_EQ(r.fdd, "residual");
+    EXPECT_EQ(r.fdd, config::FddType::Residual);
     EXPECT_EQ(r.sensor_seed, sensors ? std::optional<std::uint64_t>(9) : std::nullopt);
     ASSERT_TRUE(parse_csv_line(csv_line(r), 8));
   }

@@ -20,13 +20,13 @@ RunRecord flown_record() {
   r.detection_delay = 0.1 + 0.2;  // not a short decimal: must survive exactly
   r.effectiveness = 0.0;
   r.case_name = "A*2";
-  r.policy = "A*";
+  r.policy = allocation::Policy::AStar;
   r.algorithm2 = true;
   r.sample = 2;
   r.setting = 1;
-  r.sensors = "none";
-  r.motor_dynamics = "first_order";
-  r.fdd = "fixed_delay";
+  r.sensors = false;
+  r.motor_dynamics = config::MotorDynamics::FirstOrder;
+  r.fdd = config::FddType::FixedDelay;
   r.initial_reliability = {0.83, 1.0 / 3.0, 0.72};
   r.prediction = {true, 0.54432, 4, true};
   r.outcome = Outcome::LostControl;
@@ -151,7 +151,7 @@ TEST(Results, DetectionColumnsReadBack) {
   s.replace(s.find(",4000000000,"), 12, ",4e9,");
   EXPECT_FALSE(parse_csv_line(s, 3));
   EXPECT_EQ(back->setting, 1u);
-  EXPECT_EQ(back->motor_dynamics, "first_order");
+  EXPECT_EQ(back->motor_dynamics, config::MotorDynamics::FirstOrder);
 }
 
 TEST(Results, ErrorRecordsKeepThePlanAndTheMessage) {
@@ -239,7 +239,7 @@ RunRecord simple(std::size_t index, int fault_count, const std::string& c, bool 
   r.index = index;
   r.fault_set = all_rotors(fault_count);
   r.case_name = c;
-  r.policy = c;
+  r.policy = value_of(allocation::kPolicyNames, c).value_or(allocation::Policy::Nominal);
   r.initial_reliability = {1, 1, 1, 1};
   r.prediction.controllable = controllable;
   r.prediction.acai = controllable ? 1.0 : -1.0;

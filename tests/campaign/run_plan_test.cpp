@@ -168,7 +168,7 @@ TEST(RunPlan, CampaignsBeyondTheMemoryBudgetAreRefusedBeforeTheWork) {
   const std::uint64_t bytes = campaign_memory(9999999, 9999999, 8);
   EXPECT_GT(bytes, limits::kMaxCampaignMemory);
   EXPECT_EQ(e.problem().rfind("1 fault sets x 1 fault times x 1 detection delays x 9999999 R0 samples x 1 cases = "
-                              "9999999 runs need about 70.8 GB of memory (6.75 kB per run and 0.328 kB per R0 sample "
+                              "9999999 runs need about 68.6 GB of memory (6.53 kB per run and 0.328 kB per R0 sample "
                               "for 8 rotors: ", 0),
             0u)
       << e.problem();
@@ -425,9 +425,9 @@ TEST(RunPlan, SettingsListsMultiplyTheRuns) {
   const RunPlan& p = c.plan;
   ASSERT_EQ(p.settings.size(), 4u);
   EXPECT_FALSE(p.settings[0].sensors.enabled);
-  EXPECT_EQ(p.settings[1].fdd.type, "residual");
+  EXPECT_EQ(p.settings[1].fdd.type, config::FddType::Residual);
   EXPECT_TRUE(p.settings[2].sensors.enabled);
-  EXPECT_EQ(p.settings[2].fdd.type, "fixed_delay");
+  EXPECT_EQ(p.settings[2].fdd.type, config::FddType::FixedDelay);
   EXPECT_EQ(p.settings[3].plant.motor_dynamics, c.mission.plant.motor_dynamics);  // the mission's plant
   ASSERT_EQ(p.size(), 2u * 4u * 2u);
   for (std::size_t i = 0; i < p.size(); ++i) {

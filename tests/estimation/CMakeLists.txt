@@ -1,3 +1,3 @@
 hamr_add_gtest(estimation_test LONG
-  SOURCES residual_detector_test.cpp rpm_detector_test.cpp state_estimator_test.cpp
+  SOURCES fixed_delay_detector_test.cpp residual_detector_test.cpp rpm_detector_test.cpp state_estimator_test.cpp
   LIBS hamr::estimation hamr_test_support)

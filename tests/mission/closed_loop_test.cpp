@@ -34,14 +34,14 @@ struct Flight {
     scenario.faults.push_back({rotor, kFaultTime, effectiveness, kind});
     return *this;
   }
-  Flight& detector(const std::string& type) {
+  Flight& detector(FddType type) {
     FddConfig f;
     f.type = type;
     scenario.fdd = f;
     return *this;
   }
-  Flight& residual() { return detector("residual"); }
-  Flight& rpm() { return detector("rpm"); }
+  Flight& residual() { return detector(FddType::Residual); }
+  Flight& rpm() { return detector(FddType::Rpm); }
   Flight& sensors(std::uint64_t seed) {
     SensorsConfig s;
     s.enabled = true;
@@ -51,7 +51,7 @@ struct Flight {
   }
   Flight& motors() {
     PlantConfig p;
-    p.motor_dynamics = "first_order";
+    p.motor_dynamics = config::MotorDynamics::FirstOrder;
     scenario.plant = p;
     return *this;
   }

@@ -71,7 +71,7 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   ASSERT_EQ(m.cases.size(), 8u);
   auto expect_case = [&](const std::string& name, const std::string& policy, bool alg2, bool redefine) {
     const CaseConfig& c = m.case_named(name);
-    EXPECT_EQ(c.policy, policy) << name;
+    EXPECT_EQ(to_string(c.policy), policy) << name;
     EXPECT_EQ(c.algorithm2, alg2) << name;
     EXPECT_EQ(c.redefine_on_bounds, redefine) << name;
   };
@@ -85,9 +85,9 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
 
   // Beyond the paper: FT = B*'s weights with prioritised desaturation.
   expect_case("FT", "B*", false, true);
-  EXPECT_EQ(m.case_named("FT").saturation, "prioritized");
+  EXPECT_EQ(m.case_named("FT").saturation, allocation::Desaturation::Prioritized);
   for (const char* paper : {"Nominal", "A", "A*", "B", "B*", "A2", "A*2"})
-    EXPECT_EQ(m.case_named(paper).saturation, "paper") << paper;  // the paper's allocation, Table 2
+    EXPECT_EQ(m.case_named(paper).saturation, allocation::Desaturation::Paper) << paper;  // the paper's allocation, Table 2
 
   // Scenarios: fault-free, and rotor 1 blocked at 120 s (Section 7.3); the
   // same two with noisy sensors and the residual detector.
@@ -106,7 +106,7 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
     const ScenarioConfig& d = scenario_named(m, name);
     const FlightSettings fs_d = flight_settings(m, d);
     EXPECT_TRUE(fs_d.sensors.enabled) << name;
-    EXPECT_EQ(fs_d.fdd.type, "residual") << name;
+    EXPECT_EQ(fs_d.fdd.type, FddType::Residual) << name;
     EXPECT_EQ(d.cases, (std::vector<std::string>{"B*", "FT"})) << name;
     EXPECT_FALSE(d.plots) << name;  // the main command draws the paper's figures only
   }
@@ -811,9 +811,9 @@ TEST(MissionConfig, SensorNoisesWithoutAKalmanFilterNameTheSensorsKey) {
 TEST(MissionConfig, ReferenceDefaultsAreThePapers) {
   const MissionConfig m = load_mission(kReferenceMission);
   EXPECT_FALSE(m.sensors.enabled);
-  EXPECT_EQ(m.plant.motor_dynamics, "none");
-  EXPECT_EQ(m.fdd.type, "fixed_delay");
-  EXPECT_EQ(m.case_named("B*").saturation, "paper");
+  EXPECT_EQ(m.plant.motor_dynamics, config::MotorDynamics::None);
+  EXPECT_EQ(m.fdd.type, FddType::FixedDelay);
+  EXPECT_EQ(m.case_named("B*").saturation, allocation::Desaturation::Paper);
 }
 
 TEST(MissionConfig, SensorsPlantResidualFddAndSaturationLoad) {
@@ -832,25 +832,25 @@ TEST(MissionConfig, SensorsPlantResidualFddAndSaturationLoad) {
   const MissionConfig m = load_mission(p);
   EXPECT_TRUE(m.sensors.enabled);
   EXPECT_EQ(m.sensors.seed, 7u);
-  EXPECT_EQ(m.sensors.estimator, "direct");
+  EXPECT_EQ(m.sensors.estimator, config::Estimator::Direct);
   EXPECT_EQ(m.sensors.parameters.gyroscope.noise_density, 1e-4);
   EXPECT_EQ(m.sensors.parameters.gyroscope.random_walk, sim::adis16448_gyroscope().random_walk);  // default kept
   EXPECT_EQ(m.sensors.parameters.position.sigma, 0.02);
-  EXPECT_EQ(m.plant.motor_dynamics, "first_order");
+  EXPECT_EQ(m.plant.motor_dynamics, config::MotorDynamics::FirstOrder);
   EXPECT_EQ(m.plant.max_rotor_acceleration, 20000.0);
-  EXPECT_EQ(m.fdd.type, "residual");
+  EXPECT_EQ(m.fdd.type, config::FddType::Residual);
   EXPECT_EQ(m.fdd.residual.false_alarm_rate, 0.01);
   EXPECT_EQ(m.fdd.residual.confirmation_samples, 3);
   EXPECT_EQ(m.fdd.residual.min_loss, 0.2);
-  EXPECT_EQ(m.case_named("P").saturation, "prioritized");
+  EXPECT_EQ(m.case_named("P").saturation, allocation::Desaturation::Prioritized);
   EXPECT_TRUE(m.case_named("P").redefine_on_bounds);
   const FlightSettings faulty = flight_settings(m, scenario_named(m, "faulty"));
-  EXPECT_EQ(faulty.fdd.type, "fixed_delay");
+  EXPECT_EQ(faulty.fdd.type, config::FddType::FixedDelay);
   EXPECT_EQ(faulty.detection_delay, 0.5);
   EXPECT_FALSE(faulty.sensors.enabled);
-  EXPECT_EQ(faulty.plant.motor_dynamics, "first_order");  // the mission's
+  EXPECT_EQ(faulty.plant.motor_dynamics, config::MotorDynamics::FirstOrder);  // the mission's
   const FlightSettings fault_free = flight_settings(m, scenario_named(m, "fault_free"));
-  EXPECT_EQ(fault_free.fdd.type, "residual");
+  EXPECT_EQ(fault_free.fdd.type, config::FddType::Residual);
   EXPECT_TRUE(fault_free.sensors.enabled);
 }
 
@@ -861,7 +861,7 @@ TEST(MissionConfig, RpmFddAndFaultKindLoad) {
     r["scenarios"]["faulty"]["faults"][0]["kind"] = "propeller";
   });
   const MissionConfig m = load_mission(p);
-  EXPECT_EQ(m.fdd.type, "rpm");
+  EXPECT_EQ(m.fdd.type, FddType::Rpm);
   EXPECT_EQ(m.fdd.rpm.false_alarm_rate, 0.01);
   EXPECT_EQ(m.fdd.rpm.confirmation_samples, 3);
   EXPECT_EQ(m.fdd.rpm.revision_time, 0.2);

@@ -380,9 +380,9 @@ TEST(ComponentReliability, SetFaulty) {
 TEST(ComponentReliability, ReadingNames) {
   EXPECT_STREQ(to_string(LoadReading::TimeAverage), "time_average");
   EXPECT_STREQ(to_string(LoadReading::TimeConstant), "time_constant");
-  EXPECT_EQ(load_reading_from_string("time_constant"), LoadReading::TimeConstant);
-  EXPECT_EQ(load_reading_from_string("time_average"), LoadReading::TimeAverage);
-  EXPECT_THROW(load_reading_from_string("average"), std::invalid_argument);
+  EXPECT_EQ(value_of(kLoadReadingNames, "time_constant"), LoadReading::TimeConstant);
+  EXPECT_EQ(value_of(kLoadReadingNames, "time_average"), LoadReading::TimeAverage);
+  EXPECT_FALSE(value_of(kLoadReadingNames, "average"));
   EXPECT_EQ(ReliabilityParameters{}.reading, LoadReading::TimeAverage);  // the default
 }
 

@@ -76,9 +76,9 @@ TEST(Faults, SpeedFactorByKind) {
   inj.speed_factor(2.0, f);
   EXPECT_EQ(f(2), 0.0);
   EXPECT_EQ(f(3), 1.0);
-  EXPECT_EQ(fault_kind_from_string("propeller"), FaultKind::Propeller);
+  EXPECT_EQ(value_of(kFaultKindNames, "propeller"), FaultKind::Propeller);
   EXPECT_EQ(std::string(to_string(FaultKind::Motor)), "motor");
-  EXPECT_FALSE(fault_kind_from_string("blade"));
+  EXPECT_FALSE(value_of(kFaultKindNames, "blade"));
 }
 
 }  // namespace

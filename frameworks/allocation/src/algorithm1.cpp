@@ -55,16 +55,6 @@ const char* to_string(AllocationStage s) {
   return "?";
 }
 
-const char* to_string(Desaturation d) {
-  switch (d) {
-    case Desaturation::Paper: return "paper";
-    case Desaturation::Clamp: return "clamp";
-    case Desaturation::BoundedLeastSquares: return "least_squares";
-    case Desaturation::Prioritized: return "prioritized";
-  }
-  return "?";
-}
-
 std::array<Eigen::Vector4d, 2> partition_thrust_torque(const Eigen::Vector4d& u_v) {
   return {Eigen::Vector4d(u_v[0], 0.0, 0.0, 0.0), Eigen::Vector4d(0.0, u_v[1], u_v[2], u_v[3])};
 }

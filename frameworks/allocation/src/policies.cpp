@@ -32,27 +32,6 @@ void check_all(const Eigen::Ref<const Eigen::VectorXd>& v, const char* what) {
 
 }  // namespace
 
-const char* to_string(Policy p) {
-  switch (p) {
-    case Policy::Nominal: return "nominal";
-    case Policy::A: return "A";
-    case Policy::AStar: return "A*";
-    case Policy::B: return "B";
-    case Policy::BStar: return "B*";
-  }
-  return "?";
-}
-
-Policy policy_from_string(std::string_view name) {
-  if (name == "nominal" || name == "Nominal") return Policy::Nominal;
-  if (name == "A") return Policy::A;
-  if (name == "A*" || name == "Astar") return Policy::AStar;
-  if (name == "B") return Policy::B;
-  if (name == "B*" || name == "Bstar") return Policy::BStar;
-  throw std::invalid_argument("allocation policy: unknown case \"" + std::string(name) +
-                              "\" (expected nominal, A, A*, B or B*)");
-}
-
 AllocationOptions default_options(Policy p) {
   AllocationOptions o;
   o.redefine_on_bounds = is_starred(p);

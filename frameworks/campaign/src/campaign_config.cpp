@@ -15,12 +15,12 @@
 #include "hamr/core/input_limits.hpp"
 #include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
-#include "hamr/mission/yaml_reader.hpp"
+#include "hamr/config/yaml_reader.hpp"
 
 namespace hamr::campaign {
 namespace {
 
-using mission::detail::YamlMap;
+using config::YamlMap;
 namespace lim = hamr::limits;
 
 /// A fault time [s]: within the longest mission (checked against this
@@ -129,7 +129,7 @@ FaultFreeRuns fault_free_runs(const YamlMap& root) {
 CampaignConfig load_campaign_config(const std::string& path) {
   CampaignConfig c;
   c.file = path;
-  YamlMap root(mission::detail::load_yaml_file(path), path, "");
+  YamlMap root(config::load_yaml_file(path), path, "");
 
   const std::filesystem::path mission = root.string("mission");
   c.mission = mission.is_absolute()
@@ -165,10 +165,7 @@ CampaignConfig load_campaign_config(const std::string& path) {
   if (root.has("detection_delays")) c.detection_delays = distinct_numbers(root, "detection_delays", lim::kDelay);
   c.effectiveness = root.number("effectiveness", kEffectiveness, 0.0);
   if (root.has("fault_kind")) {
-    const std::string kind = root.string("fault_kind");
-    const std::optional<sim::FaultKind> k = sim::fault_kind_from_string(kind);
-    if (!k) root.fail("fault_kind", "unknown fault kind " + quote(kind) + " (known: motor, propeller)");
-    c.fault_kind = *k;
+    c.fault_kind = root.choice("fault_kind", sim::kFaultKindNames);
   }
   c.run_limit = static_cast<std::uint64_t>(
       root.whole("run_limit", 1, static_cast<long long>(lim::kMaxCampaignRuns), static_cast<long long>(c.run_limit)));
@@ -196,14 +193,14 @@ CampaignConfig load_campaign_config(const std::string& path) {
   if (root.has("fault_free")) c.fault_free = fault_free_runs(root);
   c.sensors = settings_list<mission::SensorsConfig>(
       root, "sensors", [](const YamlMap& parent, const std::string& key) {
-        return mission::detail::read_sensors(parent, key);
+        return config::read_sensors(parent, key);
       });
   c.plant = settings_list<mission::PlantConfig>(root, "plant", [](const YamlMap& parent, const std::string& key) {
-    return mission::detail::read_plant(parent.map(key));
+    return config::read_plant(parent.map(key));
   });
   c.fdd = settings_list<mission::FddConfig>(root, "fdd", [](const YamlMap& parent, const std::string& key) {
     std::optional<double> delay;
-    mission::FddConfig f = mission::detail::read_fdd(parent.map(key), delay, false);
+    mission::FddConfig f = config::read_fdd(parent.map(key), delay, false);
     if (delay) parent.fail(key + ".detection_delay", "give the fixed delays as detection_delays");
     return f;
   });
@@ -236,20 +233,21 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
   }
   const std::vector<mission::FddConfig> fdds = c.fdd.empty() ? std::vector<mission::FddConfig>{m.fdd} : c.fdd;
   for (std::size_t k = 0; k < fdds.size(); ++k) {
-    if (fdds[k].type != "fixed_delay" && !c.detection_delays.empty()) {
-      fail("detection_delays", "applies to the fdd type fixed_delay only; this campaign flies the " + fdds[k].type +
+    if (fdds[k].type != config::FddType::FixedDelay && !c.detection_delays.empty()) {
+      fail("detection_delays", "applies to the fdd type fixed_delay only; this campaign flies the " +
+                                   std::string(name_of(config::kFddTypeNames, fdds[k].type)) +
                                    " detector");
     }
   }
   for (std::size_t k = 0; k < c.fdd.size(); ++k) {
     try {
-      mission::detail::validate_fdd(c.fdd[k], m.controller.inner_sample);
+      config::validate_fdd(c.fdd[k], m.controller.inner_sample);
     } catch (const std::invalid_argument& e) {
       fail(c.fdd.size() > 1 ? item("fdd", k) : "fdd", e.what());
     }
   }
   for (std::size_t k = 0; k < c.sensors.size(); ++k) {
-    mission::detail::check_estimator(c.sensors[k], m.controller.inner_sample, m.gravity, c.file,
+    config::check_estimator(c.sensors[k], m.controller.inner_sample, m.gravity, c.file,
                                      c.sensors.size() > 1 ? item("sensors", k) : "sensors");
   }
   const std::vector<mission::SensorsConfig> sensors =

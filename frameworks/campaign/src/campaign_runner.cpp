@@ -116,7 +116,7 @@ nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>&
   const RunPlan& p = c.plan;
   nlohmann::json cases = nlohmann::json::array();
   for (const auto& cc : p.cases) {
-    cases.push_back({{"name", cc.name}, {"policy", cc.policy}, {"algorithm2", cc.algorithm2},
+    cases.push_back({{"name", cc.name}, {"policy", to_string(cc.policy)}, {"algorithm2", cc.algorithm2},
                      {"redefine_on_bounds", cc.redefine_on_bounds}});
   }
   nlohmann::json sets = nlohmann::json::array();
@@ -132,8 +132,8 @@ nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>&
   for (const FlightSetting& g : p.settings) {
     settings.push_back({{"sensors", sensors_type(g.sensors)},
                         {"sensor_seed", g.sensors.enabled ? nlohmann::json(g.sensors.seed) : nlohmann::json(nullptr)},
-                        {"motor_dynamics", g.plant.motor_dynamics},
-                        {"fdd", g.fdd.type},
+                        {"motor_dynamics", name_of(config::kMotorDynamicsNames, g.plant.motor_dynamics)},
+                        {"fdd", name_of(config::kFddTypeNames, g.fdd.type)},
                         {"parameters", {settings_text(g.sensors), settings_text(g.plant), settings_text(g.fdd)}}});
   }
   nlohmann::json j = summary_json(records);

@@ -30,7 +30,7 @@ RunRecord planned_record(const Campaign& c, std::size_t index) {
   r.sensor_seed = run.sensor_seed;
   r.setting = run.setting;
   const FlightSetting& g = p.settings[run.setting];
-  r.sensors = sensors_type(g.sensors);
+  r.sensors = g.sensors.enabled;
   r.motor_dynamics = g.plant.motor_dynamics;
   r.fdd = g.fdd.type;
   r.initial_reliability = p.initial_reliabilities[run.sample];

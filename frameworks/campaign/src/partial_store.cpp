@@ -54,7 +54,7 @@ bool matches_plan(const Campaign& c, const RunRecord& r) {
   const mission::CaseConfig& cc = p.cases[run.case_index];
   const Prediction& q = p.predictions[run.fault_set];
   const FlightSetting& g = p.settings[run.setting];
-  const bool same_setting = r.setting == run.setting && r.sensors == sensors_type(g.sensors) &&
+  const bool same_setting = r.setting == run.setting && r.sensors == g.sensors.enabled &&
                             r.motor_dynamics == g.plant.motor_dynamics && r.fdd == g.fdd.type;
   return same_setting && r.fault_set == p.fault_sets[run.fault_set] && r.fault_time == p.fault_times[run.fault_time] &&
          r.detection_delay == p.detection_delays[run.delay] && r.effectiveness == p.effectiveness &&

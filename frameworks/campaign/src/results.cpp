@@ -179,6 +179,18 @@ constexpr CsvColumn text_column(const char* name, CsvPresence p) {
           }};
 }
 
+/// Enumerations by their name tables (hamr/core/enum_names.hpp).
+template <auto M, const auto& Names>
+constexpr CsvColumn enum_column(const char* name) {
+  return {name, false, CsvPresence::Always,
+          [](const RunRecord& r, std::size_t) { return std::string(name_of(Names, r.*M)); },
+          [](const std::string& s, std::size_t, int, RunRecord& r) {
+            const auto v = value_of(Names, s);
+            if (v) r.*M = *v;
+            return v.has_value();
+          }};
+}
+
 /// THE column order of results.csv (and of the partial files' rows): the
 /// header, csv_line() and parse_csv_line() all follow this table.
 const CsvColumn kCsvColumns[] = {
@@ -192,16 +204,16 @@ const CsvColumn kCsvColumns[] = {
     number_column<&RunRecord::detection_delay>("detection_delay", CsvPresence::Always),
     number_column<&RunRecord::effectiveness>("effectiveness", CsvPresence::Always),
     text_column<&RunRecord::case_name, false>("case", CsvPresence::Always),
-    text_column<&RunRecord::policy, false>("policy", CsvPresence::Always),
+    enum_column<&RunRecord::policy, allocation::kPolicyNames>("policy"),
     {"algorithm2", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::string(r.algorithm2 ? "1" : "0"); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_flag(s, r.algorithm2); }},
     {"sample", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.sample); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.sample); }},
     {"setting", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.setting); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.setting); }},
-    text_column<&RunRecord::sensors, false>("sensors", CsvPresence::Always),
-    text_column<&RunRecord::motor_dynamics, false>("motor_dynamics", CsvPresence::Always),
-    text_column<&RunRecord::fdd, false>("fdd", CsvPresence::Always),
+    enum_column<&RunRecord::sensors, config::kSensorsTypeNames>("sensors"),
+    enum_column<&RunRecord::motor_dynamics, config::kMotorDynamicsNames>("motor_dynamics"),
+    enum_column<&RunRecord::fdd, config::kFddTypeNames>("fdd"),
     {"sensor_seed", false, CsvPresence::Always,  // blank: no sensors
      [](const RunRecord& r, std::size_t) { return r.sensor_seed ? std::to_string(*r.sensor_seed) : std::string(); },
      [](const std::string& s, std::size_t, int, RunRecord& r) {

@@ -20,57 +20,7 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-/// A flight setting as one line of words (every parameter), one word at a time.
-struct SettingsLine {
-  std::string text;
-  SettingsLine& operator<<(const std::string& word) {
-    if (!text.empty() && text.back() != '\n') text += ' ';
-    text += word;
-    return *this;
-  }
-  SettingsLine& operator<<(double d) { return *this << detail::number(d); }
-  SettingsLine& operator<<(const sim::ImuNoise& n) {
-    return *this << n.noise_density << n.random_walk << n.bias_correlation_time << n.turn_on_bias_sigma;
-  }
-  SettingsLine& operator<<(const sim::WhiteNoise& w) { return *this << w.sigma << w.turn_on_bias_sigma; }
-};
-
 }  // namespace
-
-const char* sensors_type(const mission::SensorsConfig& s) { return s.enabled ? "imu_gnss" : "none"; }
-
-std::string settings_text(const mission::SensorsConfig& c) {
-  SettingsLine s;
-  s << "sensors" << sensors_type(c);
-  if (c.enabled) {
-    const sim::SensorParameters& q = c.parameters;
-    s << "seed" << std::to_string(c.seed) << "estimator" << c.estimator << "alignment" << c.alignment << "gyroscope"
-      << q.gyroscope
-      << "accelerometer" << q.accelerometer << "position" << q.position << "velocity" << q.velocity << "tilt" << q.tilt
-      << "heading" << q.heading;
-  }
-  return s.text;
-}
-
-std::string settings_text(const mission::PlantConfig& p) {
-  SettingsLine s;
-  s << "plant" << p.motor_dynamics << p.max_rotor_acceleration;
-  return s.text;
-}
-
-std::string settings_text(const mission::FddConfig& f) {
-  SettingsLine s;
-  s << "fdd" << f.type;
-  if (f.type == "residual") {
-    const estimation::ResidualDetectorParameters& r = f.residual;
-    s << r.false_alarm_rate << std::to_string(r.confirmation_samples) << r.revision_time << r.warmup_time
-      << r.baseline_time_constant << r.min_loss;
-  } else if (f.type == "rpm") {
-    const estimation::RpmDetectorParameters& r = f.rpm;
-    s << r.false_alarm_rate << std::to_string(r.confirmation_samples) << r.revision_time << r.min_speed;
-  }
-  return s.text;
-}
 
 Prediction predict(const CompiledAirframe& ca, RotorSet failed, double effectiveness) {
   if (!(effectiveness >= 0.0 && effectiveness < 1.0)) {
@@ -251,7 +201,7 @@ std::string canonical_text(const RunPlan& p) {
     s += "\n";
   }
   for (const auto& c : p.cases) {
-    s += "case " + c.name + " " + c.policy + " " + (c.algorithm2 ? "1" : "0") + " " + (c.redefine_on_bounds ? "1" : "0") +
+    s += "case " + c.name + " " + to_string(c.policy) + " " + (c.algorithm2 ? "1" : "0") + " " + (c.redefine_on_bounds ? "1" : "0") +
          "\n";
   }
   for (std::size_t g = 0; g < p.settings.size(); ++g) {

@@ -15,7 +15,7 @@
 #include "hamr/core/input_limits.hpp"
 #include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
-#include "hamr/mission/yaml_reader.hpp"
+#include "hamr/config/yaml_reader.hpp"
 
 namespace hamr::mission {
 namespace {
@@ -71,7 +71,7 @@ Observation load_yaml_observation(const std::string& path, int n, double t_f) {
   Observation o;
   o.source = path;
   o.t_m.assign(static_cast<std::size_t>(n), {});
-  detail::YamlMap root(detail::load_yaml_file(path), path, "");
+  config::YamlMap root(config::load_yaml_file(path), path, "");
   o.scenario = root.string("scenario", "");
   o.case_name = root.string("case", "");
   if (!o.scenario.empty()) check_name(o.scenario, path, "scenario");
@@ -302,7 +302,7 @@ std::pair<const ScenarioConfig*, const CaseConfig*> calibration_flight(const Mis
   const CaseConfig* c = nullptr;
   for (const std::string& name : scenario->cases) {
     const CaseConfig& cc = m.case_named(name);
-    if (obs.case_name.empty() ? cc.policy == "Nominal" : cc.name == obs.case_name) {
+    if (obs.case_name.empty() ? cc.policy == allocation::Policy::Nominal : cc.name == obs.case_name) {
       c = &cc;
       break;
     }
@@ -315,9 +315,9 @@ std::pair<const ScenarioConfig*, const CaseConfig*> calibration_flight(const Mis
     }
     throw InputError(m.file, "scenarios." + scenario->name + ".cases", "has no case with policy Nominal");
   }
-  if (c->policy != "Nominal") {
+  if (c->policy != allocation::Policy::Nominal) {
     throw InputError(m.file, "cases." + c->name,
-                     "has policy " + c->policy + "; only a Nominal case flies independently of the reliabilities");
+                     std::string("has policy ") + to_string(c->policy) + "; only a Nominal case flies independently of the reliabilities");
   }
   return {scenario, c};
 }

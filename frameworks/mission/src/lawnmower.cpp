@@ -99,17 +99,6 @@ sim::Trajectory build_lawnmower(const LawnmowerSpec& s, double V) {
 
 }  // namespace
 
-const char* to_string(CornerYaw y) { return y == CornerYaw::Step ? "step" : "turn"; }
-
-const char* to_string(LawnmowerCorners c) {
-  switch (c) {
-    case LawnmowerCorners::Smooth: return "smooth";
-    case LawnmowerCorners::Step: return "step";
-    case LawnmowerCorners::Ramp: return "ramp";
-  }
-  return "?";
-}
-
 double lawnmower_cruise_speed(const LawnmowerSpec& spec) {
   validate(spec);
   const double fastest = build_lawnmower(spec, spec.max_speed).duration();

@@ -9,6 +9,7 @@
 #include "hamr/allocation/policies.hpp"
 #include "hamr/control/cascade_controller.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/estimation/fixed_delay_detector.hpp"
 #include "hamr/estimation/residual_detector.hpp"
 #include "hamr/estimation/rpm_detector.hpp"
 #include "hamr/estimation/state_estimator.hpp"
@@ -75,7 +76,7 @@ class Plant final : public LoopComponent {
         k_b_(af.rotor_count()),
         u_max_(af.u_max()) {
     for (int i = 0; i < af.rotor_count(); ++i) k_b_(i) = af.rotors[static_cast<std::size_t>(i)].k_b;
-    if (p.motor_dynamics == "first_order") {
+    if (p.motor_dynamics == config::MotorDynamics::FirstOrder) {
       motors_.emplace(af, p.max_rotor_acceleration);
       mean_ = Eigen::VectorXd::Zero(af.rotor_count());
       scratch_ = Eigen::VectorXd::Zero(af.rotor_count());
@@ -242,64 +243,25 @@ class Controller final : public LoopComponent {
 
 // ---------------------------------------------------------------- fault detection and diagnosis
 
-/// fdd: fixed_delay: the paper's FDD (Section 7.3), an oracle that reports
-/// each fault of the injector a fixed delay later, with its effectiveness.
-class FixedDelayDiagnosis final : public LoopComponent {
+/// The fault detection and diagnosis: one detector of
+/// estimation/rotor_fault_detector.hpp (the class of fdd.type), fed the
+/// signals of the sample; its diagnosis goes to the loop's signals and the
+/// run's detection time.
+class FaultDiagnosis final : public LoopComponent {
  public:
   const char* role() const override { return "fdd"; }
-  FixedDelayDiagnosis(const sim::FaultInjector& injector, double delay) : fdd_(injector, delay) {}
+  explicit FaultDiagnosis(std::unique_ptr<estimation::RotorFaultDetector> detector) : detector_(std::move(detector)) {}
   void sample(LoopSignals& s) override {
-    const RotorSet detected = fdd_.detected(s.t);
-    if ((detected & ~s.declared) && !s.result->detection_time) s.result->detection_time = grid_time(s.t);
-    s.declared = detected;
-    s.diagnosed = detected;
-    fdd_.reported_effectiveness(s.t, s.xi_hat);
+    detector_->step({s.t, &s.y, &s.esc_speed, &s.allocation.u_T});
+    const estimation::Diagnosis& d = detector_->diagnosis();
+    s.xi_hat = d.effectiveness;
+    s.declared = d.declared;
+    s.diagnosed = d.confirmed;
+    if (d.first_declaration && !s.result->detection_time) s.result->detection_time = grid_time(*d.first_declaration);
   }
 
  private:
-  sim::FaultDetector fdd_;
-};
-
-/// A detector's diagnosis to the loop's signals and the run's detection time.
-void report(const estimation::Diagnosis& d, LoopSignals& s) {
-  s.xi_hat = d.effectiveness;
-  s.declared = d.declared;
-  s.diagnosed = d.confirmed;
-  if (d.first_declaration && !s.result->detection_time) s.result->detection_time = grid_time(*d.first_declaration);
-}
-
-/// fdd: residual: the model-based detector, from the sensors and the
-/// commands of the last interval (never the injector).
-class ResidualDiagnosis final : public LoopComponent {
- public:
-  const char* role() const override { return "fdd"; }
-  ResidualDiagnosis(const Airframe& af, const estimation::ResidualDetectorParameters& p,
-                    const estimation::ResidualNoise& noise, double dt, const sim::MotorBank* motors)
-      : detector_(af, p, noise, dt, motors) {}
-  void sample(LoopSignals& s) override {
-    detector_.step(s.t, s.y.gyroscope, s.y.accelerometer, s.allocation.u_T);
-    report(detector_.diagnosis(), s);
-  }
-
- private:
-  estimation::ResidualDetector detector_;
-};
-
-/// fdd: rpm: the ESC-telemetry detector, from the telemetry and the commands
-/// of the last interval (never the injector).
-class RpmDiagnosis final : public LoopComponent {
- public:
-  const char* role() const override { return "fdd"; }
-  RpmDiagnosis(const Airframe& af, const estimation::RpmDetectorParameters& p, const estimation::RpmNoise& noise,
-               double dt, const sim::MotorBank* motors)
-      : detector_(af, p, noise, dt, motors) {}
-  void sample(LoopSignals& s) override {
-    detector_.step(s.t, s.esc_speed, s.allocation.u_T);
-    report(detector_.diagnosis(), s);
-  }
-
- private:
-  estimation::RpmDetector detector_;
+  std::unique_ptr<estimation::RotorFaultDetector> detector_;
 };
 
 // ---------------------------------------------------------------- prognostics, allocator
@@ -339,13 +301,6 @@ class Prognostics final : public LoopComponent {
   RotorSet applied_ = 0;
 };
 
-allocation::Desaturation desaturation_of(const std::string& s) {
-  if (s == "clamp") return allocation::Desaturation::Clamp;
-  if (s == "least_squares") return allocation::Desaturation::BoundedLeastSquares;
-  if (s == "prioritized") return allocation::Desaturation::Prioritized;
-  return allocation::Desaturation::Paper;
-}
-
 /// Health-aware weights (Section 6), I_B (41) or Algorithm 2 with Ms (48),
 /// and Algorithm 1.
 class Allocator final : public LoopComponent {
@@ -354,7 +309,7 @@ class Allocator final : public LoopComponent {
   Allocator(const CompiledAirframe& ca, const CaseConfig& c, double R_th)
       : ca_(ca),
         allocator_(ca.airframe.B_str, ca.airframe.u_max()),
-        policy_(allocation::policy_from_string(c.policy)),
+        policy_(c.policy),
         options_(allocation::default_options(policy_)),
         algorithm2_(c.algorithm2),
         R_th_(R_th),
@@ -362,7 +317,7 @@ class Allocator final : public LoopComponent {
         I_B_(ca.rotor_count()),
         scratch_(ca.rotor_count()) {
     options_.redefine_on_bounds = c.redefine_on_bounds;
-    options_.desaturation = desaturation_of(c.saturation);
+    options_.desaturation = c.saturation;
   }
   allocation::AllocationResult make_result() const { return allocator_.make_result(); }
 
@@ -552,32 +507,40 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
   std::unique_ptr<LoopComponent> estimator;
   if (!f.sensors.enabled) {
     estimator = std::make_unique<ExactState>();
-  } else if (f.sensors.estimator == "direct") {
+  } else if (f.sensors.estimator == config::Estimator::Direct) {
     estimator = std::make_unique<DirectEstimate>();
   } else {
     estimator = std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity, noisy->model(),
                                                  f.sensors.alignment);
   }
   auto controller = std::make_unique<Controller>(af, m.controller, ctx.trajectory, dt);
-  std::unique_ptr<LoopComponent> fdd, telemetry;
-  if (f.fdd.type == "residual") {
-    // Thresholds from the noise of the sensors (of the default sensors when the state is exact).
-    const sim::SensorParameters& p = f.sensors.enabled ? f.sensors.parameters : sim::SensorParameters{};
-    const estimation::ResidualNoise noise{noisy ? noisy->model().accelerometer_sigma()
-                                                : p.accelerometer.noise_density / std::sqrt(dt),
-                                          noisy ? noisy->model().gyroscope_sigma()
-                                                : p.gyroscope.noise_density / std::sqrt(dt)};
-    fdd = std::make_unique<ResidualDiagnosis>(af, f.fdd.residual, noise, dt, plant->motors());
-  } else if (f.fdd.type == "rpm") {
-    // Thresholds from the telemetry's noise figures (also when the telemetry is exact, sensors: none).
-    const sim::EscTelemetryParameters esc;
-    telemetry = std::make_unique<EscTelemetry>(
-        n, esc, f.sensors.enabled ? std::optional<std::uint64_t>(f.sensors.seed) : std::nullopt);
-    fdd = std::make_unique<RpmDiagnosis>(af, f.fdd.rpm, estimation::RpmNoise{esc.relative_noise, esc.pole_pairs}, dt,
-                                         plant->motors());
-  } else {
-    fdd = std::make_unique<FixedDelayDiagnosis>(injector, f.detection_delay);
+  std::unique_ptr<estimation::RotorFaultDetector> detector;
+  std::unique_ptr<LoopComponent> telemetry;
+  switch (f.fdd.type) {
+    case config::FddType::FixedDelay:
+      detector = std::make_unique<estimation::FixedDelayDetector>(injector, f.detection_delay);
+      break;
+    case config::FddType::Residual: {
+      // Thresholds from the noise of the sensors (of the default sensors when the state is exact).
+      const sim::SensorParameters& p = f.sensors.enabled ? f.sensors.parameters : sim::SensorParameters{};
+      const estimation::ResidualNoise noise{noisy ? noisy->model().accelerometer_sigma()
+                                                  : p.accelerometer.noise_density / std::sqrt(dt),
+                                            noisy ? noisy->model().gyroscope_sigma()
+                                                  : p.gyroscope.noise_density / std::sqrt(dt)};
+      detector = std::make_unique<estimation::ResidualDetector>(af, f.fdd.residual, noise, dt, plant->motors());
+      break;
+    }
+    case config::FddType::Rpm: {
+      // Thresholds from the telemetry's noise figures (also when the telemetry is exact, sensors: none).
+      const sim::EscTelemetryParameters esc;
+      telemetry = std::make_unique<EscTelemetry>(
+          n, esc, f.sensors.enabled ? std::optional<std::uint64_t>(f.sensors.seed) : std::nullopt);
+      detector = std::make_unique<estimation::RpmDetector>(
+          af, f.fdd.rpm, estimation::RpmNoise{esc.relative_noise, esc.pole_pairs}, dt, plant->motors());
+      break;
+    }
   }
+  auto fdd = std::make_unique<FaultDiagnosis>(std::move(detector));
   auto prognostics = std::make_unique<Prognostics>(m, af, *ca.structure);
   auto allocator = std::make_unique<Allocator>(ca, c, m.reliability.R_th);
   s.allocation = allocator->make_result();

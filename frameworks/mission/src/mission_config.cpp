@@ -10,18 +10,15 @@
 #include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
-#include "hamr/estimation/state_estimator.hpp"
 #include "hamr/mission/run.hpp"
-#include "hamr/mission/yaml_reader.hpp"
+#include "hamr/config/yaml_reader.hpp"
 
 namespace hamr::mission {
 namespace {
 
-using detail::YamlMap;
+using config::YamlMap;
 namespace lim = hamr::limits;
 
-const std::set<std::string> kPolicies = {"Nominal", "A", "A*", "B", "B*"};
-const std::set<std::string> kSaturations = {"paper", "clamp", "least_squares", "prioritized"};
 
 void check_size(const YamlMap& m, const std::string& key, const std::vector<double>& v, std::size_t n) {
   if (v.size() != n) m.fail(key, "must have " + std::to_string(n) + " entries, has " + std::to_string(v.size()));
@@ -40,8 +37,6 @@ constexpr Bounds kThreshold{0.0, 1.0, true, true, ""};       // (0, 1)
 /// (load_rate_signal.hpp).
 constexpr Bounds kRateCutoff = closed(0.0, 1e3, "Hz");
 constexpr Bounds kRateGate{0.0, 1.0, false, true, ""};
-/// The estimator's pre-flight alignment: [0, 600] s (10 minutes on the ground).
-constexpr Bounds kAlignment = closed(0.0, 600.0, "s");
 
 /// True when a / b is a whole number >= 1 (to 1e-9 relative).
 bool whole_multiple(double a, double b) {
@@ -71,16 +66,7 @@ TrajectoryConfig read_trajectory(const YamlMap& m, double inner_sample) {
   TrajectoryConfig t;
   const std::string type = m.string("type", "lawnmower");
   if (type != "lawnmower") m.fail("type", "unknown trajectory type '" + type + "' (known: lawnmower)");
-  const std::string corners = m.string("corners", to_string(t.corners));
-  if (corners == "smooth") {
-    t.corners = LawnmowerCorners::Smooth;
-  } else if (corners == "step") {
-    t.corners = LawnmowerCorners::Step;
-  } else if (corners == "ramp") {
-    t.corners = LawnmowerCorners::Ramp;
-  } else {
-    m.fail("corners", "unknown corners '" + corners + "' (known: smooth, step, ramp)");
-  }
+  t.corners = m.choice("corners", kCornersNames, t.corners);
   t.field_length = m.number("field_length", lim::kDistance, t.field_length);
   t.field_width = m.number("field_width", lim::kDistance, t.field_width);
   t.lane_spacing = m.number("lane_spacing", lim::kDistance, t.lane_spacing);
@@ -91,12 +77,7 @@ TrajectoryConfig read_trajectory(const YamlMap& m, double inner_sample) {
   t.hold = m.number("hold", lim::kDelay, t.hold);
   // Keys the chosen corners do not use are errors, not silently ignored.
   if (t.corners != LawnmowerCorners::Smooth) {
-    const std::string yaw = m.string("corner_yaw", to_string(t.corner_yaw));
-    if (yaw == "step") {
-      t.corner_yaw = CornerYaw::Step;
-    } else if (yaw != "turn") {
-      m.fail("corner_yaw", "unknown corner_yaw '" + yaw + "' (known: turn, step)");
-    }
+    t.corner_yaw = m.choice("corner_yaw", kCornerYawNames, t.corner_yaw);
   } else if (m.has("corner_yaw")) {
     m.fail("corner_yaw", "is used by corners: step | ramp only (smooth corners turn in place)");
   }
@@ -119,12 +100,7 @@ TrajectoryConfig read_trajectory(const YamlMap& m, double inner_sample) {
 
 reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vector<double>& R0) {
   reliability::ReliabilityParameters p;
-  const std::string reading = m.string("reading", reliability::to_string(p.reading));
-  try {
-    p.reading = reliability::load_reading_from_string(reading);
-  } catch (const std::invalid_argument& e) {
-    m.fail("reading", e.what());
-  }
+  p.reading = m.choice("reading", reliability::kLoadReadingNames, p.reading);
   R0 = m.numbers("initial", kUnitInterval);
   if (R0.size() > static_cast<std::size_t>(kMaxRotors)) {
     m.fail("initial", "has " + std::to_string(R0.size()) + " entries, more than the " + std::to_string(kMaxRotors) +
@@ -144,150 +120,20 @@ reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vecto
     p.tau_du = m.positive("tau_du");
   } else {
     for (const char* key : {"tau_u", "tau_du"}) {
-      if (m.has(key)) m.fail(key, "is not used by reading " + reading + " (only by time_constant)");
+      if (m.has(key)) m.fail(key, std::string("is not used by reading ") + to_string(p.reading) + " (only by time_constant)");
     }
   }
   m.reject_unknown();
   return p;
 }
 
-sim::ImuNoise read_imu(const YamlMap& m, sim::ImuNoise n) {
-  n.noise_density = m.number("noise_density", n.noise_density);
-  n.random_walk = m.number("random_walk", n.random_walk);
-  n.bias_correlation_time = m.positive("bias_correlation_time", n.bias_correlation_time);
-  n.turn_on_bias_sigma = m.number("turn_on_bias_sigma", n.turn_on_bias_sigma);
-  m.reject_unknown();
-  if (n.noise_density < 0.0) m.fail("noise_density", "must be non-negative");
-  if (n.random_walk < 0.0) m.fail("random_walk", "must be non-negative");
-  if (n.turn_on_bias_sigma < 0.0) m.fail("turn_on_bias_sigma", "must be non-negative");
-  return n;
-}
-
-sim::WhiteNoise read_white(const YamlMap& m, sim::WhiteNoise w) {
-  w.sigma = m.number("sigma", w.sigma);
-  w.turn_on_bias_sigma = m.number("turn_on_bias_sigma", w.turn_on_bias_sigma);
-  m.reject_unknown();
-  if (w.sigma < 0.0) m.fail("sigma", "must be non-negative");
-  if (w.turn_on_bias_sigma < 0.0) m.fail("turn_on_bias_sigma", "must be non-negative");
-  return w;
-}
-
 }  // namespace
-
-namespace detail {
-
-SensorsConfig read_sensors(const YamlMap& parent, const std::string& key) {
-  SensorsConfig c;
-  const YAML::Node v = parent.raw(key);
-  if (v.IsScalar()) {
-    if (v.Scalar() != "none") parent.fail(key, "must be 'none' or a map with type: imu_gnss");
-    return c;
-  }
-  const YamlMap m = parent.map(key);
-  const std::string type = m.string("type");
-  if (type == "none") {
-    m.reject_unknown();
-    return c;
-  }
-  if (type != "imu_gnss") m.fail("type", "unknown sensors type " + quote(type) + " (known: none, imu_gnss)");
-  c.enabled = true;
-  c.seed = static_cast<std::uint64_t>(m.whole("seed", 0, lim::kMaxWhole, static_cast<long long>(c.seed)));
-  c.estimator = m.string("estimator", c.estimator);
-  if (c.estimator != "kalman" && c.estimator != "direct") {
-    m.fail("estimator", "unknown estimator " + quote(c.estimator) + " (known: kalman, direct)");
-  }
-  c.alignment = m.number("alignment", kAlignment, c.alignment);
-  if (c.estimator != "kalman" && m.has("alignment")) m.fail("alignment", "is used by estimator kalman only");
-  sim::SensorParameters& p = c.parameters;
-  if (m.has("gyroscope")) p.gyroscope = read_imu(m.map("gyroscope"), p.gyroscope);
-  if (m.has("accelerometer")) p.accelerometer = read_imu(m.map("accelerometer"), p.accelerometer);
-  if (m.has("position")) p.position = read_white(m.map("position"), p.position);
-  if (m.has("velocity")) p.velocity = read_white(m.map("velocity"), p.velocity);
-  if (m.has("tilt")) p.tilt = read_white(m.map("tilt"), p.tilt);
-  if (m.has("heading")) p.heading = read_white(m.map("heading"), p.heading);
-  m.reject_unknown();
-  return c;
-}
-
-PlantConfig read_plant(const YamlMap& m) {
-  PlantConfig p;
-  p.motor_dynamics = m.string("motor_dynamics", p.motor_dynamics);
-  if (p.motor_dynamics != "none" && p.motor_dynamics != "first_order") {
-    m.fail("motor_dynamics", "unknown motor dynamics " + quote(p.motor_dynamics) + " (known: none, first_order)");
-  }
-  if (m.has("max_rotor_acceleration")) {
-    if (p.motor_dynamics != "first_order") m.fail("max_rotor_acceleration", "needs motor_dynamics: first_order");
-    p.max_rotor_acceleration = m.positive("max_rotor_acceleration");
-  }
-  m.reject_unknown();
-  return p;
-}
 
 namespace {
 
-/// The keys the residual and rpm detectors share: false_alarm_rate, confirmation_samples, revision_time.
-template <class Parameters>
-void read_confirmation(const YamlMap& m, Parameters& r) {
-  r.false_alarm_rate = m.positive("false_alarm_rate", r.false_alarm_rate);
-  r.confirmation_samples = static_cast<int>(m.whole("confirmation_samples", 1, 100, r.confirmation_samples));
-  r.revision_time = m.number("revision_time", r.revision_time);
-  if (r.revision_time < 0.0) m.fail("revision_time", "must be non-negative");
-}
-
-}  // namespace
-
-FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_required) {
-  FddConfig f;
-  f.type = m.string("type", f.type);
-  if (f.type == "fixed_delay") {
-    if (delay_required || m.has("detection_delay")) {
-      delay = m.number("detection_delay", lim::kDelay);
-    }
-  } else if (f.type == "residual") {
-    estimation::ResidualDetectorParameters& r = f.residual;
-    read_confirmation(m, r);
-    r.warmup_time = m.number("warmup_time", r.warmup_time);
-    if (r.warmup_time < 0.0) m.fail("warmup_time", "must be non-negative");
-    r.baseline_time_constant = m.positive("baseline_time_constant", r.baseline_time_constant);
-    r.min_loss = m.number("min_loss", r.min_loss);
-    if (!(r.min_loss > 0.0 && r.min_loss < 1.0)) m.fail("min_loss", "must lie in (0, 1)");
-  } else if (f.type == "rpm") {
-    estimation::RpmDetectorParameters& r = f.rpm;
-    read_confirmation(m, r);
-    r.min_speed = m.number("min_speed", r.min_speed);
-    if (!(r.min_speed > 0.0 && r.min_speed < 1.0)) m.fail("min_speed", "must lie in (0, 1)");
-  } else {
-    m.fail("type", "unknown fdd type " + quote(f.type) + " (known: fixed_delay, residual, rpm)");
-  }
-  m.reject_unknown();
-  return f;
-}
-
-void check_estimator(const SensorsConfig& s, double inner_sample, double gravity, const std::string& file,
-                     const std::string& key) {
-  if (!s.enabled || s.estimator != "kalman") return;
-  try {
-    const estimation::StateEstimator design(s.parameters, inner_sample, gravity);
-  } catch (const std::exception& e) {  // NumericalError from the DARE, std::invalid_argument
-    throw InputError(file, key,
-                     std::string("no steady-state Kalman filter for these sensor noises (") + e.what() +
-                         "): give the gyroscope and accelerometer a larger noise_density or a random_walk, or use "
-                         "estimator: direct");
-  }
-}
-
-void validate_fdd(const FddConfig& f, double inner_sample) {
-  if (f.type == "residual") estimation::validate(f.residual, inner_sample);
-  if (f.type == "rpm") estimation::validate(f.rpm, inner_sample);
-}
-
-}  // namespace detail
-
-namespace {
-
-using detail::read_fdd;
-using detail::read_plant;
-using detail::read_sensors;
+using config::read_fdd;
+using config::read_plant;
+using config::read_sensors;
 
 LossOfControlConfig read_loss(const YamlMap& m) {
   LossOfControlConfig l;
@@ -354,7 +200,7 @@ const CaseConfig& MissionConfig::case_named(const std::string& name) const {
 MissionConfig load_mission(const std::string& path) {
   MissionConfig m;
   m.file = path;
-  YamlMap root(detail::load_yaml_file(path), path, "");
+  YamlMap root(config::load_yaml_file(path), path, "");
 
   const std::filesystem::path airframe = root.string("airframe");
   m.airframe = airframe.is_absolute() ? airframe.string()
@@ -388,14 +234,14 @@ MissionConfig load_mission(const std::string& path) {
     m.fdd = read_fdd(root.map("fdd"), delay, true);
     m.detection_delay = delay.value_or(0.0);
     try {
-      detail::validate_fdd(m.fdd, m.controller.inner_sample);
+      config::validate_fdd(m.fdd, m.controller.inner_sample);
     } catch (const std::invalid_argument& e) {
       root.fail("fdd", e.what());
     }
   }
   if (root.has("sensors")) {
     m.sensors = read_sensors(root, "sensors");
-    detail::check_estimator(m.sensors, m.controller.inner_sample, m.gravity, path, "sensors");
+    config::check_estimator(m.sensors, m.controller.inner_sample, m.gravity, path, "sensors");
   }
   if (root.has("plant")) m.plant = read_plant(root.map("plant"));
 
@@ -406,14 +252,10 @@ MissionConfig load_mission(const std::string& path) {
       YamlMap c = cases.map(name);
       CaseConfig cc;
       cc.name = name;
-      cc.policy = c.string("policy");
-      if (!kPolicies.count(cc.policy)) c.fail("policy", "unknown policy " + quote(cc.policy) + " (known: Nominal, A, A*, B, B*)");
+      cc.policy = c.choice("policy", allocation::kPolicyNames);
       cc.algorithm2 = c.boolean("algorithm2", false);
-      cc.redefine_on_bounds = c.boolean("redefine_on_bounds", cc.policy == "A*" || cc.policy == "B*");
-      cc.saturation = c.string("saturation", cc.saturation);
-      if (!kSaturations.count(cc.saturation)) {
-        c.fail("saturation", "unknown saturation " + quote(cc.saturation) + " (known: paper, clamp, least_squares, prioritized)");
-      }
+      cc.redefine_on_bounds = c.boolean("redefine_on_bounds", allocation::is_starred(cc.policy));
+      cc.saturation = c.choice("saturation", allocation::kDesaturationNames, cc.saturation);
       c.reject_unknown();
       m.cases.push_back(cc);
     }
@@ -434,10 +276,7 @@ MissionConfig load_mission(const std::string& path) {
         fc.rotor = static_cast<int>(f.whole("rotor", 1, kMaxRotors));
         fc.time = f.number("time");
         fc.effectiveness = f.number("effectiveness", kEffectiveness, 0.0);
-        const std::string kind = f.string("kind", "motor");
-        const std::optional<sim::FaultKind> k = sim::fault_kind_from_string(kind);
-        if (!k) f.fail("kind", "unknown fault kind " + quote(kind) + " (known: motor, propeller)");
-        fc.kind = *k;
+        fc.kind = f.choice("kind", sim::kFaultKindNames, sim::FaultKind::Motor);
         f.reject_unknown();
         if (fc.time < 0.0 || fc.time >= m.trajectory.duration) {
           f.fail("time", "must lie inside the mission [0, " + number_text(m.trajectory.duration) + ") s, got " +
@@ -449,14 +288,14 @@ MissionConfig load_mission(const std::string& path) {
       sc.plots = s.boolean("plots", sc.plots);
       if (s.has("sensors")) {
         sc.sensors = read_sensors(s, "sensors");
-        detail::check_estimator(*sc.sensors, m.controller.inner_sample, m.gravity, path, s.where("sensors"));
+        config::check_estimator(*sc.sensors, m.controller.inner_sample, m.gravity, path, s.where("sensors"));
       }
       if (s.has("plant")) sc.plant = read_plant(s.map("plant"));
       if (s.has("fdd")) {
         sc.fdd = read_fdd(s.map("fdd"), sc.detection_delay, false);
-        if (sc.fdd->type == "fixed_delay" && !sc.detection_delay) sc.detection_delay = m.detection_delay;
+        if (sc.fdd->type == FddType::FixedDelay && !sc.detection_delay) sc.detection_delay = m.detection_delay;
         try {
-          detail::validate_fdd(*sc.fdd, m.controller.inner_sample);
+          config::validate_fdd(*sc.fdd, m.controller.inner_sample);
         } catch (const std::invalid_argument& e) {
           s.fail("fdd", e.what());
         }

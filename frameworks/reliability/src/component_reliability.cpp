@@ -27,20 +27,6 @@ LoadTerms load_terms(const ReliabilityParameters& p, double I_u, double I_du, do
 
 }  // namespace
 
-const char* to_string(LoadReading r) {
-  switch (r) {
-    case LoadReading::TimeAverage: return "time_average";
-    case LoadReading::TimeConstant: return "time_constant";
-  }
-  return "?";
-}
-
-LoadReading load_reading_from_string(const std::string& s) {
-  if (s == "time_average") return LoadReading::TimeAverage;
-  if (s == "time_constant") return LoadReading::TimeConstant;
-  throw std::invalid_argument("unknown load reading '" + s + "' (known: time_average, time_constant)");
-}
-
 ComponentReliability::ComponentReliability(const ReliabilityParameters& p, const Eigen::VectorXd& R0,
                                            const Eigen::VectorXd& u_max)
     : p_(p), R0_(R0), u_max_(u_max) {

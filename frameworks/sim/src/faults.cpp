@@ -7,14 +7,6 @@
 
 namespace hamr::sim {
 
-const char* to_string(FaultKind k) { return k == FaultKind::Motor ? "motor" : "propeller"; }
-
-std::optional<FaultKind> fault_kind_from_string(const std::string& s) {
-  if (s == "motor") return FaultKind::Motor;
-  if (s == "propeller") return FaultKind::Propeller;
-  return std::nullopt;
-}
-
 FaultInjector::FaultInjector(int rotor_count, std::vector<RotorFault> faults)
     : n_(rotor_count), faults_(std::move(faults)) {
   if (n_ < 1 || n_ > kMaxRotors) {
@@ -73,44 +65,6 @@ RotorSet FaultInjector::faulty(double t) const {
     s |= RotorSet{1} << f.rotor;
   }
   return s;
-}
-
-FaultDetector::FaultDetector(const FaultInjector& injector, double delay) : injector_(injector), delay_(delay) {
-  if (!(std::isfinite(delay) && delay >= 0.0)) {
-    throw std::invalid_argument("FaultDetector: detection delay must be finite and >= 0");
-  }
-}
-
-void FaultDetector::reported_effectiveness(double t, Eigen::VectorXd& xi_hat) const {
-  xi_hat.resize(rotor_count());
-  xi_hat.setOnes();
-  for (const RotorFault& f : injector_.faults()) {
-    if (!(f.time + delay_ <= t)) break;
-    xi_hat(f.rotor) = f.effectiveness;
-  }
-}
-
-RotorSet FaultDetector::detected(double t) const {
-  RotorSet s = 0;
-  for (const RotorFault& f : injector_.faults()) {
-    if (!(f.time + delay_ <= t)) break;
-    s |= RotorSet{1} << f.rotor;
-  }
-  return s;
-}
-
-double FaultDetector::detection_time(std::size_t k) const {
-  if (k >= injector_.faults().size()) {
-    throw std::out_of_range("FaultDetector::detection_time: fault " + std::to_string(k) + " does not exist");
-  }
-  return injector_.faults()[k].time + delay_;
-}
-
-std::vector<double> FaultDetector::detection_times() const {
-  std::vector<double> t;
-  t.reserve(injector_.faults().size());
-  for (const RotorFault& f : injector_.faults()) t.push_back(f.time + delay_);
-  return t;
 }
 
 }  // namespace hamr::sim

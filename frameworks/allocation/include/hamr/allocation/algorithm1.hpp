@@ -69,6 +69,7 @@
 
 #include "hamr/allocation/bounded_least_squares.hpp"
 #include "hamr/allocation/generalized_inverse.hpp"
+#include "hamr/core/enum_names.hpp"
 
 namespace hamr::allocation {
 
@@ -97,8 +98,15 @@ enum class Desaturation {
   Prioritized,          ///< lexicographic: roll/pitch torque, then thrust, then yaw
 };
 
-/// "paper", "clamp", "least_squares", "prioritized".
-const char* to_string(Desaturation d);
+/// The names in mission files (`saturation:`), reports and bindings.
+inline constexpr EnumNames<Desaturation, 4> kDesaturationNames{
+    "saturation",
+    {{{Desaturation::Paper, "paper"},
+      {Desaturation::Clamp, "clamp"},
+      {Desaturation::BoundedLeastSquares, "least_squares"},
+      {Desaturation::Prioritized, "prioritized"}}}};
+/// "paper", "clamp", "least_squares", "prioritized" (kDesaturationNames).
+inline const char* to_string(Desaturation d) { return name_of(kDesaturationNames, d).data(); }
 
 const char* to_string(AllocationStatus s);
 const char* to_string(AllocationStage s);

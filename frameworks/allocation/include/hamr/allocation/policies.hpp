@@ -38,12 +38,13 @@ namespace hamr::allocation {
 /// I_B of Algorithm 2.
 enum class Policy { Nominal, A, AStar, B, BStar };
 
-/// "nominal", "A", "A*", "B", "B*".
-const char* to_string(Policy p);
+/// The names in mission files (`policy:`), reports and bindings.
+inline constexpr EnumNames<Policy, 5> kPolicyNames{
+    "policy",
+    {{{Policy::Nominal, "Nominal"}, {Policy::A, "A"}, {Policy::AStar, "A*"}, {Policy::B, "B"}, {Policy::BStar, "B*"}}}};
 
-/// Parses the names of to_string(), also "Nominal", "Astar", "Bstar"; throws
-/// std::invalid_argument otherwise.
-Policy policy_from_string(std::string_view name);
+/// "Nominal", "A", "A*", "B", "B*" (kPolicyNames).
+inline const char* to_string(Policy p) { return name_of(kPolicyNames, p).data(); }
 
 /// True for A* and B* (Algorithm 1 with the partition (44)).
 constexpr bool is_starred(Policy p) { return p == Policy::AStar || p == Policy::BStar; }

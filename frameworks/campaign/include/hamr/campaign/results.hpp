@@ -32,11 +32,15 @@ struct RunRecord {
   std::size_t index = 0;
   RotorSet fault_set = 0;
   double fault_time = 0.0, detection_delay = 0.0, effectiveness = 0.0;
-  std::string case_name, policy;
+  std::string case_name;
+  allocation::Policy policy = allocation::Policy::Nominal;
   bool algorithm2 = false;
   std::size_t sample = 0;
   std::size_t setting = 0;                  ///< PlannedRun::setting
-  std::string sensors, motor_dynamics, fdd; ///< that setting's sensors type, plant.motor_dynamics, fdd.type
+  // That setting's sensors type (with sensors: imu_gnss), plant.motor_dynamics and fdd.type.
+  bool sensors = false;
+  config::MotorDynamics motor_dynamics = config::MotorDynamics::None;
+  config::FddType fdd = config::FddType::FixedDelay;
   std::optional<std::uint64_t> sensor_seed;  ///< PlannedRun::sensor_seed (unset: no sensors)
   std::vector<double> initial_reliability;  ///< R^0, one per rotor
   Prediction prediction;

@@ -59,22 +59,11 @@ std::uint64_t binomial(int n, int k);
 std::vector<double> initial_reliability_sample(std::uint64_t seed, std::uint64_t k, int n, double min, double max);
 
 /// One combination of the per-flight settings (the campaign's, or the
-/// mission's where the campaign gives none).
-struct FlightSetting {
-  mission::SensorsConfig sensors;
-  mission::PlantConfig plant;
-  mission::FddConfig fdd;
-};
-
-/// "imu_gnss" with sensors, "none" without (the key `sensors.type`).
-const char* sensors_type(const mission::SensorsConfig& s);
-
-/// Every parameter of a setting as one line of words (numbers in shortest
-/// round-trip form): two settings fly alike iff their texts agree. For the
-/// plan's text and the campaign file's repeat checks.
-std::string settings_text(const mission::SensorsConfig& s);
-std::string settings_text(const mission::PlantConfig& p);
-std::string settings_text(const mission::FddConfig& f);
+/// mission's where the campaign gives none); the detection delay is the
+/// plan's dimension PlannedRun::delay, not the setting's.
+using FlightSetting = config::FlightSettings;
+using config::sensors_type;
+using config::settings_text;
 
 /// One run: indices into the plan's tables.
 struct PlannedRun {

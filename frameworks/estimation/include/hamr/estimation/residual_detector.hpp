@@ -82,6 +82,7 @@
 #include "hamr/airframe/airframe.hpp"
 #include "hamr/core/rotor_set.hpp"
 #include "hamr/estimation/diagnosis.hpp"
+#include "hamr/estimation/rotor_fault_detector.hpp"
 #include "hamr/sim/motor_dynamics.hpp"
 #include "hamr/sim/multirotor_model.hpp"
 
@@ -109,7 +110,7 @@ struct ResidualNoise {
 /// The onset threshold h of the file comment: n Q(h) = lambda_FA T / 3600.
 double onset_threshold(double false_alarm_rate, double sample_time, int rotor_count);
 
-class ResidualDetector {
+class ResidualDetector final : public RotorFaultDetector {
  public:
   /// `motors`: the motor model of the plant (copied; nullptr: the commanded
   /// thrust is delivered at once, plant.motor_dynamics: none). Throws
@@ -118,9 +119,9 @@ class ResidualDetector {
   ResidualDetector(const Airframe& airframe, const ResidualDetectorParameters& p, const ResidualNoise& noise,
                    double sample_time, const sim::MotorBank* motors = nullptr);
 
-  int rotor_count() const { return n_; }
+  int rotor_count() const override { return n_; }
   double threshold() const { return h_; }
-  const Diagnosis& diagnosis() const { return d_; }
+  const Diagnosis& diagnosis() const override { return d_; }
   /// The largest z_i of the last sample (0 before the detector has one).
   double last_statistic() const { return last_z_; }
   bool in_episode() const { return episode_; }
@@ -130,6 +131,10 @@ class ResidualDetector {
   /// only stores omega. No heap allocation.
   void step(double t, const Eigen::Vector3d& gyroscope, const Eigen::Vector3d& accelerometer,
             const Eigen::Ref<const Eigen::VectorXd>& commanded);
+  /// The same from the loop's signals (in.measurement and in.commanded).
+  void step(const DetectorInputs& in) override {
+    step(in.t, in.measurement->gyroscope, in.measurement->accelerometer, *in.commanded);
+  }
 
   /// Kernel, exposed for tests: the best hypothesis for the sums G, c of the
   /// file comment (sizes n x n and n), among the rotors in `candidates`.

@@ -51,6 +51,7 @@
 #include "hamr/airframe/airframe.hpp"
 #include "hamr/core/rotor_set.hpp"
 #include "hamr/estimation/diagnosis.hpp"
+#include "hamr/estimation/rotor_fault_detector.hpp"
 #include "hamr/sim/motor_dynamics.hpp"
 
 namespace hamr::estimation {
@@ -74,7 +75,7 @@ struct RpmNoise {
 /// h of the file comment: n Q(h)^M = lambda_FA T / 3600.
 double rpm_threshold(const RpmDetectorParameters& p, double sample_time, int rotor_count);
 
-class RpmDetector {
+class RpmDetector final : public RotorFaultDetector {
  public:
   /// `motors`: the plant's motor model (copied; nullptr: no motor
   /// dynamics). Throws std::invalid_argument for bad parameters or noise, an
@@ -83,10 +84,10 @@ class RpmDetector {
   RpmDetector(const Airframe& airframe, const RpmDetectorParameters& p, const RpmNoise& noise, double sample_time,
               const sim::MotorBank* motors = nullptr);
 
-  int rotor_count() const { return n_; }
+  int rotor_count() const override { return n_; }
   /// rho of the file comment.
   double ratio_threshold() const { return rho_; }
-  const Diagnosis& diagnosis() const { return d_; }
+  const Diagnosis& diagnosis() const override { return d_; }
   /// r_k of the last sample per rotor (1 for a rotor not tested).
   const Eigen::VectorXd& ratios() const { return ratio_; }
   const Eigen::VectorXd& expected_speeds() const { return expected_; }
@@ -96,6 +97,8 @@ class RpmDetector {
   /// command precedes it). No heap allocation.
   void step(double t, const Eigen::Ref<const Eigen::VectorXd>& measured_speed,
             const Eigen::Ref<const Eigen::VectorXd>& commanded);
+  /// The same from the loop's signals (in.esc_speed and in.commanded).
+  void step(const DetectorInputs& in) override { step(in.t, *in.esc_speed, *in.commanded); }
 
  private:
   int n_;

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "hamr/core/enum_names.hpp"
 #include "hamr/sim/trajectory.hpp"
 
 namespace hamr::mission {
@@ -31,9 +32,15 @@ enum class LawnmowerCorners { Smooth, Step, Ramp };
 ///    ramp the velocity down, the yaw and the velocity up in corner_time each.
 enum class CornerYaw { Turn, Step };
 
+/// The names in mission files (`trajectory.corners`, `trajectory.corner_yaw`).
+inline constexpr EnumNames<LawnmowerCorners, 3> kCornersNames{
+    "corners",
+    {{{LawnmowerCorners::Smooth, "smooth"}, {LawnmowerCorners::Step, "step"}, {LawnmowerCorners::Ramp, "ramp"}}}};
+inline constexpr EnumNames<CornerYaw, 2> kCornerYawNames{"corner_yaw",
+                                                         {{{CornerYaw::Turn, "turn"}, {CornerYaw::Step, "step"}}}};
 /// "smooth" | "step" | "ramp";  "turn" | "step".
-const char* to_string(LawnmowerCorners c);
-const char* to_string(CornerYaw y);
+inline const char* to_string(LawnmowerCorners c) { return name_of(kCornersNames, c).data(); }
+inline const char* to_string(CornerYaw y) { return name_of(kCornerYawNames, y).data(); }
 
 /// The lawnmower mission (defaults: the paper's cornfield).
 ///

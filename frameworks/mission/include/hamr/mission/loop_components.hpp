@@ -15,7 +15,7 @@
 ///   controller   the cascade LQR of Section 3 on x_hat: outer loop (23)-(25)
 ///                every t_s_o, inner loop (20)-(22) -> u_v;
 ///   fdd          xi_hat and the reported rotors: fixed_delay (the paper's
-///                oracle, sim::FaultDetector, reads the fault injector) or
+///                oracle, estimation::FixedDelayDetector, reads the fault injector) or
 ///                residual (residual_detector.hpp: reads y and the commands
 ///                of the last interval only) or rpm (rpm_detector.hpp: reads
 ///                the telemetry and the commands of the last interval only);

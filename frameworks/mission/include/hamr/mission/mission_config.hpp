@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "hamr/estimation/residual_detector.hpp"
-#include "hamr/estimation/rpm_detector.hpp"
+#include "hamr/allocation/algorithm1.hpp"
+#include "hamr/allocation/policies.hpp"
+#include "hamr/config/flight_settings.hpp"
 #include "hamr/mission/lawnmower.hpp"
 #include "hamr/reliability/component_reliability.hpp"
 #include "hamr/sim/faults.hpp"
-#include "hamr/sim/sensors.hpp"
 
 namespace hamr::mission {
 
@@ -76,43 +76,22 @@ struct FaultConfig {
 /// How one case allocates (paper Section 6, docs/readings.md "Which allocation each case uses").
 struct CaseConfig {
   std::string name;              ///< e.g. "A*2"
-  std::string policy;            ///< Nominal | A | A* | B | B*
+  allocation::Policy policy = allocation::Policy::Nominal;  ///< Nominal | A | A* | B | B* (allocation::kPolicyNames)
   bool algorithm2 = false;       ///< I_B by Algorithm 2 (relaxed meshes)
   bool redefine_on_bounds = false;  ///< Algorithm 1's weight redefinition when (33) fails
   /// What resolves a violation of (33): paper (default: clamp without the
   /// redefinition, bounded least squares with it) | clamp | least_squares |
-  /// prioritized (roll/pitch, then thrust, then yaw; docs/fault_tolerance.md).
-  std::string saturation = "paper";
+  /// prioritized (roll/pitch, then thrust, then yaw; docs/fault_tolerance.md);
+  /// allocation::kDesaturationNames.
+  allocation::Desaturation saturation = allocation::Desaturation::Paper;
 };
 
-/// The sensors and the state estimator (docs/fault_tolerance.md). Disabled
-/// (`sensors: none`, the paper's setting): the controller and the detector
-/// read the exact state.
-struct SensorsConfig {
-  bool enabled = false;
-  sim::SensorParameters parameters;  ///< defaults: sim::SensorParameters
-  std::uint64_t seed = 1;            ///< of the noise of a run
-  std::string estimator = "kalman";  ///< kalman (state_estimator.hpp) | direct (the raw measurements)
-  /// Pre-flight alignment [s] (kalman only): the estimator runs on the
-  /// sensors of the vehicle at rest on the ground for this long before t = 0,
-  /// as an autopilot's estimator converges before it may arm
-  /// (docs/fault_tolerance.md, "Alignment"). 0: the estimate starts from the
-  /// first in-flight sample with zero biases.
-  double alignment = 30.0;
-};
-
-/// The plant beyond (7)-(19).
-struct PlantConfig {
-  std::string motor_dynamics = "none";  ///< none (the paper's) | first_order (motor_dynamics.hpp)
-  double max_rotor_acceleration = std::numeric_limits<double>::infinity();  ///< [rad/s^2], first_order only
-};
-
-/// The fault detection and diagnosis.
-struct FddConfig {
-  std::string type = "fixed_delay";  ///< fixed_delay (the paper's oracle, detection_delay) | residual | rpm
-  estimation::ResidualDetectorParameters residual;  ///< type residual
-  estimation::RpmDetectorParameters rpm;            ///< type rpm
-};
+/// The per-flight settings (hamr/config/flight_settings.hpp), shared with campaign files.
+using config::FddConfig;
+using config::FddType;
+using config::FlightSettings;
+using config::PlantConfig;
+using config::SensorsConfig;
 
 struct ScenarioConfig {
   std::string name;              ///< "fault_free", "faulty", ...
@@ -148,12 +127,6 @@ struct MissionConfig {
 };
 
 /// The settings a scenario flies with: its own where it gives them, the mission's otherwise.
-struct FlightSettings {
-  SensorsConfig sensors;
-  PlantConfig plant;
-  FddConfig fdd;
-  double detection_delay = 1.0;
-};
 FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s);
 
 /// Reads and validates a mission file. Rotor-count checks (initial
@@ -172,26 +145,5 @@ void validate_for(const MissionConfig& m, int rotor_count);
 /// Python hamr.Run).
 std::uint64_t sample_memory(int rotor_count);
 
-namespace detail {
-class YamlMap;
-/// Readers of the per-flight settings, shared by the mission file (top level
-/// and scenarios) and the campaign file: `KEY: none` or `KEY: {type: imu_gnss,
-/// ...}` of `parent`; the `plant` map; the `fdd` map, whose detection_delay
-/// (type fixed_delay) goes to `delay` (required when `delay_required`).
-/// Throw hamr::InputError naming the file and the key.
-SensorsConfig read_sensors(const YamlMap& parent, const std::string& key);
-PlantConfig read_plant(const YamlMap& m);
-FddConfig read_fdd(const YamlMap& m, std::optional<double>& delay, bool delay_required);
-/// The detector's parameters against the inner sample (residual, rpm);
-/// throws std::invalid_argument.
-void validate_fdd(const FddConfig& f, double inner_sample);
-/// Designs the Kalman filters of a sensors setting (estimator: kalman) as
-/// the flight will, at the inner sample and gravity: noises the design
-/// cannot take (a near-zero noise density with no random walk makes the
-/// filter's Riccati equation undetectable) are bad input naming `file` and
-/// `key` (InputError), found before any flight.
-void check_estimator(const SensorsConfig& s, double inner_sample, double gravity, const std::string& file,
-                     const std::string& key);
-}  // namespace detail
 
 }  // namespace hamr::mission

@@ -55,6 +55,7 @@
 #include <string>
 #include <vector>
 
+#include "hamr/core/enum_names.hpp"
 #include "hamr/reliability/load_rate_signal.hpp"
 
 namespace hamr::reliability {
@@ -62,10 +63,11 @@ namespace hamr::reliability {
 /// How the integrals of (36) are normalised (see the file comment).
 enum class LoadReading { TimeAverage, TimeConstant };
 
-/// "time_average" | "time_constant".
-const char* to_string(LoadReading r);
-/// Inverse of to_string; throws std::invalid_argument for any other text.
-LoadReading load_reading_from_string(const std::string& s);
+/// The names in mission files (`reliability.reading`) and reports.
+inline constexpr EnumNames<LoadReading, 2> kLoadReadingNames{
+    "load reading", {{{LoadReading::TimeAverage, "time_average"}, {LoadReading::TimeConstant, "time_constant"}}}};
+/// "time_average" | "time_constant" (kLoadReadingNames).
+inline const char* to_string(LoadReading r) { return name_of(kLoadReadingNames, r).data(); }
 
 struct ReliabilityParameters {
   LoadReading reading = LoadReading::TimeAverage;

@@ -1,7 +1,8 @@
 #pragma once
 /// @file faults.hpp
-/// Actuator faults and the fault detection and diagnosis (FDD) model
-/// (paper Section 7.3, docs/readings.md "The fault and its diagnosis").
+/// Actuator faults: the fault injector of the plant (paper Section 7.3,
+/// docs/readings.md "The fault and its diagnosis"). What a detector makes of
+/// them: estimation/rotor_fault_detector.hpp.
 ///
 /// A fault is a loss of effectiveness of one rotor from a given time on: the
 /// rotor delivers xi_i * u_i instead of u_i (the effectiveness matrix Xi of
@@ -17,17 +18,13 @@
 /// propeller lets the motor turn at the commanded speed (a real unloaded
 /// motor turns faster; modelled as the commanded speed) while producing xi u.
 /// What the ESC telemetry reads (esc_telemetry.hpp) is speed_factor().
-///
-/// The FDD model is deterministic, as in the paper: a fault occurring at t0 is
-/// reported at t0 + delay (1 s in the paper) with its effectiveness estimated
-/// exactly. Before that the controller/allocator does not know (it keeps the
-/// previously reported value).
 
 #include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "hamr/core/enum_names.hpp"
 #include "hamr/core/rotor_set.hpp"
 
 namespace hamr::sim {
@@ -37,10 +34,11 @@ enum class FaultKind {
   Motor,      ///< motor/ESC degraded or stopped: Omega = sqrt(xi) Omega_cmd (the paper's blocked rotor)
   Propeller,  ///< propeller damaged or lost: Omega = Omega_cmd, thrust xi u
 };
-/// "motor" | "propeller".
-const char* to_string(FaultKind k);
-/// The kind named s, or nullopt.
-std::optional<FaultKind> fault_kind_from_string(const std::string& s);
+/// The names in mission and campaign files (`kind:`, `fault_kind:`) and reports.
+inline constexpr EnumNames<FaultKind, 2> kFaultKindNames{
+    "fault kind", {{{FaultKind::Motor, "motor"}, {FaultKind::Propeller, "propeller"}}}};
+/// "motor" | "propeller" (kFaultKindNames).
+inline const char* to_string(FaultKind k) { return name_of(kFaultKindNames, k).data(); }
 
 /// One rotor fault.
 struct RotorFault {
@@ -79,32 +77,6 @@ class FaultInjector {
  private:
   int n_;
   std::vector<RotorFault> faults_;
-};
-
-/// Deterministic FDD: reports each fault `delay` seconds after it occurs.
-class FaultDetector {
- public:
-  /// Throws std::invalid_argument when delay is negative or not finite.
-  FaultDetector(const FaultInjector& injector, double delay);
-
-  int rotor_count() const { return injector_.rotor_count(); }
-  double delay() const { return delay_; }
-  const FaultInjector& injector() const { return injector_; }
-
-  /// Effectiveness the FDD reports at t: the true effectiveness at t - delay
-  /// (1 everywhere before the first detection). xi_hat is resized to
-  /// rotor_count() (no allocation when it already has that size).
-  void reported_effectiveness(double t, Eigen::VectorXd& xi_hat) const;
-  /// Rotors with at least one fault reported by t (detection time <= t).
-  RotorSet detected(double t) const;
-  /// Detection time of faults()[k] (= time + delay); std::out_of_range for bad k.
-  double detection_time(std::size_t k) const;
-  /// Detection times of all faults, in the order of injector().faults().
-  std::vector<double> detection_times() const;
-
- private:
-  FaultInjector injector_;
-  double delay_;
 };
 
 }  // namespace hamr::sim

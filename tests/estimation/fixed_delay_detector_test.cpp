@@ -1,5 +1,6 @@
-// Tests of fault injection and the deterministic FDD model (Section 7.3:
-// rotor 1 blocked at 120 s, detected and estimated 1 s later).
+// Tests of fault injection (sim/faults.hpp) and the paper's deterministic
+// FDD, the fixed-delay detector (Section 7.3: rotor 1 blocked at 120 s,
+// detected and estimated 1 s later).
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "hamr/estimation/fixed_delay_detector.hpp"
 #include "hamr/sim/faults.hpp"
 
 namespace hamr::sim {
@@ -18,7 +20,7 @@ namespace {
 // Section 7.3 / docs/readings.md "The fault and its diagnosis": rotor 1 (index 0) produces no thrust from t = 120 s.
 TEST(Faults, PaperScenarioRotor1BlockedAt120sReportedAt121s) {
   const FaultInjector inj(8, {{0, 120.0, 0.0}});
-  const FaultDetector fdd(inj, 1.0);
+  const estimation::FixedDelayDetector fdd(inj, 1.0);
   Eigen::VectorXd xi, xi_hat;
 
   inj.true_effectiveness(119.95, xi);
@@ -65,7 +67,7 @@ TEST(Faults, PartialAndEscalatingFaults) {
   EXPECT_EQ(xi(0), 1.0);
   EXPECT_EQ(inj.faulty(16.0), (RotorSet{1} << 2) | (RotorSet{1} << 5));
 
-  const FaultDetector fdd(inj, 0.25);
+  const estimation::FixedDelayDetector fdd(inj, 0.25);
   Eigen::VectorXd xi_hat;
   fdd.reported_effectiveness(20.1, xi_hat);
   EXPECT_EQ(xi_hat(2), 0.5);  // escalation not yet reported
@@ -79,9 +81,39 @@ TEST(Faults, PartialAndEscalatingFaults) {
   EXPECT_TRUE(std::is_sorted(times.begin(), times.end()));
 }
 
+// The detector interface (rotor_fault_detector.hpp): step() at the samples
+// gives the diagnosis the loop reads, final at once, with the time of the
+// first declaration; the inputs beyond the time are not read.
+TEST(Faults, FixedDelayDetectorThroughTheInterface) {
+  const FaultInjector inj(8, {{0, 120.0, 0.0}, {3, 130.0, 0.5}});
+  estimation::FixedDelayDetector oracle(inj, 1.0);
+  estimation::RotorFaultDetector& fdd = oracle;
+  EXPECT_EQ(fdd.rotor_count(), 8);
+  estimation::DetectorInputs in;
+  for (double t : {0.0, 60.0, 120.95}) {
+    in.t = t;
+    fdd.step(in);
+    EXPECT_EQ(fdd.diagnosis().declared, 0u) << t;
+    EXPECT_EQ(fdd.diagnosis().effectiveness, Eigen::VectorXd::Ones(8)) << t;
+    EXPECT_FALSE(fdd.diagnosis().first_declaration) << t;
+  }
+  in.t = 121.0;
+  fdd.step(in);
+  EXPECT_EQ(fdd.diagnosis().declared, RotorSet{1});
+  EXPECT_EQ(fdd.diagnosis().confirmed, RotorSet{1});
+  EXPECT_EQ(fdd.diagnosis().effectiveness(0), 0.0);
+  ASSERT_TRUE(fdd.diagnosis().first_declaration);
+  EXPECT_EQ(*fdd.diagnosis().first_declaration, 121.0);
+  in.t = 131.0;
+  fdd.step(in);
+  EXPECT_EQ(fdd.diagnosis().declared, RotorSet{1} | (RotorSet{1} << 3));
+  EXPECT_EQ(fdd.diagnosis().effectiveness(3), 0.5);
+  EXPECT_EQ(*fdd.diagnosis().first_declaration, 121.0);  // the first one stays
+}
+
 TEST(Faults, ZeroDelayReportsImmediately) {
   const FaultInjector inj(4, {{3, 1.0, 0.3}});
-  const FaultDetector fdd(inj, 0.0);
+  const estimation::FixedDelayDetector fdd(inj, 0.0);
   Eigen::VectorXd xi, xi_hat;
   for (double t : {0.5, 1.0, 2.0}) {
     inj.true_effectiveness(t, xi);
@@ -115,9 +147,9 @@ TEST(Faults, Validation) {
   EXPECT_THROW(FaultInjector(0), std::invalid_argument);
   EXPECT_THROW(FaultInjector(kMaxRotors + 1), std::invalid_argument);
   const FaultInjector ok(8, {{0, 120.0, 0.0}});
-  EXPECT_NE(message_of([&] { FaultDetector(ok, -1.0); }).find("delay"), std::string::npos);
-  EXPECT_NE(message_of([&] { FaultDetector(ok, std::nan("")); }).find("delay"), std::string::npos);
-  EXPECT_NE(message_of([&] { FaultDetector(ok, inf); }).find("delay"), std::string::npos);
+  EXPECT_NE(message_of([&] { estimation::FixedDelayDetector(ok, -1.0); }).find("delay"), std::string::npos);
+  EXPECT_NE(message_of([&] { estimation::FixedDelayDetector(ok, std::nan("")); }).find("delay"), std::string::npos);
+  EXPECT_NE(message_of([&] { estimation::FixedDelayDetector(ok, inf); }).find("delay"), std::string::npos);
 }
 
 }  // namespace

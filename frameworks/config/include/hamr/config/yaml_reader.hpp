@@ -3,9 +3,9 @@
 /// Strict reading of YAML input files (mission files, campaign files): every
 /// key must be known and given once, every value of the right type and within
 /// its range; errors are hamr::InputError naming the file, the key path (e.g.
-/// "scenarios.faulty.faults[0].rotor") and the problem. Shared by
-/// hamr::mission and hamr::campaign; not meant as a general YAML API
-/// (namespace detail).
+/// "scenarios.faulty.faults[0].rotor") and the problem. The reader of every
+/// hamr input file in YAML (mission, campaign, calibration observations);
+/// not meant as a general YAML API.
 ///
 /// The rules, for every key of every file (also keys added later):
 ///  - the file is read by hamr::read_input_file (regular files only, at most
@@ -31,11 +31,12 @@
 #include <string>
 #include <vector>
 
+#include "hamr/core/enum_names.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_limits.hpp"
 #include "hamr/core/number.hpp"
 
-namespace hamr::mission::detail {
+namespace hamr::config {
 
 class YamlMap {
  public:
@@ -60,6 +61,17 @@ class YamlMap {
   std::vector<double> numbers(const std::string& key, const Bounds& b, const std::vector<double>& fallback) const;
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback) const;
   std::vector<std::string> strings(const std::string& key) const;
+  /// An enumeration by its table (hamr/core/enum_names.hpp): a plain
+  /// scalar spelled as one of the table's names; any other text fails with
+  /// "unknown NOUN 'TEXT' (known: ...)".
+  template <class E, std::size_t N>
+  E choice(const std::string& key, const EnumNames<E, N>& names) const {
+    return choice_of(key, string(key), names);
+  }
+  template <class E, std::size_t N>
+  E choice(const std::string& key, const EnumNames<E, N>& names, E fallback) const {
+    return has(key) ? choice(key, names) : fallback;
+  }
 
   /// A number or a whole number from a node the caller walks itself (an item
   /// of a nested list); `key` is the item's key path below this map.
@@ -86,6 +98,11 @@ class YamlMap {
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
 
  private:
+  template <class E, std::size_t N>
+  E choice_of(const std::string& key, const std::string& text, const EnumNames<E, N>& names) const {
+    if (const std::optional<E> v = value_of(names, text)) return *v;
+    fail(key, "unknown " + std::string(names.noun) + " " + quote(text) + " (known: " + known_names(names) + ")");
+  }
   YAML::Node get(const std::string& key) const;  // marks the key as read
   YAML::Node node_;
   std::string file_, path_;
@@ -100,4 +117,4 @@ YAML::Node load_yaml_file(const std::string& path);
 /// The same for text already read (`path` names it in messages).
 YAML::Node load_yaml_text(const std::string& text, const std::string& path);
 
-}  // namespace hamr::mission::detail
+}  // namespace hamr::config

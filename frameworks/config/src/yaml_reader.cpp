@@ -1,4 +1,4 @@
-#include "hamr/mission/yaml_reader.hpp"
+#include "hamr/config/yaml_reader.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 
@@ -6,7 +6,7 @@
 #include <sstream>
 
 
-namespace hamr::mission::detail {
+namespace hamr::config {
 
 YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
@@ -295,4 +295,4 @@ YAML::Node load_yaml_file(const std::string& path) {
   return load_yaml_text(read_input_file(path, limits::kYamlFile), path);
 }
 
-}  // namespace hamr::mission::detail
+}  // namespace hamr::config
