@@ -61,7 +61,8 @@ void add_calibrate_command(CLI::App& app) {
       if (!opt->quiet) std::cerr << "hamr calibrate: " << s << "\n";
     };
     // Read and check everything before flying.
-    const mission::MissionConfig m = mission::load_mission(opt->file);
+    const mission::MissionModel model = mission::load_mission_model(opt->file);
+    const mission::MissionConfig& m = model.config;
     if (opt->check && !opt->fit.empty()) throw InputError("command line", "--check", "evaluates without fitting: drop --fit");
     if (opt->table2 == "none" && opt->observed.empty()) {
       throw InputError("command line", "--table2", "none needs at least one --observed FILE");
@@ -73,17 +74,12 @@ void add_calibrate_command(CLI::App& app) {
     } catch (const std::invalid_argument& e) {
       throw InputError("command line", "--fit", e.what());
     }
-    LoadOptions load;
-    load.gravity = m.gravity;
-    const CompiledAirframe compiled = compile_airframe_file(m.airframe, load);
-    mission::validate_for(m, compiled.rotor_count());
-    const int n = compiled.rotor_count();
+    const int n = model.airframe.rotor_count();
     std::vector<mission::Observation> observations;
     for (const std::string& path : opt->observed) {
       observations.push_back(mission::load_observation(path, n, m.trajectory.duration));
       mission::check_observation(m, observations.back());  // before any flight or output
     }
-    const mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
     std::vector<mission::CalibrationPoint> points;
     if (opt->table2 != "none") {
       if (n != 8) {
@@ -97,7 +93,7 @@ void add_calibrate_command(CLI::App& app) {
       for (const mission::Observation& o : rows) {
         try {
           progress("flying the Nominal case for " + o.source);
-          points.push_back({o, mission::nominal_flight(ctx, o)});
+          points.push_back({o, mission::nominal_flight(model, o)});
         } catch (const InputError& e) {
           // A mission without the faulty scenario is calibrated on the rows it has.
           std::printf("note: %s not used (%s)\n", o.source.c_str(), e.what());
@@ -107,7 +103,7 @@ void add_calibrate_command(CLI::App& app) {
     }
     for (const mission::Observation& o : observations) {
       progress("flying the Nominal case for " + o.source);
-      points.push_back({o, mission::nominal_flight(ctx, o)});
+      points.push_back({o, mission::nominal_flight(model, o)});
     }
     std::printf("mission %s: reading %s, rate signal (cutoff %g Hz, gate %g u_max), corners %s; %zu calibration "
                 "flight%s:\n",
@@ -123,7 +119,7 @@ void add_calibrate_command(CLI::App& app) {
     if (opt->check) {
       std::printf("constants of the mission file: %s\n\n", constants_text(p, free).c_str());
     } else {
-      const mission::FitResult fit = mission::fit(compiled, points, p, free, progress);
+      const mission::FitResult fit = mission::fit(model.airframe, points, p, free, progress);
       p = fit.parameters;
       std::printf("fitted (log10 grid, then pattern search; %d evaluations): %s\n", fit.evaluations,
                   constants_text(p, free).c_str());
@@ -137,7 +133,7 @@ void add_calibrate_command(CLI::App& app) {
     }
     double total = 0.0;
     for (const mission::CalibrationPoint& pt : points) {
-      const mission::Replay r = mission::replay(compiled, pt.flight, p);
+      const mission::Replay r = mission::replay(model.airframe, pt.flight, p);
       std::printf("## %s\n\n", pt.observation.source.c_str());
       std::fputs(mission::calibration_report(r, pt.observation, pt.flight.t_f).c_str(), stdout);
       std::printf("\n");

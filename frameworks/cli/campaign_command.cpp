@@ -89,12 +89,12 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
   const int ranks = group.size();
   const std::string workers = ranks > 1 ? std::to_string(ranks) + " ranks x " + std::to_string(threads) + " threads"
                                         : std::to_string(threads) + " threads";
-  if (const auto slow = mission::slow_run_warning(c.airframe); slow && lead) {
+  if (const auto slow = mission::slow_run_warning(c.model.airframe); slow && lead) {
     std::fprintf(stderr, "hamr: warning: %s\n", slow->c_str());
   }
   if (talk) {
     std::printf("campaign %s: mission %s, airframe %s (%d rotors), t_f %.0f s\n", c.config.file.c_str(),
-                c.mission.file.c_str(), c.airframe.airframe.name.c_str(), p.rotor_count, c.mission.trajectory.duration);
+                c.model.config.file.c_str(), c.model.airframe.airframe.name.c_str(), p.rotor_count, c.model.config.trajectory.duration);
     const std::size_t fault_free = static_cast<std::size_t>(p.fault_free.runs);
     std::printf("  %zu fault sets x %zu fault times x %zu detection delays x %zu R0 samples x %zu flight settings x "
                 "%zu cases",

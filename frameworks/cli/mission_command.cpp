@@ -65,20 +65,17 @@ void add_mission_command(CLI::App& app) {
   cmd->callback([opt] {
     using clock = std::chrono::steady_clock;
     // Read and check everything, the output names included, before flying.
-    const mission::MissionConfig m = mission::load_mission(opt->file);
-    LoadOptions load;
-    load.gravity = m.gravity;
-    const CompiledAirframe compiled = compile_airframe_file(m.airframe, load);
-    mission::validate_for(m, compiled.rotor_count());
-    mission::check_controller(m, compiled.airframe);
-    mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
-    const std::vector<std::string> run_names = mission::run_file_names(m);
+    const mission::MissionModel model = mission::load_mission_model(opt->file);
+    const mission::MissionConfig& m = model.config;
+    const CompiledAirframe& compiled = model.airframe;
+    const std::vector<std::string>& run_names = model.run_names;
+    mission::FlyOptions fly_options;
     mission::RunUlogOptions ulog;
     if (opt->ulog) {
       mission::check_ulog(m, compiled.rotor_count());
       // The project version and the airframe's parameters as `hamr export --format px4` writes them.
       ulog = {HAMR_VERSION, autopilot::px4_log_parameters(compiled)};
-      ctx.record_trace = true;
+      fly_options.record_trace = true;
     }
     if (const auto slow = mission::slow_run_warning(compiled)) std::fprintf(stderr, "hamr: warning: %s\n", slow->c_str());
     // Then the output directory: created and writable, before the flights.
@@ -96,10 +93,10 @@ void add_mission_command(CLI::App& app) {
     std::size_t finished = 0;
     const auto t0 = clock::now();
     const std::vector<mission::RunResult> runs =
-        mission::fly_mission(ctx, threads, [&](std::size_t i, mission::RunResult& r, double secs) {
+        mission::fly_mission(model, threads, [&](std::size_t i, mission::RunResult& r, double secs) {
           ++finished;
           if (opt->ulog) {  // written as each run ends, its trace released
-            out.write(mission::ulog_file_name(run_names[i]), mission::run_ulog(r, ctx, ulog));
+            out.write(mission::ulog_file_name(run_names[i]), mission::run_ulog(r, model, ulog));
             r.trace = {};
           }
           if (opt->quiet) return;
@@ -112,14 +109,14 @@ void add_mission_command(CLI::App& app) {
                       printable(r.scenario).c_str(), printable(r.case_name).c_str(), r.R_s_tf, t_m_text(r).c_str(),
                       r.rms_position_error, lost, secs);
           std::fflush(stdout);
-        });
+        }, fly_options);
     const double sim_secs = std::chrono::duration<double>(clock::now() - t0).count();
 
     const auto t2 = clock::now();
     mission::ReportOptions ro;
     ro.render = opt->plots;
     ro.threads = threads;
-    const mission::ReportSummary reports = mission::write_reports(out, runs, ctx, ro);
+    const mission::ReportSummary reports = mission::write_reports(out, runs, model, ro);
     out.commit();
     const double report_secs = std::chrono::duration<double>(clock::now() - t2).count();
     if (reports.gnuplot_missing) {

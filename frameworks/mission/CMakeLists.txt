@@ -1,4 +1,4 @@
-add_library(hamr_mission src/mission_config.cpp src/lawnmower.cpp src/closed_loop.cpp
+add_library(hamr_mission src/mission_config.cpp src/mission_model.cpp src/lawnmower.cpp src/closed_loop.cpp
                          src/loop_components.cpp src/run.cpp src/flights.cpp src/reports.cpp src/calibration.cpp
                          src/run_ulog.cpp)
 add_library(hamr::mission ALIAS hamr_mission)

@@ -81,10 +81,11 @@ inline const FlownMission& flown_short_mission() {
     out.file = write_short_mission(dir.path());
     out.config = mission::load_mission(out.file);
     out.airframe = compile_airframe_file(out.config.airframe);
-    mission::MissionContext ctx{&out.airframe, &out.config, mission::make_trajectory(out.config)};
-    ctx.record_trace = true;
-    out.runs = mission::fly_mission(ctx);
-    for (const mission::RunResult& r : out.runs) out.logs.push_back(mission::run_ulog(r, ctx, ulog_options(out.airframe)));
+    const mission::MissionModel model = mission::make_mission_model(out.config, out.airframe);
+    mission::FlyOptions options;
+    options.record_trace = true;
+    out.runs = mission::fly_mission(model, 0, {}, options);
+    for (const mission::RunResult& r : out.runs) out.logs.push_back(mission::run_ulog(r, model, ulog_options(out.airframe)));
     return out;
   }();
   return f;

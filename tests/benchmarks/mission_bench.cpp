@@ -4,30 +4,35 @@
 // Beyond the paper (docs/fault_tolerance.md): one mission of B* with and
 // without the sensors, Kalman filters and residual detector (target: within
 // 1.5x), and the faulty mission of FT (prioritised desaturation).
+//
+// The loop's overhead (docs/benchmarks.md): BM_ReferenceLoop_PlantAndController
+// flies the same 684 s with only the plant and the controller: the same
+// model (7)-(19), RK4 integrator, samples and cascade LQR, the thrusts of a
+// fixed pseudo-inverse allocation B_str^+ u_v, no prognostics, no FDD, no
+// recording. BM_OneMission_NominalFaultFree over it is what the rest of the
+// loop (health-aware allocation, (34)-(37), R_S, the monitor) costs;
+// target <= 1.3x.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Dense>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "hamr/compiler/compiled_airframe.hpp"
-#include "hamr/mission/mission_config.hpp"
+#include "hamr/mission/mission_model.hpp"
 #include "hamr/mission/run.hpp"
+#include "hamr/sim/integrator.hpp"
+#include "hamr/sim/multirotor_model.hpp"
 
 namespace {
 
-struct Reference {
-  hamr::mission::MissionConfig config =
-      hamr::mission::load_mission(HAMR_SOURCE_DIR "/examples/octorotor_reference/mission.yaml");
-  hamr::CompiledAirframe airframe = hamr::compile_airframe_file(config.airframe);
-  hamr::mission::MissionContext ctx{&airframe, &config, hamr::mission::make_trajectory(config)};
-};
-
-const Reference& reference() {
-  static const Reference r;
-  return r;
+const hamr::mission::MissionModel& reference() {
+  static const hamr::mission::MissionModel model =
+      hamr::mission::load_mission_model(HAMR_SOURCE_DIR "/examples/octorotor_reference/mission.yaml");
+  return model;
 }
 
-const hamr::mission::ScenarioConfig& scenario(const Reference& r, const std::string& name) {
+const hamr::mission::ScenarioConfig& scenario(const hamr::mission::MissionModel& r, const std::string& name) {
   for (const auto& s : r.config.scenarios) {
     if (s.name == name) return s;
   }
@@ -35,14 +40,14 @@ const hamr::mission::ScenarioConfig& scenario(const Reference& r, const std::str
 }
 
 void BM_ReferenceRun_11Missions(benchmark::State& state) {
-  const Reference& r = reference();
+  const auto& r = reference();
   for (auto _ : state) {
     int runs = 0;
     for (const char* name : {"fault_free", "faulty"}) {
       const auto& s = scenario(r, name);
       for (const auto& c : s.cases) {
         if (r.config.case_named(c).saturation != hamr::allocation::Desaturation::Paper) continue;  // the paper's cases only
-        auto result = hamr::mission::fly(r.ctx, s, r.config.case_named(c));
+        auto result = hamr::mission::fly(r, s, r.config.case_named(c));
         benchmark::DoNotOptimize(result.R_s_tf);
         ++runs;
       }
@@ -52,24 +57,48 @@ void BM_ReferenceRun_11Missions(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceRun_11Missions)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
-void BM_OneMission_NominalFaultFree(benchmark::State& state) {
-  const Reference& r = reference();
-  const auto& s = r.config.scenarios.front();
+/// The plant and the controller alone (see the file comment).
+void BM_ReferenceLoop_PlantAndController(benchmark::State& state) {
+  const auto& r = reference();
+  const hamr::Airframe& af = r.airframe.airframe;
+  const hamr::sim::MultirotorModel plant(af);
+  const Eigen::MatrixXd B = af.B_str;
+  const Eigen::MatrixXd B_pinv = B.transpose() * (B * B.transpose()).inverse();
+  const Eigen::VectorXd xi = Eigen::VectorXd::Ones(af.rotor_count());
+  const double dt = r.config.controller.inner_sample, h = r.config.integration_step;
+  const int steps = static_cast<int>(std::lround(r.config.trajectory.duration / dt));
+  const int outer_every = static_cast<int>(std::lround(r.config.controller.outer_sample / dt));
   for (auto _ : state) {
-    auto result = hamr::mission::fly(r.ctx, s, r.config.case_named("Nominal"));
-    benchmark::DoNotOptimize(result.R_s_tf);
+    hamr::control::CascadeController controller = r.controller;
+    hamr::sim::State x = hamr::sim::State::Zero();
+    Eigen::VectorXd u_T(af.rotor_count()), u(af.rotor_count());
+    Eigen::Vector2d tilt = Eigen::Vector2d::Zero();
+    for (int k = 0; k < steps; ++k) {
+      const double t = k * dt;
+      const hamr::sim::Reference ref = r.trajectory.at(t);
+      if (k % outer_every == 0) {
+        tilt = controller.outer(x, {ref.position.x(), ref.position.y(), ref.velocity.x(), ref.velocity.y()});
+      }
+      const Eigen::Vector4d u_v = controller.inner(x, {ref.position.z(), tilt(0), tilt(1), ref.yaw, ref.velocity.z()});
+      u_T.noalias() = B_pinv * u_v;
+      plant.delivered_thrust(u_T, xi, u);
+      hamr::sim::advance(plant, x, u, dt, h, t);
+    }
+    benchmark::DoNotOptimize(x);
   }
 }
-BENCHMARK(BM_OneMission_NominalFaultFree)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReferenceLoop_PlantAndController)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void one_mission(benchmark::State& state, const char* scenario_name, const char* case_name) {
-  const Reference& r = reference();
+  const auto& r = reference();
   const auto& s = scenario(r, scenario_name);
   for (auto _ : state) {
-    auto result = hamr::mission::fly(r.ctx, s, r.config.case_named(case_name));
+    auto result = hamr::mission::fly(r, s, r.config.case_named(case_name));
     benchmark::DoNotOptimize(result.R_s_tf);
   }
 }
+void BM_OneMission_NominalFaultFree(benchmark::State& state) { one_mission(state, "fault_free", "Nominal"); }
+BENCHMARK(BM_OneMission_NominalFaultFree)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_OneMission_BStarFaultFree(benchmark::State& state) { one_mission(state, "fault_free", "B*"); }
 BENCHMARK(BM_OneMission_BStarFaultFree)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_OneMission_BStarFaultFree_SensorsResidualDetector(benchmark::State& state) {

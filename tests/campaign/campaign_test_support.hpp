@@ -116,7 +116,8 @@ inline bool wait_for_file(const fs::path& p, double seconds) {
 /// control 0.5 s after the fault, every other run keeps control to 150 s;
 /// R_s(t_f) = 1 / (1 + the number of faults). Each call first sleeps `pause`.
 inline Flight quick_flight(std::chrono::milliseconds pause = std::chrono::milliseconds(0)) {
-  return [pause](const mission::MissionContext&, const mission::ScenarioConfig& s, const mission::CaseConfig& cc) {
+  return [pause](const mission::MissionModel&, const mission::ScenarioConfig& s, const mission::CaseConfig& cc,
+                 const mission::FlyOptions&) {
     if (pause.count() > 0) std::this_thread::sleep_for(pause);
     mission::RunResult r;
     r.scenario = s.name;

@@ -131,19 +131,19 @@ TEST(Executor, RunIsTheMissionFlightOfItsScenario) {
   ASSERT_EQ(c.plan.size(), 1u);
   const RunRecord r = fly_run(c, 0);
   ASSERT_EQ(r.outcome, Outcome::KeptControl) << r.lost_control_reason << r.error;
-  mission::MissionConfig m = c.mission;
-  m.detection_delay = 0.5;
-  m.initial_reliability = initial_reliability_sample(5, 0, 8, 0.7, 1.0);
+  // By hand: the mission's model with the run's delay in its scenario and its R0 in the options.
   mission::ScenarioConfig s{"by_hand", {{3, 110.0, 0.3}, {6, 110.0, 0.3}}, {"B*"}};
-  const mission::MissionContext ctx{&c.airframe, &m, c.trajectory};
-  const mission::RunResult f = mission::fly(ctx, s, m.case_named("B*"));
+  s.detection_delay = 0.5;
+  mission::FlyOptions options;
+  options.initial_reliability = initial_reliability_sample(5, 0, 8, 0.7, 1.0);
+  const mission::RunResult f = mission::fly(c.model, s, c.model.config.case_named("B*"), options);
   EXPECT_EQ(r.R_s_tf, f.R_s_tf);
   EXPECT_EQ(r.lost_control_at, f.lost_control_at);
   EXPECT_EQ(r.rms_position_error, f.rms_position_error);
   EXPECT_EQ(r.max_unallocated, f.max_unallocated);
   EXPECT_EQ(r.steps_saturated, f.steps_saturated);
   EXPECT_EQ(r.detection_time, f.detection_time);
-  EXPECT_EQ(r.initial_reliability, m.initial_reliability);
+  EXPECT_EQ(r.initial_reliability, options.initial_reliability);
   EXPECT_EQ(r.effectiveness, 0.3);
 }
 
@@ -169,14 +169,13 @@ TEST(Executor, CampaignFlightSettingsReachTheFlight) {
   s.sensors = c.config.sensors.at(0);
   s.plant = c.config.plant.at(0);
   s.fdd = c.config.fdd.at(0);
-  const mission::MissionContext ctx{&c.airframe, &c.mission, c.trajectory};
-  const mission::RunResult f = mission::fly(ctx, s, c.mission.case_named("B*"));
+  const mission::RunResult f = mission::fly(c.model, s, c.model.config.case_named("B*"));
   EXPECT_EQ(r.R_s_tf, f.R_s_tf);
   EXPECT_EQ(r.rms_position_error, f.rms_position_error);
   EXPECT_EQ(r.detection_time, f.detection_time);
   // Not the mission's own settings (exact state, instant rotors, 1 s delay).
-  const mission::RunResult plain = mission::fly(ctx, mission::ScenarioConfig{"plain", {{1, 120.0, 0.0}}, {"B*"}},
-                                                c.mission.case_named("B*"));
+  const mission::RunResult plain = mission::fly(c.model, mission::ScenarioConfig{"plain", {{1, 120.0, 0.0}}, {"B*"}},
+                                                c.model.config.case_named("B*"));
   ASSERT_TRUE(plain.detection_time);
   EXPECT_NEAR(*plain.detection_time, 121.0, 1e-9);
   EXPECT_NE(r.rms_position_error, plain.rms_position_error);
@@ -196,13 +195,13 @@ TEST(Executor, EmptySetAndFaultFreeRunsWithTheResidualDetector) {
   ASSERT_EQ(c.plan.size(), 4u);  // [], [1], then the fault-free runs with seeds 20 and 21
   std::vector<std::pair<std::size_t, std::uint64_t>> seen;  // fault count, seed of each flight
   std::mutex m;
-  const Flight spy = [&](const mission::MissionContext& ctx, const mission::ScenarioConfig& s,
-                         const mission::CaseConfig& cc) {
+  const Flight spy = [&](const mission::MissionModel& model, const mission::ScenarioConfig& s,
+                         const mission::CaseConfig& cc, const mission::FlyOptions& options) {
     {
       const std::lock_guard<std::mutex> lock(m);
       seen.emplace_back(s.faults.size(), s.sensors->seed);
     }
-    return mission::fly(ctx, s, cc);
+    return mission::fly(model, s, cc, options);
   };
   std::vector<RunRecord> rs;
   for (std::size_t i = 0; i < c.plan.size(); ++i) rs.push_back(fly_run(c, i, spy));
@@ -223,8 +222,7 @@ TEST(Executor, EmptySetAndFaultFreeRunsWithTheResidualDetector) {
   s.sensors = c.config.sensors.at(0);
   s.sensors->seed = 20;
   s.fdd = c.config.fdd.at(0);
-  const mission::MissionContext ctx{&c.airframe, &c.mission, c.trajectory};
-  const mission::RunResult f = mission::fly(ctx, s, c.mission.case_named("B*"));
+  const mission::RunResult f = mission::fly(c.model, s, c.model.config.case_named("B*"));
   EXPECT_EQ(rs[2].rms_position_error, f.rms_position_error);
   EXPECT_EQ(rs[2].declared_faulty, f.faulty);
   EXPECT_EQ(rs[2].detection_time, f.detection_time);
@@ -258,10 +256,10 @@ TEST(Executor, EachRunFliesItsSetting) {
   for (std::size_t i = 0; i < 4; ++i) {
     SCOPED_TRACE(i);
     mission::ScenarioConfig flown;
-    const Flight spy = [&](const mission::MissionContext& ctx, const mission::ScenarioConfig& s,
-                           const mission::CaseConfig& cc) {
+    const Flight spy = [&](const mission::MissionModel& model, const mission::ScenarioConfig& s,
+                           const mission::CaseConfig& cc, const mission::FlyOptions& options) {
       flown = s;
-      return quick_flight()(ctx, s, cc);
+      return quick_flight()(model, s, cc, options);
     };
     const RunRecord r = fly_run(c, i, spy);
     const bool sensors = i >= 2;
@@ -478,10 +476,11 @@ TEST(Executor, ARunThatThrowsIsAResult) {
   const Campaign c = load_campaign(write_campaign(dir, "t.yaml", "fault_sets: [[1], [2], [3]]\nfault_times: [120]\npolicies: [Nominal, B]\n"));
   RunOptions o;
   o.threads = 2;
-  o.flight = [](const mission::MissionContext& ctx, const mission::ScenarioConfig& s, const mission::CaseConfig& cc) {
+  o.flight = [](const mission::MissionModel& model, const mission::ScenarioConfig& s, const mission::CaseConfig& cc,
+                const mission::FlyOptions& options) {
     if (s.faults.at(0).rotor == 2) throw std::runtime_error("injected failure, rotor 2");
     if (s.faults.at(0).rotor == 3 && cc.name == "B") throw 42;  // not even a std::exception
-    return mission::fly(ctx, s, cc);
+    return mission::fly(model, s, cc, options);
   };
   const CampaignStatus st = run_campaign(c, dir.path() / "out", o);
   ASSERT_TRUE(st.complete);

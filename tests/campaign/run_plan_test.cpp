@@ -63,7 +63,7 @@ TEST(RunPlan, ReferenceCampaignHas8SinglesAnd28Doubles) {
   EXPECT_EQ(p.fault_times, (std::vector<double>{120.0}));
   EXPECT_EQ(p.detection_delays, (std::vector<double>{1.0}));
   ASSERT_EQ(p.initial_reliabilities.size(), 1u);
-  EXPECT_EQ(p.initial_reliabilities[0], reference_campaign().mission.initial_reliability);
+  EXPECT_EQ(p.initial_reliabilities[0], reference_campaign().model.config.initial_reliability);
 }
 
 TEST(RunPlan, SubsetCountsArePascalsTriangle) {
@@ -125,9 +125,9 @@ TEST(RunPlan, TriplesOnRequestAndTheProductOrder) {
   }
   // Every case of the mission, in file order, when policies is omitted.
   const Campaign all = load_campaign(write_campaign(dir, "all.yaml", "fault_times: [120]\nfault_sets: [[1]]\n"));
-  ASSERT_EQ(all.plan.cases.size(), all.mission.cases.size());
-  for (std::size_t k = 0; k < all.plan.cases.size(); ++k) EXPECT_EQ(all.plan.cases[k].name, all.mission.cases[k].name);
-  EXPECT_EQ(all.plan.detection_delays, (std::vector<double>{all.mission.detection_delay}));
+  ASSERT_EQ(all.plan.cases.size(), all.model.config.cases.size());
+  for (std::size_t k = 0; k < all.plan.cases.size(); ++k) EXPECT_EQ(all.plan.cases[k].name, all.model.config.cases[k].name);
+  EXPECT_EQ(all.plan.detection_delays, (std::vector<double>{all.model.config.detection_delay}));
 }
 
 TEST(RunPlan, HugeCampaignsAreRejected) {
@@ -201,7 +201,8 @@ TEST(RunPlan, MemoryEstimateBoundsWhatACampaignHolds) {
   const std::size_t before = heap_in_use();
   const Campaign c = load_campaign(p);
   ASSERT_EQ(c.plan.size(), 24000u);
-  const Flight failing = [](const mission::MissionContext&, const mission::ScenarioConfig&, const mission::CaseConfig&)
+  const Flight failing = [](const mission::MissionModel&, const mission::ScenarioConfig&, const mission::CaseConfig&,
+                            const mission::FlyOptions&)
       -> mission::RunResult { throw std::runtime_error("the flight failed: a numerical error of the kind that stops a run"); };
   std::vector<RunRecord> flown;
   for (std::size_t i = 0; i < c.plan.size(); ++i) flown.push_back(fly_run(c, i, failing));
@@ -235,7 +236,7 @@ TEST(RunPlan, PredictionsFollowTheMinimalCutSetsOfEq47) {
     if (set_size(s) == 1) {
       EXPECT_TRUE(q.controllable);
       // The compiler's own single-failure table (report "acai.single_failure").
-      const auto& sf = c.airframe.single_failure[static_cast<std::size_t>(indices(s)[0])];
+      const auto& sf = c.model.airframe.single_failure[static_cast<std::size_t>(indices(s)[0])];
       EXPECT_EQ(q.controllable, sf.controllable);
       EXPECT_DOUBLE_EQ(q.acai, sf.acai);
     } else {
@@ -244,10 +245,10 @@ TEST(RunPlan, PredictionsFollowTheMinimalCutSetsOfEq47) {
     EXPECT_EQ(q.controllable, q.acai > 0.0);
     EXPECT_EQ(q.rank, 4);
   }
-  const Prediction one = predict(c.airframe, from_numbers({1}, 8), 0.0);
+  const Prediction one = predict(c.model.airframe, from_numbers({1}, 8), 0.0);
   EXPECT_TRUE(one.controllable);
   EXPECT_GT(one.acai, 0.0);
-  const Prediction c1 = predict(c.airframe, from_numbers({1, 2}, 8), 0.0);
+  const Prediction c1 = predict(c.model.airframe, from_numbers({1, 2}, 8), 0.0);
   EXPECT_FALSE(c1.controllable);  // C_1 of (47): more P than N rotors left, yaw torque cannot balance
   EXPECT_LT(c1.acai, 0.0);
 }
@@ -257,7 +258,7 @@ TEST(RunPlan, PredictionsFollowTheMinimalCutSetsOfEq47) {
 // distance of the attainable sets, which is at most (1 - e) u_max |b_i| for
 // one rotor i scaled by e; and a larger e never lowers the ACAI.
 TEST(RunPlan, PartialEffectivenessInterpolatesTheAcai) {
-  const CompiledAirframe& ca = reference_campaign().airframe;
+  const CompiledAirframe& ca = reference_campaign().model.airframe;
   const Airframe& af = ca.airframe;
   for (int i = 0; i < 8; ++i) {
     const RotorSet s = RotorSet{1} << i;
@@ -362,7 +363,7 @@ TEST(RunPlan, EmptyFaultSetIsTheHealthyAirframe) {
   ASSERT_EQ(p.fault_sets.size(), 2u);
   EXPECT_EQ(p.fault_sets[0], RotorSet{0});
   const controllability::Assessment healthy = controllability::assess(
-      c.airframe.airframe, all_rotors(8), controllability::ThrustLimit::Rated, c.airframe.band);
+      c.model.airframe.airframe, all_rotors(8), controllability::ThrustLimit::Rated, c.model.airframe.band);
   EXPECT_TRUE(healthy.controllable);
   EXPECT_EQ(p.predictions[0].controllable, healthy.controllable);
   EXPECT_EQ(p.predictions[0].acai, healthy.acai);
@@ -388,7 +389,7 @@ TEST(RunPlan, FaultFreeRunsHaveOneSeedEach) {
   ASSERT_EQ(p.fault_sets.size(), 2u);
   EXPECT_EQ(p.listed_fault_sets, 1u);
   EXPECT_EQ(p.fault_sets[1], RotorSet{0});
-  EXPECT_EQ(p.predictions[1].acai, predict(c.airframe, 0, 0.0).acai);
+  EXPECT_EQ(p.predictions[1].acai, predict(c.model.airframe, 0, 0.0).acai);
   ASSERT_EQ(p.size(), 2u * 2u + 3u * 2u * 2u);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(p.runs[i].fault_set, 0u);
@@ -428,7 +429,7 @@ TEST(RunPlan, SettingsListsMultiplyTheRuns) {
   EXPECT_EQ(p.settings[1].fdd.type, config::FddType::Residual);
   EXPECT_TRUE(p.settings[2].sensors.enabled);
   EXPECT_EQ(p.settings[2].fdd.type, config::FddType::FixedDelay);
-  EXPECT_EQ(p.settings[3].plant.motor_dynamics, c.mission.plant.motor_dynamics);  // the mission's plant
+  EXPECT_EQ(p.settings[3].plant.motor_dynamics, c.model.config.plant.motor_dynamics);  // the mission's plant
   ASSERT_EQ(p.size(), 2u * 4u * 2u);
   for (std::size_t i = 0; i < p.size(); ++i) {
     EXPECT_EQ(p.runs[i].fault_set, i / 8);

@@ -93,10 +93,11 @@ std::string structure(const std::string& script) {
   return out;
 }
 
+/// A mission model the reports read (the configuration's file and keys, the
+/// airframe's name), assembled directly: the runs are synthetic, nothing flies.
 struct Fixture {
-  hamr::CompiledAirframe airframe;
-  hamr::mission::MissionConfig config;
-  Fixture() { config.file = "fuzz.yaml"; }
+  hamr::mission::MissionModel model{{}, {}, {}, hamr::control::CascadeController(1.0, 9.81, {0.1, 0.1, 0.2}), {}};
+  Fixture() { model.config.file = "fuzz.yaml"; }
 };
 
 }  // namespace
@@ -154,8 +155,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     runs.push_back(synthetic_run(names[i].first, names[i].second, faulty[i]));
     plain.push_back(synthetic_run(stand_in("s" + names[i].first), stand_in("c" + names[i].second), faulty[i]));
   }
-  fixture.airframe.airframe.name = robot;
-  const hamr::mission::MissionContext ctx{&fixture.airframe, &fixture.config, hamr::sim::Trajectory{}};
+  fixture.model.airframe.airframe.name = robot;
+  const hamr::mission::MissionModel& ctx = fixture.model;
   const auto scripts = hamr::mission::plot_scripts(runs, ctx);
   const auto plain_scripts = hamr::mission::plot_scripts(plain, ctx);
   if (scripts.size() != plain_scripts.size()) fail("figure count depends on the names", robot);

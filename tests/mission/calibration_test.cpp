@@ -15,7 +15,7 @@ namespace {
 
 /// The reference mission's Nominal flight, recorded every inner sample, once.
 const NominalFlight& reference_flight() {
-  static const NominalFlight f = nominal_flight(reference_runs().ctx, table2_nominal_fault_free());
+  static const NominalFlight f = nominal_flight(reference_runs().model, table2_nominal_fault_free());
   return f;
 }
 
@@ -227,11 +227,11 @@ TEST(Calibration, CalibrationFlightMustBeNominal) {
   Observation o = table2_nominal_fault_free();
   o.scenario = "fault_free";
   o.case_name = "B";
-  const InputError b = expect_input_error([&] { (void)nominal_flight(reference_runs().ctx, o); });
+  const InputError b = expect_input_error([&] { (void)nominal_flight(reference_runs().model, o); });
   EXPECT_EQ(b.element(), "cases.B");
   // A case or scenario the observation names and the mission lacks is the observation's problem.
   o.case_name = "C";
-  const InputError c = expect_input_error([&] { (void)nominal_flight(reference_runs().ctx, o); });
+  const InputError c = expect_input_error([&] { (void)nominal_flight(reference_runs().model, o); });
   EXPECT_EQ(c.file(), o.source);
   EXPECT_EQ(c.element(), "case");
   o.case_name.clear();
@@ -242,13 +242,13 @@ TEST(Calibration, CalibrationFlightMustBeNominal) {
   // A row whose faults no scenario has.
   Observation other = table2_nominal_faulty();
   other.faults[0].time = 200.0;
-  const InputError none = expect_input_error([&] { (void)nominal_flight(reference_runs().ctx, other); });
+  const InputError none = expect_input_error([&] { (void)nominal_flight(reference_runs().model, other); });
   EXPECT_EQ(none.element(), "scenarios");
 }
 
 /// The reference mission's faulty Nominal flight, recorded every inner sample, once.
 const NominalFlight& faulty_flight() {
-  static const NominalFlight f = nominal_flight(reference_runs().ctx, table2_nominal_faulty());
+  static const NominalFlight f = nominal_flight(reference_runs().model, table2_nominal_faulty());
   return f;
 }
 

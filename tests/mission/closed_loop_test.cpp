@@ -56,8 +56,7 @@ struct Flight {
     return *this;
   }
   RunResult fly(const std::string& case_name = "B*") const {
-    const MissionContext ctx{&reference_airframe(), &m, trajectory};
-    return mission::fly(ctx, scenario, m.case_named(case_name));
+    return mission::fly(model_of(m, trajectory), scenario, m.case_named(case_name));
   }
 };
 
@@ -198,11 +197,11 @@ struct Unknown final : LoopComponent {
 // schedule changes what the allocator and prognostics see, with the same loop.
 TEST(ClosedLoop, ADetectorPlugsInWithoutTouchingTheLoop) {
   Flight f;
-  const MissionContext ctx{&reference_airframe(), &f.m, f.trajectory};
+  const MissionModel model = model_of(f.m, f.trajectory);
   RunResult r;
   LoopSignals s;
   s.result = &r;
-  ClosedLoop loop = build_closed_loop(ctx, f.scenario, f.m.case_named("B*"), 0.0, s);
+  ClosedLoop loop = build_closed_loop(model, f.scenario, f.m.case_named("B*"), {}, s);
   loop.replace(std::make_unique<ScriptedDiagnosis>());
   EXPECT_THROW(loop.replace(std::make_unique<Unknown>()), std::invalid_argument);
   run_closed_loop(loop, s, static_cast<int>(std::lround(f.m.trajectory.duration / f.m.controller.inner_sample)));

@@ -34,9 +34,9 @@ RunResult fly_short(const sim::Trajectory& traj, const std::string& case_name = 
                     double integration_step = 0.0) {
   MissionConfig m = reference_config();
   m.trajectory.duration = traj.duration();
-  const MissionContext ctx{&reference_airframe(), &m, traj};
+  const MissionModel model = model_of(m, traj);
   const ScenarioConfig s{"short", {}, {case_name}};
-  return fly(ctx, s, m.case_named(case_name), integration_step);
+  return fly(model, s, m.case_named(case_name), {integration_step});
 }
 
 /// Climb from the ground to 10 m at 1 m/s, 0.5 m/s^2 (the reference mission's take-off).
@@ -155,13 +155,13 @@ double relative_difference(double a, double b) {
 // the reference Nominal (fault-free) and B* (faulty) runs by less than 0.1 %.
 TEST(Flight, HalvingTheIntegrationStepChangesResultsByLessThanATenthOfAPercent) {
   const MissionConfig& m = reference_config();
-  const MissionContext ctx{&reference_airframe(), &m, make_trajectory(m)};
+  const MissionModel model = model_of(m);
   const std::vector<std::pair<std::string, std::string>> runs = {{"fault_free", "Nominal"}, {"faulty", "B*"}};
   for (const auto& [scenario, c] : runs) {
     SCOPED_TRACE(scenario + "/" + c);
     const ScenarioConfig& s = scenario_named(m, scenario);
-    const RunResult coarse = fly(ctx, s, m.case_named(c), 0.005);
-    const RunResult fine = fly(ctx, s, m.case_named(c), 0.0025);
+    const RunResult coarse = fly(model, s, m.case_named(c), {0.005});
+    const RunResult fine = fly(model, s, m.case_named(c), {0.0025});
     ASSERT_FALSE(coarse.lost_control_at);
     ASSERT_FALSE(fine.lost_control_at);
     EXPECT_LT(relative_difference(coarse.R_s_tf, fine.R_s_tf), 1e-3) << coarse.R_s_tf << " vs " << fine.R_s_tf;
@@ -256,8 +256,8 @@ TEST(Flight, AllocationCriterionEndsRunsTheVehicleSurvives) {
   MissionConfig m = reference_config();
   ASSERT_FALSE(m.loss_of_control.unallocated);
   m.loss_of_control.unallocated = UnallocatedLimit{1.0, 2.0};
-  const MissionContext ctx{&reference_airframe(), &m, make_trajectory(m)};
-  const RunResult with = fly(ctx, scenario_named(m, "faulty"), m.case_named("B"));
+  const MissionModel model = model_of(m);
+  const RunResult with = fly(model, scenario_named(m, "faulty"), m.case_named("B"));
   ASSERT_TRUE(with.lost_control_at);
   EXPECT_EQ(with.lost_control_reason, "allocation infeasible");
   const Sample& last = with.samples.back();
@@ -467,10 +467,10 @@ TEST(Flight, BlockedRotorDeliversNoThrust) {
 
 TEST(Flight, FlyingTheSameCaseTwiceGivesIdenticalResults) {
   const MissionConfig& m = reference_config();
-  const MissionContext ctx{&reference_airframe(), &m, make_trajectory(m)};
+  const MissionModel model = model_of(m);
   const ScenarioConfig& s = scenario_named(m, "faulty");
-  const RunResult a = fly(ctx, s, m.case_named("A*2"));
-  const RunResult b = fly(ctx, s, m.case_named("A*2"));
+  const RunResult a = fly(model, s, m.case_named("A*2"));
+  const RunResult b = fly(model, s, m.case_named("A*2"));
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (std::size_t k = 0; k < a.samples.size(); ++k) {
     const Sample &p = a.samples[k], &q = b.samples[k];
@@ -527,14 +527,14 @@ TEST(Flight, NoisyFlightsReadAsTheirExactStateFlights) {
     const ScenarioConfig& exact_state = scenario_named(m, name);
     ScenarioConfig s = exact_state;
     for (const char* c : {"Nominal", "B*", "FT"}) {
-      const RunResult exact = fly(rr.ctx, exact_state, m.case_named(c));  // FT is not in the fault-free scenario
+      const RunResult exact = fly(rr.model, exact_state, m.case_named(c));  // FT is not in the fault-free scenario
       for (std::uint64_t seed : {2u, 3u}) {
         SensorsConfig sensors;
         sensors.enabled = true;
         sensors.seed = seed;
         s.sensors = sensors;
         SCOPED_TRACE(std::string(name) + " seed " + std::to_string(seed) + " " + c);
-        const RunResult noisy = fly(rr.ctx, s, m.case_named(c));
+        const RunResult noisy = fly(rr.model, s, m.case_named(c));
         ASSERT_FALSE(noisy.lost_control_at) << noisy.lost_control_reason;
         const auto [d_rs, d_tm] = change(noisy, exact);
         EXPECT_LT(std::abs(d_rs), 0.25);
@@ -547,13 +547,13 @@ TEST(Flight, NoisyFlightsReadAsTheirExactStateFlights) {
   literal.reliability.rate_cutoff = 0.0;
   literal.reliability.rate_gate = 0.0;
   literal.reliability.udot_ref_per_umax = 1.75599;  // its fit to the fault-free row
-  const MissionContext ctx{rr.ctx.airframe, &literal, rr.ctx.trajectory};
+  const MissionModel model = model_of(literal, rr.model.trajectory);
   ScenarioConfig s = scenario_named(literal, "fault_free");
   SensorsConfig sensors;
   sensors.enabled = true;
   s.sensors = sensors;
-  const RunResult exact = fly(ctx, scenario_named(literal, "fault_free"), literal.case_named("Nominal"));
-  const RunResult noisy = fly(ctx, s, literal.case_named("Nominal"));
+  const RunResult exact = fly(model, scenario_named(literal, "fault_free"), literal.case_named("Nominal"));
+  const RunResult noisy = fly(model, s, literal.case_named("Nominal"));
   EXPECT_LT(noisy.R_s_tf, 0.01 * exact.R_s_tf);
 }
 
@@ -567,11 +567,11 @@ TEST(Flight, HalvingTheInnerSampleKeepsTheFaultFreeReading) {
   const ReferenceRuns& rr = reference_runs();
   MissionConfig half = reference_config();
   half.controller.inner_sample = 0.025;
-  const MissionContext ctx{rr.ctx.airframe, &half, rr.ctx.trajectory};
+  const MissionModel model = model_of(half, rr.model.trajectory);
   ScenarioConfig s = scenario_named(half, "fault_free");
   for (const char* c : {"Nominal", "B*"}) {
     SCOPED_TRACE(c);
-    const RunResult exact = fly(ctx, s, half.case_named(c));
+    const RunResult exact = fly(model, s, half.case_named(c));
     const auto [d_rs, d_tm] = change(exact, rr.get("fault_free", c));
     EXPECT_LT(std::abs(d_rs), 0.10);
     EXPECT_LT(d_tm, 0.10);
@@ -582,8 +582,8 @@ TEST(Flight, HalvingTheInnerSampleKeepsTheFaultFreeReading) {
   sensors.seed = 4;
   noisy_full.sensors = sensors;
   s.sensors = sensors;
-  const RunResult full = fly(rr.ctx, noisy_full, reference_config().case_named("Nominal"));
-  const RunResult halved = fly(ctx, s, half.case_named("Nominal"));
+  const RunResult full = fly(rr.model, noisy_full, reference_config().case_named("Nominal"));
+  const RunResult halved = fly(model, s, half.case_named("Nominal"));
   const auto [d_rs, d_tm] = change(halved, full);
   EXPECT_LT(std::abs(d_rs), 0.10);
   EXPECT_LT(d_tm, 0.10);

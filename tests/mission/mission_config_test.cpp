@@ -747,10 +747,10 @@ TEST(MissionConfig, ControllerSynthesisFailureNamesTheController) {
     r["controller"]["R_in"] = YAML::Load("[1e-9, 1e-9, 1e-9, 1e-9]");
   });
   const MissionConfig m = load_mission(p);
-  const InputError e = expect_input_error([&] { check_controller(m, reference_airframe().airframe); });
+  const InputError e = expect_input_error([&] { (void)make_mission_model(m, reference_airframe()); });
   expect_names(e, p, "controller", "no cascade LQR for airframe 'octo_ppnnppnn'");
   EXPECT_NE(e.problem().find("CascadeController inner loop: solve_dare:"), std::string::npos) << e.problem();
-  EXPECT_NO_THROW(check_controller(reference_config(), reference_airframe().airframe));
+  EXPECT_NO_THROW((void)make_mission_model(reference_config(), reference_airframe()));
 }
 
 // The time series of all runs are held in memory until the reports are

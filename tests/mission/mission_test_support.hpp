@@ -20,6 +20,7 @@
 #include "hamr/core/error.hpp"
 #include "hamr/mission/flights.hpp"
 #include "hamr/mission/mission_config.hpp"
+#include "hamr/mission/mission_model.hpp"
 #include "hamr/mission/run.hpp"
 
 #include "expect_input_error.hpp"
@@ -85,6 +86,18 @@ inline const MissionConfig& reference_config() {
   return m;
 }
 
+/// The model of the reference mission (mission_model.hpp), built once per test program.
+inline const MissionModel& reference_model() {
+  static const MissionModel model = make_mission_model(reference_config(), reference_airframe());
+  return model;
+}
+
+/// The model of a variant of the reference mission on the reference airframe
+/// (along `path` instead of the mission's when given).
+inline MissionModel model_of(const MissionConfig& m, std::optional<sim::Trajectory> path = std::nullopt) {
+  return make_mission_model(m, reference_airframe(), std::move(path));
+}
+
 inline const ScenarioConfig& scenario_named(const MissionConfig& m, const std::string& name) {
   for (const auto& s : m.scenarios) {
     if (s.name == name) return s;
@@ -96,7 +109,7 @@ inline const ScenarioConfig& scenario_named(const MissionConfig& m, const std::s
 /// fault_free_detector x 2, faulty_detector x 2), flown once per test
 /// program, in file order (fly_mission).
 struct ReferenceRuns {
-  MissionContext ctx;
+  const MissionModel& model = reference_model();
   std::vector<RunResult> runs;
   const RunResult& get(const std::string& scenario, const std::string& c) const {
     for (const auto& r : runs) {
@@ -109,9 +122,7 @@ struct ReferenceRuns {
 inline const ReferenceRuns& reference_runs() {
   static const ReferenceRuns rr = [] {
     ReferenceRuns out;
-    const MissionConfig& m = reference_config();
-    out.ctx = MissionContext{&reference_airframe(), &m, make_trajectory(m)};
-    out.runs = fly_mission(out.ctx);  // on every core; the same results for any thread count
+    out.runs = fly_mission(out.model);  // on every core; the same results for any thread count
     return out;
   }();
   return rr;

@@ -145,7 +145,7 @@ TEST(Reports, RunCsvHasHeaderAndOneRowPerSample) {
 // altitude and tracking-error plots; recovery only with a fault).
 TEST(Reports, ScenariosWithoutPlotsHaveNoFigures) {
   const ReferenceRuns& rr = reference_runs();
-  const auto scripts = plot_scripts(rr.runs, rr.ctx);
+  const auto scripts = plot_scripts(rr.runs, rr.model);
   std::size_t fault_free = 0, faulty = 0;
   for (const auto& [name, text] : scripts) {
     EXPECT_EQ(name.find("_detector"), std::string::npos) << name;
@@ -157,10 +157,9 @@ TEST(Reports, ScenariosWithoutPlotsHaveNoFigures) {
   }
   EXPECT_EQ(fault_free, 6u);
   EXPECT_EQ(faulty, 7u);
-  MissionConfig all = *rr.ctx.config;
+  MissionConfig all = rr.model.config;
   for (ScenarioConfig& s : all.scenarios) s.plots = true;
-  const MissionContext ctx_all{rr.ctx.airframe, &all, rr.ctx.trajectory};
-  EXPECT_EQ(plot_scripts(rr.runs, ctx_all).size(), 26u);
+  EXPECT_EQ(plot_scripts(rr.runs, model_of(all, rr.model.trajectory)).size(), 26u);
 }
 
 TEST(Reports, RunStemsSpellTheStar) {
@@ -174,7 +173,7 @@ TEST(Reports, WriteReportsWritesEveryRun) {
   const ReferenceRuns& rr = reference_runs();
   TempDir dir("reports");
   const fs::path out = dir.path() / "out";
-  EXPECT_EQ(write_reports(out, rr.runs, rr.ctx, /*render=*/false), 0);
+  EXPECT_EQ(write_reports(out, rr.runs, rr.model, /*render=*/false), 0);
   for (const RunResult& r : rr.runs) {
     const fs::path csv = out / "runs" / (run_stem(r) + ".csv");
     ASSERT_TRUE(fs::exists(csv)) << csv;

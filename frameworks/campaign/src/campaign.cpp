@@ -8,25 +8,21 @@
 namespace hamr::campaign {
 
 Campaign load_campaign(const std::string& path) {
-  Campaign c;
-  c.config = load_campaign_config(path);
-  c.mission = mission::load_mission(c.config.mission);
+  CampaignConfig config = load_campaign_config(path);
+  mission::MissionConfig m = mission::load_mission(config.mission);
   LoadOptions load;
-  load.gravity = c.mission.gravity;
-  c.airframe = compile_airframe_file(c.mission.airframe, load);
-  const int n = c.airframe.rotor_count();
-  mission::validate_for(c.mission, n);
-  validate_for(c.config, c.mission, n);
-  if (!c.airframe.structure) {
-    throw InputError(c.mission.airframe, "airframe", "has no controllable rotor set; nothing to fly");
-  }
-  mission::check_controller(c.mission, c.airframe.airframe);
-  c.trajectory = mission::make_trajectory(c.mission);
-  c.plan = make_plan(c.config, c.mission, c.airframe);
-  c.fingerprint = fnv1a64_hex(canonical_text(c.plan) + "csv " + csv_header(n) + "\nmission\n" +
-                              read_input_file(c.mission.file, limits::kYamlFile) + "\nairframe\n" +
-                              read_input_file(c.mission.airframe, limits::kAirframeFile));
-  return c;
+  load.gravity = m.gravity;
+  CompiledAirframe airframe = compile_airframe_file(m.airframe, load);
+  const int n = airframe.rotor_count();
+  mission::validate_for(m, n);
+  validate_for(config, m, n);
+  if (!airframe.structure) throw InputError(m.airframe, "airframe", "has no controllable rotor set; nothing to fly");
+  mission::MissionModel model = mission::make_mission_model(std::move(m), std::move(airframe));
+  RunPlan plan = make_plan(config, model.config, model.airframe);
+  std::string fingerprint = fnv1a64_hex(canonical_text(plan) + "csv " + csv_header(n) + "\nmission\n" +
+                                        read_input_file(model.config.file, limits::kYamlFile) + "\nairframe\n" +
+                                        read_input_file(model.config.airframe, limits::kAirframeFile));
+  return Campaign{std::move(config), std::move(model), std::move(plan), std::move(fingerprint)};
 }
 
 }  // namespace hamr::campaign

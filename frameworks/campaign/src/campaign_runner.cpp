@@ -138,8 +138,8 @@ nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>&
   }
   nlohmann::json j = summary_json(records);
   j["campaign"] = c.config.file;
-  j["mission"] = c.mission.file;
-  j["airframe"] = c.airframe.airframe.name;
+  j["mission"] = c.model.config.file;
+  j["airframe"] = c.model.airframe.airframe.name;
   j["rotor_count"] = p.rotor_count;
   j["fingerprint"] = c.fingerprint;
   j["plan"] = {{"fault_sets", sets},

@@ -44,12 +44,10 @@ RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight) {
   RunRecord r = planned_record(c, index);
   const mission::CaseConfig& cc = c.plan.cases[c.plan.runs[index].case_index];
   try {
-    mission::MissionConfig m = c.mission;
-    m.detection_delay = r.detection_delay;
-    m.initial_reliability = r.initial_reliability;
-    // The campaign keeps no time series: record only the first sample.
-    const double dt = m.controller.inner_sample;
-    m.output_sample = dt * std::ceil(m.trajectory.duration / dt + 1.0);
+    // The campaign keeps no time series; the run's R0 sample.
+    mission::FlyOptions options;
+    options.recording = mission::Recording::None;
+    options.initial_reliability = r.initial_reliability;
     mission::ScenarioConfig s;
     s.name = "campaign";
     s.cases = {cc.name};
@@ -58,9 +56,9 @@ RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight) {
     if (r.sensor_seed) s.sensors->seed = *r.sensor_seed;  // the run's own noise (fault-free runs: one seed each)
     s.plant = g.plant;
     s.fdd = g.fdd;
+    s.detection_delay = r.detection_delay;
     for (int i : indices(r.fault_set)) s.faults.push_back({i + 1, r.fault_time, r.effectiveness, c.plan.fault_kind});
-    const mission::MissionContext ctx{&c.airframe, &m, c.trajectory};
-    const mission::RunResult f = flight ? flight(ctx, s, cc) : mission::fly(ctx, s, cc);
+    const mission::RunResult f = flight ? flight(c.model, s, cc, options) : mission::fly(c.model, s, cc, options);
     r.outcome = f.lost_control_at ? Outcome::LostControl : Outcome::KeptControl;
     r.lost_control_at = f.lost_control_at;
     r.lost_control_reason = f.lost_control_reason;

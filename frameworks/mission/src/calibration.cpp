@@ -326,14 +326,13 @@ std::pair<const ScenarioConfig*, const CaseConfig*> calibration_flight(const Mis
 
 void check_observation(const MissionConfig& m, const Observation& obs) { (void)calibration_flight(m, obs); }
 
-NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs) {
-  const MissionConfig& m = *ctx.config;
+NominalFlight nominal_flight(const MissionModel& model, const Observation& obs) {
+  const MissionConfig& m = model.config;
   const auto [scenario, c] = calibration_flight(m, obs);
   // Record every inner sample: the thrusts (34)-(37) integrate.
-  MissionConfig every_step = m;
-  every_step.output_sample = m.controller.inner_sample;
-  const MissionContext ctx1{ctx.airframe, &every_step, ctx.trajectory};
-  const RunResult r = fly(ctx1, *scenario, *c);
+  FlyOptions every_step;
+  every_step.recording = Recording::InnerSamples;
+  const RunResult r = fly(model, *scenario, *c, every_step);
   if (r.lost_control_at) {
     throw std::runtime_error("the " + c->name + " flight of scenario " + scenario->name + " lost control at " +
                              format_number("%g", *r.lost_control_at) + " s (" + r.lost_control_reason + ")");
@@ -343,7 +342,7 @@ NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs) 
   f.case_name = c->name;
   f.dt = m.controller.inner_sample;
   f.t_f = m.trajectory.duration;
-  const int n = ctx.airframe->rotor_count();
+  const int n = model.airframe.rotor_count();
   f.R0 = Eigen::Map<const Eigen::VectorXd>(m.initial_reliability.data(), n);
   f.u.resize(n, static_cast<Eigen::Index>(r.samples.size()) - 1);
   for (std::size_t k = 1; k < r.samples.size(); ++k) f.u.col(static_cast<Eigen::Index>(k) - 1) = r.samples[k].u;

@@ -17,13 +17,14 @@ std::vector<std::pair<const ScenarioConfig*, const CaseConfig*>> mission_runs(co
   return out;
 }
 
-std::vector<RunResult> fly_mission(const MissionContext& ctx, int threads, const FlightDone& done) {
-  const auto runs = mission_runs(*ctx.config);
+std::vector<RunResult> fly_mission(const MissionModel& model, int threads, const FlightDone& done,
+                                   const FlyOptions& options) {
+  const auto runs = mission_runs(model.config);
   std::vector<RunResult> results(runs.size());
   std::mutex report;
   parallel_for(runs.size(), threads, [&](std::size_t i) {
     const auto t0 = std::chrono::steady_clock::now();
-    results[i] = fly(ctx, *runs[i].first, *runs[i].second);
+    results[i] = fly(model, *runs[i].first, *runs[i].second, options);
     if (done) {
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::lock_guard lock(report);

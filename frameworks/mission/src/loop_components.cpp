@@ -21,18 +21,6 @@
 
 namespace hamr::mission {
 
-control::CascadeGains gains_of(const ControllerConfig& c) {
-  control::CascadeGains g;
-  g.Q_in = Eigen::Map<const Eigen::Matrix<double, 8, 1>>(c.Q_in.data()).asDiagonal();
-  g.R_in = Eigen::Map<const Eigen::Vector4d>(c.R_in.data()).asDiagonal();
-  g.Q_o = Eigen::Map<const Eigen::Vector4d>(c.Q_o.data()).asDiagonal();
-  g.R_o = Eigen::Map<const Eigen::Vector2d>(c.R_o.data()).asDiagonal();
-  g.t_s_in = c.inner_sample;
-  g.t_s_o = c.outer_sample;
-  g.max_tilt = c.max_tilt;
-  return g;
-}
-
 namespace {
 
 /// Running RMS and maximum.
@@ -216,12 +204,14 @@ class KalmanEstimate final : public LoopComponent {
 
 // ---------------------------------------------------------------- controller
 
-/// Cascade LQR (Section 3): outer loop every t_s_o, inner loop every t_s_i.
+/// Cascade LQR (Section 3): outer loop every t_s_o, inner loop every t_s_i;
+/// the mission model's design, copied.
 class Controller final : public LoopComponent {
  public:
   const char* role() const override { return "controller"; }
-  Controller(const Airframe& af, const ControllerConfig& c, const sim::Trajectory& trajectory, double dt)
-      : controller_(af.mass, af.gravity, af.inertia.diagonal(), gains_of(c)),
+  Controller(const control::CascadeController& design, const ControllerConfig& c, const sim::Trajectory& trajectory,
+             double dt)
+      : controller_(design),
         trajectory_(trajectory),
         outer_every_(static_cast<int>(std::lround(c.outer_sample / dt))) {}
 
@@ -270,9 +260,9 @@ class FaultDiagnosis final : public LoopComponent {
 class Prognostics final : public LoopComponent {
  public:
   const char* role() const override { return "prognostics"; }
-  Prognostics(const MissionConfig& m, const Airframe& af, const reliability::StructureFunction& phi)
-      : health_(m.reliability, Eigen::Map<const Eigen::VectorXd>(m.initial_reliability.data(), af.rotor_count()),
-                af.u_max()),
+  Prognostics(const MissionConfig& m, const std::vector<double>& R0, const Airframe& af,
+              const reliability::StructureFunction& phi)
+      : health_(m.reliability, Eigen::Map<const Eigen::VectorXd>(R0.data(), af.rotor_count()), af.u_max()),
         phi_(phi) {}
   void start(LoopSignals& s) override { s.R = &health_.R(); }
   void sample(LoopSignals& s) override {
@@ -367,17 +357,22 @@ class Monitor final : public LoopComponent {
  public:
   const char* role() const override { return "monitor"; }
   Monitor(const MissionConfig& m, const sim::Trajectory& trajectory, const reliability::StructureFunction& phi,
-          bool record_trace)
+          Recording recording, bool record_trace)
       : m_(m),
         trajectory_(trajectory),
         phi_(phi),
-        output_every_(std::max(1, static_cast<int>(std::lround(m.output_sample / m.controller.inner_sample)))),
+        output_every_(recording == Recording::InnerSamples
+                          ? 1
+                          : std::max(1, static_cast<int>(std::lround(m.output_sample / m.controller.inner_sample)))),
+        record_samples_(recording != Recording::None),
         record_trace_(record_trace) {}
 
   void start(LoopSignals& s) override {
     const int steps = static_cast<int>(std::lround(m_.trajectory.duration / m_.controller.inner_sample));
-    s.result->samples.reserve(static_cast<std::size_t>(steps / output_every_ + 2));
-    record(s, 0.0, trajectory_.at(0.0), 0.0, 0.0);
+    if (record_samples_) {
+      s.result->samples.reserve(static_cast<std::size_t>(steps / output_every_ + 2));
+      record(s, 0.0, trajectory_.at(0.0), 0.0, 0.0);
+    }
     if (record_trace_) {
       RunTrace& tr = s.result->trace;
       tr.dt = s.dt;
@@ -404,7 +399,7 @@ class Monitor final : public LoopComponent {
       unallocated_since_ = -1.0;
     }
     const bool on_grid = (s.k + 1) % output_every_ == 0;
-    if (on_grid) record(s, t, now, e_pos, unalloc);
+    if (on_grid && record_samples_) record(s, t, now, e_pos, unalloc);
     const LossOfControlConfig& l = m_.loss_of_control;
     if (!s.x.allFinite()) {
       lose_control(s, t, "non-finite state");
@@ -415,7 +410,7 @@ class Monitor final : public LoopComponent {
     } else if (alloc && unallocated_since_ >= 0.0 && t - unallocated_since_ >= alloc->duration) {
       lose_control(s, t, "allocation infeasible");
     }
-    if (s.stop && !on_grid) record(s, t, now, e_pos, unalloc);
+    if (s.stop && !on_grid && record_samples_) record(s, t, now, e_pos, unalloc);
   }
 
   void finish(LoopSignals& s) override {
@@ -458,6 +453,7 @@ class Monitor final : public LoopComponent {
   const sim::Trajectory& trajectory_;
   const reliability::StructureFunction& phi_;
   int output_every_;
+  bool record_samples_;
   bool record_trace_;
   ErrorStats pos_err_, yaw_err_;
   double unallocated_since_ = -1.0;
@@ -466,18 +462,15 @@ class Monitor final : public LoopComponent {
 
 }  // namespace
 
-ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& scenario, const CaseConfig& c,
-                             double integration_step, LoopSignals& s) {
-  const CompiledAirframe& ca = *ctx.airframe;
-  const MissionConfig& m = *ctx.config;
+ClosedLoop build_closed_loop(const MissionModel& model, const ScenarioConfig& scenario, const CaseConfig& c,
+                             const FlyOptions& options, LoopSignals& s) {
+  const CompiledAirframe& ca = model.airframe;
+  const MissionConfig& m = model.config;
   const Airframe& af = ca.airframe;
   const int n = af.rotor_count();
-  if (!ca.structure) {
-    throw InputError(m.file, "airframe", "airframe '" + af.name + "' has no controllable rotor set; nothing to fly");
-  }
   const FlightSettings f = flight_settings(m, scenario);
   const double dt = m.controller.inner_sample;
-  const double h = integration_step > 0.0 ? integration_step : m.integration_step;
+  const double h = options.integration_step > 0.0 ? options.integration_step : m.integration_step;
   std::vector<sim::RotorFault> faults;
   for (const FaultConfig& fc : scenario.faults) faults.push_back({fc.rotor - 1, fc.time, fc.effectiveness, fc.kind});
   const sim::FaultInjector injector(n, faults);
@@ -513,7 +506,7 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
     estimator = std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity, noisy->model(),
                                                  f.sensors.alignment);
   }
-  auto controller = std::make_unique<Controller>(af, m.controller, ctx.trajectory, dt);
+  auto controller = std::make_unique<Controller>(model.controller, m.controller, model.trajectory, dt);
   std::unique_ptr<estimation::RotorFaultDetector> detector;
   std::unique_ptr<LoopComponent> telemetry;
   switch (f.fdd.type) {
@@ -541,10 +534,16 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
     }
   }
   auto fdd = std::make_unique<FaultDiagnosis>(std::move(detector));
-  auto prognostics = std::make_unique<Prognostics>(m, af, *ca.structure);
+  const std::vector<double>& R0 = options.initial_reliability.empty() ? m.initial_reliability
+                                                                      : options.initial_reliability;
+  if (static_cast<int>(R0.size()) != n) {
+    throw std::invalid_argument("fly: " + std::to_string(R0.size()) + " initial reliabilities for " +
+                                std::to_string(n) + " rotors");
+  }
+  auto prognostics = std::make_unique<Prognostics>(m, R0, af, *ca.structure);
   auto allocator = std::make_unique<Allocator>(ca, c, m.reliability.R_th);
   s.allocation = allocator->make_result();
-  auto monitor = std::make_unique<Monitor>(m, ctx.trajectory, *ca.structure, ctx.record_trace);
+  auto monitor = std::make_unique<Monitor>(m, model.trajectory, *ca.structure, options.recording, options.record_trace);
 
   loop.sample_order = {sensors.get(), estimator.get(), controller.get(), fdd.get(), prognostics.get(), allocator.get()};
   if (telemetry) loop.sample_order.insert(loop.sample_order.begin() + 1, telemetry.get());

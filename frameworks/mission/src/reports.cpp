@@ -179,11 +179,11 @@ json table2_json(const std::vector<RunResult>& runs) {
   return out;
 }
 
-std::string table2_markdown(const std::vector<RunResult>& runs, const MissionContext& ctx) {
+std::string table2_markdown(const std::vector<RunResult>& runs, const MissionModel& model) {
   std::ostringstream o;
   const int n = rotor_count(runs);
-  const auto& cfg = *ctx.config;
-  o << "# Table 2: policy results (" << markdown_cell(ctx.airframe->airframe.name) << ", t_f = " << fmt(cfg.trajectory.duration)
+  const auto& cfg = model.config;
+  o << "# Table 2: policy results (" << markdown_cell(model.airframe.airframe.name) << ", t_f = " << fmt(cfg.trajectory.duration)
     << " s, R_th = " << fmt(cfg.reliability.R_th) << ")\n\n"
     << "t_m is the first time R_i reaches R_th; '-' means after the end of the run; 'faulty' marks a rotor "
        "declared faulty by the FDD.\n";
@@ -239,17 +239,17 @@ std::string block_name(std::size_t k) { return "$r" + std::to_string(k + 1); }
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<RunResult>& runs,
-                                                              const MissionContext& ctx) {
+                                                              const MissionModel& model) {
   std::vector<std::pair<std::string, std::string>> out;
   const int n = rotor_count(runs);
-  const double R_th = ctx.config->reliability.R_th;
-  const std::string file = ctx.config->file;
+  const double R_th = model.config.reliability.R_th;
+  const std::string file = model.config.file;
   const auto q = [](const std::string& text) { return gnuplot_string(text); };
   const std::string t_label = "set xlabel 't [s]'";
 
   for (const std::string& s : scenario_names(runs)) {
     const auto rs = of_scenario(runs, s);
-    if (rs.empty() || !scenario_plotted(*ctx.config, s)) continue;
+    if (rs.empty() || !scenario_plotted(model.config, s)) continue;
     const std::string part = file_name_part(s, file, "scenarios." + printable(s));
     const std::string named = "scenario '" + printable(s) + "'";  // comments: one line, ends in a quote
     const std::string title_s = "'('." + q(s) + ".')'";            // "(S)" as a gnuplot expression
@@ -384,29 +384,29 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
   return out;
 }
 
-ReportSummary write_reports(AtomicOutput& out, const std::vector<RunResult>& runs, const MissionContext& ctx,
+ReportSummary write_reports(AtomicOutput& out, const std::vector<RunResult>& runs, const MissionModel& model,
                             const ReportOptions& options) {
   std::vector<std::pair<std::string, std::string>> names;
   names.reserve(runs.size());
   for (const RunResult& r : runs) names.emplace_back(r.scenario, r.case_name);
-  const std::vector<std::string> csv_names = run_file_names(names, ctx.config->file);
+  const std::vector<std::string> csv_names = run_file_names(names, model.config.file);
   parallel_for(runs.size(), options.threads, [&](std::size_t i) { out.write(csv_names[i], run_csv(runs[i])); });
   // Names that are not UTF-8 are written with U+FFFD (JSON holds text only).
   out.write("table2.json", table2_json(runs).dump(2, ' ', false, json::error_handler_t::replace) + "\n");
-  out.write("table2.md", table2_markdown(runs, ctx));
+  out.write("table2.md", table2_markdown(runs, model));
   FigureOptions figures;
   figures.render = options.render;
   figures.threads = options.threads;
   figures.timeout = options.gnuplot_timeout;
-  const FigureSummary f = write_figures(out, "plots", plot_scripts(runs, ctx), figures);
+  const FigureSummary f = write_figures(out, "plots", plot_scripts(runs, model), figures);
   return {f.figures, f.gnuplot_missing};
 }
 
-int write_reports(const fs::path& dir, const std::vector<RunResult>& runs, const MissionContext& ctx, bool render) {
+int write_reports(const fs::path& dir, const std::vector<RunResult>& runs, const MissionModel& model, bool render) {
   AtomicOutput out(dir);
   ReportOptions options;
   options.render = render;
-  const ReportSummary s = write_reports(out, runs, ctx, options);
+  const ReportSummary s = write_reports(out, runs, model, options);
   out.commit();
   return s.figures;
 }

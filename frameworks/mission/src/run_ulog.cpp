@@ -72,10 +72,10 @@ struct Topic {
 /// The writer of one run's log.
 class RunLog {
  public:
-  RunLog(const RunResult& r, const MissionContext& ctx, const RunUlogOptions& o)
-      : r_(r), tr_(r.trace), n_(tr_.rotors), u_max_(ctx.airframe->airframe.u_max()), w_(0) {
-    const MissionConfig& m = *ctx.config;
-    const Airframe& af = ctx.airframe->airframe;
+  RunLog(const RunResult& r, const MissionModel& model, const RunUlogOptions& o)
+      : r_(r), tr_(r.trace), n_(tr_.rotors), u_max_(model.airframe.airframe.u_max()), w_(0) {
+    const MissionConfig& m = model.config;
+    const Airframe& af = model.airframe.airframe;
     w_.add_info("sys_name", "hamr");
     w_.add_info("ver_sw", o.version);
     if (const auto release = release_number(o.version)) w_.add_info("ver_sw_release", flightlog::InfoValue::of(*release));
@@ -268,12 +268,12 @@ std::string ulog_file_name(const std::string& csv_name) {
   return csv_name.substr(0, csv_name.size() - ext.size()) + ".ulg";
 }
 
-std::string run_ulog(const RunResult& r, const MissionContext& ctx, const RunUlogOptions& options) {
+std::string run_ulog(const RunResult& r, const MissionModel& model, const RunUlogOptions& options) {
   if (r.trace.empty()) {
-    throw std::invalid_argument("run_ulog: the run's trace was not recorded (MissionContext::record_trace)");
+    throw std::invalid_argument("run_ulog: the run's trace was not recorded (FlyOptions::record_trace)");
   }
   if (r.trace.rotors > kUlogMotors) throw std::invalid_argument("run_ulog: more than 12 rotors");
-  return RunLog(r, ctx, options).write();
+  return RunLog(r, model, options).write();
 }
 
 }  // namespace hamr::mission

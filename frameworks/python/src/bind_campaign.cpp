@@ -85,7 +85,7 @@ void bind_campaign(py::module_& m) {
         const std::optional<std::string> output =
             output_arg.is_none() ? std::nullopt : std::optional<std::string>(path_argument("output", output_arg));
         const campaign::Campaign c = campaign::load_campaign(path);
-        if (const auto slow = mission::slow_run_warning(c.airframe)) {
+        if (const auto slow = mission::slow_run_warning(c.model.airframe)) {
           if (PyErr_WarnEx(PyExc_RuntimeWarning, slow->c_str(), 1) != 0) throw py::error_already_set();
         }
         campaign::RunOptions options;

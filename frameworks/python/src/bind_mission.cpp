@@ -20,18 +20,20 @@ namespace {
 /// The C++ side of hamr.Run: empty, its data are Python attributes (py::dynamic_attr).
 struct FlightRecord {};
 
-/// A run of `hamr mission`: the mission file, its compiled airframe and one case of one scenario.
-mission::RunResult fly_case(const mission::MissionConfig& m, const CompiledAirframe& compiled,
-                            const std::string& scenario, const std::string& case_name, double integration_step) {
+/// A run of `hamr mission`: one case of one scenario of the mission model.
+mission::RunResult fly_case(const mission::MissionModel& model, const std::string& scenario,
+                            const std::string& case_name, double integration_step) {
+  const mission::MissionConfig& m = model.config;
   const mission::ScenarioConfig* s = nullptr;
   for (const auto& candidate : m.scenarios) {
     if (candidate.name == scenario) s = &candidate;
   }
   if (s == nullptr) throw InputError(m.file, "scenarios", "no scenario named " + quote(scenario));
   const mission::CaseConfig& c = m.case_named(case_name);
-  const mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
+  mission::FlyOptions options;
+  options.integration_step = integration_step;
   py::gil_scoped_release release;
-  return mission::fly(ctx, *s, c, integration_step);
+  return mission::fly(model, *s, c, options);
 }
 
 /// The Run object: time series as numpy arrays (one row per output sample) and
@@ -85,7 +87,9 @@ void bind_mission(py::module_& m) {
       "fly",
       [](const py::object& mission_arg, const std::string& scenario, const std::string& case_name,
           double integration_step) {
-        const mission::MissionConfig config = mission::load_mission(path_argument("mission", mission_arg));
+        // The model of `hamr mission`: every check before its flights.
+        const mission::MissionModel model = mission::load_mission_model(path_argument("mission", mission_arg));
+        const mission::MissionConfig& config = model.config;
         if (integration_step != 0.0) {  // the checks the mission file's simulation.integration_step gets
           argument_within("hamr.fly", "integration_step", integration_step, limits::kTimeStep);
           if (integration_step > config.controller.inner_sample) {
@@ -99,17 +103,11 @@ void bind_mission(py::module_& m) {
                                  " plant steps over trajectory.duration");
           }
         }
-        LoadOptions load;
-        load.gravity = config.gravity;
-        const CompiledAirframe compiled = compile_airframe_file(config.airframe, load);
-        // The checks of `hamr mission` before its flights: the rotor count, the controller, the warning.
-        mission::validate_for(config, compiled.rotor_count());
-        mission::check_controller(config, compiled.airframe);
-        if (const auto slow = mission::slow_run_warning(compiled)) {
+        if (const auto slow = mission::slow_run_warning(model.airframe)) {
           if (PyErr_WarnEx(PyExc_RuntimeWarning, slow->c_str(), 1) != 0) throw py::error_already_set();
         }
-        const mission::RunResult r = fly_case(config, compiled, scenario, case_name, integration_step);
-        return run_object(r, compiled.rotor_count());
+        const mission::RunResult r = fly_case(model, scenario, case_name, integration_step);
+        return run_object(r, model.airframe.rotor_count());
       },
       py::arg("mission"), py::arg("scenario") = "fault_free", py::arg("case") = "Nominal",
       py::arg("integration_step") = 0.0,

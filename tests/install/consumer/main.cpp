@@ -39,12 +39,9 @@ int main() {
   check(px4.file_name == "hexa_ppnnpn_px4.params" && px4.text.find("CA_ROTOR_COUNT\t6\t6") != std::string::npos,
         "PX4 export");
 
-  const hamr::mission::MissionConfig m = hamr::mission::load_mission(REFERENCE_MISSION);
-  hamr::LoadOptions load;
-  load.gravity = m.gravity;
-  const hamr::CompiledAirframe octo = hamr::compile_airframe_file(m.airframe, load);
-  const hamr::mission::MissionContext ctx{&octo, &m, hamr::mission::make_trajectory(m)};
-  const hamr::mission::RunResult run = hamr::mission::fly(ctx, m.scenarios.front(), m.case_named("Nominal"));
+  const hamr::mission::MissionModel model = hamr::mission::load_mission_model(REFERENCE_MISSION);
+  const hamr::mission::MissionConfig& m = model.config;
+  const hamr::mission::RunResult run = hamr::mission::fly(model, m.scenarios.front(), m.case_named("Nominal"));
   check(!run.lost_control_at && run.R_s_tf > 0.0 && run.R_s_tf < 1.0, "reference mission, Nominal case flown");
 
   const hamr::campaign::Campaign campaign = hamr::campaign::load_campaign(REFERENCE_CAMPAIGN);

@@ -25,8 +25,8 @@
 namespace hamr::campaign {
 
 /// The flight of one run; mission::fly unless replaced (tests inject failures).
-using Flight = std::function<mission::RunResult(const mission::MissionContext&, const mission::ScenarioConfig&,
-                                                const mission::CaseConfig&)>;
+using Flight = std::function<mission::RunResult(const mission::MissionModel&, const mission::ScenarioConfig&,
+                                                const mission::CaseConfig&, const mission::FlyOptions&)>;
 
 /// Flies run `index` of the plan (std::out_of_range when it has no such run).
 /// Anything the flight throws becomes an Outcome::Error record with the

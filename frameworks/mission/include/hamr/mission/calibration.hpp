@@ -95,7 +95,7 @@ struct NominalFlight {
 /// Nominal). Throws InputError when no scenario matches, the case is not
 /// Nominal or does not exist, and std::runtime_error when the flight loses
 /// control.
-NominalFlight nominal_flight(const MissionContext& ctx, const Observation& obs);
+NominalFlight nominal_flight(const MissionModel& model, const Observation& obs);
 
 /// The checks of nominal_flight() without the flight: throws the same
 /// InputError (a scenario or case an observation file names and the mission

@@ -1,8 +1,8 @@
 #pragma once
 /// @file flights.hpp
 /// Every run of a mission file (each case of each scenario, in file order),
-/// flown on a pool of threads. Runs are independent flights of the read-only
-/// MissionContext (fly() shares nothing between runs) and each result is
+/// flown on a pool of threads. Runs are independent flights of the constant
+/// MissionModel (fly() shares nothing between runs) and each result is
 /// stored at its run's index, so the results, and every file written from
 /// them, are identical for any thread count.
 
@@ -25,9 +25,11 @@ std::vector<std::pair<const ScenarioConfig*, const CaseConfig*>> mission_runs(co
 /// writes RunResult::trace and releases it, so that traces do not pile up).
 using FlightDone = std::function<void(std::size_t, RunResult&, double)>;
 
-/// Flies every run of *ctx.config on `threads` threads (0: hardware
-/// concurrency; never more than the runs). Results in file order.
-std::vector<RunResult> fly_mission(const MissionContext& ctx, int threads = 0, const FlightDone& done = {});
+/// Flies every run of the model on `threads` threads (0: hardware
+/// concurrency; never more than the runs), each as `options` say. Results in
+/// file order.
+std::vector<RunResult> fly_mission(const MissionModel& model, int threads = 0, const FlightDone& done = {},
+                                   const FlyOptions& options = {});
 
 /// How many times as long as a run of the reference octorotor (8 rotors, 9
 /// terms of the structure function) a run of `airframe` takes, per second of

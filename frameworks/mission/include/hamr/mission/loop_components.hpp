@@ -31,7 +31,7 @@
 ///   prognostics  (34)-(37) with the delivered thrusts;
 ///   monitor      tracking errors, the loss-of-control criterion of the
 ///                mission file, the recorded samples (and, when
-///                MissionContext::record_trace, RunResult::trace).
+///                FlyOptions::record_trace, RunResult::trace).
 /// With `sensors: none`, `plant.motor_dynamics: none` and `fdd: {type:
 /// fixed_delay}` the loop does exactly the arithmetic of the paper's model
 /// (the flight of hamr before the components, bit for bit).
@@ -42,14 +42,10 @@
 
 namespace hamr::mission {
 
-/// The cascade LQR's weights and samples of the mission's controller keys (Table 3).
-control::CascadeGains gains_of(const ControllerConfig& c);
-
-/// The components of one flight of case `c` in `scenario` (with the
-/// scenario's flight settings), wired to s (sized here for the airframe).
-/// `integration_step` overrides the mission's plant step when > 0.
-/// Throws hamr::InputError for an airframe without an RBD.
-ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& scenario, const CaseConfig& c,
-                             double integration_step, LoopSignals& s);
+/// The components of one flight of case `c` in `scenario` of the model
+/// (with the scenario's flight settings), wired to s (sized here for the
+/// airframe), flown as `options` say.
+ClosedLoop build_closed_loop(const MissionModel& model, const ScenarioConfig& scenario, const CaseConfig& c,
+                             const FlyOptions& options, LoopSignals& s);
 
 }  // namespace hamr::mission

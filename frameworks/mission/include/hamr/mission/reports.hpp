@@ -49,12 +49,12 @@ std::string run_csv(const RunResult& r);
 nlohmann::json table2_json(const std::vector<RunResult>& runs);
 
 /// Markdown version of table2_json with tracking errors per run.
-std::string table2_markdown(const std::vector<RunResult>& runs, const MissionContext& ctx);
+std::string table2_markdown(const std::vector<RunResult>& runs, const MissionModel& model);
 
 /// gnuplot scripts for the figures, keyed by file name ("<figure>_<scenario>.gp");
 /// each renders "<figure>_<scenario>.png" and ".svg" into its working directory.
 std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<RunResult>& runs,
-                                                              const MissionContext& ctx);
+                                                              const MissionModel& model);
 
 struct ReportOptions {
   bool render = true;    ///< run gnuplot on the scripts
@@ -72,12 +72,12 @@ struct ReportSummary {
 /// committed). The scripts are rendered by several gnuplot processes at once,
 /// each in the staged plots directory. Throws std::runtime_error naming the
 /// script and gnuplot's reason when a render fails (or times out).
-ReportSummary write_reports(AtomicOutput& out, const std::vector<RunResult>& runs, const MissionContext& ctx,
+ReportSummary write_reports(AtomicOutput& out, const std::vector<RunResult>& runs, const MissionModel& model,
                             const ReportOptions& options = {});
 
 /// write_reports into the directory `dir`, committed. Returns the number of
 /// figures rendered (0 without gnuplot).
-int write_reports(const std::filesystem::path& dir, const std::vector<RunResult>& runs, const MissionContext& ctx,
+int write_reports(const std::filesystem::path& dir, const std::vector<RunResult>& runs, const MissionModel& model,
                   bool render = true);
 
 }  // namespace hamr::mission

@@ -14,12 +14,13 @@
 
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/mission/mission_config.hpp"
+#include "hamr/mission/mission_model.hpp"
 #include "hamr/sim/multirotor_model.hpp"
 #include "hamr/sim/trajectory.hpp"
 
 namespace hamr::mission {
 
-/// One recorded sample (at MissionConfig::output_sample).
+/// One recorded sample (at MissionConfig::output_sample, or as FlyOptions::recording says).
 struct Sample {
   double t = 0.0;
   sim::State x = sim::State::Zero();
@@ -33,7 +34,7 @@ struct Sample {
 };
 
 /// The flight at every inner sample, recorded only when asked
-/// (MissionContext::record_trace: `hamr mission --ulog`), in float32 as a
+/// (FlyOptions::record_trace: `hamr mission --ulog`), in float32 as a
 /// ULog holds it: sample k is the end of the k-th control interval, t = (k + 1)
 /// dt. Its size is (12 + n) x 4 bytes per inner sample (80 bytes for 8
 /// rotors; the reference run, 13 680 samples: 1.1 MB); `hamr mission` writes
@@ -70,7 +71,7 @@ struct RunResult {
   std::optional<double> recovered_at;    ///< from then on the position error stays < 1 m
   int steps = 0, steps_redefined = 0, steps_saturated = 0, steps_singular = 0;  ///< allocator outcomes
   double max_unallocated = 0.0;
-  RunTrace trace;  ///< every inner sample, when MissionContext::record_trace (else empty)
+  RunTrace trace;  ///< every inner sample, when FlyOptions::record_trace (else empty)
 };
 
 /// A time of the sample grid t = k dt as reported in a RunResult: k dt
@@ -78,30 +79,29 @@ struct RunResult {
 /// 123.35000000000001. Reports only; the simulation uses k dt itself.
 double grid_time(double t);
 
-/// Everything a run needs that does not change between cases.
-struct MissionContext {
-  const CompiledAirframe* airframe = nullptr;
-  const MissionConfig* config = nullptr;
-  sim::Trajectory trajectory;
-  /// Record RunResult::trace (every inner sample: thrusts, state, FDD changes).
-  bool record_trace = false;
+/// Which samples a run records in RunResult::samples.
+enum class Recording {
+  OutputSamples,  ///< t = 0, every simulation.output_sample and the sample that ends a lost run
+  InnerSamples,   ///< the same at every inner sample (hamr calibrate's replay)
+  None,           ///< no time series (a campaign's runs keep their outcome only)
 };
 
-/// Builds the trajectory of the mission file (throws InputError when infeasible).
-sim::Trajectory make_trajectory(const MissionConfig& m);
+/// How one flight of a mission model is flown and recorded: what may differ
+/// between the runs of one model (the run's data, not the model's).
+struct FlyOptions {
+  /// The plant's RK4 step [s] when > 0 (else simulation.integration_step).
+  double integration_step = 0.0;
+  Recording recording = Recording::OutputSamples;
+  /// Record RunResult::trace (every inner sample: thrusts, state, FDD changes).
+  bool record_trace = false;
+  /// R_i^0 of this run, one per rotor, each in [0, 1] (a campaign's R0
+  /// samples); empty: the mission's reliability.initial.
+  std::vector<double> initial_reliability;
+};
 
-/// Designs the cascade LQR of Section 3 once for the airframe's mass and
-/// inertia and the mission's controller keys, before any flight: a design
-/// that fails (a Riccati equation without a stabilising solution, a
-/// non-finite gain: hamr::NumericalError or std::invalid_argument from
-/// hamr::control) is bad input, an InputError naming the mission file and
-/// `controller`, instead of an error of every flight.
-void check_controller(const MissionConfig& m, const Airframe& airframe);
-
-/// Flies one case of one scenario. Never throws for a flight that goes wrong:
-/// divergence and loss of control are results (lost_control_at).
-/// `integration_step` overrides the mission's plant step when > 0.
-RunResult fly(const MissionContext& ctx, const ScenarioConfig& scenario, const CaseConfig& c,
-              double integration_step = 0.0);
+/// Flies one case of one scenario of the model. Never throws for a flight
+/// that goes wrong: divergence and loss of control are results (lost_control_at).
+RunResult fly(const MissionModel& model, const ScenarioConfig& scenario, const CaseConfig& c,
+              const FlyOptions& options = {});
 
 }  // namespace hamr::mission

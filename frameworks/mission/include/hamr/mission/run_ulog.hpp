@@ -76,7 +76,7 @@ void check_ulog(const MissionConfig& m, int rotor_count);
 std::string ulog_file_name(const std::string& csv_name);
 
 /// The ULog file of run r (its trace must have been recorded:
-/// std::invalid_argument otherwise), flown in ctx.
-std::string run_ulog(const RunResult& r, const MissionContext& ctx, const RunUlogOptions& options);
+/// std::invalid_argument otherwise), flown in the model.
+std::string run_ulog(const RunResult& r, const MissionModel& model, const RunUlogOptions& options);
 
 }  // namespace hamr::mission
