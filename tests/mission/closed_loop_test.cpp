@@ -49,6 +49,10 @@ struct Flight {
     scenario.sensors = s;
     return *this;
   }
+  Flight& never_reported() {
+    scenario.detection_delay = 1e3;  // after the flight: the FDD never reports
+    return *this;
+  }
   Flight& motors() {
     PlantConfig p;
     p.motor_dynamics = config::MotorDynamics::FirstOrder;
@@ -59,6 +63,57 @@ struct Flight {
     return mission::fly(model_of(m, trajectory), scenario, m.case_named(case_name));
   }
 };
+
+// The incremental inner loop (docs/indi.md, `inner: indi`, case FT-INDI of
+// the reference mission) keeps the vehicle on its path after the loss of the
+// weakest controllable pair {2,3} (ACAI 0.281 N) without any report, with
+// instant rotors and with first-order motors; FT, the same case with the
+// LQR's inner loop, tips over.
+TEST(ClosedLoop, IndiKeepsTheWeakestPairWithoutAReport) {
+  for (const bool motors : {false, true}) {
+    SCOPED_TRACE(motors ? "first-order motors" : "instant rotors");
+    Flight f;
+    f.fault(2).fault(3).never_reported();
+    if (motors) f.motors();
+    const RunResult indi = f.fly("FT-INDI");
+    EXPECT_FALSE(indi.lost_control_at) << indi.lost_control_reason;
+    EXPECT_FALSE(indi.detection_time);
+    EXPECT_LT(indi.max_position_error, 1.0);
+    const RunResult lqr = f.fly("FT");
+    EXPECT_TRUE(lqr.lost_control_at);
+  }
+}
+
+// With sensors (Kalman estimator, filtered INDI) and the residual detector the
+// pair is found and the vehicle stays on its path; without a fault nothing is
+// declared.
+TEST(ClosedLoop, IndiWithSensorsAndTheResidualDetector) {
+  const RunResult r = Flight().fault(2).fault(3).residual().sensors(4).fly("FT-INDI");
+  ASSERT_FALSE(r.lost_control_at) << r.lost_control_reason;
+  EXPECT_EQ(r.faulty, (RotorSet{1} << 1) | (RotorSet{1} << 2));
+  EXPECT_LT(r.max_position_error, 1.0);
+  const RunResult none = Flight().residual().sensors(4).motors().fly("FT-INDI");
+  EXPECT_FALSE(none.detection_time);
+  EXPECT_FALSE(none.lost_control_at);
+}
+
+// `inner: lqr` given explicitly is the default: the same flight to the bit.
+TEST(ClosedLoop, ExplicitLqrInnerLoopIsTheDefault) {
+  Flight f;
+  f.fault(1);
+  const RunResult unset = f.fly("FT");
+  for (CaseConfig& c : f.m.cases) {
+    if (c.name == "FT") c.inner = InnerLoop::Lqr;
+  }
+  ASSERT_EQ(f.m.case_named("FT").inner, InnerLoop::Lqr);
+  const RunResult lqr = f.fly("FT");
+  ASSERT_EQ(unset.samples.size(), lqr.samples.size());
+  for (std::size_t k = 0; k < unset.samples.size(); ++k) {
+    ASSERT_EQ(unset.samples[k].x, lqr.samples[k].x) << k;
+    ASSERT_EQ(unset.samples[k].u, lqr.samples[k].u) << k;
+  }
+  EXPECT_EQ(unset.R_s_tf, lqr.R_s_tf);
+}
 
 // The paper's FDD: the blocked rotor is reported exactly the mission's delay
 // (1 s) later, and then only.

@@ -450,6 +450,30 @@ TEST(MissionConfig, ScenarioNamesUnknownCase) {
   expect_names(load_error(p), p, "scenarios.faulty.cases[8]", "no case named 'C2'");
 }
 
+TEST(MissionConfig, UnknownInnerLoop) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["cases"]["FT-INDI"]["inner"] = "pid"; });
+  expect_names(load_error(p), p, "cases.FT-INDI.inner", "'pid'");
+  const std::string q = write_variant(dir, "n.yaml", [](YAML::Node& r) { r["controller"]["inner"] = "ndi"; });
+  expect_names(load_error(q), q, "controller.inner", "'ndi'");
+}
+
+// The INDI filter's cutoff lies below the inner sample's Nyquist frequency (10 Hz at 0.05 s).
+TEST(MissionConfig, IndiCutoffBelowNyquist) {
+  TempDir dir("cfg");
+  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["controller"]["indi_cutoff"] = 10.0; });
+  expect_names(load_error(p), p, "controller.indi_cutoff", "Nyquist");
+  const std::string q = write_variant(dir, "n.yaml", [](YAML::Node& r) { r["controller"]["indi_cutoff"] = 0.0; });
+  expect_names(load_error(q), q, "controller.indi_cutoff", "must lie in");
+  const std::string ok = write_variant(dir, "o.yaml", [](YAML::Node& r) {
+    r["controller"]["indi_cutoff"] = 9.5;
+    r["controller"]["inner"] = "indi";
+  });
+  const MissionConfig m = load_mission(ok);
+  EXPECT_DOUBLE_EQ(m.controller.indi_cutoff, 9.5);
+  EXPECT_EQ(m.controller.inner, InnerLoop::Indi);
+}
+
 TEST(MissionConfig, UnknownPolicy) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["cases"]["A"]["policy"] = "C"; });
