@@ -21,6 +21,9 @@
 ///                the telemetry and the commands of the last interval only);
 ///   prognostics  R_i = 0 for newly diagnosed rotors (Section 7.3), R to the
 ///                allocator;
+///   inner_loop   (inner: indi only) the incremental inversion of
+///                incremental_inversion.hpp: the controller's u_v through the
+///                measured accelerations and the allocator's B_str Xi_hat;
 ///   allocator    I_B (41) (Algorithm 2 when the case says so), the policy
 ///                weights (42)-(46), Algorithm 1 with its fallbacks and the
 ///                case's saturation handling -> the thrust commands u_T.
