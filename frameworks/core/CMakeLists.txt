@@ -1,6 +1,6 @@
 find_package(Threads REQUIRED)
 add_library(hamr_core src/rotor_set.cpp src/number.cpp src/input_file.cpp src/atomic_output.cpp src/escape.cpp src/process.cpp
-  src/file_names.cpp src/gnuplot_figures.cpp src/names.cpp)
+  src/file_names.cpp src/gnuplot_figures.cpp src/names.cpp src/text.cpp)
 add_library(hamr::core ALIAS hamr_core)
 hamr_fuzz_coverage(src/escape.cpp src/file_names.cpp src/names.cpp)  # driven by tests/fuzz/fuzz_reports
 target_include_directories(hamr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

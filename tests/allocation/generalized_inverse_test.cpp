@@ -64,6 +64,42 @@ TEST(GeneralizedInverse, Eq27SatisfiesTheConstraintOf26) {
   }
 }
 
+// A kept factorisation of M (GeneralizedInverseFactor) solves (27) for every
+// u_v bit for bit as the one-shot kernel does, says which inputs it holds,
+// and keeps the singular verdict (a failed rotor pair leaving a virtual
+// control component without a rotor).
+TEST(GeneralizedInverse, Eq27KeptFactorisationSolvesAsTheKernel) {
+  std::mt19937 rng(2702);
+  const EffectivenessMatrix B_str = reference_B_str();
+  const Eigen::VectorXd W_inv = test::uniform(rng, 8, 0.01, 10.0);
+  EffectivenessMatrix B_CA;
+  effective_matrix(B_str, test::uniform(rng, 8, 0.3, 1.0), B_CA);
+  GeneralizedInverseFactor f(8);
+  f.factor(B_CA, W_inv);
+  EXPECT_TRUE(f.factors(B_CA, W_inv, kDefaultRcondThreshold));
+  Eigen::VectorXd other = W_inv;
+  other[4] *= 1.0 + 1e-15;
+  EXPECT_FALSE(f.factors(B_CA, other, kDefaultRcondThreshold));
+  EXPECT_FALSE(f.factors(B_CA, W_inv, 1e-8));
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Vector4d u_v = test::uniform(rng, 4, -20.0, 100.0);
+    Eigen::VectorXd kept(8), once(8);
+    const InverseReport a = f.solve(u_v, kept);
+    const InverseReport b = solve_generalized_inverse(B_CA, W_inv, u_v, once);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.rcond, b.rcond);
+    EXPECT_EQ(kept, once) << "trial " << trial;  // the same arithmetic, not merely close
+  }
+  // Every rotor producing yaw removed: M has a zero diagonal entry.
+  Eigen::VectorXd no_yaw = Eigen::VectorXd::Ones(8);
+  for (int i = 0; i < 8; ++i) no_yaw[i] = B_str(3, i) != 0.0 ? 0.0 : 1.0;
+  f.factor(B_str, no_yaw);
+  Eigen::VectorXd u(8);
+  EXPECT_EQ(f.solve(Eigen::Vector4d(80.0, 0.0, 0.0, 0.0), u).status, InverseStatus::Singular);
+  EXPECT_EQ(u, Eigen::VectorXd::Zero(8));
+  EXPECT_THROW(GeneralizedInverseFactor(8).solve(Eigen::Vector4d::Zero(), u), std::logic_error);
+}
+
 // (27) is the minimiser of (26): the gradient W u_T is orthogonal to the null
 // space of B_CA (first-order condition) and every null-space perturbation
 // strictly increases 1/2 u^T W u.

@@ -58,6 +58,7 @@
 #include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
+#include "hamr/core/text.hpp"
 #include "hamr/exact/exact_predicates.hpp"
 
 namespace hamr {
@@ -68,14 +69,6 @@ using tinyxml2::XMLElement;
 // ---------------------------------------------------------------------------
 // Small text helpers
 // ---------------------------------------------------------------------------
-
-std::string_view trim(std::string_view s) {
-  const char* ws = " \t\r\n";
-  const auto b = s.find_first_not_of(ws);
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(ws);
-  return s.substr(b, e - b + 1);
-}
 
 /// One line: newlines and tabs folded into spaces; at most 400 characters.
 std::string one_line(std::string s) {

@@ -75,6 +75,19 @@ Algorithm1Workspace::Algorithm1Workspace(int n) {
   }
   part = Eigen::VectorXd::Zero(n);
   identity = Eigen::VectorXd::Ones(n);
+  factors.fill(GeneralizedInverseFactor(n));
+}
+
+const GeneralizedInverseFactor& Algorithm1Workspace::factor_for(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
+                                                                const Eigen::Ref<const Eigen::VectorXd>& W_inv,
+                                                                double rcond_threshold) {
+  for (const GeneralizedInverseFactor& f : factors) {
+    if (f.factors(B_CA, W_inv, rcond_threshold)) return f;
+  }
+  GeneralizedInverseFactor& f = factors[static_cast<std::size_t>(next_factor)];
+  next_factor = (next_factor + 1) % static_cast<int>(factors.size());
+  f.factor(B_CA, W_inv, rcond_threshold);
+  return f;
 }
 
 void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
@@ -137,8 +150,8 @@ void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
   out.bls_converged = true;
   u.setZero();
   for (const VirtualControlPart& part : parts) {
-    const InverseReport r = solve_generalized_inverse(B_CA, part.W_inv, part.u_v, workspace.part,
-                                                      options.rcond_threshold);
+    const InverseReport r =
+        workspace.factor_for(B_CA, part.W_inv, options.rcond_threshold).solve(part.u_v, workspace.part);
     out.policy_rcond = std::min(out.policy_rcond, r.rcond);
     if (r.status == InverseStatus::Singular) {
       out.policy_singular = true;
@@ -155,8 +168,7 @@ void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
   const Desaturation d = options.desaturation;
   if (options.redefine_on_bounds) {
     // Stage 2: Algorithm 1's redefinition W_i_inv = I (sum of (31) = (27) of u_v).
-    const InverseReport r = solve_generalized_inverse(B_CA, workspace.identity, u_v, u,
-                                                      options.rcond_threshold);
+    const InverseReport r = workspace.factor_for(B_CA, workspace.identity, options.rcond_threshold).solve(u_v, u);
     last_singular = r.status == InverseStatus::Singular;
     if (!last_singular && within_bounds(u, u_min, u_max, options.bound_tolerance)) {
       finish(AllocationStatus::RedefinedWeights, AllocationStage::IdentityWeights);

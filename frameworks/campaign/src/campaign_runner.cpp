@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "hamr/campaign/campaign_driver.hpp"
+#include "hamr/core/text.hpp"
 #include "hamr/campaign/directory_lock.hpp"
 #include "hamr/campaign/group_scheduler.hpp"
 #include "hamr/campaign/partial_store.hpp"
@@ -18,11 +19,8 @@ namespace fs = std::filesystem;
 
 /// 64-bit FNV-1a of the run indices (sorted): ranks compare what they read.
 std::uint64_t digest(const std::vector<RunRecord>& sorted) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const RunRecord& r : sorted) {
-    std::uint64_t v = r.index;
-    for (int b = 0; b < 8; ++b, v >>= 8) h = (h ^ (v & 0xffu)) * 1099511628211ull;
-  }
+  std::uint64_t h = kFnv1a64Offset;
+  for (const RunRecord& r : sorted) h = fnv1a64(static_cast<std::uint64_t>(r.index), h);
   return h;
 }
 

@@ -15,6 +15,7 @@
 #include "hamr/core/input_limits.hpp"
 #include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
+#include "hamr/core/text.hpp"
 #include "hamr/config/yaml_reader.hpp"
 
 namespace hamr::mission {
@@ -34,12 +35,6 @@ std::optional<double> parse_finite(const std::string& text) {
   const RealLiteral r = parse_real(text);
   if (!r.ok()) return std::nullopt;
   return r.value;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
 bool means_after(const std::string& s) { return s == "after" || s == "-"; }
@@ -110,13 +105,13 @@ Observation load_csv_observation(const std::string& path, int n, double t_f) {
   while (std::getline(in, line)) {
     ++line_no;
     const std::string where = "line " + std::to_string(line_no);
-    const std::string t = trim(line);
+    const std::string t(trim(line));
     if (t.empty() || t[0] == '#') continue;
     const auto comma = t.find(',');
     if (comma == std::string::npos || t.find(',', comma + 1) != std::string::npos) {
       throw InputError(path, where, "must have two fields 'quantity,observed'");
     }
-    const std::string key = trim(t.substr(0, comma)), value = trim(t.substr(comma + 1));
+    const std::string key(trim(std::string_view(t).substr(0, comma))), value(trim(std::string_view(t).substr(comma + 1)));
     if (!header) {
       if (key != "quantity" || value != "observed") throw InputError(path, where, "the header must be 'quantity,observed'");
       header = true;

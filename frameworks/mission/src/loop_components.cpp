@@ -304,7 +304,7 @@ class Allocator final : public LoopComponent {
         algorithm2_(c.algorithm2),
         R_th_(R_th),
         weights_{Eigen::VectorXd::Ones(ca.rotor_count()), Eigen::VectorXd::Ones(ca.rotor_count()), false},
-        I_B_(ca.rotor_count()),
+        I_B_(Eigen::VectorXd::Zero(ca.rotor_count())),
         scratch_(ca.rotor_count()) {
     options_.redefine_on_bounds = c.redefine_on_bounds;
     options_.desaturation = c.saturation;
@@ -315,7 +315,9 @@ class Allocator final : public LoopComponent {
     const int n = ca_.rotor_count();
     const Eigen::VectorXd& R = *s.R;
     const std::span<const double> R_span(R.data(), static_cast<std::size_t>(n));
-    if (algorithm2_) {
+    if (!allocation::uses_importance(policy_)) {
+      // I_B stays 0: the policy's weights do not read it.
+    } else if (algorithm2_) {
       RotorSet down = s.declared;
       for (int i = 0; i < n; ++i) {
         if (R(i) <= R_th_) down |= RotorSet{1} << i;

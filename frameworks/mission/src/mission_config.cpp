@@ -156,13 +156,7 @@ LossOfControlConfig read_loss(const YamlMap& m) {
 /// otherwise run for hours or exhaust memory far from the key that asked.
 void check_work_per_run(const YamlMap& root, const MissionConfig& m) {
   const double t_f = m.trajectory.duration;
-  const double plant_steps = t_f / m.integration_step;
-  if (plant_steps > lim::kMaxPlantSteps) {
-    root.fail("simulation.integration_step",
-              "trajectory.duration " + number_text(t_f) + " s / integration_step " + number_text(m.integration_step) +
-                  " s = " + approx_text(plant_steps) + " plant steps per run, more than the limit " +
-                  number_text(lim::kMaxPlantSteps));
-  }
+  check_plant_step(m, m.integration_step, root.file(), "simulation.integration_step");
   const double samples = t_f / m.output_sample + 1.0;
   if (samples > lim::kMaxRecordedSamples) {
     root.fail("simulation.output_sample",
@@ -314,6 +308,23 @@ MissionConfig load_mission(const std::string& path) {
   check_mission_work(root, m);
   root.reject_unknown();
   return m;
+}
+
+void check_plant_step(const MissionConfig& m, double h, const std::string& file, const std::string& key) {
+  if (!std::isfinite(h)) throw InputError(file, key, number_text(h) + " is not a finite number");
+  if (!lim::kTimeStep.contains(h)) throw InputError(file, key, lim::kTimeStep.violation(h));
+  if (h > m.controller.inner_sample) {
+    throw InputError(file, key, "must not exceed controller.inner_sample (" + number_text(m.controller.inner_sample) +
+                                    " s)");
+  }
+  const double t_f = m.trajectory.duration;
+  const double plant_steps = t_f / h;
+  if (plant_steps > lim::kMaxPlantSteps) {
+    throw InputError(file, key,
+                     "trajectory.duration " + number_text(t_f) + " s / integration_step " + number_text(h) + " s = " +
+                         approx_text(plant_steps) + " plant steps per run, more than the limit " +
+                         number_text(lim::kMaxPlantSteps));
+  }
 }
 
 FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s) {

@@ -90,18 +90,10 @@ void bind_mission(py::module_& m) {
         // The model of `hamr mission`: every check before its flights.
         const mission::MissionModel model = mission::load_mission_model(path_argument("mission", mission_arg));
         const mission::MissionConfig& config = model.config;
-        if (integration_step != 0.0) {  // the checks the mission file's simulation.integration_step gets
+        // The rules of the mission file's simulation.integration_step.
+        if (integration_step != 0.0) {
           argument_within("hamr.fly", "integration_step", integration_step, limits::kTimeStep);
-          if (integration_step > config.controller.inner_sample) {
-            throw InputError("hamr.fly", "integration_step",
-                             "must not exceed controller.inner_sample (" + number_text(config.controller.inner_sample) +
-                                 " s)");
-          }
-          if (config.trajectory.duration / integration_step > limits::kMaxPlantSteps) {
-            throw InputError("hamr.fly", "integration_step",
-                             "more than " + number_text(limits::kMaxPlantSteps) +
-                                 " plant steps over trajectory.duration");
-          }
+          mission::check_plant_step(config, integration_step, "hamr.fly", "integration_step");
         }
         if (const auto slow = mission::slow_run_warning(model.airframe)) {
           if (PyErr_WarnEx(PyExc_RuntimeWarning, slow->c_str(), 1) != 0) throw py::error_already_set();

@@ -157,6 +157,14 @@ struct Algorithm1Workspace {
   int rotor_count() const { return static_cast<int>(part.size()); }
   Eigen::VectorXd part;      ///< u_T,i of one (31)
   Eigen::VectorXd identity;  ///< all-ones W_inv
+  /// The factorisations of the last distinct (B_CA, W_inv) of (31) and the
+  /// redefinition (at most three per sample: W_1, W_2, I), reused while the
+  /// weights and the effectiveness stay the same from sample to sample.
+  std::array<GeneralizedInverseFactor, 3> factors;
+  int next_factor = 0;
+  /// The factorisation for (B_CA, W_inv): a kept one, or the oldest slot refactorised.
+  const GeneralizedInverseFactor& factor_for(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
+                                             const Eigen::Ref<const Eigen::VectorXd>& W_inv, double rcond_threshold);
 };
 
 /// Algorithm 1 with its fallbacks (stages 1-4 above) for the sub-vectors

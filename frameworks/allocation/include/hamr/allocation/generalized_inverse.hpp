@@ -26,9 +26,16 @@
 /// anything is non-finite. A singular M returns the status Singular and
 /// u_T = 0 instead of huge or NaN thrusts (compare PX4 issue 28589).
 ///
-/// The kernels below do no heap allocation; generalized_inverse() (the
-/// convenience form returning a VectorXd) does.
+/// M and its factorisation depend on (B_CA, W_inv) only, not on u_v:
+/// GeneralizedInverseFactor keeps them, so that a loop whose weights and
+/// effectiveness do not change between samples (the Nominal case, the
+/// identity redefinition of Algorithm 1) solves (27) for each new u_v
+/// without factorising again, with the same arithmetic and the same result.
+///
+/// The kernels below do no heap allocation once sized; generalized_inverse()
+/// (the convenience form returning a VectorXd) does.
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 namespace hamr::allocation {
@@ -66,6 +73,33 @@ struct GeneralizedInverseResult {
 /// entry outside [0, 1] or non-finite. No heap allocation when B_CA is sized.
 void effective_matrix(const Eigen::Ref<const EffectivenessMatrix>& B_str,
                       const Eigen::Ref<const Eigen::VectorXd>& xi, EffectivenessMatrix& B_CA);
+
+/// M = B_CA W_inv B_CA^T of (27), equilibrated and factorised (see the file
+/// comment), for one (B_CA, W_inv, rcond_threshold).
+class GeneralizedInverseFactor {
+ public:
+  /// Sized for n rotors (nothing factorised yet).
+  explicit GeneralizedInverseFactor(Eigen::Index n = 0) : B_CA_(4, n), W_inv_(n) {}
+  /// Factorises for these inputs (preconditions of solve_generalized_inverse,
+  /// checked: std::invalid_argument). No heap allocation once sized for n rotors.
+  void factor(const Eigen::Ref<const EffectivenessMatrix>& B_CA, const Eigen::Ref<const Eigen::VectorXd>& W_inv,
+              double rcond_threshold = kDefaultRcondThreshold);
+  /// True when the last factor() had exactly these inputs (entrywise equal).
+  bool factors(const Eigen::Ref<const EffectivenessMatrix>& B_CA, const Eigen::Ref<const Eigen::VectorXd>& W_inv,
+               double rcond_threshold) const;
+  /// u_T of (27) for u_v (finite, checked) with the factorised M; u_T = 0 and
+  /// Singular when M is singular or the result is not finite.
+  InverseReport solve(const Eigen::Vector4d& u_v, Eigen::Ref<Eigen::VectorXd> u_T) const;
+
+ private:
+  EffectivenessMatrix B_CA_;
+  Eigen::VectorXd W_inv_;
+  double rcond_threshold_ = 0.0;
+  bool factored_ = false;
+  InverseReport report_;  ///< status Regular when M is regular and well conditioned
+  Eigen::Vector4d d_ = Eigen::Vector4d::Zero();
+  Eigen::LDLT<Eigen::Matrix4d> ldlt_;
+};
 
 /// Kernel: solves (27) for u_T (size n, written in place). Preconditions,
 /// checked (std::invalid_argument): W_inv.size() == u_T.size() == B_CA.cols(),

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "hamr/campaign/campaign_config.hpp"
+#include "hamr/core/text.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/rotor_set.hpp"
 #include "hamr/mission/mission_config.hpp"
@@ -114,6 +115,6 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
 std::string canonical_text(const RunPlan& plan);
 
 /// 64-bit FNV-1a hash as 16 lowercase hex digits.
-std::string fnv1a64_hex(const std::string& text);
+using hamr::fnv1a64_hex;
 
 }  // namespace hamr::campaign

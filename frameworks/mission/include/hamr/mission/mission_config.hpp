@@ -134,6 +134,13 @@ FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s);
 /// Throws hamr::InputError naming the file, the key and the problem.
 MissionConfig load_mission(const std::string& path);
 
+/// The rules of simulation.integration_step for a plant step h [s] of this
+/// mission (the file's own, or one a caller flies instead: Python's
+/// hamr.fly(integration_step=...)): within limits::kTimeStep, at most
+/// controller.inner_sample, at most limits::kMaxPlantSteps steps over
+/// trajectory.duration. Throws InputError(file, key, ...).
+void check_plant_step(const MissionConfig& m, double h, const std::string& file, const std::string& key);
+
 /// Checks the parts that depend on the airframe's rotor count, and the
 /// memory the recorded time series of every run need together
 /// (time_series_memory(), at most limits::kMaxMissionMemory).
