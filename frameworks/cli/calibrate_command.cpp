@@ -8,7 +8,8 @@
 #include "commands.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/error.hpp"
-#include "hamr/mission/calibration.hpp"
+#include "hamr/mission/calibration_fit.hpp"
+#include "hamr/mission/calibration_report.hpp"
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/run.hpp"
 

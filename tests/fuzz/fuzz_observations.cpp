@@ -15,7 +15,8 @@
 #include <string>
 
 #include "fuzz_support.hpp"
-#include "hamr/mission/calibration.hpp"
+#include "hamr/mission/calibration_fit.hpp"
+#include "hamr/mission/calibration_report.hpp"
 
 namespace {
 

@@ -4,7 +4,8 @@
 // constant, the mission file holds the fitted constant of the given row of
 // Table 2, and observation files are read strictly.
 
-#include "hamr/mission/calibration.hpp"
+#include "hamr/mission/calibration_fit.hpp"
+#include "hamr/mission/calibration_report.hpp"
 
 #include <cmath>
 

@@ -36,7 +36,9 @@ RunResult fly_short(const sim::Trajectory& traj, const std::string& case_name = 
   m.trajectory.duration = traj.duration();
   const MissionModel model = model_of(m, traj);
   const ScenarioConfig s{"short", {}, {case_name}};
-  return fly(model, s, m.case_named(case_name), {integration_step});
+  FlyOptions options;
+  options.integration_step = integration_step;
+  return fly(model, s, m.case_named(case_name), options);
 }
 
 /// Climb from the ground to 10 m at 1 m/s, 0.5 m/s^2 (the reference mission's take-off).
@@ -160,8 +162,11 @@ TEST(Flight, HalvingTheIntegrationStepChangesResultsByLessThanATenthOfAPercent) 
   for (const auto& [scenario, c] : runs) {
     SCOPED_TRACE(scenario + "/" + c);
     const ScenarioConfig& s = scenario_named(m, scenario);
-    const RunResult coarse = fly(model, s, m.case_named(c), {0.005});
-    const RunResult fine = fly(model, s, m.case_named(c), {0.0025});
+    FlyOptions coarse_step, fine_step;
+    coarse_step.integration_step = 0.005;
+    fine_step.integration_step = 0.0025;
+    const RunResult coarse = fly(model, s, m.case_named(c), coarse_step);
+    const RunResult fine = fly(model, s, m.case_named(c), fine_step);
     ASSERT_FALSE(coarse.lost_control_at);
     ASSERT_FALSE(fine.lost_control_at);
     EXPECT_LT(relative_difference(coarse.R_s_tf, fine.R_s_tf), 1e-3) << coarse.R_s_tf << " vs " << fine.R_s_tf;

@@ -10,4 +10,10 @@ std::string fnv1a64_hex(std::string_view text) {
   return buf;
 }
 
+std::string format_number(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
 }  // namespace hamr

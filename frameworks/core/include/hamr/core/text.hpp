@@ -2,7 +2,8 @@
 /// @file text.hpp
 /// Small text helpers every module shares, each written once: trimming and
 /// the 64-bit FNV-1a hash (Fowler, Noll, Vo; offset basis 14695981039346656037,
-/// prime 1099511628211) used for fingerprints. Escaping and one-line messages
+/// prime 1099511628211) used for fingerprints, and printf-style numbers for
+/// printed tables. Escaping and one-line messages
 /// are in escape.hpp, numbers in number.hpp, names in names.hpp.
 
 #include <cstdint>
@@ -37,5 +38,10 @@ constexpr std::uint64_t fnv1a64(std::uint64_t v, std::uint64_t h) {
 
 /// fnv1a64(text) as 16 lower-case hex digits.
 std::string fnv1a64_hex(std::string_view text);
+
+/// One number through a printf conversion (`fmt` holds exactly one, for a
+/// double: "%.3f", "%g"), for tables meant to be read; the round-trip text
+/// of a number is number_text (number.hpp).
+std::string format_number(const char* fmt, double v);
 
 }  // namespace hamr

@@ -24,56 +24,26 @@
 ///    every observed t_m (a t_m after t_f counts as t_f; a rotor observed after
 ///    t_f that reaches R_th at t_m < t_f counts (t_m - t_f) / t_f), the cost of
 ///    an observation sum r^2, and the total cost the sum over the observations.
-/// 4. fit(): a grid over the log10 of the fitted constants inside their
+/// 4. fit() (calibration_fit.hpp): a grid over the log10 of the fitted constants inside their
 ///    search ranges (log10_range; at most about 1600 points in all), then a
 ///    pattern search in log10 space inside the same box (steps halved from
 ///    the grid spacing down to 1e-6 decades) from the three best grid points;
 ///    the best result wins. A constant that ends on the edge of its range is
 ///    reported (at_bound): its term is then in effect removed or saturated.
+///
+/// This file: steps 1-3 (the flight, the replay, the residuals); the
+/// observations are observation.hpp, the fit calibration_fit.hpp, the
+/// printed tables calibration_report.hpp.
 
 #include <Eigen/Core>
-#include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "hamr/mission/observation.hpp"
 #include "hamr/mission/run.hpp"
 #include "hamr/reliability/component_reliability.hpp"
 
 namespace hamr::mission {
-
-/// What is known of one rotor's maintenance time.
-struct ObservedMaintenance {
-  bool observed = false;        ///< false: not part of the cost
-  std::optional<double> time;   ///< t_m [s]; empty: after t_f (Table 2's "-")
-};
-
-/// Observed outcome of a flight under a Nominal case.
-struct Observation {
-  std::string source;                   ///< for the printed table
-  /// The scenario: by name, or (name empty) the first whose faults are
-  /// exactly `faults` (empty: the first without faults).
-  std::string scenario, case_name;      ///< case empty: the scenario's first Nominal case
-  std::vector<FaultConfig> faults;
-  std::optional<double> R_s_tf;         ///< R_S(t_f), when observed
-  std::vector<ObservedMaintenance> t_m;  ///< one per rotor (a faulty rotor is not observed)
-};
-
-/// The given rows of the paper's Table 2: the nominal case in the fault-free
-/// scenario, and in the faulty one (rotor 1 blocked at 120 s, Section 7.3).
-Observation table2_nominal_fault_free();
-Observation table2_nominal_faulty();
-/// Both, in that order.
-std::vector<Observation> table2_observations();
-
-/// Reads a user's observation (docs/prognostics.md "Your own observations"):
-/// YAML (.yaml, .yml) `{scenario, case, R_s_tf, t_m: [seconds | after | null, ...]}`
-/// or CSV (.csv) rows `quantity,observed` with quantities R_s_tf, t_m_I
-/// (1-based rotor I; value seconds or `after`), scenario, case. Throws
-/// InputError naming the file and the element for anything else, a value out
-/// of range (R_s_tf in (0, 1], t_m in [0, t_f]), a repeated quantity, a rotor
-/// outside [1, rotor_count], or nothing observed.
-Observation load_observation(const std::string& path, int rotor_count, double t_f);
 
 /// The thrusts of one flight, one column per inner sample.
 struct NominalFlight {
@@ -126,49 +96,5 @@ struct Residual {
 std::vector<Residual> residuals(const Replay& r, const Observation& obs, double t_f);
 /// Sum of squared relative residuals.
 double cost(const std::vector<Residual>& rs);
-
-/// A constant calibration may fit.
-enum class FreeConstant { c, beta, gamma, tau_u, tau_du };
-const char* to_string(FreeConstant k);
-/// The constants a reading leaves free: time_average {c}, time_constant {tau_u, tau_du}.
-std::vector<FreeConstant> default_free_constants(reliability::LoadReading reading);
-/// "c,beta" -> {c, beta}. Throws std::invalid_argument for an unknown or
-/// repeated name, or one the reading does not use (tau_u, tau_du under
-/// time_average; c under time_constant, where only c tau_du matters).
-std::vector<FreeConstant> parse_free_constants(const std::string& list, reliability::LoadReading reading);
-double get(const reliability::ReliabilityParameters& p, FreeConstant k);
-void set(reliability::ReliabilityParameters& p, FreeConstant k, double v);
-
-struct FitResult {
-  reliability::ReliabilityParameters parameters;
-  double cost = 0.0;
-  int evaluations = 0;
-  std::vector<FreeConstant> at_bound;  ///< constants that ended on the edge of their search range
-};
-
-/// The search range of a constant, [10^lo, 10^hi]: c [1e-3, 1e4] 1/s, beta
-/// [1e-2, 1e2], gamma [1, 1e5], tau_u and tau_du [0.1, 1e8] s.
-std::pair<double, double> log10_range(FreeConstant k);
-
-/// One observation and the flight it is compared with.
-struct CalibrationPoint {
-  Observation observation;
-  NominalFlight flight;
-};
-
-/// Total cost of the constants p over the points.
-double total_cost(const CompiledAirframe& airframe, const std::vector<CalibrationPoint>& points,
-                  const reliability::ReliabilityParameters& p);
-
-/// Fits `free` to every point at once (see the file comment); progress lines
-/// go to `progress` (may be empty). Throws std::invalid_argument without points.
-FitResult fit(const CompiledAirframe& airframe, const std::vector<CalibrationPoint>& points,
-              const reliability::ReliabilityParameters& start, const std::vector<FreeConstant>& free,
-              const std::function<void(const std::string&)>& progress = {});
-
-/// Markdown tables: the residuals and cost line, then per rotor Lambda(t_f),
-/// each term's share of it and G_u, G_du at t_f; for a flight with a fault
-/// also the shares of Lambda before the fault and of its growth after it.
-std::string calibration_report(const Replay& r, const Observation& obs, double t_f);
 
 }  // namespace hamr::mission
