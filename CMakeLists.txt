@@ -66,6 +66,9 @@ find_package(CGAL REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+# BuDDy (libbdd-dev) has no CMake config: codegen/cmake/FindBuDDy.cmake (installed with hamrConfig.cmake).
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/codegen/cmake)
+find_package(BuDDy REQUIRED)
 
 # MPI (Open MPI from Debian: libopenmpi-dev openmpi-bin) lets `hamr campaign`
 # run under mpirun; only frameworks/campaign/src/process_group.cpp uses it.

@@ -11,6 +11,7 @@ endfunction()
 
 add_subdirectory(core)            # hamr::core            rotor sets, errors
 add_subdirectory(exact)           # hamr::exact           the only CGAL translation unit
+add_subdirectory(bdd)             # hamr::bdd             decision diagrams (the only BuDDy translation unit)
 add_subdirectory(airframe)        # hamr::airframe        URDF + RotorS loader, B_str
 add_subdirectory(allocation)      # hamr::allocation      generalized inverse, Algorithm 1, policies, bounded least squares
 add_subdirectory(controllability) # hamr::controllability ACAI, verdict rule, path/cut set enumeration
@@ -24,7 +25,7 @@ add_subdirectory(mission)         # hamr::mission         mission files, runs, r
 add_subdirectory(campaign)        # hamr::campaign        fault campaigns: plan, executor, results
 add_subdirectory(assess)          # hamr::assess          reliability assessment of PX4 flight logs (hamr assess)
 
-foreach(lib core exact airframe controllability reliability compiler control allocation sim estimation mission campaign
+foreach(lib core exact bdd airframe controllability reliability compiler control allocation sim estimation mission campaign
             flightlog assess)
   hamr_framework(hamr_${lib})
 endforeach()

@@ -58,5 +58,6 @@ function(hamr_install_package)
                                    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/cmake/hamrConfig.cmake ${PROJECT_BINARY_DIR}/cmake/hamrConfigVersion.cmake
                 ${PROJECT_SOURCE_DIR}/codegen/cmake/HamrAirframe.cmake
+                ${PROJECT_SOURCE_DIR}/codegen/cmake/FindBuDDy.cmake
           DESTINATION ${config_dir})
 endfunction()

@@ -295,7 +295,7 @@ TEST(StructureFunction, IrrelevantRotor) {
 
 TEST(StructureFunction, RejectsBadInput) {
   EXPECT_THROW(StructureFunction::from_path_sets(0, {1}), std::invalid_argument);
-  EXPECT_THROW(StructureFunction::from_path_sets(25, {1}), std::invalid_argument);
+  EXPECT_THROW(StructureFunction::from_path_sets(32, {1}), std::invalid_argument);
   EXPECT_THROW(StructureFunction::from_path_sets(8, {}), std::invalid_argument);
   EXPECT_THROW(StructureFunction::from_path_sets(8, {S({1, 2}), 0}), std::invalid_argument);
   EXPECT_THROW(StructureFunction::from_path_sets(8, {RotorSet{1} << 8}), std::invalid_argument);

@@ -120,6 +120,64 @@ std::string identifier(const std::string& name, const std::string& file) {
   return id;
 }
 
+namespace {
+
+/// The structure function's decision diagram (hamr/bdd/decision_diagram.hpp)
+/// and R_S, I_B by its two passes (hamr/reliability/structure_function.hpp):
+/// what the generated header evaluates when the library does.
+std::string diagram_functions(const bdd::DecisionDiagram& d) {
+  std::ostringstream h;
+  h << "/// The structure function (39) as its reduced ordered binary decision diagram: node k\n"
+    << "/// tests rotor index var (bit var of a RotorSet); its children low (rotor failed) and\n"
+    << "/// high (rotor working) are node indices below k; nodes 0 and 1 are the terminals 0 and 1.\n"
+    << "struct Node {\n  int var;\n  std::uint32_t low;\n  std::uint32_t high;\n};\n"
+    << "inline constexpr std::array<Node, " << d.nodes().size() << "> kStructureNodes = {{";
+  for (std::size_t k = 0; k < d.nodes().size(); ++k) {
+    const bdd::Node& v = d.nodes()[k];
+    h << (k ? ", " : "") << "{" << v.var << ", " << v.low << ", " << v.high << "}";
+  }
+  h << "}};\n"
+    << "inline constexpr std::uint32_t kStructureRoot = " << d.root() << ";\n\n";
+  h << R"(/// System reliability R_S(R) (the value of (40)): P(k) = (1 - R_var) P(low) + R_var P(high)
+/// bottom-up, R_S = P(root). Allocation-free (a stack array of one double per node).
+constexpr double R_S(const Reliabilities& R) noexcept {
+  std::array<double, kStructureNodes.size()> P{};
+  P[1] = 1.0;
+  for (std::size_t k = 2; k < kStructureNodes.size(); ++k) {
+    const Node& v = kStructureNodes[k];
+    const double r = R[static_cast<std::size_t>(v.var)];
+    P[k] = (1.0 - r) * P[v.low] + r * P[v.high];
+  }
+  return P[kStructureRoot];
+}
+
+/// Birnbaum importance I_B,i = dR_S/dR_i, eq. (41): T(k), the probability of reaching node k
+/// from the root, top-down; I_B,i = sum over the nodes testing i of T(k) (P(high) - P(low)).
+constexpr void I_B(const Reliabilities& R, Reliabilities& out) noexcept {
+  for (double& v : out) v = 0.0;
+  std::array<double, kStructureNodes.size()> P{}, T{};
+  P[1] = 1.0;
+  for (std::size_t k = 2; k < kStructureNodes.size(); ++k) {
+    const Node& v = kStructureNodes[k];
+    const double r = R[static_cast<std::size_t>(v.var)];
+    P[k] = (1.0 - r) * P[v.low] + r * P[v.high];
+  }
+  T[kStructureRoot] = 1.0;
+  for (std::size_t k = kStructureRoot; k >= 2; --k) {
+    const Node& v = kStructureNodes[k];
+    const auto i = static_cast<std::size_t>(v.var);
+    out[i] += T[k] * (P[v.high] - P[v.low]);
+    T[v.low] += T[k] * (1.0 - R[i]);
+    T[v.high] += T[k] * R[i];
+  }
+}
+
+)";
+  return h.str();
+}
+
+}  // namespace
+
 std::string generate_header(const CompiledAirframe& c) {
   const Airframe& a = c.airframe;
   const int n = a.rotor_count();
@@ -216,9 +274,9 @@ std::string generate_header(const CompiledAirframe& c) {
   }
   h << "}};\n\n";
 
-  h << R"(using Reliabilities = std::array<double, kRotorCount>;
-
-/// System reliability R_S(R), eq. (40). Allocation-free.
+  h << "using Reliabilities = std::array<double, kRotorCount>;\n\n";
+  if (!c.structure || c.structure->evaluates_polynomial()) {
+    h << R"(/// System reliability R_S(R), eq. (40). Allocation-free.
 constexpr double R_S(const Reliabilities& R) noexcept {
   double sum = 0.0;
   for (const Term& t : kStructureTerms) {
@@ -246,7 +304,11 @@ constexpr void I_B(const Reliabilities& R, Reliabilities& out) noexcept {
   }
 }
 
-/// Algorithm 2: every mesh holding a DOWN rotor (eq. (48)) gets reliability 1
+)";
+  } else {
+    h << diagram_functions(c.structure->diagram());
+  }
+  h << R"(/// Algorithm 2: every mesh holding a DOWN rotor (eq. (48)) gets reliability 1
 /// for all its rotors, then I_B by (41).
 constexpr void I_B_relaxed(const Reliabilities& R, RotorSet down, Reliabilities& out) noexcept {
   Reliabilities relaxed = R;

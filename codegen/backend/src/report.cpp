@@ -188,17 +188,23 @@ json report_json(const CompiledAirframe& c) {
     json chains = json::array();
     for (const auto& m : c.meshes) chains.push_back(set_list(m.chains));
     rbd["mesh_chains"] = chains;
-    auto terms = c.structure->terms();
-    std::sort(terms.begin(), terms.end(), [](const reliability::Term& x, const reliability::Term& y) {
-      return numbers(x.rotors) < numbers(y.rotors);
-    });
-    json sf = json::array();
-    for (const auto& t : terms) sf.push_back({{"rotors", numbers(t.rotors)}, {"coefficient", t.coefficient}});
-    rbd["structure_function"] = sf;
+    if (c.structure->has_polynomial()) {
+      auto terms = c.structure->terms();
+      std::sort(terms.begin(), terms.end(), [](const reliability::Term& x, const reliability::Term& y) {
+        return numbers(x.rotors) < numbers(y.rotors);
+      });
+      json sf = json::array();
+      for (const auto& t : terms) sf.push_back({{"rotors", numbers(t.rotors)}, {"coefficient", t.coefficient}});
+      rbd["structure_function"] = sf;
+    } else {
+      rbd["structure_function"] = nullptr;  // not expanded: more than kMaxPolynomialRotors relevant rotors
+    }
+    rbd["diagram_nodes"] = c.structure->diagram().decision_nodes();
   } else {
     for (const char* key : {"path_sets", "min_cut_sets", "meshes", "mesh_chains", "structure_function"}) {
       rbd[key] = json::array();
     }
+    rbd["diagram_nodes"] = 0;
   }
   j["rbd"] = rbd;
   return j;
@@ -234,7 +240,13 @@ std::string summary(const CompiledAirframe& c) {
   s << "\n";
   s << "  RBD (" << to_string(c.rbd_source) << "): ";
   if (c.structure) {
-    s << c.structure->terms().size() << " terms, meshes";
+    s << c.structure->diagram().decision_nodes() << " diagram nodes, ";
+    if (c.structure->has_polynomial()) {
+      s << c.structure->terms().size() << " terms";
+    } else {
+      s << "polynomial not expanded";
+    }
+    s << ", meshes";
     for (const auto& m : c.meshes) s << " " << to_string(m.rotors);
   } else {
     s << "none (no controllable rotor set)";

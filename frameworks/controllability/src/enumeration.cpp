@@ -2,9 +2,12 @@
 // enumeration over rotor subsets (see enumeration.hpp).
 #include "hamr/controllability/enumeration.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+
+#include "hamr/bdd/diagram_builder.hpp"
 
 namespace hamr::controllability {
 
@@ -118,16 +121,13 @@ std::vector<RotorSet> minimal_transversals(const std::vector<RotorSet>& sets, in
                                   " is not a subset of the " + std::to_string(n) + " rotors");
     }
   }
-  // A transversal meets every set; the property is monotone. Only the
-  // inclusion-minimal input sets matter (a transversal of those meets their
-  // supersets too).
-  const std::vector<RotorSet> family = minimal_sets(sets);
-  return minimal_true_sets(n, 0, [&](RotorSet t) {
-    for (RotorSet s : family) {
-      if ((s & t) == 0) return false;
-    }
-    return true;
-  });
+  // The minimal transversals of a family are the minimal solutions of the
+  // dual of "contains a set of the family" (hamr::bdd: the diagram of the
+  // family, children and terminals exchanged).
+  if (n == 0) return std::any_of(sets.begin(), sets.end(), [](RotorSet s) { return s == 0; })
+                          ? std::vector<RotorSet>{}
+                          : std::vector<RotorSet>{0};
+  return bdd::diagram_of_path_sets(n, sets).dual().minimal_solutions();
 }
 
 }  // namespace hamr::controllability

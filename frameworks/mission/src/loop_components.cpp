@@ -359,7 +359,8 @@ class Allocator final : public LoopComponent {
         algorithm2_(c.algorithm2),
         R_th_(R_th),
         weights_{Eigen::VectorXd::Ones(ca.rotor_count()), Eigen::VectorXd::Ones(ca.rotor_count()), false},
-        I_B_(ca.rotor_count()),
+        uses_importance_(policy_ == allocation::Policy::A || policy_ == allocation::Policy::AStar),
+        I_B_(Eigen::VectorXd::Zero(ca.rotor_count())),
         scratch_(ca.rotor_count()) {
     options_.redefine_on_bounds = c.redefine_on_bounds;
     options_.desaturation = desaturation_of(c.saturation);
@@ -370,7 +371,9 @@ class Allocator final : public LoopComponent {
     const int n = ca_.rotor_count();
     const Eigen::VectorXd& R = *s.R;
     const std::span<const double> R_span(R.data(), static_cast<std::size_t>(n));
-    if (algorithm2_) {
+    // Only the weights (42) and (45) of cases A and A* read I_B (41): the
+    // other policies skip its passes (their I_B stays 0 and is never read).
+    if (uses_importance_ && algorithm2_) {
       RotorSet down = s.declared;
       for (int i = 0; i < n; ++i) {
         if (R(i) <= R_th_) down |= RotorSet{1} << i;
@@ -378,7 +381,7 @@ class Allocator final : public LoopComponent {
       reliability::relaxed_importance(*ca_.structure, ca_.meshes, R_span, down,
                                       {scratch_.data(), static_cast<std::size_t>(n)},
                                       {I_B_.data(), static_cast<std::size_t>(n)});
-    } else {
+    } else if (uses_importance_) {
       ca_.structure->birnbaum(R_span, {I_B_.data(), static_cast<std::size_t>(n)});
     }
     allocation::policy_weights(policy_, I_B_, R, weights_);
@@ -402,6 +405,7 @@ class Allocator final : public LoopComponent {
   bool algorithm2_;
   double R_th_;
   allocation::AllocationWeights weights_;
+  bool uses_importance_;
   Eigen::VectorXd I_B_, scratch_;
 };
 

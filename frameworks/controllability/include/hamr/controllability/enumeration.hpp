@@ -54,8 +54,9 @@ QuadrotorSets quadrotor_sets(const Airframe& airframe, const VerdictBand& band);
 std::vector<RotorSet> controllable_quadrotors(const Airframe& airframe);
 
 /// Minimal cut sets = minimal transversals of the minimal path sets: the
-/// inclusion-minimal subsets of {0..n-1} meeting every given set, by
-/// enumeration over subsets of increasing size with superset pruning.
+/// inclusion-minimal subsets of {0..n-1} meeting every given set, as the
+/// minimal solutions of the dual of the family's decision diagram
+/// (hamr/bdd/decision_diagram.hpp; no subset enumeration), lexicographic.
 /// No sets: {{}}; a set {} in the input: no transversal. Requires 0 <= n <= 20
 /// and every set inside {0..n-1} (std::invalid_argument otherwise).
 std::vector<RotorSet> minimal_transversals(const std::vector<RotorSet>& sets, int n);
