@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "codegen_test_util.hpp"
-#include "ring_urdf.hpp"
 #include "hamr/codegen/generated_header.hpp"
 #include "hamr/codegen/report.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
@@ -141,8 +140,6 @@ std::vector<BadInput> bad_inputs() {
       {"huge_inertial_origin", with(q, "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <mass",
                                     "<origin xyz=\"1e160 0 0\" rpy=\"0 0 0\"/>\n      <mass"),
        "", "must lie in [-1000, 1000] m, got 1e+160"},
-      // Loadable, but beyond the subset enumeration of the compiler (at most 20 rotors).
-      {"too_many_rotors", test::ring_urdf(21), "", "robot 'ring': has 21 rotors; the airframe compiler handles at most 20"},
   };
 }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 #include <string>
@@ -387,6 +388,84 @@ TEST(Pipeline, GravityOption) {
   EXPECT_DOUBLE_EQ(c.airframe.hover_point()(0), 8.0 * 1.62);
   EXPECT_TRUE(c.healthy.controllable);
   EXPECT_NE(c.healthy.acai, e.healthy.acai);
+}
+
+
+// The large airframes of issue 25 (tests/data/large_airframes, 16 to 20
+// rotors): R_S from the structure function's decision diagram equals the
+// expectation of Phi over all 2^n rotor states at random reliabilities, Phi
+// from the path sets alone (their truth table closed upwards); I_B (41) of
+// rotor 1 equals R_S(1_1) - R_S(0_1) by the same expectation; with the
+// polynomial (<= 16 rotors) the diagram equals it too.
+TEST(Pipeline, LargeAirframesStructureFunctionAgainstTheTruthTable) {
+  for (const char* name : {"ring16_tw33", "coax16_8arms", "ring18_tw25", "tworing18_6_12", "ring20_tw5"}) {
+    SCOPED_TRACE(name);
+    const CompiledAirframe c =
+        compile_airframe_file(std::string(HAMR_SOURCE_DIR) + "/tests/data/large_airframes/" + name + ".urdf");
+    ASSERT_TRUE(c.structure.has_value());
+    const reliability::StructureFunction& phi = *c.structure;
+    const int n = c.rotor_count();
+    const std::size_t N = std::size_t{1} << n;
+    std::vector<std::uint8_t> works(N, 0);
+    for (RotorSet p : phi.min_path_sets()) works[p] = 1;
+    for (int i = 0; i < n; ++i) {
+      for (std::size_t s = 0; s < N; ++s) {
+        if ((s >> i) & 1u) works[s] |= works[s ^ (std::size_t{1} << i)];
+      }
+    }
+    std::mt19937 rng(25);
+    std::uniform_real_distribution<double> U(0.5, 1.0);
+    std::vector<double> R(static_cast<std::size_t>(n));
+    for (double& r : R) r = U(rng);
+    // E[Phi] with rotor 0's reliability r0: the states' probabilities built bit by bit.
+    const auto expectation = [&](double r0) {
+      std::vector<double> P(N);
+      P[0] = 1.0;
+      for (int i = 0; i < n; ++i) {
+        const double r = i == 0 ? r0 : R[static_cast<std::size_t>(i)];
+        const std::size_t half = std::size_t{1} << i;
+        for (std::size_t s = 0; s < half; ++s) {
+          P[s | half] = P[s] * r;
+          P[s] *= 1.0 - r;
+        }
+      }
+      double sum = 0.0;
+      for (std::size_t s = 0; s < N; ++s) sum += works[s] ? P[s] : 0.0;
+      return sum;
+    };
+    EXPECT_NEAR(phi.reliability(R), expectation(R[0]), 1e-12);
+    EXPECT_NEAR(c.system_reliability(R), expectation(R[0]), 1e-12);
+    std::vector<double> I_B(static_cast<std::size_t>(n));
+    phi.birnbaum(R, I_B);
+    EXPECT_NEAR(I_B[0], expectation(1.0) - expectation(0.0), 1e-12);
+    EXPECT_EQ(phi.has_polynomial(), n <= reliability::kMaxPolynomialRotors);
+    if (phi.has_polynomial()) {
+      double poly = 0.0;
+      for (const reliability::Term& t : phi.terms()) {
+        double p = static_cast<double>(t.coefficient);
+        for (int i : indices(t.rotors)) p *= R[static_cast<std::size_t>(i)];
+        poly += p;
+      }
+      EXPECT_NEAR(phi.diagram_reliability(R), poly, 1e-12);
+    }
+  }
+}
+
+// The enumeration's size limit (CompileOptions::max_orbits, by default
+// kMaxEnumeratedOrbits) is bad input naming the file.
+TEST(Pipeline, EnumerationBeyondItsOrbitLimitIsAnInputError) {
+  const std::string file = std::string(HAMR_SOURCE_DIR) + "/tests/data/large_airframes/ring18_tw25.urdf";
+  CompileOptions small;
+  small.max_orbits = 100;
+  try {
+    (void)compile_airframe(load_airframe(file), small);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("would visit more than 100 orbits of rotor sets"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW((void)compile_airframe(load_airframe(file)));
 }
 
 }  // namespace

@@ -182,13 +182,14 @@ TEST(MinimalTransversals, EdgeCases) {
   // Output in lexicographic order of the 1-based lists: {1,10} before {2}.
   EXPECT_EQ(minimal_transversals({from_numbers({1, 2}, 10), from_numbers({10, 2}, 10)}, 10),
             sets({{1, 10}, {2}}, 10));
-  EXPECT_THROW(minimal_transversals({0b1}, 21), std::invalid_argument);
+  EXPECT_THROW(minimal_transversals({0b1}, 32), std::invalid_argument);
+  EXPECT_EQ(minimal_transversals({0b1}, 31), std::vector<RotorSet>{0b1});
   EXPECT_THROW(minimal_transversals({0b10000}, 4), std::invalid_argument);
 }
 
-TEST(Enumeration, RejectsMoreThanTwentyRotors) {
+TEST(Enumeration, ExhaustiveRejectsMoreThanTwentyRotors) {
   const Airframe big = test::coaxial_multirotor("coax_22", 11, 2.0);
-  EXPECT_THROW(enumerate_structure(big, ThrustLimit::Rated), std::invalid_argument);
+  EXPECT_THROW(enumerate_structure_exhaustive(big, ThrustLimit::Rated, default_band(big)), std::invalid_argument);
   // Quadrotor subsets have no such limit.
   EXPECT_NO_THROW(controllable_quadrotors(big));
 }

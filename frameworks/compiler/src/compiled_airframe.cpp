@@ -53,12 +53,12 @@ CompiledAirframe compile_airframe(Airframe airframe, const CompileOptions& optio
   c.airframe = std::move(airframe);
   const Airframe& a = c.airframe;
   const int n = a.rotor_count();
-  if (n > controllability::kMaxEnumeratedRotors) {
+  if (n > kMaxCompiledRotors) {
     // A property of the input (the loader accepts any rotor count >= 4): report it as bad input
     // naming the file, not as an internal std::invalid_argument from the enumeration.
     throw InputError(a.source_file, "robot '" + a.name + "'",
                      "has " + std::to_string(n) + " rotors; the airframe compiler handles at most " +
-                         std::to_string(controllability::kMaxEnumeratedRotors) + " (it enumerates rotor subsets)");
+                         std::to_string(kMaxCompiledRotors));
   }
   check_verdict_domain(a);
   if (options.margin) {
@@ -79,19 +79,28 @@ CompiledAirframe compile_airframe(Airframe airframe, const CompileOptions& optio
   for (int i = 0; i < n; ++i) {
     c.single_failure.push_back(controllability::assess(a, all & ~(RotorSet{1} << i), ThrustLimit::Rated, band));
   }
-  controllability::QuadrotorSets quads = controllability::quadrotor_sets(a, band);
-  c.controllable_quadrotors = std::move(quads.controllable);
-  c.boundary_quadrotors = std::move(quads.boundary);
-  c.rated = controllability::enumerate_structure(a, ThrustLimit::Rated, band);
-  c.unbounded = controllability::enumerate_structure(a, ThrustLimit::Unbounded, band);
+  // One verdict per orbit of the symmetry group (symmetric sets have equal verdicts).
+  c.symmetry = controllability::RotorSymmetry::of(a, band);
+  try {
+    controllability::QuadrotorSets quads = controllability::quadrotor_sets(a, band, c.symmetry);
+    c.controllable_quadrotors = std::move(quads.controllable);
+    c.boundary_quadrotors = std::move(quads.boundary);
+    c.rated = controllability::enumerate_structure(a, ThrustLimit::Rated, band, c.symmetry, options.max_orbits);
+    c.unbounded =
+        controllability::enumerate_structure(a, ThrustLimit::Unbounded, band, c.symmetry, options.max_orbits);
 
-  // Section 5.1: the RBD is built on the controllable quadrotor configurations.
-  if (!c.controllable_quadrotors.empty()) {
-    c.rbd_source = RbdSource::ControllableQuadrotors;
-    c.structure = reliability::StructureFunction::from_path_sets(n, c.controllable_quadrotors);
-  } else if (!c.rated.min_path_sets.empty()) {
-    c.rbd_source = RbdSource::MinimalPathSets;
-    c.structure = reliability::StructureFunction::from_path_sets(n, c.rated.min_path_sets);
+    // Section 5.1: the RBD is built on the controllable quadrotor configurations.
+    if (!c.controllable_quadrotors.empty()) {
+      c.rbd_source = RbdSource::ControllableQuadrotors;
+      c.structure = reliability::StructureFunction::from_path_sets(n, c.controllable_quadrotors);
+    } else if (!c.rated.min_path_sets.empty()) {
+      c.rbd_source = RbdSource::MinimalPathSets;
+      c.structure = reliability::StructureFunction::from_path_sets(n, c.rated.min_path_sets);
+    }
+  } catch (const std::length_error& e) {
+    // A size limit of the enumeration or of the decision diagram (docs/input_limits.md): a property of the input.
+    throw InputError(a.source_file, "robot '" + a.name + "'",
+                     "has " + std::to_string(n) + " rotors whose controllability structure is too large: " + e.what());
   }
   if (c.structure) c.meshes = reliability::meshes(*c.structure);
   return c;

@@ -44,8 +44,16 @@ std::string to_string(RotorSet s) {
 }
 
 void sort_lexicographic(std::vector<RotorSet>& sets) {
-  std::sort(sets.begin(), sets.end(),
-            [](RotorSet a, RotorSet b) { return numbers(a) < numbers(b); });
+  // numbers(a) < numbers(b) without building the lists: below the lowest
+  // rotor where a and b differ the lists agree; the set holding that rotor
+  // comes first unless the other list ends there (a prefix comes first).
+  std::sort(sets.begin(), sets.end(), [](RotorSet a, RotorSet b) {
+    if (a == b) return false;
+    const RotorSet d = a ^ b;
+    const RotorSet low = d & (~d + 1u);
+    const RotorSet at_or_above = ~(low - 1u);
+    return (a & low) != 0 ? (b & at_or_above) != 0 : (a & at_or_above) == 0;
+  });
 }
 
 std::vector<RotorSet> minimal_sets(std::vector<RotorSet> sets) {

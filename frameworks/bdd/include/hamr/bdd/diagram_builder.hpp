@@ -17,9 +17,9 @@
 
 namespace hamr::bdd {
 
-/// The most BuDDy nodes one build may allocate (its node table; about 20
-/// bytes each). A build that needs more throws std::length_error.
-inline constexpr int kMaxBuildNodes = 1 << 24;
+/// The most BuDDy nodes one build may allocate (its node table, about 20
+/// bytes each: 80 MB). A build that needs more throws std::length_error.
+inline constexpr int kMaxBuildNodes = 1 << 22;
 
 /// The diagram of the monotone function "some set of `sets` is contained in
 /// the argument", OR over the sets of AND of their rotors (eq. (39) when the

@@ -15,6 +15,7 @@
 /// default band, or the one of CompileOptions::margin.
 /// Everything here is data: the compiled airframe never changes in flight.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "hamr/airframe/airframe.hpp"
 #include "hamr/airframe/urdf_loader.hpp"
 #include "hamr/controllability/enumeration.hpp"
+#include "hamr/controllability/symmetry.hpp"
 #include "hamr/reliability/rbd.hpp"
 #include "hamr/reliability/structure_function.hpp"
 
@@ -40,6 +42,8 @@ struct CompileOptions {
   /// epsilon [N] of the verdict rule (hamr compile --margin); empty: the
   /// default 6 delta F of verdict_band.hpp.
   std::optional<double> margin;
+  /// The most orbits of rotor sets each enumeration visits (controllability::enumerate_structure).
+  std::size_t max_orbits = controllability::kMaxEnumeratedOrbits;
 };
 
 struct CompiledAirframe {
@@ -47,6 +51,7 @@ struct CompiledAirframe {
 
   controllability::VerdictBand band;                            ///< the band every verdict below used
   bool margin_overridden = false;                               ///< band from CompileOptions::margin
+  controllability::RotorSymmetry symmetry;                      ///< the symmetry group the enumeration used
 
   controllability::Assessment healthy;                          ///< all rotors
   std::vector<controllability::Assessment> single_failure;      ///< rotor i removed
@@ -64,11 +69,18 @@ struct CompiledAirframe {
   double system_reliability(std::span<const double> R) const;
 };
 
+/// The most rotors compile_airframe accepts. What binds first is the size of
+/// the controllability structure: the orbits the enumeration visits
+/// (controllability::kMaxEnumeratedOrbits) and the nodes of the structure
+/// function's decision diagram (bdd::kMaxBuildNodes); docs/input_limits.md.
+inline constexpr int kMaxCompiledRotors = 31;
+
 /// Compiles a loaded airframe. Uncontrollable airframes are valid results.
-/// Throws hamr::InputError (naming airframe.source_file) for more than 20 rotors
-/// (the path/cut-set enumeration visits up to 2^n rotor subsets), for numbers
-/// outside the verdicts' domain (B_str, u_max or m g not finite or above
-/// 2^100 in magnitude) and for a margin outside [0, F/4).
+/// Throws hamr::InputError (naming airframe.source_file) for more than
+/// kMaxCompiledRotors rotors, for a controllability structure beyond the
+/// limits above, for numbers outside the verdicts' domain (B_str, u_max or
+/// m g not finite or above 2^100 in magnitude) and for a margin outside
+/// [0, F/4).
 CompiledAirframe compile_airframe(Airframe airframe, const CompileOptions& options = {});
 
 /// Loads (hamr::load_airframe) and compiles; throws hamr::InputError on bad input.

@@ -8,18 +8,38 @@
 /// Minimal path sets are the minimal sets S with phi(S) = 1; minimal cut sets
 /// the minimal sets C whose complement has phi = 0, i.e. the minimal transversals of
 /// the minimal path sets (Salazar et al. 2020, eqs. (38) and (47) for the
-/// reference octorotor). Subsets are visited by increasing size; supersets of a
-/// set already found are never evaluated. All lists are sorted
-/// lexicographically by their 1-based rotor lists (hamr::sort_lexicographic).
+/// reference octorotor). All lists are sorted lexicographically by their
+/// 1-based rotor lists (hamr::sort_lexicographic).
+///
+/// Two enumerations give the same sets:
+///  - enumerate_structure: level by level from the smallest candidates, a
+///    (k+1)-set being a candidate only when each of its k-subsets is
+///    uncontrollable (so no superset of a path set, nothing monotonicity
+///    decides, is visited), one verdict per orbit of the airframe's symmetry
+///    group (symmetry.hpp), no table of all subsets; its cost is the number
+///    of orbits of uncontrollable sets, at most kMaxEnumeratedOrbits;
+///  - enumerate_structure_exhaustive: every subset by increasing size with a
+///    2^n table, supersets of a set found never evaluated (n <= 20): the
+///    reference the first is tested against (tests/controllability).
+/// The minimal cut sets are the minimal transversals of the path sets (the
+/// dual of their decision diagram, hamr/bdd/decision_diagram.hpp).
 
+#include <cstddef>
 #include <vector>
 
 #include "hamr/controllability/acai.hpp"
+#include "hamr/controllability/symmetry.hpp"
 
 namespace hamr::controllability {
 
-/// The most rotors the enumeration accepts: it visits up to 2^n rotor subsets.
+/// The most rotors enumerate_structure_exhaustive accepts: it visits up to 2^n rotor subsets.
 inline constexpr int kMaxEnumeratedRotors = 20;
+
+/// The most orbits of rotor sets enumerate_structure visits by default (one
+/// verdict at most each, below 0.1 ms for 31 rotors, and some 50 bytes of
+/// memory): beyond it, std::length_error. The 16- to 20-rotor airframes of
+/// tests/data/large_airframes visit at most 28 532 (docs/input_limits.md).
+inline constexpr std::size_t kMaxEnumeratedOrbits = std::size_t{1} << 18;
 
 struct StructureSets {
   std::vector<RotorSet> min_path_sets;  ///< minimal controllable rotor sets, lexicographic
@@ -32,12 +52,18 @@ struct StructureSets {
 };
 
 /// All minimal path and cut sets of phi for the given thrust limit under the
-/// band (every verdict by assess(airframe, S, limit, band)), with their
-/// boundary flags. Requires airframe.rotor_count() <= kMaxEnumeratedRotors
-/// (std::invalid_argument otherwise; the enumeration visits up to 2^n
-/// subsets). When the full set is not controllable, there are no path sets
-/// and the only cut set is {}.
+/// band (every verdict by assess(airframe, S, limit, band), one per orbit of
+/// `symmetry`, by default RotorSymmetry::of(airframe, band)), with their
+/// boundary flags. When the full set is not controllable, there are no path
+/// sets and the only cut set is {}. Throws std::length_error when it would
+/// visit more than max_orbits orbits.
 StructureSets enumerate_structure(const Airframe& airframe, ThrustLimit limit, const VerdictBand& band);
+StructureSets enumerate_structure(const Airframe& airframe, ThrustLimit limit, const VerdictBand& band,
+                                  const RotorSymmetry& symmetry, std::size_t max_orbits = kMaxEnumeratedOrbits);
+
+/// The same sets by the exhaustive enumeration (every subset, no symmetry).
+/// Requires airframe.rotor_count() <= kMaxEnumeratedRotors (std::invalid_argument otherwise).
+StructureSets enumerate_structure_exhaustive(const Airframe& airframe, ThrustLimit limit, const VerdictBand& band);
 
 /// The same under the airframe's default band.
 StructureSets enumerate_structure(const Airframe& airframe, ThrustLimit limit);
@@ -48,7 +74,9 @@ struct QuadrotorSets {
   std::vector<RotorSet> controllable;  ///< controllable
   std::vector<RotorSet> boundary;      ///< not controllable by a boundary decision (e.g. rank 3 within the band)
 };
+/// One verdict per orbit of `symmetry` (by default RotorSymmetry::of(airframe, band)).
 QuadrotorSets quadrotor_sets(const Airframe& airframe, const VerdictBand& band);
+QuadrotorSets quadrotor_sets(const Airframe& airframe, const VerdictBand& band, const RotorSymmetry& symmetry);
 
 /// The controllable 4-rotor subsets under the airframe's default band.
 std::vector<RotorSet> controllable_quadrotors(const Airframe& airframe);
@@ -57,7 +85,7 @@ std::vector<RotorSet> controllable_quadrotors(const Airframe& airframe);
 /// inclusion-minimal subsets of {0..n-1} meeting every given set, as the
 /// minimal solutions of the dual of the family's decision diagram
 /// (hamr/bdd/decision_diagram.hpp; no subset enumeration), lexicographic.
-/// No sets: {{}}; a set {} in the input: no transversal. Requires 0 <= n <= 20
+/// No sets: {{}}; a set {} in the input: no transversal. Requires 0 <= n <= 31
 /// and every set inside {0..n-1} (std::invalid_argument otherwise).
 std::vector<RotorSet> minimal_transversals(const std::vector<RotorSet>& sets, int n);
 
