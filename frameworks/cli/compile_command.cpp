@@ -53,6 +53,11 @@ void add_compile_command(CLI::App& app) {
       std::fprintf(stderr, "hamr: warning: Graphviz dot is not on PATH: the RBD was not rendered to SVG (install "
                            "graphviz, or pass --no-svg)\n");
     }
+    if (!w.dot_timed_out.empty()) {
+      std::fprintf(stderr, "hamr: warning: Graphviz dot %s: the RBD was not rendered to SVG (the other outputs, "
+                           "the DOT file among them, are written)\n",
+                   w.dot_timed_out.c_str());
+    }
     if (!opt->quiet) {
       std::cout << codegen::summary(c);
       for (const auto& p : w.files) std::cout << "  wrote " << printable(p.string()) << "\n";

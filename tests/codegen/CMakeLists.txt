@@ -25,6 +25,11 @@ if(TARGET hamr::airframe::octo_ppnnppnn)
     SOURCES generated_code_test.cpp
     LIBS hamr::codegen hamr_test_files ${generated_libs})
   target_compile_definitions(codegen_generated_test PRIVATE ${generated_defs})
+  # A header evaluated by the structure function's decision diagram (no polynomial).
+  hamr_add_airframe(NAME ring20_tw5 URDF ../data/large_airframes/ring20_tw5.urdf)
+  hamr_add_gtest(codegen_generated_diagram_test
+    SOURCES generated_diagram_test.cpp
+    LIBS hamr::codegen hamr::airframe::ring20_tw5)
 else()
   message(STATUS "codegen_generated_test skipped: hamr::airframe::octo_ppnnppnn does not exist "
                  "(HAMR_BUILD_EXAMPLES is OFF)")

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <map>
 #include <regex>
@@ -17,6 +18,7 @@
 #include "hamr/codegen/generated_header.hpp"
 #include "hamr/codegen/report.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
+#include "hamr/core/atomic_output.hpp"
 #include "hamr/core/error.hpp"
 
 namespace hamr {
@@ -62,6 +64,31 @@ TEST(WriteOutputs, WritesTheFourFilesAndNothingElse) {
     EXPECT_NE(svg.find("<svg"), std::string::npos);
     EXPECT_NE(svg.find("mesh {1,2,5,6}"), std::string::npos);
   }
+}
+
+// A dot that runs out of time (here a fake one that sleeps, with a 1 s
+// limit) costs only the SVG: the other outputs are staged and the reason is
+// reported for the warning, not thrown.
+TEST(WriteOutputs, ADotThatTimesOutLeavesOnlyTheSvgOut) {
+  TempDir tmp;
+  const fs::path bin = tmp / "bin";
+  fs::create_directories(bin);
+  test::write_text(bin / "dot", "#!/bin/sh\ncat >/dev/null\nexec sleep 30\n");
+  fs::permissions(bin / "dot", fs::perms::owner_all);
+  const char* old_path = std::getenv("PATH");
+  const std::string saved = old_path ? old_path : "";
+  ::setenv("PATH", (bin.string() + ":" + saved).c_str(), 1);
+  codegen::WrittenOutputs w;
+  {
+    AtomicOutput out(tmp / "out");
+    w = codegen::write_outputs(reference(), out, /*svg=*/true, std::chrono::milliseconds(1000));
+    out.commit();
+  }
+  ::setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(w.dot_timed_out, "timed out after 1 s (killed)");
+  EXPECT_FALSE(w.dot_missing);
+  EXPECT_EQ(test::listing(tmp / "out"),
+            (std::vector<std::string>{"octo_ppnnppnn.hpp", "octo_ppnnppnn.json", "octo_ppnnppnn_rbd.dot"}));
 }
 
 TEST(WriteOutputs, NoSvgWhenDisabledAndOverwrites) {

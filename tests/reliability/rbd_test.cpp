@@ -229,5 +229,45 @@ TEST(RbdDot, GraphvizAcceptsIt) {
   EXPECT_EQ(count(s, "class=\"cluster\""), 2u);
 }
 
+
+// A mesh of more than kMaxDrawnMeshBoxes boxes is drawn grouped: one box with
+// its rotors, chain and cut-set counts and its smallest cut sets; a small
+// mesh in series with it is still drawn chain by chain; Graphviz accepts it.
+TEST(RbdDot, LargeMeshIsDrawnGrouped) {
+  // A 5-out-of-12 block (its chains: the C(12, 5) = 792 5-subsets of rotors 1..12, 3960 boxes;
+  // its minimal cut sets: the C(12, 8) = 495 8-subsets) in series with the mesh of the two
+  // chains {13, 15} and {14, 16}.
+  std::vector<RotorSet> big;
+  for (RotorSet s = 0; s < (RotorSet{1} << 12); ++s) {
+    if (set_size(s) == 5) big.push_back(s);
+  }
+  std::vector<RotorSet> paths;
+  for (RotorSet b : big) {
+    for (RotorSet m : {S({13, 15}, 16), S({14, 16}, 16)}) paths.push_back(b | m);
+  }
+  const auto phi = StructureFunction::from_path_sets(16, paths);
+  const auto ms = meshes(phi);
+  ASSERT_EQ(ms.size(), 2u);
+  const std::string dot = rbd_dot(phi, ms, "grouped");
+  EXPECT_NE(dot.find("\"m1\" [label=\"mesh {1,2,3,4,5,6,7,8,9,10,11,12}\\n792 parallel chains of 5 rotors (not "
+                     "drawn)\\n495 minimal cut sets of 8 rotors:\\n{1,2,3,4,5,6,7,8}, "),
+            std::string::npos)
+      << dot;
+  EXPECT_NE(dot.find("subgraph cluster_mesh2"), std::string::npos);
+  EXPECT_EQ(dot.find("cluster_mesh1"), std::string::npos);
+  EXPECT_EQ(count(dot, "[label=\"r"), 4u);  // the small mesh's two chains of two rotors
+  if (std::system("command -v dot > /dev/null 2>&1") != 0) GTEST_SKIP() << "dot not on PATH";
+  const std::string base = std::string(HAMR_BINARY_DIR) + "/tests/reliability/rbd_grouped";
+  {
+    std::ofstream f(base + ".dot");
+    f << dot;
+  }
+  const std::string cmd = "dot -Tsvg '" + base + ".dot' -o '" + base + ".svg' 2> '" + base + ".err'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream err(base + ".err");
+  const std::string messages((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(messages, "");
+}
+
 }  // namespace
 }  // namespace hamr::reliability

@@ -261,7 +261,8 @@ std::string rbd_dot(const CompiledAirframe& c) {
          ";\n}\n";
 }
 
-WrittenOutputs write_outputs(const CompiledAirframe& c, AtomicOutput& out, bool svg) {
+WrittenOutputs write_outputs(const CompiledAirframe& c, AtomicOutput& out, bool svg,
+                             std::chrono::milliseconds dot_timeout) {
   namespace fs = std::filesystem;
   const std::string& name = c.airframe.name;
   const std::string base = file_name_part(name, c.airframe.source_file, "robot name");
@@ -295,7 +296,11 @@ WrittenOutputs write_outputs(const CompiledAirframe& c, AtomicOutput& out, bool 
   const ProcessResult r = run_process({.argv = {program->string(), "-Tsvg"},
                                        .input = dot,
                                        .capture_output = true,
-                                       .timeout = std::chrono::milliseconds(60000)});
+                                       .timeout = dot_timeout});
+  if (r.timed_out) {
+    result.dot_timed_out = r.reason();
+    return result;
+  }
   if (!r.ok()) {
     throw std::runtime_error(printable((out.root() / (base + "_rbd.svg")).string()) + ": dot failed: " + r.reason());
   }

@@ -73,6 +73,33 @@ void relaxed_importance(const StructureFunction& phi, const std::vector<Mesh>& m
   phi.birnbaum(scratch, I_B);
 }
 
+namespace {
+
+/// Size range "a" or "a-b" of a family of sets.
+std::string size_range(const std::vector<RotorSet>& sets) {
+  int lo = kMaxRotors + 1, hi = 0;
+  for (RotorSet s : sets) lo = std::min(lo, set_size(s)), hi = std::max(hi, set_size(s));
+  return lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi);
+}
+
+/// The label of a mesh drawn grouped (rbd.hpp), lines joined by DOT's \n.
+std::string grouped_label(const StructureFunction& phi, const Mesh& mesh) {
+  std::vector<RotorSet> cuts;
+  for (RotorSet c : phi.min_cut_sets()) {
+    if (is_subset(c, mesh.rotors)) cuts.push_back(c);
+  }
+  std::stable_sort(cuts.begin(), cuts.end(), [](RotorSet a, RotorSet b) { return set_size(a) < set_size(b); });
+  std::string label = "mesh " + to_string(mesh.rotors) + "\\n" + std::to_string(mesh.chains.size()) +
+                      " parallel chains of " + size_range(mesh.chains) + " rotors (not drawn)\\n" +
+                      std::to_string(cuts.size()) + " minimal cut sets of " + size_range(cuts) + " rotors";
+  const std::size_t shown = std::min<std::size_t>(cuts.size(), 8);
+  for (std::size_t i = 0; i < shown; ++i) label += (i == 0 ? ":\\n" : (i % 4 == 0 ? ",\\n" : ", ")) + to_string(cuts[i]);
+  if (shown < cuts.size()) label += ", ...";
+  return label;
+}
+
+}  // namespace
+
 std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshes,
                     const std::string& title) {
   if (meshes.empty()) throw std::invalid_argument("rbd_dot: no mesh to draw");
@@ -92,6 +119,14 @@ std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshe
     }
     const std::string left = k == 0 ? "\"in\"" : "\"j" + std::to_string(k) + "\"";
     const std::string right = k + 1 == M ? "\"out\"" : "\"j" + std::to_string(k + 1) + "\"";
+    std::size_t boxes = 0;
+    for (RotorSet c : mesh.chains) boxes += static_cast<std::size_t>(set_size(c));
+    if (boxes > kMaxDrawnMeshBoxes) {
+      // The label holds rotor numbers, words and DOT's line break \n only (no name): quoted as is.
+      o << "  \"m" << k + 1 << "\" [label=\"" << grouped_label(phi, mesh) << "\", style=dashed];\n"
+        << "  " << left << " -- \"m" << k + 1 << "\" -- " << right << ";\n";
+      continue;
+    }
     o << "  subgraph cluster_mesh" << k + 1 << " {\n"
       << "    label=" << dot_string("mesh " + to_string(mesh.rotors)) << ";\n"
       << "    style=dashed;\n";

@@ -13,6 +13,7 @@
 /// path sets (the chains) are the minimal sets of {P intersect M : P minimal
 /// path}; Phi = prod_M Phi_M.
 
+#include <cstddef>
 #include <span>
 #include <string>
 #include <vector>
@@ -43,12 +44,21 @@ void relaxed_importance(const StructureFunction& phi, const std::vector<Mesh>& m
                         std::span<const double> R, RotorSet down, std::span<double> scratch,
                         std::span<double> I_B);
 
+/// The most rotor boxes (sum of its chains' lengths) a mesh is drawn with;
+/// a larger mesh is drawn grouped. Above every shipped airframe's (456 for
+/// dodeca_y12's one mesh); Graphviz lays such a drawing out in well under a
+/// second, while a 20-rotor ring's some 30 000 boxes take it minutes.
+inline constexpr std::size_t kMaxDrawnMeshBoxes = 600;
+
 /// Graphviz DOT source of the RBD: a series of meshes, each a parallel of
 /// series chains (Fig. 3); with a single mesh this is the parallel of the
 /// path chains. Terminals "in" and "out", meshes in series from left to right
 /// joined at junction points, one dashed cluster per mesh, one box labelled
 /// "r<number>" per rotor and chain (a rotor in several chains appears once per
-/// chain); rankdir=LR; `title` is the graph label. Deterministic. Throws
+/// chain); rankdir=LR; `title` is the graph label. A mesh of more than
+/// kMaxDrawnMeshBoxes boxes is drawn grouped: one box holding its rotors, the
+/// number and lengths of its chains, the number and sizes of its minimal cut
+/// sets and its smallest cut sets (at most 8), in the same series. Deterministic. Throws
 /// std::invalid_argument for an empty mesh list or a mesh outside the structure.
 std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshes,
                     const std::string& title);
