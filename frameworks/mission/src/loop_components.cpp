@@ -9,6 +9,7 @@
 #include "hamr/allocation/policies.hpp"
 #include "hamr/control/cascade_controller.hpp"
 #include "hamr/core/error.hpp"
+#include "hamr/estimation/fixed_delay_detector.hpp"
 #include "hamr/estimation/residual_detector.hpp"
 #include "hamr/estimation/rpm_detector.hpp"
 #include "hamr/estimation/state_estimator.hpp"
@@ -19,18 +20,6 @@
 #include "hamr/sim/motor_dynamics.hpp"
 
 namespace hamr::mission {
-
-control::CascadeGains gains_of(const ControllerConfig& c) {
-  control::CascadeGains g;
-  g.Q_in = Eigen::Map<const Eigen::Matrix<double, 8, 1>>(c.Q_in.data()).asDiagonal();
-  g.R_in = Eigen::Map<const Eigen::Vector4d>(c.R_in.data()).asDiagonal();
-  g.Q_o = Eigen::Map<const Eigen::Vector4d>(c.Q_o.data()).asDiagonal();
-  g.R_o = Eigen::Map<const Eigen::Vector2d>(c.R_o.data()).asDiagonal();
-  g.t_s_in = c.inner_sample;
-  g.t_s_o = c.outer_sample;
-  g.max_tilt = c.max_tilt;
-  return g;
-}
 
 namespace {
 
@@ -75,7 +64,7 @@ class Plant final : public LoopComponent {
         k_b_(af.rotor_count()),
         u_max_(af.u_max()) {
     for (int i = 0; i < af.rotor_count(); ++i) k_b_(i) = af.rotors[static_cast<std::size_t>(i)].k_b;
-    if (p.motor_dynamics == "first_order") {
+    if (p.motor_dynamics == config::MotorDynamics::FirstOrder) {
       motors_.emplace(af, p.max_rotor_acceleration);
       mean_ = Eigen::VectorXd::Zero(af.rotor_count());
       scratch_ = Eigen::VectorXd::Zero(af.rotor_count());
@@ -215,12 +204,14 @@ class KalmanEstimate final : public LoopComponent {
 
 // ---------------------------------------------------------------- controller
 
-/// Cascade LQR (Section 3): outer loop every t_s_o, inner loop every t_s_i.
+/// Cascade LQR (Section 3): outer loop every t_s_o, inner loop every t_s_i;
+/// the mission model's design, copied.
 class Controller final : public LoopComponent {
  public:
   const char* role() const override { return "controller"; }
-  Controller(const Airframe& af, const ControllerConfig& c, const sim::Trajectory& trajectory, double dt)
-      : controller_(af.mass, af.gravity, af.inertia.diagonal(), gains_of(c)),
+  Controller(const control::CascadeController& design, const ControllerConfig& c, const sim::Trajectory& trajectory,
+             double dt)
+      : controller_(design),
         trajectory_(trajectory),
         outer_every_(static_cast<int>(std::lround(c.outer_sample / dt))) {}
 
@@ -242,64 +233,25 @@ class Controller final : public LoopComponent {
 
 // ---------------------------------------------------------------- fault detection and diagnosis
 
-/// fdd: fixed_delay: the paper's FDD (Section 7.3), an oracle that reports
-/// each fault of the injector a fixed delay later, with its effectiveness.
-class FixedDelayDiagnosis final : public LoopComponent {
+/// The fault detection and diagnosis: one detector of
+/// estimation/rotor_fault_detector.hpp (the class of fdd.type), fed the
+/// signals of the sample; its diagnosis goes to the loop's signals and the
+/// run's detection time.
+class FaultDiagnosis final : public LoopComponent {
  public:
   const char* role() const override { return "fdd"; }
-  FixedDelayDiagnosis(const sim::FaultInjector& injector, double delay) : fdd_(injector, delay) {}
+  explicit FaultDiagnosis(std::unique_ptr<estimation::RotorFaultDetector> detector) : detector_(std::move(detector)) {}
   void sample(LoopSignals& s) override {
-    const RotorSet detected = fdd_.detected(s.t);
-    if ((detected & ~s.declared) && !s.result->detection_time) s.result->detection_time = grid_time(s.t);
-    s.declared = detected;
-    s.diagnosed = detected;
-    fdd_.reported_effectiveness(s.t, s.xi_hat);
+    detector_->step({s.t, &s.y, &s.esc_speed, &s.allocation.u_T});
+    const estimation::Diagnosis& d = detector_->diagnosis();
+    s.xi_hat = d.effectiveness;
+    s.declared = d.declared;
+    s.diagnosed = d.confirmed;
+    if (d.first_declaration && !s.result->detection_time) s.result->detection_time = grid_time(*d.first_declaration);
   }
 
  private:
-  sim::FaultDetector fdd_;
-};
-
-/// A detector's diagnosis to the loop's signals and the run's detection time.
-void report(const estimation::Diagnosis& d, LoopSignals& s) {
-  s.xi_hat = d.effectiveness;
-  s.declared = d.declared;
-  s.diagnosed = d.confirmed;
-  if (d.first_declaration && !s.result->detection_time) s.result->detection_time = grid_time(*d.first_declaration);
-}
-
-/// fdd: residual: the model-based detector, from the sensors and the
-/// commands of the last interval (never the injector).
-class ResidualDiagnosis final : public LoopComponent {
- public:
-  const char* role() const override { return "fdd"; }
-  ResidualDiagnosis(const Airframe& af, const estimation::ResidualDetectorParameters& p,
-                    const estimation::ResidualNoise& noise, double dt, const sim::MotorBank* motors)
-      : detector_(af, p, noise, dt, motors) {}
-  void sample(LoopSignals& s) override {
-    detector_.step(s.t, s.y.gyroscope, s.y.accelerometer, s.allocation.u_T);
-    report(detector_.diagnosis(), s);
-  }
-
- private:
-  estimation::ResidualDetector detector_;
-};
-
-/// fdd: rpm: the ESC-telemetry detector, from the telemetry and the commands
-/// of the last interval (never the injector).
-class RpmDiagnosis final : public LoopComponent {
- public:
-  const char* role() const override { return "fdd"; }
-  RpmDiagnosis(const Airframe& af, const estimation::RpmDetectorParameters& p, const estimation::RpmNoise& noise,
-               double dt, const sim::MotorBank* motors)
-      : detector_(af, p, noise, dt, motors) {}
-  void sample(LoopSignals& s) override {
-    detector_.step(s.t, s.esc_speed, s.allocation.u_T);
-    report(detector_.diagnosis(), s);
-  }
-
- private:
-  estimation::RpmDetector detector_;
+  std::unique_ptr<estimation::RotorFaultDetector> detector_;
 };
 
 // ---------------------------------------------------------------- prognostics, allocator
@@ -308,9 +260,9 @@ class RpmDiagnosis final : public LoopComponent {
 class Prognostics final : public LoopComponent {
  public:
   const char* role() const override { return "prognostics"; }
-  Prognostics(const MissionConfig& m, const Airframe& af, const reliability::StructureFunction& phi)
-      : health_(m.reliability, Eigen::Map<const Eigen::VectorXd>(m.initial_reliability.data(), af.rotor_count()),
-                af.u_max()),
+  Prognostics(const MissionConfig& m, const std::vector<double>& R0, const Airframe& af,
+              const reliability::StructureFunction& phi)
+      : health_(m.reliability, Eigen::Map<const Eigen::VectorXd>(R0.data(), af.rotor_count()), af.u_max()),
         phi_(phi) {}
   void start(LoopSignals& s) override { s.R = &health_.R(); }
   void sample(LoopSignals& s) override {
@@ -339,13 +291,6 @@ class Prognostics final : public LoopComponent {
   RotorSet applied_ = 0;
 };
 
-allocation::Desaturation desaturation_of(const std::string& s) {
-  if (s == "clamp") return allocation::Desaturation::Clamp;
-  if (s == "least_squares") return allocation::Desaturation::BoundedLeastSquares;
-  if (s == "prioritized") return allocation::Desaturation::Prioritized;
-  return allocation::Desaturation::Paper;
-}
-
 /// Health-aware weights (Section 6), I_B (41) or Algorithm 2 with Ms (48),
 /// and Algorithm 1.
 class Allocator final : public LoopComponent {
@@ -354,7 +299,7 @@ class Allocator final : public LoopComponent {
   Allocator(const CompiledAirframe& ca, const CaseConfig& c, double R_th)
       : ca_(ca),
         allocator_(ca.airframe.B_str, ca.airframe.u_max()),
-        policy_(allocation::policy_from_string(c.policy)),
+        policy_(c.policy),
         options_(allocation::default_options(policy_)),
         algorithm2_(c.algorithm2),
         R_th_(R_th),
@@ -363,7 +308,7 @@ class Allocator final : public LoopComponent {
         I_B_(Eigen::VectorXd::Zero(ca.rotor_count())),
         scratch_(ca.rotor_count()) {
     options_.redefine_on_bounds = c.redefine_on_bounds;
-    options_.desaturation = desaturation_of(c.saturation);
+    options_.desaturation = c.saturation;
   }
   allocation::AllocationResult make_result() const { return allocator_.make_result(); }
 
@@ -416,17 +361,22 @@ class Monitor final : public LoopComponent {
  public:
   const char* role() const override { return "monitor"; }
   Monitor(const MissionConfig& m, const sim::Trajectory& trajectory, const reliability::StructureFunction& phi,
-          bool record_trace)
+          Recording recording, bool record_trace)
       : m_(m),
         trajectory_(trajectory),
         phi_(phi),
-        output_every_(std::max(1, static_cast<int>(std::lround(m.output_sample / m.controller.inner_sample)))),
+        output_every_(recording == Recording::InnerSamples
+                          ? 1
+                          : std::max(1, static_cast<int>(std::lround(m.output_sample / m.controller.inner_sample)))),
+        record_samples_(recording != Recording::None),
         record_trace_(record_trace) {}
 
   void start(LoopSignals& s) override {
     const int steps = static_cast<int>(std::lround(m_.trajectory.duration / m_.controller.inner_sample));
-    s.result->samples.reserve(static_cast<std::size_t>(steps / output_every_ + 2));
-    record(s, 0.0, trajectory_.at(0.0), 0.0, 0.0);
+    if (record_samples_) {
+      s.result->samples.reserve(static_cast<std::size_t>(steps / output_every_ + 2));
+      record(s, 0.0, trajectory_.at(0.0), 0.0, 0.0);
+    }
     if (record_trace_) {
       RunTrace& tr = s.result->trace;
       tr.dt = s.dt;
@@ -453,7 +403,7 @@ class Monitor final : public LoopComponent {
       unallocated_since_ = -1.0;
     }
     const bool on_grid = (s.k + 1) % output_every_ == 0;
-    if (on_grid) record(s, t, now, e_pos, unalloc);
+    if (on_grid && record_samples_) record(s, t, now, e_pos, unalloc);
     const LossOfControlConfig& l = m_.loss_of_control;
     if (!s.x.allFinite()) {
       lose_control(s, t, "non-finite state");
@@ -464,7 +414,7 @@ class Monitor final : public LoopComponent {
     } else if (alloc && unallocated_since_ >= 0.0 && t - unallocated_since_ >= alloc->duration) {
       lose_control(s, t, "allocation infeasible");
     }
-    if (s.stop && !on_grid) record(s, t, now, e_pos, unalloc);
+    if (s.stop && !on_grid && record_samples_) record(s, t, now, e_pos, unalloc);
   }
 
   void finish(LoopSignals& s) override {
@@ -507,6 +457,7 @@ class Monitor final : public LoopComponent {
   const sim::Trajectory& trajectory_;
   const reliability::StructureFunction& phi_;
   int output_every_;
+  bool record_samples_;
   bool record_trace_;
   ErrorStats pos_err_, yaw_err_;
   double unallocated_since_ = -1.0;
@@ -515,18 +466,15 @@ class Monitor final : public LoopComponent {
 
 }  // namespace
 
-ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& scenario, const CaseConfig& c,
-                             double integration_step, LoopSignals& s) {
-  const CompiledAirframe& ca = *ctx.airframe;
-  const MissionConfig& m = *ctx.config;
+ClosedLoop build_closed_loop(const MissionModel& model, const ScenarioConfig& scenario, const CaseConfig& c,
+                             const FlyOptions& options, LoopSignals& s) {
+  const CompiledAirframe& ca = model.airframe;
+  const MissionConfig& m = model.config;
   const Airframe& af = ca.airframe;
   const int n = af.rotor_count();
-  if (!ca.structure) {
-    throw InputError(m.file, "airframe", "airframe '" + af.name + "' has no controllable rotor set; nothing to fly");
-  }
   const FlightSettings f = flight_settings(m, scenario);
   const double dt = m.controller.inner_sample;
-  const double h = integration_step > 0.0 ? integration_step : m.integration_step;
+  const double h = options.integration_step > 0.0 ? options.integration_step : m.integration_step;
   std::vector<sim::RotorFault> faults;
   for (const FaultConfig& fc : scenario.faults) faults.push_back({fc.rotor - 1, fc.time, fc.effectiveness, fc.kind});
   const sim::FaultInjector injector(n, faults);
@@ -556,36 +504,50 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
   std::unique_ptr<LoopComponent> estimator;
   if (!f.sensors.enabled) {
     estimator = std::make_unique<ExactState>();
-  } else if (f.sensors.estimator == "direct") {
+  } else if (f.sensors.estimator == config::Estimator::Direct) {
     estimator = std::make_unique<DirectEstimate>();
   } else {
     estimator = std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity, noisy->model(),
                                                  f.sensors.alignment);
   }
-  auto controller = std::make_unique<Controller>(af, m.controller, ctx.trajectory, dt);
-  std::unique_ptr<LoopComponent> fdd, telemetry;
-  if (f.fdd.type == "residual") {
-    // Thresholds from the noise of the sensors (of the default sensors when the state is exact).
-    const sim::SensorParameters& p = f.sensors.enabled ? f.sensors.parameters : sim::SensorParameters{};
-    const estimation::ResidualNoise noise{noisy ? noisy->model().accelerometer_sigma()
-                                                : p.accelerometer.noise_density / std::sqrt(dt),
-                                          noisy ? noisy->model().gyroscope_sigma()
-                                                : p.gyroscope.noise_density / std::sqrt(dt)};
-    fdd = std::make_unique<ResidualDiagnosis>(af, f.fdd.residual, noise, dt, plant->motors());
-  } else if (f.fdd.type == "rpm") {
-    // Thresholds from the telemetry's noise figures (also when the telemetry is exact, sensors: none).
-    const sim::EscTelemetryParameters esc;
-    telemetry = std::make_unique<EscTelemetry>(
-        n, esc, f.sensors.enabled ? std::optional<std::uint64_t>(f.sensors.seed) : std::nullopt);
-    fdd = std::make_unique<RpmDiagnosis>(af, f.fdd.rpm, estimation::RpmNoise{esc.relative_noise, esc.pole_pairs}, dt,
-                                         plant->motors());
-  } else {
-    fdd = std::make_unique<FixedDelayDiagnosis>(injector, f.detection_delay);
+  auto controller = std::make_unique<Controller>(model.controller, m.controller, model.trajectory, dt);
+  std::unique_ptr<estimation::RotorFaultDetector> detector;
+  std::unique_ptr<LoopComponent> telemetry;
+  switch (f.fdd.type) {
+    case config::FddType::FixedDelay:
+      detector = std::make_unique<estimation::FixedDelayDetector>(injector, f.detection_delay);
+      break;
+    case config::FddType::Residual: {
+      // Thresholds from the noise of the sensors (of the default sensors when the state is exact).
+      const sim::SensorParameters& p = f.sensors.enabled ? f.sensors.parameters : sim::SensorParameters{};
+      const estimation::ResidualNoise noise{noisy ? noisy->model().accelerometer_sigma()
+                                                  : p.accelerometer.noise_density / std::sqrt(dt),
+                                            noisy ? noisy->model().gyroscope_sigma()
+                                                  : p.gyroscope.noise_density / std::sqrt(dt)};
+      detector = std::make_unique<estimation::ResidualDetector>(af, f.fdd.residual, noise, dt, plant->motors());
+      break;
+    }
+    case config::FddType::Rpm: {
+      // Thresholds from the telemetry's noise figures (also when the telemetry is exact, sensors: none).
+      const sim::EscTelemetryParameters esc;
+      telemetry = std::make_unique<EscTelemetry>(
+          n, esc, f.sensors.enabled ? std::optional<std::uint64_t>(f.sensors.seed) : std::nullopt);
+      detector = std::make_unique<estimation::RpmDetector>(
+          af, f.fdd.rpm, estimation::RpmNoise{esc.relative_noise, esc.pole_pairs}, dt, plant->motors());
+      break;
+    }
   }
-  auto prognostics = std::make_unique<Prognostics>(m, af, *ca.structure);
+  auto fdd = std::make_unique<FaultDiagnosis>(std::move(detector));
+  const std::vector<double>& R0 = options.initial_reliability.empty() ? m.initial_reliability
+                                                                      : options.initial_reliability;
+  if (static_cast<int>(R0.size()) != n) {
+    throw std::invalid_argument("fly: " + std::to_string(R0.size()) + " initial reliabilities for " +
+                                std::to_string(n) + " rotors");
+  }
+  auto prognostics = std::make_unique<Prognostics>(m, R0, af, *ca.structure);
   auto allocator = std::make_unique<Allocator>(ca, c, m.reliability.R_th);
   s.allocation = allocator->make_result();
-  auto monitor = std::make_unique<Monitor>(m, ctx.trajectory, *ca.structure, ctx.record_trace);
+  auto monitor = std::make_unique<Monitor>(m, model.trajectory, *ca.structure, options.recording, options.record_trace);
 
   loop.sample_order = {sensors.get(), estimator.get(), controller.get(), fdd.get(), prognostics.get(), allocator.get()};
   if (telemetry) loop.sample_order.insert(loop.sample_order.begin() + 1, telemetry.get());
