@@ -1,6 +1,8 @@
 # benchmarks: one executable per module, added by each module
 add_executable(bench_reliability reliability_bench.cpp)
-target_link_libraries(bench_reliability PRIVATE hamr::reliability benchmark::benchmark_main)
+# hamr::compiler for the ring airframes' path sets (test_airframes.hpp).
+target_link_libraries(bench_reliability PRIVATE hamr::reliability hamr::compiler benchmark::benchmark_main)
+target_include_directories(bench_reliability PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 add_executable(bench_sim sim_bench.cpp)
 target_link_libraries(bench_sim PRIVATE hamr::sim benchmark::benchmark_main)
 add_executable(bench_allocation allocation_bench.cpp)
@@ -27,6 +29,7 @@ target_compile_definitions(bench_estimation PRIVATE HAMR_SOURCE_DIR="${PROJECT_S
 add_executable(bench_compiler compiler_bench.cpp)
 target_link_libraries(bench_compiler PRIVATE hamr::codegen benchmark::benchmark_main)
 target_compile_definitions(bench_compiler PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_compiler PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # test_airframes.hpp
 add_executable(bench_campaign campaign_bench.cpp)
 target_link_libraries(bench_campaign PRIVATE hamr::campaign benchmark::benchmark_main)
 target_compile_definitions(bench_campaign PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

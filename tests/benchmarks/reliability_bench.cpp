@@ -1,13 +1,22 @@
 // Google Benchmark: the per-control-step reliability kernels (run every
-// 0.05 s inner sample) and the structure compilation.
+// 0.05 s inner sample) and the structure compilation. The growth with the
+// rotor count: a flat ring of n alternating rotors of total thrust-to-weight 5
+// (its rated minimal path sets from the compiler), n = 8 ... 24: R_S and the
+// Birnbaum importance (41) by the decision diagram, and the structure
+// function built from the path sets (the BuDDy build, its export and the
+// minimal cut sets of the dual).
 
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "hamr/reliability/component_reliability.hpp"
 #include "hamr/reliability/rbd.hpp"
 #include "hamr/reliability/structure_function.hpp"
+#include "hamr/compiler/compiled_airframe.hpp"
+#include "test_airframes.hpp"
 
 namespace {
 
@@ -93,5 +102,61 @@ void BM_Meshes12(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(meshes(phi));
 }
 BENCHMARK(BM_Meshes12);
+
+/// The rated minimal path sets of a flat ring of n alternating rotors, thrust-to-weight 5.
+const std::vector<RotorSet>& ring_paths(int n) {
+  static std::map<int, std::vector<RotorSet>> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    std::string spins;
+    for (int k = 0; k < n; ++k) spins += k % 2 == 0 ? 'P' : 'N';
+    const double mass = n, g = 9.81;
+    const hamr::Airframe a =
+        hamr::test::planar_multirotor("ring", spins, mass, g, 0.05 * n, 0.016, 5.0 * mass * g / n);
+    it = cache.emplace(n, hamr::compile_airframe(a).rated.min_path_sets).first;
+  }
+  return it->second;
+}
+
+void ring_counters(benchmark::State& state, const StructureFunction& phi) {
+  state.counters["path_sets"] = static_cast<double>(phi.min_path_sets().size());
+  state.counters["diagram_nodes"] = static_cast<double>(phi.diagram().decision_nodes());
+}
+
+void BM_DiagramReliabilityRing(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto phi = StructureFunction::from_path_sets(n, ring_paths(n));
+  std::vector<double> R(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) R[static_cast<std::size_t>(i)] = kTable3[static_cast<std::size_t>(i % 8)];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(R.data());
+    benchmark::DoNotOptimize(phi.diagram_reliability(R));
+  }
+  ring_counters(state, phi);
+}
+BENCHMARK(BM_DiagramReliabilityRing)->DenseRange(8, 24, 4)->Arg(18);
+
+void BM_DiagramBirnbaumRing(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto phi = StructureFunction::from_path_sets(n, ring_paths(n));
+  std::vector<double> R(static_cast<std::size_t>(n)), I_B(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) R[static_cast<std::size_t>(i)] = kTable3[static_cast<std::size_t>(i % 8)];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(R.data());
+    phi.diagram_birnbaum(R, I_B);
+    benchmark::DoNotOptimize(I_B.data());
+    benchmark::ClobberMemory();
+  }
+  ring_counters(state, phi);
+}
+BENCHMARK(BM_DiagramBirnbaumRing)->DenseRange(8, 24, 4)->Arg(18);
+
+void BM_FromPathSetsRing(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::vector<RotorSet>& paths = ring_paths(n);
+  for (auto _ : state) benchmark::DoNotOptimize(StructureFunction::from_path_sets(n, paths));
+  ring_counters(state, StructureFunction::from_path_sets(n, paths));
+}
+BENCHMARK(BM_FromPathSetsRing)->DenseRange(8, 24, 4)->Arg(18)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "hamr/mission/flights.hpp"
+#include "hamr/reliability/structure_function.hpp"
 #include "mission_test_support.hpp"
 #include "ring_urdf.hpp"
 
@@ -58,16 +60,23 @@ TEST(Cli, MissingMissionFileExitsWithStatus2) {
 }
 
 // A run that will be far slower than the reference octorotor's is a warning
-// with the factor (not a refusal): the 16-rotor ring's 56 833 structure
-// terms make each inner step about 10 times as costly (measured 9.6 times).
+// with the factor (not a refusal). The 16-rotor ring's structure function
+// (56 833 terms) is evaluated by its decision diagram: no warning, and its
+// mission flies without one. A diagram of about 2^16 nodes (OR of x_i x_{i+15},
+// i < 15, in the order x_0 .. x_29: every subset of the first half is a
+// distinct subfunction) costs about 5e5 term-rotor products per step, 6 times
+// the octorotor's step.
 TEST(Cli, FarSlowerRunsAreAWarningWithTheFactor) {
   EXPECT_DOUBLE_EQ(relative_run_cost(reference_airframe()), 1.0);
   EXPECT_FALSE(slow_run_warning(reference_airframe()).has_value());
   TempDir dir("cli");
   hamr::test::write_text(dir.path() / "ring16.urdf", hamr::test::ring_urdf(16));
   hamr::test::write_text(dir.path() / "ring12.urdf", hamr::test::ring_urdf(12));
-  const CompiledAirframe ring12 = compile_airframe_file((dir.path() / "ring12.urdf").string());
-  EXPECT_FALSE(slow_run_warning(ring12).has_value());  // 2 817 terms: 1.3 times
+  CompiledAirframe ring12 = compile_airframe_file((dir.path() / "ring12.urdf").string());
+  EXPECT_FALSE(slow_run_warning(ring12).has_value());  // 2 817 terms, evaluated: 1.3 times
+  const CompiledAirframe ring16 = compile_airframe_file((dir.path() / "ring16.urdf").string());
+  ASSERT_FALSE(ring16.structure->evaluates_polynomial());
+  EXPECT_LT(relative_run_cost(ring16), 2.0);
   const std::string p = write_variant(dir, "ring.yaml", [&](YAML::Node& r) {
     r["airframe"] = (dir.path() / "ring16.urdf").string();
     r["reliability"]["initial"] = YAML::Load("[0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9]");
@@ -79,9 +88,18 @@ TEST(Cli, FarSlowerRunsAreAWarningWithTheFactor) {
   const Outcome o = run_hamr(dir, "mission " + shell_quote(p) + " -o " + shell_quote((dir.path() / "out").string()) +
                                       " -q --no-plots");
   ASSERT_EQ(o.status, 0) << o.err;
-  EXPECT_EQ(o.err, "hamr: warning: airframe ring (16 rotors, 56833 terms of the structure function): each run will take "
-                   "about 10 times as long as the reference octorotor's (estimated from terms x rotors, evaluated at "
-                   "every inner step)\n");
+  EXPECT_EQ(o.err, "");
+  std::vector<RotorSet> pairs;
+  for (int i = 0; i < 15; ++i) pairs.push_back((RotorSet{1} << i) | (RotorSet{1} << (i + 15)));
+  ring12.structure = reliability::StructureFunction::from_path_sets(30, pairs);
+  const std::size_t nodes = ring12.structure->diagram().decision_nodes();
+  ASSERT_GT(nodes, 60000u);
+  const double factor = relative_run_cost(ring12);
+  EXPECT_NEAR(factor, (1e5 + 8.0 * static_cast<double>(nodes)) / (1e5 + 72.0), 1e-12);
+  // 6 times: still no warning (it needs some 112 000 nodes, beyond the 80 800 of a 24-rotor ring of
+  // thrust-to-weight 2.5).
+  EXPECT_GT(factor, 5.0);
+  EXPECT_FALSE(slow_run_warning(ring12).has_value());
 }
 
 TEST(Cli, ShortMissionWritesTheReports) {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <utility>
 
 #include "hamr/core/escape.hpp"
 #include "hamr/core/parallel.hpp"
@@ -34,13 +35,33 @@ std::vector<RunResult> fly_mission(const MissionModel& model, int threads, const
   return results;
 }
 
+namespace {
+
+/// Worth of one decision node in term-rotor products: both passes of the
+/// Birnbaum importance over the diagram (BM_DiagramBirnbaumRing, flights.hpp).
+constexpr double kNodeCost = 8.0;  // about 3 ns per node (13 us for the 4620 nodes of a 20-rotor ring)
+
+/// The structure function's evaluation cost per inner step in term-rotor
+/// products, and what it is made of.
+std::pair<double, std::string> evaluation_cost(const CompiledAirframe& airframe) {
+  if (!airframe.structure) return {0.0, "no structure function"};
+  const reliability::StructureFunction& phi = *airframe.structure;
+  if (phi.evaluates_polynomial()) {
+    return {static_cast<double>(phi.terms().size()) * airframe.rotor_count(),
+            std::to_string(phi.terms().size()) + " terms of the structure function"};
+  }
+  return {static_cast<double>(phi.diagram().decision_nodes()) * kNodeCost,
+          std::to_string(phi.diagram().decision_nodes()) + " decision-diagram nodes of the structure function"};
+}
+
+}  // namespace
+
 double relative_run_cost(const CompiledAirframe& airframe) {
   // Per inner step: a fixed cost (the plant's RK4 steps, the controller, the
-  // allocator) worth kFixed term-rotor products, plus terms x rotors.
+  // allocator) worth kFixed term-rotor products, plus the evaluation.
   constexpr double kFixed = 1e5;
   constexpr double kReference = 9.0 * 8.0;  // the PPNNPPNN octorotor: 9 terms, 8 rotors
-  const double terms = airframe.structure ? static_cast<double>(airframe.structure->terms().size()) : 0.0;
-  return (kFixed + terms * airframe.rotor_count()) / (kFixed + kReference);
+  return (kFixed + evaluation_cost(airframe).first) / (kFixed + kReference);
 }
 
 std::optional<std::string> slow_run_warning(const CompiledAirframe& airframe) {
@@ -49,9 +70,9 @@ std::optional<std::string> slow_run_warning(const CompiledAirframe& airframe) {
   char text[64];
   std::snprintf(text, sizeof text, "%.0f", factor);
   return "airframe " + printable(airframe.airframe.name) + " (" + std::to_string(airframe.rotor_count()) + " rotors, " +
-         std::to_string(airframe.structure->terms().size()) + " terms of the structure function): each run will take " +
-         "about " + text + " times as long as the reference octorotor's (estimated from terms x rotors, evaluated " +
-         "at every inner step)";
+         evaluation_cost(airframe).second + "): each run will take about " + text +
+         " times as long as the reference octorotor's (estimated from the structure function's evaluation at every "
+         "inner step)";
 }
 
 }  // namespace hamr::mission

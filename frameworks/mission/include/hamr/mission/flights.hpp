@@ -33,13 +33,13 @@ std::vector<RunResult> fly_mission(const MissionModel& model, int threads = 0, c
 
 /// How many times as long as a run of the reference octorotor (8 rotors, 9
 /// terms of the structure function) a run of `airframe` takes, per second of
-/// flight, estimated before any flight: every inner step evaluates the
-/// Birnbaum importance (41) and every output sample R_S (40) over the
-/// structure function's terms, a cost of terms x rotors, beside a fixed cost
-/// of the rest of the loop worth 1e5 of those (measured on the 2-core
-/// reference machine: 40 us per inner step, 0.4 ns per term and rotor; a
-/// 16-rotor ring with 56 833 terms ran 9.6 times, a 20-rotor ring with
-/// 535 469 terms 107 times as long as the octorotor, estimates 10 and 108).
+/// flight, estimated before any flight for the costliest cases (A, A*: the
+/// Birnbaum importance (41) at every inner step): the structure function's
+/// evaluation, terms x rotors term-rotor products for a polynomial it
+/// evaluates (at most reliability::kMaxEvaluatedTerms terms) or about 8 per
+/// decision-diagram node (both passes: 13 us for the 4620 nodes of a 20-rotor
+/// ring, BM_DiagramBirnbaumRing), beside a fixed cost of the rest of the loop
+/// worth 1e5 of them (40 us per inner step, 0.4 ns per term and rotor).
 double relative_run_cost(const CompiledAirframe& airframe);
 
 /// The warning (one line, no "hamr: warning: " prefix) for an airframe whose
