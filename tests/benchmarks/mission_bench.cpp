@@ -108,4 +108,26 @@ BENCHMARK(BM_OneMission_BStarFaultFree_SensorsResidualDetector)->Unit(benchmark:
 void BM_OneMission_FTFaulty(benchmark::State& state) { one_mission(state, "faulty", "FT"); }
 BENCHMARK(BM_OneMission_FTFaulty)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+
+// The reference mission flown with the large airframes of issue 25
+// (tests/data/large_airframes/NAME_mission.yaml, generate.py): one 684 s
+// fault-free Nominal run each; target < 0.3 s. The model (compile, LQR) is
+// built once outside the timing, as `hamr mission` does before its flights.
+void BM_LargeAirframeMission(benchmark::State& state, const char* name) {
+  const hamr::mission::MissionModel model = hamr::mission::load_mission_model(
+      std::string(HAMR_SOURCE_DIR) + "/tests/data/large_airframes/" + name + "_mission.yaml");
+  const auto& s = scenario(model, "fault_free");
+  for (auto _ : state) {
+    auto result = hamr::mission::fly(model, s, model.config.case_named("Nominal"));
+    benchmark::DoNotOptimize(result.R_s_tf);
+  }
+}
+BENCHMARK_CAPTURE(BM_LargeAirframeMission, ring16_tw33, "ring16_tw33")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LargeAirframeMission, coax16_8arms, "coax16_8arms")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LargeAirframeMission, ring18_tw25, "ring18_tw25")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LargeAirframeMission, tworing18_6_12, "tworing18_6_12")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_LargeAirframeMission, ring20_tw5, "ring20_tw5")->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
