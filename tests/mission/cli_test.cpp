@@ -73,7 +73,8 @@ TEST(Cli, FarSlowerRunsAreAWarningWithTheFactor) {
   hamr::test::write_text(dir.path() / "ring16.urdf", hamr::test::ring_urdf(16));
   hamr::test::write_text(dir.path() / "ring12.urdf", hamr::test::ring_urdf(12));
   CompiledAirframe ring12 = compile_airframe_file((dir.path() / "ring12.urdf").string());
-  EXPECT_FALSE(slow_run_warning(ring12).has_value());  // 2 817 terms, evaluated: 1.3 times
+  EXPECT_FALSE(slow_run_warning(ring12).has_value());  // 2 817 terms: evaluated by its diagram
+  EXPECT_LT(relative_run_cost(ring12), 2.0);
   const CompiledAirframe ring16 = compile_airframe_file((dir.path() / "ring16.urdf").string());
   ASSERT_FALSE(ring16.structure->evaluates_polynomial());
   EXPECT_LT(relative_run_cost(ring16), 2.0);

@@ -13,13 +13,14 @@
 #include <span>
 
 #include "hamr/bdd/decision_diagram.hpp"
+#include "hamr/core/input_limits.hpp"
 #include "hamr/core/rotor_set.hpp"
 
 namespace hamr::bdd {
 
-/// The most BuDDy nodes one build may allocate (its node table, about 20
-/// bytes each: 80 MB). A build that needs more throws std::length_error.
-inline constexpr int kMaxBuildNodes = 1 << 22;
+/// The most BuDDy nodes one build may allocate (hamr/core/input_limits.hpp;
+/// about 20 bytes each). A build that needs more throws std::length_error.
+inline constexpr int kMaxBuildNodes = limits::kMaxDiagramBuildNodes;
 
 /// The diagram of the monotone function "some set of `sets` is contained in
 /// the argument", OR over the sets of AND of their rotors (eq. (39) when the

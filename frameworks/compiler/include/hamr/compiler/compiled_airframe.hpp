@@ -24,6 +24,7 @@
 #include "hamr/airframe/urdf_loader.hpp"
 #include "hamr/controllability/enumeration.hpp"
 #include "hamr/controllability/symmetry.hpp"
+#include "hamr/core/input_limits.hpp"
 #include "hamr/reliability/rbd.hpp"
 #include "hamr/reliability/structure_function.hpp"
 
@@ -69,11 +70,11 @@ struct CompiledAirframe {
   double system_reliability(std::span<const double> R) const;
 };
 
-/// The most rotors compile_airframe accepts. What binds first is the size of
-/// the controllability structure: the orbits the enumeration visits
-/// (controllability::kMaxEnumeratedOrbits) and the nodes of the structure
-/// function's decision diagram (bdd::kMaxBuildNodes); docs/input_limits.md.
-inline constexpr int kMaxCompiledRotors = 31;
+/// The most rotors compile_airframe accepts (hamr/core/input_limits.hpp).
+/// What binds first is the size of the controllability structure: the orbits
+/// the enumeration visits (CompileOptions::max_orbits) and the nodes of the
+/// structure function's decision diagram (bdd::kMaxBuildNodes).
+inline constexpr int kMaxCompiledRotors = limits::kMaxCompiledRotors;
 
 /// Compiles a loaded airframe. Uncontrollable airframes are valid results.
 /// Throws hamr::InputError (naming airframe.source_file) for more than

@@ -29,17 +29,16 @@
 
 #include "hamr/controllability/acai.hpp"
 #include "hamr/controllability/symmetry.hpp"
+#include "hamr/core/input_limits.hpp"
 
 namespace hamr::controllability {
 
 /// The most rotors enumerate_structure_exhaustive accepts: it visits up to 2^n rotor subsets.
 inline constexpr int kMaxEnumeratedRotors = 20;
 
-/// The most orbits of rotor sets enumerate_structure visits by default (one
-/// verdict at most each, below 0.1 ms for 31 rotors, and some 50 bytes of
-/// memory): beyond it, std::length_error. The 16- to 20-rotor airframes of
-/// tests/data/large_airframes visit at most 28 532 (docs/input_limits.md).
-inline constexpr std::size_t kMaxEnumeratedOrbits = std::size_t{1} << 18;
+/// The most orbits of rotor sets enumerate_structure visits by default
+/// (hamr/core/input_limits.hpp): beyond it, std::length_error.
+inline constexpr std::size_t kMaxEnumeratedOrbits = limits::kMaxEnumeratedOrbits;
 
 struct StructureSets {
   std::vector<RotorSet> min_path_sets;  ///< minimal controllable rotor sets, lexicographic

@@ -93,6 +93,23 @@ inline constexpr std::size_t kMaxLinks = 10'000;
 /// --gravity`): from a small moon to 100 g.
 inline constexpr Bounds kGravity = closed(1e-2, 1e3, "m/s^2");
 
+// ---- The airframe compiler: the size of the controllability structure -----
+
+/// Rotors `hamr compile` accepts: every rotor count the loader does (one bit
+/// per rotor). What binds is the structure's size below, not the count.
+inline constexpr int kMaxCompiledRotors = 31;
+/// Orbits of rotor sets one enumeration of the controllable sets visits
+/// (hamr::controllability::enumerate_structure, CompileOptions::max_orbits):
+/// the uncontrollable sets whose subsets are all uncontrollable, one per
+/// orbit of the airframe's symmetry group, each one verdict (< 0.1 ms) and
+/// some 50 bytes. The large airframes of tests/data/large_airframes visit at
+/// most 28 532; a 24-rotor ring of thrust-to-weight 2.5 205 194.
+inline constexpr std::size_t kMaxEnumeratedOrbits = std::size_t{1} << 18;
+/// Nodes BuDDy may allocate to build the decision diagram of a set family
+/// (the structure function from its path sets, the minimal transversals),
+/// about 20 bytes each (80 MB). The 20-rotor ring's diagram has 4 620 nodes.
+inline constexpr int kMaxDiagramBuildNodes = 1 << 22;
+
 // ---- Mission files -------------------------------------------------------
 
 /// trajectory.duration [s]: one day (battery multirotors fly for an hour).
