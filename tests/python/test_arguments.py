@@ -100,9 +100,11 @@ def test_the_clis_checks_before_the_work(tmp_path, hamr_tool):
     assert info.value.element == "sensors" and "no steady-state Kalman filter" in info.value.problem
 
 
-def test_far_slower_runs_are_a_runtime_warning(tmp_path):
+def test_sixteen_rotor_ring_flies_without_a_slow_run_warning(tmp_path):
+    # The ring of tests/support/ring_urdf.hpp: 16 rotors, 56 833 structure terms, which made each
+    # run about 10 times as long as the octorotor's (a RuntimeWarning). Its structure function is
+    # now evaluated by its decision diagram (docs/compiler.md): no warning, the run flies.
     ring = tmp_path / "ring16.urdf"
-    # The ring of tests/support/ring_urdf.hpp: 16 rotors, 56 833 structure terms.
     import math
     parts = ['<?xml version="1.0"?>\n<robot name="ring">\n  <link name="base_link"><inertial><origin xyz="0 0 0" '
              'rpy="0 0 0"/><mass value="1.0"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.02"/>'
@@ -129,4 +131,4 @@ def test_far_slower_runs_are_a_runtime_warning(tmp_path):
         warnings.simplefilter("always")
         hamr.fly(mission)
     slow = [w for w in caught if issubclass(w.category, RuntimeWarning)]
-    assert len(slow) == 1 and "about 10 times as long as the reference octorotor's" in str(slow[0].message)
+    assert slow == []

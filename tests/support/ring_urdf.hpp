@@ -2,8 +2,8 @@
 /// @file ring_urdf.hpp
 /// A flat ring of n rotors (alternating cw/ccw, 0.3 m arms, 10 N each) on a
 /// 1 kg body, robot name "ring": an airframe of any rotor count, for the
-/// compiler's rotor limit and the estimate of a run's cost (16 rotors: 56 833
-/// terms of the structure function, 20 rotors: 535 469). Header-only.
+/// estimate of a run's cost (16 rotors: 56 833 terms of the polynomial (40),
+/// evaluated by the structure function's decision diagram). Header-only.
 
 #include <cmath>
 #include <string>
