@@ -1,8 +1,9 @@
 add_library(hamr_mission src/yaml_reader.cpp src/mission_config.cpp src/lawnmower.cpp src/closed_loop.cpp
-                         src/loop_components.cpp src/run.cpp src/flights.cpp src/reports.cpp src/calibration.cpp
-                         src/run_ulog.cpp)
+                         src/loop_components.cpp src/run.cpp src/flights.cpp src/run_files.cpp src/run_csv.cpp src/table2.cpp
+                         src/mission_figures.cpp src/mission_page.cpp src/reports.cpp src/calibration.cpp src/run_ulog.cpp)
 add_library(hamr::mission ALIAS hamr_mission)
-hamr_fuzz_coverage(src/yaml_reader.cpp src/mission_config.cpp src/reports.cpp src/calibration.cpp)  # what the fuzz targets drive (tests/fuzz)
+hamr_fuzz_coverage(src/yaml_reader.cpp src/mission_config.cpp src/run_files.cpp src/table2.cpp src/mission_figures.cpp
+                   src/mission_page.cpp src/reports.cpp src/calibration.cpp)  # what the fuzz targets drive (tests/fuzz)
 target_include_directories(hamr_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hamr_mission

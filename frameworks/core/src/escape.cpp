@@ -77,6 +77,32 @@ std::string dot_string(std::string_view text) {
   return out + "\"";
 }
 
+std::string html_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  walk_utf8(
+      text,
+      [&](std::string_view seq, std::size_t) {
+        if (seq == "&") {
+          out += "&amp;";
+        } else if (seq == "<") {
+          out += "&lt;";
+        } else if (seq == ">") {
+          out += "&gt;";
+        } else if (seq == "\"") {
+          out += "&quot;";
+        } else if (seq == "'") {
+          out += "&#39;";
+        } else if (control(seq)) {
+          out += ' ';
+        } else {
+          out += seq;
+        }
+      },
+      [&](unsigned char, std::size_t) { out += kReplacement; });
+  return out;
+}
+
 namespace {
 
 std::string escaped(std::string_view text, bool backslash) {

@@ -20,6 +20,10 @@
 ///  - dot_string: a DOT quoted string (ID or label): '"' and '\' are escaped
 ///    with a backslash (so that label escapes such as \N or \G are shown as
 ///    written), control characters become spaces.
+///  - html_text: HTML text or a double- or single-quoted attribute value:
+///    '&', '<', '>', '"' and '\'' as character references, control characters
+///    (and the separators and bidirectional controls printable() escapes)
+///    as spaces. The one way a name reaches a page (the HTML reports).
 ///  - printable: one line for a message or a console: control characters
 ///    (C0, DEL, C1: no terminal escape sequence gets through), '\' and invalid
 ///    UTF-8 bytes as C-style escapes (\n, \t, \\, \x00, \xff).
@@ -34,6 +38,9 @@ std::string gnuplot_string(std::string_view text);
 
 /// `text` as a DOT double-quoted string, quotes included.
 std::string dot_string(std::string_view text);
+
+/// `text` as HTML text or attribute value (no quotes added).
+std::string html_text(std::string_view text);
 
 /// `text` escaped for a one-line message (no quotes added).
 std::string printable(std::string_view text);
