@@ -1,7 +1,8 @@
 find_package(Threads REQUIRED)
 add_library(hamr_campaign src/campaign_config.cpp src/run_plan.cpp src/results.cpp src/disagreement.cpp src/executor.cpp
                           src/campaign.cpp src/campaign_runner.cpp src/partial_store.cpp src/campaign_driver.cpp
-                          src/group_scheduler.cpp src/directory_lock.cpp src/process_group.cpp src/work_sharing.cpp)
+                          src/group_scheduler.cpp src/directory_lock.cpp src/process_group.cpp src/work_sharing.cpp
+                          src/campaign_page.cpp)
 add_library(hamr::campaign ALIAS hamr_campaign)
 hamr_fuzz_coverage(src/campaign_config.cpp)  # the loaders the fuzz targets drive (tests/fuzz)
 target_include_directories(hamr_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -47,7 +47,7 @@ TEST(Disagreement, EachRuleOfTheHeader) {
   RunRecord unc = run(7, "Nominal", 1.0, -1.0, false);  // predicted uncontrollable, kept
   unc.fault_set = from_numbers({1, 2}, 8);
   records.push_back(unc);
-  RunRecord alone = run(8, "E", 0.0, 120.3);  // fault set {2}: no sibling kept control -> unexplained
+  RunRecord alone = run(8, "E", 0.0, 120.3);  // fault set {2}: no sibling kept control -> failed recovery
   alone.fault_set = from_numbers({2}, 8);
   records.push_back(alone);
 
@@ -66,7 +66,9 @@ TEST(Disagreement, EachRuleOfTheHeader) {
   EXPECT_EQ(e.at(6).cause, DisagreementCause::AllocationPolicy);
   EXPECT_NE(e.at(6).detail.find("with a delay of 0 s"), std::string::npos) << e.at(6).detail;
   EXPECT_EQ(e.at(7).cause, DisagreementCause::KeptWhenUncontrollable);
-  EXPECT_EQ(e.at(8).cause, DisagreementCause::Unexplained);
+  EXPECT_EQ(e.at(8).cause, DisagreementCause::FailedRecovery);
+  EXPECT_NE(e.at(8).detail.find("after the FDD report"), std::string::npos) << e.at(8).detail;
+  EXPECT_NE(e.at(8).detail.find("the recovery after the blind interval failed"), std::string::npos) << e.at(8).detail;
 
   // The same attribution whatever the order of the records.
   std::reverse(records.begin(), records.end());
@@ -90,7 +92,7 @@ TEST(Disagreement, SiblingsShareFaultSetTimeAndSample) {
                                           run(3, "Nominal", 1.0, 121.5)};
   const auto e = explain_disagreements(records);
   ASSERT_EQ(e.size(), 1u);
-  EXPECT_EQ(e.at(3).cause, DisagreementCause::Unexplained);
+  EXPECT_EQ(e.at(3).cause, DisagreementCause::FailedRecovery);
 }
 
 // A fault-free run (the empty set) that loses control has no fault to blame

@@ -72,7 +72,8 @@ Explanation explain(const RunRecord& r, const std::vector<const RunRecord*>& sib
             lost_text + "; lost with every delay up to this one, while " + list +
                 format(" kept control with a delay of %.6g s", other_delay)};
   }
-  return {DisagreementCause::Unexplained, lost_text + " (" + r.lost_control_reason + ")"};
+  return {DisagreementCause::FailedRecovery, lost_text + ": the recovery after the blind interval failed (" +
+                                                r.lost_control_reason + ")"};
 }
 
 }  // namespace
@@ -83,6 +84,7 @@ const char* to_string(DisagreementCause c) {
     case DisagreementCause::BlindInterval: return "blind_interval";
     case DisagreementCause::DetectionDelay: return "detection_delay";
     case DisagreementCause::AllocationPolicy: return "allocation_policy";
+    case DisagreementCause::FailedRecovery: return "failed_recovery";
     case DisagreementCause::Unexplained: return "unexplained";
   }
   return "?";

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "hamr/campaign/campaign_page.hpp"
 #include "hamr/core/atomic_output.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_file.hpp"
@@ -176,6 +177,7 @@ std::vector<ForeignFile> PartialStore::foreign_files() const {
     if (problem) {
       out.push_back({summary, element, *problem});
       if (entry_exists(results)) out.push_back({results, "file", "goes with " + summary.string()});
+      if (entry_exists(page_file())) out.push_back({page_file(), "file", "goes with " + summary.string()});
     }
   } else if (entry_exists(results)) {
     out.push_back({results, "file", "holds finished results without a summary.json, so they are not known to be "
@@ -306,6 +308,7 @@ void PartialStore::complete(const std::vector<RunRecord>& runs, const nlohmann::
   AtomicOutput out(dir_);
   out.write(results_file().filename(), text);
   out.write(summary_file().filename(), summary.dump(2) + "\n");
+  out.write(page_file().filename(), campaign_page(c_, runs, summary));
   out.commit();
   for (const fs::path& f : partial_files()) {
     std::error_code ec;

@@ -483,11 +483,7 @@ nlohmann::json summary_json(const std::vector<RunRecord>& records) {
   nlohmann::json disagreeing = nlohmann::json::array(), errors = nlohmann::json::array();
   const std::map<std::size_t, Explanation> explanations = explain_disagreements(records);
   std::map<std::string, std::size_t> causes;
-  for (const DisagreementCause c : {DisagreementCause::KeptWhenUncontrollable, DisagreementCause::BlindInterval,
-                                    DisagreementCause::DetectionDelay, DisagreementCause::AllocationPolicy,
-                                    DisagreementCause::Unexplained}) {
-    causes[to_string(c)] = 0;
-  }
+  for (const DisagreementCause c : kDisagreementCauses) causes[to_string(c)] = 0;
   std::size_t kept = 0, lost = 0;
   for (const RunRecord& r : records) {
     if (!matrix.by_case.count(r.case_name)) case_order.push_back(r.case_name);

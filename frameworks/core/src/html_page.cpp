@@ -16,7 +16,7 @@ th{background:#eee}td.name,th.name{text-align:left}figure{margin:1em 0}figure im
 figcaption{font-size:90%;color:#444}.grid td{text-align:center;min-width:3em}
 .kept{background:#b9e4b0}.lost{background:#c9c9c9}.kept-uncontrollable{background:#f6d27a}.blind{background:#f08a80}
 .delay{background:#f5b06b}.policy{background:#c8a2e0}.recovery{background:#e86fa6}.unexplained{background:#ff4d4d}
-.error{background:#222;color:#fff}.mixed{background:repeating-linear-gradient(45deg,#b9e4b0,#b9e4b0 4px,#c9c9c9 4px,#c9c9c9 8px)}
+.error{background:#222;color:#fff}
 .legend span{display:inline-block;padding:2px 8px;margin:2px;border:1px solid #bbb}
 )";
 

@@ -19,8 +19,12 @@
 ///     policy's weights, not the geometry, lost it (with the delay as a
 ///     possible second cause when the other case kept control only with a
 ///     shorter delay).
-///  5. Unexplained: none of the above within this campaign (fly more delays
-///     or cases to separate the causes; a lead for a bug otherwise).
+///  5. FailedRecovery: lost after the FDD report, and no shorter delay and
+///     no other case kept control in this campaign: the recovery after the
+///     blind interval failed (the transient from the faulty attitude, with
+///     the allocator already reconfigured, left the remaining rotors'
+///     authority; fly shorter delays or other cases to separate the causes).
+///  6. Unexplained: lost control without a fault (a lead for a bug).
 /// The attribution depends only on the set of records, not on their order.
 
 #include <map>
@@ -32,7 +36,18 @@
 
 namespace hamr::campaign {
 
-enum class DisagreementCause { KeptWhenUncontrollable, BlindInterval, DetectionDelay, AllocationPolicy, Unexplained };
+enum class DisagreementCause {
+  KeptWhenUncontrollable,
+  BlindInterval,
+  DetectionDelay,
+  AllocationPolicy,
+  FailedRecovery,
+  Unexplained
+};
+/// Every cause, in the order above (the order of summary.json's counts).
+inline constexpr DisagreementCause kDisagreementCauses[] = {
+    DisagreementCause::KeptWhenUncontrollable, DisagreementCause::BlindInterval, DisagreementCause::DetectionDelay,
+    DisagreementCause::AllocationPolicy,       DisagreementCause::FailedRecovery, DisagreementCause::Unexplained};
 const char* to_string(DisagreementCause c);
 
 struct Explanation {

@@ -56,6 +56,8 @@ class PartialStore {
   const std::filesystem::path& dir() const { return dir_; }
   std::filesystem::path results_file() const { return dir_ / "results.csv"; }
   std::filesystem::path summary_file() const { return dir_ / "summary.json"; }
+  /// The campaign's page (campaign_page.hpp), written with the other two.
+  std::filesystem::path page_file() const { return dir_ / "index.html"; }
   /// The partial file of `rank` of `size` processes.
   std::filesystem::path partial_file(int rank, int size) const;
   /// Every partial file of the directory (results.partial.csv,
@@ -72,8 +74,8 @@ class PartialStore {
   std::string row_checksum(const std::string& line) const;
 
   /// The files of `dir` that belong to another campaign (or to none): a
-  /// summary.json of another fingerprint, or unreadable, a results.csv
-  /// without summary.json, partial files of another campaign or format.
+  /// summary.json of another fingerprint, or unreadable (and the results.csv
+  /// and index.html beside it), a results.csv without summary.json, partial files of another campaign or format.
   std::vector<ForeignFile> foreign_files() const;
   /// The InputError that refuses to use the directory because of `f`.
   InputError refusal(const ForeignFile& f) const;
@@ -96,9 +98,9 @@ class PartialStore {
   void rewrite(const std::filesystem::path& file, const std::vector<RunRecord>& runs) const;
   /// Removes every partial file except `keep`.
   void remove_partials_except(const std::filesystem::path& keep) const;
-  /// Writes results.csv (`runs` in their order: merge() them first) and
-  /// summary.json, both or neither (one AtomicOutput), then removes every
-  /// partial file.
+  /// Writes results.csv (`runs` in their order: merge() them first),
+  /// summary.json and index.html (campaign_page), all or none (one
+  /// AtomicOutput), then removes every partial file.
   void complete(const std::vector<RunRecord>& runs, const nlohmann::json& summary) const;
 
   /// One partial file of `store` opened for appending (it must exist:
