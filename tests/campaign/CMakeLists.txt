@@ -3,7 +3,7 @@
 hamr_add_gtest(campaign_test LONG
   SOURCES campaign_config_test.cpp run_plan_test.cpp results_test.cpp disagreement_test.cpp work_sharing_test.cpp
           partial_store_test.cpp campaign_driver_test.cpp group_scheduler_test.cpp campaign_directory_test.cpp
-          cli_test.cpp
+          cli_test.cpp campaign_page_test.cpp
   LIBS hamr::campaign hamr::mission hamr::compiler hamr_test_files)
 # The executor tests compare against one uninterrupted flight of a small
 # campaign (uninterrupted(), flown once per process): one process for all.

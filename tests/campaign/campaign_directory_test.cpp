@@ -62,13 +62,13 @@ TEST(CampaignDirectory, FinishedResultsOfAnotherCampaignAreRefusedUnlessForced) 
   EXPECT_NE(e.problem().find("--force"), std::string::npos) << e.problem();
   EXPECT_NE(e.problem().find(k.out("d").string()), std::string::npos) << e.problem();
   EXPECT_TRUE(Finished(k.out("d")) == a);  // untouched, nothing added
-  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 
   RunOptions force = quick();
   force.force = true;
   ASSERT_TRUE(run_campaign(k.b, k.out("d"), force).complete);
   EXPECT_TRUE(Finished(k.out("d")) == Finished(k.out("fresh")));
-  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 }
 
 // Finished results that cannot be attributed (no summary.json, or one that
@@ -119,10 +119,10 @@ TEST(CampaignDirectory, FinishedResultsOfThisCampaignSurviveAnInterruptedRerun) 
   EXPECT_FALSE(st.complete);
   EXPECT_EQ(st.flown, 5u);
   EXPECT_TRUE(Finished(k.out("d")) == a);
-  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"results.csv", "results.partial.csv", "summary.json"}));
+  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"index.html", "results.csv", "results.partial.csv", "summary.json"}));
   EXPECT_TRUE(run_campaign(k.a, k.out("d"), quick()).complete);
   EXPECT_TRUE(Finished(k.out("d")) == a);
-  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 }
 
 TEST(CampaignDirectory, ALockedDirectoryIsRefused) {
@@ -150,7 +150,7 @@ TEST(CampaignDirectory, ALockedDirectoryIsRefused) {
   // A lock file left behind (a SIGKILL'ed holder) is no lock.
   write_text(DirectoryLock::file_of(k.out("d")), "");
   ASSERT_TRUE(run_campaign(k.a, k.out("d"), quick()).complete);
-  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
   // While a campaign runs, the lock is held (seen from its progress callback).
   RunOptions o = quick();
   o.force = true;
@@ -183,7 +183,7 @@ TEST(CampaignDirectory, StagingLeftByAKilledCampaignIsCleared) {
   ASSERT_TRUE(run_campaign(k.a, k.out("d"), quick()).complete);
   EXPECT_TRUE(fs::exists(live_staging / ".owner"));
   live.reset();
-  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 }
 
 // A row edited by hand stops the campaign with its file and line before

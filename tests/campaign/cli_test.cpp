@@ -141,7 +141,7 @@ TEST(CampaignCli, KilledThenRestartedEqualsOneCall) {
   EXPECT_TRUE(read_text(killed / "summary.json") == read_text(whole / "summary.json"));
   // The kill may leave campaign.lock (no lock: the kernel released it) and a
   // staging directory of an atomic write; the restart leaves neither.
-  EXPECT_EQ(hamr::test::listing(killed), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(hamr::test::listing(killed), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 }
 
 /// `hamr campaign FILE -o DIR ARGS`.
@@ -270,7 +270,7 @@ TEST(CampaignCli, AnotherCampaignsFinishedResultsAreRefusedWithoutForceAndReplac
   }
   EXPECT_EQ(read_text(out / "results.csv"), results);
   EXPECT_EQ(read_text(out / "summary.json"), summary);
-  EXPECT_EQ(hamr::test::listing(out), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(hamr::test::listing(out), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 
   const Outcome forced = campaign(dir, b, out, "-q --force");
   ASSERT_EQ(forced.status, 0) << forced.err;
@@ -296,7 +296,7 @@ TEST(CampaignCli, AnotherCampaignsPartialFileIsRefusedWithoutForce) {
       << refused.err;
   ASSERT_EQ(campaign(dir, b, out, "-q --force").status, 0);
   EXPECT_EQ(read_text(out / "results.csv"), read_text(fresh / "results.csv"));
-  EXPECT_EQ(hamr::test::listing(out), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(hamr::test::listing(out), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 }
 
 // Two campaigns in one directory at once: the first (stopped with SIGSTOP
@@ -327,7 +327,7 @@ TEST(CampaignCli, TwoCampaignsInOneDirectoryAtOnce) {
   EXPECT_EQ(first.wait(), 0) << first.err();
   EXPECT_EQ(read_text(out / "results.csv"), read_text(whole / "results.csv"));
   EXPECT_EQ(read_text(out / "summary.json"), read_text(whole / "summary.json"));
-  EXPECT_EQ(hamr::test::listing(out), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(hamr::test::listing(out), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 }
 
 // A partial row edited by hand (its outcome turned from lost to kept control)

@@ -120,7 +120,7 @@ TEST_F(CampaignMpi, TwoRanksGiveTheBytesOfOneProcess) {
   ASSERT_EQ(m.status, 0) << m.err;
   EXPECT_EQ(read_text(out("ranks") / "results.csv"), read_text(out("alone") / "results.csv"));
   EXPECT_EQ(read_text(out("ranks") / "summary.json"), read_text(out("alone") / "summary.json"));
-  EXPECT_EQ(listing(out("ranks")), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(listing(out("ranks")), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
   // Only rank 0 prints; its progress counts the runs of both ranks.
   EXPECT_EQ(count(m.out, "= 36 runs, 2 ranks x 1 threads"), 1) << m.out;
   EXPECT_EQ(count(m.out, "confusion matrix"), 1) << m.out;
@@ -157,7 +157,7 @@ TEST_F(CampaignMpi, StoppedRunsResumeWithAnyRankCountToTheSameBytes) {
   EXPECT_NE(s.out.find("(16 resumed)"), std::string::npos) << s.out;
   EXPECT_EQ(read_text(o / "results.csv"), read_text(out("alone") / "results.csv"));
   EXPECT_EQ(read_text(o / "summary.json"), read_text(out("alone") / "summary.json"));
-  EXPECT_EQ(listing(o), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(listing(o), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 }
 
 // Rank 1 killed (SIGKILL) at an arbitrary moment, possibly in the middle of a
@@ -185,7 +185,7 @@ TEST_F(CampaignMpi, KilledRankThenRestartedWithOtherRankCountsEqualsOneProcess) 
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(read_text(o / "results.csv") == read_text(out("alone") / "results.csv"));
     EXPECT_TRUE(read_text(o / "summary.json") == read_text(out("alone") / "summary.json"));
-    EXPECT_EQ(listing(o), (std::vector<std::string>{"results.csv", "summary.json"}));
+    EXPECT_EQ(listing(o), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
   }
 }
 
@@ -241,7 +241,7 @@ TEST_F(CampaignMpi, AJobIntoADirectoryInUseIsRefusedOnEveryRank) {
       << r.err;
   EXPECT_EQ(first.wait(), 0) << first.err();
   EXPECT_EQ(read_text(o / "results.csv"), read_text(out("alone") / "results.csv"));
-  EXPECT_EQ(listing(o), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(listing(o), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 }
 
 TEST_F(CampaignMpi, AnotherCampaignsResultsAreRefusedOnEveryRankAndReplacedWithForce) {
@@ -260,7 +260,7 @@ TEST_F(CampaignMpi, AnotherCampaignsResultsAreRefusedOnEveryRankAndReplacedWithF
   ASSERT_EQ(forced.status, 0) << forced.err;
   EXPECT_EQ(read_text(o / "results.csv"), read_text(out("alone") / "results.csv"));
   EXPECT_EQ(read_text(o / "summary.json"), read_text(out("alone") / "summary.json"));
-  EXPECT_EQ(listing(o), (std::vector<std::string>{"results.csv", "summary.json"}));
+  EXPECT_EQ(listing(o), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
 }
 
 }  // namespace

@@ -270,7 +270,7 @@ TEST(PartialStore, ForeignFilesAreFound) {
 
   PartialStore(other, store.dir()).complete({}, campaign_summary(other, {}));
   std::vector<ForeignFile> f = store.foreign_files();
-  ASSERT_EQ(f.size(), 2u);
+  ASSERT_EQ(f.size(), 3u);  // its summary.json, results.csv and index.html
   EXPECT_EQ(f[0].file, store.summary_file());
   EXPECT_EQ(f[0].element, "fingerprint");
   EXPECT_NE(f[0].problem.find("another campaign (fingerprint " + other.fingerprint + "; this campaign has fingerprint " +
@@ -278,6 +278,8 @@ TEST(PartialStore, ForeignFilesAreFound) {
             std::string::npos)
       << f[0].problem;
   EXPECT_EQ(f[1].file, store.results_file());
+  EXPECT_EQ(f[2].file, store.page_file());
+  EXPECT_EQ(f[2].problem, "goes with " + store.summary_file().string());
   const InputError e = store.refusal(f[0]);
   EXPECT_EQ(e.file(), store.summary_file().string());
   EXPECT_NE(e.problem().find("--force"), std::string::npos) << e.problem();
@@ -285,7 +287,7 @@ TEST(PartialStore, ForeignFilesAreFound) {
 
   write_text(store.summary_file(), "{\"runs\": 3}\n");
   f = store.foreign_files();
-  ASSERT_EQ(f.size(), 2u);
+  ASSERT_EQ(f.size(), 3u);
   EXPECT_NE(f[0].problem.find("not the summary of a hamr campaign"), std::string::npos) << f[0].problem;
   fs::remove(store.summary_file());
   f = store.foreign_files();

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,16 @@ inline std::string write_variant(const TempDir& dir, const std::string& name,
   const fs::path p = dir.path() / name;
   write_text(p, emit(root));
   return p.string();
+}
+
+/// Files under dir (relative, sorted), directories left out.
+inline std::vector<std::string> files_under(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_directory()) out.push_back(fs::relative(e.path(), dir).string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 using hamr::test::expect_input_error;

@@ -66,16 +66,6 @@ void expect_printable_lines(const std::string& text) {
   EXPECT_EQ(valid_utf8(text), text);
 }
 
-/// Files under dir (relative, sorted), directories left out.
-std::vector<std::string> files_under(const fs::path& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_directory()) out.push_back(fs::relative(e.path(), dir).string());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 class MissionHostileName : public testing::TestWithParam<hamr::test::HostileName> {};
 
 // The name is a scenario and a case at once; the figures are rendered.
@@ -105,8 +95,8 @@ TEST_P(MissionHostileName, NamesReachNoCommandAndEveryFileIsInsideTheOutput) {
   const std::string part = file_name_part(name, "", "");
   const std::vector<std::string> figures = {"altitude", "component_reliability", "system_reliability",
                                             "thrusts", "tracking_errors", "trajectory"};
-  std::vector<std::string> expected = {"runs/" + part + "_" + part + ".csv", "runs/" + part + "_B.csv", "table2.json",
-                                       "table2.md"};
+  std::vector<std::string> expected = {"index.html", "runs/" + part + "_" + part + ".csv", "runs/" + part + "_B.csv",
+                                       "table2.json", "table2.md"};
   for (const std::string& f : figures) {
     for (const char* ext : {".gp", ".png", ".svg"}) expected.push_back("plots/" + f + "_" + part + ext);
   }
@@ -123,6 +113,12 @@ TEST_P(MissionHostileName, NamesReachNoCommandAndEveryFileIsInsideTheOutput) {
   std::istringstream lines(md);
   for (std::string l; std::getline(lines, l);) rows += l.rfind("| ", 0) == 0 ? 1 : 0;
   EXPECT_EQ(rows, 3) << "the header and one row per run:\n" << md;
+  // index.html holds the name only through html_text: no markup of its own.
+  const std::string page = read_text(out / "index.html");
+  EXPECT_NE(page.find("<td class=\"name\">" + html_text(name) + "</td>"), std::string::npos);
+  if (name.find_first_of("<>&\"'") != std::string::npos) {
+    EXPECT_EQ(page.find(name), std::string::npos);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Names, MissionHostileName, testing::ValuesIn(hamr::test::hostile_names("/nonexistent/CANARY")),
@@ -323,7 +319,7 @@ TEST(MissionOutput, FilesAreIdenticalForAnyThreadCount) {
   ASSERT_EQ(run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(one.string()) + " -q --no-plots -j 1").status, 0);
   ASSERT_EQ(run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(two.string()) + " -q --no-plots -j 2").status, 0);
   const std::vector<std::string> files = files_under(one);
-  ASSERT_EQ(files.size(), 11u + 2u + 13u);
+  ASSERT_EQ(files.size(), 11u + 2u + 13u + 1u);  // runs, table2.md and .json, scripts, index.html
   EXPECT_EQ(files_under(two), files);
   for (const std::string& f : files) EXPECT_TRUE(read_text(one / f) == read_text(two / f)) << f;
 }
