@@ -12,7 +12,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libopenmpi-dev openmpi-bin
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib
-  gnuplot-nox graphviz
+  gnuplot-nox graphviz chromium-headless-shell
   clang libclang-rt-dev
 )
 declare -A installed=()

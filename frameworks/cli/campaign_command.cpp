@@ -13,6 +13,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "console_report.hpp"
 #include "hamr/mission/flights.hpp"
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
@@ -42,18 +43,6 @@ void print_detection(const nlohmann::json& d) {
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_interrupt(int) { g_interrupted = true; }
-
-std::string duration_text(double s) {
-  char buf[32];
-  if (s < 90.0) {
-    std::snprintf(buf, sizeof buf, "%.0f s", s);
-  } else if (s < 5400.0) {
-    std::snprintf(buf, sizeof buf, "%.0f min %02.0f s", std::floor(s / 60.0), std::fmod(s, 60.0));
-  } else {
-    std::snprintf(buf, sizeof buf, "%.0f h %02.0f min", std::floor(s / 3600.0), std::fmod(s, 3600.0) / 60.0);
-  }
-  return buf;
-}
 
 std::string outcome_text(const campaign::RunRecord& r) {
   char buf[96];
@@ -190,8 +179,10 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
                   outcome_text(r).c_str());
     }
   }
-  std::printf("%zu disagreements, %zu errors -> %s/results.csv, %s/summary.json\n", disagreeing,
-              st.summary["errors"].get<std::size_t>(), opt.out.c_str(), opt.out.c_str());
+  std::printf("%zu disagreements, %zu errors -> %s\n", disagreeing, st.summary["errors"].get<std::size_t>(),
+              printable(opt.out).c_str());
+  const std::filesystem::path dir = opt.out;
+  print_written({dir / "results.csv", dir / "summary.json", dir / "index.html"}, dir);
 }
 
 }  // namespace

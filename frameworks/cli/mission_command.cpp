@@ -4,8 +4,10 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
+#include "console_report.hpp"
 #include "hamr/core/input_limits.hpp"
 #include "option_checks.hpp"
 #include "hamr/autopilot/px4_log.hpp"
@@ -93,7 +95,11 @@ void add_mission_command(CLI::App& app) {
                   m.trajectory.duration, total, threads);
       std::fflush(stdout);
     }
-    std::size_t finished = 0;
+    // Progress in plan order: a finished run's line waits for the runs before
+    // it; the ETA from the runs finished so far.
+    std::size_t finished = 0, printed = 0;
+    std::vector<std::string> lines(total);
+    std::vector<char> done(total, 0);
     const auto t0 = clock::now();
     const std::vector<mission::RunResult> runs =
         mission::fly_mission(ctx, threads, [&](std::size_t i, mission::RunResult& r, double secs) {
@@ -108,9 +114,21 @@ void add_mission_command(CLI::App& app) {
             std::snprintf(lost, sizeof lost, "  LOST CONTROL at %.6g s (%s)", *r.lost_control_at,
                           r.lost_control_reason.c_str());
           }
-          std::printf("[%2zu/%zu] %-10s %-8s R_S(t_f) %.3f  t_m%s  rms err %.3f m%s  (%.2f s)\n", finished, total,
-                      printable(r.scenario).c_str(), printable(r.case_name).c_str(), r.R_s_tf, t_m_text(r).c_str(),
-                      r.rms_position_error, lost, secs);
+          char line[512];
+          std::snprintf(line, sizeof line, "%-10s %-8s R_S(t_f) %.3f  t_m%s  rms err %.3f m%s  (%.2f s)",
+                        printable(r.scenario).c_str(), printable(r.case_name).c_str(), r.R_s_tf, t_m_text(r).c_str(),
+                        r.rms_position_error, lost, secs);
+          lines[i] = line;
+          done[i] = 1;
+          const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
+          const std::string eta = finished < total
+                                      ? "  ETA " + duration_text(elapsed / static_cast<double>(finished) *
+                                                                 static_cast<double>(total - finished))
+                                      : "";
+          for (; printed < total && done[printed]; ++printed) {
+            std::printf("[%2zu/%zu] %s%s\n", printed + 1, total, lines[printed].c_str(),
+                        printed + 1 < total ? eta.c_str() : "");
+          }
           std::fflush(stdout);
         });
     const double sim_secs = std::chrono::duration<double>(clock::now() - t0).count();
@@ -120,7 +138,7 @@ void add_mission_command(CLI::App& app) {
     ro.render = opt->plots;
     ro.threads = threads;
     const mission::ReportSummary reports = mission::write_reports(out, runs, ctx, ro);
-    out.commit();
+    const std::vector<std::filesystem::path> written = out.commit();
     const double report_secs = std::chrono::duration<double>(clock::now() - t2).count();
     if (reports.gnuplot_missing) {
       std::fprintf(stderr, "hamr: warning: gnuplot is not on PATH: figures not rendered (their scripts are in %s; "
@@ -131,6 +149,7 @@ void add_mission_command(CLI::App& app) {
       std::printf("flew %zu runs in %.2f s%s; reports in %.2f s (%d figures) -> %s\n", total, sim_secs,
                   opt->ulog ? " (and their ULogs)" : "", report_secs, reports.figures,
                   printable(out.root().string()).c_str());
+      print_written(written, out.root());
     }
   });
 }

@@ -4,5 +4,5 @@
 # mapping, the process runner and the thread pool.
 hamr_add_gtest(core_test
   SOURCES number_test.cpp input_file_test.cpp atomic_output_test.cpp escape_test.cpp file_names_test.cpp names_test.cpp process_test.cpp
-    parallel_test.cpp
+    parallel_test.cpp html_page_test.cpp
   LIBS hamr::core hamr_test_files)

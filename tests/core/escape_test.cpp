@@ -173,6 +173,26 @@ TEST(Escape, PrintableSpellsControlsAndBadBytes) {
   EXPECT_EQ(printable("r\xc3\xa9sum\xc3\xa9 \xf0\x9f\x98\x80"), "r\xc3\xa9sum\xc3\xa9 \xf0\x9f\x98\x80");
 }
 
+TEST(Escape, HtmlTextEscapesMarkupAndBlanksControls) {
+  EXPECT_EQ(html_text("A*2"), "A*2");
+  EXPECT_EQ(html_text("<b>x</b> & \"q\" 'a'"), "&lt;b&gt;x&lt;/b&gt; &amp; &quot;q&quot; &#39;a&#39;");
+  EXPECT_EQ(html_text("&amp;"), "&amp;amp;");  // a reference in a name is text, shown as written
+  EXPECT_EQ(html_text(std::string("a\0b\nc\x7f", 6)), "a b c ");
+  EXPECT_EQ(html_text("evil\xe2\x80\xaetxt"), "evil txt");  // U+202E, right-to-left override
+  EXPECT_EQ(html_text("\xff<"), "\xEF\xBF\xBD&lt;");
+  EXPECT_EQ(html_text("r\xc3\xa9sum\xc3\xa9"), "r\xc3\xa9sum\xc3\xa9");
+  // Whatever the name, the text holds no character that starts or ends markup or an attribute.
+  for (const auto& h : test::hostile_names("/nonexistent/CANARY")) {
+    const std::string t = html_text(h.text);
+    EXPECT_EQ(t.find_first_of("<>\"'"), std::string::npos) << h.label;
+    EXPECT_EQ(valid_utf8(t), t) << h.label;
+    for (std::size_t at = t.find('&'); at != std::string::npos; at = t.find('&', at + 1)) {
+      const std::string ref = t.substr(at, t.find(';', at) - at + 1);
+      EXPECT_TRUE(ref == "&amp;" || ref == "&lt;" || ref == "&gt;" || ref == "&quot;" || ref == "&#39;") << h.label;
+    }
+  }
+}
+
 TEST(Escape, ValidUtf8ReplacesEveryInvalidByte) {
   const std::string r = "\xEF\xBF\xBD";
   EXPECT_EQ(valid_utf8("plain"), "plain");

@@ -173,5 +173,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fail("a name added lines to table2.md", md);
   }
   (void)hamr::mission::table2_json(runs).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+
+  // index.html: the names change its text, never its markup.
+  hamr::mission::MissionPageFiles page_files, plain_files;
+  page_files.run_csv = files;
+  plain_files.run_csv = hamr::mission::run_file_names(plain, "fuzz.yaml");
+  const std::string page = hamr::mission::mission_page(runs, ctx, page_files);
+  const std::string plain_page = hamr::mission::mission_page(plain, ctx, plain_files);
+  for (const char c : {'<', '>', '"', '\''}) {
+    if (std::count(page.begin(), page.end(), c) != std::count(plain_page.begin(), plain_page.end(), c)) {
+      fail("a name changed the markup of index.html", std::string(1, c));
+    }
+  }
   return 0;
 }

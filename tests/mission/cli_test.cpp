@@ -7,8 +7,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "hamr/mission/flights.hpp"
 #include "mission_test_support.hpp"
@@ -152,14 +157,40 @@ TEST(Cli, CommandLineErrorsAreStatus2WithThePrefix) {
   }
 }
 
-TEST(Cli, ProgressLinesNameEveryRun) {
+// The header, one line per run in plan order (whatever order the two
+// threads finish them in) with an ETA until the last, the summary and what
+// was written.
+TEST(Cli, ProgressLinesNameEveryRunInPlanOrderAndWhatWasWritten) {
   TempDir dir("cli");
   const std::string mission = HAMR_MISSION_TEST_DATA "/short_mission.yaml";
-  const Outcome o = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote((dir.path() / "o").string()) + " --no-plots");
+  const fs::path out = dir.path() / "o";
+  const Outcome o = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out.string()) + " --no-plots -j 2");
   ASSERT_EQ(o.status, 0) << o.err;
-  // The header, one line per run, and the summary.
-  EXPECT_EQ(count_lines(o.out), 11 + 2) << o.out;
-  EXPECT_NE(o.out.find("[11/11]"), std::string::npos) << o.out;
+  std::vector<std::string> lines;
+  std::istringstream in(o.out);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 1u + 11u + 1u + 5u) << o.out;
+  const std::vector<std::pair<std::string, std::string>> plan = {
+      {"fault_free", "Nominal"}, {"fault_free", "A"}, {"fault_free", "A*"}, {"fault_free", "B"},
+      {"fault_free", "B*"},      {"faulty", "Nominal"}, {"faulty", "A"},    {"faulty", "A2"},
+      {"faulty", "A*2"},         {"faulty", "B"},       {"faulty", "B*"}};
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    char head[32];
+    std::snprintf(head, sizeof head, "[%2zu/11] ", k + 1);
+    const std::string& l = lines[1 + k];
+    EXPECT_EQ(l.rfind(head, 0), 0u) << l;
+    std::istringstream words(l.substr(std::string(head).size()));
+    std::string scenario, case_name;
+    words >> scenario >> case_name;
+    EXPECT_EQ(std::make_pair(scenario, case_name), plan[k]) << l;
+    EXPECT_EQ(l.find("  ETA ") != std::string::npos, k + 1 < plan.size()) << l;
+  }
+  EXPECT_EQ(lines[12].rfind("flew 11 runs in ", 0), 0u) << lines[12];
+  const std::vector<std::string> wrote = {"wrote " + (out / "table2.json").string(), "wrote " + (out / "table2.md").string(),
+                                          "wrote " + (out / "index.html").string(),
+                                          "wrote 11 files in " + (out / "runs").string() + " (11 .csv)",
+                                          "wrote 13 files in " + (out / "plots").string() + " (13 .gp)"};
+  EXPECT_EQ(std::vector<std::string>(lines.begin() + 13, lines.end()), wrote);
 }
 
 // ---- hamr calibrate ------------------------------------------------------------
