@@ -8,7 +8,7 @@
 # link; the numerical code is in the static libraries) and no stripping.
 pybind11_add_module(hamr_python MODULE NO_EXTRAS
   src/hamr_module.cpp src/bind_airframe.cpp src/bind_mission.cpp src/bind_campaign.cpp src/bind_flightlog.cpp
-  src/bind_assess.cpp)
+  src/bind_assess.cpp src/mission_argument.cpp)
 set_target_properties(hamr_python PROPERTIES OUTPUT_NAME hamr LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(hamr_python PRIVATE hamr::campaign hamr::mission hamr::codegen hamr::autopilot hamr::flightlog
                                           hamr::assess)

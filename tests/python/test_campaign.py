@@ -30,6 +30,8 @@ def test_summary_is_the_clis(small_campaign, hamr_tool, tmp_path):
     out = tmp_path / "cli"
     status, _, err = run_tool(hamr_tool, "campaign", str(small_campaign), "-o", str(out), "-q", "-j", "2")
     assert status == 0, err
+    results = summary.pop("results")  # the runs as arrays: test_conveniences.py
+    assert set(results) >= {"index", "fault_set", "outcome", "acai"}
     assert read_json(out / "summary.json") == summary
     predicted = {tuple(f["rotors"]): f["predicted"] for f in summary["plan"]["fault_sets"]}
     assert predicted == {(1,): "controllable", (1, 2): "uncontrollable"}
@@ -43,6 +45,8 @@ def test_output_directory_and_partial_runs(small_campaign, tmp_path):
     assert partial == {"complete": False, "total": 2, "finished": 1}
     summary = hamr.campaign(str(small_campaign), threads=1, output=str(out))  # resumes
     assert (out / "results.csv").exists() and (out / "summary.json").exists()
+    results = summary.pop("results")  # the runs as arrays: test_conveniences.py
+    assert set(results) >= {"index", "fault_set", "outcome", "acai"}
     assert read_json(out / "summary.json") == summary
 
 
@@ -56,8 +60,11 @@ def test_another_campaigns_directory_needs_force(small_campaign, tmp_path):
     with pytest.raises(hamr.InputError, match="--force"):
         hamr.campaign(str(other), threads=1, output=str(out))
     replaced = hamr.campaign(str(other), threads=1, output=str(out), force=True)
+    replaced.pop("results")
     assert replaced["plan"]["runs"] == 2 and read_json(out / "summary.json") == replaced
-    assert replaced == hamr.campaign(str(other), threads=1)
+    again = hamr.campaign(str(other), threads=1)
+    again.pop("results")
+    assert replaced == again
 
 
 def test_bad_campaign(tmp_path):

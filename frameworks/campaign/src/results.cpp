@@ -381,6 +381,14 @@ std::string csv_line(const RunRecord& r) {
   return s;
 }
 
+std::vector<std::string> csv_fields(const RunRecord& r) {
+  std::vector<std::string> out;
+  for_each_csv_field(r.initial_reliability.size(), [&](const CsvColumn& c, std::size_t i) {
+    out.push_back(filled(c, r) ? c.write(r, i) : std::string());
+  });
+  return out;
+}
+
 std::optional<RunRecord> parse_csv_line(const std::string& line, int n) {
   const auto fields = split_csv(line);
   if (n < 0 || !fields || fields->size() != csv_field_count(static_cast<std::size_t>(n))) return std::nullopt;

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <set>
 
+#include "hamr/core/error.hpp"
+#include "hamr/core/input_file.hpp"
 #include "hamr/core/input_limits.hpp"
 #include "hamr/core/names.hpp"
 #include "hamr/core/number.hpp"
@@ -198,13 +200,21 @@ const CaseConfig& MissionConfig::case_named(const std::string& name) const {
 }
 
 MissionConfig load_mission(const std::string& path) {
+  return load_mission_text(read_input_file(path, lim::kYamlFile), path, std::filesystem::path(path).parent_path());
+}
+
+MissionConfig load_mission_text(const std::string& text, const std::string& path,
+                                const std::filesystem::path& base_dir) {
+  if (text.size() > lim::kYamlFile.max_bytes) {
+    throw InputError(path, "file", "is larger than the limit of " + std::to_string(lim::kYamlFile.max_bytes) +
+                                       " bytes for " + lim::kYamlFile.kind);
+  }
   MissionConfig m;
   m.file = path;
-  YamlMap root(config::load_yaml_file(path), path, "");
+  YamlMap root(config::load_yaml_text(text, path), path, "");
 
   const std::filesystem::path airframe = root.string("airframe");
-  m.airframe = airframe.is_absolute() ? airframe.string()
-                                      : (std::filesystem::path(path).parent_path() / airframe).lexically_normal().string();
+  m.airframe = airframe.is_absolute() ? airframe.string() : (base_dir / airframe).lexically_normal().string();
   m.gravity = root.number("gravity", lim::kGravity, m.gravity);
 
   {

@@ -8,7 +8,9 @@ namespace hamr::mission {
 std::string run_csv(const RunResult& r) {
   std::ostringstream o;
   const int n = r.samples.empty() ? 0 : static_cast<int>(r.samples.front().u.size());
-  o << "t,x,y,z,phi,theta,psi,vx,vy,vz,p,q,r,x_ref,y_ref,z_ref,psi_ref";
+  o << "t";
+  for (const char* name : kStateColumns) o << "," << name;
+  o << ",x_ref,y_ref,z_ref,psi_ref";
   for (int i = 1; i <= n; ++i) o << ",u" << i;
   for (int i = 1; i <= n; ++i) o << ",R" << i;
   o << ",R_S,position_error,unallocated\n";

@@ -1,8 +1,12 @@
 // hamr.campaign: a fault campaign (hamr::campaign), as `hamr campaign` flies
 // it in one process. See bindings.hpp.
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -13,13 +17,16 @@
 #include "bindings.hpp"
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
+#include "hamr/campaign/results.hpp"
 #include "hamr/core/input_limits.hpp"
+#include "hamr/core/number.hpp"
 #include "hamr/mission/flights.hpp"
 
 namespace hamr::python {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace pybind11::literals;
 
 std::atomic<bool> g_campaign_interrupted{false};
 extern "C" void on_campaign_interrupt(int) { g_campaign_interrupted = true; }
@@ -70,6 +77,58 @@ class ScratchDirectory {
   fs::path path_;
 };
 
+/// A column of results.csv as a numpy array: str for the rotor lists
+/// (fault_set, isolated: "1+2") and the maintenance times t_m_i ("F": declared
+/// faulty), whatever this campaign's values; otherwise int64 when every field
+/// is a whole number of at most 2^53 (none blank), float64 when every field
+/// is a number or blank (NaN), str otherwise (names, outcomes).
+py::object column_array(const std::string& name, const std::vector<std::string>& fields) {
+  bool numbers = name != "fault_set" && name != "isolated" && name.rfind("t_m_", 0) != 0, whole = true;
+  std::vector<double> values;
+  values.reserve(fields.size());
+  for (const std::string& f : fields) {
+    if (!numbers) break;
+    if (f.empty()) {
+      whole = false;
+      values.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    const RealLiteral r = parse_real(f);
+    if (!r.ok()) {
+      numbers = false;
+      break;
+    }
+    whole = whole && f.find_first_of(".eE") == std::string::npos && std::fabs(r.value) <= 9007199254740992.0;
+    values.push_back(r.value);
+  }
+  const py::module_ np = py::module_::import("numpy");
+  if (!numbers) return np.attr("array")(py::cast(fields), "dtype"_a = "str");
+  if (whole) {
+    py::array_t<std::int64_t> a(static_cast<py::ssize_t>(values.size()));
+    auto v = a.mutable_unchecked<1>();
+    for (std::size_t i = 0; i < values.size(); ++i) v(static_cast<py::ssize_t>(i)) = static_cast<std::int64_t>(values[i]);
+    return a;
+  }
+  py::array_t<double> a(static_cast<py::ssize_t>(values.size()));
+  auto v = a.mutable_unchecked<1>();
+  for (std::size_t i = 0; i < values.size(); ++i) v(static_cast<py::ssize_t>(i)) = values[i];
+  return a;
+}
+
+/// Every run of the campaign as arrays: {column of results.csv: array, one
+/// entry per run in index order}.
+py::dict results_arrays(const std::vector<campaign::RunRecord>& records, int rotor_count) {
+  const std::vector<std::string> columns = campaign::csv_columns(rotor_count);
+  std::vector<std::vector<std::string>> fields(columns.size());
+  for (const campaign::RunRecord& r : records) {
+    const std::vector<std::string> f = campaign::csv_fields(r);
+    for (std::size_t k = 0; k < columns.size(); ++k) fields[k].push_back(f.at(k));
+  }
+  py::dict out;
+  for (std::size_t k = 0; k < columns.size(); ++k) out[py::str(columns[k])] = column_array(columns[k], fields[k]);
+  return out;
+}
+
 }  // namespace
 
 void bind_campaign(py::module_& m) {
@@ -115,7 +174,11 @@ void bind_campaign(py::module_& m) {
           PyErr_SetNone(PyExc_KeyboardInterrupt);  // the finished runs stay in `output`, resumable
           throw py::error_already_set();
         }
-        if (status.complete) return to_python(status.summary);
+        if (status.complete) {
+          py::object summary = to_python(status.summary);
+          summary["results"] = results_arrays(status.records, c.plan.rotor_count);
+          return summary;
+        }
         py::dict partial;
         partial["complete"] = false;
         partial["total"] = status.total;
@@ -124,7 +187,9 @@ void bind_campaign(py::module_& m) {
       },
       py::arg("path"), py::arg("threads") = 0, py::arg("output") = py::none(), py::arg("max_runs") = 0,
       py::arg("force") = false,
-      "Flies a campaign file (str or os.PathLike) as `hamr campaign` does and returns summary.json as a dict. "
+      "Flies a campaign file (str or os.PathLike) as `hamr campaign` does and returns summary.json as a dict, "
+      "with every run as numpy arrays under 'results': {column of results.csv: array in run order} (int64, "
+      "float64 with NaN for a blank, or str). "
       "threads and max_runs as -j and --max-runs (the same limits). output: directory for "
       "results.csv and summary.json (resumed when it holds partial results); None: a temporary directory, "
       "removed afterwards; force: replace what another campaign left in `output` (as --force) instead of raising. "

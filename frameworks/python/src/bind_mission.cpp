@@ -3,13 +3,17 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <array>
+#include <cstdio>
 #include <string>
 
 #include "bindings.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_limits.hpp"
+#include "hamr/control/cascade_controller.hpp"
 #include "hamr/mission/flights.hpp"
+#include "hamr/mission/loop_components.hpp"
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/reports.hpp"
 #include "hamr/mission/run.hpp"
@@ -32,6 +36,90 @@ mission::RunResult fly_case(const mission::MissionConfig& m, const CompiledAirfr
   const mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
   py::gil_scoped_release release;
   return mission::fly(ctx, *s, c, integration_step);
+}
+
+/// hamr.STATE_COLUMNS: the names of the state vector's entries (Run.state's columns).
+py::tuple state_columns() {
+  py::tuple t(mission::kStateColumns.size());
+  for (std::size_t k = 0; k < mission::kStateColumns.size(); ++k) t[k] = py::str(mission::kStateColumns[k]);
+  return t;
+}
+
+/// names as a tuple of str.
+template <std::size_t N>
+py::tuple names(const std::array<const char*, N>& list) {
+  py::tuple t(N);
+  for (std::size_t k = 0; k < N; ++k) t[k] = py::str(list[k]);
+  return t;
+}
+
+/// "<hamr.Run 'faulty' 'B': 2737 samples over 684 s, R_S(t_f) 0.004, RMS position error 0.272 m, kept control>".
+std::string run_repr(const py::object& run) {
+  const auto text = [&](const char* attr) { return py::repr(run.attr(attr)).cast<std::string>(); };
+  const auto number = [&](const char* attr, const char* format) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, run.attr(attr).cast<double>());
+    return std::string(buf);
+  };
+  std::string out = "<hamr.Run " + text("scenario") + " " + text("case") + ": " +
+                    std::to_string(py::len(run.attr("t"))) + " samples over " + number("final_time", "%.6g") +
+                    " s, R_S(t_f) " + number("R_s_tf", "%.3g") + ", RMS position error " +
+                    number("rms_position_error", "%.3g") + " m, ";
+  if (run.attr("lost_control_at").is_none()) return out + "kept control>";
+  return out + "lost control at " + number("lost_control_at", "%.6g") + " s (" +
+         run.attr("lost_control_reason").cast<std::string>() + ")>";
+}
+
+/// The cascade LQR the mission designs for its airframe (control::
+/// CascadeController, Section 3.1): per loop the continuous linearised model
+/// (A, B) of (20) and (23), its zero-order-hold discretisation at the loop's
+/// sample, the weights, the DARE solution P and the gain K.
+py::dict controller_design(const mission::MissionConfig& config) {
+  LoadOptions load;
+  load.gravity = config.gravity;
+  const CompiledAirframe compiled = compile_airframe_file(config.airframe, load);
+  mission::validate_for(config, compiled.rotor_count());
+  mission::check_controller(config, compiled.airframe);
+  const Airframe& af = compiled.airframe;
+  const control::CascadeGains gains = mission::gains_of(config.controller);
+  const control::CascadeController c(af.mass, af.gravity, af.inertia.diagonal(), gains);
+  const control::ContinuousModel inner = control::inner_loop_model(af.mass, af.inertia.diagonal());
+  const control::ContinuousModel outer = control::outer_loop_model(af.gravity);
+  static constexpr std::array<const char*, 8> kInnerStates = {"z", "phi", "theta", "psi", "vz", "p", "q", "r"};
+  static constexpr std::array<const char*, 4> kInnerInputs = {"T", "tau_x", "tau_y", "tau_z"};
+  static constexpr std::array<const char*, 4> kOuterStates = {"x", "y", "vx", "vy"};
+  static constexpr std::array<const char*, 2> kOuterInputs = {"phi_ref", "theta_ref"};
+  py::dict in, out, d;
+  in["states"] = names(kInnerStates);
+  in["inputs"] = names(kInnerInputs);
+  in["A"] = Eigen::MatrixXd(inner.A);
+  in["B"] = Eigen::MatrixXd(inner.B);
+  in["sample"] = gains.t_s_in;
+  in["Ad"] = Eigen::MatrixXd(c.Ad_in());
+  in["Bd"] = Eigen::MatrixXd(c.Bd_in());
+  in["Q"] = Eigen::MatrixXd(gains.Q_in);
+  in["R"] = Eigen::MatrixXd(gains.R_in);
+  in["P"] = Eigen::MatrixXd(c.P_in());
+  in["K"] = Eigen::MatrixXd(c.K_in());
+  out["states"] = names(kOuterStates);
+  out["inputs"] = names(kOuterInputs);
+  out["A"] = Eigen::MatrixXd(outer.A);
+  out["B"] = Eigen::MatrixXd(outer.B);
+  out["sample"] = gains.t_s_o;
+  out["Ad"] = Eigen::MatrixXd(c.Ad_o());
+  out["Bd"] = Eigen::MatrixXd(c.Bd_o());
+  out["Q"] = Eigen::MatrixXd(gains.Q_o);
+  out["R"] = Eigen::MatrixXd(gains.R_o);
+  out["P"] = Eigen::MatrixXd(c.P_o());
+  out["K"] = Eigen::MatrixXd(c.K_o());
+  d["inner"] = in;
+  d["outer"] = out;
+  d["hover"] = Eigen::VectorXd(c.u_v_ff());
+  d["mass"] = af.mass;
+  d["gravity"] = af.gravity;
+  d["inertia"] = Eigen::VectorXd(af.inertia.diagonal());
+  d["max_tilt"] = gains.max_tilt;
+  return d;
 }
 
 /// The Run object: time series as numpy arrays (one row per output sample) and
@@ -65,6 +153,7 @@ py::object run_object(const mission::RunResult& r, int n) {
   run.attr("position_error") = position_error;
   run.attr("unallocated") = unallocated;
   run.attr("faulty") = rotor_tuple(r.faulty);
+  run.attr("state_columns") = state_columns();
   const nlohmann::json entry = mission::table2_json({r}).at(r.scenario).at(r.case_name);
   py::dict table2 = to_python(entry);
   run.attr("table2") = table2;
@@ -75,17 +164,29 @@ py::object run_object(const mission::RunResult& r, int n) {
 }  // namespace
 
 void bind_mission(py::module_& m) {
+  m.attr("STATE_COLUMNS") = state_columns();
   py::class_<FlightRecord>(m, "Run", py::dynamic_attr(),
                                    "One flight: scenario, case; time series t [s], state (N x 12: x y z phi theta psi "
                                    "vx vy vz p q r), position_ref (N x 3), yaw_ref, thrusts (N x n, delivered [N]), "
                                    "R (N x n), R_S, position_error [m], unallocated; faulty (rotors declared faulty); "
                                    "table2 (its entry of table2.json) whose keys are also attributes (R_s_tf, t_m, "
-                                   "lost_control_at, rms_position_error, ...).");
+                                   "lost_control_at, rms_position_error, ...); state_columns (= hamr.STATE_COLUMNS).")
+      .def("__repr__", [](const py::object& self) { return run_repr(self); });
+  m.def(
+      "controller",
+      [](const py::object& mission_arg) { return controller_design(load_mission_argument(mission_arg)); },
+      py::arg("mission"),
+      "The cascade LQR a mission designs for its airframe (Section 3.1, as hamr.fly and `hamr mission` fly it): "
+      "{'inner': {...}, 'outer': {...}, 'hover', 'mass', 'gravity', 'inertia', 'max_tilt'}; per loop 'states' "
+      "and 'inputs' (names), the continuous linearised model 'A', 'B' ((20) inner: e = [z phi theta psi vz p q r], "
+      "u = [T tau_x tau_y tau_z]; (23) outer: e = [x y vx vy], u = [phi_ref theta_ref]), 'sample' [s], its "
+      "zero-order-hold discretisation 'Ad', 'Bd', the weights 'Q', 'R', the DARE solution 'P' and the gain 'K' "
+      "(Delta u = K e). mission: as for hamr.fly.");
   m.def(
       "fly",
       [](const py::object& mission_arg, const std::string& scenario, const std::string& case_name,
           double integration_step) {
-        const mission::MissionConfig config = mission::load_mission(path_argument("mission", mission_arg));
+        const mission::MissionConfig config = load_mission_argument(mission_arg);
         if (integration_step != 0.0) {  // the checks the mission file's simulation.integration_step gets
           argument_within("hamr.fly", "integration_step", integration_step, limits::kTimeStep);
           if (integration_step > config.controller.inner_sample) {
@@ -113,7 +214,9 @@ void bind_mission(py::module_& m) {
       },
       py::arg("mission"), py::arg("scenario") = "fault_free", py::arg("case") = "Nominal",
       py::arg("integration_step") = 0.0,
-      "Flies one case of one scenario of a mission file (str or os.PathLike), as `hamr mission` does (integration_step > 0 overrides "
+      "Flies one case of one scenario of a mission file (str or os.PathLike) or of a mission given as a dict (the "
+      "content of a mission file; read as its YAML text, with the same checks and limits; a relative airframe path "
+      "is relative to the current directory), as `hamr mission` does (integration_step > 0 overrides "
       "the plant step, within the limits of simulation.integration_step). Returns a hamr.Run. Raises hamr.InputError for bad input.");
 }
 

@@ -25,6 +25,7 @@
 
 #include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
+#include "hamr/mission/mission_config.hpp"
 
 namespace hamr::python {
 
@@ -67,6 +68,16 @@ long long whole_argument(const char* where, const char* name, const py::handle& 
 /// would cut the path short: open(2) reads up to the NUL), another type a
 /// TypeError.
 std::string path_argument(const char* name, const py::handle& path);
+
+/// The mission of hamr.fly and hamr.controller: a mission file (a path as
+/// path_argument takes it) or a dict with a mission file's content, written
+/// as YAML text and read by mission::load_mission_text (named "hamr mission
+/// dict" in messages; a relative airframe path relative to the current
+/// directory). A dict key that is no str, or a value of another type than
+/// dict, list, tuple, str, bool, int, float, None or one with tolist()
+/// (numpy), is a TypeError; nesting deeper than limits::kMaxYamlDepth is
+/// hamr.InputError.
+mission::MissionConfig load_mission_argument(const py::handle& mission);
 
 /// A JSON document as Python objects (dict, list, str, int, float, bool, None).
 py::object to_python(const nlohmann::json& j);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -133,6 +134,12 @@ FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s);
 /// reliabilities, fault rotors) need the airframe: call validate_for().
 /// Throws hamr::InputError naming the file, the key and the problem.
 MissionConfig load_mission(const std::string& path);
+
+/// load_mission of a mission file's text that is in no file (hamr.fly's
+/// mission given as a dict): the same checks and limits (the text at most
+/// limits::kYamlFile bytes); `path` names it in messages and a relative
+/// airframe path is relative to `base_dir`.
+MissionConfig load_mission_text(const std::string& text, const std::string& path, const std::filesystem::path& base_dir);
 
 /// Checks the parts that depend on the airframe's rotor count, and the
 /// memory the recorded time series of every run need together
