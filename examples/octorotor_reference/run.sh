@@ -7,7 +7,7 @@
 # Run again, it only checks: the packages (dpkg-query, no apt-get when all are
 # installed), the build (build/ is configured once, with Ninja when installed,
 # and reused; cmake --build reconfigures by itself when a CMakeLists.txt
-# changed), then flies the 11 runs and renders the figures on all cores.
+# changed), then flies the 16 runs and renders the figures on all cores.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out="${1:-out/reference}"
@@ -19,4 +19,4 @@ if ! grep -qsx 'CMAKE_BUILD_TYPE:STRING=Release' build/CMakeCache.txt; then
 fi
 cmake --build build --target hamr -j"$(nproc)"
 build/bin/hamr mission examples/octorotor_reference/mission.yaml -o "$out"
-echo "table: $out/table2.md, figures: $out/plots/, time series: $out/runs/"
+echo "report: $out/index.html, table: $out/table2.md, figures: $out/plots/, time series: $out/runs/"
