@@ -79,8 +79,8 @@ const char* grid_class(const RunRecord& r, const std::string& cause) {
 
 std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& records, const nlohmann::json& summary) {
   const RunPlan& p = c.plan;
-  std::string body = "<p>Campaign file " + html_text(c.config.file) + ", mission " + html_text(c.mission.file) +
-                     ", airframe " + html_text(c.airframe.airframe.name) + " (" + std::to_string(p.rotor_count) +
+  std::string body = "<p>Campaign file " + html_text(c.config.file) + ", mission " + html_text(c.model.config.file) +
+                     ", airframe " + html_text(c.model.airframe.airframe.name) + " (" + std::to_string(p.rotor_count) +
                      " rotors), " + std::to_string(p.size()) + " runs, fingerprint " + html_text(c.fingerprint) +
                      ".</p>\n<p>Files: " + html::link("results.csv", "results.csv") + " (one row per run), " +
                      html::link("summary.json", "summary.json") + " (this page's numbers).</p>\n";

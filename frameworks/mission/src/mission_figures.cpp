@@ -42,17 +42,17 @@ std::string block_name(std::size_t k) { return "$r" + std::to_string(k + 1); }
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<RunResult>& runs,
-                                                              const MissionContext& ctx) {
+                                                              const MissionModel& model) {
   std::vector<std::pair<std::string, std::string>> out;
   const int n = rotor_count(runs);
-  const double R_th = ctx.config->reliability.R_th;
-  const std::string file = ctx.config->file;
+  const double R_th = model.config.reliability.R_th;
+  const std::string file = model.config.file;
   const auto q = [](const std::string& text) { return gnuplot_string(text); };
   const std::string t_label = "set xlabel 't [s]'";
 
   for (const std::string& s : scenario_names(runs)) {
     const auto rs = of_scenario(runs, s);
-    if (rs.empty() || !scenario_plotted(*ctx.config, s)) continue;
+    if (rs.empty() || !scenario_plotted(model.config, s)) continue;
     const std::string part = file_name_part(s, file, "scenarios." + printable(s));
     const std::string named = "scenario '" + printable(s) + "'";  // comments: one line, ends in a quote
     const std::string title_s = "'('." + q(s) + ".')'";            // "(S)" as a gnuplot expression

@@ -45,11 +45,11 @@ std::string figure(const std::string& stem, const std::string& caption, const st
 
 }  // namespace
 
-std::string mission_page(const std::vector<RunResult>& runs, const MissionContext& ctx, const MissionPageFiles& files) {
-  const MissionConfig& m = *ctx.config;
-  std::string body = "<p>Mission file " + html_text(m.file) + ", airframe " + html_text(ctx.airframe->airframe.name) +
-                     " (" + std::to_string(ctx.airframe->rotor_count()) + " rotors), " + std::to_string(runs.size()) +
-                     " runs. " + html_text(table2_title(ctx)) + ".</p>\n";
+std::string mission_page(const std::vector<RunResult>& runs, const MissionModel& model, const MissionPageFiles& files) {
+  const MissionConfig& m = model.config;
+  std::string body = "<p>Mission file " + html_text(m.file) + ", airframe " + html_text(model.airframe.airframe.name) +
+                     " (" + std::to_string(model.airframe.rotor_count()) + " rotors), " + std::to_string(runs.size()) +
+                     " runs. " + html_text(table2_title(model)) + ".</p>\n";
   body += "<p>Files: " + html::link("table2.md", "table2.md") + ", " + html::link("table2.json", "table2.json") +
           "; time series per run below.</p>\n"
           "<p>t_m is the first time R_i reaches R_th; '-' means after the end of the run; 'faulty' marks a rotor "

@@ -95,16 +95,16 @@ std::vector<Table2Scenario> table2_tables(const std::vector<RunResult>& runs) {
   return out;
 }
 
-std::string table2_title(const MissionContext& ctx) {
-  const auto& cfg = *ctx.config;
-  return "Table 2: policy results (" + ctx.airframe->airframe.name + ", t_f = " + fmt(cfg.trajectory.duration) +
+std::string table2_title(const MissionModel& model) {
+  const auto& cfg = model.config;
+  return "Table 2: policy results (" + model.airframe.airframe.name + ", t_f = " + fmt(cfg.trajectory.duration) +
          " s, R_th = " + fmt(cfg.reliability.R_th) + ")";
 }
 
-std::string table2_markdown(const std::vector<RunResult>& runs, const MissionContext& ctx) {
+std::string table2_markdown(const std::vector<RunResult>& runs, const MissionModel& model) {
   std::ostringstream o;
-  const auto& cfg = *ctx.config;
-  o << "# Table 2: policy results (" << markdown_cell(ctx.airframe->airframe.name) << ", t_f = " << fmt(cfg.trajectory.duration)
+  const auto& cfg = model.config;
+  o << "# Table 2: policy results (" << markdown_cell(model.airframe.airframe.name) << ", t_f = " << fmt(cfg.trajectory.duration)
     << " s, R_th = " << fmt(cfg.reliability.R_th) << ")\n\n"
     << "t_m is the first time R_i reaches R_th; '-' means after the end of the run; 'faulty' marks a rotor "
        "declared faulty by the FDD.\n";

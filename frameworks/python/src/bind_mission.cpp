@@ -13,7 +13,6 @@
 #include "hamr/core/input_limits.hpp"
 #include "hamr/control/cascade_controller.hpp"
 #include "hamr/mission/flights.hpp"
-#include "hamr/mission/loop_components.hpp"
 #include "hamr/mission/mission_config.hpp"
 #include "hamr/mission/reports.hpp"
 #include "hamr/mission/run.hpp"
@@ -24,18 +23,20 @@ namespace {
 /// The C++ side of hamr.Run: empty, its data are Python attributes (py::dynamic_attr).
 struct FlightRecord {};
 
-/// A run of `hamr mission`: the mission file, its compiled airframe and one case of one scenario.
-mission::RunResult fly_case(const mission::MissionConfig& m, const CompiledAirframe& compiled,
-                            const std::string& scenario, const std::string& case_name, double integration_step) {
+/// A run of `hamr mission`: one case of one scenario of the mission model.
+mission::RunResult fly_case(const mission::MissionModel& model, const std::string& scenario,
+                            const std::string& case_name, double integration_step) {
+  const mission::MissionConfig& m = model.config;
   const mission::ScenarioConfig* s = nullptr;
   for (const auto& candidate : m.scenarios) {
     if (candidate.name == scenario) s = &candidate;
   }
   if (s == nullptr) throw InputError(m.file, "scenarios", "no scenario named " + quote(scenario));
   const mission::CaseConfig& c = m.case_named(case_name);
-  const mission::MissionContext ctx{&compiled, &m, mission::make_trajectory(m)};
+  mission::FlyOptions options;
+  options.integration_step = integration_step;
   py::gil_scoped_release release;
-  return mission::fly(ctx, *s, c, integration_step);
+  return mission::fly(model, *s, c, options);
 }
 
 /// hamr.STATE_COLUMNS: the names of the state vector's entries (Run.state's columns).
@@ -53,7 +54,7 @@ py::tuple names(const std::array<const char*, N>& list) {
   return t;
 }
 
-/// "<hamr.Run 'faulty' 'B': 2737 samples over 684 s, R_S(t_f) 0.004, RMS position error 0.272 m, kept control>".
+/// "<hamr.Run 'faulty' 'B*': 2737 samples over 684 s, R_S(t_f) 0.00377, RMS position error 0.1 m, kept control>".
 std::string run_repr(const py::object& run) {
   const auto text = [&](const char* attr) { return py::repr(run.attr(attr)).cast<std::string>(); };
   const auto number = [&](const char* attr, const char* format) {
@@ -70,21 +71,16 @@ std::string run_repr(const py::object& run) {
          run.attr("lost_control_reason").cast<std::string>() + ")>";
 }
 
-/// The cascade LQR the mission designs for its airframe (control::
-/// CascadeController, Section 3.1): per loop the continuous linearised model
-/// (A, B) of (20) and (23), its zero-order-hold discretisation at the loop's
-/// sample, the weights, the DARE solution P and the gain K.
-py::dict controller_design(const mission::MissionConfig& config) {
-  LoadOptions load;
-  load.gravity = config.gravity;
-  const CompiledAirframe compiled = compile_airframe_file(config.airframe, load);
-  mission::validate_for(config, compiled.rotor_count());
-  mission::check_controller(config, compiled.airframe);
-  const Airframe& af = compiled.airframe;
-  const control::CascadeGains gains = mission::gains_of(config.controller);
-  const control::CascadeController c(af.mass, af.gravity, af.inertia.diagonal(), gains);
-  const control::ContinuousModel inner = control::inner_loop_model(af.mass, af.inertia.diagonal());
-  const control::ContinuousModel outer = control::outer_loop_model(af.gravity);
+/// The cascade LQR the mission model designed for its airframe
+/// (MissionModel::controller, Section 3.1): per loop the continuous
+/// linearised model (A, B) of (20) and (23), its zero-order-hold
+/// discretisation at the loop's sample, the weights, the DARE solution P and
+/// the gain K.
+py::dict controller_design(const mission::MissionModel& model) {
+  const control::CascadeController& c = model.controller;
+  const control::CascadeGains& gains = c.gains();
+  const control::ContinuousModel inner = control::inner_loop_model(c.mass(), c.inertia_diag());
+  const control::ContinuousModel outer = control::outer_loop_model(c.gravity());
   static constexpr std::array<const char*, 8> kInnerStates = {"z", "phi", "theta", "psi", "vz", "p", "q", "r"};
   static constexpr std::array<const char*, 4> kInnerInputs = {"T", "tau_x", "tau_y", "tau_z"};
   static constexpr std::array<const char*, 4> kOuterStates = {"x", "y", "vx", "vy"};
@@ -115,9 +111,9 @@ py::dict controller_design(const mission::MissionConfig& config) {
   d["inner"] = in;
   d["outer"] = out;
   d["hover"] = Eigen::VectorXd(c.u_v_ff());
-  d["mass"] = af.mass;
-  d["gravity"] = af.gravity;
-  d["inertia"] = Eigen::VectorXd(af.inertia.diagonal());
+  d["mass"] = c.mass();
+  d["gravity"] = c.gravity();
+  d["inertia"] = Eigen::VectorXd(c.inertia_diag());
   d["max_tilt"] = gains.max_tilt;
   return d;
 }
@@ -186,7 +182,9 @@ void bind_mission(py::module_& m) {
       "fly",
       [](const py::object& mission_arg, const std::string& scenario, const std::string& case_name,
           double integration_step) {
-        const mission::MissionConfig config = load_mission_argument(mission_arg);
+        // The model of `hamr mission`: every check before its flights.
+        const mission::MissionModel model = load_mission_argument(mission_arg);
+        const mission::MissionConfig& config = model.config;
         if (integration_step != 0.0) {  // the checks the mission file's simulation.integration_step gets
           argument_within("hamr.fly", "integration_step", integration_step, limits::kTimeStep);
           if (integration_step > config.controller.inner_sample) {
@@ -200,17 +198,11 @@ void bind_mission(py::module_& m) {
                                  " plant steps over trajectory.duration");
           }
         }
-        LoadOptions load;
-        load.gravity = config.gravity;
-        const CompiledAirframe compiled = compile_airframe_file(config.airframe, load);
-        // The checks of `hamr mission` before its flights: the rotor count, the controller, the warning.
-        mission::validate_for(config, compiled.rotor_count());
-        mission::check_controller(config, compiled.airframe);
-        if (const auto slow = mission::slow_run_warning(compiled)) {
+        if (const auto slow = mission::slow_run_warning(model.airframe)) {
           if (PyErr_WarnEx(PyExc_RuntimeWarning, slow->c_str(), 1) != 0) throw py::error_already_set();
         }
-        const mission::RunResult r = fly_case(config, compiled, scenario, case_name, integration_step);
-        return run_object(r, compiled.rotor_count());
+        const mission::RunResult r = fly_case(model, scenario, case_name, integration_step);
+        return run_object(r, model.airframe.rotor_count());
       },
       py::arg("mission"), py::arg("scenario") = "fault_free", py::arg("case") = "Nominal",
       py::arg("integration_step") = 0.0,

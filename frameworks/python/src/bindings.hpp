@@ -25,7 +25,7 @@
 
 #include "hamr/core/number.hpp"
 #include "hamr/core/rotor_set.hpp"
-#include "hamr/mission/mission_config.hpp"
+#include "hamr/mission/mission_model.hpp"
 
 namespace hamr::python {
 
@@ -76,8 +76,9 @@ std::string path_argument(const char* name, const py::handle& path);
 /// directory). A dict key that is no str, or a value of another type than
 /// dict, list, tuple, str, bool, int, float, None or one with tolist()
 /// (numpy), is a TypeError; nesting deeper than limits::kMaxYamlDepth is
-/// hamr.InputError.
-mission::MissionConfig load_mission_argument(const py::handle& mission);
+/// hamr.InputError. Returns the mission's model (load_mission_model: every
+/// check `hamr mission` makes before its flights).
+mission::MissionModel load_mission_argument(const py::handle& mission);
 
 /// A JSON document as Python objects (dict, list, str, int, float, bool, None).
 py::object to_python(const nlohmann::json& j);

@@ -1,7 +1,7 @@
 // The `mission` argument of hamr.fly and hamr.controller: a mission file
 // (str, bytes, os.PathLike) or the mission itself as a dict, written as YAML
 // text and read by the loader of mission files (one reading path: the same
-// checks and limits). See bindings.hpp.
+// checks and limits), made into its MissionModel (every pre-flight check). See bindings.hpp.
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -10,6 +10,7 @@
 #include "bindings.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_limits.hpp"
+#include "hamr/mission/mission_model.hpp"
 
 namespace hamr::python {
 namespace {
@@ -56,13 +57,14 @@ void emit(YAML::Emitter& e, const py::handle& v, std::size_t depth) {
 
 }  // namespace
 
-mission::MissionConfig load_mission_argument(const py::handle& mission) {
-  if (!py::isinstance<py::dict>(mission)) return mission::load_mission(path_argument("mission", mission));
+mission::MissionModel load_mission_argument(const py::handle& mission) {
+  if (!py::isinstance<py::dict>(mission)) return mission::load_mission_model(path_argument("mission", mission));
   YAML::Emitter e;
   emit(e, mission, 1);
   if (!e.good()) throw InputError(kDictName, "document", "cannot be written as YAML: " + e.GetLastError());
   // A relative airframe path of a dict is relative to the current directory.
-  return mission::load_mission_text(std::string(e.c_str()) + "\n", kDictName, std::filesystem::current_path());
+  return mission::load_mission_model(
+      mission::load_mission_text(std::string(e.c_str()) + "\n", kDictName, std::filesystem::current_path()));
 }
 
 }  // namespace hamr::python

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "hamr/mission/mission_model.hpp"
 #include "hamr/mission/run.hpp"
 
 namespace hamr::mission {
@@ -22,6 +23,6 @@ namespace hamr::mission {
 /// (Figs. 8-9), thrusts (Figs. 12-13), recovery (Fig. 11, scenarios with an
 /// FDD report) and tracking errors.
 std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<RunResult>& runs,
-                                                              const MissionContext& ctx);
+                                                              const MissionModel& model);
 
 }  // namespace hamr::mission

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "hamr/mission/mission_model.hpp"
 #include "hamr/mission/run.hpp"
 
 namespace hamr::mission {
@@ -26,6 +27,6 @@ struct MissionPageFiles {
 };
 
 /// The page.
-std::string mission_page(const std::vector<RunResult>& runs, const MissionContext& ctx, const MissionPageFiles& files);
+std::string mission_page(const std::vector<RunResult>& runs, const MissionModel& model, const MissionPageFiles& files);
 
 }  // namespace hamr::mission

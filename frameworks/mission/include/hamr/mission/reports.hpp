@@ -18,6 +18,7 @@
 #include "hamr/core/atomic_output.hpp"
 #include "hamr/mission/mission_figures.hpp"
 #include "hamr/mission/mission_page.hpp"
+#include "hamr/mission/mission_model.hpp"
 #include "hamr/mission/run.hpp"
 #include "hamr/mission/run_csv.hpp"
 #include "hamr/mission/run_files.hpp"
@@ -43,12 +44,12 @@ struct ReportSummary {
 /// gnuplot processes at once, each in the staged plots directory. Throws
 /// std::runtime_error naming the script and gnuplot's reason when a render
 /// fails (or times out).
-ReportSummary write_reports(AtomicOutput& out, const std::vector<RunResult>& runs, const MissionContext& ctx,
+ReportSummary write_reports(AtomicOutput& out, const std::vector<RunResult>& runs, const MissionModel& model,
                             const ReportOptions& options = {});
 
 /// write_reports into the directory `dir`, committed. Returns the number of
 /// figures rendered (0 without gnuplot).
-int write_reports(const std::filesystem::path& dir, const std::vector<RunResult>& runs, const MissionContext& ctx,
+int write_reports(const std::filesystem::path& dir, const std::vector<RunResult>& runs, const MissionModel& model,
                   bool render = true);
 
 }  // namespace hamr::mission

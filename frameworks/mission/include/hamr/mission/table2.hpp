@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hamr/mission/mission_model.hpp"
 #include "hamr/mission/run.hpp"
 
 namespace hamr::mission {
@@ -32,9 +33,9 @@ std::vector<Table2Scenario> table2_tables(const std::vector<RunResult>& runs);
 
 /// The title line of Table 2: "Table 2: policy results (AIRFRAME, t_f = ... s,
 /// R_th = ...)", the airframe's name as the file spells it.
-std::string table2_title(const MissionContext& ctx);
+std::string table2_title(const MissionModel& model);
 
 /// Markdown version of table2_tables with tracking errors per run.
-std::string table2_markdown(const std::vector<RunResult>& runs, const MissionContext& ctx);
+std::string table2_markdown(const std::vector<RunResult>& runs, const MissionModel& model);
 
 }  // namespace hamr::mission
