@@ -31,7 +31,7 @@ def test_a_nul_byte_in_a_path_is_an_input_error():
     # "quad_x.urdf\0.yaml" read only up to the NUL compiled quad_x.urdf silently.
     quad = airframe("quad_x")
     for call in (lambda p: hamr.compile(p), lambda p: hamr.fly(p), lambda p: hamr.campaign(p),
-                 lambda p: hamr.read_ulog(p)):
+                 lambda p: hamr.read_ulog(p), lambda p: hamr.assess(p), lambda p: hamr.controller(p)):
         with pytest.raises(hamr.InputError, match="the path holds a NUL byte") as info:
             call(quad + "\0.yaml")
         assert isinstance(info.value, ValueError)

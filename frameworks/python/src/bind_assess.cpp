@@ -19,12 +19,10 @@ namespace {
 /// The C++ side of hamr.Assessment: empty, its data are Python attributes (py::dynamic_attr).
 struct AssessmentRecord {};
 
-/// A str or os.PathLike as a file name.
-std::string path_text(const py::object& path) { return py::str(py::module_::import("os").attr("fsdecode")(path)); }
-
-std::optional<std::string> optional_path(const py::object& path) {
+/// An optional path argument (None: not given), as path_argument takes it.
+std::optional<std::string> optional_path(const char* name, const py::object& path) {
   if (path.is_none()) return std::nullopt;
-  return path_text(path);
+  return path_argument(name, path);
 }
 
 py::object assessment_object(const assess::LogAssessment& a) {
@@ -61,9 +59,9 @@ void bind_assess(py::module_& m) {
       [](const py::object& path, const py::object& airframe, const py::object& mission,
          const std::optional<std::vector<double>>& initial, const std::optional<std::vector<int>>& motors,
          const std::optional<double>& resample) {
-        const std::string log_file = path_text(path);
-        const std::optional<std::string> urdf = optional_path(airframe);
-        const std::string mission_file = assess::mission_file_or_default(optional_path(mission), log_file);
+        const std::string log_file = path_argument("path", path);
+        const std::optional<std::string> urdf = optional_path("airframe", airframe);
+        const std::string mission_file = assess::mission_file_or_default(optional_path("mission", mission), log_file);
         assess::AssessOptions o;
         o.initial = initial.value_or(std::vector<double>{});
         o.resample_hz = resample;

@@ -190,7 +190,7 @@ void bind_campaign(py::module_& m) {
       "Flies a campaign file (str or os.PathLike) as `hamr campaign` does and returns summary.json as a dict, "
       "with every run as numpy arrays under 'results': {column of results.csv: array in run order} (int64, "
       "float64 with NaN for a blank, or str). "
-      "threads and max_runs as -j and --max-runs (the same limits). output: directory for "
+      "threads and max_runs as -j and --max-runs (the same limits). output: directory for index.html, "
       "results.csv and summary.json (resumed when it holds partial results); None: a temporary directory, "
       "removed afterwards; force: replace what another campaign left in `output` (as --force) instead of raising. "
       "max_runs > 0 stops after that many new runs and returns {'complete': False, 'total', "
