@@ -96,7 +96,7 @@ std::string structure(const std::string& script) {
 /// A mission model the reports read (the configuration's file and keys, the
 /// airframe's name), assembled directly: the runs are synthetic, nothing flies.
 struct Fixture {
-  hamr::mission::MissionModel model{{}, {}, {}, hamr::control::CascadeController(1.0, 9.81, {0.1, 0.1, 0.2}), {}};
+  hamr::mission::MissionModel model{{}, {}, hamr::sim::Trajectory{}, hamr::control::CascadeController(1.0, 9.81, {0.1, 0.1, 0.2}), {}};
   Fixture() { model.config.file = "fuzz.yaml"; }
 };
 
