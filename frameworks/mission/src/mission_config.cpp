@@ -39,6 +39,8 @@ constexpr Bounds kThreshold{0.0, 1.0, true, true, ""};       // (0, 1)
 /// (load_rate_signal.hpp).
 constexpr Bounds kRateCutoff = closed(0.0, 1e3, "Hz");
 constexpr Bounds kRateGate{0.0, 1.0, false, true, ""};
+/// The INDI filter's cutoff: (0, 1e3] Hz (and below the inner sample's Nyquist frequency).
+constexpr Bounds kIndiCutoff{0.0, 1e3, true, false, "Hz"};
 
 /// True when a / b is a whole number >= 1 (to 1e-9 relative).
 bool whole_multiple(double a, double b) {
@@ -55,12 +57,15 @@ ControllerConfig read_controller(const YamlMap& m) {
   c.Q_o = m.numbers("Q_o", kStateWeight, c.Q_o);
   c.R_o = m.numbers("R_o", kInputWeight, c.R_o);
   c.max_tilt = m.number("max_tilt", kMaxTilt, c.max_tilt);
+  c.inner = m.choice("inner", kInnerLoopNames, c.inner);
+  c.indi_cutoff = m.number("indi_cutoff", kIndiCutoff, c.indi_cutoff);
   m.reject_unknown();
   check_size(m, "Q_in", c.Q_in, 8);
   check_size(m, "R_in", c.R_in, 4);
   check_size(m, "Q_o", c.Q_o, 4);
   check_size(m, "R_o", c.R_o, 2);
   if (!whole_multiple(c.outer_sample, c.inner_sample)) m.fail("outer_sample", "must be a whole multiple of inner_sample");
+  if (!(c.indi_cutoff * c.inner_sample < 0.5)) m.fail("indi_cutoff", "must be below the Nyquist frequency 1 / (2 inner_sample)");
   return c;
 }
 
@@ -158,13 +163,7 @@ LossOfControlConfig read_loss(const YamlMap& m) {
 /// otherwise run for hours or exhaust memory far from the key that asked.
 void check_work_per_run(const YamlMap& root, const MissionConfig& m) {
   const double t_f = m.trajectory.duration;
-  const double plant_steps = t_f / m.integration_step;
-  if (plant_steps > lim::kMaxPlantSteps) {
-    root.fail("simulation.integration_step",
-              "trajectory.duration " + number_text(t_f) + " s / integration_step " + number_text(m.integration_step) +
-                  " s = " + approx_text(plant_steps) + " plant steps per run, more than the limit " +
-                  number_text(lim::kMaxPlantSteps));
-  }
+  check_plant_step(m, m.integration_step, root.file(), "simulation.integration_step");
   const double samples = t_f / m.output_sample + 1.0;
   if (samples > lim::kMaxRecordedSamples) {
     root.fail("simulation.output_sample",
@@ -266,6 +265,7 @@ MissionConfig load_mission_text(const std::string& text, const std::string& path
       cc.algorithm2 = c.boolean("algorithm2", false);
       cc.redefine_on_bounds = c.boolean("redefine_on_bounds", allocation::is_starred(cc.policy));
       cc.saturation = c.choice("saturation", allocation::kDesaturationNames, cc.saturation);
+      if (c.has("inner")) cc.inner = c.choice("inner", kInnerLoopNames);
       c.reject_unknown();
       m.cases.push_back(cc);
     }
@@ -324,6 +324,23 @@ MissionConfig load_mission_text(const std::string& text, const std::string& path
   check_mission_work(root, m);
   root.reject_unknown();
   return m;
+}
+
+void check_plant_step(const MissionConfig& m, double h, const std::string& file, const std::string& key) {
+  if (!std::isfinite(h)) throw InputError(file, key, number_text(h) + " is not a finite number");
+  if (!lim::kTimeStep.contains(h)) throw InputError(file, key, lim::kTimeStep.violation(h));
+  if (h > m.controller.inner_sample) {
+    throw InputError(file, key, "must not exceed controller.inner_sample (" + number_text(m.controller.inner_sample) +
+                                    " s)");
+  }
+  const double t_f = m.trajectory.duration;
+  const double plant_steps = t_f / h;
+  if (plant_steps > lim::kMaxPlantSteps) {
+    throw InputError(file, key,
+                     "trajectory.duration " + number_text(t_f) + " s / integration_step " + number_text(h) + " s = " +
+                         approx_text(plant_steps) + " plant steps per run, more than the limit " +
+                         number_text(lim::kMaxPlantSteps));
+  }
 }
 
 FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s) {

@@ -16,11 +16,19 @@
 #include "hamr/allocation/algorithm1.hpp"
 #include "hamr/allocation/policies.hpp"
 #include "hamr/config/flight_settings.hpp"
+#include "hamr/core/enum_names.hpp"
 #include "hamr/mission/lawnmower.hpp"
 #include "hamr/reliability/component_reliability.hpp"
 #include "hamr/sim/faults.hpp"
 
 namespace hamr::mission {
+
+/// The cascade's inner loop (docs/indi.md): lqr, the paper's (the LQR law on
+/// the inversion of the design model (20)); indi, the same law through the
+/// incremental inversion of incremental_inversion.hpp.
+enum class InnerLoop { Lqr, Indi };
+inline constexpr EnumNames<InnerLoop, 2> kInnerLoopNames{"inner loop",
+                                                         {{{InnerLoop::Lqr, "lqr"}, {InnerLoop::Indi, "indi"}}}};
 
 /// Controller of Section 3 (Table 3).
 struct ControllerConfig {
@@ -31,6 +39,10 @@ struct ControllerConfig {
   std::vector<double> Q_o{1, 1, 1, 1};
   std::vector<double> R_o{1, 1};
   double max_tilt = 0.35;       ///< limit of the outer loop's attitude references [rad]
+  InnerLoop inner = InnerLoop::Lqr;  ///< `inner`, every case's unless the case says otherwise
+  /// `indi_cutoff`: the INDI filter's cutoff with sensors [Hz] (with `sensors: none` the
+  /// exact interval means are used unfiltered).
+  double indi_cutoff = 5.0;
 };
 
 /// The lawnmower (grid) path over the field (hamr/mission/lawnmower.hpp,
@@ -85,6 +97,7 @@ struct CaseConfig {
   /// prioritized (roll/pitch, then thrust, then yaw; docs/fault_tolerance.md);
   /// allocation::kDesaturationNames.
   allocation::Desaturation saturation = allocation::Desaturation::Paper;
+  std::optional<InnerLoop> inner;  ///< `inner: lqr | indi` (kInnerLoopNames); unset: controller.inner
 };
 
 /// The per-flight settings (hamr/config/flight_settings.hpp), shared with campaign files.
@@ -140,6 +153,13 @@ MissionConfig load_mission(const std::string& path);
 /// limits::kYamlFile bytes); `path` names it in messages and a relative
 /// airframe path is relative to `base_dir`.
 MissionConfig load_mission_text(const std::string& text, const std::string& path, const std::filesystem::path& base_dir);
+
+/// The rules of simulation.integration_step for a plant step h [s] of this
+/// mission (the file's own, or one a caller flies instead: Python's
+/// hamr.fly(integration_step=...)): within limits::kTimeStep, at most
+/// controller.inner_sample, at most limits::kMaxPlantSteps steps over
+/// trajectory.duration. Throws InputError(file, key, ...).
+void check_plant_step(const MissionConfig& m, double h, const std::string& file, const std::string& key);
 
 /// Checks the parts that depend on the airframe's rotor count, and the
 /// memory the recorded time series of every run need together
