@@ -7,7 +7,7 @@
 # Run again, it only checks: the packages (dpkg-query, no apt-get when all are
 # installed), the build (build/ is configured once, with Ninja when installed,
 # and reused; cmake --build reconfigures by itself when a CMakeLists.txt
-# changed), then flies the 16 runs and renders the figures on all cores.
+# changed), then flies the 17 runs and renders the figures on all cores.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out="${1:-out/reference}"
