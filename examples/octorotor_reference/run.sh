@@ -2,7 +2,7 @@
 # Sets up a fresh Debian machine, builds the `hamr` tool and flies the
 # reference mission of Salazar et al. 2020 (Section 7): fault-free Nominal, A,
 # A*, B, B* and rotor-1-faulty Nominal, A, A2, A*2, B, B*; beyond the paper the
-# FT case and the two scenarios again with sensors and the residual detector.
+# FT and FT-INDI cases and the two scenarios again with sensors and the residual detector.
 #   bash examples/octorotor_reference/run.sh [OUTPUT_DIR]     (default: out/reference)
 # Run again, it only checks: the packages (dpkg-query, no apt-get when all are
 # installed), the build (build/ is configured once, with Ninja when installed,
