@@ -381,6 +381,14 @@ std::string csv_line(const RunRecord& r) {
   return s;
 }
 
+std::vector<std::string> csv_fields(const RunRecord& r) {
+  std::vector<std::string> out;
+  for_each_csv_field(r.initial_reliability.size(), [&](const CsvColumn& c, std::size_t i) {
+    out.push_back(filled(c, r) ? c.write(r, i) : std::string());
+  });
+  return out;
+}
+
 std::optional<RunRecord> parse_csv_line(const std::string& line, int n) {
   const auto fields = split_csv(line);
   if (n < 0 || !fields || fields->size() != csv_field_count(static_cast<std::size_t>(n))) return std::nullopt;
@@ -495,11 +503,7 @@ nlohmann::json summary_json(const std::vector<RunRecord>& records) {
   nlohmann::json disagreeing = nlohmann::json::array(), errors = nlohmann::json::array();
   const std::map<std::size_t, Explanation> explanations = explain_disagreements(records);
   std::map<std::string, std::size_t> causes;
-  for (const DisagreementCause c : {DisagreementCause::KeptWhenUncontrollable, DisagreementCause::BlindInterval,
-                                    DisagreementCause::DetectionDelay, DisagreementCause::AllocationPolicy,
-                                    DisagreementCause::Unexplained}) {
-    causes[to_string(c)] = 0;
-  }
+  for (const DisagreementCause c : kDisagreementCauses) causes[to_string(c)] = 0;
   std::size_t kept = 0, lost = 0;
   for (const RunRecord& r : records) {
     if (!matrix.by_case.count(r.case_name)) case_order.push_back(r.case_name);

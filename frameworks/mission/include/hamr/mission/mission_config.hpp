@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -146,6 +147,12 @@ FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s);
 /// reliabilities, fault rotors) need the airframe: call validate_for().
 /// Throws hamr::InputError naming the file, the key and the problem.
 MissionConfig load_mission(const std::string& path);
+
+/// load_mission of a mission file's text that is in no file (hamr.fly's
+/// mission given as a dict): the same checks and limits (the text at most
+/// limits::kYamlFile bytes); `path` names it in messages and a relative
+/// airframe path is relative to `base_dir`.
+MissionConfig load_mission_text(const std::string& text, const std::string& path, const std::filesystem::path& base_dir);
 
 /// The rules of simulation.integration_step for a plant step h [s] of this
 /// mission (the file's own, or one a caller flies instead: Python's
