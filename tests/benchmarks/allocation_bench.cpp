@@ -1,5 +1,6 @@
 // Benchmarks of hamr::allocation on the reference octorotor (29).
-// Target: one Algorithm 1 step (policy B*, near hover) < 2 us.
+// Target: one Algorithm 1 step (policy B*, near hover) < 2 us; one optimal
+// allocation step (optimal_allocation.hpp) < 5 us, also with bounds active.
 
 #include <benchmark/benchmark.h>
 
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "hamr/allocation/control_allocator.hpp"
+#include "hamr/allocation/optimal_allocation.hpp"
 #include "table1.hpp"
 
 namespace {
@@ -121,5 +123,57 @@ void BM_Algorithm1_BoundedLeastSquaresFallback(benchmark::State& state) {
   state.counters["bls_solves"] = r.bls_solves;
 }
 BENCHMARK(BM_Algorithm1_BoundedLeastSquaresFallback);
+
+// One step of the optimal allocation (OA): (28), the direction p from I_B
+// and R (Table 3's R_0), the exact QP; near hover no bound is active.
+void BM_OptimalAllocation(benchmark::State& state) {
+  OptimalAllocator alloc(reference_B_str(), Eigen::VectorXd::Constant(8, kUMax));
+  OptimalAllocationParameters p;
+  p.weight = 0.7;
+  p.authority = 0.2;
+  p.concentration = 2.0;
+  Eigen::VectorXd I_B(8);
+  I_B << 0.05, 0.17, 0.03, 0.11, 0.0, 0.06, 0.28, 0.0;
+  const Eigen::VectorXd R = table3_R0(), xi = Eigen::VectorXd::Ones(8);
+  AllocationResult r;
+  r.u_T = Eigen::VectorXd::Zero(8);
+  int k = 0;
+  for (auto _ : state) {
+    alloc.allocate(near_hover(k++), xi, I_B, R, p, Desaturation::Paper, r);
+    benchmark::DoNotOptimize(r.u_T.data());
+    benchmark::ClobberMemory();
+  }
+  if (r.status != AllocationStatus::Exact) state.SkipWithError("expected an exact allocation");
+}
+BENCHMARK(BM_OptimalAllocation);
+
+// The same with rotor 1 failed and the thrust near the limits of the rest
+// (the bounds active: feasible start by bounded least squares, then the
+// active-set iterations of bounded_quadratic_allocation.hpp).
+void BM_OptimalAllocation_ActiveSet(benchmark::State& state) {
+  OptimalAllocator alloc(reference_B_str(), Eigen::VectorXd::Constant(8, kUMax));
+  OptimalAllocationParameters p;
+  p.weight = 1.0;
+  p.authority = 2.0;
+  p.concentration = 2.0;
+  Eigen::VectorXd I_B(8);
+  I_B << 0.0, 0.17, 0.03, 0.11, 0.0, 0.06, 0.28, 0.0;
+  Eigen::VectorXd R = table3_R0(), xi = Eigen::VectorXd::Ones(8);
+  R[0] = 0.0;
+  xi[0] = 0.0;
+  AllocationResult r;
+  r.u_T = Eigen::VectorXd::Zero(8);
+  int k = 0, iterations = 0, steps = 0;
+  for (auto _ : state) {
+    const QuadraticAllocationReport q = alloc.allocate(near_hover(k++), xi, I_B, R, p, Desaturation::Paper, r);
+    iterations += q.iterations;
+    ++steps;
+    benchmark::DoNotOptimize(r.u_T.data());
+    benchmark::ClobberMemory();
+  }
+  if (r.status != AllocationStatus::Exact) state.SkipWithError("expected an exact allocation");
+  state.counters["active_set_iterations"] = steps ? static_cast<double>(iterations) / steps : 0.0;
+}
+BENCHMARK(BM_OptimalAllocation_ActiveSet);
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hamr/allocation/control_allocator.hpp"
+#include "hamr/allocation/optimal_allocation.hpp"
 #include "hamr/allocation/policies.hpp"
 #include "hamr/control/cascade_controller.hpp"
 #include "hamr/core/error.hpp"
@@ -351,18 +352,22 @@ allocation::Desaturation desaturation_of(const std::string& s) {
 class Allocator final : public LoopComponent {
  public:
   const char* role() const override { return "allocator"; }
-  Allocator(const CompiledAirframe& ca, const CaseConfig& c, double R_th)
+  Allocator(const CompiledAirframe& ca, const CaseConfig& c, const reliability::ReliabilityParameters& rp)
       : ca_(ca),
         allocator_(ca.airframe.B_str, ca.airframe.u_max()),
-        policy_(allocation::policy_from_string(c.policy)),
+        policy_(c.policy == "optimal" ? allocation::Policy::Nominal : allocation::policy_from_string(c.policy)),
         options_(allocation::default_options(policy_)),
         algorithm2_(c.algorithm2),
-        R_th_(R_th),
+        R_th_(rp.R_th),
         weights_{Eigen::VectorXd::Ones(ca.rotor_count()), Eigen::VectorXd::Ones(ca.rotor_count()), false},
         I_B_(ca.rotor_count()),
         scratch_(ca.rotor_count()) {
     options_.redefine_on_bounds = c.redefine_on_bounds;
     options_.desaturation = desaturation_of(c.saturation);
+    if (c.policy == "optimal") {
+      optimal_.emplace(ca.airframe.B_str, ca.airframe.u_max());
+      optimal_parameters_ = {c.weight, c.authority, rp.R_th, rp.beta_factor, c.concentration};
+    }
   }
   allocation::AllocationResult make_result() const { return allocator_.make_result(); }
 
@@ -381,8 +386,12 @@ class Allocator final : public LoopComponent {
     } else {
       ca_.structure->birnbaum(R_span, {I_B_.data(), static_cast<std::size_t>(n)});
     }
-    allocation::policy_weights(policy_, I_B_, R, weights_);
-    allocator_.allocate(s.u_v, s.xi_hat, weights_, options_, s.allocation);
+    if (optimal_) {
+      optimal_->allocate(s.u_v, s.xi_hat, I_B_, R, optimal_parameters_, options_.desaturation, s.allocation);
+    } else {
+      allocation::policy_weights(policy_, I_B_, R, weights_);
+      allocator_.allocate(s.u_v, s.xi_hat, weights_, options_, s.allocation);
+    }
     RunResult& r = *s.result;
     ++r.steps;
     switch (s.allocation.status) {
@@ -403,6 +412,8 @@ class Allocator final : public LoopComponent {
   double R_th_;
   allocation::AllocationWeights weights_;
   Eigen::VectorXd I_B_, scratch_;
+  std::optional<allocation::OptimalAllocator> optimal_;  // policy optimal
+  allocation::OptimalAllocationParameters optimal_parameters_;
 };
 
 // ---------------------------------------------------------------- monitor
@@ -579,7 +590,7 @@ ClosedLoop build_closed_loop(const MissionContext& ctx, const ScenarioConfig& sc
     fdd = std::make_unique<FixedDelayDiagnosis>(injector, f.detection_delay);
   }
   auto prognostics = std::make_unique<Prognostics>(m, af, *ca.structure);
-  auto allocator = std::make_unique<Allocator>(ca, c, m.reliability.R_th);
+  auto allocator = std::make_unique<Allocator>(ca, c, m.reliability);
   s.allocation = allocator->make_result();
   auto monitor = std::make_unique<Monitor>(m, ctx.trajectory, *ca.structure, ctx.record_trace);
 

@@ -20,7 +20,7 @@ namespace {
 using detail::YamlMap;
 namespace lim = hamr::limits;
 
-const std::set<std::string> kPolicies = {"Nominal", "A", "A*", "B", "B*"};
+const std::set<std::string> kPolicies = {"Nominal", "A", "A*", "B", "B*", "optimal"};
 const std::set<std::string> kSaturations = {"paper", "clamp", "least_squares", "prioritized"};
 
 void check_size(const YamlMap& m, const std::string& key, const std::vector<double>& v, std::size_t n) {
@@ -34,6 +34,10 @@ constexpr Bounds kInputWeight = lim::kPositive;
 /// The outer loop's tilt limit: (0, 1.5) rad, below pi/2.
 constexpr Bounds kMaxTilt{0.0, 1.5, true, true, "rad"};
 constexpr Bounds kUnitInterval = closed(0.0, 1.0);
+/// policy optimal: the trade-off weight w and the authority kappa [u_max] (docs/input_limits.md).
+constexpr Bounds kOptimalWeight = kUnitInterval;
+constexpr Bounds kOptimalAuthority = closed(0.0, 10.0, "u_max");
+constexpr Bounds kOptimalConcentration = closed(0.0, 1e3);
 constexpr Bounds kEffectiveness{0.0, 1.0, false, true, ""};  // [0, 1)
 constexpr Bounds kThreshold{0.0, 1.0, true, true, ""};       // (0, 1)
 /// The load-rate signal's band limit [0, 1000] Hz and gate [0, 1) of u_max
@@ -407,7 +411,12 @@ MissionConfig load_mission(const std::string& path) {
       CaseConfig cc;
       cc.name = name;
       cc.policy = c.string("policy");
-      if (!kPolicies.count(cc.policy)) c.fail("policy", "unknown policy " + quote(cc.policy) + " (known: Nominal, A, A*, B, B*)");
+      if (!kPolicies.count(cc.policy)) c.fail("policy", "unknown policy " + quote(cc.policy) + " (known: Nominal, A, A*, B, B*, optimal)");
+      if (cc.policy == "optimal") {
+        cc.weight = c.number("weight", kOptimalWeight, cc.weight);
+        cc.authority = c.number("authority", kOptimalAuthority, cc.authority);
+        cc.concentration = c.number("concentration", kOptimalConcentration, cc.concentration);
+      }
       cc.algorithm2 = c.boolean("algorithm2", false);
       cc.redefine_on_bounds = c.boolean("redefine_on_bounds", cc.policy == "A*" || cc.policy == "B*");
       cc.saturation = c.string("saturation", cc.saturation);

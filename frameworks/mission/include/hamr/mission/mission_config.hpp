@@ -76,13 +76,19 @@ struct FaultConfig {
 /// How one case allocates (paper Section 6, docs/readings.md "Which allocation each case uses").
 struct CaseConfig {
   std::string name;              ///< e.g. "A*2"
-  std::string policy;            ///< Nominal | A | A* | B | B*
+  std::string policy;            ///< Nominal | A | A* | B | B* | optimal
   bool algorithm2 = false;       ///< I_B by Algorithm 2 (relaxed meshes)
   bool redefine_on_bounds = false;  ///< Algorithm 1's weight redefinition when (33) fails
   /// What resolves a violation of (33): paper (default: clamp without the
   /// redefinition, bounded least squares with it) | clamp | least_squares |
   /// prioritized (roll/pitch, then thrust, then yaw; docs/fault_tolerance.md).
   std::string saturation = "paper";
+  /// policy optimal (hamr/allocation/optimal_allocation.hpp): the trade-off
+  /// weight w in [0, 1] (`weight`), the authority kappa (`authority`) and the
+  /// concentration rho (`concentration`).
+  double weight = 0.5;
+  double authority = 0.0;
+  double concentration = 1.0;
 };
 
 /// The sensors and the state estimator (docs/fault_tolerance.md). Disabled
