@@ -82,15 +82,19 @@ cases:                       # Section 6; docs/readings.md "Which allocation eac
   A2:  {policy: A, algorithm2: true}              # Case A with I_B from Algorithm 2
   A*2: {policy: A*, algorithm2: true}             # Case A* with I_B from Algorithm 2
   FT:  {policy: B*, saturation: prioritized}      # beyond the paper: B*'s weights, prioritised desaturation
+  # Beyond the paper (docs/optimal_allocation.md): the exact QP (OA) over the
+  # predicted loss of R_S (41), (36)-(37), and of the weakest rotor's t_m;
+  # weight w trades the two, `hamr pareto` sweeps it.
+  Optimal: {policy: optimal, weight: 0.7, authority: 0.0, concentration: 2.0}
 
 scenarios:
   fault_free:
     faults: []
-    cases: [Nominal, A, A*, B, B*]
+    cases: [Nominal, A, A*, B, B*, Optimal]
   faulty:
     faults:
       - {rotor: 1, time: 120.0, effectiveness: 0.0}   # rotor 1 blocked at 120 s
-    cases: [Nominal, A, A2, A*2, B, B*, FT]
+    cases: [Nominal, A, A2, A*2, B, B*, FT, Optimal]
   # Beyond the paper: the same flights with noisy sensors, the Kalman filters
   # and the residual detector instead of the exact state and the oracle.
   # Their runs and table rows are written; their figures only with plots: true

@@ -29,4 +29,7 @@ void add_campaign_command(CLI::App& app);
 /// the free constants of the prognostics reading against observed maintenance times.
 void add_calibrate_command(CLI::App& app);
 
+/// `hamr pareto MISSION.yaml -o DIR [--points N]`: the Pareto front of the optimal allocation.
+void add_pareto_command(CLI::App& app);
+
 }  // namespace hamr::cli

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   hamr::cli::add_mission_command(app);
   hamr::cli::add_campaign_command(app);
   hamr::cli::add_calibrate_command(app);
+  hamr::cli::add_pareto_command(app);
   hamr::cli::add_export_command(app);
   hamr::cli::add_import_command(app);
   hamr::cli::add_assess_command(app);

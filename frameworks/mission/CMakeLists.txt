@@ -1,6 +1,6 @@
 add_library(hamr_mission src/yaml_reader.cpp src/mission_config.cpp src/lawnmower.cpp src/closed_loop.cpp
                          src/loop_components.cpp src/run.cpp src/flights.cpp src/reports.cpp src/calibration.cpp
-                         src/run_ulog.cpp)
+                         src/run_ulog.cpp src/pareto.cpp)
 add_library(hamr::mission ALIAS hamr_mission)
 hamr_fuzz_coverage(src/yaml_reader.cpp src/mission_config.cpp src/reports.cpp src/calibration.cpp)  # what the fuzz targets drive (tests/fuzz)
 target_include_directories(hamr_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -1,9 +1,9 @@
 # Tests of hamr::mission (mission files, fly(), reports) and of the
 # `hamr mission` command.
 hamr_add_gtest(mission_test LONG
-  SOURCES mission_config_test.cpp lawnmower_test.cpp cli_test.cpp output_safety_test.cpp
+  SOURCES mission_config_test.cpp lawnmower_test.cpp cli_test.cpp output_safety_test.cpp pareto_test.cpp
   LIBS hamr::mission hamr::compiler yaml-cpp hamr_test_files)
-# The flight and report tests share the reference mission's sixteen flights
+# The flight and report tests share the reference mission's eighteen flights
 # (reference_runs(), flown once per process): one process for all of them.
 hamr_add_gtest(mission_flight_test ONE_PROCESS LONG
   SOURCES flight_test.cpp closed_loop_test.cpp reports_test.cpp calibration_test.cpp

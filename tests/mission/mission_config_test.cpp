@@ -68,7 +68,7 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   EXPECT_DOUBLE_EQ(m.trajectory.altitude, 10.0);
 
   // Cases of Section 6 / 7.2 (docs/readings.md "Which allocation each case uses").
-  ASSERT_EQ(m.cases.size(), 8u);
+  ASSERT_EQ(m.cases.size(), 9u);
   auto expect_case = [&](const std::string& name, const std::string& policy, bool alg2, bool redefine) {
     const CaseConfig& c = m.case_named(name);
     EXPECT_EQ(c.policy, policy) << name;
@@ -94,13 +94,16 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   ASSERT_EQ(m.scenarios.size(), 4u);
   const ScenarioConfig& ff = scenario_named(m, "fault_free");
   EXPECT_TRUE(ff.faults.empty());
-  EXPECT_EQ(ff.cases, (std::vector<std::string>{"Nominal", "A", "A*", "B", "B*"}));
+  EXPECT_EQ(ff.cases, (std::vector<std::string>{"Nominal", "A", "A*", "B", "B*", "Optimal"}));
   const ScenarioConfig& f = scenario_named(m, "faulty");
   ASSERT_EQ(f.faults.size(), 1u);
   EXPECT_EQ(f.faults[0].rotor, 1);
   EXPECT_DOUBLE_EQ(f.faults[0].time, 120.0);
   EXPECT_DOUBLE_EQ(f.faults[0].effectiveness, 0.0);
-  EXPECT_EQ(f.cases, (std::vector<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*", "FT"}));
+  EXPECT_EQ(f.cases, (std::vector<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*", "FT", "Optimal"}));
+  // Beyond the paper: the optimal allocation (docs/optimal_allocation.md).
+  EXPECT_EQ(m.case_named("Optimal").policy, "optimal");
+  EXPECT_EQ(m.case_named("Optimal").weight, 0.7);
   EXPECT_FALSE(f.fdd);  // the mission's: the fixed 1 s delay
   for (const char* name : {"fault_free_detector", "faulty_detector"}) {
     const ScenarioConfig& d = scenario_named(m, name);
@@ -441,7 +444,7 @@ TEST(MissionConfig, FaultOnRotorZero) {
 TEST(MissionConfig, ScenarioNamesUnknownCase) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["cases"].push_back("C2"); });
-  expect_names(load_error(p), p, "scenarios.faulty.cases[7]", "no case named 'C2'");
+  expect_names(load_error(p), p, "scenarios.faulty.cases[8]", "no case named 'C2'");
 }
 
 TEST(MissionConfig, UnknownPolicy) {
@@ -714,14 +717,14 @@ TEST(MissionConfig, TooManyPlantStepsNameBothKeys) {
 }
 
 // limits::kMaxRecordedSamples, over all runs of `hamr mission`: a day at a
-// 0.05 s output sample is 1.7e6 samples per run, the reference's 16 runs 2.8e7.
+// 0.05 s output sample is 1.7e6 samples per run, the reference's 18 runs 3.1e7.
 TEST(MissionConfig, TooManyRecordedSamples) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
     r["trajectory"]["duration"] = 86400;
     r["simulation"]["output_sample"] = 0.05;
   });
-  expect_names(load_error(p), p, "simulation.output_sample", "16 runs record 27648016 samples together, more than the limit 4e+06");
+  expect_names(load_error(p), p, "simulation.output_sample", "18 runs record 31104018 samples together, more than the limit 4e+06");
 }
 
 // limits::kMaxMissionRuns: 1000 runs of `hamr mission`.
@@ -734,7 +737,7 @@ TEST(MissionConfig, TooManyRuns) {
       r["scenarios"][name]["cases"] = YAML::Load("[Nominal, A, B, A*, B*]");
     }
   });
-  expect_names(load_error(p), p, "scenarios", "name 1016 runs (cases of all scenarios together), more than the limit 1000");
+  expect_names(load_error(p), p, "scenarios", "name 1018 runs (cases of all scenarios together), more than the limit 1000");
 }
 
 // A controller design that fails (within the weights' limits, Q/R = 1e18 makes

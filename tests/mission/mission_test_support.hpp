@@ -92,7 +92,7 @@ inline const ScenarioConfig& scenario_named(const MissionConfig& m, const std::s
   throw std::runtime_error("no scenario " + name);
 }
 
-/// All 16 runs of the reference mission (fault_free x 5, faulty x 7,
+/// All 18 runs of the reference mission (fault_free x 6, faulty x 8,
 /// fault_free_detector x 2, faulty_detector x 2), flown once per test
 /// program, in file order (fly_mission).
 struct ReferenceRuns {

@@ -41,8 +41,8 @@ TEST(Reports, Table2JsonHasThePaperLayout) {
   const ReferenceRuns& rr = reference_runs();
   const json j = table2_json(rr.runs);
   EXPECT_EQ(keys_of(j), (std::set<std::string>{"fault_free", "faulty", "fault_free_detector", "faulty_detector"}));
-  EXPECT_EQ(keys_of(j.at("fault_free")), (std::set<std::string>{"Nominal", "A", "A*", "B", "B*"}));
-  EXPECT_EQ(keys_of(j.at("faulty")), (std::set<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*", "FT"}));
+  EXPECT_EQ(keys_of(j.at("fault_free")), (std::set<std::string>{"Nominal", "A", "A*", "B", "B*", "Optimal"}));
+  EXPECT_EQ(keys_of(j.at("faulty")), (std::set<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*", "FT", "Optimal"}));
   EXPECT_EQ(keys_of(j.at("faulty_detector")), (std::set<std::string>{"B*", "FT"}));
   for (const RunResult& r : rr.runs) {
     SCOPED_TRACE(r.scenario + "/" + r.case_name);
