@@ -32,27 +32,6 @@ void check_all(const Eigen::Ref<const Eigen::VectorXd>& v, const char* what) {
 
 }  // namespace
 
-const char* to_string(Policy p) {
-  switch (p) {
-    case Policy::Nominal: return "nominal";
-    case Policy::A: return "A";
-    case Policy::AStar: return "A*";
-    case Policy::B: return "B";
-    case Policy::BStar: return "B*";
-  }
-  return "?";
-}
-
-Policy policy_from_string(std::string_view name) {
-  if (name == "nominal" || name == "Nominal") return Policy::Nominal;
-  if (name == "A") return Policy::A;
-  if (name == "A*" || name == "Astar") return Policy::AStar;
-  if (name == "B") return Policy::B;
-  if (name == "B*" || name == "Bstar") return Policy::BStar;
-  throw std::invalid_argument("allocation policy: unknown case \"" + std::string(name) +
-                              "\" (expected nominal, A, A*, B or B*)");
-}
-
 AllocationOptions default_options(Policy p) {
   AllocationOptions o;
   o.redefine_on_bounds = is_starred(p);
@@ -107,7 +86,8 @@ void policy_weights(Policy p, const Eigen::Ref<const Eigen::VectorXd>& I_B,
   if (out.W2_inv.size() != n) out.W2_inv.resize(n);
   out.partitioned = is_starred(p);
   switch (p) {
-    case Policy::Nominal: out.W1_inv.setOnes(); break;
+    case Policy::Nominal:
+    case Policy::Optimal: out.W1_inv.setOnes(); break;
     case Policy::A: weights_case_A(I_B, out.W1_inv); break;
     case Policy::B: weights_case_B(R, out.W1_inv); break;
     case Policy::AStar:

@@ -61,7 +61,7 @@ MissionConfig pareto_mission(const MissionConfig& m, int points) {
   std::set<std::string> names;
   for (const CaseConfig& c : m.cases) names.insert(c.name);
   for (const CaseConfig& c : m.cases) {
-    if (c.policy != "optimal") {
+    if (c.policy != allocation::Policy::Optimal) {
       s.cases.push_back(c);
       continue;
     }
@@ -117,7 +117,7 @@ std::vector<ParetoPoint> pareto_points(const std::vector<RunResult>& runs, const
     p.scenario = r.scenario;
     p.case_name = r.case_name;
     const auto it = cases.find(r.case_name);
-    p.swept = it != cases.end() && it->second->policy == "optimal";
+    p.swept = it != cases.end() && it->second->policy == allocation::Policy::Optimal;
     p.weight = p.swept ? it->second->weight : std::numeric_limits<double>::quiet_NaN();
     p.R_S = r.R_s_tf;
     const auto& tm = r.t_m[static_cast<std::size_t>(weak)];

@@ -35,15 +35,22 @@
 namespace hamr::allocation {
 
 /// The paper's allocation cases (Section 6). A2 / A*2 are A / A* with the
-/// I_B of Algorithm 2.
-enum class Policy { Nominal, A, AStar, B, BStar };
+/// I_B of Algorithm 2. Optimal (beyond the paper) is the QP of
+/// optimal_allocation.hpp; it has no weights here (policy_weights() gives
+/// it the Nominal's).
+enum class Policy { Nominal, A, AStar, B, BStar, Optimal };
 
-/// "nominal", "A", "A*", "B", "B*".
-const char* to_string(Policy p);
+/// The names in mission files (`policy:`), reports and bindings.
+inline constexpr EnumNames<Policy, 6> kPolicyNames{"policy",
+                                                   {{{Policy::Nominal, "Nominal"},
+                                                     {Policy::A, "A"},
+                                                     {Policy::AStar, "A*"},
+                                                     {Policy::B, "B"},
+                                                     {Policy::BStar, "B*"},
+                                                     {Policy::Optimal, "optimal"}}}};
 
-/// Parses the names of to_string(), also "Nominal", "Astar", "Bstar"; throws
-/// std::invalid_argument otherwise.
-Policy policy_from_string(std::string_view name);
+/// "Nominal", "A", "A*", "B", "B*", "optimal" (kPolicyNames).
+inline const char* to_string(Policy p) { return name_of(kPolicyNames, p).data(); }
 
 /// True for A* and B* (Algorithm 1 with the partition (44)).
 constexpr bool is_starred(Policy p) { return p == Policy::AStar || p == Policy::BStar; }
