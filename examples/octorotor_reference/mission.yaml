@@ -85,7 +85,7 @@ cases:                       # Section 6; docs/readings.md "Which allocation eac
   # Beyond the paper (docs/optimal_allocation.md): the exact QP (OA) over the
   # predicted loss of R_S (41), (36)-(37), and of the weakest rotor's t_m;
   # weight w trades the two, `hamr pareto` sweeps it.
-  Optimal: {policy: optimal, weight: 0.7, authority: 0.0, concentration: 2.0}
+  Optimal: {policy: optimal, weight: 0.4, authority: 0.0, concentration: 20.0, saturation: prioritized}
 
 scenarios:
   fault_free:

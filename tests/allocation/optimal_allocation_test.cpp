@@ -241,7 +241,7 @@ TEST(OptimalAllocation, ProtectedRotor) {
   EXPECT_EQ(protected_rotor(R, xi, 0.6), -1);  // rotor 5 reached R_th: first maintenance due
 }
 
-// p = (1 - w) p_S / max p_S + w e_k, p_S,i = I_B,i R_i beta_eff,i (41), (36)-(37).
+// p = (1 - w) p_S / max p_S + w e_k, p_S,i = I_B,i R_i (41), (34).
 TEST(OptimalAllocation, DirectionIsTheWeightedGradient) {
   Eigen::VectorXd I_B(8), R = reference_R0(), xi = Eigen::VectorXd::Ones(8), p(8);
   I_B << 0.05, 0.17, 0.03, 0.11, 0.0, 0.06, 0.28, 0.0;
@@ -251,12 +251,25 @@ TEST(OptimalAllocation, DirectionIsTheWeightedGradient) {
   const double largest = 0.28 * 1.0;  // rotor 7
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(p[i], 0.75 * I_B[i] * R[i] / largest, 1e-15) << i;
   EXPECT_NEAR(p[7], 0.25, 1e-15);  // rotor 8: I_B = 0, protected
-  // Below R_th the load term weighs beta_factor times (Section 7.1).
+  // Once a rotor is at R_th nothing is protected; a failed rotor has p = 0.
   R[1] = 0.5;
+  xi[3] = 0.0;
   predicted_loss_direction(I_B, R, xi, params, p);
-  EXPECT_NEAR(p[1], 0.75, 1e-15);  // 0.17 * 0.5 * 10 = 0.85 is now the largest
-  EXPECT_NEAR(p[6], 0.75 * 0.28 / 0.85, 1e-15);
-  EXPECT_EQ(p[7], 0.0);  // rotor 2 is below R_th: nothing left to protect
+  EXPECT_NEAR(p[1], 0.75 * 0.17 * 0.5 / 0.28, 1e-15);
+  EXPECT_EQ(p[3], 0.0);
+  EXPECT_EQ(p[7], 0.0);
+}
+
+// Two rotors equally close to R_th are protected alike.
+TEST(OptimalAllocation, TiedRotorsAreProtectedAlike) {
+  Eigen::VectorXd I_B = Eigen::VectorXd::Constant(8, 0.1), R = Eigen::VectorXd::Constant(8, 0.9), p(8);
+  R[2] = R[6] = 0.7;  // rotors 3 and 7, opposite
+  OptimalAllocationParameters params;
+  params.weight = 0.5;
+  predicted_loss_direction(I_B, R, Eigen::VectorXd::Ones(8), params, p);
+  EXPECT_EQ(p[2], p[6]);
+  EXPECT_NEAR(p[2], 0.5 * 0.7 / 0.9 + 0.5, 1e-15);
+  EXPECT_NEAR(p[0], 0.5, 1e-15);
 }
 
 // kappa = 0 and rho = 0 is the Nominal case inside the bounds: m g / 8 at hover.

@@ -103,7 +103,7 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   EXPECT_EQ(f.cases, (std::vector<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*", "FT", "Optimal"}));
   // Beyond the paper: the optimal allocation (docs/optimal_allocation.md).
   EXPECT_EQ(m.case_named("Optimal").policy, allocation::Policy::Optimal);
-  EXPECT_EQ(m.case_named("Optimal").weight, 0.7);
+  EXPECT_EQ(m.case_named("Optimal").weight, 0.4);
   EXPECT_FALSE(f.fdd);  // the mission's: the fixed 1 s delay
   for (const char* name : {"fault_free_detector", "faulty_detector"}) {
     const ScenarioConfig& d = scenario_named(m, name);

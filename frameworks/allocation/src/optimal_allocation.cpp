@@ -42,9 +42,6 @@ void check(const OptimalAllocationParameters& p) {
     throw std::invalid_argument(std::string(kOptimalWho) + "concentration must be finite and >= 0");
   }
   if (!(p.R_th > 0.0 && p.R_th <= 1.0)) throw std::invalid_argument(std::string(kOptimalWho) + "R_th must be in (0, 1]");
-  if (!(std::isfinite(p.beta_factor) && p.beta_factor > 0.0)) {
-    throw std::invalid_argument(std::string(kOptimalWho) + "beta_factor must be finite and > 0");
-  }
 }
 
 int protected_rotor(const Eigen::Ref<const Eigen::VectorXd>& R, const Eigen::Ref<const Eigen::VectorXd>& xi,
@@ -80,14 +77,19 @@ void predicted_loss_direction(const Eigen::Ref<const Eigen::VectorXd>& I_B,
       throw std::invalid_argument(std::string(kOptimalWho) + "xi_" + std::to_string(i + 1) + " is not in [0, 1]");
     }
     const double r = optimal_probability(R[i], "R", i);
-    const double beta_eff = r < params.R_th ? params.beta_factor : 1.0;  // (36) with Section 7.1's factor
-    p[i] = xi[i] > 0.0 ? optimal_probability(I_B[i], "I_B", i) * r * beta_eff : 0.0;  // p_S,i
+    // p_S,i = I_B,i R_i (41), (34); the common load factor of (36) dropped (file comment)
+    p[i] = xi[i] > 0.0 ? optimal_probability(I_B[i], "I_B", i) * r : 0.0;
     largest = std::max(largest, p[i]);
   }
   const double scale = largest > 0.0 ? (1.0 - params.weight) / largest : 0.0;
   p *= scale;
   const int k = protected_rotor(R, xi, params.R_th);
-  if (k >= 0) p[k] += params.weight;
+  if (k < 0) return;
+  // Every rotor as close to R_th as k (symmetric inputs, symmetric answers).
+  const double margin = std::log(std::clamp(R[k], 0.0, 1.0) / params.R_th);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (xi[i] > 0.0 && std::log(std::clamp(R[i], 0.0, 1.0) / params.R_th) <= margin * (1.0 + 1e-12)) p[i] += params.weight;
+  }
 }
 
 OptimalAllocator::OptimalAllocator(const EffectivenessMatrix& B_str, const Eigen::VectorXd& u_max)

@@ -321,7 +321,7 @@ class Allocator final : public LoopComponent {
     options_.desaturation = c.saturation;
     if (c.policy == allocation::Policy::Optimal) {
       optimal_.emplace(ca.airframe.B_str, ca.airframe.u_max());
-      optimal_parameters_ = {c.weight, c.authority, rp.R_th, rp.beta_factor, c.concentration};
+      optimal_parameters_ = {c.weight, c.authority, rp.R_th, c.concentration};
     }
   }
   allocation::AllocationResult make_result() const { return allocator_.make_result(); }

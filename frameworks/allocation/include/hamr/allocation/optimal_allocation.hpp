@@ -13,20 +13,19 @@
 ///   dR_S / dLambda_i = -I_B,i R_i,   I_B,i = d phi / d R_i               (41)
 /// Under the load model (35)-(37) a thrust u_i held over one sample Delta at
 /// time t raises the load integral of (36) and so Lambda_i at t + H by
-///   dLambda_i(t + H) = lambda_i^0 beta_eff,i (u_i / u_max,i) Delta k(t, H),
+///   dLambda_i(t + H) = lambda^0 beta (u_i / u_max,i) Delta k(t, H),
 ///   k = ln((t + H) / t)   (time_average: G_u = (1/t) int u_norm),
-///   k = H / tau_u         (time_constant),
-/// beta_eff,i = beta_factor beta once R_i < R_th (Section 7.1). The factor
-/// lambda^0 beta Delta k(t, H) > 0 is the same for every rotor (one lambda^0
-/// and beta per airframe): the predicted loss over any horizon H is, up to
-/// that factor, the linear form
-///   L_S(u) = sum_i p_S,i u_i / u_max,i,   p_S,i = I_B,i R_i beta_eff,i / beta,
-/// and the factor is absorbed in the authority kappa below. The rate term of
-/// (36) depends on the change of the thrust, not its level; the solution
-/// below is affine in u_v with the gain of the minimum-norm inverse on a
-/// fixed active set, so it changes the thrusts' levels (along the null space
-/// of B_CA) and leaves their variation, and so the rate term, as the
-/// Nominal case's to first order.
+///   k = H / tau_u         (time_constant).
+/// The factor lambda^0 beta Delta k(t, H) > 0 is the same for every rotor
+/// (one lambda^0 and beta per airframe): the predicted loss over any horizon
+/// H is, up to that factor, the linear form
+///   L_S(u) = sum_i p_S,i u_i / u_max,i,   p_S,i = I_B,i R_i,
+/// the factor absorbed in the weights below. Section 7.1's beta_factor
+/// (beta 10 times larger once R_i < R_th) is left out of p_S on purpose:
+/// it makes a rotor past its maintenance look ten times as costly to load,
+/// which moves its load onto its healthy partners, and the reference
+/// mission measured that this lowers R_S(t_f) (docs/optimal_allocation.md:
+/// 0.266 against 0.342 for the best points of the same grid).
 ///
 /// The protection of the rotor closest to R_th. While no usable rotor has
 /// reached R_th, the first maintenance time is t_m,k of the rotor
@@ -36,25 +35,28 @@
 /// Once a usable rotor has reached R_th the first maintenance time is fixed
 /// and L_T = 0.
 ///
-/// The problem of one sample (solved exactly by bounded_quadratic_allocation.hpp):
-///   minimise   1/2 sum_i (u_i / u_max,i)^2
-///              + kappa [ (1 - w) L_S(u) / max_j p_S,j + w L_T(u) ]
+/// The problem of one sample (solved exactly by bounded_quadratic_allocation.hpp),
+/// with the direction p = (1 - w) p_S / max_j p_S,j + w e_k (each term scaled
+/// to a largest entry of 1, so that the weight w trades the two):
+///   minimise   1/2 sum_i (1 + rho p_i) (u_i / u_max,i)^2 + kappa sum_i p_i u_i / u_max,i
 ///   subject to B_CA u = u_v,   0 <= u <= u_max,                          (OA)
-/// i.e. h_i = 1 / u_max,i^2 and c_i = kappa p_i / u_max,i with
-/// p = (1 - w) p_S / max_j p_S,j + w e_k (each term scaled to a largest
-/// entry of 1, so that w trades the two directions and kappa, the
-/// authority, is how far from the minimum-norm thrusts, in units of u_max,
-/// the objectives may move them). kappa = 0 is the Nominal case's (27) with
-/// W = I (for equal u_max) inside the bounds. Unusable rotors (xi_i = 0)
-/// have p_i = 0 and are fixed at 0 by the solver; they are never the
-/// protected rotor.
+/// i.e. h_i = (1 + rho p_i) / u_max,i^2 and c_i = kappa p_i / u_max,i. The
+/// linear term (the authority kappa, in units of u_max) moves the thrust
+/// levels along the null space of B_CA away from the costly rotors. The
+/// Hessian (the concentration rho) sets how the thrusts follow u_v: on a
+/// fixed active set the solution is affine in u_v with the gain of the
+/// weighted inverse (27) with W = H, so rho keeps the changes of the thrust,
+/// which the rate term of (36) counts, and the level, off the costly rotors.
+/// kappa = rho = 0 is the Nominal case's (27) with W = I (for equal u_max)
+/// inside the bounds. Unusable rotors (xi_i = 0) have p_i = 0 and are fixed
+/// at 0 by the solver; they are never the protected rotor.
 ///
 /// When u_v is not attainable no thrust solves (OA); the allocation is then
 /// the case's desaturation (bounded least squares, or prioritised with
 /// Desaturation::Prioritized), status Saturated.
 ///
-/// Preconditions (checked, std::invalid_argument): w in [0, 1], kappa finite
-/// and >= 0, R_th in (0, 1], beta_factor finite and > 0; I_B, R, xi of size n
+/// Preconditions (checked, std::invalid_argument): w in [0, 1], kappa and rho
+/// finite and >= 0, R_th in (0, 1]; I_B, R, xi of size n
 /// with I_B_i and R_i in [0, 1] (up to kProbabilityTolerance), xi_i in [0, 1].
 
 #include <Eigen/Core>
@@ -65,25 +67,25 @@
 
 namespace hamr::allocation {
 
-/// The trade-off of (OA) and the load model's threshold behaviour.
+/// The parameters of (OA).
 struct OptimalAllocationParameters {
   double weight = 0.5;       ///< w in [0, 1]: 0 the system reliability only, 1 the first maintenance only
-  double authority = 0.2;    ///< kappa >= 0 [u_max]
+  double authority = 0.0;    ///< kappa >= 0 [u_max]
   double R_th = 0.6;         ///< maintenance threshold (Table 3)
-  double beta_factor = 10.0;  ///< beta multiplier below R_th (Section 7.1)
   double concentration = 1.0;  ///< rho >= 0: the Hessian's share of p (the variation kept off the costly rotors)
 };
 
 /// Checks the parameters (std::invalid_argument naming the one out of range).
 void check(const OptimalAllocationParameters& p);
 
-/// The index of the protected rotor k of L_T, or -1 when L_T = 0 (some usable
-/// rotor has R_i <= R_th, or none is usable). Usable: xi_i > 0.
+/// The index of the protected rotor k of L_T (the first on ties), or -1 when
+/// L_T = 0 (some usable rotor has R_i <= R_th, or none is usable). Usable: xi_i > 0.
 int protected_rotor(const Eigen::Ref<const Eigen::VectorXd>& R, const Eigen::Ref<const Eigen::VectorXd>& xi,
                     double R_th);
 
 /// The direction p of (OA) into `p` (size n): (1 - w) p_S / max p_S + w e_k,
-/// 0 for unusable rotors. No heap allocation.
+/// 0 for unusable rotors; rotors tied with k (the same ln(R_i / R_th) to
+/// 1e-12 relative) are all protected. No heap allocation.
 void predicted_loss_direction(const Eigen::Ref<const Eigen::VectorXd>& I_B,
                               const Eigen::Ref<const Eigen::VectorXd>& R,
                               const Eigen::Ref<const Eigen::VectorXd>& xi, const OptimalAllocationParameters& params,
