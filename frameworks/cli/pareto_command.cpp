@@ -12,6 +12,7 @@
 #include "hamr/core/parallel.hpp"
 #include "hamr/mission/flights.hpp"
 #include "hamr/mission/mission_config.hpp"
+#include "hamr/mission/mission_model.hpp"
 #include "hamr/mission/pareto.hpp"
 #include "hamr/mission/run.hpp"
 #include "option_checks.hpp"
@@ -45,13 +46,12 @@ void add_pareto_command(CLI::App& app) {
   cmd->callback([opt] {
     using clock = std::chrono::steady_clock;
     const mission::MissionConfig m = mission::load_mission(opt->file);
-    const mission::MissionConfig sweep = mission::pareto_mission(m, opt->points);
     LoadOptions load;
     load.gravity = m.gravity;
-    const CompiledAirframe compiled = compile_airframe_file(m.airframe, load);
-    mission::validate_for(sweep, compiled.rotor_count());
-    mission::check_controller(sweep, compiled.airframe);
-    mission::MissionContext ctx{&compiled, &sweep, mission::make_trajectory(sweep)};
+    // The sweep's mission, checked before any flight as `hamr mission` checks its own.
+    const mission::MissionModel model =
+        mission::make_mission_model(mission::pareto_mission(m, opt->points), compile_airframe_file(m.airframe, load));
+    const mission::MissionConfig& sweep = model.config;
     AtomicOutput out(opt->out);
     const std::size_t total = mission::mission_runs(sweep).size();
     const int threads = worker_count(opt->threads, total);
@@ -61,7 +61,9 @@ void add_pareto_command(CLI::App& app) {
       std::fflush(stdout);
     }
     const auto t0 = clock::now();
-    const std::vector<mission::RunResult> runs = mission::fly_mission(ctx, threads);
+    mission::FlyOptions fly_options;
+    fly_options.recording = mission::Recording::None;  // the front needs the outcomes only
+    const std::vector<mission::RunResult> runs = mission::fly_mission(model, threads, {}, fly_options);
     const double secs = std::chrono::duration<double>(clock::now() - t0).count();
     const std::vector<mission::ParetoPoint> points = mission::pareto_points(runs, sweep);
     out.write("pareto.csv", mission::pareto_csv(points));
