@@ -285,7 +285,7 @@ TEST(CompileCli, CommandLineErrorsAreStatus2WithThePrefix) {
       {{"compile", urdf, "-g", "1e400"}, "hamr: error: --gravity: '1e400' is not a finite number"},
       {{"compile", urdf, "-g", "9.81x"}, "hamr: error: --gravity: '9.81x' is not a number"},
       {{"bogus"},
-       "hamr: error: unknown command 'bogus' (the commands: compile, mission, campaign, calibrate, export, import, assess)"},
+       "hamr: error: unknown command 'bogus' (the commands: compile, mission, campaign, calibrate, pareto, export, import, assess)"},
       {{}, "hamr: error: A subcommand is required"},
   };
   for (const auto& [args, message] : cases) {
