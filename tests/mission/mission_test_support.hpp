@@ -105,7 +105,7 @@ inline const ScenarioConfig& scenario_named(const MissionConfig& m, const std::s
   throw std::runtime_error("no scenario " + name);
 }
 
-/// All 18 runs of the reference mission (fault_free x 6, faulty x 8,
+/// All 19 runs of the reference mission (fault_free x 6, faulty x 9,
 /// fault_free_detector x 2, faulty_detector x 2), flown once per test
 /// program, in file order (fly_mission).
 struct ReferenceRuns {
