@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "hamr/allocation/bounded_quadratic_allocation.hpp"
+#include "hamr/allocation/policies.hpp"
 #include "malloc_counter.hpp"
 #include "random_effectiveness.hpp"
 #include "reference_octorotor.hpp"
@@ -314,6 +315,12 @@ TEST(OptimalAllocation, NoHeapAllocationPerStep) {
   hamr::test::MallocCounter count;
   for (int k = 0; k < 10; ++k) a.allocate(u_v, xi, I_B, R, params, Desaturation::Paper, out);
   EXPECT_EQ(count.count(), 0);
+}
+
+// The loop evaluates (41) only for the policies that read it; Optimal does.
+TEST(OptimalAllocation, ReadsTheImportance) {
+  EXPECT_TRUE(uses_importance(Policy::Optimal));
+  EXPECT_FALSE(is_starred(Policy::Optimal));
 }
 
 TEST(OptimalAllocation, RejectsParametersOutOfRange) {

@@ -23,7 +23,7 @@ TEST(Pareto, SweepOfTheReferenceMission) {
   ASSERT_EQ(s.scenarios.size(), 2u);
   EXPECT_EQ(s.scenarios[0].name, "fault_free");
   EXPECT_EQ(s.scenarios[0].cases.size(), 5u + 11u);
-  EXPECT_EQ(s.scenarios[1].cases.size(), 7u + 11u);
+  EXPECT_EQ(s.scenarios[1].cases.size(), 8u + 11u);
   EXPECT_EQ(s.case_named("Optimal_w030").weight, 0.3);
   EXPECT_EQ(s.case_named("Optimal_w100").weight, 1.0);
   EXPECT_EQ(s.case_named("Optimal_w000").concentration, reference_config().case_named("Optimal").concentration);

@@ -56,9 +56,10 @@ inline const char* to_string(Policy p) { return name_of(kPolicyNames, p).data();
 constexpr bool is_starred(Policy p) { return p == Policy::AStar || p == Policy::BStar; }
 
 /// True for the policies whose weights read the Birnbaum importance I_B (41):
-/// A (42) and A* (43)-(44). Nominal's weights are 1 and B's and B*'s read
-/// only R (45)-(46), so a loop need not evaluate (41) for them.
-constexpr bool uses_importance(Policy p) { return p == Policy::A || p == Policy::AStar; }
+/// A (42), A* (43)-(44) and Optimal (optimal_allocation.hpp). Nominal's
+/// weights are 1 and B's and B*'s read only R (45)-(46), so a loop need not
+/// evaluate (41) for them.
+constexpr bool uses_importance(Policy p) { return p == Policy::A || p == Policy::AStar || p == Policy::Optimal; }
 
 /// Options the paper's case uses: redefine_on_bounds = is_starred(p).
 AllocationOptions default_options(Policy p);
