@@ -289,3 +289,42 @@ TEST(Cli, CalibrateBadInputExitsWithStatus2) {
 
 }  // namespace
 }  // namespace hamr::mission::test
+
+namespace hamr::mission::test {
+namespace {
+
+// `hamr pareto`: the short mission with an optimal case swept at 3 weights in
+// both scenarios; pareto.csv has one row per run, the figures' scripts are
+// written, and nothing but the output directory appears.
+TEST(Cli, ParetoWritesTheFrontAndItsFigures) {
+  TempDir dir("cli");
+  std::string text = read_text(HAMR_MISSION_TEST_DATA "/short_mission.yaml");
+  const std::string rel = "airframe: ../../../airframes/octo_ppnnppnn.urdf";
+  ASSERT_NE(text.find(rel), std::string::npos);
+  text.replace(text.find(rel), rel.size(),
+               "airframe: " + (fs::path(HAMR_MISSION_TEST_DATA) / "../../../airframes/octo_ppnnppnn.urdf").string());
+  text.replace(text.find("scenarios:"), 10,
+               "  Optimal: {policy: optimal, weight: 0.4, concentration: 20, saturation: prioritized}\nscenarios:");
+  text.replace(text.find("cases: [Nominal, A, A*, B, B*]"), 30, "cases: [Nominal, A, A*, B, B*, Optimal]");
+  const fs::path mission = dir.path() / "m.yaml";
+  write_text(mission, text);
+  const fs::path out_dir = dir.path() / "out";
+  const Outcome o = run_hamr(dir, "pareto " + shell_quote(mission.string()) + " --points 3 --no-plots -q -o " +
+                                      shell_quote(out_dir.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const std::string csv = read_text(out_dir / "pareto.csv");
+  EXPECT_EQ(count_lines(csv), 1 + 5 + 3);  // header, the 5 cases, the 3 weights (only fault_free lists Optimal)
+  EXPECT_NE(csv.find("fault_free,Optimal_w050,1,0.5,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(out_dir / "plots" / "pareto_fault_free.gp"));
+  EXPECT_TRUE(fs::exists(out_dir / "pareto.md"));
+  // No optimal case: one line naming the file, status 2, no output directory.
+  const fs::path bad_out = dir.path() / "bad";
+  const Outcome bad = run_hamr(dir, "pareto " + shell_quote(HAMR_MISSION_TEST_DATA "/short_mission.yaml") + " -q -o " +
+                                        shell_quote(bad_out.string()));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("no case with policy: optimal"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(bad_out));
+}
+
+}  // namespace
+}  // namespace hamr::mission::test

@@ -201,8 +201,11 @@ std::string canonical_text(const RunPlan& p) {
     s += "\n";
   }
   for (const auto& c : p.cases) {
-    s += "case " + c.name + " " + to_string(c.policy) + " " + (c.algorithm2 ? "1" : "0") + " " + (c.redefine_on_bounds ? "1" : "0") +
-         "\n";
+    s += "case " + c.name + " " + to_string(c.policy) + " " + (c.algorithm2 ? "1" : "0") + " " + (c.redefine_on_bounds ? "1" : "0");
+    if (c.policy == allocation::Policy::Optimal) {  // the parameters of optimal_allocation.hpp
+      s += " " + number(c.weight) + " " + number(c.authority) + " " + number(c.concentration);
+    }
+    s += "\n";
   }
   for (std::size_t g = 0; g < p.settings.size(); ++g) {
     const FlightSetting& fs = p.settings[g];

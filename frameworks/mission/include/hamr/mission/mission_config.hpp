@@ -89,7 +89,7 @@ struct FaultConfig {
 /// How one case allocates (paper Section 6, docs/readings.md "Which allocation each case uses").
 struct CaseConfig {
   std::string name;              ///< e.g. "A*2"
-  allocation::Policy policy = allocation::Policy::Nominal;  ///< Nominal | A | A* | B | B* (allocation::kPolicyNames)
+  allocation::Policy policy = allocation::Policy::Nominal;  ///< Nominal | A | A* | B | B* | optimal (allocation::kPolicyNames)
   bool algorithm2 = false;       ///< I_B by Algorithm 2 (relaxed meshes)
   bool redefine_on_bounds = false;  ///< Algorithm 1's weight redefinition when (33) fails
   /// What resolves a violation of (33): paper (default: clamp without the
@@ -98,6 +98,12 @@ struct CaseConfig {
   /// allocation::kDesaturationNames.
   allocation::Desaturation saturation = allocation::Desaturation::Paper;
   std::optional<InnerLoop> inner;  ///< `inner: lqr | indi` (kInnerLoopNames); unset: controller.inner
+  /// policy optimal (hamr/allocation/optimal_allocation.hpp): the trade-off
+  /// weight w in [0, 1] (`weight`), the authority kappa (`authority`) and the
+  /// concentration rho (`concentration`).
+  double weight = 0.5;
+  double authority = 0.0;
+  double concentration = 1.0;
 };
 
 /// The per-flight settings (hamr/config/flight_settings.hpp), shared with campaign files.
