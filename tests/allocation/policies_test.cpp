@@ -128,12 +128,12 @@ TEST(Policies, StarredCasesRedefineOnBounds) {
 // One spelling per policy, the mission file's (Section 6's names): the table
 // reads back what it writes and nothing else.
 TEST(Policies, NameTableIsTheOneSpelling) {
-  for (Policy p : {Policy::Nominal, Policy::A, Policy::AStar, Policy::B, Policy::BStar}) {
+  for (Policy p : {Policy::Nominal, Policy::A, Policy::AStar, Policy::B, Policy::BStar, Policy::Optimal}) {
     EXPECT_EQ(value_of(kPolicyNames, to_string(p)), p);
   }
   EXPECT_EQ(std::string(to_string(Policy::BStar)), "B*");
   for (const char* other : {"nominal", "Bstar", "Astar", "C", ""}) EXPECT_FALSE(value_of(kPolicyNames, other)) << other;
-  EXPECT_EQ(known_names(kPolicyNames), "Nominal, A, A*, B, B*");
+  EXPECT_EQ(known_names(kPolicyNames), "Nominal, A, A*, B, B*, optimal");
 }
 
 }  // namespace

@@ -10,6 +10,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "hamr/mission/flights.hpp"
 #include "hamr/reliability/structure_function.hpp"
@@ -171,14 +175,40 @@ TEST(Cli, CommandLineErrorsAreStatus2WithThePrefix) {
   }
 }
 
-TEST(Cli, ProgressLinesNameEveryRun) {
+// The header, one line per run in plan order (whatever order the two
+// threads finish them in) with an ETA until the last, the summary and what
+// was written.
+TEST(Cli, ProgressLinesNameEveryRunInPlanOrderAndWhatWasWritten) {
   TempDir dir("cli");
   const std::string mission = HAMR_MISSION_TEST_DATA "/short_mission.yaml";
-  const Outcome o = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote((dir.path() / "o").string()) + " --no-plots");
+  const fs::path out = dir.path() / "o";
+  const Outcome o = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out.string()) + " --no-plots -j 2");
   ASSERT_EQ(o.status, 0) << o.err;
-  // The header, one line per run, and the summary.
-  EXPECT_EQ(count_lines(o.out), 11 + 2) << o.out;
-  EXPECT_NE(o.out.find("[11/11]"), std::string::npos) << o.out;
+  std::vector<std::string> lines;
+  std::istringstream in(o.out);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 1u + 11u + 1u + 5u) << o.out;
+  const std::vector<std::pair<std::string, std::string>> plan = {
+      {"fault_free", "Nominal"}, {"fault_free", "A"}, {"fault_free", "A*"}, {"fault_free", "B"},
+      {"fault_free", "B*"},      {"faulty", "Nominal"}, {"faulty", "A"},    {"faulty", "A2"},
+      {"faulty", "A*2"},         {"faulty", "B"},       {"faulty", "B*"}};
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    char head[32];
+    std::snprintf(head, sizeof head, "[%2zu/11] ", k + 1);
+    const std::string& l = lines[1 + k];
+    EXPECT_EQ(l.rfind(head, 0), 0u) << l;
+    std::istringstream words(l.substr(std::string(head).size()));
+    std::string scenario, case_name;
+    words >> scenario >> case_name;
+    EXPECT_EQ(std::make_pair(scenario, case_name), plan[k]) << l;
+    EXPECT_EQ(l.find("  ETA ") != std::string::npos, k + 1 < plan.size()) << l;
+  }
+  EXPECT_EQ(lines[12].rfind("flew 11 runs in ", 0), 0u) << lines[12];
+  const std::vector<std::string> wrote = {"wrote " + (out / "table2.json").string(), "wrote " + (out / "table2.md").string(),
+                                          "wrote " + (out / "index.html").string(),
+                                          "wrote 11 files in " + (out / "runs").string() + " (11 .csv)",
+                                          "wrote 13 files in " + (out / "plots").string() + " (13 .gp)"};
+  EXPECT_EQ(std::vector<std::string>(lines.begin() + 13, lines.end()), wrote);
 }
 
 // ---- hamr calibrate ------------------------------------------------------------
@@ -255,6 +285,45 @@ TEST(Cli, CalibrateBadInputExitsWithStatus2) {
                             "hamr: error: " + obs.string() + ": R_s_tf: ");
   const std::string bad = write_variant(dir, "bad_mission.yaml", [](YAML::Node& r) { r["reliability"]["tau_u"] = 1.0; });
   expect_calibrate_rejected(dir, shell_quote(bad), "hamr: error: " + bad + ": reliability.tau_u: ");
+}
+
+}  // namespace
+}  // namespace hamr::mission::test
+
+namespace hamr::mission::test {
+namespace {
+
+// `hamr pareto`: the short mission with an optimal case swept at 3 weights in
+// both scenarios; pareto.csv has one row per run, the figures' scripts are
+// written, and nothing but the output directory appears.
+TEST(Cli, ParetoWritesTheFrontAndItsFigures) {
+  TempDir dir("cli");
+  std::string text = read_text(HAMR_MISSION_TEST_DATA "/short_mission.yaml");
+  const std::string rel = "airframe: ../../../airframes/octo_ppnnppnn.urdf";
+  ASSERT_NE(text.find(rel), std::string::npos);
+  text.replace(text.find(rel), rel.size(),
+               "airframe: " + (fs::path(HAMR_MISSION_TEST_DATA) / "../../../airframes/octo_ppnnppnn.urdf").string());
+  text.replace(text.find("scenarios:"), 10,
+               "  Optimal: {policy: optimal, weight: 0.4, concentration: 20, saturation: prioritized}\nscenarios:");
+  text.replace(text.find("cases: [Nominal, A, A*, B, B*]"), 30, "cases: [Nominal, A, A*, B, B*, Optimal]");
+  const fs::path mission = dir.path() / "m.yaml";
+  write_text(mission, text);
+  const fs::path out_dir = dir.path() / "out";
+  const Outcome o = run_hamr(dir, "pareto " + shell_quote(mission.string()) + " --points 3 --no-plots -q -o " +
+                                      shell_quote(out_dir.string()));
+  ASSERT_EQ(o.status, 0) << o.err;
+  const std::string csv = read_text(out_dir / "pareto.csv");
+  EXPECT_EQ(count_lines(csv), 1 + 5 + 3);  // header, the 5 cases, the 3 weights (only fault_free lists Optimal)
+  EXPECT_NE(csv.find("fault_free,Optimal_w050,1,0.5,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(out_dir / "plots" / "pareto_fault_free.gp"));
+  EXPECT_TRUE(fs::exists(out_dir / "pareto.md"));
+  // No optimal case: one line naming the file, status 2, no output directory.
+  const fs::path bad_out = dir.path() / "bad";
+  const Outcome bad = run_hamr(dir, "pareto " + shell_quote(HAMR_MISSION_TEST_DATA "/short_mission.yaml") + " -q -o " +
+                                        shell_quote(bad_out.string()));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("no case with policy: optimal"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(bad_out));
 }
 
 }  // namespace

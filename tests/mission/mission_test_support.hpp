@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -61,6 +62,16 @@ inline std::string write_variant(const TempDir& dir, const std::string& name,
   return p.string();
 }
 
+/// Files under dir (relative, sorted), directories left out.
+inline std::vector<std::string> files_under(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_directory()) out.push_back(fs::relative(e.path(), dir).string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 using hamr::test::expect_input_error;
 using hamr::test::count_lines;
 
@@ -105,7 +116,7 @@ inline const ScenarioConfig& scenario_named(const MissionConfig& m, const std::s
   throw std::runtime_error("no scenario " + name);
 }
 
-/// All 17 runs of the reference mission (fault_free x 5, faulty x 8,
+/// All 19 runs of the reference mission (fault_free x 6, faulty x 9,
 /// fault_free_detector x 2, faulty_detector x 2), flown once per test
 /// program, in file order (fly_mission).
 struct ReferenceRuns {

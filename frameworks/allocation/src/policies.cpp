@@ -86,7 +86,8 @@ void policy_weights(Policy p, const Eigen::Ref<const Eigen::VectorXd>& I_B,
   if (out.W2_inv.size() != n) out.W2_inv.resize(n);
   out.partitioned = is_starred(p);
   switch (p) {
-    case Policy::Nominal: out.W1_inv.setOnes(); break;
+    case Policy::Nominal:
+    case Policy::Optimal: out.W1_inv.setOnes(); break;
     case Policy::A: weights_case_A(I_B, out.W1_inv); break;
     case Policy::B: weights_case_B(R, out.W1_inv); break;
     case Policy::AStar:

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hamr/allocation/control_allocator.hpp"
+#include "hamr/allocation/optimal_allocation.hpp"
 #include "hamr/allocation/policies.hpp"
 #include "hamr/control/cascade_controller.hpp"
 #include "hamr/control/incremental_inversion.hpp"
@@ -364,19 +365,23 @@ class Prognostics final : public LoopComponent {
 class Allocator final : public LoopComponent {
  public:
   const char* role() const override { return "allocator"; }
-  Allocator(const CompiledAirframe& ca, const CaseConfig& c, double R_th)
+  Allocator(const CompiledAirframe& ca, const CaseConfig& c, const reliability::ReliabilityParameters& rp)
       : ca_(ca),
         allocator_(ca.airframe.B_str, ca.airframe.u_max()),
         policy_(c.policy),
         options_(allocation::default_options(policy_)),
         algorithm2_(c.algorithm2),
-        R_th_(R_th),
+        R_th_(rp.R_th),
         weights_{Eigen::VectorXd::Ones(ca.rotor_count()), Eigen::VectorXd::Ones(ca.rotor_count()), false},
         uses_importance_(allocation::uses_importance(policy_)),
         I_B_(Eigen::VectorXd::Zero(ca.rotor_count())),
         scratch_(ca.rotor_count()) {
     options_.redefine_on_bounds = c.redefine_on_bounds;
     options_.desaturation = c.saturation;
+    if (c.policy == allocation::Policy::Optimal) {
+      optimal_.emplace(ca.airframe.B_str, ca.airframe.u_max());
+      optimal_parameters_ = {c.weight, c.authority, rp.R_th, c.concentration};
+    }
   }
   allocation::AllocationResult make_result() const { return allocator_.make_result(); }
 
@@ -397,8 +402,12 @@ class Allocator final : public LoopComponent {
     } else if (uses_importance_) {
       ca_.structure->birnbaum(R_span, {I_B_.data(), static_cast<std::size_t>(n)});
     }
-    allocation::policy_weights(policy_, I_B_, R, weights_);
-    allocator_.allocate(s.u_v, s.xi_hat, weights_, options_, s.allocation);
+    if (optimal_) {
+      optimal_->allocate(s.u_v, s.xi_hat, I_B_, R, optimal_parameters_, options_.desaturation, s.allocation);
+    } else {
+      allocation::policy_weights(policy_, I_B_, R, weights_);
+      allocator_.allocate(s.u_v, s.xi_hat, weights_, options_, s.allocation);
+    }
     RunResult& r = *s.result;
     ++r.steps;
     switch (s.allocation.status) {
@@ -420,6 +429,8 @@ class Allocator final : public LoopComponent {
   allocation::AllocationWeights weights_;
   bool uses_importance_;
   Eigen::VectorXd I_B_, scratch_;
+  std::optional<allocation::OptimalAllocator> optimal_;  // policy optimal
+  allocation::OptimalAllocationParameters optimal_parameters_;
 };
 
 // ---------------------------------------------------------------- monitor
@@ -621,7 +632,7 @@ ClosedLoop build_closed_loop(const MissionModel& model, const ScenarioConfig& sc
     inner = std::make_unique<IndiInnerLoop>(af, m.controller, f.plant, f.sensors.enabled, kalman,
                                             !f.sensors.enabled || kalman);
   }
-  auto allocator = std::make_unique<Allocator>(ca, c, m.reliability.R_th);
+  auto allocator = std::make_unique<Allocator>(ca, c, m.reliability);
   s.allocation = allocator->make_result();
   auto monitor = std::make_unique<Monitor>(m, model.trajectory, *ca.structure, options.recording, options.record_trace);
 

@@ -74,8 +74,9 @@ MissionModel make_mission_model(MissionConfig config, CompiledAirframe airframe,
                       std::move(run_names)};
 }
 
-MissionModel load_mission_model(const std::string& path) {
-  MissionConfig config = load_mission(path);
+MissionModel load_mission_model(const std::string& path) { return load_mission_model(load_mission(path)); }
+
+MissionModel load_mission_model(MissionConfig config) {
   LoadOptions load;
   load.gravity = config.gravity;
   CompiledAirframe airframe = compile_airframe_file(config.airframe, load);

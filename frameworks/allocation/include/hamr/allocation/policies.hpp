@@ -35,24 +35,31 @@
 namespace hamr::allocation {
 
 /// The paper's allocation cases (Section 6). A2 / A*2 are A / A* with the
-/// I_B of Algorithm 2.
-enum class Policy { Nominal, A, AStar, B, BStar };
+/// I_B of Algorithm 2. Optimal (beyond the paper) is the QP of
+/// optimal_allocation.hpp; it has no weights here (policy_weights() gives
+/// it the Nominal's).
+enum class Policy { Nominal, A, AStar, B, BStar, Optimal };
 
 /// The names in mission files (`policy:`), reports and bindings.
-inline constexpr EnumNames<Policy, 5> kPolicyNames{
-    "policy",
-    {{{Policy::Nominal, "Nominal"}, {Policy::A, "A"}, {Policy::AStar, "A*"}, {Policy::B, "B"}, {Policy::BStar, "B*"}}}};
+inline constexpr EnumNames<Policy, 6> kPolicyNames{"policy",
+                                                   {{{Policy::Nominal, "Nominal"},
+                                                     {Policy::A, "A"},
+                                                     {Policy::AStar, "A*"},
+                                                     {Policy::B, "B"},
+                                                     {Policy::BStar, "B*"},
+                                                     {Policy::Optimal, "optimal"}}}};
 
-/// "Nominal", "A", "A*", "B", "B*" (kPolicyNames).
+/// "Nominal", "A", "A*", "B", "B*", "optimal" (kPolicyNames).
 inline const char* to_string(Policy p) { return name_of(kPolicyNames, p).data(); }
 
 /// True for A* and B* (Algorithm 1 with the partition (44)).
 constexpr bool is_starred(Policy p) { return p == Policy::AStar || p == Policy::BStar; }
 
 /// True for the policies whose weights read the Birnbaum importance I_B (41):
-/// A (42) and A* (43)-(44). Nominal's weights are 1 and B's and B*'s read
-/// only R (45)-(46), so a loop need not evaluate (41) for them.
-constexpr bool uses_importance(Policy p) { return p == Policy::A || p == Policy::AStar; }
+/// A (42), A* (43)-(44) and Optimal (optimal_allocation.hpp). Nominal's
+/// weights are 1 and B's and B*'s read only R (45)-(46), so a loop need not
+/// evaluate (41) for them.
+constexpr bool uses_importance(Policy p) { return p == Policy::A || p == Policy::AStar || p == Policy::Optimal; }
 
 /// Options the paper's case uses: redefine_on_bounds = is_starred(p).
 AllocationOptions default_options(Policy p);

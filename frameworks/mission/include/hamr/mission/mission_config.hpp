@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -88,7 +89,7 @@ struct FaultConfig {
 /// How one case allocates (paper Section 6, docs/readings.md "Which allocation each case uses").
 struct CaseConfig {
   std::string name;              ///< e.g. "A*2"
-  allocation::Policy policy = allocation::Policy::Nominal;  ///< Nominal | A | A* | B | B* (allocation::kPolicyNames)
+  allocation::Policy policy = allocation::Policy::Nominal;  ///< Nominal | A | A* | B | B* | optimal (allocation::kPolicyNames)
   bool algorithm2 = false;       ///< I_B by Algorithm 2 (relaxed meshes)
   bool redefine_on_bounds = false;  ///< Algorithm 1's weight redefinition when (33) fails
   /// What resolves a violation of (33): paper (default: clamp without the
@@ -97,6 +98,12 @@ struct CaseConfig {
   /// allocation::kDesaturationNames.
   allocation::Desaturation saturation = allocation::Desaturation::Paper;
   std::optional<InnerLoop> inner;  ///< `inner: lqr | indi` (kInnerLoopNames); unset: controller.inner
+  /// policy optimal (hamr/allocation/optimal_allocation.hpp): the trade-off
+  /// weight w in [0, 1] (`weight`), the authority kappa (`authority`) and the
+  /// concentration rho (`concentration`).
+  double weight = 0.5;
+  double authority = 0.0;
+  double concentration = 1.0;
 };
 
 /// The per-flight settings (hamr/config/flight_settings.hpp), shared with campaign files.
@@ -146,6 +153,12 @@ FlightSettings flight_settings(const MissionConfig& m, const ScenarioConfig& s);
 /// reliabilities, fault rotors) need the airframe: call validate_for().
 /// Throws hamr::InputError naming the file, the key and the problem.
 MissionConfig load_mission(const std::string& path);
+
+/// load_mission of a mission file's text that is in no file (hamr.fly's
+/// mission given as a dict): the same checks and limits (the text at most
+/// limits::kYamlFile bytes); `path` names it in messages and a relative
+/// airframe path is relative to `base_dir`.
+MissionConfig load_mission_text(const std::string& text, const std::string& path, const std::filesystem::path& base_dir);
 
 /// The rules of simulation.integration_step for a plant step h [s] of this
 /// mission (the file's own, or one a caller flies instead: Python's

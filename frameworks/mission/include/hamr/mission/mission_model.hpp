@@ -54,4 +54,7 @@ MissionModel make_mission_model(MissionConfig config, CompiledAirframe airframe,
 /// airframe file.
 MissionModel load_mission_model(const std::string& path);
 
+/// The same for a mission already read (load_mission_text: hamr.fly's dict).
+MissionModel load_mission_model(MissionConfig config);
+
 }  // namespace hamr::mission
