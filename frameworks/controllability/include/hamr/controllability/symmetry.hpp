@@ -43,8 +43,10 @@ inline constexpr std::size_t kMaxSymmetryGroup = 4096;
 
 class RotorSymmetry {
  public:
+  /// The trivial group of no rotors (a default-constructed CompiledAirframe's).
+  RotorSymmetry() : RotorSymmetry(0) {}
   /// The trivial group of n rotors.
-  explicit RotorSymmetry(int n = 0);
+  explicit RotorSymmetry(int n);
   /// The symmetry group of a finalized airframe under the band (file comment).
   static RotorSymmetry of(const Airframe& airframe, const VerdictBand& band);
 
