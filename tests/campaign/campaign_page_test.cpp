@@ -21,13 +21,8 @@
 #include "hamr/core/escape.hpp"
 
 namespace hamr::campaign::test {
+using hamr::test::occurrences;
 namespace {
-
-std::size_t occurrences(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
 TEST(CampaignPage, GridCellsFollowTheSummaryAndThePageLoadsInABrowser) {
   TempDir dir("page");

@@ -204,7 +204,9 @@ TEST(Cli, ProgressLinesNameEveryRunInPlanOrderAndWhatWasWritten) {
     // An ETA while runs are still flying: never on the last line, and not on
     // lines printed once every run had finished (their order is the plan's,
     // their timing the threads').
-    if (k + 1 == plan.size()) EXPECT_EQ(l.find("  ETA "), std::string::npos) << l;
+    if (k + 1 == plan.size()) {
+      EXPECT_EQ(l.find("  ETA "), std::string::npos) << l;
+    }
   }
   EXPECT_EQ(lines[12].rfind("flew 11 runs in ", 0), 0u) << lines[12];
   const std::vector<std::string> wrote = {"wrote " + (out / "table2.json").string(), "wrote " + (out / "table2.md").string(),

@@ -17,6 +17,7 @@
 #include "mission_test_support.hpp"
 
 namespace hamr::mission::test {
+using hamr::test::occurrences;
 namespace {
 
 /// A name with every character HTML gives a meaning to (a case of both scenarios).
@@ -31,12 +32,6 @@ std::string write_markup_mission(const TempDir& dir) {
   const fs::path p = dir.path() / "m.yaml";
   write_text(p, emit(root));
   return p.string();
-}
-
-std::size_t occurrences(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
 }
 
 TEST(MissionPage, LinksEveryFileEmbedsEveryFigureAndLoadsInABrowser) {

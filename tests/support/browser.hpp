@@ -83,6 +83,13 @@ inline LoadedPage load_page(const std::filesystem::path& browser, const std::fil
 /// each in document order (the browser writes attributes double-quoted, '&' as &amp;). A plain
 /// scan: std::regex recurses per character and overflows the stack on a
 /// data: URI of megabytes.
+/// How many times `what` occurs in `text` (overlapping occurrences counted).
+inline std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 inline std::vector<std::string> link_targets(const std::string& dom) {
   std::vector<std::string> out;
   for (const std::string name : {" href=\"", " src=\""}) {

@@ -227,9 +227,6 @@ MissionConfig load_mission_text(const std::string& text, const std::string& path
     sim.reject_unknown();
   }
   m.controller = read_controller(root.map("controller"));
-  if (m.integration_step > m.controller.inner_sample) {
-    root.fail("simulation.integration_step", "must not exceed controller.inner_sample");
-  }
   // fly() records every output_sample / inner_sample inner steps.
   if (!whole_multiple(m.output_sample, m.controller.inner_sample)) {
     root.fail("simulation.output_sample", "must be a whole multiple of controller.inner_sample");
