@@ -6,8 +6,8 @@
 #  3. the `asan` preset (build-asan/, clang -O1, AddressSanitizer +
 #     UndefinedBehaviorSanitizer, libFuzzer targets): build, run the same ctest
 #     suite instrumented;
-#  4. tests/fuzz/run.sh: the five libFuzzer targets (airframe, mission and
-#     campaign loaders, mission reports, ULog reader), FUZZ_SECONDS each
+#  4. tests/fuzz/run.sh: the six libFuzzer targets (airframe, mission and
+#     campaign loaders, mission reports, ULog reader, observations), FUZZ_SECONDS each
 #     (default 45), side by side.
 # Any failing step fails the script. HAMR_QUICK=1 stops after step 2.
 set -euo pipefail
