@@ -8,6 +8,18 @@
 # `ctest -j` starts them first (on a fresh build CTest has no timings of its
 # own, and a long test started last runs alone at the end). HAMR_SOURCE_DIR is
 # available to the tests as a macro.
+# hamr_sanitized_test_sources(TARGET): in the sanitized build (HAMR_SANITIZE)
+# a test program's own sources are compiled at -O0. They are test bodies and
+# glue; at the preset's -O2 their optimisation under ASan + UBSan was most of
+# that build's compile time, while the code they exercise (the framework
+# libraries, hamr, hamr_test_support) stays at -O2. Both sanitizers keep every
+# check at -O0 (nothing is optimised away).
+function(hamr_sanitized_test_sources target)
+  if(HAMR_SANITIZE)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endfunction()
+
 function(hamr_add_gtest name)
   cmake_parse_arguments(T "ONE_PROCESS;LONG" "" "SOURCES;LIBS" ${ARGN})
   set(cost 0)
@@ -15,6 +27,7 @@ function(hamr_add_gtest name)
     set(cost 100)
   endif()
   add_executable(${name} ${T_SOURCES})
+  hamr_sanitized_test_sources(${name})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              HAMR_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -7,10 +7,16 @@ hamr_add_gtest(campaign_test LONG
   LIBS hamr::campaign hamr::mission hamr::compiler hamr_test_files)
 # The executor tests compare against one uninterrupted flight of a small
 # campaign (uninterrupted(), flown once per process): one process for all.
-hamr_add_gtest(campaign_executor_test ONE_PROCESS LONG
-  SOURCES executor_test.cpp
-  LIBS hamr::campaign hamr::mission hamr::compiler hamr_test_files)
-foreach(t campaign_test campaign_executor_test)
+# Not in the sanitized build: its suite leaves them out (the asan test preset,
+# docs/testing.md), so they are not built there either.
+set(programs campaign_test)
+if(NOT HAMR_SANITIZE)
+  hamr_add_gtest(campaign_executor_test ONE_PROCESS LONG
+    SOURCES executor_test.cpp
+    LIBS hamr::campaign hamr::mission hamr::compiler hamr_test_files)
+  list(APPEND programs campaign_executor_test)
+endif()
+foreach(t IN LISTS programs)
   target_compile_definitions(${t} PRIVATE
     HAMR_CAMPAIGN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     HAMR_CLI="$<TARGET_FILE:hamr>"
@@ -23,6 +29,7 @@ endforeach()
 if(HAMR_MPI)
   add_executable(campaign_mpi_test mpi_cli_test.cpp)
   target_link_libraries(campaign_mpi_test PRIVATE hamr::campaign hamr_test_files GTest::gtest GTest::gtest_main)
+  hamr_sanitized_test_sources(campaign_mpi_test)
   target_compile_definitions(campaign_mpi_test PRIVATE
     HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HAMR_CAMPAIGN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

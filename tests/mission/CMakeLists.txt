@@ -6,10 +6,16 @@ hamr_add_gtest(mission_test LONG
   LIBS hamr::mission hamr::compiler yaml-cpp hamr_test_files)
 # The flight and report tests share the reference mission's nineteen flights
 # (reference_runs(), flown once per process): one process for all of them.
-hamr_add_gtest(mission_flight_test ONE_PROCESS LONG
-  SOURCES flight_test.cpp closed_loop_test.cpp reports_test.cpp calibration_test.cpp
-  LIBS hamr::mission hamr::compiler yaml-cpp hamr_test_files)
-foreach(t mission_test mission_flight_test)
+# Not in the sanitized build: its suite leaves these full-length flights out
+# (the asan test preset, docs/testing.md), so they are not built there either.
+set(programs mission_test)
+if(NOT HAMR_SANITIZE)
+  hamr_add_gtest(mission_flight_test ONE_PROCESS LONG
+    SOURCES flight_test.cpp closed_loop_test.cpp reports_test.cpp calibration_test.cpp
+    LIBS hamr::mission hamr::compiler yaml-cpp hamr_test_files)
+  list(APPEND programs mission_flight_test)
+endif()
+foreach(t IN LISTS programs)
   target_compile_definitions(${t} PRIVATE
     HAMR_MISSION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     HAMR_CLI="$<TARGET_FILE:hamr>")
