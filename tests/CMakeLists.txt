@@ -19,6 +19,16 @@ function(hamr_sanitized_test_sources target)
     target_compile_options(${target} PRIVATE -O0)
   endif()
 endfunction()
+# hamr_optimised_test_sources(SOURCE...): the exceptions, test sources whose
+# own loops are the work (brute forces, many seeds, exhaustive comparisons):
+# at -O0 under the sanitizers their tests ran 5 to 10 times longer than the
+# compile time saved, so they keep the preset's -O2 (each then compiles on its
+# own, outside the unity batches). Called in the directory of the sources.
+function(hamr_optimised_test_sources)
+  if(HAMR_SANITIZE)
+    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS -O2)
+  endif()
+endfunction()
 
 function(hamr_add_gtest name)
   cmake_parse_arguments(T "ONE_PROCESS;LONG" "" "SOURCES;LIBS" ${ARGN})

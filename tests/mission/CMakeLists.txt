@@ -4,6 +4,7 @@ hamr_add_gtest(mission_test LONG
   SOURCES mission_config_test.cpp lawnmower_test.cpp cli_test.cpp output_safety_test.cpp report_page_test.cpp
           pareto_test.cpp
   LIBS hamr::mission hamr::compiler yaml-cpp hamr_test_files)
+hamr_optimised_test_sources(lawnmower_test.cpp)
 # The flight and report tests share the reference mission's nineteen flights
 # (reference_runs(), flown once per process): one process for all of them.
 # Not in the sanitized build: its suite leaves these full-length flights out
