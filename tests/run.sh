@@ -3,12 +3,17 @@
 #   bash tests/run.sh            (from anywhere)
 #  1. examples/setup-debian.sh: the Debian packages (apt-get update + install);
 #  2. the `release` preset (build/, GCC, Release): build everything, run ctest;
-#  3. the `asan` preset (build-asan/, clang -O1, AddressSanitizer +
-#     UndefinedBehaviorSanitizer, libFuzzer targets): build, run the same ctest
-#     suite instrumented;
+#  3. the `asan` preset (build-asan/, clang -O2, AddressSanitizer +
+#     UndefinedBehaviorSanitizer, libFuzzer targets): build what its suite runs
+#     (the test programs' own sources at -O0 but for the few whose loops are the
+#     work, tests/CMakeLists.txt; not the two end-to-end programs the preset
+#     leaves out), run the same ctest suite instrumented;
 #  4. tests/fuzz/run.sh: the six libFuzzer targets (airframe, mission and
 #     campaign loaders, mission reports, ULog reader, observations), FUZZ_SECONDS each
-#     (default 45), side by side.
+#     (default 45), side by side: six processes on the machine's cores for 45 s
+#     of wall time, a smoke test of the loaders after the corpus replays of
+#     step 3 (longer campaigns: tests/fuzz/run.sh SECONDS).
+# The CPU time of each step and the whole run's time: docs/testing.md.
 # Any failing step fails the script. HAMR_QUICK=1 stops after step 2.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -5,6 +5,7 @@
 
 #include "hamr/allocation/optimal_allocation.hpp"
 
+#include <Eigen/QR>
 #include <gtest/gtest.h>
 
 #include <algorithm>
