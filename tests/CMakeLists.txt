@@ -1,3 +1,26 @@
+# hamr_unoptimised_test_program(TARGET): a test program's own sources are
+# compiled at -O0 in both builds. They are test bodies and glue, and half of
+# each build's compile time; at -O0 they compile in about three quarters of
+# the time with g++ and in two fifths under ASan + UBSan, while the code they
+# exercise (the framework libraries, hamr, hamr_test_support, the
+# Python module) is built as it ships. The sanitizers keep every check at -O0.
+function(hamr_unoptimised_test_program target)
+  target_compile_options(${target} PRIVATE -O0)
+endfunction()
+# hamr_optimised_test_sources(SOURCE...): the exceptions, test sources whose
+# own loops are the work (brute forces, many seeds, exhaustive comparisons):
+# at -O0 their tests ran 5 to 10 times longer under the sanitizers than the
+# compile time saved, so they keep the build type's optimisation level (each
+# then compiles on its own, outside the unity batches). Called in the
+# directory of the sources.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _hamr_build_type)
+string(REGEX MATCH "-O[0-9sz]" HAMR_TEST_HOT_OPTIMISATION "${CMAKE_CXX_FLAGS_${_hamr_build_type}}")
+function(hamr_optimised_test_sources)
+  if(HAMR_TEST_HOT_OPTIMISATION)
+    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS ${HAMR_TEST_HOT_OPTIMISATION})
+  endif()
+endfunction()
+
 # hamr_add_gtest(NAME SOURCES src... LIBS lib... [ONE_PROCESS] [LONG])
 # One GoogleTest executable per module; tests are registered with CTest by
 # gtest_discover_tests (one process per test), or, with ONE_PROCESS, as one
@@ -8,28 +31,6 @@
 # `ctest -j` starts them first (on a fresh build CTest has no timings of its
 # own, and a long test started last runs alone at the end). HAMR_SOURCE_DIR is
 # available to the tests as a macro.
-# hamr_sanitized_test_sources(TARGET): in the sanitized build (HAMR_SANITIZE)
-# a test program's own sources are compiled at -O0. They are test bodies and
-# glue; at the preset's -O2 their optimisation under ASan + UBSan was most of
-# that build's compile time, while the code they exercise (the framework
-# libraries, hamr, hamr_test_support) stays at -O2. Both sanitizers keep every
-# check at -O0 (nothing is optimised away).
-function(hamr_sanitized_test_sources target)
-  if(HAMR_SANITIZE)
-    target_compile_options(${target} PRIVATE -O0)
-  endif()
-endfunction()
-# hamr_optimised_test_sources(SOURCE...): the exceptions, test sources whose
-# own loops are the work (brute forces, many seeds, exhaustive comparisons):
-# at -O0 under the sanitizers their tests ran 5 to 10 times longer than the
-# compile time saved, so they keep the preset's -O2 (each then compiles on its
-# own, outside the unity batches). Called in the directory of the sources.
-function(hamr_optimised_test_sources)
-  if(HAMR_SANITIZE)
-    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS -O2)
-  endif()
-endfunction()
-
 function(hamr_add_gtest name)
   cmake_parse_arguments(T "ONE_PROCESS;LONG" "" "SOURCES;LIBS" ${ARGN})
   set(cost 0)
@@ -37,7 +38,7 @@ function(hamr_add_gtest name)
     set(cost 100)
   endif()
   add_executable(${name} ${T_SOURCES})
-  hamr_sanitized_test_sources(${name})
+  hamr_unoptimised_test_program(${name})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              HAMR_BINARY_DIR="${PROJECT_BINARY_DIR}")

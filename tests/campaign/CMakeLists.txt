@@ -29,7 +29,7 @@ endforeach()
 if(HAMR_MPI)
   add_executable(campaign_mpi_test mpi_cli_test.cpp)
   target_link_libraries(campaign_mpi_test PRIVATE hamr::campaign hamr_test_files GTest::gtest GTest::gtest_main)
-  hamr_sanitized_test_sources(campaign_mpi_test)
+  hamr_unoptimised_test_program(campaign_mpi_test)
   target_compile_definitions(campaign_mpi_test PRIVATE
     HAMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HAMR_CAMPAIGN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
