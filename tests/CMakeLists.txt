@@ -1,22 +1,25 @@
-# hamr_unoptimised_test_program(TARGET): a test program's own sources are
-# compiled at -O0 in both builds. They are test bodies and glue, and half of
-# each build's compile time; at -O0 they compile in about three quarters of
-# the time with g++ and in two fifths under ASan + UBSan, while the code they
-# exercise (the framework libraries, hamr, hamr_test_support, the
-# Python module) is built as it ships. The sanitizers keep every check at -O0.
+# hamr_unoptimised_test_program(TARGET): in the release build a test
+# program's own sources are compiled at -O0. They are test bodies and glue,
+# half of the build's compile time, and compile in about three quarters of it
+# at -O0, while the code they exercise (the framework libraries, hamr,
+# hamr_test_support, the Python module, the benchmarks) is built as it ships.
+# Not in the sanitized build: the inline functions the libraries share with the
+# test sources (Eigen's product kernels, ...) are linked once per program, and
+# under ASan + UBSan the -O0 copies made the library code the tests run several
+# times slower (EnumerationOverOrbits ran past ten minutes).
 function(hamr_unoptimised_test_program target)
-  target_compile_options(${target} PRIVATE -O0)
+  if(NOT HAMR_SANITIZE)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
 endfunction()
 # hamr_optimised_test_sources(SOURCE...): the exceptions, test sources whose
 # own loops are the work (brute forces, many seeds, exhaustive comparisons):
-# at -O0 their tests ran 5 to 10 times longer under the sanitizers than the
-# compile time saved, so they keep the build type's optimisation level (each
-# then compiles on its own, outside the unity batches). Called in the
-# directory of the sources.
+# they keep the build type's optimisation level (each then compiles on its
+# own, outside the unity batches). Called in the directory of the sources.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _hamr_build_type)
 string(REGEX MATCH "-O[0-9sz]" HAMR_TEST_HOT_OPTIMISATION "${CMAKE_CXX_FLAGS_${_hamr_build_type}}")
 function(hamr_optimised_test_sources)
-  if(HAMR_TEST_HOT_OPTIMISATION)
+  if(HAMR_TEST_HOT_OPTIMISATION AND NOT HAMR_SANITIZE)
     set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS ${HAMR_TEST_HOT_OPTIMISATION})
   endif()
 endfunction()
