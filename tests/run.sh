@@ -2,12 +2,13 @@
 # Sets up a fresh Debian machine, builds hamr and runs the whole test suite:
 #   bash tests/run.sh            (from anywhere)
 #  1. examples/setup-debian.sh: the Debian packages (apt-get update + install);
-#  2. the `release` preset (build/, GCC, Release): build everything, run ctest;
+#  2. the `release` preset (build/, GCC, Release): build everything (the test
+#     programs' own sources at -O0 but for the few whose loops are the work,
+#     tests/CMakeLists.txt; the product as it ships), run ctest;
 #  3. the `asan` preset (build-asan/, clang -O2, AddressSanitizer +
 #     UndefinedBehaviorSanitizer, libFuzzer targets): build what its suite runs
-#     (the test programs' own sources at -O0 but for the few whose loops are the
-#     work, tests/CMakeLists.txt; not the two end-to-end programs the preset
-#     leaves out), run the same ctest suite instrumented;
+#     (not the two end-to-end programs the preset leaves out), run the same
+#     ctest suite instrumented;
 #  4. tests/fuzz/run.sh: the six libFuzzer targets (airframe, mission and
 #     campaign loaders, mission reports, ULog reader, observations), FUZZ_SECONDS each
 #     (default 45), side by side: six processes on the machine's cores for 45 s
