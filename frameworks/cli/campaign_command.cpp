@@ -26,19 +26,18 @@ namespace hamr::cli {
 namespace {
 
 /// One line of the summary's detection block (docs/campaigns.md "Detection").
-void print_detection(const nlohmann::json& d) {
-  const auto& t = d["detection_time"];
-  const auto seconds = [](const nlohmann::json& v) {
-    if (v.is_null()) return std::string("-");
+void print_detection(const campaign::DetectionSummary& d) {
+  const campaign::DetectionSummary::Latency t = d.latency();
+  const auto seconds = [](const std::optional<double>& v) {
+    if (!v) return std::string("-");
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v.get<double>());
+    std::snprintf(buf, sizeof buf, "%.3g", *v);
     return std::string(buf);
   };
   std::printf("detection over %zu flown runs: %zu false alarms, %zu missed, %zu wrong rotor, %zu correct; detection "
               "time min / median / max %s / %s / %s s\n",
-              d["runs"].get<std::size_t>(), d["false_alarms"].get<std::size_t>(), d["missed"].get<std::size_t>(),
-              d["wrong_rotor"].get<std::size_t>(), d["correct"].get<std::size_t>(), seconds(t["min"]).c_str(),
-              seconds(t["median"]).c_str(), seconds(t["max"]).c_str());
+              d.runs, d.false_alarms, d.missed, d.wrong_rotor, d.correct, seconds(t.min).c_str(),
+              seconds(t.median).c_str(), seconds(t.max).c_str());
 }
 
 std::atomic<bool> g_interrupted{false};
@@ -142,44 +141,40 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
   } else {
     std::printf("all %zu runs were finished earlier\n", st.total);
   }
-  const auto& m = st.summary["confusion_matrix"];
+  const campaign::CampaignSummary& summary = st.summary;
+  const campaign::ConfusionMatrix& m = summary.matrix.all;
   std::printf("confusion matrix (rows: prediction at rated thrust; columns: outcome)\n");
   std::printf("                  kept control  lost control  error\n");
-  for (const char* row : {"controllable", "uncontrollable"}) {
-    std::printf("  %-15s %12zu  %12zu  %5zu\n", row, m[row]["kept_control"].get<std::size_t>(),
-                m[row]["lost_control"].get<std::size_t>(), m[row]["error"].get<std::size_t>());
+  const char* rows[2] = {"controllable", "uncontrollable"};
+  for (std::size_t i = 0; i < 2; ++i) {
+    std::printf("  %-15s %12zu  %12zu  %5zu\n", rows[i], m.counts[i][0], m.counts[i][1], m.counts[i][2]);
   }
-  print_detection(st.summary["detection"]["all"]);
-  // The causes the summary attributed (campaign_summary: explain_disagreements).
-  std::map<std::size_t, std::string> cause_of;
-  for (const auto& d : st.summary["disagreeing_runs"]) cause_of[d["index"].get<std::size_t>()] = d["cause"].get<std::string>();
-  std::size_t shown = 0, disagreeing = 0;
-  for (const auto& r : st.records) {
-    if (r.outcome == campaign::Outcome::Error || r.agrees()) continue;
-    ++disagreeing;
-    if (shown >= 20) continue;
-    ++shown;
-    const auto cause = cause_of.find(r.index);
+  print_detection(summary.detection.all);
+  // The disagreeing runs with the causes the summary attributed (explain_disagreements), the first 20.
+  constexpr std::size_t kShown = 20;
+  for (std::size_t k = 0; k < std::min(kShown, summary.disagreeing.size()); ++k) {
+    const campaign::RunRecord& r = st.records[summary.disagreeing[k].record];
     std::printf("  run %zu: faults %s at %.6g s, %s: predicted %s (ACAI %.3g), %s; cause: %s\n", r.index,
                 to_string(r.fault_set).c_str(), r.fault_time, r.case_name.c_str(),
                 r.prediction.controllable ? "controllable" : "uncontrollable", r.prediction.acai,
-                outcome_text(r).c_str(), cause == cause_of.end() ? "?" : cause->second.c_str());
+                outcome_text(r).c_str(), to_string(summary.disagreeing[k].explanation.cause));
   }
-  if (disagreeing > shown) std::printf("  ... %zu more in summary.json\n", disagreeing - shown);
-  if (disagreeing > 0) {  // the summary lists every cause, also those with no run
+  if (summary.disagreeing.size() > kShown) {
+    std::printf("  ... %zu more in summary.json\n", summary.disagreeing.size() - kShown);
+  }
+  if (!summary.disagreeing.empty()) {  // in the summary's order of causes, those with a run
     std::printf("disagreements by cause:");
-    for (const auto& [cause, n] : st.summary["disagreement_causes"].items()) {
-      if (n.get<std::size_t>() > 0) std::printf(" %s %zu;", cause.c_str(), n.get<std::size_t>());
+    for (const campaign::DisagreementCause cause : campaign::kDisagreementCauses) {
+      if (summary.count(cause) > 0) std::printf(" %s %zu;", to_string(cause), summary.count(cause));
     }
     std::printf("\n");
   }
-  for (const auto& r : st.records) {
-    if (r.outcome == campaign::Outcome::Error) {
-      std::printf("  run %zu: faults %s, %s: %s\n", r.index, to_string(r.fault_set).c_str(), r.case_name.c_str(),
-                  outcome_text(r).c_str());
-    }
+  for (const std::size_t k : summary.error_records) {
+    const campaign::RunRecord& r = st.records[k];
+    std::printf("  run %zu: faults %s, %s: %s\n", r.index, to_string(r.fault_set).c_str(), r.case_name.c_str(),
+                outcome_text(r).c_str());
   }
-  std::printf("%zu disagreements, %zu errors -> %s\n", disagreeing, st.summary["errors"].get<std::size_t>(),
+  std::printf("%zu disagreements, %zu errors -> %s\n", summary.disagreeing.size(), summary.error_records.size(),
               printable(opt.out).c_str());
   const std::filesystem::path dir = opt.out;
   print_written({dir / "results.csv", dir / "summary.json", dir / "index.html"}, dir);

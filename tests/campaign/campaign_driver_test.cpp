@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "campaign_test_support.hpp"
+#include "hamr/campaign/results_csv.hpp"
 #include "hamr/campaign/campaign_driver.hpp"
 
 namespace hamr::campaign::test {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "campaign_test_support.hpp"
+#include "hamr/campaign/results_csv.hpp"
 
 namespace hamr::campaign::test {
 namespace {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "campaign_test_support.hpp"
+#include "hamr/campaign/results_csv.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
 #include "hamr/campaign/executor.hpp"
 #include "hamr/campaign/partial_store.hpp"
@@ -236,13 +237,14 @@ TEST(Executor, EmptySetAndFaultFreeRunsWithTheResidualDetector) {
   ASSERT_TRUE(a.complete && b.complete);
   EXPECT_TRUE(read_text(dir.path() / "one" / "results.csv") == read_text(dir.path() / "two" / "results.csv"));
   EXPECT_TRUE(read_text(dir.path() / "one" / "summary.json") == read_text(dir.path() / "two" / "summary.json"));
-  const nlohmann::json& d = a.summary["detection"];
+  const nlohmann::json document = summary_document(c, a.summary, a.records);
+  const nlohmann::json& d = document["detection"];
   EXPECT_EQ(d["all"]["runs"], 4);
   EXPECT_EQ(d["by_fault_count"]["0"]["runs"], 3);
   DetectionSummary expected;
   for (const RunRecord& r : rs) expected.add(r);
   EXPECT_EQ(d["all"], expected.to_json());
-  EXPECT_EQ(a.summary["plan"]["fault_free"]["runs"], 2);
+  EXPECT_EQ(document["plan"]["fault_free"]["runs"], 2);
 }
 
 // Each run flies its own combination of the settings lists and records it.
@@ -498,8 +500,9 @@ TEST(Executor, ARunThatThrowsIsAResult) {
       EXPECT_NE(r.outcome, Outcome::Error);
     }
   }
-  EXPECT_EQ(st.summary["errors"], 3);
-  EXPECT_EQ(st.summary["error_runs"].size(), 3u);
+  EXPECT_EQ(st.summary.matrix.all.errors(), 3u);
+  EXPECT_EQ(st.summary.error_records.size(), 3u);
+  EXPECT_EQ(summary_document(c, st.summary, st.records)["error_runs"].size(), 3u);
   const std::string csv = read_text(dir.path() / "out" / "results.csv");
   EXPECT_NE(csv.find(",\"injected failure, rotor 2\"\n"), std::string::npos) << csv;
   // The error lines read back like any other.

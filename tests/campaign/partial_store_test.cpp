@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "campaign_test_support.hpp"
+#include "hamr/campaign/results_csv.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
 #include "hamr/campaign/partial_store.hpp"
 #include "hamr/core/input_limits.hpp"
@@ -265,10 +266,10 @@ TEST(PartialStore, ForeignFilesAreFound) {
   const std::vector<RunRecord> runs = quick_runs(c, {0, 1});
   store.rewrite(store.partial_file(0, 1), runs);
   EXPECT_TRUE(store.foreign_files().empty());  // this campaign's partial file
-  store.complete(runs, campaign_summary(c, runs));
+  store.complete(runs, summarize(runs));
   EXPECT_TRUE(store.foreign_files().empty());  // this campaign's finished results
 
-  PartialStore(other, store.dir()).complete({}, campaign_summary(other, {}));
+  PartialStore(other, store.dir()).complete({}, summarize({}));
   std::vector<ForeignFile> f = store.foreign_files();
   ASSERT_EQ(f.size(), 3u);  // its summary.json, results.csv and index.html
   EXPECT_EQ(f[0].file, store.summary_file());
@@ -349,8 +350,8 @@ TEST(PartialStore, CompleteWritesTheFinalFilesAndRemovesThePartialFiles) {
   store.rewrite(store.partial_file(1, 2), {runs.begin() + 6, runs.end()});
   const std::vector<RunRecord> merged = store.read_all();
   ASSERT_EQ(merged.size(), 12u);
-  const nlohmann::json summary = campaign_summary(c, merged);
-  store.complete(merged, summary);
+  const nlohmann::json summary = summary_document(c, summarize(merged), merged);
+  store.complete(merged, summarize(merged));
   EXPECT_TRUE(store.partial_files().empty());
   std::string expected = csv_header(8) + "\n";
   for (const RunRecord& r : runs) expected += csv_line(r) + "\n";

@@ -1,4 +1,4 @@
-// Campaign results (hamr::campaign results.hpp): the CSV line of a run reads
+// Campaign results (hamr::campaign results.hpp, results_csv.hpp, campaign_summary.hpp): the CSV line of a run reads
 // back byte-identically, malformed lines are rejected, the column order is
 // fixed, and the summary's confusion matrix and disagreement list count the
 // records.
@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "campaign_test_support.hpp"
+#include "hamr/campaign/campaign_summary.hpp"
 #include "hamr/campaign/results.hpp"
+#include "hamr/campaign/results_csv.hpp"
 
 namespace hamr::campaign::test {
 namespace {
@@ -99,6 +101,25 @@ TEST(Results, LineReadsBackExactly) {
   EXPECT_NE(line.find(",121,1,1+3,,"), std::string::npos) << line;  // detection_time, latency, isolated, recovered_at
   EXPECT_NE(line.find(",A*,1,2,1,none,first_order,fixed_delay,,0.83,"), std::string::npos)
       << line;  // the setting; no sensors: blank sensor_seed
+}
+
+// The record is the run's identity plus its flight, each compared as one
+// value: every member of both halves survives the line (a member left out
+// of the columns would make these differ), and changing one parameter makes
+// a different run.
+TEST(Results, IdentityAndFlightReadBackAsValues) {
+  const RunRecord r = flown_record();
+  const auto back = parse_csv_line(csv_line(r), 3);
+  ASSERT_TRUE(back);
+  EXPECT_TRUE(back->parameters() == r.parameters());
+  EXPECT_TRUE(back->flight() == r.flight());
+  RunRecord other = r;
+  other.sensor_seed = 7;
+  EXPECT_FALSE(other.parameters() == r.parameters());
+  EXPECT_TRUE(other.flight() == r.flight());
+  other = r;
+  other.prediction.exact = false;
+  EXPECT_FALSE(other.parameters() == r.parameters());
 }
 
 // The detection columns: a seed, an empty fault set with nothing declared
@@ -284,6 +305,25 @@ TEST(Results, SummaryCountsPredictionAgainstOutcome) {
   EXPECT_EQ(s["by_case"]["B"]["uncontrollable"]["kept_control"], 1);
   EXPECT_EQ(s["by_fault_count"]["1"]["controllable"]["lost_control"], 1);
   EXPECT_EQ(s["by_fault_count"]["2"]["uncontrollable"]["lost_control"], 1);
+  // The typed summary the JSON is written from: the same counts, the records by position.
+  const CampaignSummary t = summarize(rs);
+  EXPECT_EQ(t.runs, 6u);
+  EXPECT_EQ(t.matrix.all.disagreements(), 2u);
+  ASSERT_EQ(t.disagreeing.size(), 2u);
+  EXPECT_EQ(t.disagreeing[0].record, 1u);
+  EXPECT_EQ(t.disagreeing[1].record, 3u);
+  EXPECT_EQ(t.error_records, std::vector<std::size_t>{4});
+  std::size_t attributed = 0;
+  for (const DisagreementCause c : kDisagreementCauses) {
+    attributed += t.count(c);
+    EXPECT_EQ(s["disagreement_causes"][to_string(c)], t.count(c)) << to_string(c);
+  }
+  EXPECT_EQ(attributed, 2u);
+  for (std::size_t k = 0; k < rs.size(); ++k) {
+    EXPECT_EQ(t.explanation_of(k) != nullptr, k == 1 || k == 3) << k;
+  }
+  EXPECT_EQ(t.case_order, (std::vector<std::string>{"A", "B"}));
+  EXPECT_EQ(to_json(t, rs), s);
 }
 
 /// A flown record for the detection tally: fault set, the first

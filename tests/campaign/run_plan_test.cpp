@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "campaign_test_support.hpp"
+#include "hamr/campaign/results_csv.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
 #include "hamr/campaign/results.hpp"
 #include "hamr/campaign/run_plan.hpp"
@@ -212,7 +213,7 @@ TEST(RunPlan, MemoryEstimateBoundsWhatACampaignHolds) {
     results += csv_line(r) + "\n";
     partial += csv_line(r) + ",0123456789abcdef\n";
   }
-  const nlohmann::json summary = campaign_summary(c, merged);
+  const nlohmann::json summary = summary_document(c, summarize(merged), merged);
   ASSERT_EQ(summary["error_runs"].size(), 24000u);
   const std::string summary_text = summary.dump(2);
   const std::size_t held = heap_in_use() - before;
@@ -349,6 +350,15 @@ TEST(RunPlan, FingerprintIdentifiesThePlanAndItsInputs) {
   EXPECT_NE(canonical_text(sensors.plan).find("\nsensors imu_gnss seed 1 estimator kalman alignment 30 gyroscope "), std::string::npos);
   EXPECT_NE(canonical_text(residual.plan).find("\nfdd residual "), std::string::npos);
   EXPECT_NE(canonical_text(motors.plan).find("\nplant first_order inf\n"), std::string::npos);
+  // A case's desaturation and inner loop are part of its identity (named when not the default).
+  RunPlan desaturated = a.plan, incremental = a.plan;
+  desaturated.cases[1].saturation = allocation::Desaturation::Prioritized;
+  incremental.cases[1].inner = mission::InnerLoop::Indi;
+  const std::set<std::string> texts = {canonical_text(a.plan), canonical_text(desaturated), canonical_text(incremental)};
+  EXPECT_EQ(texts.size(), 3u);
+  EXPECT_NE(canonical_text(desaturated).find("\ncase B B 0 0 saturation prioritized\n"), std::string::npos)
+      << canonical_text(desaturated);
+  EXPECT_NE(canonical_text(incremental).find("\ncase B B 0 0 inner indi\n"), std::string::npos);
   EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");   // FNV-1a offset basis
   EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");  // published FNV-1a 64 test vector
 }

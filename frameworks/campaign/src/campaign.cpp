@@ -1,6 +1,6 @@
 #include "hamr/campaign/campaign.hpp"
 
-#include "hamr/campaign/results.hpp"
+#include "hamr/campaign/results_csv.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_limits.hpp"
 #include "hamr/mission/run.hpp"

@@ -36,7 +36,7 @@ std::size_t class_index(const char* name) {
   return kClassCount - 1;
 }
 
-std::string count(const nlohmann::json& v) { return std::to_string(v.get<std::size_t>()); }
+std::string count(std::size_t v) { return std::to_string(v); }
 
 std::string number(double v, const char* format = "%.3g") {
   char buf[48];
@@ -44,15 +44,16 @@ std::string number(double v, const char* format = "%.3g") {
   return buf;
 }
 
-std::string seconds(const nlohmann::json& v) { return v.is_null() ? "-" : number(v.get<double>()) + " s"; }
+std::string seconds(const std::optional<double>& v) { return v ? number(*v) + " s" : "-"; }
 
 std::string fault_set_text(RotorSet s) { return s == 0 ? "none (fault-free)" : hamr::to_string(s); }
 
-/// The rows kept/lost/error of a confusion matrix ({"controllable": ..., "uncontrollable": ...}).
-std::string matrix_table(const nlohmann::json& m) {
+/// The rows kept/lost/error of a confusion matrix (controllable, uncontrollable).
+std::string matrix_table(const ConfusionMatrix& m) {
   std::vector<std::vector<std::string>> rows;
-  for (const char* row : {"controllable", "uncontrollable"}) {
-    rows.push_back({row, count(m[row]["kept_control"]), count(m[row]["lost_control"]), count(m[row]["error"])});
+  const char* names[2] = {"controllable", "uncontrollable"};
+  for (std::size_t i = 0; i < 2; ++i) {
+    rows.push_back({names[i], count(m.counts[i][0]), count(m.counts[i][1]), count(m.counts[i][2])});
   }
   return html::table({"prediction \\ outcome", "kept control", "lost control", "error"}, rows);
 }
@@ -77,33 +78,31 @@ const char* grid_class(const RunRecord& r, const std::string& cause) {
   return cause_class(cause);
 }
 
-std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& records, const nlohmann::json& summary) {
+std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& records, const CampaignSummary& summary) {
   const RunPlan& p = c.plan;
   std::string body = "<p>Campaign file " + html_text(c.config.file) + ", mission " + html_text(c.model.config.file) +
                      ", airframe " + html_text(c.model.airframe.airframe.name) + " (" + std::to_string(p.rotor_count) +
                      " rotors), " + std::to_string(p.size()) + " runs, fingerprint " + html_text(c.fingerprint) +
                      ".</p>\n<p>Files: " + html::link("results.csv", "results.csv") + " (one row per run), " +
                      html::link("summary.json", "summary.json") + " (this page's numbers).</p>\n";
-  body += "<p>" + count(summary["runs"]) + " runs: " + count(summary["kept_control"]) + " kept control, " +
-          count(summary["lost_control"]) + " lost control, " + count(summary["errors"]) + " errors; " +
-          count(summary["agreements"]) + " agree with the compiler's prediction at rated thrust, " +
-          count(summary["disagreements"]) + " disagree.</p>\n";
+  const ConfusionMatrix& all = summary.matrix.all;
+  body += "<p>" + count(summary.runs) + " runs: " + count(summary.kept_control) + " kept control, " +
+          count(summary.lost_control) + " lost control, " + count(all.errors()) + " errors; " +
+          count(all.agreements()) + " agree with the compiler's prediction at rated thrust, " +
+          count(all.disagreements()) + " disagree.</p>\n";
 
   body += "<h2>Confusion matrix</h2>\n<p>Rows: the compiler's prediction at rated thrust; columns: the flight's "
-          "outcome.</p>\n" + matrix_table(summary["confusion_matrix"]);
+          "outcome.</p>\n" + matrix_table(all);
 
   body += "<h2>Per case</h2>\n";
   {
     std::vector<std::vector<std::string>> rows;
-    for (const auto& cc : p.cases) {  // in the campaign's order (the JSON object is sorted by name)
-      if (!summary["by_case"].contains(cc.name)) continue;
-      const std::string& name = cc.name;
-      const auto& m = summary["by_case"][name];
-      const auto& yes = m["controllable"];
-      const auto& no = m["uncontrollable"];
-      rows.push_back({html_text(name), count(yes["kept_control"]), count(yes["lost_control"]),
-                      count(no["kept_control"]), count(no["lost_control"]),
-                      std::to_string(yes["error"].get<std::size_t>() + no["error"].get<std::size_t>())});
+    for (const auto& cc : p.cases) {  // in the campaign's order
+      const auto m = summary.matrix.by_case.find(cc.name);
+      if (m == summary.matrix.by_case.end()) continue;
+      const auto& [yes, no] = m->second.counts;
+      rows.push_back({html_text(cc.name), count(yes[0]), count(yes[1]), count(no[0]), count(no[1]),
+                      count(m->second.errors())});
     }
     body += html::table({"case", "controllable: kept", "controllable: lost", "uncontrollable: kept",
                          "uncontrollable: lost", "errors"},
@@ -116,36 +115,35 @@ std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& recor
     for (const DisagreementCause cause : kDisagreementCauses) {
       const std::string name = to_string(cause);
       rows.push_back({"<span class=\"" + std::string(cause_class(name)) + "\">" + html_text(name) + "</span>",
-                      count(summary["disagreement_causes"][name])});
+                      count(summary.count(cause))});
     }
     body += html::table({"cause", "runs"}, rows);
   }
 
   {
-    const auto& d = summary["detection"]["all"];
-    const auto& t = d["detection_time"];
+    const DetectionSummary& d = summary.detection.all;
+    const DetectionSummary::Latency t = d.latency();
     body += "<h2>Detection</h2>\n" +
             html::table({"flown runs", "false alarms", "missed", "wrong rotor", "correct", "detection time min",
                          "median", "max"},
-                        {{count(d["runs"]), count(d["false_alarms"]), count(d["missed"]), count(d["wrong_rotor"]),
-                          count(d["correct"]), seconds(t["min"]), seconds(t["median"]), seconds(t["max"])}});
+                        {{count(d.runs), count(d.false_alarms), count(d.missed), count(d.wrong_rotor),
+                          count(d.correct), seconds(t.min), seconds(t.median), seconds(t.max)}});
   }
 
   // The grid: fault sets x cases.
-  std::map<std::size_t, std::string> cause_of;
-  for (const auto& d : summary["disagreeing_runs"]) cause_of[d["index"].get<std::size_t>()] = d["cause"].get<std::string>();
   std::map<RotorSet, std::size_t> row_of;
   for (std::size_t f = 0; f < p.fault_sets.size(); ++f) row_of.emplace(p.fault_sets[f], f);
   std::map<std::string, std::size_t> column_of;
   for (std::size_t k = 0; k < p.cases.size(); ++k) column_of.emplace(p.cases[k].name, k);
   using Counts = std::array<std::size_t, kClassCount>;
   std::vector<std::vector<Counts>> cells(p.fault_sets.size(), std::vector<Counts>(p.cases.size(), Counts{}));
-  for (const RunRecord& r : records) {
+  for (std::size_t position = 0; position < records.size(); ++position) {
+    const RunRecord& r = records[position];
     const auto row = row_of.find(r.fault_set);
     const auto column = column_of.find(r.case_name);
     if (row == row_of.end() || column == column_of.end()) continue;
-    const auto cause = cause_of.find(r.index);
-    ++cells[row->second][column->second][class_index(grid_class(r, cause == cause_of.end() ? "" : cause->second))];
+    const Explanation* e = summary.explanation_of(position);
+    ++cells[row->second][column->second][class_index(grid_class(r, e ? to_string(e->cause) : ""))];
   }
   body += "<h2>Fault sets x cases</h2>\n<p>Each cell: the runs of one fault set under one case (kept control / "
           "runs), coloured by their outcome; the title of a cell gives every count.</p>\n<p class=\"legend\">";

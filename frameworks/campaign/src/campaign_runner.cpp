@@ -110,49 +110,6 @@ DriveResult fly_missing(const Campaign& c, const PartialStore& store, ProcessGro
 
 }  // namespace
 
-nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>& records) {
-  const RunPlan& p = c.plan;
-  nlohmann::json cases = nlohmann::json::array();
-  for (const auto& cc : p.cases) {
-    cases.push_back({{"name", cc.name}, {"policy", to_string(cc.policy)}, {"algorithm2", cc.algorithm2},
-                     {"redefine_on_bounds", cc.redefine_on_bounds}});
-  }
-  nlohmann::json sets = nlohmann::json::array();
-  for (std::size_t f = 0; f < p.fault_sets.size(); ++f) {
-    const Prediction& q = p.predictions[f];
-    sets.push_back({{"rotors", numbers(p.fault_sets[f])},
-                    {"predicted", q.controllable ? "controllable" : "uncontrollable"},
-                    {"acai", q.acai},
-                    {"rank", q.rank},
-                    {"exact", q.exact}});
-  }
-  nlohmann::json settings = nlohmann::json::array();
-  for (const FlightSetting& g : p.settings) {
-    settings.push_back({{"sensors", sensors_type(g.sensors)},
-                        {"sensor_seed", g.sensors.enabled ? nlohmann::json(g.sensors.seed) : nlohmann::json(nullptr)},
-                        {"motor_dynamics", name_of(config::kMotorDynamicsNames, g.plant.motor_dynamics)},
-                        {"fdd", name_of(config::kFddTypeNames, g.fdd.type)},
-                        {"parameters", {settings_text(g.sensors), settings_text(g.plant), settings_text(g.fdd)}}});
-  }
-  nlohmann::json j = summary_json(records);
-  j["campaign"] = c.config.file;
-  j["mission"] = c.model.config.file;
-  j["airframe"] = c.model.airframe.airframe.name;
-  j["rotor_count"] = p.rotor_count;
-  j["fingerprint"] = c.fingerprint;
-  j["plan"] = {{"fault_sets", sets},
-               {"fault_times", p.fault_times},
-               {"detection_delays", p.detection_delays},
-               {"effectiveness", p.effectiveness},
-               {"fault_kind", sim::to_string(p.fault_kind)},
-               {"initial_reliability_samples", p.random_initial_reliability ? p.initial_reliabilities.size() : 0},
-               {"settings", settings},
-               {"cases", cases},
-               {"fault_free", {{"runs", p.fault_free.runs}, {"first_seed", p.fault_free.first_seed}}},
-               {"runs", p.size()}};
-  return j;
-}
-
 CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOptions& options) {
   ProcessGroup alone;
   ProcessGroup& group = options.group ? *options.group : alone;
@@ -191,7 +148,7 @@ CampaignStatus run_campaign(const Campaign& c, const fs::path& dir, const RunOpt
       }
     }
     if (!st.complete) return;
-    st.summary = campaign_summary(c, st.records);
+    st.summary = summarize(st.records);
     store.complete(st.records, st.summary);
   });
   return st;

@@ -10,38 +10,8 @@
 
 namespace hamr::campaign {
 
-namespace {
-
-/// The plan's part of run `index`'s record (no flight yet).
-RunRecord planned_record(const Campaign& c, std::size_t index) {
-  const RunPlan& p = c.plan;
-  const PlannedRun& run = p.runs.at(index);
-  const mission::CaseConfig& cc = p.cases[run.case_index];
-  RunRecord r;
-  r.index = run.index;
-  r.fault_set = p.fault_sets[run.fault_set];
-  r.fault_time = p.fault_times[run.fault_time];
-  r.detection_delay = p.detection_delays[run.delay];
-  r.effectiveness = p.effectiveness;
-  r.case_name = cc.name;
-  r.policy = cc.policy;
-  r.algorithm2 = cc.algorithm2;
-  r.sample = run.sample;
-  r.sensor_seed = run.sensor_seed;
-  r.setting = run.setting;
-  const FlightSetting& g = p.settings[run.setting];
-  r.sensors = g.sensors.enabled;
-  r.motor_dynamics = g.plant.motor_dynamics;
-  r.fdd = g.fdd.type;
-  r.initial_reliability = p.initial_reliabilities[run.sample];
-  r.prediction = p.predictions[run.fault_set];
-  return r;
-}
-
-}  // namespace
-
 RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight) {
-  RunRecord r = planned_record(c, index);
+  RunRecord r{run_parameters(c.plan, index), {}};
   const mission::CaseConfig& cc = c.plan.cases[c.plan.runs[index].case_index];
   try {
     // The campaign keeps no time series; the run's R0 sample.
@@ -153,7 +123,7 @@ std::size_t execute(const Campaign& c, RunQueue& queue, const ExecuteOptions& op
         r = fly_run(c, *index, options.flight);
       } catch (const std::exception& e) {  // e.g. out of memory outside the flight: still a result
         try {
-          r = planned_record(c, *index);
+          r = RunRecord{run_parameters(c.plan, *index), {}};
           r.outcome = Outcome::Error;
           r.error = e.what();
         } catch (...) {

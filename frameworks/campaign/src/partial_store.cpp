@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "hamr/campaign/campaign_page.hpp"
+#include "hamr/campaign/results_csv.hpp"
 #include "hamr/core/atomic_output.hpp"
 #include "hamr/core/error.hpp"
 #include "hamr/core/input_file.hpp"
@@ -47,21 +48,9 @@ std::vector<std::string> complete_lines(const std::string& text) {
   return lines;
 }
 
-/// The record's plan echo matches the plan's run of the same index.
+/// The record's plan echo is the plan's run of the same index.
 bool matches_plan(const Campaign& c, const RunRecord& r) {
-  if (r.index >= c.plan.size()) return false;
-  const RunPlan& p = c.plan;
-  const PlannedRun& run = p.runs[r.index];
-  const mission::CaseConfig& cc = p.cases[run.case_index];
-  const Prediction& q = p.predictions[run.fault_set];
-  const FlightSetting& g = p.settings[run.setting];
-  const bool same_setting = r.setting == run.setting && r.sensors == g.sensors.enabled &&
-                            r.motor_dynamics == g.plant.motor_dynamics && r.fdd == g.fdd.type;
-  return same_setting && r.fault_set == p.fault_sets[run.fault_set] && r.fault_time == p.fault_times[run.fault_time] &&
-         r.detection_delay == p.detection_delays[run.delay] && r.effectiveness == p.effectiveness &&
-         r.case_name == cc.name && r.policy == cc.policy && r.algorithm2 == cc.algorithm2 && r.sample == run.sample &&
-         r.sensor_seed == run.sensor_seed && r.initial_reliability == p.initial_reliabilities[run.sample] && r.prediction.controllable == q.controllable &&
-         r.prediction.acai == q.acai && r.prediction.rank == q.rank && r.prediction.exact == q.exact;
+  return r.index < c.plan.size() && r.parameters() == run_parameters(c.plan, r.index);
 }
 
 /// Whether `name` is a partial file's: results.partial.csv or results.partial.R.csv.
@@ -302,12 +291,12 @@ void PartialStore::remove_partials_except(const fs::path& keep) const {
   }
 }
 
-void PartialStore::complete(const std::vector<RunRecord>& runs, const nlohmann::json& summary) const {
+void PartialStore::complete(const std::vector<RunRecord>& runs, const CampaignSummary& summary) const {
   std::string text = csv_header(c_.plan.rotor_count) + "\n";
   for (const RunRecord& r : runs) text += csv_line(r) + "\n";
   AtomicOutput out(dir_);
   out.write(results_file().filename(), text);
-  out.write(summary_file().filename(), summary.dump(2) + "\n");
+  out.write(summary_file().filename(), summary_document(c_, summary, runs).dump(2) + "\n");
   out.write(page_file().filename(), campaign_page(c_, runs, summary));
   out.commit();
   for (const fs::path& f : partial_files()) {

@@ -178,6 +178,30 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
   return p;
 }
 
+RunParameters run_parameters(const RunPlan& p, std::size_t index) {
+  const PlannedRun& run = p.runs.at(index);
+  const mission::CaseConfig& cc = p.cases[run.case_index];
+  const FlightSetting& g = p.settings[run.setting];
+  RunParameters r;
+  r.index = run.index;
+  r.fault_set = p.fault_sets[run.fault_set];
+  r.fault_time = p.fault_times[run.fault_time];
+  r.detection_delay = p.detection_delays[run.delay];
+  r.effectiveness = p.effectiveness;
+  r.case_name = cc.name;
+  r.policy = cc.policy;
+  r.algorithm2 = cc.algorithm2;
+  r.sample = run.sample;
+  r.setting = run.setting;
+  r.sensors = g.sensors.enabled;
+  r.motor_dynamics = g.plant.motor_dynamics;
+  r.fdd = g.fdd.type;
+  r.sensor_seed = run.sensor_seed;
+  r.initial_reliability = p.initial_reliabilities[run.sample];
+  r.prediction = p.predictions[run.fault_set];
+  return r;
+}
+
 std::string canonical_text(const RunPlan& p) {
   using detail::number;
   std::string s = "hamr campaign plan v1\nrotors " + std::to_string(p.rotor_count) + "\neffectiveness " +
@@ -205,6 +229,11 @@ std::string canonical_text(const RunPlan& p) {
     if (c.policy == allocation::Policy::Optimal) {  // the parameters of optimal_allocation.hpp
       s += " " + number(c.weight) + " " + number(c.authority) + " " + number(c.concentration);
     }
+    // Named only when not the default, so that the plans of earlier campaigns keep their text.
+    if (c.saturation != allocation::Desaturation::Paper) {
+      s += " saturation " + std::string(name_of(allocation::kDesaturationNames, c.saturation));
+    }
+    if (c.inner) s += " inner " + std::string(name_of(mission::kInnerLoopNames, *c.inner));
     s += "\n";
   }
   for (std::size_t g = 0; g < p.settings.size(); ++g) {

@@ -17,7 +17,7 @@
 #include "bindings.hpp"
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/campaign_runner.hpp"
-#include "hamr/campaign/results.hpp"
+#include "hamr/campaign/results_csv.hpp"
 #include "hamr/core/input_limits.hpp"
 #include "hamr/core/number.hpp"
 #include "hamr/mission/flights.hpp"
@@ -175,7 +175,7 @@ void bind_campaign(py::module_& m) {
           throw py::error_already_set();
         }
         if (status.complete) {
-          py::object summary = to_python(status.summary);
+          py::object summary = to_python(campaign::summary_document(c, status.summary, status.records));
           summary["results"] = results_arrays(status.records, c.plan.rotor_count);
           return summary;
         }

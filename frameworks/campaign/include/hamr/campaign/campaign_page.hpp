@@ -18,11 +18,11 @@
 /// campaign and mission files reach the page only through html_text
 /// (hamr/core/escape.hpp).
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "hamr/campaign/campaign.hpp"
+#include "hamr/campaign/campaign_summary.hpp"
 #include "hamr/campaign/results.hpp"
 
 namespace hamr::campaign {
@@ -38,7 +38,7 @@ const char* cause_class(const std::string& cause);
 const char* grid_class(const RunRecord& r, const std::string& cause);
 
 /// The page of the complete campaign: `records` sorted by index, `summary`
-/// its summary.json (campaign_summary).
-std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& records, const nlohmann::json& summary);
+/// their summary (summarize()).
+std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& records, const CampaignSummary& summary);
 
 }  // namespace hamr::campaign

@@ -42,6 +42,7 @@
 
 #include "hamr/campaign/campaign.hpp"
 #include "hamr/campaign/campaign_driver.hpp"
+#include "hamr/campaign/campaign_summary.hpp"
 #include "hamr/campaign/executor.hpp"
 #include "hamr/campaign/process_group.hpp"
 #include "hamr/campaign/results.hpp"
@@ -73,11 +74,8 @@ struct CampaignStatus {
   bool complete = false;            ///< every run finished: results.csv and summary.json written
   double seconds = 0.0;             ///< wall time spent flying in this call (until every rank was done)
   std::vector<RunRecord> records;   ///< all finished runs, sorted by index (rank 0)
-  nlohmann::json summary;           ///< the summary.json document (when complete; rank 0)
+  CampaignSummary summary;          ///< of the records, when complete (rank 0); summary.json: summary_document(c, summary, records)
 };
-
-/// The summary.json document of a complete campaign (records sorted by index).
-nlohmann::json campaign_summary(const Campaign& c, const std::vector<RunRecord>& records);
 
 /// Flies the campaign into `dir` (created if needed), resuming from its
 /// partial files. Alone, I/O failures and a locked directory throw

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "hamr/campaign/campaign.hpp"
+#include "hamr/campaign/campaign_summary.hpp"
 #include "hamr/campaign/results.hpp"
 #include "hamr/core/error.hpp"
 
@@ -99,9 +100,10 @@ class PartialStore {
   /// Removes every partial file except `keep`.
   void remove_partials_except(const std::filesystem::path& keep) const;
   /// Writes results.csv (`runs` in their order: merge() them first),
-  /// summary.json and index.html (campaign_page), all or none (one
+  /// summary.json (summary_document of `summary`, the summary of `runs`)
+  /// and index.html (campaign_page), all or none (one
   /// AtomicOutput), then removes every partial file.
-  void complete(const std::vector<RunRecord>& runs, const nlohmann::json& summary) const;
+  void complete(const std::vector<RunRecord>& runs, const CampaignSummary& summary) const;
 
   /// One partial file of `store` opened for appending (it must exist:
   /// rewrite(); O_APPEND | O_NOFOLLOW), one row per run, each written by one

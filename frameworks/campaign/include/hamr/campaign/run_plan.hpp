@@ -37,6 +37,7 @@ struct Prediction {
   double acai = 0.0;          ///< > epsilon iff controllable; exactly 0 on the boundary
   int rank = 0;               ///< rank of the effective columns of B_str
   bool exact = false;         ///< exact (rational) arithmetic decided
+  bool operator==(const Prediction&) const = default;
 };
 
 /// Prediction for the rotors `failed` left with effectiveness e in [0, 1):
@@ -103,6 +104,33 @@ struct RunPlan {
 
   std::size_t size() const { return runs.size(); }
 };
+
+/// A run's identity: everything the plan fixes about run `index`, resolved
+/// from the plan's tables (the first half of its RunRecord, results.hpp).
+/// Compared as one value: a record read back from a partial file belongs to
+/// the plan iff its parameters equal the plan's (PartialStore).
+struct RunParameters {
+  std::size_t index = 0;
+  RotorSet fault_set = 0;
+  double fault_time = 0.0, detection_delay = 0.0, effectiveness = 0.0;
+  std::string case_name;
+  allocation::Policy policy = allocation::Policy::Nominal;
+  bool algorithm2 = false;
+  std::size_t sample = 0;                    ///< PlannedRun::sample
+  std::size_t setting = 0;                   ///< PlannedRun::setting
+  // That setting's sensors type (with sensors: imu_gnss), plant.motor_dynamics and fdd.type.
+  bool sensors = false;
+  config::MotorDynamics motor_dynamics = config::MotorDynamics::None;
+  config::FddType fdd = config::FddType::FixedDelay;
+  std::optional<std::uint64_t> sensor_seed;  ///< PlannedRun::sensor_seed (unset: no sensors)
+  std::vector<double> initial_reliability;   ///< R^0, one per rotor
+  Prediction prediction;                     ///< of the fault set
+
+  bool operator==(const RunParameters&) const = default;
+};
+
+/// The parameters of run `index` of the plan (std::out_of_range past its end).
+RunParameters run_parameters(const RunPlan& plan, std::size_t index);
 
 /// Builds the plan. A fault-free run's fault set is the empty set (added to
 /// fault_sets after the campaign's sets unless they list it) and its
