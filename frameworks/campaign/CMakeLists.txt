@@ -1,5 +1,5 @@
 find_package(Threads REQUIRED)
-add_library(hamr_campaign src/campaign_config.cpp src/run_plan.cpp src/results.cpp src/results_csv.cpp src/campaign_summary.cpp src/disagreement.cpp src/executor.cpp
+add_library(hamr_campaign src/campaign_config.cpp src/run_plan.cpp src/prediction.cpp src/fault_sets.cpp src/initial_reliability.cpp src/results.cpp src/results_csv.cpp src/campaign_summary.cpp src/disagreement.cpp src/executor.cpp
                           src/campaign.cpp src/campaign_runner.cpp src/partial_store.cpp src/campaign_driver.cpp
                           src/group_scheduler.cpp src/directory_lock.cpp src/process_group.cpp src/work_sharing.cpp
                           src/campaign_page.cpp)

@@ -1,83 +1,12 @@
 #include "hamr/campaign/run_plan.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <random>
-#include <stdexcept>
 #include <type_traits>
 
-#include "hamr/controllability/acai.hpp"
 #include "hamr/core/error.hpp"
 #include "text.hpp"
 
 namespace hamr::campaign {
-namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
-
-Prediction predict(const CompiledAirframe& ca, RotorSet failed, double effectiveness) {
-  if (!(effectiveness >= 0.0 && effectiveness < 1.0)) {
-    throw std::invalid_argument("predict: effectiveness must lie in [0, 1)");
-  }
-  const Airframe& af = ca.airframe;
-  const int n = af.rotor_count();
-  controllability::Assessment a;
-  // The compiled airframe's band: the same verdict rule as the compiler's (docs/verdict_rule.md).
-  if (effectiveness == 0.0) {
-    a = controllability::assess(af, all_rotors(n) & ~failed, controllability::ThrustLimit::Rated, ca.band);
-  } else {
-    Eigen::VectorXd u_max = af.u_max();
-    for (int i : indices(failed)) u_max(i) *= effectiveness;
-    a = controllability::assess(af.B_str, u_max, af.hover_point(), controllability::ThrustLimit::Rated, ca.band);
-  }
-  return {a.controllable, a.acai, a.rank, a.exact};
-}
-
-std::uint64_t binomial(int n, int k) {
-  if (k < 0 || k > n) return 0;
-  std::uint64_t c = 1;
-  for (int j = 1; j <= k; ++j) c = c * static_cast<std::uint64_t>(n - k + j) / static_cast<std::uint64_t>(j);
-  return c;
-}
-
-std::vector<RotorSet> subsets_of_size(int n, int size) {
-  if (n < 1 || n > kMaxRotors || size < 1 || size > n) {
-    throw std::invalid_argument("subsets_of_size: need 1 <= size <= n <= " + std::to_string(kMaxRotors));
-  }
-  std::vector<RotorSet> out;
-  out.reserve(static_cast<std::size_t>(binomial(n, size)));
-  std::vector<int> idx(static_cast<std::size_t>(size));
-  for (int j = 0; j < size; ++j) idx[static_cast<std::size_t>(j)] = j;
-  for (;;) {
-    RotorSet s = 0;
-    for (int i : idx) s |= RotorSet{1} << i;
-    out.push_back(s);
-    // Next combination in lexicographic order: bump the last index that can move.
-    int j = size - 1;
-    while (j >= 0 && idx[static_cast<std::size_t>(j)] == n - size + j) --j;
-    if (j < 0) break;
-    ++idx[static_cast<std::size_t>(j)];
-    for (int l = j + 1; l < size; ++l) idx[static_cast<std::size_t>(l)] = idx[static_cast<std::size_t>(l - 1)] + 1;
-  }
-  return out;
-}
-
-std::vector<double> initial_reliability_sample(std::uint64_t seed, std::uint64_t k, int n, double min, double max) {
-  std::mt19937_64 gen(splitmix64(splitmix64(seed) + k));
-  std::vector<double> R(static_cast<std::size_t>(n));
-  for (double& r : R) {
-    const double u = static_cast<double>(gen() >> 11) * 0x1.0p-53;  // [0, 1)
-    r = min + (max - min) * u;
-  }
-  return R;
-}
 
 namespace {
 

@@ -8,14 +8,11 @@
 ///   seeds x R^0 samples x flight settings x cases,
 /// run i = plan.runs[i]. The empty fault set (no fault) is a fault set like
 /// any other: predicted by the same rule (the healthy airframe).
-/// Beside every fault set, the compiler's prediction: are the remaining rotors
-/// controllable at the rated thrust limit (rank 4 and ACAI of Du et al. 2015 >
-/// epsilon, hamr::controllability::assess under the compiled airframe's band:
-/// the verdict rule of docs/verdict_rule.md)? For the reference octorotor a
-/// double failure is predicted uncontrollable exactly when it contains a
-/// minimal cut set of eq. (47) (paper Section 5.1).
+/// Beside every fault set, the compiler's prediction (prediction.hpp); the
+/// fault sets of a size: fault_sets.hpp; the R^0 samples:
+/// initial_reliability.hpp.
 /// The plan is a pure function of its inputs; its normalised text
-/// (canonical_text()) identifies it for resuming (RunPlan::fingerprint).
+/// (canonical_text()) identifies it for resuming (Campaign::fingerprint).
 
 #include <cstddef>
 #include <cstdint>
@@ -24,41 +21,15 @@
 #include <vector>
 
 #include "hamr/campaign/campaign_config.hpp"
+#include "hamr/campaign/fault_sets.hpp"
+#include "hamr/campaign/initial_reliability.hpp"
+#include "hamr/campaign/prediction.hpp"
 #include "hamr/core/text.hpp"
 #include "hamr/compiler/compiled_airframe.hpp"
 #include "hamr/core/rotor_set.hpp"
 #include "hamr/mission/mission_config.hpp"
 
 namespace hamr::campaign {
-
-/// The compiler's verdict on a fault set (controllability::Assessment at ThrustLimit::Rated).
-struct Prediction {
-  bool controllable = false;  ///< rank 4 and hover point strictly inside the attainable set
-  double acai = 0.0;          ///< > epsilon iff controllable; exactly 0 on the boundary
-  int rank = 0;               ///< rank of the effective columns of B_str
-  bool exact = false;         ///< exact (rational) arithmetic decided
-  bool operator==(const Prediction&) const = default;
-};
-
-/// Prediction for the rotors `failed` left with effectiveness e in [0, 1):
-/// e = 0 removes them (assess the complement); e > 0 keeps them with the
-/// thrust range [0, e u_max]. Throws std::invalid_argument for e outside [0, 1).
-Prediction predict(const CompiledAirframe& ca, RotorSet failed, double effectiveness);
-
-/// Every subset of the n rotors with `size` elements, in the reports'
-/// lexicographic order of their ascending rotor lists ({1,2} < {1,3} < ... < {7,8}).
-/// Requires 1 <= size <= n <= kMaxRotors (std::invalid_argument).
-std::vector<RotorSet> subsets_of_size(int n, int size);
-
-/// Binomial coefficient C(n, k) (0 for k outside [0, n]).
-std::uint64_t binomial(int n, int k);
-
-/// R^0 of sample k: R_i = min + (max - min) u_i, i = 1..n, with u_i in [0, 1)
-/// the top 53 bits of successive outputs of std::mt19937_64 seeded with
-/// splitmix64(splitmix64(seed) + k). The generator's output sequence is fixed
-/// by the C++ standard, so the draw depends only on (seed, k, n, min, max):
-/// not on the platform, the thread count or the other samples.
-std::vector<double> initial_reliability_sample(std::uint64_t seed, std::uint64_t k, int n, double min, double max);
 
 /// One combination of the per-flight settings (the campaign's, or the
 /// mission's where the campaign gives none); the detection delay is the
