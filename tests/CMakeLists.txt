@@ -31,7 +31,7 @@ add_subdirectory(support)
 
 # One folder per framework (core: its output components; exact is tested under controllability, whose
 # verdicts use it), then the codegen backend, the autopilot exports and the cross-module properties.
-foreach(dir core airframe controllability reliability control allocation sim estimation mission campaign flightlog assess
+foreach(dir core config airframe controllability reliability control allocation sim estimation mission campaign flightlog assess
             codegen autopilot properties)
   add_subdirectory(${dir})
 endforeach()

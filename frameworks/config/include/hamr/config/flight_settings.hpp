@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "hamr/config/field_list.hpp"
 #include "hamr/config/yaml_reader.hpp"
 #include "hamr/core/enum_names.hpp"
 #include "hamr/estimation/residual_detector.hpp"
@@ -89,6 +90,82 @@ struct FlightSettings {
   double detection_delay = 1.0;  ///< [s], fdd type fixed_delay
 };
 
+/// The estimator's pre-flight alignment: [0, 600] s (10 minutes on the ground).
+inline constexpr Bounds kAlignment = closed(0.0, 600.0, "s");
+
+// The field lists (field_list.hpp) of the settings: their keys in a mission
+// or campaign file, in the order of the canonical text.
+
+template <>
+struct FieldList<sim::ImuNoise> {
+  template <class S, class V>
+  static void visit(S& n, V& v) {
+    v.number("noise_density", n.noise_density, Rule::NonNegative);
+    v.number("random_walk", n.random_walk, Rule::NonNegative);
+    v.number("bias_correlation_time", n.bias_correlation_time, Rule::Positive);
+    v.number("turn_on_bias_sigma", n.turn_on_bias_sigma, Rule::NonNegative);
+  }
+};
+
+template <>
+struct FieldList<sim::WhiteNoise> {
+  template <class S, class V>
+  static void visit(S& w, V& v) {
+    v.number("sigma", w.sigma, Rule::NonNegative);
+    v.number("turn_on_bias_sigma", w.turn_on_bias_sigma, Rule::NonNegative);
+  }
+};
+
+/// The sensors of an imu_gnss setting (its `type` is read apart: `none` may be a scalar).
+template <>
+struct FieldList<SensorsConfig> {
+  template <class S, class V>
+  static void visit(S& c, V& v) {
+    v.whole("seed", c.seed, 0, limits::kMaxWhole);
+    v.choice("estimator", c.estimator, kEstimatorNames);
+    v.number("alignment", c.alignment, Bounded{kAlignment});
+    v.group("gyroscope", c.parameters.gyroscope);
+    v.group("accelerometer", c.parameters.accelerometer);
+    v.group("position", c.parameters.position);
+    v.group("velocity", c.parameters.velocity);
+    v.group("tilt", c.parameters.tilt);
+    v.group("heading", c.parameters.heading);
+  }
+};
+
+template <>
+struct FieldList<PlantConfig> {
+  template <class S, class V>
+  static void visit(S& p, V& v) {
+    v.choice("motor_dynamics", p.motor_dynamics, kMotorDynamicsNames);
+    v.number("max_rotor_acceleration", p.max_rotor_acceleration, Rule::Positive);
+  }
+};
+
+template <>
+struct FieldList<estimation::ResidualDetectorParameters> {
+  template <class S, class V>
+  static void visit(S& r, V& v) {
+    v.number("false_alarm_rate", r.false_alarm_rate, Rule::Positive);
+    v.whole("confirmation_samples", r.confirmation_samples, 1, 100);
+    v.number("revision_time", r.revision_time, Rule::NonNegative);
+    v.number("warmup_time", r.warmup_time, Rule::NonNegative);
+    v.number("baseline_time_constant", r.baseline_time_constant, Rule::Positive);
+    v.number("min_loss", r.min_loss, Rule::OpenUnit);
+  }
+};
+
+template <>
+struct FieldList<estimation::RpmDetectorParameters> {
+  template <class S, class V>
+  static void visit(S& r, V& v) {
+    v.number("false_alarm_rate", r.false_alarm_rate, Rule::Positive);
+    v.whole("confirmation_samples", r.confirmation_samples, 1, 100);
+    v.number("revision_time", r.revision_time, Rule::NonNegative);
+    v.number("min_speed", r.min_speed, Rule::OpenUnit);
+  }
+};
+
 /// `KEY: none` or `KEY: {type: imu_gnss, ...}` of `parent`.
 SensorsConfig read_sensors(const YamlMap& parent, const std::string& key);
 /// The `plant` map.
@@ -110,10 +187,11 @@ void check_estimator(const SensorsConfig& s, double inner_sample, double gravity
 
 /// The `type` word of a sensors setting: "none" or "imu_gnss" (kSensorsTypeNames).
 inline const char* sensors_type(const SensorsConfig& s) { return name_of(kSensorsTypeNames, s.enabled).data(); }
-/// Canonical one-line texts of the settings, every parameter in a fixed
-/// order and numbers in the round-trip syntax of hamr/core/number.hpp: equal
-/// texts are equal settings (the campaign's duplicate check, plan and
-/// summary).
+/// Canonical one-line texts of the settings, by their field lists (FieldText:
+/// every parameter in list order, numbers in the round-trip syntax of
+/// hamr/core/number.hpp): equal texts are equal settings (the campaign's
+/// duplicate check, plan and summary). "sensors TYPE" with, for imu_gnss,
+/// each field after its key; "plant" and "fdd TYPE" with the values alone.
 std::string settings_text(const SensorsConfig& s);
 std::string settings_text(const PlantConfig& p);
 std::string settings_text(const FddConfig& f);
