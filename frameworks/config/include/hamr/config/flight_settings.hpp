@@ -142,13 +142,19 @@ struct FieldList<PlantConfig> {
   }
 };
 
+/// The keys the residual and rpm detectors share, first in both lists.
+template <class S, class V>
+void visit_confirmation(S& r, V& v) {
+  v.number("false_alarm_rate", r.false_alarm_rate, Rule::Positive);
+  v.whole("confirmation_samples", r.confirmation_samples, 1, 100);
+  v.number("revision_time", r.revision_time, Rule::NonNegative);
+}
+
 template <>
 struct FieldList<estimation::ResidualDetectorParameters> {
   template <class S, class V>
   static void visit(S& r, V& v) {
-    v.number("false_alarm_rate", r.false_alarm_rate, Rule::Positive);
-    v.whole("confirmation_samples", r.confirmation_samples, 1, 100);
-    v.number("revision_time", r.revision_time, Rule::NonNegative);
+    visit_confirmation(r, v);
     v.number("warmup_time", r.warmup_time, Rule::NonNegative);
     v.number("baseline_time_constant", r.baseline_time_constant, Rule::Positive);
     v.number("min_loss", r.min_loss, Rule::OpenUnit);
@@ -159,9 +165,7 @@ template <>
 struct FieldList<estimation::RpmDetectorParameters> {
   template <class S, class V>
   static void visit(S& r, V& v) {
-    v.number("false_alarm_rate", r.false_alarm_rate, Rule::Positive);
-    v.whole("confirmation_samples", r.confirmation_samples, 1, 100);
-    v.number("revision_time", r.revision_time, Rule::NonNegative);
+    visit_confirmation(r, v);
     v.number("min_speed", r.min_speed, Rule::OpenUnit);
   }
 };
