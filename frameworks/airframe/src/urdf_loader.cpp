@@ -70,8 +70,9 @@ using tinyxml2::XMLElement;
 // Small text helpers
 // ---------------------------------------------------------------------------
 
-/// One line: newlines and tabs folded into spaces; at most 400 characters.
-std::string one_line(std::string s) {
+/// A library message folded for readability: newlines and tabs as spaces, at most 400
+/// characters (the CLI then escapes what is left: hamr::one_line).
+std::string folded(std::string s) {
   for (char& c : s) {
     if (c == '\n' || c == '\r' || c == '\t') c = ' ';
   }
@@ -128,11 +129,11 @@ void parse_xml(const std::string& text, std::size_t max_links, UrdfDocument& doc
   if (doc.xml.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     const char* s1 = doc.xml.ErrorStr();
     throw InputError(doc.file, "line " + std::to_string(doc.xml.ErrorLineNum()),
-                     std::string("not well-formed XML (") + one_line(s1 ? s1 : doc.xml.ErrorName()) + ")");
+                     std::string("not well-formed XML (") + folded(s1 ? s1 : doc.xml.ErrorName()) + ")");
   }
   const XMLElement* robot = doc.xml.RootElement();
   if (!robot || std::string_view(robot->Name()) != "robot") {
-    throw InputError(doc.file, robot ? "<" + one_line(robot->Name()) + ">" + at_line(robot) : "document",
+    throw InputError(doc.file, robot ? "<" + folded(robot->Name()) + ">" + at_line(robot) : "document",
                      "not a URDF: the root element must be <robot>");
   }
   doc.robot = robot;
@@ -319,7 +320,7 @@ void check_tree(const UrdfDocument& doc) {
 class CapturingOutputHandler final : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors.push_back(one_line(text));
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors.push_back(folded(text));
   }
   std::vector<std::string> errors;
 };
@@ -361,7 +362,7 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const U
     try {
       model = urdf::parseURDF(xml);
     } catch (const std::exception& e) {
-      exception_text = one_line(e.what());
+      exception_text = folded(e.what());
     }
   }
   if (!model) {
@@ -369,7 +370,7 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, const U
     for (const auto& e : handler.errors) why += (why.empty() ? "" : "; ") + e;
     if (!exception_text.empty()) why += (why.empty() ? "" : "; ") + exception_text;
     if (why.empty()) why = "unknown error";
-    throw InputError(doc.file, doc.robot_element, "not a valid URDF (urdfdom: " + one_line(why) + ")");
+    throw InputError(doc.file, doc.robot_element, "not a valid URDF (urdfdom: " + folded(why) + ")");
   }
   return model;
 }

@@ -85,31 +85,28 @@ py::dict controller_design(const mission::MissionModel& model) {
   static constexpr std::array<const char*, 4> kInnerInputs = {"T", "tau_x", "tau_y", "tau_z"};
   static constexpr std::array<const char*, 4> kOuterStates = {"x", "y", "vx", "vy"};
   static constexpr std::array<const char*, 2> kOuterInputs = {"phi_ref", "theta_ref"};
-  py::dict in, out, d;
-  in["states"] = names(kInnerStates);
-  in["inputs"] = names(kInnerInputs);
-  in["A"] = Eigen::MatrixXd(inner.A);
-  in["B"] = Eigen::MatrixXd(inner.B);
-  in["sample"] = gains.t_s_in;
-  in["Ad"] = Eigen::MatrixXd(c.Ad_in());
-  in["Bd"] = Eigen::MatrixXd(c.Bd_in());
-  in["Q"] = Eigen::MatrixXd(gains.Q_in);
-  in["R"] = Eigen::MatrixXd(gains.R_in);
-  in["P"] = Eigen::MatrixXd(c.P_in());
-  in["K"] = Eigen::MatrixXd(c.K_in());
-  out["states"] = names(kOuterStates);
-  out["inputs"] = names(kOuterInputs);
-  out["A"] = Eigen::MatrixXd(outer.A);
-  out["B"] = Eigen::MatrixXd(outer.B);
-  out["sample"] = gains.t_s_o;
-  out["Ad"] = Eigen::MatrixXd(c.Ad_o());
-  out["Bd"] = Eigen::MatrixXd(c.Bd_o());
-  out["Q"] = Eigen::MatrixXd(gains.Q_o);
-  out["R"] = Eigen::MatrixXd(gains.R_o);
-  out["P"] = Eigen::MatrixXd(c.P_o());
-  out["K"] = Eigen::MatrixXd(c.K_o());
-  d["inner"] = in;
-  d["outer"] = out;
+  // One loop's dict: its names, (A, B), sample, ZOH (Ad, Bd), weights, DARE solution and gain.
+  const auto loop = [](const auto& states, const auto& inputs, const control::ContinuousModel& m, double sample,
+                       const auto& Ad, const auto& Bd, const auto& Q, const auto& R, const auto& P, const auto& K) {
+    py::dict l;
+    l["states"] = names(states);
+    l["inputs"] = names(inputs);
+    l["A"] = Eigen::MatrixXd(m.A);
+    l["B"] = Eigen::MatrixXd(m.B);
+    l["sample"] = sample;
+    l["Ad"] = Eigen::MatrixXd(Ad);
+    l["Bd"] = Eigen::MatrixXd(Bd);
+    l["Q"] = Eigen::MatrixXd(Q);
+    l["R"] = Eigen::MatrixXd(R);
+    l["P"] = Eigen::MatrixXd(P);
+    l["K"] = Eigen::MatrixXd(K);
+    return l;
+  };
+  py::dict d;
+  d["inner"] = loop(kInnerStates, kInnerInputs, inner, gains.t_s_in, c.Ad_in(), c.Bd_in(), gains.Q_in, gains.R_in,
+                    c.P_in(), c.K_in());
+  d["outer"] = loop(kOuterStates, kOuterInputs, outer, gains.t_s_o, c.Ad_o(), c.Bd_o(), gains.Q_o, gains.R_o,
+                    c.P_o(), c.K_o());
   d["hover"] = Eigen::VectorXd(c.u_v_ff());
   d["mass"] = c.mass();
   d["gravity"] = c.gravity();
