@@ -28,18 +28,7 @@ void min_norm_step(const Eigen::Ref<const EffectivenessMatrix>& B, const std::ar
   for (Eigen::Index i = 0; i < n; ++i) {
     if (state[i] == Bound::Free) M.noalias() += B.col(i) * B.col(i).transpose();
   }
-  Eigen::Vector4d lambda = Eigen::Vector4d::Zero();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(M);
-  if (eig.info() == Eigen::Success) {
-    const Eigen::Vector4d& ev = eig.eigenvalues();  // ascending
-    const double cutoff = rcond_threshold * ev[3];
-    for (int k = 0; k < 4; ++k) {
-      if (ev[k] > cutoff && ev[k] > 0.0) {
-        const Eigen::Vector4d v = eig.eigenvectors().col(k);
-        lambda += (v.dot(r) / ev[k]) * v;
-      }
-    }
-  }
+  const Eigen::Vector4d lambda = detail::pseudo_inverse_solve(M, r, rcond_threshold);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double d = state[i] == Bound::Free ? B.col(i).dot(lambda) : 0.0;
     delta[i] = std::isfinite(d) ? d : 0.0;
@@ -56,6 +45,21 @@ Eigen::Vector4d residual(const Eigen::Ref<const EffectivenessMatrix>& B, const E
 }  // namespace
 
 namespace detail {
+
+Eigen::Vector4d pseudo_inverse_solve(const Eigen::Matrix4d& M, const Eigen::Vector4d& rhs, double rcond_threshold) {
+  Eigen::Vector4d x = Eigen::Vector4d::Zero();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(M);
+  if (eig.info() != Eigen::Success) return x;
+  const Eigen::Vector4d& ev = eig.eigenvalues();  // ascending
+  const double cutoff = rcond_threshold * ev[3];
+  for (int k = 0; k < 4; ++k) {
+    if (ev[k] > cutoff && ev[k] > 0.0) {
+      const Eigen::Vector4d v = eig.eigenvectors().col(k);
+      x += (v.dot(rhs) / ev[k]) * v;
+    }
+  }
+  return x;
+}
 
 void check_rotor_bounds(Eigen::Index n, const Eigen::Ref<const Eigen::VectorXd>& u_min,
                         const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size, const char* who) {

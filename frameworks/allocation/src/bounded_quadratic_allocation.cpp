@@ -1,7 +1,6 @@
 #include "hamr/allocation/bounded_quadratic_allocation.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -36,17 +35,7 @@ Eigen::Vector4d qp_solve_free(const QpColumns& A, const std::array<QpBound, kMax
     const Eigen::Vector4d mu = ldlt.solve(rhs);
     if (mu.allFinite()) return mu;
   }
-  Eigen::Vector4d mu = Eigen::Vector4d::Zero();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(M);
-  if (eig.info() != Eigen::Success) return mu;
-  const Eigen::Vector4d& ev = eig.eigenvalues();  // ascending
-  const double cutoff = rcond_threshold * ev[3];
-  for (int k = 0; k < 4; ++k) {
-    if (ev[k] > cutoff && ev[k] > 0.0) {
-      const Eigen::Vector4d v = eig.eigenvectors().col(k);
-      mu += (v.dot(rhs) / ev[k]) * v;
-    }
-  }
+  const Eigen::Vector4d mu = detail::pseudo_inverse_solve(M, rhs, rcond_threshold);
   return mu.allFinite() ? mu : Eigen::Vector4d::Zero();
 }
 

@@ -77,6 +77,13 @@ void check_bounded_problem(const Eigen::Ref<const EffectivenessMatrix>& B_CA, co
                            const Eigen::Ref<const Eigen::VectorXd>& u_min,
                            const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size,
                            double rcond_threshold, const char* who);
+
+/// M^+ rhs for a symmetric positive semi-definite 4 x 4 M (a sum of b_i b_i^T
+/// over free columns): the eigen-decomposition pseudo-inverse with the
+/// eigenvalues at or below rcond_threshold times the largest (and the
+/// non-positive ones) dropped; 0 when the decomposition fails.
+Eigen::Vector4d pseudo_inverse_solve(const Eigen::Matrix4d& M, const Eigen::Vector4d& rhs, double rcond_threshold);
+
 }  // namespace detail
 
 }  // namespace hamr::allocation
