@@ -139,6 +139,10 @@ TEST(Calibration, FreeConstantsOfEachReading) {
             (std::vector<FreeConstant>{FreeConstant::c, FreeConstant::beta}));
   EXPECT_EQ(parse_free_constants("tau_du, beta", LoadReading::TimeConstant),
             (std::vector<FreeConstant>{FreeConstant::tau_du, FreeConstant::beta}));
+  EXPECT_EQ(default_free_constants(LoadReading::Instantaneous), std::vector<FreeConstant>{FreeConstant::c});
+  EXPECT_EQ(parse_free_constants("c,beta", LoadReading::InstantaneousRate),
+            (std::vector<FreeConstant>{FreeConstant::c, FreeConstant::beta}));
+  EXPECT_THROW(parse_free_constants("tau_du", LoadReading::InstantaneousLoad), std::invalid_argument);
   EXPECT_THROW(parse_free_constants("tau_u", LoadReading::TimeAverage), std::invalid_argument);
   EXPECT_THROW(parse_free_constants("c", LoadReading::TimeConstant), std::invalid_argument);
   EXPECT_THROW(parse_free_constants("c,c", LoadReading::TimeAverage), std::invalid_argument);

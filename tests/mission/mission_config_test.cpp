@@ -251,6 +251,25 @@ TEST(MissionConfig, KeysTheReadingDoesNotUseAreErrorsNamingThem) {
   }
 }
 
+// The instantaneous readings (docs/prognostics.md, "Both given rows") have the
+// one constant c of time_average; the time constants are errors there too.
+TEST(MissionConfig, InstantaneousReadingsTakeTheOneConstant) {
+  TempDir dir("cfg");
+  const std::pair<const char*, reliability::LoadReading> readings[] = {
+      {"instantaneous", reliability::LoadReading::Instantaneous},
+      {"instantaneous_load", reliability::LoadReading::InstantaneousLoad},
+      {"instantaneous_rate", reliability::LoadReading::InstantaneousRate}};
+  for (const auto& [name, reading] : readings) {
+    const std::string ok = write_variant(dir, std::string(name) + ".yaml", [&](YAML::Node& r) { r["reliability"]["reading"] = name; });
+    EXPECT_EQ(load_mission(ok).reliability.reading, reading) << name;
+    const std::string bad = write_variant(dir, std::string(name) + "_tau.yaml", [&](YAML::Node& r) {
+      r["reliability"]["reading"] = name;
+      r["reliability"]["tau_u"] = 10.0;
+    });
+    expect_names(load_error(bad), bad, "reliability.tau_u", std::string("not used by reading ") + name);
+  }
+}
+
 TEST(MissionConfig, UnknownReading) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["reliability"]["reading"] = "cumulative"; });

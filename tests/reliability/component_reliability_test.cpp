@@ -1,5 +1,5 @@
-// Load-dependent component reliability, paper eqs. (34)-(37), in both
-// readings of the load terms of (36) (component_reliability.hpp): against
+// Load-dependent component reliability, paper eqs. (34)-(37), in every
+// reading of the load terms of (36) (component_reliability.hpp): against
 // their closed forms for constant and ramp thrusts, the beta x10 switch below
 // R_th (Section 7.1), a rotor reported faulty (Section 7.3), and the
 // trapezoid scheme against a fine-step reference.
@@ -43,6 +43,16 @@ ReliabilityParameters time_constant_parameters() {
   p.udot_ref_per_umax = 20.0;
   return p;
 }
+
+/// The same constants with reading r (time_average, instantaneous,
+/// instantaneous_load or instantaneous_rate: the readings with the one constant c).
+ReliabilityParameters one_constant_parameters(LoadReading r) {
+  ReliabilityParameters p = time_average_parameters();
+  p.reading = r;
+  return p;
+}
+constexpr std::array<LoadReading, 4> kOneConstantReadings{LoadReading::TimeAverage, LoadReading::Instantaneous,
+                                                          LoadReading::InstantaneousLoad, LoadReading::InstantaneousRate};
 
 /// Closed form of (34)-(37), time_constant reading, constant thrust
 /// (G_du = 0): lambda is linear in t, Lambda(t) = lambda0 (t + beta_eff a
@@ -131,8 +141,12 @@ void expect_constant_load_closed_form(const ReliabilityParameters& p, double ear
 // (34)-(37), time_average, constant thrust: G_u = u/u_max, G_du = 0, lambda,
 // R and t_m as the closed form, before and after the beta x10 switch at R_th
 // (Section 7.1); lambda(0) = lambda0 before the first step.
+// The instantaneous readings have the same closed form for a constant thrust
+// (u_norm = a, du = 0): the readings differ only where the load changes.
 TEST(ComponentReliability, TimeAverageConstantLoadClosedFormWithBetaSwitch) {
-  const auto p = time_average_parameters();
+  for (const LoadReading r : kOneConstantReadings) {
+  SCOPED_TRACE(to_string(r));
+  const auto p = one_constant_parameters(r);
   const Eigen::Vector3d R0(0.95, 0.83, 0.55);  // as in expect_constant_load_closed_form
   const ComponentReliability fresh(p, R0, Eigen::Vector3d(kUmax, kUmax, 30.0));
   for (int i = 0; i < 3; ++i) {
@@ -153,6 +167,7 @@ TEST(ComponentReliability, TimeAverageConstantLoadClosedFormWithBetaSwitch) {
       EXPECT_NEAR(terms.total(), std::log(R0[i] / cr.R()[i]), 1e-11);
     }
   });
+  }
 }
 
 // time_average, ramp: the first step holds u0 (du = 0 by definition), then
@@ -237,7 +252,10 @@ std::pair<double, double> flight_of(const ReliabilityParameters& p, double dt, d
 // misses |u(dt) - u(0)|, first order in dt unless u'(0) = 0.
 TEST(ComponentReliability, TrapezoidSchemeConvergesToTheFineStepReference) {
   const auto u_of_t = [](double t) { return 10.0 + 3.0 * (1.0 - std::cos(0.7 * t)) + 1.5 * (1.0 - std::cos(2.3 * t)); };
-  for (ReliabilityParameters p : {time_average_parameters(), time_constant_parameters()}) {
+  for (ReliabilityParameters p : {time_average_parameters(), time_constant_parameters(),
+                                  one_constant_parameters(LoadReading::Instantaneous),
+                                  one_constant_parameters(LoadReading::InstantaneousLoad),
+                                  one_constant_parameters(LoadReading::InstantaneousRate)}) {
     SCOPED_TRACE(to_string(p.reading));
     p.lambda0 = 2e-4;
     const double t_end = 300.0, dt = 0.05;
@@ -268,13 +286,14 @@ TEST(ComponentReliability, TimeConstantConstantLoadClosedFormWithBetaSwitch) {
 // t_m falls strictly inside a step and is located there, not at a sample
 // (both readings; their closed forms).
 TEST(ComponentReliability, MaintenanceTimeInterpolatedInsideStep) {
-  for (const ReliabilityParameters& p : {time_average_parameters(), time_constant_parameters()}) {
+  for (const ReliabilityParameters& p : {time_average_parameters(), time_constant_parameters(),
+                                         one_constant_parameters(LoadReading::Instantaneous)}) {
     SCOPED_TRACE(to_string(p.reading));
     Eigen::VectorXd R0(1), u_max(1), u(1);
     R0 << 0.9;
     u_max << kUmax;
     u << 10.0;
-    const bool average = p.reading == LoadReading::TimeAverage;
+    const bool average = p.reading != LoadReading::TimeConstant;  // the same closed form for a constant thrust
     const ConstantLoad c{p, u[0] / u_max[0], R0[0]};
     const ConstantLoadAverage ca{p, u[0] / u_max[0], R0[0]};
     const double t_m = average ? ca.t_m() : c.t_m();
@@ -377,11 +396,103 @@ TEST(ComponentReliability, SetFaulty) {
   }
 }
 
+// ---- the instantaneous readings ---------------------------------------------
+
+// A ramp u = u0 + k (t - dt) after a constant first step (du = 0 by
+// definition), each term of (36) in its reading: instantaneous
+//   G_u(t) = u(t) / u_max,   G_du(t) = |k| / (c u_max) after the first step,
+// running average as in TimeAverageRampClosedForm. With both terms
+// instantaneous lambda is linear in each step, so the trapezoid gives
+//   Lambda = lambda0 (t + beta int_0^t u_norm + gamma |k| (t - dt) / (c u_max))
+// up to rounding; with one running-average term the bound of that test holds.
+// t_m is inside a step and the tenfold beta applies to the current load after it.
+TEST(ComponentReliability, InstantaneousReadingsRampClosedForm) {
+  for (const LoadReading r : {LoadReading::Instantaneous, LoadReading::InstantaneousLoad, LoadReading::InstantaneousRate}) {
+    SCOPED_TRACE(to_string(r));
+    auto p = one_constant_parameters(r);
+    p.lambda0 = 2e-4;
+    const bool inst_u = r != LoadReading::InstantaneousRate, inst_du = r != LoadReading::InstantaneousLoad;
+    const double c = p.udot_ref_per_umax;
+    Eigen::VectorXd R0(1), u_max(1), u(1);
+    R0 << 0.97;
+    u_max << kUmax;
+    const double u0 = 10.0, kk = 0.02, dt = 0.05;  // N, N/s, s
+    ComponentReliability cr(p, R0, u_max);
+    double bound = 0.0;
+    for (int k = 1; k <= 8000; ++k) {
+      const double t = k * dt, tp = t - dt;
+      u[0] = u0 + kk * tp;
+      cr.step(dt, u);
+      if (k >= 2) {  // the trapezoid error of the running-average terms (none for instantaneous ones)
+        const double s = t - dt;
+        const double Gu_dd = inst_u ? 0.0 : kk * dt * dt / (kUmax * s * s * s);
+        const double Gdu_dd = inst_du ? 0.0 : -2.0 * kk * dt / (c * kUmax * s * s * s);
+        bound += dt * dt * dt / 12.0 * p.lambda0 * (p.beta * std::abs(Gu_dd) + p.gamma * std::abs(Gdu_dd));
+      }
+      if (k % 250 != 0) continue;
+      const double L = std::log(t / dt);
+      const double G_u = inst_u ? u[0] / kUmax : (u0 * t + kk * tp * tp / 2.0) / (kUmax * t);
+      const double G_du = inst_du ? kk / (c * kUmax) : kk * tp / (c * kUmax * t);
+      const double int_Gu = inst_u ? (u0 * t + kk * tp * tp / 2.0) / kUmax
+                                   : u0 * t / kUmax + kk / (2.0 * kUmax) * ((t * t - dt * dt) / 2.0 - 2.0 * dt * tp + dt * dt * L);
+      const double int_Gdu = inst_du ? kk * tp / (c * kUmax) : kk / (c * kUmax) * (tp - dt * L);
+      EXPECT_NEAR(cr.G_u()[0], G_u, 4.0 * k * DBL_EPSILON) << "t " << t;
+      // An instantaneous G_du is one difference |u_k - u_(k-1)| of two thrusts
+      // rounded to eps u each: relative error 2 eps u / (k dt), not a sum.
+      const double du_rounding = 2.0 * DBL_EPSILON * u[0] / (kk * dt);
+      EXPECT_NEAR(cr.G_du()[0], G_du, (inst_du ? 2.0 * du_rounding : 4.0 * k * DBL_EPSILON) * G_du) << "t " << t;
+      const double lambda = p.lambda0 * (1.0 + p.beta * G_u + p.gamma * G_du);
+      EXPECT_NEAR(cr.lambda()[0], lambda, (8.0 * k * DBL_EPSILON + (inst_du ? 2.0 * du_rounding : 0.0)) * lambda) << "t " << t;
+      ASSERT_GT(cr.R()[0], p.R_th);  // no switch in this part
+      const double Lambda = p.lambda0 * (t + p.beta * int_Gu + p.gamma * int_Gdu);
+      EXPECT_NEAR(std::log(R0[0] / cr.R()[0]), Lambda, bound + 1e-12) << "t " << t;
+      EXPECT_NEAR(cr.failure_integral_terms(0).rate, p.lambda0 * p.gamma * int_Gdu, bound + 1e-12) << "t " << t;
+    }
+    // The rate term is material (gamma G_du is a sizeable part of g).
+    EXPECT_GT(p.gamma * cr.G_du()[0], inst_du ? 0.1 : 0.05);
+  }
+}
+
+// Both terms instantaneous, a thrust that steps up and holds: lambda follows the
+// load of the moment (no memory of the earlier load, unlike the running
+// average), and the rate term counts the step once, gamma |du_norm| / c of
+// Lambda, whatever the sample it falls in; past R_th the tenfold beta
+// multiplies the current load.
+TEST(ComponentReliability, InstantaneousReadingFollowsTheCurrentLoad) {
+  auto p = one_constant_parameters(LoadReading::Instantaneous);
+  p.lambda0 = 1e-3;
+  Eigen::VectorXd R0(1), u_max(1), u(1);
+  R0 << 0.99;
+  u_max << kUmax;
+  const double dt = 0.05, u_lo = 8.0, u_hi = 16.0;
+  ComponentReliability cr(p, R0, u_max);
+  u << u_lo;
+  for (int k = 0; k < 200; ++k) cr.step(dt, u);  // 10 s at u_lo
+  const double L10 = std::log(R0[0] / cr.R()[0]);
+  EXPECT_NEAR(L10, p.lambda0 * 10.0 * (1.0 + p.beta * u_lo / kUmax), 1e-14);
+  u << u_hi;
+  cr.step(dt, u);  // the step, linear inside the sample
+  for (int k = 0; k < 199; ++k) cr.step(dt, u);  // 10 s in all at u_hi
+  EXPECT_NEAR(cr.lambda()[0], p.lambda0 * (1.0 + p.beta * u_hi / kUmax), 1e-15);  // no memory of u_lo
+  const double rate = p.lambda0 * p.gamma * (u_hi - u_lo) / (p.udot_ref_per_umax * kUmax);
+  const double load = p.lambda0 * (10.0 * (1.0 + p.beta * u_hi / kUmax) - 0.5 * dt * p.beta * (u_hi - u_lo) / kUmax);
+  EXPECT_NEAR(cr.failure_integral_terms(0).rate, rate, 1e-15);
+  EXPECT_NEAR(std::log(R0[0] / cr.R()[0]), L10 + load + rate, 1e-13);
+  // Hold u_hi until past R_th: lambda = lambda0 (1 + beta_factor beta u_hi / u_max).
+  while (cr.maintenance_time(0) < 0.0) cr.step(dt, u);
+  cr.step(dt, u);
+  EXPECT_NEAR(cr.lambda()[0], p.lambda0 * (1.0 + p.beta_factor * p.beta * u_hi / kUmax), 1e-15);
+}
+
 TEST(ComponentReliability, ReadingNames) {
   EXPECT_STREQ(to_string(LoadReading::TimeAverage), "time_average");
   EXPECT_STREQ(to_string(LoadReading::TimeConstant), "time_constant");
   EXPECT_EQ(value_of(kLoadReadingNames, "time_constant"), LoadReading::TimeConstant);
   EXPECT_EQ(value_of(kLoadReadingNames, "time_average"), LoadReading::TimeAverage);
+  EXPECT_EQ(value_of(kLoadReadingNames, "instantaneous"), LoadReading::Instantaneous);
+  EXPECT_EQ(value_of(kLoadReadingNames, "instantaneous_load"), LoadReading::InstantaneousLoad);
+  EXPECT_EQ(value_of(kLoadReadingNames, "instantaneous_rate"), LoadReading::InstantaneousRate);
+  EXPECT_STREQ(to_string(LoadReading::InstantaneousRate), "instantaneous_rate");
   EXPECT_FALSE(value_of(kLoadReadingNames, "average"));
   EXPECT_EQ(ReliabilityParameters{}.reading, LoadReading::TimeAverage);  // the default
 }

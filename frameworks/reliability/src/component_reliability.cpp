@@ -21,9 +21,13 @@ struct LoadTerms {
   double u, du;
 };
 LoadTerms load_terms(const ReliabilityParameters& p, double I_u, double I_du, double t) {
-  if (p.reading == LoadReading::TimeAverage) return {I_u / t, I_du / t};
-  return {I_u / p.tau_u, I_du / p.tau_du};
+  if (p.reading == LoadReading::TimeConstant) return {I_u / p.tau_u, I_du / p.tau_du};
+  return {I_u / t, I_du / t};
 }
+
+/// Which terms of (36) are read on the current load instead of its running mean.
+bool instantaneous_u(LoadReading r) { return r == LoadReading::Instantaneous || r == LoadReading::InstantaneousLoad; }
+bool instantaneous_du(LoadReading r) { return r == LoadReading::Instantaneous || r == LoadReading::InstantaneousRate; }
 
 }  // namespace
 
@@ -38,7 +42,7 @@ ComponentReliability::ComponentReliability(const ReliabilityParameters& p, const
     require(R0[i] >= 0.0 && R0[i] <= 1.0, "R0 of rotor " + std::to_string(i + 1) + " outside [0, 1]");
     require(finite_pos(u_max[i]), "u_max of rotor " + std::to_string(i + 1) + " must be positive");
   }
-  require(p.reading == LoadReading::TimeAverage || p.reading == LoadReading::TimeConstant, "unknown load reading");
+  require(name_of(kLoadReadingNames, p.reading) != "?", "unknown load reading");
   require(finite_nonneg(p.lambda0), "lambda0 must be finite and >= 0");
   require(finite_nonneg(p.beta), "beta must be finite and >= 0");
   require(finite_nonneg(p.gamma), "gamma must be finite and >= 0");
@@ -95,9 +99,17 @@ void ComponentReliability::step(double dt, const Eigen::Ref<const Eigen::VectorX
     const double Iu1 = Iu0 + dI_u, Idu1 = Idu0 + dI_du;
     // Load terms at both ends of the step; at t0 = 0 the running average's
     // right limit (u_norm and |du_norm/dv| of this step).
-    const LoadTerms G0 = t0 > 0.0 || p_.reading == LoadReading::TimeConstant ? load_terms(p_, Iu0, Idu0, t0)
-                                                                                : LoadTerms{un0, dI_du / dt};
-    const LoadTerms G1 = load_terms(p_, Iu1, Idu1, t1);
+    // An instantaneous term is u_norm at the sample (u linear in the step) or
+    // the step's constant |du_norm/dv|.
+    LoadTerms G0 = t0 > 0.0 || p_.reading == LoadReading::TimeConstant ? load_terms(p_, Iu0, Idu0, t0)
+                                                                          : LoadTerms{un0, dI_du / dt};
+    LoadTerms G1 = load_terms(p_, Iu1, Idu1, t1);
+    const bool inst_u = instantaneous_u(p_.reading), inst_du = instantaneous_du(p_.reading);
+    if (inst_u) {
+      G0.u = un0;
+      G1.u = un1;
+    }
+    if (inst_du) G0.du = G1.du = dI_du / dt;
 
     const bool switched = R_[i] < p_.R_th;
     const double beta_eff = p_.beta * (switched ? p_.beta_factor : 1.0);
@@ -133,7 +145,9 @@ void ComponentReliability::step(double dt, const Eigen::Ref<const Eigen::VectorX
       const double Iu_s = Iu0 + dt * (un0 * s + 0.5 * (un1 - un0) * s * s);
       const double Idu_s = Idu0 + s * dI_du;
       const double t_s = t0 + s * dt;
-      const LoadTerms Gs = t_s > 0.0 ? load_terms(p_, Iu_s, Idu_s, t_s) : G0;
+      LoadTerms Gs = t_s > 0.0 ? load_terms(p_, Iu_s, Idu_s, t_s) : G0;
+      if (inst_u) Gs.u = un0 + s * (un1 - un0);
+      if (inst_du) Gs.du = dI_du / dt;
       const double bf = p_.beta * p_.beta_factor;
       load1 = bf * G1.u;
       l1 = lambda0 * (1.0 + load1 + rate1);

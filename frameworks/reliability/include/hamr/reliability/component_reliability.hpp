@@ -8,8 +8,8 @@
 ///
 /// with beta_i multiplied by beta_factor (10) once R_i < R_th (Section 7.1).
 /// The paper says only that the normalised values lie in [0, 1], 0 meaning
-/// no contribution and 1 the maximum contribution to degradation. Both
-/// readings below share the normalised load and load rate
+/// no contribution and 1 the maximum contribution to degradation. Every
+/// reading below shares the normalised load and load rate
 ///
 ///   u_norm = u_T,i / u_max,i in [0, 1],   du_norm/dv = (du_T,i/dv) / udot_ref,i,
 ///   udot_ref,i = c u_max,i  (c = udot_ref_per_umax [1/s]),
@@ -17,7 +17,7 @@
 /// and read the second integral of (36) as the integral of |du_norm/dv| (a
 /// signed integral would telescope to u_norm(t) - u_norm(0) and could not
 /// accumulate fatigue). They differ in how the integrals are normalised
-/// (docs/prognostics.md explains the choice):
+/// (docs/prognostics.md explains the choice of the default):
 ///
 ///   time_average (default): the running time averages, each in [0, 1]
 ///     (G_du as long as the mean |du_norm/dv| does not exceed c):
@@ -28,6 +28,15 @@
 ///       G_u,i(t) = (1/tau_u) int_0^t u_norm,i dv,
 ///       G_du,i(t) = (1/tau_du) int_0^t |du_norm,i/dv| dv,
 ///     free constants tau_u and tau_du (c tau_du is one constant).
+///   instantaneous: the current values, Cox's proportional hazards with the
+///     load of the moment as the covariate (the accumulation is (34)'s):
+///       G_u,i(t) = u_norm,i(t),  G_du,i(t) = |du_norm,i/dv|(t),
+///     so Lambda_i(t) = lambda0 (t + beta int u_norm + gamma int |du_norm|)
+///     below R_th; one free constant c (udot_ref is then the rate that
+///     counts as the full contribution 1).
+///   instantaneous_load: G_u as instantaneous, G_du as time_average.
+///   instantaneous_rate: G_u as time_average, G_du as instantaneous.
+///   (docs/prognostics.md, "Both given rows", compares them on Table 2.)
 ///
 /// Discretisation (one step of length dt from t0 to t1 = t0 + dt, the thrust
 /// going linearly from the previous sample u_prev to u; on the first step
@@ -37,7 +46,8 @@
 ///           load_rate_signal.hpp (v = u for rate_cutoff = rate_gate = 0:
 ///           exact for linear u)
 ///   G = I / t1 (time_average) or I / tau (time_constant), so G, and lambda,
-///   are exact at the samples;
+///   are exact at the samples; an instantaneous term is u_norm at the sample
+///   (exact for linear u) or the step's constant rate dI_du / dt;
 ///   lambda = lambda0 (1 + beta_eff G_u + gamma G_du),  beta_eff = beta (beta_factor beta if R_i < R_th)
 ///   Lambda += (lambda(t0) + lambda(t1)) / 2 * dt (trapezoid),  R_i = R_i^0 exp(-Lambda).
 /// At t0 = 0 the time average is undefined; the trapezoid uses its right
@@ -60,13 +70,19 @@
 
 namespace hamr::reliability {
 
-/// How the integrals of (36) are normalised (see the file comment).
-enum class LoadReading { TimeAverage, TimeConstant };
+/// How the integrals of (36) are read (see the file comment).
+enum class LoadReading { TimeAverage, TimeConstant, Instantaneous, InstantaneousLoad, InstantaneousRate };
 
 /// The names in mission files (`reliability.reading`) and reports.
-inline constexpr EnumNames<LoadReading, 2> kLoadReadingNames{
-    "load reading", {{{LoadReading::TimeAverage, "time_average"}, {LoadReading::TimeConstant, "time_constant"}}}};
-/// "time_average" | "time_constant" (kLoadReadingNames).
+inline constexpr EnumNames<LoadReading, 5> kLoadReadingNames{
+    "load reading",
+    {{{LoadReading::TimeAverage, "time_average"},
+      {LoadReading::TimeConstant, "time_constant"},
+      {LoadReading::Instantaneous, "instantaneous"},
+      {LoadReading::InstantaneousLoad, "instantaneous_load"},
+      {LoadReading::InstantaneousRate, "instantaneous_rate"}}}};
+/// "time_average" | "time_constant" | "instantaneous" | "instantaneous_load" |
+/// "instantaneous_rate" (kLoadReadingNames).
 inline const char* to_string(LoadReading r) { return name_of(kLoadReadingNames, r).data(); }
 
 struct ReliabilityParameters {
