@@ -13,7 +13,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib
   gnuplot-nox graphviz chromium-headless-shell
-  clang libclang-rt-dev
+  clang libclang-rt-dev clang-format
 )
 declare -A installed=()
 while read -r status name; do

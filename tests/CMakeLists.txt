@@ -66,3 +66,19 @@ endforeach()
 # The Python module's pytest suite, and the installed package used by an outside project.
 add_subdirectory(python)
 add_subdirectory(install)
+
+# The C++ sources follow .clang-format (tests/style/check_format.cmake); clang-format is one of
+# examples/setup-debian.sh's packages. Its output differs between clang-format versions: the
+# check runs only with the major version the style was applied with (Debian's, 14).
+find_program(HAMR_CLANG_FORMAT NAMES clang-format)
+if(HAMR_CLANG_FORMAT)
+  execute_process(COMMAND "${HAMR_CLANG_FORMAT}" --version OUTPUT_VARIABLE hamr_clang_format_version)
+  if(hamr_clang_format_version MATCHES "version 14\\.")
+    add_test(NAME code_format COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${HAMR_CLANG_FORMAT}
+                                      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.cmake)
+  else()
+    message(STATUS "code_format test skipped: ${HAMR_CLANG_FORMAT} is not clang-format 14")
+  endif()
+else()
+  message(STATUS "code_format test skipped: no clang-format (examples/setup-debian.sh installs it)")
+endif()

@@ -37,7 +37,8 @@ auto comma_list(const std::string& text, Read read) {
   std::size_t k = 0, start = 0;
   for (;;) {
     const std::size_t end = text.find(',', start);
-    out.push_back(read(std::string_view(text).substr(start, end == std::string::npos ? std::string::npos : end - start), k++));
+    out.push_back(
+        read(std::string_view(text).substr(start, end == std::string::npos ? std::string::npos : end - start), k++));
     if (end == std::string::npos) break;
     start = end + 1;
   }
@@ -56,8 +57,9 @@ void add_assess_command(CLI::App& app) {
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("assess", "Assess the rotor and system reliability of a PX4 flight log (ULog): "
-                                               "the reliability model (34)-(37) replayed on the logged thrusts");
+  CLI::App* cmd = app.add_subcommand("assess",
+                                     "Assess the rotor and system reliability of a PX4 flight log (ULog): "
+                                     "the reliability model (34)-(37) replayed on the logged thrusts");
   cmd->add_option("log", opt->log, "PX4 flight log (.ulg)")->required();
   cmd->add_option("--airframe", opt->airframe,
                   "Airframe URDF (default: from the log's CA_ROTOR_COUNT, CA_ROTORn_* and MPC_THR_HOVER)");
@@ -72,7 +74,8 @@ void add_assess_command(CLI::App& app) {
   cmd->add_option("-g,--gravity", opt->gravity, "Gravity [m/s^2] (the airframe's hover point and verdicts)")
       ->capture_default_str()
       ->transform(real_in(limits::kGravity));
-  cmd->add_option("-o,--output", opt->out, "Output directory: assessment.json, assessment.csv, plots/ (default: print only)");
+  cmd->add_option("-o,--output", opt->out,
+                  "Output directory: assessment.json, assessment.csv, plots/ (default: print only)");
   cmd->add_flag("!--no-plots", opt->plots, "Do not render the figures with gnuplot");
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors");
   cmd->callback([opt] {
@@ -111,7 +114,8 @@ void add_assess_command(CLI::App& app) {
       progress(std::to_string(done) + " of " + std::to_string(total) + " samples");
     };
     const assess::LogAssessment a = assess::assess_log(
-        file, [&](const flightlog::FlightLog& log) { return autopilot::log_airframe(log, opt->airframe, opt->gravity); },
+        file,
+        [&](const flightlog::FlightLog& log) { return autopilot::log_airframe(log, opt->airframe, opt->gravity); },
         reliability, assess::ThrustOptions{motors}, o);
     const double secs = std::chrono::duration<double>(clock::now() - t0).count();
     const assess::AssessmentReport report = a.report();

@@ -43,8 +43,9 @@ void add_calibrate_command(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "calibrate", "Fit one set of free constants of the prognostics reading (34)-(37) to the given rows of Table 2 "
-                   "(nominal, fault-free and faulty) and to your own observed maintenance times, all at once");
+      "calibrate",
+      "Fit one set of free constants of the prognostics reading (34)-(37) to the given rows of Table 2 "
+      "(nominal, fault-free and faulty) and to your own observed maintenance times, all at once");
   cmd->add_option("mission", opt->file, "Mission file (YAML)")->required();
   cmd->add_option("--fit", opt->fit,
                   "Constants to fit, comma-separated: c, beta, gamma (time_average) or tau_u, tau_du, beta, gamma "
@@ -52,8 +53,9 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--observed", opt->observed,
                   "Observed R_s(t_f) and maintenance times (YAML or CSV, docs/prognostics.md), added to Table 2's "
                   "rows; repeatable");
-  cmd->add_option("--table2", opt->table2,
-                  "Which given rows of Table 2 to fit: all (default), fault_free, faulty or none (then --observed only)")
+  cmd->add_option(
+         "--table2", opt->table2,
+         "Which given rows of Table 2 to fit: all (default), fault_free, faulty or none (then --observed only)")
       ->check(CLI::IsMember({"all", "fault_free", "faulty", "none"}));
   cmd->add_flag("--check", opt->check, "Evaluate the constants of the mission file without fitting");
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress on stderr");
@@ -64,7 +66,8 @@ void add_calibrate_command(CLI::App& app) {
     // Read and check everything before flying.
     const mission::MissionModel model = mission::load_mission_model(opt->file);
     const mission::MissionConfig& m = model.config;
-    if (opt->check && !opt->fit.empty()) throw InputError("command line", "--check", "evaluates without fitting: drop --fit");
+    if (opt->check && !opt->fit.empty())
+      throw InputError("command line", "--check", "evaluates without fitting: drop --fit");
     if (opt->table2 == "none" && opt->observed.empty()) {
       throw InputError("command line", "--table2", "none needs at least one --observed FILE");
     }
@@ -85,8 +88,9 @@ void add_calibrate_command(CLI::App& app) {
     if (opt->table2 != "none") {
       if (n != 8) {
         throw InputError(m.file, "airframe",
-                         "has " + std::to_string(n) + " rotors; Table 2's rows are for 8: give --observed FILE "
-                         "--table2 none");
+                         "has " + std::to_string(n) +
+                             " rotors; Table 2's rows are for 8: give --observed FILE "
+                             "--table2 none");
       }
       std::vector<mission::Observation> rows;
       if (opt->table2 != "faulty") rows.push_back(mission::table2_nominal_fault_free());
@@ -106,11 +110,12 @@ void add_calibrate_command(CLI::App& app) {
       progress("flying the Nominal case for " + o.source);
       points.push_back({o, mission::nominal_flight(model, o)});
     }
-    std::printf("mission %s: reading %s, rate signal (cutoff %g Hz, gate %g u_max), corners %s; %zu calibration "
-                "flight%s:\n",
-                m.file.c_str(), reliability::to_string(m.reliability.reading), m.reliability.rate_cutoff,
-                m.reliability.rate_gate, mission::to_string(m.trajectory.corners), points.size(),
-                points.size() == 1 ? "" : "s");
+    std::printf(
+        "mission %s: reading %s, rate signal (cutoff %g Hz, gate %g u_max), corners %s; %zu calibration "
+        "flight%s:\n",
+        m.file.c_str(), reliability::to_string(m.reliability.reading), m.reliability.rate_cutoff,
+        m.reliability.rate_gate, mission::to_string(m.trajectory.corners), points.size(),
+        points.size() == 1 ? "" : "s");
     for (const mission::CalibrationPoint& pt : points) {
       std::printf("  %s: case %s of scenario %s, %ld samples of %g s\n", pt.observation.source.c_str(),
                   pt.flight.case_name.c_str(), pt.flight.scenario.c_str(), static_cast<long>(pt.flight.u.cols()),

@@ -34,10 +34,11 @@ void print_detection(const campaign::DetectionSummary& d) {
     std::snprintf(buf, sizeof buf, "%.3g", *v);
     return std::string(buf);
   };
-  std::printf("detection over %zu flown runs: %zu false alarms, %zu missed, %zu wrong rotor, %zu correct; detection "
-              "time min / median / max %s / %s / %s s\n",
-              d.runs, d.false_alarms, d.missed, d.wrong_rotor, d.correct, seconds(t.min).c_str(),
-              seconds(t.median).c_str(), seconds(t.max).c_str());
+  std::printf(
+      "detection over %zu flown runs: %zu false alarms, %zu missed, %zu wrong rotor, %zu correct; detection "
+      "time min / median / max %s / %s / %s s\n",
+      d.runs, d.false_alarms, d.missed, d.wrong_rotor, d.correct, seconds(t.min).c_str(), seconds(t.median).c_str(),
+      seconds(t.max).c_str());
 }
 
 std::atomic<bool> g_interrupted{false};
@@ -82,12 +83,14 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
   }
   if (talk) {
     std::printf("campaign %s: mission %s, airframe %s (%d rotors), t_f %.0f s\n", c.config.file.c_str(),
-                c.model.config.file.c_str(), c.model.airframe.airframe.name.c_str(), p.rotor_count, c.model.config.trajectory.duration);
+                c.model.config.file.c_str(), c.model.airframe.airframe.name.c_str(), p.rotor_count,
+                c.model.config.trajectory.duration);
     const std::size_t fault_free = static_cast<std::size_t>(p.fault_free.runs);
-    std::printf("  %zu fault sets x %zu fault times x %zu detection delays x %zu R0 samples x %zu flight settings x "
-                "%zu cases",
-                p.listed_fault_sets, p.fault_times.size(), p.detection_delays.size(), p.initial_reliabilities.size(),
-                p.settings.size(), p.cases.size());
+    std::printf(
+        "  %zu fault sets x %zu fault times x %zu detection delays x %zu R0 samples x %zu flight settings x "
+        "%zu cases",
+        p.listed_fault_sets, p.fault_times.size(), p.detection_delays.size(), p.initial_reliabilities.size(),
+        p.settings.size(), p.cases.size());
     if (fault_free > 0) std::printf(" + %zu fault-free runs x the same R0 samples, settings and cases", fault_free);
     std::printf(" = %zu runs, %s\n", p.size(), workers.c_str());
     std::fflush(stdout);
@@ -184,23 +187,28 @@ void run(const CampaignOptions& opt, campaign::ProcessGroup& group) {
 
 void add_campaign_command(CLI::App& app) {
   auto opt = std::make_shared<CampaignOptions>();
-  CLI::App* cmd = app.add_subcommand("campaign", "Fly every fault set x fault time x detection delay x R0 sample x "
-                                                 "case of a campaign file; compare with the compiler's prediction");
+  CLI::App* cmd = app.add_subcommand("campaign",
+                                     "Fly every fault set x fault time x detection delay x R0 sample x "
+                                     "case of a campaign file; compare with the compiler's prediction");
   cmd->add_option("campaign", opt->file, "Campaign file (YAML)")->required();
-  cmd->add_option("-o,--output", opt->out, "Output directory (created if needed; resumed when it holds this "
-                                           "campaign's results.partial*.csv; locked while running)")
+  cmd->add_option("-o,--output", opt->out,
+                  "Output directory (created if needed; resumed when it holds this "
+                  "campaign's results.partial*.csv; locked while running)")
       ->capture_default_str();
-  cmd->add_option("-j,--threads", opt->threads, "Worker threads per process (0 = hardware concurrency / ranks on "
-                                                 "this node)")
+  cmd->add_option("-j,--threads", opt->threads,
+                  "Worker threads per process (0 = hardware concurrency / ranks on "
+                  "this node)")
       ->capture_default_str()
       ->transform(whole_in(0, limits::kMaxThreads));
-  cmd->add_option("--max-runs", opt->max_runs, "Fly at most this many new runs (on all ranks), then stop (resume "
-                                                   "later; 0 = all)")
+  cmd->add_option("--max-runs", opt->max_runs,
+                  "Fly at most this many new runs (on all ranks), then stop (resume "
+                  "later; 0 = all)")
       ->capture_default_str()
       ->transform(whole_in(0, static_cast<long long>(limits::kMaxCampaignRuns)));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print only errors (no progress)");
-  cmd->add_flag("--force", opt->force, "Replace what another campaign left in the output directory (its finished "
-                                       "results.csv and summary.json, its partial files) instead of refusing");
+  cmd->add_flag("--force", opt->force,
+                "Replace what another campaign left in the output directory (its finished "
+                "results.csv and summary.json, its partial files) instead of refusing");
   cmd->callback([opt] {
     // Under mpirun every rank runs this; only rank 0 prints (errors too: the
     // other ranks exit with the same status and no message).

@@ -25,8 +25,9 @@ void add_compile_command(CLI::App& app) {
     bool svg = true;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("compile", "Compile an airframe URDF into B_str, controllability, "
-                                                "path/cut sets, meshes, RBD and generated C++");
+  CLI::App* cmd = app.add_subcommand("compile",
+                                     "Compile an airframe URDF into B_str, controllability, "
+                                     "path/cut sets, meshes, RBD and generated C++");
   cmd->add_option("urdf", opt->airframe.urdf, "Airframe description (URDF with RotorS motor blocks)")->required();
   cmd->add_option("-o,--output", opt->out, "Output directory (created if needed; written all at once at the end)")
       ->capture_default_str();
@@ -50,12 +51,14 @@ void add_compile_command(CLI::App& app) {
     const codegen::WrittenOutputs w = codegen::write_outputs(c, out, opt->svg);
     out.commit();
     if (w.dot_missing) {
-      std::fprintf(stderr, "hamr: warning: Graphviz dot is not on PATH: the RBD was not rendered to SVG (install "
-                           "graphviz, or pass --no-svg)\n");
+      std::fprintf(stderr,
+                   "hamr: warning: Graphviz dot is not on PATH: the RBD was not rendered to SVG (install "
+                   "graphviz, or pass --no-svg)\n");
     }
     if (!w.dot_timed_out.empty()) {
-      std::fprintf(stderr, "hamr: warning: Graphviz dot %s: the RBD was not rendered to SVG (the other outputs, "
-                           "the DOT file among them, are written)\n",
+      std::fprintf(stderr,
+                   "hamr: warning: Graphviz dot %s: the RBD was not rendered to SVG (the other outputs, "
+                   "the DOT file among them, are written)\n",
                    w.dot_timed_out.c_str());
     }
     if (!opt->quiet) {

@@ -26,8 +26,9 @@ void add_export_command(CLI::App& app) {
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("export", "Export an airframe to an autopilot: PX4 parameters, an ArduPilot "
-                                               "motor-matrix script or a Betaflight custom mixer");
+  CLI::App* cmd = app.add_subcommand("export",
+                                     "Export an airframe to an autopilot: PX4 parameters, an ArduPilot "
+                                     "motor-matrix script or a Betaflight custom mixer");
   cmd->add_option("urdf", opt->airframe.urdf, "Airframe description (URDF with RotorS motor blocks)")->required();
   cmd->add_option("-f,--format", opt->format, "px4 | ardupilot | betaflight")->required();
   cmd->add_option("--motor-order", opt->motor_order,
@@ -41,7 +42,8 @@ void add_export_command(CLI::App& app) {
   cmd->add_option("-g,--gravity", opt->airframe.gravity, "Gravity [m/s^2] (hover point of the failure verdicts)")
       ->capture_default_str()
       ->transform(real_in(limits::kGravity));
-  cmd->add_option("--margin", opt->airframe.margin, "Verdict margin epsilon [N] of hamr's verdicts, as for hamr compile")
+  cmd->add_option("--margin", opt->airframe.margin,
+                  "Verdict margin epsilon [N] of hamr's verdicts, as for hamr compile")
       ->transform(real_in(limits::kNonNegative));
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing on success");
   cmd->callback([opt] {

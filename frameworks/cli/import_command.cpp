@@ -28,8 +28,9 @@ void add_import_command(CLI::App& app) {
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("import", "Import an airframe from an autopilot: PX4 control-allocation "
-                                               "parameters (a QGroundControl .params file) -> NAME.urdf");
+  CLI::App* cmd = app.add_subcommand("import",
+                                     "Import an airframe from an autopilot: PX4 control-allocation "
+                                     "parameters (a QGroundControl .params file) -> NAME.urdf");
   cmd->add_option("params", opt->file, "PX4 parameter file (QGroundControl .params)")->required();
   cmd->add_option("-f,--format", opt->format, "px4")->required();
   cmd->add_option("-o,--output", opt->out, "Output directory (created if needed)")->capture_default_str();

@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
     return fail(2, e.what());
   } catch (const std::bad_alloc&) {  // never "std::bad_alloc" alone: the command, and what to do
     return fail(1, (command_of(argc, argv) + ": out of memory: the input asks for more memory than this machine "
-                                             "gives (the limits: docs/input_limits.md)").c_str());
+                                             "gives (the limits: docs/input_limits.md)")
+                       .c_str());
   } catch (const std::logic_error& e) {  // std::length_error, std::out_of_range, ...: hamr's fault, named so
     return fail(1, (command_of(argc, argv) + ": internal error: " + e.what()).c_str());
   } catch (const std::exception& e) {

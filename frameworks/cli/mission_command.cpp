@@ -52,8 +52,9 @@ void add_mission_command(CLI::App& app) {
     int threads = 0;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("mission", "Fly every scenario and case of a mission file and write the "
-                                                "time series, table2 and the figures");
+  CLI::App* cmd = app.add_subcommand("mission",
+                                     "Fly every scenario and case of a mission file and write the "
+                                     "time series, table2 and the figures");
   cmd->add_option("mission", opt->file, "Mission file (YAML)")->required();
   cmd->add_option("-o,--output", opt->out, "Output directory (created if needed; written all at once at the end)")
       ->capture_default_str();
@@ -79,7 +80,8 @@ void add_mission_command(CLI::App& app) {
       ulog = {HAMR_VERSION, autopilot::px4_log_parameters(compiled)};
       fly_options.record_trace = true;
     }
-    if (const auto slow = mission::slow_run_warning(compiled)) std::fprintf(stderr, "hamr: warning: %s\n", slow->c_str());
+    if (const auto slow = mission::slow_run_warning(compiled))
+      std::fprintf(stderr, "hamr: warning: %s\n", slow->c_str());
     // Then the output directory: created and writable, before the flights.
     AtomicOutput out(opt->out);
 
@@ -98,8 +100,9 @@ void add_mission_command(CLI::App& app) {
     std::vector<std::string> lines(total);
     std::vector<char> done(total, 0);
     const auto t0 = clock::now();
-    const std::vector<mission::RunResult> runs =
-        mission::fly_mission(model, threads, [&](std::size_t i, mission::RunResult& r, double secs) {
+    const std::vector<mission::RunResult> runs = mission::fly_mission(
+        model, threads,
+        [&](std::size_t i, mission::RunResult& r, double secs) {
           ++finished;
           if (opt->ulog) {  // written as each run ends, its trace released
             out.write(mission::ulog_file_name(run_names[i]), mission::run_ulog(r, model, ulog));
@@ -118,16 +121,16 @@ void add_mission_command(CLI::App& app) {
           lines[i] = line;
           done[i] = 1;
           const double elapsed = std::chrono::duration<double>(clock::now() - t0).count();
-          const std::string eta = finished < total
-                                      ? "  ETA " + duration_text(elapsed / static_cast<double>(finished) *
-                                                                 static_cast<double>(total - finished))
-                                      : "";
+          const std::string eta = finished < total ? "  ETA " + duration_text(elapsed / static_cast<double>(finished) *
+                                                                              static_cast<double>(total - finished))
+                                                   : "";
           for (; printed < total && done[printed]; ++printed) {
             std::printf("[%2zu/%zu] %s%s\n", printed + 1, total, lines[printed].c_str(),
                         printed + 1 < total ? eta.c_str() : "");
           }
           std::fflush(stdout);
-        }, fly_options);
+        },
+        fly_options);
     const double sim_secs = std::chrono::duration<double>(clock::now() - t0).count();
 
     const auto t2 = clock::now();
@@ -138,8 +141,9 @@ void add_mission_command(CLI::App& app) {
     const std::vector<std::filesystem::path> written = out.commit();
     const double report_secs = std::chrono::duration<double>(clock::now() - t2).count();
     if (reports.gnuplot_missing) {
-      std::fprintf(stderr, "hamr: warning: gnuplot is not on PATH: figures not rendered (their scripts are in %s; "
-                           "install gnuplot, or pass --no-plots)\n",
+      std::fprintf(stderr,
+                   "hamr: warning: gnuplot is not on PATH: figures not rendered (their scripts are in %s; "
+                   "install gnuplot, or pass --no-plots)\n",
                    printable((out.root() / "plots").string()).c_str());
     }
     if (!opt->quiet) {

@@ -29,9 +29,10 @@ void add_pareto_command(CLI::App& app) {
     bool quiet = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("pareto", "Sweep the trade-off weight of the mission's `policy: optimal` cases "
-                                               "and write the Pareto front of R_S(t_f) against t_m of the weakest "
-                                               "rotor, with the mission's other cases as labelled points");
+  CLI::App* cmd = app.add_subcommand("pareto",
+                                     "Sweep the trade-off weight of the mission's `policy: optimal` cases "
+                                     "and write the Pareto front of R_S(t_f) against t_m of the weakest "
+                                     "rotor, with the mission's other cases as labelled points");
   cmd->add_option("mission", opt->file, "Mission file (YAML)")->required();
   cmd->add_option("-o,--output", opt->out, "Output directory (created if needed; written all at once at the end)")
       ->capture_default_str();
@@ -56,8 +57,8 @@ void add_pareto_command(CLI::App& app) {
     const std::size_t total = mission::mission_runs(sweep).size();
     const int threads = worker_count(opt->threads, total);
     if (!opt->quiet) {
-      std::printf("pareto %s: %zu runs (%d weights per optimal case) on %d threads\n", printable(m.file).c_str(),
-                  total, opt->points, threads);
+      std::printf("pareto %s: %zu runs (%d weights per optimal case) on %d threads\n", printable(m.file).c_str(), total,
+                  opt->points, threads);
       std::fflush(stdout);
     }
     const auto t0 = clock::now();

@@ -22,20 +22,19 @@ namespace {
 using test::kAirframes;
 using test::kPi;
 
-
 /// What the header of each file states.
 struct Documented {
   /// gtest prints the parameter by name (ctest lists the test names).
   friend void PrintTo(const Documented& d, std::ostream* os) { *os << d.name; }
   std::string name;
-  std::string spins;         ///< P = cw, N = ccw, rotor 1 first
-  double arm;                ///< hub distance from the z axis [m]
-  double first_angle_deg;    ///< angle of rotor 1; rotors clockwise seen from above
-  int arms;                  ///< number of arms (n for flat, n/2 for coaxial)
-  double z;                  ///< |z| of the hubs (coaxial: + for the first half, - for the second)
-  double mass;               ///< composite [kg]
-  Eigen::Vector3d J;         ///< composite diagonal inertia; NaN when not documented
-  double k_b, kappa, w;      ///< motorConstant, momentConstant, maxRotVelocity
+  std::string spins;       ///< P = cw, N = ccw, rotor 1 first
+  double arm;              ///< hub distance from the z axis [m]
+  double first_angle_deg;  ///< angle of rotor 1; rotors clockwise seen from above
+  int arms;                ///< number of arms (n for flat, n/2 for coaxial)
+  double z;                ///< |z| of the hubs (coaxial: + for the first half, - for the second)
+  double mass;             ///< composite [kg]
+  Eigen::Vector3d J;       ///< composite diagonal inertia; NaN when not documented
+  double k_b, kappa, w;    ///< motorConstant, momentConstant, maxRotVelocity
   double J_p;
   double min_thrust_to_weight;
   /// Positions written as exactly symmetric decimals (CoM exactly 0, eq. (29) columns exactly

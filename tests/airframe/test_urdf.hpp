@@ -32,29 +32,46 @@ inline std::string quad_urdf() {
       "  </link>\n";
   for (int k = 0; k < 4; ++k) {
     const std::string n = std::to_string(k);
-    s += "  <joint name=\"rotor_" + n + "_joint\" type=\"continuous\">\n"
-         "    <origin xyz=\"" + xyz[k] + "\" rpy=\"0 0 0\"/>\n"
+    s += "  <joint name=\"rotor_" + n +
+         "_joint\" type=\"continuous\">\n"
+         "    <origin xyz=\"" +
+         xyz[k] +
+         "\" rpy=\"0 0 0\"/>\n"
          "    <axis xyz=\"0 0 1\"/>\n"
          "    <parent link=\"base_link\"/>\n"
-         "    <child link=\"rotor_" + n + "\"/>\n"
+         "    <child link=\"rotor_" +
+         n +
+         "\"/>\n"
          "  </joint>\n"
-         "  <link name=\"rotor_" + n + "\">\n"
+         "  <link name=\"rotor_" +
+         n +
+         "\">\n"
          "    <inertial>\n"
          "      <mass value=\"0.01\"/>\n"
          "      <inertia ixx=\"1e-5\" ixy=\"0\" ixz=\"0\" iyy=\"1e-5\" iyz=\"0\" izz=\"2e-5\"/>\n"
          "    </inertial>\n"
          "  </link>\n"
          "  <gazebo>\n"
-         "    <plugin name=\"motor_" + n + "\" filename=\"librotors_gazebo_motor_model.so\">\n"
+         "    <plugin name=\"motor_" +
+         n +
+         "\" filename=\"librotors_gazebo_motor_model.so\">\n"
          "      <robotNamespace>test</robotNamespace>\n"
-         "      <jointName>rotor_" + n + "_joint</jointName>\n"
-         "      <linkName>rotor_" + n + "</linkName>\n"
-         "      <turningDirection>" + spin[k] + "</turningDirection>\n"
+         "      <jointName>rotor_" +
+         n +
+         "_joint</jointName>\n"
+         "      <linkName>rotor_" +
+         n +
+         "</linkName>\n"
+         "      <turningDirection>" +
+         spin[k] +
+         "</turningDirection>\n"
          "      <timeConstantUp>0.0125</timeConstantUp>\n"
          "      <motorConstant>1e-5</motorConstant>\n"
          "      <momentConstant>0.016</momentConstant>\n"
          "      <maxRotVelocity>1000</maxRotVelocity>\n"
-         "      <motorNumber>" + n + "</motorNumber>\n"
+         "      <motorNumber>" +
+         n +
+         "</motorNumber>\n"
          "    </plugin>\n"
          "  </gazebo>\n";
   }

@@ -30,7 +30,6 @@ using test::expect_input_error;
 using test::quad_urdf;
 using test::with;
 
-
 TEST(LoaderErrors, ValidTemplateLoads) {
   // The bad inputs below are one edit away from this file.
   const Airframe af = load_airframe_from_string(quad_urdf(), "good.urdf");
@@ -112,8 +111,9 @@ TEST(LoaderErrors, FileLargerThanTheLimit) {
   ASSERT_GE(fd, 0);
   ASSERT_EQ(::ftruncate(fd, static_cast<off_t>(limits::kAirframeFile.max_bytes + 1)), 0);
   ::close(fd);
-  EXPECT_EQ(file_error(path), path + ": file: is larger than the limit of 67108864 bytes for a URDF airframe (it has "
-                                     "67108865 bytes)");
+  EXPECT_EQ(file_error(path), path +
+                                  ": file: is larger than the limit of 67108864 bytes for a URDF airframe (it has "
+                                  "67108865 bytes)");
 }
 
 // A symbolic link to a regular file is a normal input (the target is read);
@@ -144,9 +144,7 @@ TEST(LoaderErrors, NotXmlReportsTinyxml2ErrorWithLine) {
   }
 }
 
-TEST(LoaderErrors, EmptyDocument) {
-  expect_input_error("", {"not well-formed XML", "XML_ERROR_EMPTY_DOCUMENT"});
-}
+TEST(LoaderErrors, EmptyDocument) { expect_input_error("", {"not well-formed XML", "XML_ERROR_EMPTY_DOCUMENT"}); }
 
 TEST(LoaderErrors, NotUrdfRootElement) {
   const std::string path = kData + "not_urdf.sdf";
@@ -204,13 +202,15 @@ TEST(LoaderErrors, UnnamedPluginIsNamedByIndex) {
 }
 
 TEST(LoaderErrors, UnknownTurningDirection) {
-  expect_input_error(with(quad_urdf(), "<turningDirection>ccw</turningDirection>", "<turningDirection>CCW</turningDirection>"),
-                     {"plugin 'motor_1'", "unknown turningDirection 'CCW' (expected 'cw' or 'ccw')"});
+  expect_input_error(
+      with(quad_urdf(), "<turningDirection>ccw</turningDirection>", "<turningDirection>CCW</turningDirection>"),
+      {"plugin 'motor_1'", "unknown turningDirection 'CCW' (expected 'cw' or 'ccw')"});
 }
 
 TEST(LoaderErrors, DuplicateRotorOnSameJoint) {
-  expect_input_error(with(quad_urdf(), "<jointName>rotor_3_joint</jointName>", "<jointName>rotor_1_joint</jointName>"),
-                     {"plugin 'motor_3'", "duplicate rotor: joint 'rotor_1_joint' already carries the rotor of plugin 'motor_1'"});
+  expect_input_error(
+      with(quad_urdf(), "<jointName>rotor_3_joint</jointName>", "<jointName>rotor_1_joint</jointName>"),
+      {"plugin 'motor_3'", "duplicate rotor: joint 'rotor_1_joint' already carries the rotor of plugin 'motor_1'"});
 }
 
 TEST(LoaderErrors, DuplicateMotorNumber) {
@@ -243,13 +243,20 @@ TEST(LoaderErrors, BadMotorConstants) {
     const char* text;
     const char* problem;  ///< "must lie in" is completed with the constant's limit
   };
-  const Case cases[] = {{"nan", "'nan' is not a finite number"},    {"NaN", "'NaN' is not a finite number"},
-                        {"inf", "'inf' is not a finite number"},    {"-inf", "'-inf' is not a finite number"},
-                        {"1e999", "'1e999' is not a finite number"}, {"1.0x", "'1.0x' is not a number"},
-                        {"1e-5 2", "'1e-5 2' is not a number"},     {"0x10", "'0x10' is not a number"},
-                        {"1e-400", "'1e-400' is too small"},        {"0", "must lie in"},
-                        {"-0", "must lie in"},                      {"-1e-5", "must lie in"},
-                        {"1e6", "must lie in"},                     {"  ", "is empty"}};
+  const Case cases[] = {{"nan", "'nan' is not a finite number"},
+                        {"NaN", "'NaN' is not a finite number"},
+                        {"inf", "'inf' is not a finite number"},
+                        {"-inf", "'-inf' is not a finite number"},
+                        {"1e999", "'1e999' is not a finite number"},
+                        {"1.0x", "'1.0x' is not a number"},
+                        {"1e-5 2", "'1e-5 2' is not a number"},
+                        {"0x10", "'0x10' is not a number"},
+                        {"1e-400", "'1e-400' is too small"},
+                        {"0", "must lie in"},
+                        {"-0", "must lie in"},
+                        {"-1e-5", "must lie in"},
+                        {"1e6", "must lie in"},
+                        {"  ", "is empty"}};
   struct Constant {
     std::string tag, good, limit;
   };
@@ -292,16 +299,19 @@ TEST(LoaderErrors, BadMotorTimeConstants) {
 
 // Each constant within its limit, their product u_max = k_b w^2 too (1e3 N s^2 x (1e5 rad/s)^2 = 1e13 N).
 TEST(LoaderErrors, ThrustLimitOutOfRange) {
-  expect_input_error(with(with(quad_urdf(), "<maxRotVelocity>1000</maxRotVelocity>", "<maxRotVelocity>1e5</maxRotVelocity>"),
-                          "<motorConstant>1e-5</motorConstant>", "<motorConstant>1000</motorConstant>"),
-                     {"plugin 'motor_0'", "thrust limit motorConstant * maxRotVelocity^2 must lie in [1e-09, 1e+09] N, got 1e+13"});
-  expect_input_error(with(quad_urdf(), "<maxRotVelocity>1000</maxRotVelocity>", "<maxRotVelocity>1e200</maxRotVelocity>"),
-                     {"plugin 'motor_0'", "maxRotVelocity must lie in [0.001, 1e+05] rad/s, got 1e+200"});
+  expect_input_error(
+      with(with(quad_urdf(), "<maxRotVelocity>1000</maxRotVelocity>", "<maxRotVelocity>1e5</maxRotVelocity>"),
+           "<motorConstant>1e-5</motorConstant>", "<motorConstant>1000</motorConstant>"),
+      {"plugin 'motor_0'", "thrust limit motorConstant * maxRotVelocity^2 must lie in [1e-09, 1e+09] N, got 1e+13"});
+  expect_input_error(
+      with(quad_urdf(), "<maxRotVelocity>1000</maxRotVelocity>", "<maxRotVelocity>1e200</maxRotVelocity>"),
+      {"plugin 'motor_0'", "maxRotVelocity must lie in [0.001, 1e+05] rad/s, got 1e+200"});
 }
 
 TEST(LoaderErrors, LinkNameIsNotTheJointChild) {
-  expect_input_error(with(quad_urdf(), "<linkName>rotor_1</linkName>", "<linkName>rotor_2</linkName>"),
-                     {"plugin 'motor_1'", "linkName 'rotor_2' is not the child link 'rotor_1' of joint 'rotor_1_joint'"});
+  expect_input_error(
+      with(quad_urdf(), "<linkName>rotor_1</linkName>", "<linkName>rotor_2</linkName>"),
+      {"plugin 'motor_1'", "linkName 'rotor_2' is not the child link 'rotor_1' of joint 'rotor_1_joint'"});
 }
 
 TEST(LoaderErrors, FewerThanFourRotors) {
@@ -337,8 +347,7 @@ TEST(LoaderErrors, ZeroAxis) {
 }
 
 TEST(LoaderErrors, MissingAxis) {
-  expect_input_error(with(quad_urdf(), "<axis xyz=\"0 0 1\"/>", ""),
-                     {"joint 'rotor_0_joint'", "has no <axis>"});
+  expect_input_error(with(quad_urdf(), "<axis xyz=\"0 0 1\"/>", ""), {"joint 'rotor_0_joint'", "has no <axis>"});
 }
 
 TEST(LoaderErrors, RotorLinkWithoutInertial) {
@@ -358,8 +367,9 @@ TEST(LoaderErrors, NanInJointOrigin) {
 }
 
 TEST(LoaderErrors, OverflowInJointRpy) {
-  expect_input_error(with(quad_urdf(), "<origin xyz=\"0 0.2 0\" rpy=\"0 0 0\"", "<origin xyz=\"0 0.2 0\" rpy=\"0 1e999 0\""),
-                     {"joint 'rotor_3_joint' <origin>", "'1e999' is not a finite number"});
+  expect_input_error(
+      with(quad_urdf(), "<origin xyz=\"0 0.2 0\" rpy=\"0 0 0\"", "<origin xyz=\"0 0.2 0\" rpy=\"0 1e999 0\""),
+      {"joint 'rotor_3_joint' <origin>", "'1e999' is not a finite number"});
 }
 
 TEST(LoaderErrors, WrongCountInAxis) {
@@ -392,7 +402,8 @@ TEST(LoaderErrors, HugeJointOrigin) {
   for (const char* v : {"1e160", "1e200", "-1e300", "1001"}) {
     SCOPED_TRACE(v);
     expect_input_error(with(quad_urdf(), "<origin xyz=\"0 -0.2 0\"", std::string("<origin xyz=\"0 ") + v + " 0\""),
-                       {"joint 'rotor_1_joint' <origin> (line ", std::string("xyz '0 ") + v + " 0': must lie in [-1000, 1000] m, got "});
+                       {"joint 'rotor_1_joint' <origin> (line ",
+                        std::string("xyz '0 ") + v + " 0': must lie in [-1000, 1000] m, got "});
   }
 }
 
@@ -403,8 +414,9 @@ TEST(LoaderErrors, HugeInertialOrigin) {
 }
 
 TEST(LoaderErrors, HugeAngleMassInertiaAxis) {
-  expect_input_error(with(quad_urdf(), "<origin xyz=\"0 0.2 0\" rpy=\"0 0 0\"", "<origin xyz=\"0 0.2 0\" rpy=\"0 0 1e4\""),
-                     {"joint 'rotor_3_joint' <origin>", "rpy '0 0 1e4': must lie in [-1000, 1000] rad, got 10000"});
+  expect_input_error(
+      with(quad_urdf(), "<origin xyz=\"0 0.2 0\" rpy=\"0 0 0\"", "<origin xyz=\"0 0.2 0\" rpy=\"0 0 1e4\""),
+      {"joint 'rotor_3_joint' <origin>", "rpy '0 0 1e4': must lie in [-1000, 1000] rad, got 10000"});
   expect_input_error(with(quad_urdf(), "<mass value=\"1.0\"/>", "<mass value=\"2e6\"/>"),
                      {"link 'base_link' <inertial> <mass>", "must lie in [0, 1e+06] kg, got 2e+06"});
   expect_input_error(with(quad_urdf(), "izz=\"0.02\"", "izz=\"1e13\""),
@@ -422,11 +434,14 @@ TEST(LoaderErrors, ComposedPositionBeyondTheLimit) {
                          "<parent link=\"far2\"/>\n    <child link=\"rotor_0\"/>");
   xml = with(xml, "</robot>",
              "<link name=\"far1\"/><link name=\"far2\"/>"
-             "<joint name=\"out1\" type=\"fixed\"><origin xyz=\"900 0 0\"/><parent link=\"base_link\"/><child link=\"far1\"/></joint>"
-             "<joint name=\"out2\" type=\"fixed\"><origin xyz=\"900 0 0\"/><parent link=\"far1\"/><child link=\"far2\"/></joint>"
+             "<joint name=\"out1\" type=\"fixed\"><origin xyz=\"900 0 0\"/><parent link=\"base_link\"/><child "
+             "link=\"far1\"/></joint>"
+             "<joint name=\"out2\" type=\"fixed\"><origin xyz=\"900 0 0\"/><parent link=\"far1\"/><child "
+             "link=\"far2\"/></joint>"
              "</robot>");
-  expect_input_error(xml, {"joint 'out2' (line ", "places link 'far2' so that its coordinate x in the root frame must lie in "
-                                                  "[-1000, 1000] m, got 1800"});
+  expect_input_error(xml, {"joint 'out2' (line ",
+                           "places link 'far2' so that its coordinate x in the root frame must lie in "
+                           "[-1000, 1000] m, got 1800"});
 }
 
 // A 309-digit literal is quoted by its first digits and its length, never whole.
@@ -448,7 +463,8 @@ TEST(LoaderErrors, LongLiteralIsAbbreviated) {
 
 // Strict syntax accepts what a decimal number may look like.
 TEST(LoaderErrors, PlainDecimalSpellingsLoad) {
-  const Airframe a = load_airframe_from_string(with(quad_urdf(), "<origin xyz=\"0.2 0 0\"", "<origin xyz=\"+.2 0. -0\""), "ok.urdf");
+  const Airframe a =
+      load_airframe_from_string(with(quad_urdf(), "<origin xyz=\"0.2 0 0\"", "<origin xyz=\"+.2 0. -0\""), "ok.urdf");
   const Airframe b = load_airframe_from_string(quad_urdf(), "ok.urdf");
   EXPECT_EQ(a.B_str, b.B_str);
 }
@@ -463,18 +479,21 @@ TEST(LoaderErrors, RepeatedSingleElements) {
                      {"link 'base_link' <inertial> (line ", "has more than one <mass>"});
   expect_input_error(with(quad_urdf(), "<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1\"/><axis xyz=\"0 0 -1\"/>"),
                      {"joint 'rotor_0_joint' (line ", "has more than one <axis>"});
-  expect_input_error(with(quad_urdf(), "    </inertial>\n  </link>\n  <joint name=\"rotor_0_joint\"",
-                          "    </inertial>\n<inertial><mass value=\"1\"/></inertial>  </link>\n  <joint name=\"rotor_0_joint\""),
-                     {"link 'base_link' (line ", "has more than one <inertial>"});
+  expect_input_error(
+      with(quad_urdf(), "    </inertial>\n  </link>\n  <joint name=\"rotor_0_joint\"",
+           "    </inertial>\n<inertial><mass value=\"1\"/></inertial>  </link>\n  <joint name=\"rotor_0_joint\""),
+      {"link 'base_link' (line ", "has more than one <inertial>"});
 }
 
 // kMaxRotors (31): the motor blocks are counted before anything else of them is read.
 TEST(LoaderErrors, MoreRotorsThanARotorSetHolds) {
   std::string blocks;
   for (int k = 0; k < 32; ++k) {
-    blocks += "<gazebo><plugin name=\"m" + std::to_string(k) + "\" filename=\"librotors_gazebo_motor_model.so\"/></gazebo>";
+    blocks +=
+        "<gazebo><plugin name=\"m" + std::to_string(k) + "\" filename=\"librotors_gazebo_motor_model.so\"/></gazebo>";
   }
-  expect_input_error(with(quad_urdf(), "</robot>", blocks + "</robot>"), {"robot 'test_quad'", "has more than 31 rotors"});
+  expect_input_error(with(quad_urdf(), "</robot>", blocks + "</robot>"),
+                     {"robot 'test_quad'", "has more than 31 rotors"});
 }
 
 // LoadOptions::max_links (limits::kMaxLinks by default): a document with more
@@ -488,16 +507,18 @@ TEST(LoaderErrors, MoreLinksThanTheLimit) {
     (void)load_airframe_from_string(xml, "chain.urdf", options);
     ADD_FAILURE() << "loaded";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "chain.urdf: robot 'chain': has more than 100 <joint> elements (line 104; a "
-                                     "multirotor has tens)");
+    EXPECT_EQ(std::string(e.what()),
+              "chain.urdf: robot 'chain': has more than 100 <joint> elements (line 104; a "
+              "multirotor has tens)");
   }
   options.max_links = 105;
   EXPECT_EQ(load_airframe_from_string(xml, "chain.urdf", options).rotor_count(), 4);
 }
 
 TEST(LoaderErrors, NegativeLinkMass) {
-  expect_input_error(with(quad_urdf(), "<mass value=\"0.01\"/>", "<mass value=\"-0.01\"/>"),
-                     {"link 'rotor_0' <inertial> <mass> (line ", "value '-0.01': must lie in [0, 1e+06] kg, got -0.01"});
+  expect_input_error(
+      with(quad_urdf(), "<mass value=\"0.01\"/>", "<mass value=\"-0.01\"/>"),
+      {"link 'rotor_0' <inertial> <mass> (line ", "value '-0.01': must lie in [0, 1e+06] kg, got -0.01"});
 }
 
 TEST(LoaderErrors, InertiaNotPositiveSemidefinite) {

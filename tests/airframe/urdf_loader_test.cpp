@@ -24,7 +24,6 @@ using test::kPi;
 using test::quad_urdf;
 using test::with;
 
-
 double deg(double d) { return d * kPi / 180.0; }
 
 // ----------------------------------------------------------------- reference
@@ -36,9 +35,9 @@ TEST(ReferenceOctorotor, BstrEqualsEq29) {
   const double l = hamr::test::table1::kArm, s45 = std::sqrt(2.0) / 2.0, c45 = std::sqrt(2.0) / 2.0,
                k = hamr::test::table1::kYawRatio;
   Eigen::Matrix<double, 4, 8> eq29;
-  eq29 << 1, 1, 1, 1, 1, 1, 1, 1,                                    //
-      0, -l * s45, -l, -l * s45, 0, l * s45, l, l * s45,            //
-      -l, -l * c45, 0, l * c45, l, l * c45, 0, -l * c45,            //
+  eq29 << 1, 1, 1, 1, 1, 1, 1, 1,                         //
+      0, -l * s45, -l, -l * s45, 0, l * s45, l, l * s45,  //
+      -l, -l * c45, 0, l * c45, l, l * c45, 0, -l * c45,  //
       +k, +k, -k, -k, +k, +k, -k, -k;
   ASSERT_EQ(af.B_str.rows(), 4);
   ASSERT_EQ(af.B_str.cols(), 8);
@@ -145,10 +144,14 @@ std::string chain_quad(double beta) {
                   "<axis xyz=\"0 0 1\"/><parent link=\"arm_%d\"/><child link=\"rotor_%d\"/></joint>\n",
                   k, 0.05 * std::cos(th), 0.05 * std::sin(th), th, k, k, k, beta, k, k);
     s += buf;
-    s += "  <link name=\"rotor_" + n + "\"><inertial><mass value=\"0\"/>"
+    s += "  <link name=\"rotor_" + n +
+         "\"><inertial><mass value=\"0\"/>"
          "<inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial></link>\n"
-         "  <gazebo><plugin name=\"m" + n + "\" filename=\"librotors_gazebo_motor_model.so\">"
-         "<jointName>rotor_" + n + "_joint</jointName><turningDirection>" + (k % 2 ? "ccw" : "cw") +
+         "  <gazebo><plugin name=\"m" +
+         n +
+         "\" filename=\"librotors_gazebo_motor_model.so\">"
+         "<jointName>rotor_" +
+         n + "_joint</jointName><turningDirection>" + (k % 2 ? "ccw" : "cw") +
          "</turningDirection><motorConstant>1e-5</motorConstant><momentConstant>0.02</momentConstant>"
          "<maxRotVelocity>1000</maxRotVelocity></plugin></gazebo>\n";
   }
@@ -190,8 +193,8 @@ TEST(KinematicChain, UntiltedChainIsExact) {
 // axis m d^2 = 0.25 per body on yy and zz: I = diag(6, 6.5, 9.5).
 // A deep chain (tests/support/chain_urdf.hpp): the rotors hang from the end
 // of 9 990 fixed joints at the origin (with the rotors' 4 joints just under
-// limits::kMaxLinks), so the airframe is the flat quadrotor's exactly. The loader composes each link frame once (linear in
-// the depth; bench_airframe BM_LoadChain measures it up to 100 000 links).
+// limits::kMaxLinks), so the airframe is the flat quadrotor's exactly. The loader composes each link frame once (linear
+// in the depth; bench_airframe BM_LoadChain measures it up to 100 000 links).
 TEST(KinematicChain, DeepChainLoadsAsTheFlatAirframe) {
   const Airframe flat = load_airframe_from_string(test::chain_urdf(0), "flat.urdf");
   const Airframe deep = load_airframe_from_string(test::chain_urdf(9'990), "deep.urdf");
@@ -262,7 +265,8 @@ TEST(MassModel, InertialOriginIsComposed) {
 // Rx^T = diag(a, c, b), so the inertia about the spin axis z is b.
 TEST(MassModel, JpIsInertiaAboutTheAxis) {
   std::string xml = quad_urdf();
-  xml = with(xml, "<inertial>\n      <mass value=\"0.01\"/>\n      <inertia ixx=\"1e-5\" ixy=\"0\" ixz=\"0\" iyy=\"1e-5\"",
+  xml = with(xml,
+             "<inertial>\n      <mass value=\"0.01\"/>\n      <inertia ixx=\"1e-5\" ixy=\"0\" ixz=\"0\" iyy=\"1e-5\"",
              "<inertial>\n      <origin xyz=\"0 0 0\" rpy=\"1.5707963267948966 0 0\"/>\n      <mass value=\"0.01\"/>\n"
              "      <inertia ixx=\"1e-5\" ixy=\"0\" ixz=\"0\" iyy=\"3e-5\"");
   xml = with(xml, "<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 2\"/>");  // normalised
@@ -304,7 +308,8 @@ TEST(Numbering, FileOrderWithoutMotorNumber) {
 
 TEST(Loader, RevoluteRotorJointAndGravityOption) {
   std::string xml = with(quad_urdf(), "type=\"continuous\"", "type=\"revolute\"");
-  xml = with(xml, "<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1\"/><limit effort=\"1\" lower=\"0\" upper=\"0\" velocity=\"1\"/>");
+  xml = with(xml, "<axis xyz=\"0 0 1\"/>",
+             "<axis xyz=\"0 0 1\"/><limit effort=\"1\" lower=\"0\" upper=\"0\" velocity=\"1\"/>");
   LoadOptions opt;
   opt.gravity = 3.71;
   const Airframe af = load_airframe_from_string(xml, "mars.urdf", opt);
@@ -339,9 +344,8 @@ TEST(RotorS, MotorTimeConstantsDefaultAndOverride) {
   const Airframe none = load_airframe_from_string(
       test::with_all(test::quad_urdf(), "<timeConstantUp>0.0125</timeConstantUp>", ""), "quad.urdf");
   EXPECT_EQ(none.rotors[2].time_constant_up, 1.0 / 80.0);
-  const std::string xml =
-      with(test::quad_urdf(), "<timeConstantUp>0.0125</timeConstantUp>",
-           "<timeConstantUp>0.02</timeConstantUp><timeConstantDown>0.05</timeConstantDown>");
+  const std::string xml = with(test::quad_urdf(), "<timeConstantUp>0.0125</timeConstantUp>",
+                               "<timeConstantUp>0.02</timeConstantUp><timeConstantDown>0.05</timeConstantDown>");
   const Airframe timed = load_airframe_from_string(xml, "quad.urdf");
   EXPECT_EQ(timed.rotors[0].time_constant_up, 0.02);
   EXPECT_EQ(timed.rotors[0].time_constant_down, 0.05);
@@ -357,7 +361,7 @@ TEST(RotorS, FireflyLoadsUnchanged) {
   EXPECT_EQ(af.name, "firefly");
   ASSERT_EQ(af.rotor_count(), 6);
   const double c = 0.866025403784 * 0.215, s = 0.5 * 0.215, a = 0.215;
-  const Eigen::Vector3d pos[6] = {{c, s, 0.037}, {0, a, 0.037}, {-c, s, 0.037},
+  const Eigen::Vector3d pos[6] = {{c, s, 0.037},   {0, a, 0.037},  {-c, s, 0.037},
                                   {-c, -s, 0.037}, {0, -a, 0.037}, {c, -s, 0.037}};
   const Spin spin[6] = {Spin::CCW, Spin::CW, Spin::CCW, Spin::CW, Spin::CCW, Spin::CW};
   for (int k = 0; k < 6; ++k) {
@@ -373,8 +377,8 @@ TEST(RotorS, FireflyLoadsUnchanged) {
     EXPECT_EQ(r.max_rot_velocity, 838.0);
     EXPECT_DOUBLE_EQ(r.u_max, 8.54858e-06 * 838.0 * 838.0);
     EXPECT_DOUBLE_EQ(r.J_p, 0.005 / 12.0 * (0.1 * 0.1 + 0.015 * 0.015));  // box inertia, z
-    EXPECT_EQ(r.time_constant_up, 0.0125);   // <timeConstantUp> of the file
-    EXPECT_EQ(r.time_constant_down, 0.025);  // <timeConstantDown>
+    EXPECT_EQ(r.time_constant_up, 0.0125);                                // <timeConstantUp> of the file
+    EXPECT_EQ(r.time_constant_down, 0.025);                               // <timeConstantDown>
   }
   // Composite: body 1.5 + 6 rotors 0.005 (at z = 0.037) + IMU 0.015.
   EXPECT_NEAR(af.mass, 1.545, 1e-15);

@@ -25,8 +25,7 @@ using test::reference_B_str;
 const Eigen::VectorXd kUMin = Eigen::VectorXd::Zero(8);
 const Eigen::VectorXd kUMaxV = Eigen::VectorXd::Constant(8, kUMax);
 
-AllocationResult run(const EffectivenessMatrix& B_CA, std::span<const VirtualControlPart> parts,
-                     bool redefine) {
+AllocationResult run(const EffectivenessMatrix& B_CA, std::span<const VirtualControlPart> parts, bool redefine) {
   Algorithm1Workspace ws(static_cast<int>(B_CA.cols()));
   AllocationResult out;
   AllocationOptions o;
@@ -35,8 +34,8 @@ AllocationResult run(const EffectivenessMatrix& B_CA, std::span<const VirtualCon
   return out;
 }
 
-AllocationResult run_single(const EffectivenessMatrix& B_CA, const Eigen::Vector4d& u_v,
-                            const Eigen::VectorXd& W, bool redefine) {
+AllocationResult run_single(const EffectivenessMatrix& B_CA, const Eigen::Vector4d& u_v, const Eigen::VectorXd& W,
+                            bool redefine) {
   const std::array<VirtualControlPart, 1> parts{{{u_v, W}}};
   return run(B_CA, parts, redefine);
 }
@@ -48,8 +47,7 @@ void expect_in_bounds(const AllocationResult& r) {
 }
 
 /// Residual of u in the range of W B^T (the second defining property of (31)).
-double range_residual(const EffectivenessMatrix& B, const Eigen::VectorXd& W,
-                      const Eigen::VectorXd& u) {
+double range_residual(const EffectivenessMatrix& B, const Eigen::VectorXd& W, const Eigen::VectorXd& u) {
   const Eigen::MatrixXd A = W.asDiagonal() * B.transpose();  // n x 4
   const Eigen::Vector4d lambda = A.colPivHouseholderQr().solve(u);
   return (A * lambda - u).norm();
@@ -75,8 +73,7 @@ TEST(Algorithm1, Eq44PartitionSplitsThrustFromTorques) {
 TEST(Algorithm1, Eq31And32EachPartSolvesItsOwnProblemAndTheySum) {
   std::mt19937 rng(3132);
   const EffectivenessMatrix B = reference_B_str();
-  const AllocationWeights w =
-      policy_weights(Policy::BStar, Eigen::VectorXd::Zero(8), table3_R0());
+  const AllocationWeights w = policy_weights(Policy::BStar, Eigen::VectorXd::Zero(8), table3_R0());
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::Vector4d u_v = test::near_hover(rng, B);
     const auto uv = partition_thrust_torque(u_v);
@@ -113,8 +110,7 @@ TEST(Algorithm1, Eq33ViolationRedefinesTheWeightsToIdentity) {
   const Eigen::Vector4d u_v(1.5 * kMass * kGravity, 0.2, -0.1, 0.01);
   const auto uv = partition_thrust_torque(u_v);
   // Precondition: the policy weights violate (33).
-  const Eigen::VectorXd policy =
-      generalized_inverse(B, W1, uv[0]).u_T + generalized_inverse(B, W2, uv[1]).u_T;
+  const Eigen::VectorXd policy = generalized_inverse(B, W1, uv[0]).u_T + generalized_inverse(B, W2, uv[1]).u_T;
   ASSERT_GT(policy.maxCoeff(), kUMax);
 
   const std::array<VirtualControlPart, 2> parts{{{uv[0], W1}, {uv[1], W2}}};
@@ -175,8 +171,7 @@ TEST(Algorithm1, BoundedLeastSquaresMeetsUvAroundASaturatedRotor) {
   expect_in_bounds(r);
   // The free rotors carry the minimum-norm solution of the reduced problem.
   EffectivenessMatrix B_free = B.rightCols(7);
-  const Eigen::VectorXd u_free =
-      hamr::test::min_norm_least_squares(Eigen::MatrixXd(B_free), u_v);
+  const Eigen::VectorXd u_free = hamr::test::min_norm_least_squares(Eigen::MatrixXd(B_free), u_v);
   EXPECT_LE((r.u_T.tail(7) - u_free).cwiseAbs().maxCoeff(), 1e-9);
 
   const AllocationResult c = run_single(B, u_v, Eigen::VectorXd::Ones(8), false);
@@ -200,15 +195,12 @@ TEST(Algorithm1, Eq28FailedRotorGetsZeroAndTheRestMeetsUv) {
   for (int trial = 0; trial < 50; ++trial) {
     // hover plus small torques (+-0.5 N m roll/pitch, +-0.05 N m yaw)
     const Eigen::Vector4d u_v =
-        test::hover() + Eigen::Vector4d(test::uniform(rng, 1, -5.0, 5.0)[0],
-                                        test::uniform(rng, 1, -0.5, 0.5)[0],
-                                        test::uniform(rng, 1, -0.5, 0.5)[0],
-                                        test::uniform(rng, 1, -0.05, 0.05)[0]);
+        test::hover() + Eigen::Vector4d(test::uniform(rng, 1, -5.0, 5.0)[0], test::uniform(rng, 1, -0.5, 0.5)[0],
+                                        test::uniform(rng, 1, -0.5, 0.5)[0], test::uniform(rng, 1, -0.05, 0.05)[0]);
     const auto uv = partition_thrust_torque(u_v);
     const std::array<VirtualControlPart, 2> parts{{{uv[0], w.W1_inv}, {uv[1], w.W2_inv}}};
     const AllocationResult r = run(B_CA, parts, true);
-    ASSERT_TRUE(r.status == AllocationStatus::Exact ||
-                r.status == AllocationStatus::RedefinedWeights)
+    ASSERT_TRUE(r.status == AllocationStatus::Exact || r.status == AllocationStatus::RedefinedWeights)
         << to_string(r.status);
     EXPECT_EQ(r.u_T[0], 0.0);
     EXPECT_LE((B_CA * r.u_T - u_v).cwiseAbs().maxCoeff(), 1e-9);
@@ -274,8 +266,7 @@ TEST(Algorithm1, RankDeficientBcaGivesTheLeastSquaresThrust) {
   xi[0] = xi[1] = xi[4] = xi[5] = 0.0;
   EffectivenessMatrix B_CA;
   effective_matrix(B_str, xi, B_CA);
-  const Eigen::VectorXd u_ls =
-      hamr::test::min_norm_least_squares(Eigen::MatrixXd(B_CA), test::hover());
+  const Eigen::VectorXd u_ls = hamr::test::min_norm_least_squares(Eigen::MatrixXd(B_CA), test::hover());
   ASSERT_GE(u_ls.minCoeff(), 0.0);
   ASSERT_LE(u_ls.maxCoeff(), kUMax);
   for (bool redefine : {true, false}) {
@@ -315,24 +306,18 @@ TEST(Algorithm1, RejectsBadInput) {
   AllocationResult out;
   Eigen::VectorXd W = Eigen::VectorXd::Ones(8);
   const std::array<VirtualControlPart, 1> parts{{{test::hover(), W}}};
-  EXPECT_THROW(algorithm1(B, std::span<const VirtualControlPart>(), kUMin, kUMaxV,
-                          AllocationOptions{}, ws, out),
+  EXPECT_THROW(algorithm1(B, std::span<const VirtualControlPart>(), kUMin, kUMaxV, AllocationOptions{}, ws, out),
                std::invalid_argument);
   Algorithm1Workspace ws7(7);
-  EXPECT_THROW(algorithm1(B, parts, kUMin, kUMaxV, AllocationOptions{}, ws7, out),
-               std::invalid_argument);
+  EXPECT_THROW(algorithm1(B, parts, kUMin, kUMaxV, AllocationOptions{}, ws7, out), std::invalid_argument);
   const Eigen::VectorXd bad_min = Eigen::VectorXd::Constant(8, 1.0);
-  EXPECT_THROW(algorithm1(B, parts, bad_min, kUMaxV, AllocationOptions{}, ws, out),
-               std::invalid_argument);
+  EXPECT_THROW(algorithm1(B, parts, bad_min, kUMaxV, AllocationOptions{}, ws, out), std::invalid_argument);
   Eigen::VectorXd Wn = W;
   Wn[5] = -1.0;
   const std::array<VirtualControlPart, 1> bad{{{test::hover(), Wn}}};
-  EXPECT_THROW(algorithm1(B, bad, kUMin, kUMaxV, AllocationOptions{}, ws, out),
-               std::invalid_argument);
-  const std::array<VirtualControlPart, 1> nan_uv{
-      {{Eigen::Vector4d(std::nan(""), 0.0, 0.0, 0.0), W}}};
-  EXPECT_THROW(algorithm1(B, nan_uv, kUMin, kUMaxV, AllocationOptions{}, ws, out),
-               std::invalid_argument);
+  EXPECT_THROW(algorithm1(B, bad, kUMin, kUMaxV, AllocationOptions{}, ws, out), std::invalid_argument);
+  const std::array<VirtualControlPart, 1> nan_uv{{{Eigen::Vector4d(std::nan(""), 0.0, 0.0, 0.0), W}}};
+  EXPECT_THROW(algorithm1(B, nan_uv, kUMin, kUMaxV, AllocationOptions{}, ws, out), std::invalid_argument);
   EXPECT_THROW(Algorithm1Workspace(0), std::invalid_argument);
 }
 

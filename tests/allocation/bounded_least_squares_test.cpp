@@ -31,8 +31,8 @@ using test::reference_B_str;
 /// g = B^T (B u - u_v) vanishes on rotors strictly inside, g_i >= 0 on lower
 /// and g_i <= 0 on upper bounds (tolerance tol relative to |B| |u_v|-scale).
 ::testing::AssertionResult satisfies_kkt(const EffectivenessMatrix& B, const Eigen::Vector4d& u_v,
-                                         const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
-                                         const Eigen::VectorXd& u, double tol) {
+                                         const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const Eigen::VectorXd& u,
+                                         double tol) {
   const Eigen::VectorXd g = B.transpose() * (B * u - u_v);
   for (Eigen::Index i = 0; i < u.size(); ++i) {
     if (!(u[i] >= lo[i] && u[i] <= hi[i])) return ::testing::AssertionFailure() << "rotor " << i + 1 << " outside";

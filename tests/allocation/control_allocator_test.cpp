@@ -19,11 +19,10 @@ using test::kMass;
 using test::kUMax;
 using test::reference_B_str;
 
-constexpr Policy kPolicies[] = {Policy::Nominal, Policy::A, Policy::AStar, Policy::B,
-                                Policy::BStar};
+constexpr Policy kPolicies[] = {Policy::Nominal, Policy::A, Policy::AStar, Policy::B, Policy::BStar};
 
-void expect_valid(const AllocationResult& r, const Eigen::VectorXd& xi,
-                  const EffectivenessMatrix& B_CA, const Eigen::Vector4d& u_v) {
+void expect_valid(const AllocationResult& r, const Eigen::VectorXd& xi, const EffectivenessMatrix& B_CA,
+                  const Eigen::Vector4d& u_v) {
   ASSERT_EQ(r.u_T.size(), 8);
   ASSERT_TRUE(r.u_T.allFinite());
   ASSERT_TRUE(r.unallocated.allFinite());
@@ -73,8 +72,7 @@ TEST(ControlAllocator, EveryPolicyMeetsFeasibleUvNearHover) {
       policy_weights(p, I_B, R, w);
       alloc.allocate(u_v, xi, w, default_options(p), r);
       expect_valid(r, xi, B, u_v);
-      const bool ok = r.status == AllocationStatus::Exact ||
-                      r.status == AllocationStatus::RedefinedWeights;
+      const bool ok = r.status == AllocationStatus::Exact || r.status == AllocationStatus::RedefinedWeights;
       if (ok) {
         EXPECT_LE((B * r.u_T - u_v).cwiseAbs().maxCoeff(), 1e-9) << to_string(p);
       }
@@ -142,17 +140,13 @@ TEST(ControlAllocator, FaultedRotorGetsZeroAndTheRestMeetsUv) {
     R[0] = 0.0;
     const Eigen::VectorXd I_B = test::uniform(rng, 8, 0.0, 0.5);
     const Eigen::Vector4d u_v =
-        test::hover() + Eigen::Vector4d(test::uniform(rng, 1, -5.0, 5.0)[0],
-                                        test::uniform(rng, 1, -0.5, 0.5)[0],
-                                        test::uniform(rng, 1, -0.5, 0.5)[0],
-                                        test::uniform(rng, 1, -0.05, 0.05)[0]);
+        test::hover() + Eigen::Vector4d(test::uniform(rng, 1, -5.0, 5.0)[0], test::uniform(rng, 1, -0.5, 0.5)[0],
+                                        test::uniform(rng, 1, -0.5, 0.5)[0], test::uniform(rng, 1, -0.05, 0.05)[0]);
     for (Policy p : {Policy::Nominal, Policy::AStar, Policy::BStar}) {
-      const AllocationResult r =
-          alloc.allocate(u_v, xi, policy_weights(p, I_B, R), default_options(p));
+      const AllocationResult r = alloc.allocate(u_v, xi, policy_weights(p, I_B, R), default_options(p));
       expect_valid(r, xi, alloc.B_CA(), u_v);
       EXPECT_EQ(r.u_T[0], 0.0);
-      ASSERT_TRUE(r.status == AllocationStatus::Exact ||
-                  r.status == AllocationStatus::RedefinedWeights)
+      ASSERT_TRUE(r.status == AllocationStatus::Exact || r.status == AllocationStatus::RedefinedWeights)
           << to_string(p) << " " << to_string(r.status);
       EXPECT_LE((alloc.B_CA() * r.u_T - u_v).cwiseAbs().maxCoeff(), 1e-9);
     }
@@ -218,12 +212,9 @@ TEST(ControlAllocator, RejectsBadInput) {
   EXPECT_THROW(ControlAllocator(B, Eigen::VectorXd::Ones(7)), std::invalid_argument);
   EXPECT_THROW(ControlAllocator(EffectivenessMatrix(4, 0), 1.0), std::invalid_argument);
   ControlAllocator alloc(B, kUMax);
-  const AllocationWeights w =
-      policy_weights(Policy::Nominal, Eigen::VectorXd::Zero(8), Eigen::VectorXd::Ones(8));
-  EXPECT_THROW(alloc.allocate(test::hover(), Eigen::VectorXd::Ones(7), w, AllocationOptions{}),
-               std::invalid_argument);
-  EXPECT_THROW(alloc.allocate(test::hover(), Eigen::VectorXd::Constant(8, 2.0), w,
-                              AllocationOptions{}),
+  const AllocationWeights w = policy_weights(Policy::Nominal, Eigen::VectorXd::Zero(8), Eigen::VectorXd::Ones(8));
+  EXPECT_THROW(alloc.allocate(test::hover(), Eigen::VectorXd::Ones(7), w, AllocationOptions{}), std::invalid_argument);
+  EXPECT_THROW(alloc.allocate(test::hover(), Eigen::VectorXd::Constant(8, 2.0), w, AllocationOptions{}),
                std::invalid_argument);
   const AllocationWeights bad{Eigen::VectorXd::Ones(7), Eigen::VectorXd::Ones(7), false};
   EXPECT_THROW(alloc.allocate(test::hover(), Eigen::VectorXd::Ones(8), bad, AllocationOptions{}),

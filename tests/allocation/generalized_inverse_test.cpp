@@ -18,8 +18,8 @@
 namespace hamr::allocation {
 namespace {
 
-using test::kMass;
 using test::kGravity;
+using test::kMass;
 using test::kRotors;
 using test::reference_B_str;
 
@@ -129,8 +129,7 @@ TEST(GeneralizedInverse, Eq27IsTheMinimumOf26) {
 }
 
 TEST(GeneralizedInverse, NominalHoverGivesMgOver8PerRotor) {
-  const GeneralizedInverseResult r =
-      generalized_inverse(reference_B_str(), Eigen::VectorXd::Ones(8), test::hover());
+  const GeneralizedInverseResult r = generalized_inverse(reference_B_str(), Eigen::VectorXd::Ones(8), test::hover());
   ASSERT_EQ(r.status, InverseStatus::Regular);
   for (int i = 0; i < 8; ++i) EXPECT_NEAR(r.u_T[i], kMass * kGravity / 8.0, 1e-12);
 }
@@ -154,8 +153,7 @@ TEST(GeneralizedInverse, Eq28FailedOrUnweightedRotorGetsZero) {
 
 // All weights zero: M = 0. Status Singular, u_T = 0 (finite), no NaN.
 TEST(GeneralizedInverse, AllWeightsZeroIsSingular) {
-  const GeneralizedInverseResult r =
-      generalized_inverse(reference_B_str(), Eigen::VectorXd::Zero(8), test::hover());
+  const GeneralizedInverseResult r = generalized_inverse(reference_B_str(), Eigen::VectorXd::Zero(8), test::hover());
   EXPECT_EQ(r.status, InverseStatus::Singular);
   EXPECT_TRUE(r.u_T.allFinite());
   EXPECT_EQ(r.u_T, Eigen::VectorXd::Zero(8));
@@ -231,16 +229,12 @@ TEST(GeneralizedInverse, RejectsBadInput) {
   EXPECT_THROW(generalized_inverse(B, W, test::hover()), std::invalid_argument);
   W[2] = std::nan("");
   EXPECT_THROW(generalized_inverse(B, W, test::hover()), std::invalid_argument);
-  EXPECT_THROW(generalized_inverse(B, Eigen::VectorXd::Ones(7), test::hover()),
+  EXPECT_THROW(generalized_inverse(B, Eigen::VectorXd::Ones(7), test::hover()), std::invalid_argument);
+  EXPECT_THROW(generalized_inverse(B, Eigen::VectorXd::Ones(8), Eigen::Vector4d(std::nan(""), 0.0, 0.0, 0.0)),
                std::invalid_argument);
-  EXPECT_THROW(generalized_inverse(B, Eigen::VectorXd::Ones(8),
-                                   Eigen::Vector4d(std::nan(""), 0.0, 0.0, 0.0)),
-               std::invalid_argument);
-  EXPECT_THROW(generalized_inverse(B, Eigen::VectorXd::Ones(8), test::hover(), 0.0),
-               std::invalid_argument);
+  EXPECT_THROW(generalized_inverse(B, Eigen::VectorXd::Ones(8), test::hover(), 0.0), std::invalid_argument);
   Eigen::VectorXd u(7);
-  EXPECT_THROW(solve_generalized_inverse(B, Eigen::VectorXd::Ones(8), test::hover(), u),
-               std::invalid_argument);
+  EXPECT_THROW(solve_generalized_inverse(B, Eigen::VectorXd::Ones(8), test::hover(), u), std::invalid_argument);
 }
 
 // Own-weight monotonicity of (27): with the other weights fixed, increasing
@@ -294,8 +288,7 @@ std::vector<std::array<int, 8>> dihedral_permutations() {
 // whenever u_T,j >= 0, which holds for every sample here.
 TEST(GeneralizedInverse, Eq27LargerWeightAtSymmetricPositionGetsLargerShare) {
   const EffectivenessMatrix B = reference_B_str();
-  const Eigen::MatrixXd B_pinv =
-      hamr::test::pseudo_inverse(Eigen::MatrixXd(B));
+  const Eigen::MatrixXd B_pinv = hamr::test::pseudo_inverse(Eigen::MatrixXd(B));
   std::vector<std::array<int, 8>> involutions;
   for (const auto& p : dihedral_permutations()) {
     EffectivenessMatrix BP(4, 8);

@@ -105,12 +105,10 @@ TEST(Policies, RoundingIsClampedOutOfRangeIsRejected) {
   for (double bad : {1.1, -0.2, std::nan(""), std::numeric_limits<double>::infinity()}) {
     EXPECT_THROW(weights_case_A(Eigen::VectorXd::Constant(1, bad), out), std::invalid_argument);
     EXPECT_THROW(weights_case_B(Eigen::VectorXd::Constant(1, bad), out), std::invalid_argument);
-    EXPECT_THROW(policy_weights(Policy::Nominal, Eigen::VectorXd::Constant(8, bad),
-                                Eigen::VectorXd::Ones(8)),
+    EXPECT_THROW(policy_weights(Policy::Nominal, Eigen::VectorXd::Constant(8, bad), Eigen::VectorXd::Ones(8)),
                  std::invalid_argument);
   }
-  EXPECT_THROW(policy_weights(Policy::A, Eigen::VectorXd::Zero(8), Eigen::VectorXd::Ones(7)),
-               std::invalid_argument);
+  EXPECT_THROW(policy_weights(Policy::A, Eigen::VectorXd::Zero(8), Eigen::VectorXd::Ones(7)), std::invalid_argument);
   Eigen::VectorXd out2(2);
   EXPECT_THROW(weights_case_A(Eigen::VectorXd::Zero(3), out2), std::invalid_argument);
 }

@@ -190,8 +190,7 @@ TEST(PrioritizedDesaturation, EveryStageMatchesBruteForce) {
     EXPECT_NEAR(std::abs(u_v[3] - reached[3]), s3, 1e-9) << "trial " << trial;
     Eigen::VectorXd u_bls(n);
     bounded_least_squares(B, u_v, lo, hi, u_bls);
-    EXPECT_LE((u_v - reached).segment<2>(1).norm(), (u_v - B * u_bls).segment<2>(1).norm() + 1e-9)
-        << "trial " << trial;
+    EXPECT_LE((u_v - reached).segment<2>(1).norm(), (u_v - B * u_bls).segment<2>(1).norm() + 1e-9) << "trial " << trial;
     saturated += (u_v - reached).norm() > 1e-6;
   }
   EXPECT_GE(saturated, 50);  // not vacuous: most demands were unattainable

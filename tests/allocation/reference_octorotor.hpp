@@ -49,8 +49,8 @@ inline Eigen::VectorXd uniform(std::mt19937& rng, int n, double lo, double hi) {
 /// A feasible virtual control near hover: B_str (m g / 8 + delta), delta_i in
 /// [-2, 2] N, so that u* = m g / 8 + delta lies well inside [0, u_max].
 inline Eigen::Vector4d near_hover(std::mt19937& rng, const EffectivenessMatrix& B) {
-  const Eigen::VectorXd u = Eigen::VectorXd::Constant(B.cols(), kMass * kGravity / 8.0) +
-                            uniform(rng, static_cast<int>(B.cols()), -2.0, 2.0);
+  const Eigen::VectorXd u =
+      Eigen::VectorXd::Constant(B.cols(), kMass * kGravity / 8.0) + uniform(rng, static_cast<int>(B.cols()), -2.0, 2.0);
   return B * u;
 }
 

@@ -38,8 +38,11 @@ TEST(CliAssess, OfTheMissionsOwnLogs) {
     const double want = table.at(scenario).at(c).at("R_s_tf");
     for (const char* resample : {"", "10"}) {
       const fs::path out = tmp.path() / (run + "_assessed" + resample);
-      std::vector<std::string> args = {"assess", (runs / "runs" / (run + ".ulg")).string(), "--mission", mission,
-                                       "--initial", kInitial, "-o", out.string(), "--no-plots"};
+      std::vector<std::string> args = {"assess",    (runs / "runs" / (run + ".ulg")).string(),
+                                       "--mission", mission,
+                                       "--initial", kInitial,
+                                       "-o",        out.string(),
+                                       "--no-plots"};
       if (*resample) args.insert(args.end(), {"--resample", resample});
       const CommandResult r = hamr_cli(args, tmp);
       ASSERT_EQ(r.status, 0) << r.err;
@@ -116,10 +119,10 @@ TEST(CliAssess, BadInputIsOneLineAndWritesNothing) {
 TEST(CliAssess, TheVtolWithAnAirframeAndItsMotors) {
   TempDir tmp("assess-cli");
   const fs::path out = tmp.path() / "out";
-  const CommandResult r = hamr_cli({"assess", hamr::assess::test::kVtolLog, "--airframe",
-                                    HAMR_SOURCE_DIR "/airframes/quad_x.urdf", "--motors", "5,6,7,8", "-o",
-                                    out.string(), "--no-plots", "-q"},
-                                   tmp);
+  const CommandResult r =
+      hamr_cli({"assess", hamr::assess::test::kVtolLog, "--airframe", HAMR_SOURCE_DIR "/airframes/quad_x.urdf",
+                "--motors", "5,6,7,8", "-o", out.string(), "--no-plots", "-q"},
+               tmp);
   ASSERT_EQ(r.status, 0) << r.err;
   const json a = read_json(out / "assessment.json");
   EXPECT_EQ(a.at("thrusts").at("topic"), "actuator_outputs");

@@ -85,7 +85,8 @@ inline const FlownMission& flown_short_mission() {
     mission::FlyOptions options;
     options.record_trace = true;
     out.runs = mission::fly_mission(model, 0, {}, options);
-    for (const mission::RunResult& r : out.runs) out.logs.push_back(mission::run_ulog(r, model, ulog_options(out.airframe)));
+    for (const mission::RunResult& r : out.runs)
+      out.logs.push_back(mission::run_ulog(r, model, ulog_options(out.airframe)));
     return out;
   }();
   return f;
@@ -94,9 +95,9 @@ inline const FlownMission& flown_short_mission() {
 /// A copy of `log` written again through the writer: its info, parameters,
 /// formats, every topic's rows (edit(topic name, columns, values) may change
 /// the values of a row, in the writer's column order) and logged messages.
-inline std::string rewrite(const flightlog::FlightLog& log,
-                           const std::function<void(const std::string&, const std::vector<flightlog::Column>&,
-                                                    std::vector<double>&)>& edit) {
+inline std::string rewrite(
+    const flightlog::FlightLog& log,
+    const std::function<void(const std::string&, const std::vector<flightlog::Column>&, std::vector<double>&)>& edit) {
   flightlog::UlogWriter w(log.start_time_us);
   for (const auto& [name, value] : log.info) w.add_info(name, value);
   for (const auto& [name, value] : log.parameters) w.add_parameter(name, value);

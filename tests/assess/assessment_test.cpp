@@ -140,7 +140,7 @@ LogAssessment assess_file(const std::string& file, const std::optional<std::stri
 TEST(PublicLogs, TheSitlQuadrotorIsAssessedFromItsOwnParameters) {
   const LogAssessment a = assess_file(test::kSitlLog, std::nullopt);
   EXPECT_TRUE(a.airframe.source.from_log);
-  EXPECT_EQ(a.airframe.compiled.rotor_count(), 4);  // CA_ROTOR_COUNT
+  EXPECT_EQ(a.airframe.compiled.rotor_count(), 4);                             // CA_ROTOR_COUNT
   EXPECT_NEAR(a.airframe.compiled.airframe.mass, 0.5 * 4 * 6.5 / 9.81, 1e-5);  // MPC_THR_HOVER 0.5, CT 6.5
   EXPECT_EQ(a.thrusts.source.topic, "actuator_motors");
   // The land detector says in the air from 16.74 s to 28.13 s of the log (pyulog: vehicle_land_detected).
@@ -173,7 +173,7 @@ TEST(PublicLogs, TheVtolHasNoAirframeParameters) {
   const LogAssessment a = assess_file(test::kVtolLog, HAMR_SOURCE_DIR "/airframes/quad_x.urdf", {{5, 6, 7, 8}});
   EXPECT_FALSE(a.airframe.source.from_log);
   EXPECT_EQ(a.thrusts.source.topic, "actuator_outputs");
-  EXPECT_EQ(a.thrusts.source.pwm_min, (std::vector<double>(4, 950.0)));  // PWM_MIN (PWM_MAIN_MINn = -1)
+  EXPECT_EQ(a.thrusts.source.pwm_min, (std::vector<double>(4, 950.0)));   // PWM_MIN (PWM_MAIN_MINn = -1)
   EXPECT_EQ(a.thrusts.source.pwm_max, (std::vector<double>(4, 2000.0)));  // PWM_MAX
   EXPECT_GT(a.thrusts.samples(), 5u);
   EXPECT_GT(a.result.R_S_tf, 0.0);

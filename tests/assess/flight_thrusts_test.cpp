@@ -36,7 +36,8 @@ struct LogBuilder {
   }
   void motors(std::uint64_t t, const std::vector<double>& control) {
     flightlog::Row r = row("actuator_motors", t);
-    for (int i = 0; i < 12; ++i) r.set("control[" + std::to_string(i) + "]", i < static_cast<int>(control.size()) ? control[i] : kNaN);
+    for (int i = 0; i < 12; ++i)
+      r.set("control[" + std::to_string(i) + "]", i < static_cast<int>(control.size()) ? control[i] : kNaN);
     w.append(r);
   }
   void outputs(std::uint64_t t, const std::vector<double>& pwm) {
@@ -125,7 +126,8 @@ TEST(FlightThrusts, ALogWithoutFlightIsRefused) {
 
   LogBuilder one;
   one.motors(kSecond, {0.5, 0.5, 0.5, 0.5});
-  EXPECT_NE(expect_input_error([&] { flight_thrusts(one.read(), kUmax); }).problem().find("at least 2"), std::string::npos);
+  EXPECT_NE(expect_input_error([&] { flight_thrusts(one.read(), kUmax); }).problem().find("at least 2"),
+            std::string::npos);
 }
 
 TEST(FlightThrusts, NanIsNoThrustClampedAndRepeatedRowsCounted) {
@@ -173,7 +175,7 @@ TEST(FlightThrusts, ActuatorOutputsThroughPwmLimitsAndThrustModel) {
   LogBuilder b;
   b.w.add_parameter("PWM_MAIN_MIN1", std::int32_t{1100});  // per output (PX4 v1.13 on)
   b.w.add_parameter("PWM_MAIN_MAX1", std::int32_t{1900});
-  b.w.add_parameter("PWM_MAIN_MIN2", std::int32_t{-1});    // "the global one" (PX4 up to v1.12)
+  b.w.add_parameter("PWM_MAIN_MIN2", std::int32_t{-1});  // "the global one" (PX4 up to v1.12)
   b.w.add_parameter("PWM_MIN", std::int32_t{950});
   b.w.add_parameter("THR_MDL_FAC", 0.5f);
   for (int k = 0; k < 3; ++k) b.outputs(static_cast<std::uint64_t>(k) * kSecond, {1500, 1475, 2000, 900, 1234});
@@ -214,13 +216,29 @@ TEST(FlightThrusts, MotorsOptionIsChecked) {
   LogBuilder b;
   motors_at_10hz(b, 0, 1);
   const flightlog::FlightLog log = b.read();
-  EXPECT_NE(expect_input_error([&] { flight_thrusts(log, kUmax, {{1, 2, 3}}); }).problem().find("has 3 channels"),
+  EXPECT_NE(expect_input_error([&] {
+              flight_thrusts(log, kUmax, {{1, 2, 3}});
+            })
+                .problem()
+                .find("has 3 channels"),
             std::string::npos);
-  EXPECT_NE(expect_input_error([&] { flight_thrusts(log, kUmax, {{1, 2, 2, 4}}); }).problem().find("rotors 2 and 3"),
+  EXPECT_NE(expect_input_error([&] {
+              flight_thrusts(log, kUmax, {{1, 2, 2, 4}});
+            })
+                .problem()
+                .find("rotors 2 and 3"),
             std::string::npos);
-  EXPECT_NE(expect_input_error([&] { flight_thrusts(log, kUmax, {{1, 2, 3, 13}}); }).problem().find("1 to 12"),
+  EXPECT_NE(expect_input_error([&] {
+              flight_thrusts(log, kUmax, {{1, 2, 3, 13}});
+            })
+                .problem()
+                .find("1 to 12"),
             std::string::npos);
-  EXPECT_NE(expect_input_error([&] { flight_thrusts(log, kUmax, {{0, 1, 2, 3}}); }).problem().find("channel 0"),
+  EXPECT_NE(expect_input_error([&] {
+              flight_thrusts(log, kUmax, {{0, 1, 2, 3}});
+            })
+                .problem()
+                .find("channel 0"),
             std::string::npos);
   // Thirteen rotors cannot all have a channel of actuator_motors by default.
   EXPECT_EQ(expect_input_error([&] { flight_thrusts(log, Eigen::VectorXd::Constant(13, 1.0)); }).element(),
@@ -231,9 +249,9 @@ TEST(FlightThrusts, FailuresFromTheFailureDetectorFollowTheChannels) {
   LogBuilder b;
   b.flag("vehicle_land_detected", "landed", 1 * kSecond, false);
   b.failure_mask(0, 0);
-  b.failure_mask(2 * kSecond, 0b0100);   // motor 3
-  b.failure_mask(3 * kSecond, 0b0110);   // and motor 2
-  b.failure_mask(9 * kSecond, 0b1111);   // after the flight
+  b.failure_mask(2 * kSecond, 0b0100);  // motor 3
+  b.failure_mask(3 * kSecond, 0b0110);  // and motor 2
+  b.failure_mask(9 * kSecond, 0b1111);  // after the flight
   b.flag("vehicle_land_detected", "landed", 4 * kSecond, true);
   for (int k = 0; k <= 50; ++k) b.motors(static_cast<std::uint64_t>(k) * kSecond / 10, {0.5, 0.5, 0.5, 0.5, 0.5});
   const FlightThrusts f = flight_thrusts(b.read(), kUmax);

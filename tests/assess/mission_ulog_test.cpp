@@ -125,7 +125,8 @@ TEST(MissionUlog, ParametersAreTheExportsExactly) {
   EXPECT_EQ(log.parameters.size(), exported.size() + 1);  // and MPC_THR_HOVER
   // The hover thrust gives back the airframe's mass (the import's rule).
   const double h = flightlog::param_number(log.parameters.at("MPC_THR_HOVER"));
-  EXPECT_NEAR(h * 8 * f.airframe.airframe.rotors[0].u_max / 9.81, f.airframe.airframe.mass, 1e-6 * f.airframe.airframe.mass);
+  EXPECT_NEAR(h * 8 * f.airframe.airframe.rotors[0].u_max / 9.81, f.airframe.airframe.mass,
+              1e-6 * f.airframe.airframe.mass);
 }
 
 TEST(MissionUlog, AssessmentGivesTheRunsSystemReliability) {
@@ -162,17 +163,17 @@ TEST(MissionUlog, AssessmentWithWhiteNoiseOnTheThrusts) {
     std::mt19937_64 rng(7 + k);
     std::normal_distribution<double> noise(0.0, 0.01);
     std::size_t changed = 0;
-    const std::string noisy = test::rewrite(flightlog::read_ulog(f.logs[k]), [&](const std::string& topic,
-                                                                                 const std::vector<flightlog::Column>& cs,
-                                                                                 std::vector<double>& v) {
-      if (topic != "actuator_motors") return;
-      for (std::size_t c = 0; c < cs.size(); ++c) {
-        if (cs[c].name.rfind("control[", 0) == 0 && !std::isnan(v[c])) {
-          v[c] = std::clamp(v[c] + noise(rng), 0.0, 1.0);
-          ++changed;
-        }
-      }
-    });
+    const std::string noisy =
+        test::rewrite(flightlog::read_ulog(f.logs[k]),
+                      [&](const std::string& topic, const std::vector<flightlog::Column>& cs, std::vector<double>& v) {
+                        if (topic != "actuator_motors") return;
+                        for (std::size_t c = 0; c < cs.size(); ++c) {
+                          if (cs[c].name.rfind("control[", 0) == 0 && !std::isnan(v[c])) {
+                            v[c] = std::clamp(v[c] + noise(rng), 0.0, 1.0);
+                            ++changed;
+                          }
+                        }
+                      });
     ASSERT_EQ(changed, 2400u * 8);
     const LogAssessment a = assess_run_log(noisy);
     EXPECT_LT(relative(a.result.R_S_tf, f.runs[k].R_s_tf), 0.05) << a.result.R_S_tf << " vs " << f.runs[k].R_s_tf;

@@ -90,7 +90,7 @@ TEST(ArduPilotScript, LiteralFactors) {
   // Tilted hexarotor: the tilt's yaw torque (L sin 15 = 0.078 N m per newton) outweighs the drag
   // torque (0.015): rotor 1, a 'cw' rotor, gets yaw +0.5, the sign of a ccw rotor in ArduPilot.
   Mix hexa(6, 4);
-  hexa << 1, 0, 0.5, 0.5,  //
+  hexa << 1, 0, 0.5, 0.5,   //
       1, -0.5, 0.25, -0.5,  //
       1, -0.5, -0.25, 0.5,  //
       1, 0, -0.5, -0.5,     //
@@ -120,8 +120,9 @@ TEST(ArduPilotScript, ReproducesArduPilotQuadX) {
   int init_count = 0;
   std::vector<int> order;
   const Mix M = ardupilot_mix_of(compile_airframe(test::vertical_rotor_airframe("ardupilot_quad_x", positions, spins)),
-                        init_count, order);
-  EXPECT_LT((M - test::ardupilot_normalise_rpy_factors(ardupilot)).cwiseAbs().maxCoeff(), kArduPilotFloat32Tolerance) << M;
+                                 init_count, order);
+  EXPECT_LT((M - test::ardupilot_normalise_rpy_factors(ardupilot)).cwiseAbs().maxCoeff(), kArduPilotFloat32Tolerance)
+      << M;
 }
 
 TEST(ArduPilotScript, ThrottleFactorWhenRotorsDiffer) {

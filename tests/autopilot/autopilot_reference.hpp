@@ -56,17 +56,17 @@ inline Airframe vertical_rotor_airframe(const std::string& name, const std::vect
 
 struct LiteralAirframe {
   const char* name;
-  Eigen::Matrix<double, 4, Eigen::Dynamic> B;       ///< B_str per newton
-  Eigen::Matrix<double, 2, Eigen::Dynamic> F_xy;    ///< horizontal force per newton
-  double u_max;                                     ///< [N], every rotor
+  Eigen::Matrix<double, 4, Eigen::Dynamic> B;     ///< B_str per newton
+  Eigen::Matrix<double, 2, Eigen::Dynamic> F_xy;  ///< horizontal force per newton
+  double u_max;                                   ///< [N], every rotor
 };
 
 inline LiteralAirframe literal_octo() {
   const double d = 0.28284271247461901;  // 0.4 cos 45 deg
   Eigen::Matrix<double, 4, 8> B;
-  B << 1, 1, 1, 1, 1, 1, 1, 1,                        //
-      0, -d, -0.4, -d, 0, d, 0.4, d,                    //
-      -0.4, -d, 0, d, 0.4, d, 0, -d,                    //
+  B << 1, 1, 1, 1, 1, 1, 1, 1,        //
+      0, -d, -0.4, -d, 0, d, 0.4, d,  //
+      -0.4, -d, 0, d, 0.4, d, 0, -d,  //
       0.015, 0.015, -0.015, -0.015, 0.015, 0.015, -0.015, -0.015;
   return {"octo_ppnnppnn", B, Eigen::Matrix<double, 2, 8>::Zero(), 24.33038};
 }
@@ -74,29 +74,31 @@ inline LiteralAirframe literal_octo() {
 inline LiteralAirframe literal_quad_x() {
   const double d = 0.15909902576697318;  // 0.225 cos 45 deg
   Eigen::Matrix<double, 4, 4> B;
-  B << 1, 1, 1, 1,  //
-      -d, -d, d, d,   //
-      -d, d, d, -d,   //
+  B << 1, 1, 1, 1,   //
+      -d, -d, d, d,  //
+      -d, d, d, -d,  //
       0.016, -0.016, 0.016, -0.016;
   return {"quad_x", B, Eigen::Matrix<double, 2, 4>::Zero(), 7.36};
 }
 
 inline LiteralAirframe literal_hexa_tilted() {
   const double c = 0.9659258263, L = 0.2939188526, Y = 0.0621909003;
-  const double Ls = 0.2545411930, Lc = 0.1469594263;     // L sin 60, L cos 60
+  const double Ls = 0.2545411930, Lc = 0.1469594263;                    // L sin 60, L cos 60
   const double fs = 0.2241438680, fc = 0.1294095226, t = 0.2588190451;  // sin 15 (sin 60, cos 60, 1)
   Eigen::Matrix<double, 4, 6> B;
   Eigen::Matrix<double, 2, 6> F;
-  B << c, c, c, c, c, c,           //
-      0, -Ls, -Ls, 0, Ls, Ls,        //
-      -L, -Lc, Lc, L, Lc, -Lc,       //
+  B << c, c, c, c, c, c,        //
+      0, -Ls, -Ls, 0, Ls, Ls,   //
+      -L, -Lc, Lc, L, Lc, -Lc,  //
       -Y, Y, -Y, Y, -Y, Y;
   F << 0, fs, -fs, 0, fs, -fs,  //
       -t, fc, fc, -t, fc, fc;
   return {"hexa_tilted", B, F, 7.875};
 }
 
-inline std::vector<LiteralAirframe> literal_airframes() { return {literal_octo(), literal_quad_x(), literal_hexa_tilted()}; }
+inline std::vector<LiteralAirframe> literal_airframes() {
+  return {literal_octo(), literal_quad_x(), literal_hexa_tilted()};
+}
 
 /// The lines of a text.
 inline std::vector<std::string> lines_of(const std::string& text) {

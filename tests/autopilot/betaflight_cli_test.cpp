@@ -102,14 +102,14 @@ Airframe from_betaflight_table(const Mix& table) {
 }
 
 TEST(BetaflightCli, ReproducesBetaflightTables) {
-  Mix quad_x(4, 4);  // mixerQuadX: REAR_R, FRONT_R, REAR_L, FRONT_L
+  Mix quad_x(4, 4);        // mixerQuadX: REAR_R, FRONT_R, REAR_L, FRONT_L
   quad_x << 1, -1, 1, -1,  //
       1, -1, -1, 1,        //
       1, 1, 1, 1,          //
       1, 1, -1, -1;
   const Mix Q = betaflight_mix_of(compile_airframe(from_betaflight_table(quad_x)));
   EXPECT_LT((Q - quad_x).cwiseAbs().maxCoeff(), kBetaflightSixDecimals) << Q;
-  Mix hex6x(6, 4);  // mixerHex6X: REAR_R, FRONT_R, REAR_L, FRONT_L, RIGHT, LEFT
+  Mix hex6x(6, 4);                // mixerHex6X: REAR_R, FRONT_R, REAR_L, FRONT_L, RIGHT, LEFT
   hex6x << 1, -0.5, 0.866025, 1,  //
       1, -0.5, -0.866025, 1,      //
       1, 0.5, 0.866025, -1,       //

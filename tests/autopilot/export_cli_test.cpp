@@ -34,9 +34,10 @@ TEST(CliExport, WritesOneFilePerFormat) {
     const char* format;
     std::vector<std::string> files;
     autopilot::Autopilot autopilot;
-  } cases[] = {{"px4", {"octo_ppnnppnn_px4.params"}, autopilot::Autopilot::PX4},
-               {"ardupilot", {"octo_ppnnppnn_ardupilot.parm", "octo_ppnnppnn_ardupilot.lua"}, autopilot::Autopilot::ArduPilot},
-               {"betaflight", {"octo_ppnnppnn_betaflight.txt"}, autopilot::Autopilot::Betaflight}};
+  } cases[] = {
+      {"px4", {"octo_ppnnppnn_px4.params"}, autopilot::Autopilot::PX4},
+      {"ardupilot", {"octo_ppnnppnn_ardupilot.parm", "octo_ppnnppnn_ardupilot.lua"}, autopilot::Autopilot::ArduPilot},
+      {"betaflight", {"octo_ppnnppnn_betaflight.txt"}, autopilot::Autopilot::Betaflight}};
   for (const auto& k : cases) {
     const auto r = hamr_cli({"export", urdf, "--format", k.format, "-o", out.string()}, tmp);
     ASSERT_EQ(r.status, 0) << r.err;
@@ -51,9 +52,8 @@ TEST(CliExport, WritesOneFilePerFormat) {
       EXPECT_EQ(test::read_text(out / k.files[i]), files[i].text);
     }
   }
-  EXPECT_EQ(test::listing(out),
-            (std::vector<std::string>{"octo_ppnnppnn_ardupilot.lua", "octo_ppnnppnn_ardupilot.parm",
-                                      "octo_ppnnppnn_betaflight.txt", "octo_ppnnppnn_px4.params"}));
+  EXPECT_EQ(test::listing(out), (std::vector<std::string>{"octo_ppnnppnn_ardupilot.lua", "octo_ppnnppnn_ardupilot.parm",
+                                                          "octo_ppnnppnn_betaflight.txt", "octo_ppnnppnn_px4.params"}));
   const auto quiet = hamr_cli({"export", urdf, "-f", "px4", "-o", out.string(), "-q"}, tmp);
   EXPECT_EQ(quiet.status, 0);
   EXPECT_EQ(quiet.out, "");
@@ -69,7 +69,8 @@ TEST(CliExport, BadInputExitsTwoAndWritesNothing) {
   };
   const std::vector<Case> cases = {
       {{"export", dodeca, "--format", "betaflight", "-o", out.string()},
-       "hamr: error: " + dodeca + ": --format betaflight: 12 rotors: Betaflight takes at most 8 (MAX_SUPPORTED_MOTORS)\n"},
+       "hamr: error: " + dodeca +
+           ": --format betaflight: 12 rotors: Betaflight takes at most 8 (MAX_SUPPORTED_MOTORS)\n"},
       {{"export", dodeca, "--format", "inav", "-o", out.string()},
        "hamr: error: <input>: --format inav: unknown format (px4, ardupilot or betaflight)\n"},
       {{"export", (tmp / "missing.urdf").string(), "--format", "px4", "-o", out.string()}, ""},
@@ -147,17 +148,19 @@ TEST(CliExport, NameOptionNamesHeaderAndNamespace) {
   const struct {
     const char* name;
     const char* message;
-  } bad[] = {{"my-quad", "hamr: error: <input>: --name my-quad: not a C++ namespace name: hamr's name rule makes it 'my_quad'\n"},
-             {"my quad", "hamr: error: <input>: --name my quad: not a file name: hamr's name rule makes it 'my_quad'\n"},
-             {"int", "hamr: error: <input>: --name int: not a C++ namespace name: hamr's name rule makes it 'int_'\n"}};
+  } bad[] = {
+      {"my-quad",
+       "hamr: error: <input>: --name my-quad: not a C++ namespace name: hamr's name rule makes it 'my_quad'\n"},
+      {"my quad", "hamr: error: <input>: --name my quad: not a file name: hamr's name rule makes it 'my_quad'\n"},
+      {"int", "hamr: error: <input>: --name int: not a C++ namespace name: hamr's name rule makes it 'int_'\n"}};
   for (const auto& k : bad) {
     SCOPED_TRACE(k.name);
     const fs::path o = tmp / "bad";
     test::expect_bad_input(test::hamr_cli({"compile", urdf, "--name", k.name, "-o", o.string()}, tmp), k.message, o);
   }
   // hamr export --name names the files too.
-  const auto e = test::hamr_cli({"export", urdf, "-f", "px4", "--motor-order", "urdf", "--name", "my_quad", "-o",
-                                 out.string()}, tmp);
+  const auto e = test::hamr_cli(
+      {"export", urdf, "-f", "px4", "--motor-order", "urdf", "--name", "my_quad", "-o", out.string()}, tmp);
   ASSERT_EQ(e.status, 0) << e.err;
   EXPECT_EQ(e.out, "wrote " + (out / "my_quad_px4.params").string() + "\n");
 }

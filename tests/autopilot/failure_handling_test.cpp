@@ -35,11 +35,13 @@ struct TableRow {
 };
 
 std::vector<TableRow> header_table(const std::string& text) {
-  const std::regex row(R"(^(?:#|--)\s+(\d+)\s+(controllable|boundary|uncontrollable) \(ACAI [^)]+\)\s+(hover|no hover)?\s*(survives|lost)$)");
+  const std::regex row(
+      R"(^(?:#|--)\s+(\d+)\s+(controllable|boundary|uncontrollable) \(ACAI [^)]+\)\s+(hover|no hover)?\s*(survives|lost)$)");
   std::vector<TableRow> rows;
   for (const std::string& line : test::lines_of(text)) {
     std::smatch m;
-    if (std::regex_match(line, m, row)) rows.push_back({std::stoi(m[1]), m[2] == "controllable", m[3], m[4] == "survives"});
+    if (std::regex_match(line, m, row))
+      rows.push_back({std::stoi(m[1]), m[2] == "controllable", m[3], m[4] == "survives"});
   }
   return rows;
 }
@@ -75,7 +77,8 @@ TEST(FailureHandling, Px4SurvivesExactlyHamrsVerdicts) {
       EXPECT_EQ(r.fixed_mix, "");
     }
   }
-  const auto octo = header_table(autopilot::px4_parameters(compile_airframe_file(test::airframe_path("octo_ppnnppnn"))));
+  const auto octo =
+      header_table(autopilot::px4_parameters(compile_airframe_file(test::airframe_path("octo_ppnnppnn"))));
   for (const TableRow& r : octo) EXPECT_TRUE(r.survives) << r.rotor;  // no single-rotor cut set
   const auto quad = header_table(autopilot::px4_parameters(compile_airframe_file(test::airframe_path("quad_x"))));
   for (const TableRow& r : quad) EXPECT_FALSE(r.survives) << r.rotor;

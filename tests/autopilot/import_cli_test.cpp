@@ -27,9 +27,9 @@ TEST(CliImport, WritesTheUrdfThatCompileReads) {
   TempDir tmp;
   const fs::path params = tmp / "octo.params";
   const fs::path out = tmp / "out";
-  ASSERT_EQ(hamr_cli({"export", test::airframe_path("octo_ppnnppnn"), "-f", "px4", "-o", tmp.path().string()}, tmp)
-                .status,
-            0);
+  ASSERT_EQ(
+      hamr_cli({"export", test::airframe_path("octo_ppnnppnn"), "-f", "px4", "-o", tmp.path().string()}, tmp).status,
+      0);
   fs::rename(tmp / "octo_ppnnppnn_px4.params", params);
   const auto r = hamr_cli({"import", "--format", "px4", params.string(), "-o", out.string(), "--mass", "11.8"}, tmp);
   ASSERT_EQ(r.status, 0) << r.err;

@@ -82,8 +82,9 @@ TEST(Px4Import, RoundTripOfEveryShippedAirframe) {
     ASSERT_EQ(a.rotor_count(), c.rotor_count());
     EXPECT_EQ(a.mass, c.airframe.mass);
     EXPECT_TRUE(a.com.isZero(0.0)) << a.com.transpose();
-    EXPECT_LT((a.B_str - c.airframe.B_str).cwiseAbs().maxCoeff(), 1e-6)
-        << "imported\n" << a.B_str << "\noriginal\n" << c.airframe.B_str;
+    EXPECT_LT((a.B_str - c.airframe.B_str).cwiseAbs().maxCoeff(), 1e-6) << "imported\n"
+                                                                        << a.B_str << "\noriginal\n"
+                                                                        << c.airframe.B_str;
     EXPECT_LT((a.wrench - c.airframe.wrench).cwiseAbs().maxCoeff(), 1e-6);  // tilted rotors' lateral force too
     for (int i = 0; i < a.rotor_count(); ++i) {
       const Rotor& r = a.rotors[static_cast<std::size_t>(i)];
@@ -293,9 +294,9 @@ TEST(Px4Import, RefusesWhatIsNotAHamrAirframe) {
   ASSERT_NO_THROW(import_px4_airframe(good, "x.params"));
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   struct Case {
-    std::string name;   ///< parameter to change
-    double value;       ///< its new value
-    bool erase;         ///< remove it instead
+    std::string name;  ///< parameter to change
+    double value;      ///< its new value
+    bool erase;        ///< remove it instead
     std::string element, problem;
   };
   const std::vector<Case> cases = {
@@ -359,8 +360,9 @@ TEST(Px4Import, RefusesABadMassOrInertia) {
   o.mass = 2.66;  // 26 N of full thrust lift at most 2.650 kg
   InputError e = test::expect_input_error([&] { import_px4_airframe(p, "x.params", o); });
   EXPECT_EQ(e.element(), "--mass");
-  EXPECT_EQ(e.problem(), "cannot hover: at full thrust the rotors give 26 N upward but the weight m g is 26.0946 N "
-                         "(m = 2.66 kg)");
+  EXPECT_EQ(e.problem(),
+            "cannot hover: at full thrust the rotors give 26 N upward but the weight m g is 26.0946 N "
+            "(m = 2.66 kg)");
   o.mass = 2.65;
   EXPECT_NO_THROW(import_px4_airframe(p, "x.params", o));
   o.mass = 0.0;

@@ -60,7 +60,9 @@ TEST(Px4Parameters, LiteralEffectivenessOfThreeAirframes) {
     const Eigen::MatrixXd px4 = test::px4_effectiveness(f);
     const Eigen::MatrixXd expected = test::in_px4_frame(lit);
     EXPECT_LT((px4 - expected).cwiseAbs().maxCoeff(), kPx4Float32Tolerance * expected.cwiseAbs().maxCoeff())
-        << "PX4 effectiveness\n" << px4 << "\nexpected\n" << expected;
+        << "PX4 effectiveness\n"
+        << px4 << "\nexpected\n"
+        << expected;
   }
 }
 
@@ -106,7 +108,7 @@ TEST(Px4Parameters, ReproducesPx4IrisGeometry) {
 TEST(Px4Parameters, PositionsAreAboutTheCentreOfMass) {
   Airframe a = test::quadrotor_x();
   for (Rotor& r : a.rotors) r.position.z() = 0.1;  // rotors 0.1 m above the body
-  a.com = Eigen::Vector3d(0.02, 0.0, 0.0);          // centre of mass 2 cm forward
+  a.com = Eigen::Vector3d(0.02, 0.0, 0.0);         // centre of mass 2 cm forward
   a.finalize();
   const test::Px4File f = test::read_px4(autopilot::px4_parameters(compile_airframe(a)));
   EXPECT_FLOAT_EQ(f.value.at("CA_ROTOR0_PX"), a.rotors[0].position.x() - 0.02);
@@ -118,7 +120,8 @@ TEST(Px4Parameters, RefusesWhatPx4CannotHold) {
   const Airframe many = test::planar_multirotor("thirteen", "PNPNPNPNPNPNP", 2.0, 9.81, 0.5, 0.016, 5.0);
   const InputError e = test::expect_input_error([&] { autopilot::px4_parameters(compile_airframe(many)); });
   EXPECT_EQ(e.element(), "--format px4");
-  EXPECT_EQ(e.problem(), "13 rotors: PX4 takes at most 12 (CA_ROTOR_COUNT, ActuatorEffectivenessRotors::NUM_ROTORS_MAX)");
+  EXPECT_EQ(e.problem(),
+            "13 rotors: PX4 takes at most 12 (CA_ROTOR_COUNT, ActuatorEffectivenessRotors::NUM_ROTORS_MAX)");
   // CT above module.yaml's maximum of 100.
   const Airframe strong = test::planar_multirotor("strong", "PNPN", 20.0, 9.81, 0.5, 0.016, 150.0);
   const InputError ct = test::expect_input_error([&] { autopilot::px4_parameters(compile_airframe(strong)); });

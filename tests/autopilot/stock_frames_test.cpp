@@ -94,23 +94,60 @@ struct Px4Motor {
 };
 const std::map<std::string, std::vector<Px4Motor>>& px4_tables() {
   static const std::map<std::string, std::vector<Px4Motor>> t = {
-      {"stock_quad_x", {{0.707107, 0.707107, true}, {-0.707107, -0.707107, true}, {0.707107, -0.707107, false},
-                        {-0.707107, 0.707107, false}}},
+      {"stock_quad_x",
+       {{0.707107, 0.707107, true},
+        {-0.707107, -0.707107, true},
+        {0.707107, -0.707107, false},
+        {-0.707107, 0.707107, false}}},
       {"quad_plus", {{0.0, 1.0, true}, {0.0, -1.0, true}, {1.0, 0.0, false}, {-1.0, 0.0, false}}},
-      {"stock_hexa_x", {{0.0, 1.0, false}, {0.0, -1.0, true}, {0.866025, -0.5, false}, {-0.866025, 0.5, true},
-                        {0.866025, 0.5, true}, {-0.866025, -0.5, false}}},
-      {"hexa_pnpnpn", {{1.0, 0.0, false}, {-1.0, 0.0, true}, {-0.5, -0.866025, false}, {0.5, 0.866025, true},
-                       {0.5, -0.866025, true}, {-0.5, 0.866025, false}}},
-      {"stock_octo_x", {{0.9238795, 0.3826834, false}, {-0.9238795, -0.3826834, false}, {0.3826834, 0.9238795, true},
-                        {-0.9238795, 0.3826834, true}, {0.9238795, -0.3826834, true}, {-0.3826834, -0.9238795, true},
-                        {0.3826834, -0.9238795, false}, {-0.3826834, 0.9238795, false}}},
-      {"octo_x", {{1.0, 0.0, false}, {-1.0, 0.0, false}, {0.707107, 0.707107, true}, {-0.707107, 0.707107, true},
-                  {0.707107, -0.707107, true}, {-0.707107, -0.707107, true}, {0.0, -1.0, false}, {0.0, 1.0, false}}},
-      {"stock_x8", {{0.707107, 0.707107, true}, {0.707107, -0.707107, false}, {-0.707107, -0.707107, true},
-                    {-0.707107, 0.707107, false}, {0.707107, -0.707107, true}, {0.707107, 0.707107, false},
-                    {-0.707107, 0.707107, true}, {-0.707107, -0.707107, false}}},
-      {"stock_y6", {{0.5, 0.866, false}, {0.5, 0.866, true}, {-1.0, 0.0, false}, {-1.0, 0.0, true},
-                    {0.5, -0.866, false}, {0.5, -0.866, true}}},
+      {"stock_hexa_x",
+       {{0.0, 1.0, false},
+        {0.0, -1.0, true},
+        {0.866025, -0.5, false},
+        {-0.866025, 0.5, true},
+        {0.866025, 0.5, true},
+        {-0.866025, -0.5, false}}},
+      {"hexa_pnpnpn",
+       {{1.0, 0.0, false},
+        {-1.0, 0.0, true},
+        {-0.5, -0.866025, false},
+        {0.5, 0.866025, true},
+        {0.5, -0.866025, true},
+        {-0.5, 0.866025, false}}},
+      {"stock_octo_x",
+       {{0.9238795, 0.3826834, false},
+        {-0.9238795, -0.3826834, false},
+        {0.3826834, 0.9238795, true},
+        {-0.9238795, 0.3826834, true},
+        {0.9238795, -0.3826834, true},
+        {-0.3826834, -0.9238795, true},
+        {0.3826834, -0.9238795, false},
+        {-0.3826834, 0.9238795, false}}},
+      {"octo_x",
+       {{1.0, 0.0, false},
+        {-1.0, 0.0, false},
+        {0.707107, 0.707107, true},
+        {-0.707107, 0.707107, true},
+        {0.707107, -0.707107, true},
+        {-0.707107, -0.707107, true},
+        {0.0, -1.0, false},
+        {0.0, 1.0, false}}},
+      {"stock_x8",
+       {{0.707107, 0.707107, true},
+        {0.707107, -0.707107, false},
+        {-0.707107, -0.707107, true},
+        {-0.707107, 0.707107, false},
+        {0.707107, -0.707107, true},
+        {0.707107, 0.707107, false},
+        {-0.707107, 0.707107, true},
+        {-0.707107, -0.707107, false}}},
+      {"stock_y6",
+       {{0.5, 0.866, false},
+        {0.5, 0.866, true},
+        {-1.0, 0.0, false},
+        {-1.0, 0.0, true},
+        {0.5, -0.866, false},
+        {0.5, -0.866, true}}},
   };
   return t;
 }
@@ -144,8 +181,8 @@ TEST(StockFrames, Px4ExportsInPx4sMotorOrder) {
 // ------------------------------------------------------- ArduPilot ------
 
 struct ApMotor {
-  double a;  // angle [deg] (add_motor), or roll factor for raw tables
-  double b;  // yaw factor, or pitch factor for raw tables
+  double a;    // angle [deg] (add_motor), or roll factor for raw tables
+  double b;    // yaw factor, or pitch factor for raw tables
   double yaw;  // raw tables only
   int order;
 };
@@ -159,18 +196,62 @@ const std::map<std::string, ApFrame>& ardupilot_tables() {
   static const std::map<std::string, ApFrame> t = {
       {"stock_quad_x", {1, 1, false, {{45, CCW, 0, 1}, {-135, CCW, 0, 3}, {-45, CW, 0, 4}, {135, CW, 0, 2}}}},
       {"quad_plus", {1, 0, false, {{90, CCW, 0, 2}, {-90, CCW, 0, 4}, {0, CW, 0, 1}, {180, CW, 0, 3}}}},
-      {"stock_hexa_x", {2, 1, false, {{90, CW, 0, 2}, {-90, CCW, 0, 5}, {-30, CW, 0, 6}, {150, CCW, 0, 3},
-                                      {30, CCW, 0, 1}, {-150, CW, 0, 4}}}},
-      {"hexa_pnpnpn", {2, 0, false, {{0, CW, 0, 1}, {180, CCW, 0, 4}, {-120, CW, 0, 5}, {60, CCW, 0, 2},
-                                     {-60, CCW, 0, 6}, {120, CW, 0, 3}}}},
-      {"stock_octo_x", {3, 1, false, {{22.5, CW, 0, 1}, {-157.5, CW, 0, 5}, {67.5, CCW, 0, 2}, {157.5, CCW, 0, 4},
-                                      {-22.5, CCW, 0, 8}, {-112.5, CCW, 0, 6}, {-67.5, CW, 0, 7}, {112.5, CW, 0, 3}}}},
-      {"octo_x", {3, 0, false, {{0, CW, 0, 1}, {180, CW, 0, 5}, {45, CCW, 0, 2}, {135, CCW, 0, 4}, {-45, CCW, 0, 8},
-                                {-135, CCW, 0, 6}, {-90, CW, 0, 7}, {90, CW, 0, 3}}}},
-      {"stock_x8", {4, 1, false, {{45, CCW, 0, 1}, {-45, CW, 0, 7}, {-135, CCW, 0, 5}, {135, CW, 0, 3},
-                                  {-45, CCW, 0, 8}, {45, CW, 0, 2}, {135, CCW, 0, 4}, {-135, CW, 0, 6}}}},
-      {"stock_y6", {5, 10, true, {{-1.0, 0.5, CW, 1}, {-1.0, 0.5, CCW, 2}, {0.0, -1.0, CW, 3}, {0.0, -1.0, CCW, 4},
-                                  {1.0, 0.5, CW, 5}, {1.0, 0.5, CCW, 6}}}},
+      {"stock_hexa_x",
+       {2,
+        1,
+        false,
+        {{90, CW, 0, 2}, {-90, CCW, 0, 5}, {-30, CW, 0, 6}, {150, CCW, 0, 3}, {30, CCW, 0, 1}, {-150, CW, 0, 4}}}},
+      {"hexa_pnpnpn",
+       {2,
+        0,
+        false,
+        {{0, CW, 0, 1}, {180, CCW, 0, 4}, {-120, CW, 0, 5}, {60, CCW, 0, 2}, {-60, CCW, 0, 6}, {120, CW, 0, 3}}}},
+      {"stock_octo_x",
+       {3,
+        1,
+        false,
+        {{22.5, CW, 0, 1},
+         {-157.5, CW, 0, 5},
+         {67.5, CCW, 0, 2},
+         {157.5, CCW, 0, 4},
+         {-22.5, CCW, 0, 8},
+         {-112.5, CCW, 0, 6},
+         {-67.5, CW, 0, 7},
+         {112.5, CW, 0, 3}}}},
+      {"octo_x",
+       {3,
+        0,
+        false,
+        {{0, CW, 0, 1},
+         {180, CW, 0, 5},
+         {45, CCW, 0, 2},
+         {135, CCW, 0, 4},
+         {-45, CCW, 0, 8},
+         {-135, CCW, 0, 6},
+         {-90, CW, 0, 7},
+         {90, CW, 0, 3}}}},
+      {"stock_x8",
+       {4,
+        1,
+        false,
+        {{45, CCW, 0, 1},
+         {-45, CW, 0, 7},
+         {-135, CCW, 0, 5},
+         {135, CW, 0, 3},
+         {-45, CCW, 0, 8},
+         {45, CW, 0, 2},
+         {135, CCW, 0, 4},
+         {-135, CW, 0, 6}}}},
+      {"stock_y6",
+       {5,
+        10,
+        true,
+        {{-1.0, 0.5, CW, 1},
+         {-1.0, 0.5, CCW, 2},
+         {0.0, -1.0, CW, 3},
+         {0.0, -1.0, CCW, 4},
+         {1.0, 0.5, CW, 5},
+         {1.0, 0.5, CCW, 6}}}},
   };
   return t;
 }
@@ -207,7 +288,8 @@ TEST(StockFrames, ArduPilotIsItsOwnFrameWithoutScript) {
   for (const auto& [name, table] : ardupilot_tables()) {
     SCOPED_TRACE(name);
     const CompiledAirframe c = compile_named(name);
-    const std::vector<autopilot::ExportedFile> files = autopilot::export_airframe(c, Autopilot::ArduPilot, stock_order());
+    const std::vector<autopilot::ExportedFile> files =
+        autopilot::export_airframe(c, Autopilot::ArduPilot, stock_order());
     ASSERT_EQ(files.size(), 1u) << "a stock frame needs no script";
     const std::map<std::string, int> p = read_ardupilot_parm(files[0].text);
     EXPECT_EQ(p.at("FRAME_CLASS"), table.frame_class);
@@ -223,7 +305,8 @@ TEST(StockFrames, ArduPilotIsItsOwnFrameWithoutScript) {
     EXPECT_LT((M - lit).cwiseAbs().maxCoeff(), 1e-6) << "hamr\n" << M << "\nArduPilot\n" << lit;
     const MotorTable h = motor_table(files[0].text);
     for (int k = 0; k < n; ++k) {
-      EXPECT_EQ(order[static_cast<std::size_t>(k)], table.motors[static_cast<std::size_t>(k)].order) << "motor " << k + 1;
+      EXPECT_EQ(order[static_cast<std::size_t>(k)], table.motors[static_cast<std::size_t>(k)].order)
+          << "motor " << k + 1;
       EXPECT_EQ(h.testing.at(static_cast<std::size_t>(k)), table.motors[static_cast<std::size_t>(k)].order);
     }
   }
@@ -241,7 +324,8 @@ TEST(StockFrames, ArduPilotTestingOrderGoesClockwiseFromTheFront) {
     }
   }
   // hamr's own airframes are numbered clockwise from the front: 1 .. n.
-  const std::vector<int> octo = autopilot::clockwise_testing_order(compile_airframe_file(test::airframe_path("octo_ppnnppnn")).airframe);
+  const std::vector<int> octo =
+      autopilot::clockwise_testing_order(compile_airframe_file(test::airframe_path("octo_ppnnppnn")).airframe);
   EXPECT_EQ(octo, (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8}));
 }
 
@@ -262,13 +346,37 @@ const std::map<std::string, BfFrame>& betaflight_tables() {
   static const std::map<std::string, BfFrame> t = {
       {"stock_quad_x", {"QUADX", table_rows({{1, -1, 1, -1}, {1, -1, -1, 1}, {1, 1, 1, 1}, {1, 1, -1, -1}}), 5e-7}},
       {"quad_plus", {"QUADP", table_rows({{1, 0, 1, -1}, {1, -1, 0, 1}, {1, 1, 0, 1}, {1, 0, -1, -1}}), 5e-7}},
-      {"stock_hexa_x", {"HEX6X", table_rows({{1, -0.5, 0.866025, 1}, {1, -0.5, -0.866025, 1}, {1, 0.5, 0.866025, -1},
-                                       {1, 0.5, -0.866025, -1}, {1, -1, 0, -1}, {1, 1, 0, 1}}), 1e-6}},
-      {"octo_x", {"OCTOFLATP", table_rows({{1, 0.707107, -0.707107, 1}, {1, -0.707107, -0.707107, 1},
-                                     {1, -0.707107, 0.707107, 1}, {1, 0.707107, 0.707107, 1}, {1, 0, -1, -1},
-                                     {1, -1, 0, -1}, {1, 0, 1, -1}, {1, 1, 0, -1}}), 1e-6}},
-      {"stock_x8", {"OCTOX8", table_rows({{1, -1, 1, -1}, {1, -1, -1, 1}, {1, 1, 1, 1}, {1, 1, -1, -1}, {1, -1, 1, 1},
-                                    {1, -1, -1, -1}, {1, 1, 1, -1}, {1, 1, -1, 1}}), 5e-7}},
+      {"stock_hexa_x",
+       {"HEX6X",
+        table_rows({{1, -0.5, 0.866025, 1},
+                    {1, -0.5, -0.866025, 1},
+                    {1, 0.5, 0.866025, -1},
+                    {1, 0.5, -0.866025, -1},
+                    {1, -1, 0, -1},
+                    {1, 1, 0, 1}}),
+        1e-6}},
+      {"octo_x",
+       {"OCTOFLATP",
+        table_rows({{1, 0.707107, -0.707107, 1},
+                    {1, -0.707107, -0.707107, 1},
+                    {1, -0.707107, 0.707107, 1},
+                    {1, 0.707107, 0.707107, 1},
+                    {1, 0, -1, -1},
+                    {1, -1, 0, -1},
+                    {1, 0, 1, -1},
+                    {1, 1, 0, -1}}),
+        1e-6}},
+      {"stock_x8",
+       {"OCTOX8",
+        table_rows({{1, -1, 1, -1},
+                    {1, -1, -1, 1},
+                    {1, 1, 1, 1},
+                    {1, 1, -1, -1},
+                    {1, -1, 1, 1},
+                    {1, -1, -1, -1},
+                    {1, 1, 1, -1},
+                    {1, 1, -1, 1}}),
+        5e-7}},
   };
   return t;
 }
@@ -279,7 +387,8 @@ Mix commented_mmix(const std::string& text) {
   std::vector<Eigen::Vector4d> r;
   for (const std::string& line : test::lines_of(text)) {
     std::smatch m;
-    if (std::regex_match(line, m, re)) r.emplace_back(std::stod(m[2]), std::stod(m[3]), std::stod(m[4]), std::stod(m[5]));
+    if (std::regex_match(line, m, re))
+      r.emplace_back(std::stod(m[2]), std::stod(m[3]), std::stod(m[4]), std::stod(m[5]));
   }
   Mix M(static_cast<Eigen::Index>(r.size()), 4);
   for (std::size_t i = 0; i < r.size(); ++i) M.row(static_cast<Eigen::Index>(i)) = r[i].transpose();
@@ -299,8 +408,8 @@ TEST(StockFrames, BetaflightIsItsBuiltInMixer) {
     SCOPED_TRACE(name);
     const CompiledAirframe c = compile_named(name);
     const std::string text = autopilot::betaflight_cli(c, stock_order());
-    EXPECT_EQ(cli_commands(text), (std::vector<std::string>{std::string("mixer ") + frame.mixer,
-                                                         "set yaw_motors_reversed = OFF", "save"}));
+    EXPECT_EQ(cli_commands(text),
+              (std::vector<std::string>{std::string("mixer ") + frame.mixer, "set yaw_motors_reversed = OFF", "save"}));
     const Mix M = commented_mmix(text);
     ASSERT_EQ(M.rows(), frame.table.rows());
     EXPECT_LT((M - frame.table).cwiseAbs().maxCoeff(), frame.tolerance) << "hamr\n" << M;
@@ -312,8 +421,12 @@ TEST(StockFrames, BetaflightY6IsDocumentedNotCopied) {
   // UNDER_REAR {1, 0, 1.333333, -1}, UNDER_RIGHT {1, -1, -0.666667, 1}, UNDER_LEFT {1, 1, -0.666667, 1}: roll and
   // pitch are scaled apart. The export is in Y6's motor order with the geometry's mix: each column parallel to the
   // table's (roll 0.866 of it, pitch 0.75 of it), throttle and yaw equal.
-  const Mix y6 = table_rows({{1, 0, 1.333333, 1}, {1, -1, -0.666667, -1}, {1, 1, -0.666667, -1}, {1, 0, 1.333333, -1},
-                       {1, -1, -0.666667, 1}, {1, 1, -0.666667, 1}});
+  const Mix y6 = table_rows({{1, 0, 1.333333, 1},
+                             {1, -1, -0.666667, -1},
+                             {1, 1, -0.666667, -1},
+                             {1, 0, 1.333333, -1},
+                             {1, -1, -0.666667, 1},
+                             {1, 1, -0.666667, 1}});
   const std::string text = autopilot::betaflight_cli(compile_airframe_file(stock_data_path("stock_y6")), stock_order());
   EXPECT_NE(text.find("scales roll and pitch apart"), std::string::npos);
   const Mix M = test::read_betaflight(text);
@@ -370,7 +483,8 @@ TEST(StockFrames, MirroredSpinsAreRefusedUnlessAsked) {
   const auto out = tmp / "out";
   test::expect_bad_input(test::hamr_cli({"export", path, "-f", "px4", "-o", out.string()}, tmp),
                          "hamr: error: " + path + ": --motor-order stock: " +
-                             test::expect_input_error([&] { autopilot::px4_parameters(c, stock_order()); }).problem() + "\n",
+                             test::expect_input_error([&] { autopilot::px4_parameters(c, stock_order()); }).problem() +
+                             "\n",
                          out);
   EXPECT_EQ(test::hamr_cli({"export", path, "-f", "px4", "-o", out.string(), "--mirrored-spins"}, tmp).status, 0);
   EXPECT_EQ(test::hamr_cli({"export", path, "-f", "px4", "-o", out.string(), "--motor-order", "urdf"}, tmp).status, 0);
@@ -388,9 +502,16 @@ TEST(StockFrames, BetaflightOctoXAndHexaPlusSpinTheOtherWay) {
   }
   // Asked: mixer OCTOFLATX with yaw_motors_reversed = ON; its table has 0.414178 where the geometry gives
   // tan 22.5 deg = 0.414214 (hence 4e-5).
-  const Mix flatx = table_rows({{1, 1, -0.414178, 1}, {1, -0.414178, -1, 1}, {1, -1, 0.414178, 1}, {1, 0.414178, 1, 1},
-                          {1, 0.414178, -1, -1}, {1, -1, -0.414178, -1}, {1, -0.414178, 1, -1}, {1, 1, 0.414178, -1}});
-  const std::string bf = autopilot::betaflight_cli(compile_airframe_file(stock_data_path("stock_octo_x")), stock_order(true));
+  const Mix flatx = table_rows({{1, 1, -0.414178, 1},
+                                {1, -0.414178, -1, 1},
+                                {1, -1, 0.414178, 1},
+                                {1, 0.414178, 1, 1},
+                                {1, 0.414178, -1, -1},
+                                {1, -1, -0.414178, -1},
+                                {1, -0.414178, 1, -1},
+                                {1, 1, 0.414178, -1}});
+  const std::string bf =
+      autopilot::betaflight_cli(compile_airframe_file(stock_data_path("stock_octo_x")), stock_order(true));
   EXPECT_EQ(cli_commands(bf), (std::vector<std::string>{"mixer OCTOFLATX", "set yaw_motors_reversed = ON", "save"}));
   Mix expected = flatx;
   expected.col(3) *= -1.0;
@@ -456,14 +577,16 @@ TEST(StockFrames, SymmetricInputsGiveSymmetricAnswers) {
   const Airframe a = compile_airframe_file(stock_data_path("stock_quad_x")).airframe;
   for (int shift = 0; shift < 4; ++shift) {
     Airframe b = a;
-    for (int i = 0; i < 4; ++i) b.rotors[static_cast<std::size_t>(i)] = a.rotors[static_cast<std::size_t>((i + shift) % 4)];
+    for (int i = 0; i < 4; ++i)
+      b.rotors[static_cast<std::size_t>(i)] = a.rotors[static_cast<std::size_t>((i + shift) % 4)];
     b.finalize();
     for (Autopilot ap : {Autopilot::PX4, Autopilot::ArduPilot, Autopilot::Betaflight}) {
       const autopilot::StockMatch m = autopilot::match_stock_frame(b, ap);
       ASSERT_NE(m.frame, nullptr);
       const autopilot::StockMatch m0 = autopilot::match_stock_frame(a, ap);
       for (int k = 0; k < 4; ++k) {
-        const int rb = m.rotor_of_motor[static_cast<std::size_t>(k)], ra = m0.rotor_of_motor[static_cast<std::size_t>(k)];
+        const int rb = m.rotor_of_motor[static_cast<std::size_t>(k)],
+                  ra = m0.rotor_of_motor[static_cast<std::size_t>(k)];
         EXPECT_EQ(b.rotors[static_cast<std::size_t>(rb)].position, a.rotors[static_cast<std::size_t>(ra)].position);
       }
     }

@@ -45,8 +45,8 @@ const std::vector<Eigen::Vector4d>& near_hover_table() {
     std::vector<Eigen::Vector4d> v(1024);
     for (int k = 0; k < 1024; ++k) {
       const double t = 0.05 * k;
-      v[k] = Eigen::Vector4d(kMg + 2.0 * std::sin(t), 0.3 * std::sin(1.3 * t),
-                             -0.3 * std::cos(0.7 * t), 0.02 * std::sin(2.1 * t));
+      v[k] = Eigen::Vector4d(kMg + 2.0 * std::sin(t), 0.3 * std::sin(1.3 * t), -0.3 * std::cos(0.7 * t),
+                             0.02 * std::sin(2.1 * t));
     }
     return v;
   }();

@@ -33,7 +33,8 @@ void BM_ReferenceCampaign_216Runs(benchmark::State& state) {
   }
   const double runs = static_cast<double>(all.size()) * static_cast<double>(state.iterations());
   state.counters["runs/s"] = benchmark::Counter(runs, benchmark::Counter::kIsRate);
-  state.counters["runs/s/thread"] = benchmark::Counter(runs / static_cast<double>(o.threads), benchmark::Counter::kIsRate);
+  state.counters["runs/s/thread"] =
+      benchmark::Counter(runs / static_cast<double>(o.threads), benchmark::Counter::kIsRate);
   state.counters["simulated_s"] = simulated;
 }
 BENCHMARK(BM_ReferenceCampaign_216Runs)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

@@ -23,8 +23,9 @@ namespace {
 
 std::string airframe_path(const char* name) {
   const std::string shipped = std::string(HAMR_SOURCE_DIR) + "/airframes/" + name + ".urdf";
-  return std::filesystem::exists(shipped) ? shipped
-                                          : std::string(HAMR_SOURCE_DIR) + "/tests/data/large_airframes/" + name + ".urdf";
+  return std::filesystem::exists(shipped)
+             ? shipped
+             : std::string(HAMR_SOURCE_DIR) + "/tests/data/large_airframes/" + name + ".urdf";
 }
 
 /// A flat ring of n alternating rotors, 1 kg per rotor, total thrust-to-weight 5.
@@ -91,9 +92,9 @@ BENCHMARK_CAPTURE(BM_CompileAirframeFile, octo_ppnnppnn, "octo_ppnnppnn")->Unit(
 BENCHMARK_CAPTURE(BM_CompileAirframeFile, dodeca_y12, "dodeca_y12")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_WriteOutputsNoSvg, octo_ppnnppnn, "octo_ppnnppnn")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_WriteOutputsNoSvg, dodeca_y12, "dodeca_y12")->Unit(benchmark::kMillisecond);
-#define HAMR_LARGE_AIRFRAME(NAME)                                                            \
-  BENCHMARK_CAPTURE(BM_CompileAirframe, NAME, #NAME)->Unit(benchmark::kMillisecond);         \
-  BENCHMARK_CAPTURE(BM_WriteOutputsNoSvg, NAME, #NAME)->Unit(benchmark::kMillisecond);       \
+#define HAMR_LARGE_AIRFRAME(NAME)                                                      \
+  BENCHMARK_CAPTURE(BM_CompileAirframe, NAME, #NAME)->Unit(benchmark::kMillisecond);   \
+  BENCHMARK_CAPTURE(BM_WriteOutputsNoSvg, NAME, #NAME)->Unit(benchmark::kMillisecond); \
   BENCHMARK_CAPTURE(BM_WriteOutputsWithSvg, NAME, #NAME)->Unit(benchmark::kMillisecond);
 HAMR_LARGE_AIRFRAME(ring16_tw33)
 HAMR_LARGE_AIRFRAME(coax16_8arms)

@@ -31,12 +31,11 @@ constexpr int kSamples = 4096;    // 205 s of hover
 
 /// Noise-only hover data: exact hover thrusts, the vehicle at rest at 10 m.
 struct HoverData {
-  hamr::CompiledAirframe compiled =
-      hamr::compile_airframe_file(HAMR_SOURCE_DIR "/airframes/octo_ppnnppnn.urdf");
+  hamr::CompiledAirframe compiled = hamr::compile_airframe_file(HAMR_SOURCE_DIR "/airframes/octo_ppnnppnn.urdf");
   const hamr::Airframe& airframe = compiled.airframe;
   hamr::sim::MultirotorModel model{airframe};
   hamr::sim::SensorModel sensors{hamr::sim::SensorParameters{}, kSample, 1};
-  Eigen::VectorXd u = Eigen::VectorXd::Constant(8, airframe.mass * airframe.gravity / 8.0);
+  Eigen::VectorXd u = Eigen::VectorXd::Constant(8, airframe.mass* airframe.gravity / 8.0);
   std::vector<hamr::sim::Measurement> y;
 
   HoverData() {

@@ -47,7 +47,8 @@ void BM_ReferenceRun_11Missions(benchmark::State& state) {
     for (const char* name : {"fault_free", "faulty"}) {
       const auto& s = scenario(r, name);
       for (const auto& c : s.cases) {
-        if (r.config.case_named(c).saturation != hamr::allocation::Desaturation::Paper) continue;  // the paper's cases only
+        if (r.config.case_named(c).saturation != hamr::allocation::Desaturation::Paper)
+          continue;  // the paper's cases only
         auto result = hamr::mission::fly(r, s, r.config.case_named(c));
         benchmark::DoNotOptimize(result.R_s_tf);
         ++runs;
@@ -111,7 +112,6 @@ BENCHMARK(BM_OneMission_FTFaulty)->Unit(benchmark::kMillisecond)->UseRealTime();
 // FT with the incremental inner loop (docs/indi.md; target: within 1.5x of FT's LQR inner loop).
 void BM_OneMission_FTINDIFaulty(benchmark::State& state) { one_mission(state, "faulty", "FT-INDI"); }
 BENCHMARK(BM_OneMission_FTINDIFaulty)->Unit(benchmark::kMillisecond)->UseRealTime();
-
 
 // The reference mission flown with the large airframes of issue 25
 // (tests/data/large_airframes/NAME_mission.yaml, generate.py): one 684 s

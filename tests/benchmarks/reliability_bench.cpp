@@ -20,8 +20,8 @@
 
 namespace {
 
-using hamr::RotorSet;
 using hamr::from_numbers;
+using hamr::RotorSet;
 using namespace hamr::reliability;
 
 std::vector<RotorSet> paths38() {
@@ -111,8 +111,7 @@ const std::vector<RotorSet>& ring_paths(int n) {
     std::string spins;
     for (int k = 0; k < n; ++k) spins += k % 2 == 0 ? 'P' : 'N';
     const double mass = n, g = 9.81;
-    const hamr::Airframe a =
-        hamr::test::planar_multirotor("ring", spins, mass, g, 0.05 * n, 0.016, 5.0 * mass * g / n);
+    const hamr::Airframe a = hamr::test::planar_multirotor("ring", spins, mass, g, 0.05 * n, 0.016, 5.0 * mass * g / n);
     it = cache.emplace(n, hamr::compile_airframe(a).rated.min_path_sets).first;
   }
   return it->second;

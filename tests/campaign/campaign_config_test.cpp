@@ -41,15 +41,17 @@ TEST(CampaignConfig, DefaultsAndExplicitSets) {
   TempDir dir("config");
   const CampaignConfig d = load_campaign_config(write_campaign(dir, "d.yaml", "fault_times: [120]\n"));
   EXPECT_EQ(d.fault_set_sizes, (std::vector<int>{1, 2}));  // every single and double failure
-  EXPECT_TRUE(d.detection_delays.empty());                  // the mission's fdd.detection_delay
-  EXPECT_TRUE(d.policies.empty());                          // every case of the mission
-  EXPECT_EQ(d.random_initial_reliability.samples, 0);       // the mission's R^0
+  EXPECT_TRUE(d.detection_delays.empty());                 // the mission's fdd.detection_delay
+  EXPECT_TRUE(d.policies.empty());                         // every case of the mission
+  EXPECT_EQ(d.random_initial_reliability.samples, 0);      // the mission's R^0
 
-  const CampaignConfig a = load_campaign_config(write_campaign(dir, "a.yaml", "fault_times: [120]\nfault_sets: [[2, 1], [3]]\n"));
+  const CampaignConfig a =
+      load_campaign_config(write_campaign(dir, "a.yaml", "fault_times: [120]\nfault_sets: [[2, 1], [3]]\n"));
   EXPECT_TRUE(a.fault_set_sizes.empty());
   EXPECT_EQ(a.fault_sets, (std::vector<std::vector<int>>{{2, 1}, {3}}));
   EXPECT_EQ(a.fault_sets_key, "fault_sets");
-  const CampaignConfig b = load_campaign_config(write_campaign(dir, "b.yaml", "fault_times: [120]\nfault_sets: {sets: [[4, 5]]}\n"));
+  const CampaignConfig b =
+      load_campaign_config(write_campaign(dir, "b.yaml", "fault_times: [120]\nfault_sets: {sets: [[4, 5]]}\n"));
   EXPECT_EQ(b.fault_sets, (std::vector<std::vector<int>>{{4, 5}}));
   EXPECT_EQ(b.fault_sets_key, "fault_sets.sets");
   const CampaignConfig r = load_campaign_config(write_campaign(
@@ -68,9 +70,10 @@ TEST(CampaignConfig, SensorsPlantAndFddReplaceTheMissions) {
   EXPECT_TRUE(d.sensors.empty());
   EXPECT_TRUE(d.plant.empty());
   EXPECT_TRUE(d.fdd.empty());
-  const std::string p = write_campaign(dir, "s.yaml",
-                                       "fault_times: [120]\nsensors: {type: imu_gnss, seed: 3, position: {sigma: 0.02}}\n"
-                                       "plant: {motor_dynamics: first_order}\nfdd: {type: residual, min_loss: 0.2}\n");
+  const std::string p =
+      write_campaign(dir, "s.yaml",
+                     "fault_times: [120]\nsensors: {type: imu_gnss, seed: 3, position: {sigma: 0.02}}\n"
+                     "plant: {motor_dynamics: first_order}\nfdd: {type: residual, min_loss: 0.2}\n");
   const CampaignConfig c = load_campaign_config(p);
   ASSERT_TRUE(c.sensors.size() == 1 && c.plant.size() == 1 && c.fdd.size() == 1);
   EXPECT_TRUE(c.sensors[0].enabled);
@@ -83,14 +86,15 @@ TEST(CampaignConfig, SensorsPlantAndFddReplaceTheMissions) {
   EXPECT_NO_THROW(validate_for(c, short_mission(), 8));
   EXPECT_EQ(c.fault_kind, sim::FaultKind::Motor);  // the default
   const CampaignConfig r = load_campaign_config(write_campaign(
-      dir, "r.yaml", "fault_times: [120]\nfault_kind: propeller\nfdd: [{type: residual}, {type: rpm, min_speed: 0.2}]\n"));
+      dir, "r.yaml",
+      "fault_times: [120]\nfault_kind: propeller\nfdd: [{type: residual}, {type: rpm, min_speed: 0.2}]\n"));
   EXPECT_EQ(r.fault_kind, sim::FaultKind::Propeller);
   ASSERT_EQ(r.fdd.size(), 2u);
   EXPECT_EQ(r.fdd[1].type, config::FddType::Rpm);
   EXPECT_EQ(r.fdd[1].rpm.min_speed, 0.2);
   EXPECT_NO_THROW(validate_for(r, short_mission(), 8));
-  const CampaignConfig n = load_campaign_config(
-      write_campaign(dir, "n.yaml", "fault_times: [120]\nsensors: none\nfdd: {type: fixed_delay}\ndetection_delays: [0.5]\n"));
+  const CampaignConfig n = load_campaign_config(write_campaign(
+      dir, "n.yaml", "fault_times: [120]\nsensors: none\nfdd: {type: fixed_delay}\ndetection_delays: [0.5]\n"));
   ASSERT_TRUE(n.sensors.size() == 1 && n.fdd.size() == 1);
   EXPECT_FALSE(n.sensors[0].enabled);
   EXPECT_EQ(n.fdd[0].type, config::FddType::FixedDelay);
@@ -115,8 +119,8 @@ TEST(CampaignConfig, SettingsListsAreDimensions) {
 }
 
 struct BadCase {
-  std::string body;  ///< after "mission: ..."
-  std::string key;   ///< the element the error must name
+  std::string body;          ///< after "mission: ..."
+  std::string key;           ///< the element the error must name
   std::string problem_part;  ///< a part of the problem text
 };
 
@@ -168,12 +172,15 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
       {t + "fault_sets: [[0]]\n", "fault_sets[0][0]", "must lie in [1, 31], got 0"},
       {t + "random_initial_reliability: {samples: -1}\n", "random_initial_reliability.samples",
        "must lie in [0, 10000000], got -1"},
-      {t + "random_initial_reliability: {seed: -1}\n", "random_initial_reliability.seed", "must lie in [0, 1000000000]"},
+      {t + "random_initial_reliability: {seed: -1}\n", "random_initial_reliability.seed",
+       "must lie in [0, 1000000000]"},
       {t + "run_limit: 0\n", "run_limit", "must lie in [1, 10000000], got 0"},
       {t + "run_limit: 20000000\n", "run_limit", "must lie in [1, 10000000], got 20000000"},
       {t + "run_limit: 1e6\n", "run_limit", "'1e6' is not a whole number"},
-      {t + "fault_sets: [[" + std::string("1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, "
-                                          "23, 24, 25, 26, 27, 28, 29, 30, 31, 32") + "]]\n",
+      {t + "fault_sets: [[" +
+           std::string("1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, "
+                       "23, 24, 25, 26, 27, 28, 29, 30, 31, 32") +
+           "]]\n",
        "fault_sets[0]", "names 32 rotors, more than 31"},
       // hostile values (the rules of yaml_reader.hpp)
       {"fault_times: [\"120\"]\n", "fault_times[0]", "must be a number, got the quoted string '120'"},
@@ -190,7 +197,8 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
       // repeats
       {"fault_times: [120, 120]\n", "fault_times[1]", "repeats"},
       {t + "fault_sets: {sizes: [1, 1]}\n", "fault_sets.sizes[1]", "repeats"},
-      {t + "fault_sets: {sets: [[1, 2], [2, 1]]}\n", "fault_sets.sets[1]", "repeats the rotor set of fault_sets.sets[0]"},
+      {t + "fault_sets: {sets: [[1, 2], [2, 1]]}\n", "fault_sets.sets[1]",
+       "repeats the rotor set of fault_sets.sets[0]"},
       {t + "fault_sets: [[3, 3]]\n", "fault_sets[0][1]", "repeats rotor 3"},
       {t + "policies: [A, A]\n", "policies[1]", "repeats"},
       {t + "detection_delays: [1, 1]\n", "detection_delays[1]", "repeats"},
@@ -216,7 +224,8 @@ TEST(CampaignConfig, BadFilesNameFileKeyAndProblem) {
       // settings as lists: every item checked by the same readers, named by its index
       {t + "sensors: []\n", "sensors", "must not be an empty list of settings"},
       {t + "sensors: [none, {type: lidar}]\n", "sensors[1].type", "unknown sensors type"},
-      {t + "sensors: [{type: imu_gnss}, {type: imu_gnss, seed: 1}]\n", "sensors[1]", "repeats the setting of sensors[0]"},
+      {t + "sensors: [{type: imu_gnss}, {type: imu_gnss, seed: 1}]\n", "sensors[1]",
+       "repeats the setting of sensors[0]"},
       {t + "plant: [{motor_dynamics: first_order}, {motor_dynamics: second_order}]\n", "plant[1].motor_dynamics",
        "unknown"},
       {t + "plant: [3]\n", "plant[0]", "map"},
@@ -254,11 +263,12 @@ TEST(CampaignConfig, RunLimitBlamesTheLargestFactor) {
   const InputError e = expect_input_error([&] { load_and_validate(p); });
   EXPECT_EQ(e.file(), p);
   EXPECT_EQ(e.element(), "random_initial_reliability.samples");
-  EXPECT_EQ(e.problem(), "36 fault sets x 1 fault times x 1 detection delays x 5000 R0 samples x 7 cases = 1260000 runs, "
-                         "more than run_limit 100000 (set run_limit: N, at most 10000000, to fly a campaign this large)");
+  EXPECT_EQ(e.problem(),
+            "36 fault sets x 1 fault times x 1 detection delays x 5000 R0 samples x 7 cases = 1260000 runs, "
+            "more than run_limit 100000 (set run_limit: N, at most 10000000, to fly a campaign this large)");
   // Asked for: accepted, within the memory budget (504 000 runs, about 3.4 GB) ...
-  const std::string ok = write_campaign(dir, "ok.yaml",
-                                        "fault_times: [120]\nrandom_initial_reliability: {samples: 2000}\nrun_limit: 2000000\n");
+  const std::string ok = write_campaign(
+      dir, "ok.yaml", "fault_times: [120]\nrandom_initial_reliability: {samples: 2000}\nrun_limit: 2000000\n");
   EXPECT_NO_THROW(load_and_validate(ok));
   EXPECT_EQ(load_campaign_config(ok).run_limit, 2'000'000u);
   // ... and beyond it refused, naming the largest factor's key (1 260 000 runs, about 8.5 GB).
@@ -266,7 +276,8 @@ TEST(CampaignConfig, RunLimitBlamesTheLargestFactor) {
   const InputError em = expect_input_error([&] { load_and_validate(more); });
   EXPECT_EQ(em.element(), "random_initial_reliability.samples");
   EXPECT_EQ(em.problem().rfind("36 fault sets x 1 fault times x 1 detection delays x 5000 R0 samples x 7 cases = "
-                               "1260000 runs need about 8.23 GB of memory", 0),
+                               "1260000 runs need about 8.23 GB of memory",
+                               0),
             0u)
       << em.problem();
   // The fault times as the largest factor.
@@ -279,23 +290,26 @@ TEST(CampaignConfig, RunLimitBlamesTheLargestFactor) {
       dir, "f.yaml", "fault_times: [120]\nsensors: {type: imu_gnss}\nfault_free: {runs: 20000}\nrun_limit: 1000\n");
   const InputError ef = expect_input_error([&] { load_and_validate(f); });
   EXPECT_EQ(ef.element(), "fault_free.runs");
-  EXPECT_EQ(ef.problem(), "36 fault sets x 1 fault times x 1 detection delays x 1 R0 samples x 7 cases + 20000 "
-                          "fault-free runs x 1 R0 samples x 7 cases = 140252 runs, more than run_limit 1000 (set "
-                          "run_limit: N, at most 10000000, to fly a campaign this large)");
+  EXPECT_EQ(ef.problem(),
+            "36 fault sets x 1 fault times x 1 detection delays x 1 R0 samples x 7 cases + 20000 "
+            "fault-free runs x 1 R0 samples x 7 cases = 140252 runs, more than run_limit 1000 (set "
+            "run_limit: N, at most 10000000, to fly a campaign this large)");
 }
 
 // The empty fault set is a set like any other, alone or beside others; the
 // fault-free runs are read with their seeds.
 TEST(CampaignConfig, EmptyFaultSetAndFaultFreeRuns) {
   TempDir dir("config");
-  const CampaignConfig a = load_campaign_config(write_campaign(dir, "a.yaml", "fault_times: [120]\nfault_sets: {sets: [[]]}\n"));
+  const CampaignConfig a =
+      load_campaign_config(write_campaign(dir, "a.yaml", "fault_times: [120]\nfault_sets: {sets: [[]]}\n"));
   EXPECT_EQ(a.fault_sets, (std::vector<std::vector<int>>{{}}));
   const CampaignConfig b =
       load_campaign_config(write_campaign(dir, "b.yaml", "fault_times: [120]\nfault_sets: [[1], [], [2, 3]]\n"));
   EXPECT_EQ(b.fault_sets, (std::vector<std::vector<int>>{{1}, {}, {2, 3}}));
   EXPECT_EQ(b.fault_free.runs, 0);
-  const std::string cp = write_campaign(dir, "c.yaml", "fault_times: [120]\nsensors: {type: imu_gnss}\n"
-                                                       "fault_free: {runs: 50, first_seed: 7}\n");
+  const std::string cp = write_campaign(dir, "c.yaml",
+                                        "fault_times: [120]\nsensors: {type: imu_gnss}\n"
+                                        "fault_free: {runs: 50, first_seed: 7}\n");
   const CampaignConfig c = load_campaign_config(cp);
   EXPECT_EQ(c.fault_free.runs, 50);
   EXPECT_EQ(c.fault_free.first_seed, 7u);

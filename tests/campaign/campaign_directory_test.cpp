@@ -36,14 +36,17 @@ RunOptions quick(std::size_t max_runs = 0) {
 
 struct Campaigns {
   TempDir dir{"directory"};
-  Campaign a = load_campaign(write_campaign(dir, "a.yaml", "fault_sets: {sizes: [1]}\nfault_times: [120]\npolicies: [Nominal, B]\n"));
-  Campaign b = load_campaign(write_campaign(dir, "b.yaml", "fault_sets: {sizes: [1]}\nfault_times: [110]\npolicies: [B]\n"));
+  Campaign a = load_campaign(
+      write_campaign(dir, "a.yaml", "fault_sets: {sizes: [1]}\nfault_times: [120]\npolicies: [Nominal, B]\n"));
+  Campaign b =
+      load_campaign(write_campaign(dir, "b.yaml", "fault_sets: {sizes: [1]}\nfault_times: [110]\npolicies: [B]\n"));
   fs::path out(const std::string& name) const { return dir.path() / name; }
 };
 
 struct Finished {
   std::string results, summary;
-  explicit Finished(const fs::path& d) : results(read_text(d / "results.csv")), summary(read_text(d / "summary.json")) {}
+  explicit Finished(const fs::path& d)
+      : results(read_text(d / "results.csv")), summary(read_text(d / "summary.json")) {}
   bool operator==(const Finished&) const = default;
 };
 
@@ -119,7 +122,8 @@ TEST(CampaignDirectory, FinishedResultsOfThisCampaignSurviveAnInterruptedRerun) 
   EXPECT_FALSE(st.complete);
   EXPECT_EQ(st.flown, 5u);
   EXPECT_TRUE(Finished(k.out("d")) == a);
-  EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"index.html", "results.csv", "results.partial.csv", "summary.json"}));
+  EXPECT_EQ(listing(k.out("d")),
+            (std::vector<std::string>{"index.html", "results.csv", "results.partial.csv", "summary.json"}));
   EXPECT_TRUE(run_campaign(k.a, k.out("d"), quick()).complete);
   EXPECT_TRUE(Finished(k.out("d")) == a);
   EXPECT_EQ(listing(k.out("d")), (std::vector<std::string>{"index.html", "results.csv", "summary.json"}));
@@ -139,9 +143,11 @@ TEST(CampaignDirectory, ALockedDirectoryIsRefused) {
     } catch (const InputError& e) {
       ADD_FAILURE() << e.what();
     } catch (const std::runtime_error& e) {
-      EXPECT_EQ(std::string(e.what()), k.out("d").string() + ": another hamr campaign is running in this directory "
-                                                            "(it holds " + DirectoryLock::file_of(k.out("d")).string() +
-                                                            "); wait for it to end, or choose another output directory");
+      EXPECT_EQ(std::string(e.what()), k.out("d").string() +
+                                           ": another hamr campaign is running in this directory "
+                                           "(it holds " +
+                                           DirectoryLock::file_of(k.out("d")).string() +
+                                           "); wait for it to end, or choose another output directory");
     }
     EXPECT_THROW(DirectoryLock{k.out("d")}, std::runtime_error);
     EXPECT_TRUE(listing(k.out("d")) == std::vector<std::string>{"campaign.lock"});  // nothing written
@@ -197,7 +203,8 @@ TEST(CampaignDirectory, AnEditedRowStopsTheResumeBeforeAnyMerge) {
   ASSERT_NE(at, std::string::npos) << text;
   text.replace(at, 16, ",lost_control,0,");
   write_text(partial, text);
-  const std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n')) + 1;
+  const std::size_t line =
+      static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n')) + 1;
   const InputError e = expect_input_error([&] { run_campaign(k.a, k.out("d"), quick()); });
   EXPECT_EQ(e.file(), partial.string());
   EXPECT_EQ(e.element(), "line " + std::to_string(line));

@@ -39,12 +39,14 @@ TEST(CampaignPage, GridCellsFollowTheSummaryAndThePageLoadsInABrowser) {
   YAML::Emitter e;
   e << root;
   write_text(mission, std::string(e.c_str()) + "\n");
-  write_text(file, "mission: " + mission.string() + "\nfault_sets: [[1], [2], [1, 2]]\nfault_times: [120]\n"
-                   "policies: [Nominal, \"<i>B</i> & 'co'\"]\n");
+  write_text(file, "mission: " + mission.string() +
+                       "\nfault_sets: [[1], [2], [1, 2]]\nfault_times: [120]\n"
+                       "policies: [Nominal, \"<i>B</i> & 'co'\"]\n");
   const fs::path out = dir.path() / "out";
-  const auto r = hamr::test::run_shell(hamr::test::shell_quote(HAMR_CLI) + " campaign " + hamr::test::shell_quote(file.string()) +
-                                           " -q -o " + hamr::test::shell_quote(out.string()),
-                                       dir.path());
+  const auto r =
+      hamr::test::run_shell(hamr::test::shell_quote(HAMR_CLI) + " campaign " + hamr::test::shell_quote(file.string()) +
+                                " -q -o " + hamr::test::shell_quote(out.string()),
+                            dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json summary = nlohmann::json::parse(read_text(out / "summary.json"));
   const std::string page = read_text(out / "index.html");
@@ -90,7 +92,8 @@ TEST(CampaignPage, GridCellsFollowTheSummaryAndThePageLoadsInABrowser) {
   }
   TempDir scratch("browser");
   std::vector<std::string> linked;
-  const hamr::test::LoadedPage loaded = hamr::test::expect_page_loads(*browser, out / "index.html", scratch.path(), &linked);
+  const hamr::test::LoadedPage loaded =
+      hamr::test::expect_page_loads(*browser, out / "index.html", scratch.path(), &linked);
   EXPECT_EQ(linked, (std::vector<std::string>{"results.csv", "summary.json"}));
   EXPECT_EQ(loaded.dom.find("<i>B</i>"), std::string::npos);
   EXPECT_NE(loaded.dom.find("&lt;i&gt;B&lt;/i&gt; &amp;"), std::string::npos);
@@ -100,12 +103,14 @@ TEST(CampaignPage, GridCellsFollowTheSummaryAndThePageLoadsInABrowser) {
 // the directory never shows a page of other results than its summary.json.
 TEST(CampaignPage, AnotherCampaignsPageGoesWithItsSummary) {
   TempDir dir("page");
-  const std::string first = write_campaign(dir, "a.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\n");
-  const std::string second = write_campaign(dir, "b.yaml", "fault_sets: [[2]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const std::string first =
+      write_campaign(dir, "a.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const std::string second =
+      write_campaign(dir, "b.yaml", "fault_sets: [[2]]\nfault_times: [120]\npolicies: [Nominal]\n");
   const fs::path out = dir.path() / "out";
   const auto run = [&](const std::string& f, const std::string& extra) {
-    return hamr::test::run_shell(hamr::test::shell_quote(HAMR_CLI) + " campaign " + hamr::test::shell_quote(f) + " -q " +
-                                     extra + " -o " + hamr::test::shell_quote(out.string()),
+    return hamr::test::run_shell(hamr::test::shell_quote(HAMR_CLI) + " campaign " + hamr::test::shell_quote(f) +
+                                     " -q " + extra + " -o " + hamr::test::shell_quote(out.string()),
                                  dir.path());
   };
   ASSERT_EQ(run(first, "").status, 0);

@@ -31,7 +31,9 @@ using hamr::test::shell_quote;
 Outcome run_shell(const TempDir& dir, const std::string& command) { return hamr::test::run_shell(command, dir.path()); }
 
 /// Runs `hamr ARGS`.
-Outcome run_hamr(const TempDir& dir, const std::string& args) { return run_shell(dir, shell_quote(HAMR_CLI) + " " + args); }
+Outcome run_hamr(const TempDir& dir, const std::string& args) {
+  return run_shell(dir, shell_quote(HAMR_CLI) + " " + args);
+}
 
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -63,7 +65,8 @@ TEST(CampaignCli, BadCampaignExitsWithStatus2AndWritesNothing) {
 // numbers (no "-1 = all"), --help is 0.
 TEST(CampaignCli, CommandLineErrorsAreStatus2WithThePrefix) {
   TempDir dir("cli");
-  const std::string file = shell_quote(write_campaign(dir, "c.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\n"));
+  const std::string file =
+      shell_quote(write_campaign(dir, "c.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\n"));
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"campaign", "hamr: error: campaign is required"},
       {"campaign " + file + " --bogus", "hamr: error: The following argument was not expected: --bogus"},
@@ -86,10 +89,12 @@ TEST(CampaignCli, CommandLineErrorsAreStatus2WithThePrefix) {
 
 TEST(CampaignCli, MaxRunsThenResumeEqualsOneCall) {
   TempDir dir("cli");
-  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1], [1, 2], [3]]\nfault_times: [120]\npolicies: [Nominal, A, B]\n");
+  const std::string file =
+      write_campaign(dir, "c.yaml", "fault_sets: [[1], [1, 2], [3]]\nfault_times: [120]\npolicies: [Nominal, A, B]\n");
   const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
 
-  const Outcome one = run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(whole.string()) + " --threads 2");
+  const Outcome one =
+      run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(whole.string()) + " --threads 2");
   ASSERT_EQ(one.status, 0) << one.err;
   EXPECT_NE(one.out.find("9 runs"), std::string::npos) << one.out;
   EXPECT_NE(one.out.find("confusion matrix"), std::string::npos) << one.out;
@@ -109,7 +114,8 @@ TEST(CampaignCli, MaxRunsThenResumeEqualsOneCall) {
   }
   EXPECT_NE(one.out.find("disagreements by cause:"), std::string::npos) << one.out;
 
-  const Outcome a = run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(parts.string()) + " -q --max-runs 4");
+  const Outcome a =
+      run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(parts.string()) + " -q --max-runs 4");
   ASSERT_EQ(a.status, 0) << a.err;
   EXPECT_TRUE(a.out.empty()) << a.out;
   EXPECT_TRUE(a.err.empty()) << a.err;
@@ -129,12 +135,13 @@ TEST(CampaignCli, MaxRunsThenResumeEqualsOneCall) {
 // run) the comparison must hold.
 TEST(CampaignCli, KilledThenRestartedEqualsOneCall) {
   TempDir dir("kill");
-  const std::string file = write_campaign(dir, "c.yaml",
-                                          "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal, A*2]\n");
+  const std::string file =
+      write_campaign(dir, "c.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal, A*2]\n");
   const fs::path whole = dir.path() / "whole", killed = dir.path() / "killed";
-  ASSERT_EQ(run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(whole.string()) + " -q -j 2").status, 0);
-  const Outcome k = run_shell(dir, "timeout -s KILL 0.5 " + shell_quote(HAMR_CLI) + " campaign " + shell_quote(file) + " -o " +
-                                       shell_quote(killed.string()) + " -q -j 1");
+  ASSERT_EQ(run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(whole.string()) + " -q -j 2").status,
+            0);
+  const Outcome k = run_shell(dir, "timeout -s KILL 0.5 " + shell_quote(HAMR_CLI) + " campaign " + shell_quote(file) +
+                                       " -o " + shell_quote(killed.string()) + " -q -j 1");
   EXPECT_TRUE(k.status == 0 || k.status == 137 || k.status == -1) << k.status;  // finished or killed
   const Outcome r = run_hamr(dir, "campaign " + shell_quote(file) + " -o " + shell_quote(killed.string()) + " -q -j 2");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -169,8 +176,8 @@ std::string mission_with_cases(const TempDir& dir, const std::string& name, cons
 // are those of one uninterrupted call and the case column holds the names.
 TEST(CampaignCli, EveryNameItWritesIsReadBackOnResume) {
   TempDir dir("names");
-  const std::vector<std::string> names = {"Nominal", "a,b", "say \"hi\"", "x #1", "back\\slash", "$(id) `x`",
-                                          "r\xc3\xa9sum\xc3\xa9"};
+  const std::vector<std::string> names = {"Nominal",     "a,b",       "say \"hi\"",          "x #1",
+                                          "back\\slash", "$(id) `x`", "r\xc3\xa9sum\xc3\xa9"};
   std::string cases, policies;
   for (std::size_t k = 0; k < names.size(); ++k) {
     std::string quoted = "\"";  // a YAML double-quoted key
@@ -180,8 +187,8 @@ TEST(CampaignCli, EveryNameItWritesIsReadBackOnResume) {
     policies += (k ? ", " : "") + quoted;
   }
   const std::string mission = mission_with_cases(dir, "m.yaml", cases);
-  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1], [3]]\nfault_times: [120]\npolicies: [" +
-                                                             policies + "]\n", mission);
+  const std::string file = write_campaign(
+      dir, "c.yaml", "fault_sets: [[1], [3]]\nfault_times: [120]\npolicies: [" + policies + "]\n", mission);
   const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
   ASSERT_EQ(campaign(dir, file, whole, "-q -j 2").status, 0);
   const Outcome a = campaign(dir, file, parts, "-q -j 2 --max-runs 5");
@@ -217,15 +224,18 @@ TEST(CampaignCli, ANameHoldingALineBreakIsRefusedAtLoad) {
   const fs::path out = dir.path() / "out";
   const Outcome r = campaign(dir, file, out);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.err, "hamr: error: " + mission + ": cases: the name 'a\\nb' holds a line feed (U+000A) at byte 1: a name is "
-                   "one line of printable text\n");
+  EXPECT_EQ(r.err, "hamr: error: " + mission +
+                       ": cases: the name 'a\\nb' holds a line feed (U+000A) at byte 1: a name is "
+                       "one line of printable text\n");
   EXPECT_EQ(r.out, "");
   EXPECT_FALSE(fs::exists(out));
-  const std::string listed = write_campaign(dir, "p.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [\"x\\u202ey\"]\n");
+  const std::string listed =
+      write_campaign(dir, "p.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [\"x\\u202ey\"]\n");
   const Outcome p = campaign(dir, listed, out);
   EXPECT_EQ(p.status, 2) << p.err;
-  EXPECT_EQ(p.err, "hamr: error: " + listed + ": policies[0]: the name 'x\\u202ey' holds a bidirectional formatting "
-                   "character (U+202E) at byte 1: a name is one line of printable text\n");
+  EXPECT_EQ(p.err, "hamr: error: " + listed +
+                       ": policies[0]: the name 'x\\u202ey' holds a bidirectional formatting "
+                       "character (U+202E) at byte 1: a name is one line of printable text\n");
 }
 
 // No std::bad_alloc (or another internal message) reaches the user: a
@@ -247,25 +257,29 @@ TEST(CampaignCli, OutOfMemoryIsOneLineNamingTheCommand) {
   const Outcome r = run_shell(dir, "ulimit -v 200000; " + shell_quote(HAMR_CLI) + " campaign " + shell_quote(file) +
                                        " -o " + shell_quote(out.string()) + " -q");
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_EQ(r.err, "hamr: error: campaign: out of memory: the input asks for more memory than this machine gives (the "
-                   "limits: docs/input_limits.md)\n");
+  EXPECT_EQ(r.err,
+            "hamr: error: campaign: out of memory: the input asks for more memory than this machine gives (the "
+            "limits: docs/input_limits.md)\n");
   EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(CampaignCli, AnotherCampaignsFinishedResultsAreRefusedWithoutForceAndReplacedWithIt) {
   TempDir dir("force");
-  const std::string a = write_campaign(dir, "a.yaml", "fault_sets: [[1], [3]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const std::string a =
+      write_campaign(dir, "a.yaml", "fault_sets: [[1], [3]]\nfault_times: [120]\npolicies: [Nominal]\n");
   const std::string b = write_campaign(dir, "b.yaml", "fault_sets: [[2]]\nfault_times: [120]\npolicies: [B]\n");
   const fs::path out = dir.path() / "out", fresh = dir.path() / "fresh";
   ASSERT_EQ(campaign(dir, a, out, "-q").status, 0);
   ASSERT_EQ(campaign(dir, b, fresh, "-q").status, 0);
   const std::string results = read_text(out / "results.csv"), summary = read_text(out / "summary.json");
-  const std::string fa = nlohmann::json::parse(summary)["fingerprint"], fb = nlohmann::json::parse(read_text(fresh / "summary.json"))["fingerprint"];
+  const std::string fa = nlohmann::json::parse(summary)["fingerprint"],
+                    fb = nlohmann::json::parse(read_text(fresh / "summary.json"))["fingerprint"];
 
   const Outcome refused = campaign(dir, b, out);
   EXPECT_EQ(refused.status, 2) << refused.err;
   EXPECT_EQ(count_lines(refused.err), 1) << refused.err;
-  EXPECT_EQ(refused.err.rfind("hamr: error: " + (out / "summary.json").string() + ": fingerprint: ", 0), 0u) << refused.err;
+  EXPECT_EQ(refused.err.rfind("hamr: error: " + (out / "summary.json").string() + ": fingerprint: ", 0), 0u)
+      << refused.err;
   for (const std::string& named : {fa, fb, out.string(), std::string("--force")}) {
     EXPECT_NE(refused.err.find(named), std::string::npos) << named << " in " << refused.err;
   }
@@ -282,7 +296,8 @@ TEST(CampaignCli, AnotherCampaignsFinishedResultsAreRefusedWithoutForceAndReplac
 // Another campaign's partial file: refused the same way; --force discards it.
 TEST(CampaignCli, AnotherCampaignsPartialFileIsRefusedWithoutForce) {
   TempDir dir("force");
-  const std::string a = write_campaign(dir, "a.yaml", "fault_sets: [[1], [3], [5]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const std::string a =
+      write_campaign(dir, "a.yaml", "fault_sets: [[1], [3], [5]]\nfault_times: [120]\npolicies: [Nominal]\n");
   const std::string b = write_campaign(dir, "b.yaml", "fault_sets: [[2]]\nfault_times: [120]\npolicies: [B]\n");
   const fs::path out = dir.path() / "out", fresh = dir.path() / "fresh";
   ASSERT_EQ(campaign(dir, a, out, "-q --max-runs 1").status, 0);
@@ -290,8 +305,9 @@ TEST(CampaignCli, AnotherCampaignsPartialFileIsRefusedWithoutForce) {
   const Outcome refused = campaign(dir, b, out);
   EXPECT_EQ(refused.status, 2) << refused.err;
   EXPECT_EQ(count_lines(refused.err), 1) << refused.err;
-  EXPECT_EQ(refused.err.rfind("hamr: error: " + (out / "results.partial.csv").string() + ": line 1: holds partial "
-                              "results of another campaign",
+  EXPECT_EQ(refused.err.rfind("hamr: error: " + (out / "results.partial.csv").string() +
+                                  ": line 1: holds partial "
+                                  "results of another campaign",
                               0),
             0u)
       << refused.err;
@@ -306,20 +322,25 @@ TEST(CampaignCli, AnotherCampaignsPartialFileIsRefusedWithoutForce) {
 // written; the first, continued, ends with the bytes of an undisturbed run.
 TEST(CampaignCli, TwoCampaignsInOneDirectoryAtOnce) {
   TempDir dir("twice");
-  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal]\n");
+  const std::string file =
+      write_campaign(dir, "c.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal]\n");
   const fs::path out = dir.path() / "out", whole = dir.path() / "whole";
   ASSERT_EQ(campaign(dir, file, whole, "-q -j 1").status, 0);
-  Background first(shell_quote(HAMR_CLI) + " campaign " + shell_quote(file) + " -o " + shell_quote(out.string()) + " -q -j 1",
-                   dir.path(), "first");
+  Background first(
+      shell_quote(HAMR_CLI) + " campaign " + shell_quote(file) + " -o " + shell_quote(out.string()) + " -q -j 1",
+      dir.path(), "first");
   ASSERT_TRUE(wait_for_file(out / "results.partial.csv", 120)) << first.err();
   first.signal(SIGSTOP);
   const std::string partial = read_text(out / "results.partial.csv");
   const std::vector<std::string> files = hamr::test::listing(out);  // (maybe a staging directory of the first)
   const Outcome second = campaign(dir, file, out, "-q -j 1");
   EXPECT_EQ(second.status, 1) << second.err;
-  EXPECT_EQ(second.err, "hamr: error: " + out.string() + ": another hamr campaign is running in this directory (it "
-                        "holds " + (out / "campaign.lock").string() + "); wait for it to end, or choose another "
-                        "output directory\n");
+  EXPECT_EQ(second.err, "hamr: error: " + out.string() +
+                            ": another hamr campaign is running in this directory (it "
+                            "holds " +
+                            (out / "campaign.lock").string() +
+                            "); wait for it to end, or choose another "
+                            "output directory\n");
   EXPECT_EQ(read_text(out / "results.partial.csv"), partial);
   EXPECT_EQ(hamr::test::listing(out), files);
   // Also with --force: the lock is no file of another campaign.
@@ -335,7 +356,8 @@ TEST(CampaignCli, TwoCampaignsInOneDirectoryAtOnce) {
 // is refused with the file and its line; nothing is merged into results.csv.
 TEST(CampaignCli, AnEditedPartialRowIsRefusedWithItsFileAndLine) {
   TempDir dir("edited");
-  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1, 2], [3, 4]]\nfault_times: [120]\npolicies: [Nominal, B]\n");
+  const std::string file =
+      write_campaign(dir, "c.yaml", "fault_sets: [[1, 2], [3, 4]]\nfault_times: [120]\npolicies: [Nominal, B]\n");
   const fs::path out = dir.path() / "out";
   ASSERT_EQ(campaign(dir, file, out, "-q --max-runs 3 -j 1").status, 0);
   const fs::path partial = out / "results.partial.csv";
@@ -350,7 +372,7 @@ TEST(CampaignCli, AnEditedPartialRowIsRefusedWithItsFileAndLine) {
   EXPECT_EQ(o.status, 2) << o.err;
   EXPECT_EQ(count_lines(o.err), 1) << o.err;
   EXPECT_EQ(o.err.rfind("hamr: error: " + partial.string() + ": line " + std::to_string(line) +
-                        ": the row's checksum does not match its content",
+                            ": the row's checksum does not match its content",
                         0),
             0u)
       << o.err;
@@ -362,7 +384,8 @@ TEST(CampaignCli, AnEditedPartialRowIsRefusedWithItsFileAndLine) {
 // files, and as the partial file itself, are never written through.
 TEST(CampaignCli, PlantedSymbolicLinksAreNotFollowed) {
   TempDir dir("links");
-  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1], [2]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const std::string file =
+      write_campaign(dir, "c.yaml", "fault_sets: [[1], [2]]\nfault_times: [120]\npolicies: [Nominal]\n");
   const fs::path out = dir.path() / "out", victim = dir.path() / "victim.txt";
   write_text(victim, "precious\n");
   fs::create_directories(out);
@@ -382,7 +405,8 @@ TEST(CampaignCli, PlantedSymbolicLinksAreNotFollowed) {
 // nothing is written.
 TEST(CampaignCli, LaunchedAsSeveralProcessesWithoutMatchingMpiRefusesToRun) {
   TempDir dir("launcher");
-  const std::string file = write_campaign(dir, "c.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\n");
+  const std::string file =
+      write_campaign(dir, "c.yaml", "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\n");
   const fs::path out_dir = dir.path() / "out";
   std::vector<std::string> launchers = {"PMI_SIZE=2 PMI_RANK="};
 #if !HAMR_TEST_MPI

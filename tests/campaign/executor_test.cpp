@@ -68,7 +68,8 @@ std::string results_csv(const std::vector<std::string>& lines) {
 }
 
 const RunRecord& find(const std::vector<RunRecord>& rs, RotorSet s, const std::string& c) {
-  auto it = std::find_if(rs.begin(), rs.end(), [&](const RunRecord& r) { return r.fault_set == s && r.case_name == c; });
+  auto it =
+      std::find_if(rs.begin(), rs.end(), [&](const RunRecord& r) { return r.fault_set == s && r.case_name == c; });
   if (it == rs.end()) throw std::runtime_error("no run " + hamr::to_string(s) + " " + c);
   return *it;
 }
@@ -81,7 +82,8 @@ const RunRecord& find(const std::vector<RunRecord>& rs, RotorSet s, const std::s
 //    paper's Case A failure). The summary lists it as a disagreement.
 TEST(Executor, PredictionBesideOutcomeOnReferenceCases) {
   TempDir dir("reference");
-  const Campaign c = load_campaign(write_campaign(dir, "ref.yaml", "fault_sets: [[1], [1, 2]]\nfault_times: [120]\npolicies: [Nominal, A, B]\n"));
+  const Campaign c = load_campaign(
+      write_campaign(dir, "ref.yaml", "fault_sets: [[1], [1, 2]]\nfault_times: [120]\npolicies: [Nominal, A, B]\n"));
   std::vector<RunRecord> rs;
   for (std::size_t i = 0; i < c.plan.size(); ++i) rs.push_back(fly_run(c, i));
   const RotorSet one = from_numbers({1}, 8), c1 = from_numbers({1, 2}, 8);
@@ -154,10 +156,10 @@ TEST(Executor, RunIsTheMissionFlightOfItsScenario) {
 // before the paper's 1 s (the confirmation rule needs two inner samples).
 TEST(Executor, CampaignFlightSettingsReachTheFlight) {
   TempDir dir("settings");
-  const Campaign c = load_campaign(write_campaign(
-      dir, "s.yaml",
-      "fault_sets: [[1]]\nfault_times: [120]\npolicies: [B*]\nsensors: {type: imu_gnss, seed: 4}\n"
-      "plant: {motor_dynamics: first_order}\nfdd: {type: residual}\n"));
+  const Campaign c = load_campaign(
+      write_campaign(dir, "s.yaml",
+                     "fault_sets: [[1]]\nfault_times: [120]\npolicies: [B*]\nsensors: {type: imu_gnss, seed: 4}\n"
+                     "plant: {motor_dynamics: first_order}\nfdd: {type: residual}\n"));
   ASSERT_EQ(c.plan.size(), 1u);
   const RunRecord r = fly_run(c, 0);
   ASSERT_EQ(r.outcome, Outcome::KeptControl) << r.lost_control_reason << r.error;
@@ -193,7 +195,7 @@ TEST(Executor, EmptySetAndFaultFreeRunsWithTheResidualDetector) {
       dir, "f.yaml",
       "fault_sets: {sets: [[], [1]]}\nfault_times: [120]\npolicies: [B*]\nsensors: {type: imu_gnss, seed: 4}\n"
       "fdd: {type: residual}\nfault_free: {runs: 2, first_seed: 20}\n"));
-  ASSERT_EQ(c.plan.size(), 4u);  // [], [1], then the fault-free runs with seeds 20 and 21
+  ASSERT_EQ(c.plan.size(), 4u);                             // [], [1], then the fault-free runs with seeds 20 and 21
   std::vector<std::pair<std::size_t, std::uint64_t>> seen;  // fault count, seed of each flight
   std::mutex m;
   const Flight spy = [&](const mission::MissionModel& model, const mission::ScenarioConfig& s,
@@ -433,7 +435,8 @@ TEST(Executor, ResumeFromThePartialFilesOfSeveralRanks) {
   ASSERT_EQ(run_campaign(c, out, first).flown, 12u);
   const std::string text = read_text(out / "results.partial.csv");
   std::vector<std::string> lines;
-  for (std::size_t a = 0, b; (b = text.find('\n', a)) != std::string::npos; a = b + 1) lines.push_back(text.substr(a, b - a + 1));
+  for (std::size_t a = 0, b; (b = text.find('\n', a)) != std::string::npos; a = b + 1)
+    lines.push_back(text.substr(a, b - a + 1));
   ASSERT_EQ(lines.size(), 14u);  // tag, header, 12 runs
   const std::string head = lines[0] + lines[1];
   std::string r0 = head, r1 = head, r5 = head;
@@ -460,7 +463,8 @@ TEST(Executor, ResumeFromThePartialFilesOfSeveralRanks) {
 TEST(Executor, PartialFileOfAnotherCampaignIsRefused) {
   TempDir dir("other");
   const Campaign c = load_campaign(small_campaign());
-  const Campaign other = load_campaign(write_campaign(dir, "other.yaml", "fault_sets: [[1], [2], [3]]\nfault_times: [100]\npolicies: [B]\n"));
+  const Campaign other = load_campaign(
+      write_campaign(dir, "other.yaml", "fault_sets: [[1], [2], [3]]\nfault_times: [100]\npolicies: [B]\n"));
   const fs::path out = dir.path() / "out";
   RunOptions o;
   o.max_runs = 1;
@@ -475,7 +479,8 @@ TEST(Executor, PartialFileOfAnotherCampaignIsRefused) {
 
 TEST(Executor, ARunThatThrowsIsAResult) {
   TempDir dir("throws");
-  const Campaign c = load_campaign(write_campaign(dir, "t.yaml", "fault_sets: [[1], [2], [3]]\nfault_times: [120]\npolicies: [Nominal, B]\n"));
+  const Campaign c = load_campaign(
+      write_campaign(dir, "t.yaml", "fault_sets: [[1], [2], [3]]\nfault_times: [120]\npolicies: [Nominal, B]\n"));
   RunOptions o;
   o.threads = 2;
   o.flight = [](const mission::MissionModel& model, const mission::ScenarioConfig& s, const mission::CaseConfig& cc,
@@ -518,7 +523,8 @@ TEST(Executor, ARunThatThrowsIsAResult) {
 
 TEST(Executor, SinkFailureStopsThePoolAndIsRethrown) {
   TempDir dir("sink");
-  const Campaign c = load_campaign(write_campaign(dir, "s.yaml", "fault_sets: {sizes: [1]}\nfault_times: [120]\npolicies: [Nominal]\n"));
+  const Campaign c = load_campaign(
+      write_campaign(dir, "s.yaml", "fault_sets: {sizes: [1]}\nfault_times: [120]\npolicies: [Nominal]\n"));
   std::vector<std::size_t> all(c.plan.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   ExecuteOptions eo;

@@ -109,7 +109,8 @@ TEST(GroupScheduler, EveryRunIsFlownByExactlyOneRank) {
       EXPECT_FALSE(r.failure) << rank;
       EXPECT_EQ(r.flown, todo.size()) << rank;  // every rank counts the whole group
       EXPECT_TRUE(r.records.empty());
-      all.insert(all.end(), flown_by[static_cast<std::size_t>(rank)].begin(), flown_by[static_cast<std::size_t>(rank)].end());
+      all.insert(all.end(), flown_by[static_cast<std::size_t>(rank)].begin(),
+                 flown_by[static_cast<std::size_t>(rank)].end());
       if (size > 1) {
         EXPECT_FALSE(flown_by[static_cast<std::size_t>(rank)].empty()) << rank;  // on demand: all take part
       }
@@ -134,10 +135,11 @@ TEST(GroupScheduler, AFailingRankStopsEveryRank) {
   std::vector<DriveResult> results(3);
   std::atomic<std::size_t> sunk{0};
   group.run([&](int rank) {
-    results[static_cast<std::size_t>(rank)] = fly_group(c, todo, group.exchange(rank), slow_options(), [&](const RunRecord&) {
-      if (rank == 1) throw std::runtime_error("cannot append: disk full");
-      ++sunk;
-    });
+    results[static_cast<std::size_t>(rank)] =
+        fly_group(c, todo, group.exchange(rank), slow_options(), [&](const RunRecord&) {
+          if (rank == 1) throw std::runtime_error("cannot append: disk full");
+          ++sunk;
+        });
   });
   ASSERT_TRUE(results[1].failure);
   EXPECT_THROW(std::rethrow_exception(results[1].failure), std::runtime_error);

@@ -63,9 +63,9 @@ class CampaignMpi : public ::testing::Test {
 #else
     const std::string env;
 #endif
-    return hamr::test::run_shell(env + shell_quote(HAMR_MPIEXEC) + " -q --oversubscribe -np " + std::to_string(ranks) +
-                                     " " + program_and_args,
-                                 dir_.path());
+    return hamr::test::run_shell(
+        env + shell_quote(HAMR_MPIEXEC) + " -q --oversubscribe -np " + std::to_string(ranks) + " " + program_and_args,
+        dir_.path());
   }
 
   /// `mpirun -np N hamr campaign small.yaml -o OUT ARGS`.
@@ -140,7 +140,8 @@ TEST_F(CampaignMpi, StoppedRunsResumeWithAnyRankCountToTheSameBytes) {
 
   s = campaign_mpi(3, o, "-j 1 -q --max-runs 7");  // rank 0 takes over the 5 earlier runs
   ASSERT_EQ(s.status, 0) << s.err;
-  EXPECT_EQ(listing(o), (std::vector<std::string>{"results.partial.0.csv", "results.partial.1.csv", "results.partial.2.csv"}));
+  EXPECT_EQ(listing(o),
+            (std::vector<std::string>{"results.partial.0.csv", "results.partial.1.csv", "results.partial.2.csv"}));
   EXPECT_GE(runs_in(o / "results.partial.0.csv"), 5);
   EXPECT_EQ(runs_in(o / "results.partial.0.csv") + runs_in(o / "results.partial.1.csv") +
                 runs_in(o / "results.partial.2.csv"),
@@ -168,7 +169,8 @@ TEST_F(CampaignMpi, StoppedRunsResumeWithAnyRankCountToTheSameBytes) {
 // times slower: two cases, 72 runs, are enough there.)
 TEST_F(CampaignMpi, KilledRankThenRestartedWithOtherRankCountsEqualsOneProcess) {
 #ifdef HAMR_SANITIZE
-  const std::string big = campaign_file("big.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal, B]\n");
+  const std::string big =
+      campaign_file("big.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\npolicies: [Nominal, B]\n");
 #else
   const std::string big = campaign_file("big.yaml", "fault_sets: {sizes: [1, 2]}\nfault_times: [120]\n");
 #endif
@@ -192,7 +194,8 @@ TEST_F(CampaignMpi, KilledRankThenRestartedWithOtherRankCountsEqualsOneProcess) 
 TEST_F(CampaignMpi, BadInputEndsEveryRankWithStatus2AndOneMessage) {
   const std::string bad = campaign_file("bad.yaml", "fault_times: [150]\n");
   Outcome o;
-  const std::vector<int> st = statuses_of_each_rank(2, "campaign " + shell_quote(bad) + " -o " + shell_quote(out("bad").string()), &o);
+  const std::vector<int> st =
+      statuses_of_each_rank(2, "campaign " + shell_quote(bad) + " -o " + shell_quote(out("bad").string()), &o);
   EXPECT_EQ(st, (std::vector<int>{2, 2})) << o.err;
   // (Lines of MPI's own, e.g. warnings of a container, are not counted.)
   EXPECT_EQ(count(o.err, "hamr: error: "), 1) << o.err;
@@ -209,7 +212,8 @@ TEST_F(CampaignMpi, IoErrorOnOneRankEndsEveryRankWithOneMessage) {
   const fs::path o = out("full");
   fs::create_directories(o / "results.partial.1.csv" / "in the way");
   Outcome r;
-  const std::vector<int> st = statuses_of_each_rank(2, "campaign " + shell_quote(file()) + " -o " + shell_quote(o.string()) + " -q -j 1", &r);
+  const std::vector<int> st =
+      statuses_of_each_rank(2, "campaign " + shell_quote(file()) + " -o " + shell_quote(o.string()) + " -q -j 1", &r);
   EXPECT_EQ(st, (std::vector<int>{1, 1})) << r.err;
   EXPECT_EQ(count(r.err, "hamr: error: "), 1) << r.err;
   EXPECT_NE(r.err.find("hamr: error: rank 1: " + (o / "results.partial.1.csv").string() +
@@ -226,8 +230,9 @@ TEST_F(CampaignMpi, IoErrorOnOneRankEndsEveryRankWithOneMessage) {
 TEST_F(CampaignMpi, AJobIntoADirectoryInUseIsRefusedOnEveryRank) {
   const fs::path o = out("busy");
   fly_alone(out("alone"));
-  Background first(shell_quote(HAMR_CLI) + " campaign " + shell_quote(file()) + " -o " + shell_quote(o.string()) + " -q -j 1",
-                   out(""), "first");
+  Background first(
+      shell_quote(HAMR_CLI) + " campaign " + shell_quote(file()) + " -o " + shell_quote(o.string()) + " -q -j 1",
+      out(""), "first");
   ASSERT_TRUE(wait_for_file(o / "results.partial.csv", 120)) << first.err();
   first.signal(SIGSTOP);
   Outcome r;
@@ -254,7 +259,8 @@ TEST_F(CampaignMpi, AnotherCampaignsResultsAreRefusedOnEveryRankAndReplacedWithF
       statuses_of_each_rank(2, "campaign " + shell_quote(file()) + " -o " + shell_quote(o.string()) + " -q -j 1", &r);
   EXPECT_EQ(st, (std::vector<int>{2, 2})) << r.err;
   EXPECT_EQ(count(r.err, "hamr: error: "), 1) << r.err;
-  EXPECT_NE(r.err.find("hamr: error: " + (o / "summary.json").string() + ": fingerprint: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("hamr: error: " + (o / "summary.json").string() + ": fingerprint: "), std::string::npos)
+      << r.err;
   EXPECT_EQ(read_text(o / "summary.json"), before);
   const Outcome forced = campaign_mpi(2, o, "-j 1 -q --force");
   ASSERT_EQ(forced.status, 0) << forced.err;

@@ -22,7 +22,8 @@
 namespace hamr::campaign::test {
 namespace {
 
-const std::string kTwelveRuns = "fault_sets: [[1], [2], [3], [1, 2], [3, 4], [5, 6]]\nfault_times: [120]\npolicies: [Nominal, B]\n";
+const std::string kTwelveRuns =
+    "fault_sets: [[1], [2], [3], [1, 2], [3, 4], [5, 6]]\nfault_times: [120]\npolicies: [Nominal, B]\n";
 
 std::vector<RunRecord> quick_runs(const Campaign& c, const std::vector<std::size_t>& indices) {
   std::vector<RunRecord> out;
@@ -105,7 +106,8 @@ TEST(PartialStore, ReadAllMergesTheFilesOfEveryRank) {
   store.rewrite(store.partial_file(0, 3), quick_runs(c, {0, 4}));
   store.rewrite(store.partial_file(1, 3), quick_runs(c, {1, 3, 4}));
   store.rewrite(store.partial_file(0, 1), quick_runs(c, {10}));
-  for (const char* other : {"results.partial.x.csv", "results.partial.csv.tmp", "results.partial..csv", "results.csv"}) {
+  for (const char* other :
+       {"results.partial.x.csv", "results.partial.csv.tmp", "results.partial..csv", "results.csv"}) {
     write_text(store.dir() / other, "not a partial file\n");
   }
   const std::vector<fs::path> files = store.partial_files();
@@ -189,7 +191,7 @@ TEST(PartialStore, EditedRowIsRefusedNamingTheFileAndTheLine) {
   const std::string lost = csv_line(runs[1]);
   const std::vector<std::string> forged = {
       edited(lost, ",lost_control,0,", ",kept_control,1,"),  // outcome
-      edited(lost, ",120.5,0.5,", ",120.5,0.75,"),            // R_s(t_f): 1 / (1 + 1) -> 0.75
+      edited(lost, ",120.5,0.5,", ",120.5,0.75,"),           // R_s(t_f): 1 / (1 + 1) -> 0.75
   };
   for (const std::string& csv : forged) {
     SCOPED_TRACE(csv);
@@ -274,8 +276,8 @@ TEST(PartialStore, ForeignFilesAreFound) {
   ASSERT_EQ(f.size(), 3u);  // its summary.json, results.csv and index.html
   EXPECT_EQ(f[0].file, store.summary_file());
   EXPECT_EQ(f[0].element, "fingerprint");
-  EXPECT_NE(f[0].problem.find("another campaign (fingerprint " + other.fingerprint + "; this campaign has fingerprint " +
-                              c.fingerprint + ")"),
+  EXPECT_NE(f[0].problem.find("another campaign (fingerprint " + other.fingerprint +
+                              "; this campaign has fingerprint " + c.fingerprint + ")"),
             std::string::npos)
       << f[0].problem;
   EXPECT_EQ(f[1].file, store.results_file());
@@ -299,8 +301,8 @@ TEST(PartialStore, ForeignFilesAreFound) {
 
   PartialStore(other, store.dir()).rewrite(store.partial_file(1, 2), {});
   write_text(store.partial_file(3, 4), store.tag() + "\n" + csv_header(8) + "\n");  // an earlier hamr's
-  write_text(store.partial_file(0, 1), "");                                       // empty: nothing to lose
-  fs::create_directories(store.dir() / "results.partial.7.csv");                  // not a file: not ours
+  write_text(store.partial_file(0, 1), "");                                         // empty: nothing to lose
+  fs::create_directories(store.dir() / "results.partial.7.csv");                    // not a file: not ours
   f = store.foreign_files();
   ASSERT_EQ(f.size(), 2u);
   EXPECT_EQ(f[0].file, store.partial_file(1, 2));

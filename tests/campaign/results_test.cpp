@@ -50,13 +50,47 @@ RunRecord flown_record() {
 }
 
 TEST(Results, ColumnsAreFixed) {
-  const std::vector<std::string> expected = {
-      "index", "fault_set", "fault_count", "fault_time", "detection_delay", "effectiveness", "case", "policy",
-      "algorithm2", "sample", "setting", "sensors", "motor_dynamics", "fdd", "sensor_seed", "R0_1", "R0_2", "predicted", "acai", "rank", "exact", "outcome", "agrees",
-      "lost_control_at", "lost_control_reason", "detection_time", "detection_latency", "isolated", "recovered_at",
-      "final_time", "R_s_tf", "t_m_1",
-      "t_m_2", "rms_position_error", "max_position_error", "max_unallocated", "steps", "steps_saturated",
-      "steps_singular", "steps_redefined", "error"};
+  const std::vector<std::string> expected = {"index",
+                                             "fault_set",
+                                             "fault_count",
+                                             "fault_time",
+                                             "detection_delay",
+                                             "effectiveness",
+                                             "case",
+                                             "policy",
+                                             "algorithm2",
+                                             "sample",
+                                             "setting",
+                                             "sensors",
+                                             "motor_dynamics",
+                                             "fdd",
+                                             "sensor_seed",
+                                             "R0_1",
+                                             "R0_2",
+                                             "predicted",
+                                             "acai",
+                                             "rank",
+                                             "exact",
+                                             "outcome",
+                                             "agrees",
+                                             "lost_control_at",
+                                             "lost_control_reason",
+                                             "detection_time",
+                                             "detection_latency",
+                                             "isolated",
+                                             "recovered_at",
+                                             "final_time",
+                                             "R_s_tf",
+                                             "t_m_1",
+                                             "t_m_2",
+                                             "rms_position_error",
+                                             "max_position_error",
+                                             "max_unallocated",
+                                             "steps",
+                                             "steps_saturated",
+                                             "steps_singular",
+                                             "steps_redefined",
+                                             "error"};
   EXPECT_EQ(csv_columns(2), expected);
   std::string joined;
   for (const auto& c : expected) joined += (joined.empty() ? std::string() : std::string(",")) + c;
@@ -203,9 +237,9 @@ TEST(Results, ErrorRecordsKeepThePlanAndTheMessage) {
 
 TEST(Results, MalformedLinesAreRejected) {
   const std::string line = csv_line(flown_record());
-  EXPECT_FALSE(parse_csv_line(line, 4));                       // another rotor count
+  EXPECT_FALSE(parse_csv_line(line, 4));                             // another rotor count
   EXPECT_FALSE(parse_csv_line(line.substr(0, line.rfind(',')), 3));  // a field short
-  EXPECT_FALSE(parse_csv_line(line + ",", 3));                 // a field too many
+  EXPECT_FALSE(parse_csv_line(line + ",", 3));                       // a field too many
   EXPECT_FALSE(parse_csv_line("", 3));
   auto replaced = [&](const std::string& from, const std::string& to) {
     std::string s = line;
@@ -213,13 +247,13 @@ TEST(Results, MalformedLinesAreRejected) {
     return s;
   };
   EXPECT_FALSE(parse_csv_line(replaced(",lost_control,", ",crashed,"), 3));
-  EXPECT_FALSE(parse_csv_line(replaced(",1+3,2,", ",1+3,1,"), 3));    // fault_count disagrees
-  EXPECT_FALSE(parse_csv_line(replaced(",1+3,2,", ",3+1,2,"), 3));    // not ascending
-  EXPECT_FALSE(parse_csv_line(replaced(",1+3,2,", ",1+4,2,"), 3));    // no rotor 4
-  EXPECT_FALSE(parse_csv_line(replaced(",120,", ",120.0,"), 3));      // not as written: not accepted
+  EXPECT_FALSE(parse_csv_line(replaced(",1+3,2,", ",1+3,1,"), 3));  // fault_count disagrees
+  EXPECT_FALSE(parse_csv_line(replaced(",1+3,2,", ",3+1,2,"), 3));  // not ascending
+  EXPECT_FALSE(parse_csv_line(replaced(",1+3,2,", ",1+4,2,"), 3));  // no rotor 4
+  EXPECT_FALSE(parse_csv_line(replaced(",120,", ",120.0,"), 3));    // not as written: not accepted
   EXPECT_FALSE(parse_csv_line(replaced(",120,", ",12o,"), 3));
   EXPECT_FALSE(parse_csv_line(replaced(",controllable,", ",maybe,"), 3));
-  EXPECT_FALSE(parse_csv_line(line.substr(0, line.size() / 2), 3));  // cut off
+  EXPECT_FALSE(parse_csv_line(line.substr(0, line.size() / 2), 3));     // cut off
   EXPECT_FALSE(parse_csv_line(replaced("\"attitude", "attitude"), 3));  // broken quoting
 }
 
@@ -276,9 +310,9 @@ RunRecord simple(std::size_t index, int fault_count, const std::string& c, bool 
 TEST(Results, SummaryCountsPredictionAgainstOutcome) {
   using O = Outcome;
   const std::vector<RunRecord> rs = {
-      simple(0, 1, "A", true, O::KeptControl),    simple(1, 1, "B", true, O::LostControl),
-      simple(2, 2, "A", false, O::LostControl),   simple(3, 2, "B", false, O::KeptControl),
-      simple(4, 2, "A", true, O::Error),          simple(5, 1, "A", true, O::KeptControl),
+      simple(0, 1, "A", true, O::KeptControl),  simple(1, 1, "B", true, O::LostControl),
+      simple(2, 2, "A", false, O::LostControl), simple(3, 2, "B", false, O::KeptControl),
+      simple(4, 2, "A", true, O::Error),        simple(5, 1, "A", true, O::KeptControl),
   };
   const nlohmann::json s = summary_json(rs);
   EXPECT_EQ(s["runs"], 6);
@@ -340,18 +374,16 @@ RunRecord detected(std::size_t index, const std::string& c, std::vector<int> fau
 
 TEST(Results, DetectionCountsFalseAlarmsMissesWrongRotorsAndTheMedian) {
   const std::vector<RunRecord> rs = {
-      detected(0, "A", {}, std::nullopt, {}),      // fault-free, quiet: correct, no latency
-      detected(1, "A", {}, 3.0, {2}),              // fault-free, declared: false alarm
-      detected(2, "A", {1}, 9.5, {1}),             // declared before the fault: false alarm
-      detected(3, "A", {1}, std::nullopt, {}),     // never declared: missed
-      detected(4, "A", {1, 2}, 10.25, {1}),        // one of two: wrong rotor
-      detected(5, "A", {3}, 10.5, {4}),            // another rotor: wrong rotor
-      detected(6, "A", {1}, 10.1, {1}),            // correct, 0.1 s (odd count for A: 0.1, 0.3, 0.2)
-      detected(7, "A", {2}, 10.3, {2}),
-      detected(8, "A", {1, 3}, 10.2, {1, 3}),
-      detected(9, "B", {1}, 10.4, {1}),            // even count for B: 0.4, 0.1 -> median 0.25
-      detected(10, "B", {4}, 10.1, {4}),
-      simple(11, 1, "B", true, Outcome::Error),     // not flown: not counted
+      detected(0, "A", {}, std::nullopt, {}),   // fault-free, quiet: correct, no latency
+      detected(1, "A", {}, 3.0, {2}),           // fault-free, declared: false alarm
+      detected(2, "A", {1}, 9.5, {1}),          // declared before the fault: false alarm
+      detected(3, "A", {1}, std::nullopt, {}),  // never declared: missed
+      detected(4, "A", {1, 2}, 10.25, {1}),     // one of two: wrong rotor
+      detected(5, "A", {3}, 10.5, {4}),         // another rotor: wrong rotor
+      detected(6, "A", {1}, 10.1, {1}),         // correct, 0.1 s (odd count for A: 0.1, 0.3, 0.2)
+      detected(7, "A", {2}, 10.3, {2}),        detected(8, "A", {1, 3}, 10.2, {1, 3}),
+      detected(9, "B", {1}, 10.4, {1}),  // even count for B: 0.4, 0.1 -> median 0.25
+      detected(10, "B", {4}, 10.1, {4}),       simple(11, 1, "B", true, Outcome::Error),  // not flown: not counted
   };
   EXPECT_EQ(classify_detection(rs[0]), Detection::Correct);
   EXPECT_EQ(classify_detection(rs[1]), Detection::FalseAlarm);

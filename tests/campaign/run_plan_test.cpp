@@ -92,7 +92,8 @@ TEST(RunPlan, SubsetCountsArePascalsTriangle) {
 
 TEST(RunPlan, TriplesOnRequestAndTheProductOrder) {
   TempDir dir("plan");
-  const Campaign t = load_campaign(write_campaign(dir, "t.yaml", "fault_times: [120]\nfault_sets: {sizes: [3]}\npolicies: [B]\n"));
+  const Campaign t =
+      load_campaign(write_campaign(dir, "t.yaml", "fault_times: [120]\nfault_sets: {sizes: [3]}\npolicies: [B]\n"));
   EXPECT_EQ(t.plan.fault_sets.size(), 56u);  // C(8, 3)
   EXPECT_EQ(t.plan.size(), 56u);
 
@@ -127,7 +128,8 @@ TEST(RunPlan, TriplesOnRequestAndTheProductOrder) {
   // Every case of the mission, in file order, when policies is omitted.
   const Campaign all = load_campaign(write_campaign(dir, "all.yaml", "fault_times: [120]\nfault_sets: [[1]]\n"));
   ASSERT_EQ(all.plan.cases.size(), all.model.config.cases.size());
-  for (std::size_t k = 0; k < all.plan.cases.size(); ++k) EXPECT_EQ(all.plan.cases[k].name, all.model.config.cases[k].name);
+  for (std::size_t k = 0; k < all.plan.cases.size(); ++k)
+    EXPECT_EQ(all.plan.cases[k].name, all.model.config.cases[k].name);
   EXPECT_EQ(all.plan.detection_delays, (std::vector<double>{all.model.config.detection_delay}));
 }
 
@@ -141,9 +143,9 @@ TEST(RunPlan, HugeCampaignsAreRejected) {
   delays = times;
   // 255 fault sets x 100 times x 100 delays x 7 cases > limits::kMaxCampaignRuns:
   // the fault sets are the largest factor, so the error names their key.
-  const std::string p = write_campaign(dir, "huge.yaml", "fault_sets: {sizes: [1, 2, 3, 4, 5, 6, 7, 8]}\nfault_times: [" +
-                                                             times + "]\ndetection_delays: [" + delays +
-                                                             "]\nrun_limit: 10000000\n");
+  const std::string p = write_campaign(dir, "huge.yaml",
+                                       "fault_sets: {sizes: [1, 2, 3, 4, 5, 6, 7, 8]}\nfault_times: [" + times +
+                                           "]\ndetection_delays: [" + delays + "]\nrun_limit: 10000000\n");
   const InputError e = expect_input_error([&] { load_campaign(p); });
   EXPECT_EQ(e.file(), p);
   EXPECT_EQ(e.element(), "fault_sets.sizes");
@@ -158,9 +160,10 @@ TEST(RunPlan, HugeCampaignsAreRejected) {
 // refused before anything is enumerated, naming the key and the estimate.
 TEST(RunPlan, CampaignsBeyondTheMemoryBudgetAreRefusedBeforeTheWork) {
   TempDir dir("plan");
-  const std::string p = write_campaign(dir, "big.yaml",
-                                       "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\nrun_limit: 10000000\n"
-                                       "random_initial_reliability: {samples: 9999999, seed: 1, min: 0.7, max: 1.0}\n");
+  const std::string p =
+      write_campaign(dir, "big.yaml",
+                     "fault_sets: [[1]]\nfault_times: [120]\npolicies: [Nominal]\nrun_limit: 10000000\n"
+                     "random_initial_reliability: {samples: 9999999, seed: 1, min: 0.7, max: 1.0}\n");
   const auto start = std::chrono::steady_clock::now();
   const InputError e = expect_input_error([&] { load_campaign(p); });
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));  // nothing enumerated
@@ -170,7 +173,8 @@ TEST(RunPlan, CampaignsBeyondTheMemoryBudgetAreRefusedBeforeTheWork) {
   EXPECT_GT(bytes, limits::kMaxCampaignMemory);
   EXPECT_EQ(e.problem().rfind("1 fault sets x 1 fault times x 1 detection delays x 9999999 R0 samples x 1 cases = "
                               "9999999 runs need about 68.6 GB of memory (6.53 kB per run and 0.328 kB per R0 sample "
-                              "for 8 rotors: ", 0),
+                              "for 8 rotors: ",
+                              0),
             0u)
       << e.problem();
   EXPECT_NE(e.problem().find("more than the limit of 4 GiB; split the campaign"), std::string::npos) << e.problem();
@@ -203,8 +207,9 @@ TEST(RunPlan, MemoryEstimateBoundsWhatACampaignHolds) {
   const Campaign c = load_campaign(p);
   ASSERT_EQ(c.plan.size(), 24000u);
   const Flight failing = [](const mission::MissionModel&, const mission::ScenarioConfig&, const mission::CaseConfig&,
-                            const mission::FlyOptions&)
-      -> mission::RunResult { throw std::runtime_error("the flight failed: a numerical error of the kind that stops a run"); };
+                            const mission::FlyOptions&) -> mission::RunResult {
+    throw std::runtime_error("the flight failed: a numerical error of the kind that stops a run");
+  };
   std::vector<RunRecord> flown;
   for (std::size_t i = 0; i < c.plan.size(); ++i) flown.push_back(fly_run(c, i, failing));
   std::vector<RunRecord> merged = flown;
@@ -321,9 +326,11 @@ TEST(RunPlan, FingerprintIdentifiesThePlanAndItsInputs) {
   EXPECT_EQ(a.fingerprint, b.fingerprint);
   EXPECT_EQ(a.fingerprint.size(), 16u);
   EXPECT_EQ(canonical_text(a.plan), canonical_text(b.plan));
-  const Campaign t = load_campaign(write_campaign(dir, "t.yaml", "fault_times: [121]\nfault_sets: [[1], [1, 2]]\npolicies: [Nominal, B]\n"));
+  const Campaign t = load_campaign(
+      write_campaign(dir, "t.yaml", "fault_times: [121]\nfault_sets: [[1], [1, 2]]\npolicies: [Nominal, B]\n"));
   EXPECT_NE(t.fingerprint, a.fingerprint);
-  const Campaign p = load_campaign(write_campaign(dir, "p.yaml", "fault_times: [120]\nfault_sets: [[1], [1, 2]]\npolicies: [B, Nominal]\n"));
+  const Campaign p = load_campaign(
+      write_campaign(dir, "p.yaml", "fault_times: [120]\nfault_sets: [[1], [1, 2]]\npolicies: [B, Nominal]\n"));
   EXPECT_NE(p.fingerprint, a.fingerprint);
   // A different mission file (one calibration constant changed) is a different campaign.
   std::string text = read_text(kShortMission);
@@ -343,18 +350,21 @@ TEST(RunPlan, FingerprintIdentifiesThePlanAndItsInputs) {
   const Campaign sensors = load_campaign(write_campaign(dir, "s.yaml", body + "sensors: {type: imu_gnss}\n"));
   const Campaign seed = load_campaign(write_campaign(dir, "s2.yaml", body + "sensors: {type: imu_gnss, seed: 2}\n"));
   const Campaign residual = load_campaign(write_campaign(dir, "r.yaml", body + "fdd: {type: residual}\n"));
-  const Campaign motors = load_campaign(write_campaign(dir, "mo.yaml", body + "plant: {motor_dynamics: first_order}\n"));
+  const Campaign motors =
+      load_campaign(write_campaign(dir, "mo.yaml", body + "plant: {motor_dynamics: first_order}\n"));
   const std::set<std::string> prints = {a.fingerprint, sensors.fingerprint, seed.fingerprint, residual.fingerprint,
                                         motors.fingerprint};
   EXPECT_EQ(prints.size(), 5u);
-  EXPECT_NE(canonical_text(sensors.plan).find("\nsensors imu_gnss seed 1 estimator kalman alignment 30 gyroscope "), std::string::npos);
+  EXPECT_NE(canonical_text(sensors.plan).find("\nsensors imu_gnss seed 1 estimator kalman alignment 30 gyroscope "),
+            std::string::npos);
   EXPECT_NE(canonical_text(residual.plan).find("\nfdd residual "), std::string::npos);
   EXPECT_NE(canonical_text(motors.plan).find("\nplant first_order inf\n"), std::string::npos);
   // A case's desaturation and inner loop are part of its identity (named when not the default).
   RunPlan desaturated = a.plan, incremental = a.plan;
   desaturated.cases[1].saturation = allocation::Desaturation::Prioritized;
   incremental.cases[1].inner = mission::InnerLoop::Indi;
-  const std::set<std::string> texts = {canonical_text(a.plan), canonical_text(desaturated), canonical_text(incremental)};
+  const std::set<std::string> texts = {canonical_text(a.plan), canonical_text(desaturated),
+                                       canonical_text(incremental)};
   EXPECT_EQ(texts.size(), 3u);
   EXPECT_NE(canonical_text(desaturated).find("\ncase B B 0 0 saturation prioritized\n"), std::string::npos)
       << canonical_text(desaturated);
@@ -392,9 +402,10 @@ TEST(RunPlan, EmptyFaultSetIsTheHealthyAirframe) {
 TEST(RunPlan, FaultFreeRunsHaveOneSeedEach) {
   TempDir dir("plan");
   const std::string head = "fault_times: [120]\npolicies: [Nominal, B]\nsensors: {type: imu_gnss, seed: 4}\n";
-  const Campaign c = load_campaign(write_campaign(dir, "f.yaml", head + "fault_sets: [[1]]\n"
-                                                  "fault_free: {runs: 3, first_seed: 10}\n"
-                                                  "random_initial_reliability: {samples: 2}\n"));
+  const Campaign c = load_campaign(write_campaign(dir, "f.yaml",
+                                                  head + "fault_sets: [[1]]\n"
+                                                         "fault_free: {runs: 3, first_seed: 10}\n"
+                                                         "random_initial_reliability: {samples: 2}\n"));
   const RunPlan& p = c.plan;
   ASSERT_EQ(p.fault_sets.size(), 2u);
   EXPECT_EQ(p.listed_fault_sets, 1u);
@@ -414,13 +425,15 @@ TEST(RunPlan, FaultFreeRunsHaveOneSeedEach) {
     EXPECT_EQ(p.runs[i].sensor_seed, std::optional<std::uint64_t>(10 + k));
   }
   // A listed empty set is reused; the fault-free runs change the fingerprint.
-  const Campaign listed = load_campaign(write_campaign(dir, "l.yaml", head + "fault_sets: [[], [1]]\n"
-                                                       "fault_free: {runs: 3, first_seed: 10}\n"));
+  const Campaign listed = load_campaign(write_campaign(dir, "l.yaml",
+                                                       head + "fault_sets: [[], [1]]\n"
+                                                              "fault_free: {runs: 3, first_seed: 10}\n"));
   EXPECT_EQ(listed.plan.fault_sets.size(), 2u);
   EXPECT_EQ(listed.plan.listed_fault_sets, 2u);
   EXPECT_EQ(listed.plan.runs.back().fault_set, 0u);
-  const Campaign other = load_campaign(write_campaign(dir, "o.yaml", head + "fault_sets: [[], [1]]\n"
-                                                      "fault_free: {runs: 3, first_seed: 11}\n"));
+  const Campaign other = load_campaign(write_campaign(dir, "o.yaml",
+                                                      head + "fault_sets: [[], [1]]\n"
+                                                             "fault_free: {runs: 3, first_seed: 11}\n"));
   EXPECT_NE(listed.fingerprint, other.fingerprint);
 }
 
@@ -429,10 +442,10 @@ TEST(RunPlan, FaultFreeRunsHaveOneSeedEach) {
 // setting's (unset without sensors).
 TEST(RunPlan, SettingsListsMultiplyTheRuns) {
   TempDir dir("plan");
-  const Campaign c = load_campaign(write_campaign(
-      dir, "s.yaml",
-      "fault_times: [120]\nfault_sets: [[1], [2]]\npolicies: [Nominal, B]\n"
-      "sensors: [none, {type: imu_gnss, seed: 5}]\nfdd: [{type: fixed_delay}, {type: residual}]\n"));
+  const Campaign c = load_campaign(
+      write_campaign(dir, "s.yaml",
+                     "fault_times: [120]\nfault_sets: [[1], [2]]\npolicies: [Nominal, B]\n"
+                     "sensors: [none, {type: imu_gnss, seed: 5}]\nfdd: [{type: fixed_delay}, {type: residual}]\n"));
   const RunPlan& p = c.plan;
   ASSERT_EQ(p.settings.size(), 4u);
   EXPECT_FALSE(p.settings[0].sensors.enabled);
@@ -449,10 +462,10 @@ TEST(RunPlan, SettingsListsMultiplyTheRuns) {
   }
   EXPECT_EQ(p.runs[4].sensor_seed, std::optional<std::uint64_t>(5));
   // The order of a list is part of the plan.
-  const Campaign swapped = load_campaign(write_campaign(
-      dir, "w.yaml",
-      "fault_times: [120]\nfault_sets: [[1], [2]]\npolicies: [Nominal, B]\n"
-      "sensors: [{type: imu_gnss, seed: 5}, none]\nfdd: [{type: fixed_delay}, {type: residual}]\n"));
+  const Campaign swapped = load_campaign(
+      write_campaign(dir, "w.yaml",
+                     "fault_times: [120]\nfault_sets: [[1], [2]]\npolicies: [Nominal, B]\n"
+                     "sensors: [{type: imu_gnss, seed: 5}, none]\nfdd: [{type: fixed_delay}, {type: residual}]\n"));
   EXPECT_NE(swapped.fingerprint, c.fingerprint);
 }
 

@@ -49,7 +49,8 @@ TEST(CliCompile, SuccessPrintsSummaryAndWritesFiles) {
 
 TEST(CliCompile, QuietGravityAndSvg) {
   TempDir tmp;
-  const auto r = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", tmp.path().string(), "-q", "-g", "9.5"}, tmp);
+  const auto r =
+      hamr_cli({"compile", test::airframe_path("quad_x"), "-o", tmp.path().string(), "-q", "-g", "9.5"}, tmp);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "");
@@ -117,10 +118,9 @@ std::vector<BadInput> bad_inputs() {
   return {
       {"not_xml", "", kAirframeData + "not_xml.urdf", "not well-formed XML"},
       {"not_urdf", "", kAirframeData + "not_urdf.sdf", "not a URDF"},
-      {"missing_joint", with(q, "<jointName>rotor_2_joint<", "<jointName>rotor_9_joint<"),
-       "", "jointName 'rotor_9_joint' names no joint"},
-      {"duplicate_rotor", with(q, "<jointName>rotor_3_joint<", "<jointName>rotor_1_joint<"), "",
-       "duplicate rotor"},
+      {"missing_joint", with(q, "<jointName>rotor_2_joint<", "<jointName>rotor_9_joint<"), "",
+       "jointName 'rotor_9_joint' names no joint"},
+      {"duplicate_rotor", with(q, "<jointName>rotor_3_joint<", "<jointName>rotor_1_joint<"), "", "duplicate rotor"},
       {"missing_constant", without_element(q, "motorConstant", "motor_1"), "", "missing required <motorConstant>"},
       {"negative_constant", with(q, "<momentConstant>0.016<", "<momentConstant>-0.016<"), "",
        "momentConstant must lie in [1e-12, 1000] m, got -0.016"},
@@ -137,8 +137,9 @@ std::vector<BadInput> bad_inputs() {
       {"dev_zero", "", "/dev/zero", "file: is a character device, not a regular file"},
       {"huge_joint_origin", with(q, "<origin xyz=\"0 -0.2 0\"", "<origin xyz=\"0 1e200 0\""), "",
        "joint 'rotor_1_joint' <origin> (line "},
-      {"huge_inertial_origin", with(q, "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <mass",
-                                    "<origin xyz=\"1e160 0 0\" rpy=\"0 0 0\"/>\n      <mass"),
+      {"huge_inertial_origin",
+       with(q, "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <mass",
+            "<origin xyz=\"1e160 0 0\" rpy=\"0 0 0\"/>\n      <mass"),
        "", "must lie in [-1000, 1000] m, got 1e+160"},
   };
 }
@@ -199,8 +200,9 @@ TEST(CliCompile, UncontrollableAirframeIsNotAnError) {
 // --margin N sets the verdict margin epsilon (docs/verdict_rule.md): in the report and the summary.
 TEST(CliCompile, MarginOption) {
   TempDir tmp;
-  const auto r = hamr_cli({"compile", test::airframe_path("hexa_pnpnpn_repr"), "-o", tmp.path().string(),
-                           "--no-svg", "--margin", "0.01"}, tmp);
+  const auto r = hamr_cli(
+      {"compile", test::airframe_path("hexa_pnpnpn_repr"), "-o", tmp.path().string(), "--no-svg", "--margin", "0.01"},
+      tmp);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("verdict margin 0.01 N (--margin)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("boundary decisions: 23"), std::string::npos) << r.out;
@@ -209,8 +211,8 @@ TEST(CliCompile, MarginOption) {
   EXPECT_EQ(j.at("verdict_rule").at("margin_source"), "--margin");
   for (const auto& b : j.at("acai").at("single_failure_boundary")) EXPECT_TRUE(b.get<bool>());
   // The default is stated too.
-  const auto d = hamr_cli({"compile", test::airframe_path("hexa_pnpnpn_repr"), "-o", tmp.path().string(), "--no-svg"},
-                          tmp);
+  const auto d =
+      hamr_cli({"compile", test::airframe_path("hexa_pnpnpn_repr"), "-o", tmp.path().string(), "--no-svg"}, tmp);
   ASSERT_EQ(d.status, 0) << d.err;
   EXPECT_NE(d.out.find("(default)"), std::string::npos) << d.out;
   // Out of range: a negative margin is an option error, one above F/4 bad input naming the file.

@@ -28,7 +28,8 @@ inline const std::string kHamr = HAMR_BINARY_DIR "/bin/hamr";
 
 /// Runs `env hamr args...` (each argument shell-quoted; `env` a command
 /// prefix such as "env PATH=... "), output captured in scratch.
-inline CommandResult hamr_cli(const std::vector<std::string>& args, const TempDir& scratch, const std::string& env = "") {
+inline CommandResult hamr_cli(const std::vector<std::string>& args, const TempDir& scratch,
+                              const std::string& env = "") {
   std::string cmd = env + shell_quote(kHamr);
   for (const auto& a : args) cmd.append(" ").append(shell_quote(a));
   return run_shell(cmd, scratch.path());

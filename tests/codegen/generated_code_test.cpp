@@ -63,9 +63,9 @@ constexpr double cabs(double x) { return x < 0.0 ? -x : x; }
 // ------------------------------------------------------------ compile-time checks
 
 // A coherent system: R_S(1) = 1 where an RBD exists, R_S(0) = 0 always.
-#define HAMR_STATIC_CHECKS(NS)                                                                          \
-  static_assert(NS::kStructureTerms.size() == 0 || NS::R_S(filled<NS::Reliabilities>(1.0)) == 1.0,    \
-                #NS ": R_S(all ones) must be 1");                                                       \
+#define HAMR_STATIC_CHECKS(NS)                                                                     \
+  static_assert(NS::kStructureTerms.size() == 0 || NS::R_S(filled<NS::Reliabilities>(1.0)) == 1.0, \
+                #NS ": R_S(all ones) must be 1");                                                  \
   static_assert(NS::R_S(filled<NS::Reliabilities>(0.0)) == 0.0, #NS ": R_S(all zeros) must be 0");
 
 HAMR_STATIC_CHECKS(hamr::airframes::octo_ppnnppnn)
@@ -95,9 +95,9 @@ HAMR_STATIC_CHECKS(hamr::airframes::hexa_pnpnpn_repr)
 // Eq. (40) written out literally (R[0] is R_1).
 constexpr double eq40(const octo::Reliabilities& R) {
   const double R1 = R[0], R2 = R[1], R3 = R[2], R4 = R[3], R5 = R[4], R6 = R[5], R7 = R[6], R8 = R[7];
-  return R1 * R3 * R5 * R7 + R1 * R4 * R5 * R8 + R2 * R3 * R6 * R7 + R2 * R4 * R6 * R8 -
-         R1 * R2 * R3 * R5 * R6 * R7 - R1 * R2 * R4 * R5 * R6 * R8 - R1 * R3 * R4 * R5 * R7 * R8 -
-         R2 * R3 * R4 * R6 * R7 * R8 + R1 * R2 * R3 * R4 * R5 * R6 * R7 * R8;
+  return R1 * R3 * R5 * R7 + R1 * R4 * R5 * R8 + R2 * R3 * R6 * R7 + R2 * R4 * R6 * R8 - R1 * R2 * R3 * R5 * R6 * R7 -
+         R1 * R2 * R4 * R5 * R6 * R8 - R1 * R3 * R4 * R5 * R7 * R8 - R2 * R3 * R4 * R6 * R7 * R8 +
+         R1 * R2 * R3 * R4 * R5 * R6 * R7 * R8;
 }
 
 // Initial reliabilities of Table 3.
@@ -128,36 +128,35 @@ static_assert([] {
 
 /// The data and functions of one generated namespace, as a type (a namespace cannot be a
 /// template argument).
-#define HAMR_GENERATED_TRAITS(NAME, URDF)                                                       \
-  struct NAME##_traits {                                                                        \
-    static constexpr const char* urdf = URDF;                                                   \
-    static constexpr int n = hamr::airframes::NAME::kRotorCount;                                \
-    using Rel = hamr::airframes::NAME::Reliabilities;                                           \
-    static constexpr const auto& kBStr = hamr::airframes::NAME::kBStr;                          \
-    static constexpr const auto& kUMax = hamr::airframes::NAME::kUMax;                          \
-    static constexpr const auto& kReactionSign = hamr::airframes::NAME::kReactionSign;          \
-    static constexpr double kMass = hamr::airframes::NAME::kMass;                               \
-    static constexpr double kAcaiHealthy = hamr::airframes::NAME::kAcaiHealthy;                 \
-    static constexpr const auto& kAcaiSingleFailure = hamr::airframes::NAME::kAcaiSingleFailure; \
-    static constexpr const auto& kSingleFailureControllable =                                   \
-        hamr::airframes::NAME::kSingleFailureControllable;                                      \
-    static constexpr const auto& kSingleFailureBoundary = hamr::airframes::NAME::kSingleFailureBoundary; \
-    static constexpr double kVerdictMargin = hamr::airframes::NAME::kVerdictMargin;             \
-    static constexpr double kVolumeTolerance = hamr::airframes::NAME::kVolumeTolerance;         \
-    static constexpr const auto& kControllableQuadrotors = hamr::airframes::NAME::kControllableQuadrotors; \
-    static constexpr const auto& kBoundaryQuadrotors = hamr::airframes::NAME::kBoundaryQuadrotors; \
-    static constexpr const auto& kRatedMinPathSets = hamr::airframes::NAME::kRatedMinPathSets;  \
-    static constexpr const auto& kRatedMinCutSets = hamr::airframes::NAME::kRatedMinCutSets;    \
-    static constexpr const auto& kUnboundedMinCutSets = hamr::airframes::NAME::kUnboundedMinCutSets; \
-    static constexpr const auto& kPathSets = hamr::airframes::NAME::kPathSets;                  \
-    static constexpr const auto& kRbdMinCutSets = hamr::airframes::NAME::kRbdMinCutSets;        \
-    static constexpr const auto& kMeshes = hamr::airframes::NAME::kMeshes;                      \
-    static constexpr const auto& kStructureTerms = hamr::airframes::NAME::kStructureTerms;      \
-    static constexpr double R_S(const Rel& R) { return hamr::airframes::NAME::R_S(R); }         \
-    static constexpr void I_B(const Rel& R, Rel& out) { hamr::airframes::NAME::I_B(R, out); }   \
-    static constexpr void I_B_relaxed(const Rel& R, std::uint32_t down, Rel& out) {             \
-      hamr::airframes::NAME::I_B_relaxed(R, down, out);                                         \
-    }                                                                                           \
+#define HAMR_GENERATED_TRAITS(NAME, URDF)                                                                        \
+  struct NAME##_traits {                                                                                         \
+    static constexpr const char* urdf = URDF;                                                                    \
+    static constexpr int n = hamr::airframes::NAME::kRotorCount;                                                 \
+    using Rel = hamr::airframes::NAME::Reliabilities;                                                            \
+    static constexpr const auto& kBStr = hamr::airframes::NAME::kBStr;                                           \
+    static constexpr const auto& kUMax = hamr::airframes::NAME::kUMax;                                           \
+    static constexpr const auto& kReactionSign = hamr::airframes::NAME::kReactionSign;                           \
+    static constexpr double kMass = hamr::airframes::NAME::kMass;                                                \
+    static constexpr double kAcaiHealthy = hamr::airframes::NAME::kAcaiHealthy;                                  \
+    static constexpr const auto& kAcaiSingleFailure = hamr::airframes::NAME::kAcaiSingleFailure;                 \
+    static constexpr const auto& kSingleFailureControllable = hamr::airframes::NAME::kSingleFailureControllable; \
+    static constexpr const auto& kSingleFailureBoundary = hamr::airframes::NAME::kSingleFailureBoundary;         \
+    static constexpr double kVerdictMargin = hamr::airframes::NAME::kVerdictMargin;                              \
+    static constexpr double kVolumeTolerance = hamr::airframes::NAME::kVolumeTolerance;                          \
+    static constexpr const auto& kControllableQuadrotors = hamr::airframes::NAME::kControllableQuadrotors;       \
+    static constexpr const auto& kBoundaryQuadrotors = hamr::airframes::NAME::kBoundaryQuadrotors;               \
+    static constexpr const auto& kRatedMinPathSets = hamr::airframes::NAME::kRatedMinPathSets;                   \
+    static constexpr const auto& kRatedMinCutSets = hamr::airframes::NAME::kRatedMinCutSets;                     \
+    static constexpr const auto& kUnboundedMinCutSets = hamr::airframes::NAME::kUnboundedMinCutSets;             \
+    static constexpr const auto& kPathSets = hamr::airframes::NAME::kPathSets;                                   \
+    static constexpr const auto& kRbdMinCutSets = hamr::airframes::NAME::kRbdMinCutSets;                         \
+    static constexpr const auto& kMeshes = hamr::airframes::NAME::kMeshes;                                       \
+    static constexpr const auto& kStructureTerms = hamr::airframes::NAME::kStructureTerms;                       \
+    static constexpr double R_S(const Rel& R) { return hamr::airframes::NAME::R_S(R); }                          \
+    static constexpr void I_B(const Rel& R, Rel& out) { hamr::airframes::NAME::I_B(R, out); }                    \
+    static constexpr void I_B_relaxed(const Rel& R, std::uint32_t down, Rel& out) {                              \
+      hamr::airframes::NAME::I_B_relaxed(R, down, out);                                                          \
+    }                                                                                                            \
   };
 
 #define HAMR_AIRFRAME_URDF(NAME) HAMR_SOURCE_DIR "/airframes/" #NAME ".urdf"

@@ -52,7 +52,8 @@ std::string xml_attribute(const std::string& name) {
 /// The test quadrotor under another robot name, written as dir/file.
 std::string robot_urdf(const TempDir& dir, const std::string& file, const std::string& name) {
   const fs::path p = dir / file;
-  test::write_text(p, test::with(test::quad_urdf(), "<robot name=\"test_quad\">", "<robot name=\"" + xml_attribute(name) + "\">"));
+  test::write_text(
+      p, test::with(test::quad_urdf(), "<robot name=\"test_quad\">", "<robot name=\"" + xml_attribute(name) + "\">"));
   return p.string();
 }
 
@@ -60,12 +61,13 @@ std::string robot_urdf(const TempDir& dir, const std::string& file, const std::s
 /// common C++ headers of the standard library.
 const std::string kStandardHeaders = [] {
   std::string tu;
-  for (const char* h : {"cassert", "cctype", "cerrno", "cfenv", "cfloat", "cinttypes", "climits", "clocale", "cmath",
-                        "csetjmp", "csignal", "cstdarg", "cstddef", "cstdint", "cstdio", "cstdlib", "cstring", "ctime",
-                        "cuchar", "cwchar", "cwctype", "algorithm", "array", "atomic", "bit", "chrono", "complex",
-                        "condition_variable", "filesystem", "fstream", "functional", "iostream", "limits", "map",
-                        "memory", "mutex", "numeric", "optional", "random", "regex", "set", "sstream", "string",
-                        "thread", "vector"}) {
+  for (const char* h : {"cassert",    "cctype",  "cerrno",     "cfenv",    "cfloat",  "cinttypes", "climits",
+                        "clocale",    "cmath",   "csetjmp",    "csignal",  "cstdarg", "cstddef",   "cstdint",
+                        "cstdio",     "cstdlib", "cstring",    "ctime",    "cuchar",  "cwchar",    "cwctype",
+                        "algorithm",  "array",   "atomic",     "bit",      "chrono",  "complex",   "condition_variable",
+                        "filesystem", "fstream", "functional", "iostream", "limits",  "map",       "memory",
+                        "mutex",      "numeric", "optional",   "random",   "regex",   "set",       "sstream",
+                        "string",     "thread",  "vector"}) {
     tu += std::string("#include <") + h + ">\n";
   }
   return tu;
@@ -119,10 +121,10 @@ INSTANTIATE_TEST_SUITE_P(Names, CompileHostileName, testing::ValuesIn(test::host
 TEST(CompileNames, GeneratedHeadersOfKeywordAndMacroNamesCompile) {
   TempDir tmp("identifiers");
   const std::vector<std::string> names = {
-      "int",    "class",  "co_await", "and",    "std",      "linux",    "unix",         "INT8_MAX", "SIZE_MAX",
-      "UINT64_C", "__x",  "_X",       "3dr",    "a b",      "it's",     "x-y.z",        "$(id)",    "NULL",
-      "errno",  "EOF",    "assert",   "stdin",  "stdout",   "stderr",   "INFINITY",     "NAN",      "EXIT_SUCCESS",
-      "CHAR_BIT", "NDEBUG", "offsetof", "va_arg", "si_pid", "M_PI",     "SIGINT",       "EDOM"};
+      "int",      "class",  "co_await", "and",    "std",    "linux",  "unix",     "INT8_MAX", "SIZE_MAX",
+      "UINT64_C", "__x",    "_X",       "3dr",    "a b",    "it's",   "x-y.z",    "$(id)",    "NULL",
+      "errno",    "EOF",    "assert",   "stdin",  "stdout", "stderr", "INFINITY", "NAN",      "EXIT_SUCCESS",
+      "CHAR_BIT", "NDEBUG", "offsetof", "va_arg", "si_pid", "M_PI",   "SIGINT",   "EDOM"};
   // The standard library's macros are defined before the headers, as in any
   // translation unit that includes its own headers first (NDEBUG as -DNDEBUG).
   std::string tu = kStandardHeaders + "#define NDEBUG\n";
@@ -155,9 +157,8 @@ TEST(CompileNames, GeneratedHeadersOfKeywordAndMacroNamesCompile) {
   test::write_text(tmp / "all.cpp", tu + checks + "int main() { return 0; }\n");
   // GNU mode (CMake's default, where `linux` and `unix` are macros) and strict mode.
   for (const char* standard : {"-std=gnu++20", "-std=c++20"}) {
-    const auto c = test::run_command({HAMR_CXX_COMPILER, standard, "-fsyntax-only", "-Wall", "-Werror",
-                                      (tmp / "all.cpp").string()},
-                                     tmp.path());
+    const auto c = test::run_command(
+        {HAMR_CXX_COMPILER, standard, "-fsyntax-only", "-Wall", "-Werror", (tmp / "all.cpp").string()}, tmp.path());
     EXPECT_EQ(c.status, 0) << standard << "\n" << c.err;
   }
 }
@@ -171,7 +172,8 @@ TEST(CompileNames, NoMacroOfTheStandardLibraryBecomesANamespace) {
   test::write_text(tmp / "headers.cpp", kStandardHeaders);
   for (const char* standard : {"-std=gnu++20", "-std=c++20"}) {
     SCOPED_TRACE(standard);
-    const auto c = test::run_command({HAMR_CXX_COMPILER, standard, "-dM", "-E", (tmp / "headers.cpp").string()}, tmp.path());
+    const auto c =
+        test::run_command({HAMR_CXX_COMPILER, standard, "-dM", "-E", (tmp / "headers.cpp").string()}, tmp.path());
     ASSERT_EQ(c.status, 0) << c.err;
     std::set<std::string> macros;
     std::istringstream in(c.out);
@@ -195,8 +197,9 @@ TEST(CompileNames, ANameWithoutALetterOrDigitIsRefusedNamingTheFile) {
   const fs::path out = tmp / "out";
   const auto r = hamr_cli({"compile", urdf, "-o", out.string()}, tmp);
   test::expect_bad_input(r,
-                         "hamr: error: " + urdf + ": robot name: '....' cannot be turned into a C++ identifier (the "
-                         "generated header's namespace): give the robot a name with a letter or a digit\n",
+                         "hamr: error: " + urdf +
+                             ": robot name: '....' cannot be turned into a C++ identifier (the "
+                             "generated header's namespace): give the robot a name with a letter or a digit\n",
                          out);
 }
 
@@ -215,7 +218,8 @@ TEST(CompileNames, RobotsSharingFileNamesInOneOutputAreRefused) {
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << r.err;
     EXPECT_EQ(r.err, "hamr: error: " + urdf + ": robot name: robot '" + other + "' and robot 'a b' (in " +
-                         (out / "a_b.json").string() + ") map to the same output files a_b.*; rename one of them or "
+                         (out / "a_b.json").string() +
+                         ") map to the same output files a_b.*; rename one of them or "
                          "use another -o\n");
     EXPECT_EQ(test::read_text(out / "a_b.json"), before);
   }
@@ -229,8 +233,8 @@ TEST(CompileOutput, PlantedFifoAsTheReportIsReplacedWithoutBlocking) {
   const fs::path out = tmp / "out";
   fs::create_directories(out);
   ASSERT_EQ(::mkfifo((out / "quad_x.json").c_str(), 0600), 0);
-  const auto r = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "-q", "--no-svg"}, tmp,
-                          "timeout 60 ");
+  const auto r =
+      hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "-q", "--no-svg"}, tmp, "timeout 60 ");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(out / "quad_x.json")));
   EXPECT_EQ(nlohmann::json::parse(test::read_text(out / "quad_x.json")).at("name"), "quad_x");
@@ -251,7 +255,8 @@ TEST(CompileOutput, AFailingDotIsAnErrorAndLeavesNoOutput) {
 TEST(CompileOutput, AMissingDotIsAWarningAndTheRestIsWritten) {
   TempDir tmp("dot");
   const fs::path out = tmp / "out";
-  const auto r = hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "-q"}, tmp, "env PATH=/nonexistent ");
+  const auto r =
+      hamr_cli({"compile", test::airframe_path("quad_x"), "-o", out.string(), "-q"}, tmp, "env PATH=/nonexistent ");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err.rfind("hamr: warning: Graphviz dot is not on PATH", 0), 0u) << r.err;
   EXPECT_EQ(count_lines(r.err), 1);
@@ -285,7 +290,8 @@ TEST(CompileCli, CommandLineErrorsAreStatus2WithThePrefix) {
       {{"compile", urdf, "-g", "1e400"}, "hamr: error: --gravity: '1e400' is not a finite number"},
       {{"compile", urdf, "-g", "9.81x"}, "hamr: error: --gravity: '9.81x' is not a number"},
       {{"bogus"},
-       "hamr: error: unknown command 'bogus' (the commands: compile, mission, campaign, calibrate, pareto, export, import, assess)"},
+       "hamr: error: unknown command 'bogus' (the commands: compile, mission, campaign, calibrate, pareto, export, "
+       "import, assess)"},
       {{}, "hamr: error: A subcommand is required"},
   };
   for (const auto& [args, message] : cases) {

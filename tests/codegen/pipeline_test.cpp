@@ -106,9 +106,7 @@ TEST(Pipeline, PnpnpnHexarotorsLoseControlAfterAnySingleFailure) {
 }
 
 // Du et al. 2015, Table 3 (all rotors healthy): ACAI = 1.4861 for their hexacopter.
-TEST(Pipeline, Du2015HexarotorHealthyAcai) {
-  EXPECT_NEAR(compile("du2015_hexarotor").healthy.acai, 1.4861, 1e-4);
-}
+TEST(Pipeline, Du2015HexarotorHealthyAcai) { EXPECT_NEAR(compile("du2015_hexarotor").healthy.acai, 1.4861, 1e-4); }
 
 // Du et al. 2015 / Schneider et al. 2012: the PPNNPN layout keeps control after some single failures.
 TEST(Pipeline, PpnnpnHexarotorToleratesSomeSingleFailures) {
@@ -161,7 +159,8 @@ TEST(Pipeline, ReferenceRbdFromControllableQuadrotors) {
     for (RotorSet z : eq38) phi = phi || is_subset(z, up);
     if (!phi) continue;
     double p = 1.0;
-    for (int i = 0; i < 8; ++i) p *= contains(up, i) ? R[static_cast<std::size_t>(i)] : 1.0 - R[static_cast<std::size_t>(i)];
+    for (int i = 0; i < 8; ++i)
+      p *= contains(up, i) ? R[static_cast<std::size_t>(i)] : 1.0 - R[static_cast<std::size_t>(i)];
     rs += p;
   }
   EXPECT_NEAR(c.system_reliability(R), rs, 1e-14);
@@ -242,7 +241,8 @@ TEST(Pipeline, UncontrollableAirframeIsAValidResult) {
 // written as the Python repr of cos/sin products instead of exactly symmetric decimals. Every
 // verdict, boundary flag, rotor set list and the RBD are the same; the ACAIs agree within epsilon.
 TEST(Pipeline, ReprFilesGiveTheVerdictsOfTheirSymmetricTwins) {
-  for (const auto& [repr, twin] : {std::pair{"hexa_pnpnpn_repr", "hexa_pnpnpn"}, std::pair{"coax_x8_repr", "octoquad_x8"}}) {
+  for (const auto& [repr, twin] :
+       {std::pair{"hexa_pnpnpn_repr", "hexa_pnpnpn"}, std::pair{"coax_x8_repr", "octoquad_x8"}}) {
     SCOPED_TRACE(repr);
     const CompiledAirframe a = compile(repr);
     const CompiledAirframe b = compile(twin);
@@ -283,7 +283,8 @@ TEST(Pipeline, ReprFilesGiveTheVerdictsOfTheirSymmetricTwins) {
 TEST(Pipeline, CoaxX8ReprHasNoRankFourQuadrotorFromRounding) {
   const CompiledAirframe c = compile("coax_x8_repr");
   const RotorSet q = from_numbers({1, 4, 6, 7}, 8);
-  const controllability::Assessment a = controllability::assess(c.airframe, q, controllability::ThrustLimit::Rated, c.band);
+  const controllability::Assessment a =
+      controllability::assess(c.airframe, q, controllability::ThrustLimit::Rated, c.band);
   EXPECT_EQ(a.rank, 3);
   EXPECT_FALSE(a.controllable);
   EXPECT_TRUE(a.boundary);
@@ -293,8 +294,8 @@ TEST(Pipeline, CoaxX8ReprHasNoRankFourQuadrotorFromRounding) {
             c.controllable_quadrotors.end());
   // As written the four columns are independent (exact rank 4 under the zero band), and exact
   // arithmetic on those numbers calls the set controllable: the last digits decided.
-  const controllability::Assessment e =
-      controllability::assess(c.airframe, q, controllability::ThrustLimit::Rated, controllability::VerdictBand::exact());
+  const controllability::Assessment e = controllability::assess(c.airframe, q, controllability::ThrustLimit::Rated,
+                                                                controllability::VerdictBand::exact());
   EXPECT_EQ(e.rank, 4);
   EXPECT_TRUE(e.controllable);
   for (int arm = 0; arm < 4; ++arm) {
@@ -389,7 +390,6 @@ TEST(Pipeline, GravityOption) {
   EXPECT_TRUE(c.healthy.controllable);
   EXPECT_NE(c.healthy.acai, e.healthy.acai);
 }
-
 
 // The large airframes of issue 25 (tests/data/large_airframes, 16 to 20
 // rotors): R_S from the structure function's decision diagram equals the

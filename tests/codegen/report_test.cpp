@@ -59,8 +59,8 @@ TEST(ReportReference, RequiredKeys) {
     }
   }
   EXPECT_TRUE(j.contains("boundary_quadrotors"));
-  for (const char* key : {"rule", "margin", "volume_tolerance", "force_scale", "data_precision", "margin_source",
-                          "boundary_decisions"}) {
+  for (const char* key :
+       {"rule", "margin", "volume_tolerance", "force_scale", "data_precision", "margin_source", "boundary_decisions"}) {
     EXPECT_TRUE(j.at("verdict_rule").contains(key)) << key;
   }
   // The default band of the reference (verdict_band.hpp): epsilon = 6 delta F, rho = 24 delta.
@@ -117,8 +117,7 @@ TEST(ReportReference, BStrEquation29) {
   for (int r = 0; r < 4; ++r) {
     ASSERT_EQ(B.at(static_cast<std::size_t>(r)).size(), 8u) << "row " << r;
     for (int i = 0; i < 8; ++i) {
-      EXPECT_NEAR(B.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(i)).get<double>(), eq29[r][i],
-                  1e-12)
+      EXPECT_NEAR(B.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(i)).get<double>(), eq29[r][i], 1e-12)
           << "B_str(" << r << ", " << i << ")";
     }
   }
@@ -172,8 +171,8 @@ TEST(ReportReference, UnboundedCutSetsEquation47) {
   EXPECT_EQ(u.at("min_path_sets").get<Sets>(), sorted(expected_paths));
 }
 
-// At the rated limit (u_max = 24.33 N, docs/readings.md "The rotor thrust limit") the 4-rotor minimal path sets are exactly (38);
-// larger minimal path sets may exist. Cut sets = minimal transversals of the path sets.
+// At the rated limit (u_max = 24.33 N, docs/readings.md "The rotor thrust limit") the 4-rotor minimal path sets are
+// exactly (38); larger minimal path sets may exist. Cut sets = minimal transversals of the path sets.
 TEST(ReportReference, RatedSets) {
   const json& r = reference_report().at("controllability").at("rated");
   const Sets paths = r.at("min_path_sets").get<Sets>();
@@ -186,8 +185,7 @@ TEST(ReportReference, RatedSets) {
   EXPECT_EQ(r.at("min_cut_sets").get<Sets>(), test::brute_force_minimal_transversals(paths, 8));
   // Losing one pair of (47) is fatal at the rated limit too (it is already fatal unbounded).
   for (const auto& c : kPaperCutSets) {
-    EXPECT_NE(std::find(r.at("min_cut_sets").begin(), r.at("min_cut_sets").end(), json(c)),
-              r.at("min_cut_sets").end())
+    EXPECT_NE(std::find(r.at("min_cut_sets").begin(), r.at("min_cut_sets").end(), json(c)), r.at("min_cut_sets").end())
         << json(c).dump();
   }
 }
@@ -198,20 +196,18 @@ TEST(ReportReference, RbdPathSetsAndMeshes) {
   EXPECT_EQ(rbd.at("path_sets").get<Sets>(), sorted(kPaperPathSets));
   // Fig. 3 / Algorithm 2: two meshes in series, each a parallel of two series chains.
   EXPECT_EQ(rbd.at("meshes").get<Sets>(), (Sets{{1, 2, 5, 6}, {3, 4, 7, 8}}));
-  EXPECT_EQ(rbd.at("mesh_chains").get<std::vector<Sets>>(),
-            (std::vector<Sets>{{{1, 5}, {2, 6}}, {{3, 7}, {4, 8}}}));
+  EXPECT_EQ(rbd.at("mesh_chains").get<std::vector<Sets>>(), (std::vector<Sets>{{{1, 5}, {2, 6}}, {{3, 7}, {4, 8}}}));
   // Cut sets of the RBD: one rotor of each chain of one mesh.
-  EXPECT_EQ(rbd.at("min_cut_sets").get<Sets>(),
-            (Sets{{1, 2}, {1, 6}, {2, 5}, {3, 4}, {3, 8}, {4, 7}, {5, 6}, {7, 8}}));
+  EXPECT_EQ(rbd.at("min_cut_sets").get<Sets>(), (Sets{{1, 2}, {1, 6}, {2, 5}, {3, 4}, {3, 8}, {4, 7}, {5, 6}, {7, 8}}));
   EXPECT_EQ(rbd.at("min_cut_sets").get<Sets>(), test::brute_force_minimal_transversals(kPaperPathSets, 8));
 }
 
 // Eq. (40), term by term as printed.
 TEST(ReportReference, StructureFunctionEquation40) {
   std::vector<std::pair<std::vector<int>, long>> eq40 = {
-      {{1, 3, 5, 7}, +1},          {{1, 4, 5, 8}, +1},          {{2, 3, 6, 7}, +1},
-      {{2, 4, 6, 8}, +1},          {{1, 2, 3, 5, 6, 7}, -1},    {{1, 2, 4, 5, 6, 8}, -1},
-      {{1, 3, 4, 5, 7, 8}, -1},    {{2, 3, 4, 6, 7, 8}, -1},    {{1, 2, 3, 4, 5, 6, 7, 8}, +1},
+      {{1, 3, 5, 7}, +1},       {{1, 4, 5, 8}, +1},       {{2, 3, 6, 7}, +1},
+      {{2, 4, 6, 8}, +1},       {{1, 2, 3, 5, 6, 7}, -1}, {{1, 2, 4, 5, 6, 8}, -1},
+      {{1, 3, 4, 5, 7, 8}, -1}, {{2, 3, 4, 6, 7, 8}, -1}, {{1, 2, 3, 4, 5, 6, 7, 8}, +1},
   };
   std::sort(eq40.begin(), eq40.end());
   const json& sf = reference_report().at("rbd").at("structure_function");
@@ -275,8 +271,7 @@ TEST_P(EveryAirframe, SetListsAreOneBasedAscendingLexicographic) {
   test::expect_lexicographic_set_list(j.at("controllable_quadrotors"), n, "controllable_quadrotors");
   for (const char* limit : {"rated", "unbounded"}) {
     for (const char* key : {"min_path_sets", "min_cut_sets"}) {
-      test::expect_lexicographic_set_list(j.at("controllability").at(limit).at(key), n,
-                                          std::string(limit) + "." + key);
+      test::expect_lexicographic_set_list(j.at("controllability").at(limit).at(key), n, std::string(limit) + "." + key);
     }
   }
   const json& rbd = j.at("rbd");
@@ -333,7 +328,8 @@ TEST_P(EveryAirframe, BoundaryFlagsAndCounts) {
     for (std::size_t k = 0; k < paths.size(); ++k) {
       const RotorSet p = from_numbers(paths[k], n);
       bool b = false;
-      for (int i : indices(p)) b = b || controllability::assess(c.airframe, p & ~(RotorSet{1} << i), limit, band).boundary;
+      for (int i : indices(p))
+        b = b || controllability::assess(c.airframe, p & ~(RotorSet{1} << i), limit, band).boundary;
       EXPECT_EQ(path_flags[k], b) << limit_name << " path set " << to_string(p);
       total += b ? 1 : 0;
     }
@@ -349,7 +345,8 @@ TEST_P(EveryAirframe, BoundaryFlagsAndCounts) {
   const auto single = j.at("acai").at("single_failure_boundary").get<std::vector<bool>>();
   ASSERT_EQ(single.size(), static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const auto a = controllability::assess(c.airframe, all & ~(RotorSet{1} << i), controllability::ThrustLimit::Rated, band);
+    const auto a =
+        controllability::assess(c.airframe, all & ~(RotorSet{1} << i), controllability::ThrustLimit::Rated, band);
     EXPECT_EQ(single[static_cast<std::size_t>(i)], a.boundary) << "rotor " << i + 1;
     // A boundary decision has ACAI exactly 0 and is never controllable.
     if (a.boundary) {
@@ -360,7 +357,8 @@ TEST_P(EveryAirframe, BoundaryFlagsAndCounts) {
   test::expect_lexicographic_set_list(j.at("boundary_quadrotors"), n, "boundary_quadrotors");
   Sets quads;
   for (RotorSet s = 0; s <= all; ++s) {
-    if (set_size(s) == 4 && controllability::assess(c.airframe, s, controllability::ThrustLimit::Rated, band).boundary) {
+    if (set_size(s) == 4 &&
+        controllability::assess(c.airframe, s, controllability::ThrustLimit::Rated, band).boundary) {
       quads.push_back(numbers(s));
     }
   }

@@ -217,8 +217,7 @@ TEST(CascadeController, TiltLimitKeepsDirection) {
 // phi'' = tau_x/Jxx, theta'' = tau_y/Jyy, psi'' = tau_z/Jzz (hover linearisation of
 // (12)-(18)). Integrated exactly over each hold interval (constant input).
 void hold_inner_plant(State& x, const Eigen::Vector4d& u, double dt) {
-  const Eigen::Vector4d acc((u[0] - kMass * kG) / kMass, u[1] / kInertia[0], u[2] / kInertia[1],
-                            u[3] / kInertia[2]);
+  const Eigen::Vector4d acc((u[0] - kMass * kG) / kMass, u[1] / kInertia[0], u[2] / kInertia[1], u[3] / kInertia[2]);
   const int pos[4] = {2, 3, 4, 5}, vel[4] = {8, 9, 10, 11};
   for (int i = 0; i < 4; ++i) {
     x[pos[i]] += x[vel[i]] * dt + 0.5 * acc[i] * dt * dt;

@@ -29,7 +29,6 @@ using test::kG;
 using test::kInertia;
 using test::kMass;  // reference vehicle (paper Table 1)
 
-
 // Solves the DARE and verifies everything that defines the stabilising
 // solution: symmetric, P >= 0, the equation holds (relative residual), and
 // A - B K is Schur stable.

@@ -64,7 +64,8 @@ TEST(IncrementalInversion, OneStepInvertsAKnownEffectivenessExactly) {
   EXPECT_TRUE(indi.M().isApprox(plant.M));
   indi.start(plant.omega);
   std::mt19937 rng(7);
-  const Eigen::Matrix<double, Eigen::Dynamic, 4> A = allocation_map(B, Eigen::VectorXd::Ones(8), Eigen::VectorXd::Ones(8), false);
+  const Eigen::Matrix<double, Eigen::Dynamic, 4> A =
+      allocation_map(B, Eigen::VectorXd::Ones(8), Eigen::VectorXd::Ones(8), false);
   const Eigen::VectorXd W = allocation::test::uniform(rng, 8, 0.5, 2.0);
   const Eigen::Matrix<double, Eigen::Dynamic, 4> A_weighted = allocation_map(B, W, W, false);
   for (int k = 0; k < 5; ++k) {  // any thrusts before
@@ -94,7 +95,8 @@ TEST(IncrementalInversion, WithAMismatchTheResidualContractsByIMinusLambda) {
   Eigen::VectorXd xi = Eigen::VectorXd::Ones(8);
   xi(1) = xi(2) = 0.0;
   LinearPlant plant = reference_plant(xi);
-  const Eigen::Matrix<double, Eigen::Dynamic, 4> A = allocation_map(B, Eigen::VectorXd::Ones(8), Eigen::VectorXd::Ones(8), false);
+  const Eigen::Matrix<double, Eigen::Dynamic, 4> A =
+      allocation_map(B, Eigen::VectorXd::Ones(8), Eigen::VectorXd::Ones(8), false);
   const Eigen::Matrix4d Lambda = effectiveness_mismatch(B, xi, A);
   const IncrementContraction c = increment_contraction(Lambda, kThrustAndTorqueRows);
   ASSERT_TRUE(c.contracts()) << c.spectral_radius;

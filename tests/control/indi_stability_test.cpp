@@ -31,7 +31,8 @@ Eigen::Matrix4d blind_mismatch(const CompiledAirframe& ca, RotorSet failed, cons
   for (int i = 0; i < n; ++i) {
     if (contains(failed, i)) xi(i) = 0.0;
   }
-  return effectiveness_mismatch(ca.airframe.B_str, xi, allocation_map(ca.airframe.B_str, w.W1_inv, w.W2_inv, w.partitioned));
+  return effectiveness_mismatch(ca.airframe.B_str, xi,
+                                allocation_map(ca.airframe.B_str, w.W1_inv, w.W2_inv, w.partitioned));
 }
 
 std::vector<RotorSet> single_and_double_failures(int n) {
@@ -70,7 +71,8 @@ TEST(IndiStability, EveryPredictedControllableFailureContractsWithTheIdentityWei
 TEST(IndiStability, TheReferenceOctorotorsControllableFailuresContractUnderEveryCasesWeights) {
   const CompiledAirframe ca = compile_airframe_file(HAMR_SOURCE_DIR "/airframes/octo_ppnnppnn.urdf");
   ASSERT_TRUE(ca.structure);
-  const Eigen::VectorXd R0 = (Eigen::VectorXd(8) << 0.83, 0.95, 0.89, 0.97, 0.94, 1.0, 1.0, 0.72).finished();  // Table 3
+  const Eigen::VectorXd R0 =
+      (Eigen::VectorXd(8) << 0.83, 0.95, 0.89, 0.97, 0.94, 1.0, 1.0, 0.72).finished();  // Table 3
   Eigen::VectorXd I_B(8);
   ca.structure->birnbaum({R0.data(), 8}, {I_B.data(), 8});
   int controllable = 0, uncontrollable = 0;

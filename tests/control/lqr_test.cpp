@@ -100,9 +100,9 @@ TEST(Dlqr, SimulatedCostEqualsCostToGo) {
 }
 
 TEST(Dlqr, PropagatesPreconditionFailures) {
-  EXPECT_THROW(dlqr(MatrixXd::Identity(2, 2), MatrixXd::Ones(2, 1), MatrixXd::Identity(2, 2),
-                    MatrixXd::Constant(1, 1, -1.0)),
-               std::invalid_argument);
+  EXPECT_THROW(
+      dlqr(MatrixXd::Identity(2, 2), MatrixXd::Ones(2, 1), MatrixXd::Identity(2, 2), MatrixXd::Constant(1, 1, -1.0)),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -338,8 +338,7 @@ TEST(AcaiInput, RejectsBadArguments) {
                std::invalid_argument);
   EXPECT_THROW(assess(B, Eigen::VectorXd::Constant(4, 1e40), octo.hover_point(), ThrustLimit::Rated, kExact),
                std::invalid_argument);
-  EXPECT_THROW(acai(B, Eigen::VectorXd::Ones(4), Eigen::VectorXd::Zero(4), octo.hover_point()),
-               std::invalid_argument);
+  EXPECT_THROW(acai(B, Eigen::VectorXd::Ones(4), Eigen::VectorXd::Zero(4), octo.hover_point()), std::invalid_argument);
   B(0, 0) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(assess(B, Eigen::VectorXd::Ones(4), octo.hover_point(), ThrustLimit::Unbounded, kExact),
                std::invalid_argument);

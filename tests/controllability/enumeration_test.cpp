@@ -86,8 +86,7 @@ TEST(ReferenceOctorotor, FromUrdfFile) {
   const Airframe octo = load_airframe(path);
   ASSERT_EQ(octo.rotor_count(), 8);
   EXPECT_EQ(controllable_quadrotors(octo), sets({{1, 3, 5, 7}, {1, 4, 5, 8}, {2, 3, 6, 7}, {2, 4, 6, 8}}, 8));
-  EXPECT_EQ(enumerate_structure(octo, ThrustLimit::Unbounded).min_cut_sets,
-            sets({{1, 2}, {3, 4}, {5, 6}, {7, 8}}, 8));
+  EXPECT_EQ(enumerate_structure(octo, ThrustLimit::Unbounded).min_cut_sets, sets({{1, 2}, {3, 4}, {5, 6}, {7, 8}}, 8));
 }
 
 // Du et al. 2015: the PNPNPN hexarotor has no redundancy: the only path set is
@@ -108,7 +107,8 @@ TEST(DuHexarotor, PNPNPNEveryRotorIsACutSet) {
 // 6-rotor airframes of different kinds, for both thrust limits.
 TEST(Enumeration, AgreesWithBruteForceOnSixRotorAirframes) {
   std::vector<Airframe> frames = {test::du_hexarotor("PNPNPN"), test::du_hexarotor("PPNNPN"),
-                                  test::coaxial_multirotor("coax_y6", 3, 2.0), test::coaxial_multirotor("coax_y6_weak", 3, 1.3)};
+                                  test::coaxial_multirotor("coax_y6", 3, 2.0),
+                                  test::coaxial_multirotor("coax_y6_weak", 3, 1.3)};
   for (unsigned seed = 1; seed <= 6; ++seed) frames.push_back(test::random_airframe(6, seed, 2.0 + 0.3 * seed));
   int nontrivial = 0;
   for (const Airframe& a : frames) {
@@ -180,8 +180,7 @@ TEST(MinimalTransversals, EdgeCases) {
   // Series system of one path set: every element is a cut.
   EXPECT_EQ(minimal_transversals({0b111}, 3), (std::vector<RotorSet>{0b001, 0b010, 0b100}));
   // Output in lexicographic order of the 1-based lists: {1,10} before {2}.
-  EXPECT_EQ(minimal_transversals({from_numbers({1, 2}, 10), from_numbers({10, 2}, 10)}, 10),
-            sets({{1, 10}, {2}}, 10));
+  EXPECT_EQ(minimal_transversals({from_numbers({1, 2}, 10), from_numbers({10, 2}, 10)}, 10), sets({{1, 10}, {2}}, 10));
   EXPECT_THROW(minimal_transversals({0b1}, 32), std::invalid_argument);
   EXPECT_EQ(minimal_transversals({0b1}, 31), std::vector<RotorSet>{0b1});
   EXPECT_THROW(minimal_transversals({0b10000}, 4), std::invalid_argument);

@@ -20,15 +20,12 @@ namespace {
 
 using hamr::EffectivenessMatrix;
 
-std::span<const double> cols(const EffectivenessMatrix& B) {
-  return {B.data(), static_cast<std::size_t>(B.size())};
-}
+std::span<const double> cols(const EffectivenessMatrix& B) { return {B.data(), static_cast<std::size_t>(B.size())}; }
 std::span<const double, 4> point(const Eigen::Vector4d& G) { return std::span<const double, 4>(G.data(), 4); }
 
 // The exact side under a zero band (the exact rule on the numbers as given).
 Side zono(const EffectivenessMatrix& B, const Eigen::VectorXd& u_max, const Eigen::Vector4d& G) {
-  return zonotope_side(cols(B), std::span<const double>(u_max.data(), static_cast<std::size_t>(u_max.size())),
-                       point(G))
+  return zonotope_side(cols(B), std::span<const double>(u_max.data(), static_cast<std::size_t>(u_max.size())), point(G))
       .side;
 }
 Side cone(const EffectivenessMatrix& B, const Eigen::Vector4d& G) {
@@ -57,10 +54,14 @@ TEST(ExactPredicates, IntegerParallelepipedAndSimplicialCone) {
     const Eigen::VectorXd u_max = Eigen::VectorXd::Constant(4, 2.0);
     Side zs = Side::Interior, cs = Side::Interior;
     for (int k = 0; k < 4; ++k) {
-      if (u(k) < 0 || u(k) > 2) zs = Side::Exterior;
-      else if ((u(k) == 0 || u(k) == 2) && zs == Side::Interior) zs = Side::Boundary;
-      if (u(k) < 0) cs = Side::Exterior;
-      else if (u(k) == 0 && cs == Side::Interior) cs = Side::Boundary;
+      if (u(k) < 0 || u(k) > 2)
+        zs = Side::Exterior;
+      else if ((u(k) == 0 || u(k) == 2) && zs == Side::Interior)
+        zs = Side::Boundary;
+      if (u(k) < 0)
+        cs = Side::Exterior;
+      else if (u(k) == 0 && cs == Side::Interior)
+        cs = Side::Boundary;
     }
     EXPECT_EQ(zono(B, u_max, G), zs) << "trial " << trial;
     EXPECT_EQ(cone(B, G), cs) << "trial " << trial;
@@ -94,10 +95,10 @@ TEST(ExactPredicates, RankOfKnownMatrices) {
 // boundary, a point outside their span is exterior.
 TEST(ExactPredicates, RankDeficientSetsHaveNoInterior) {
   EffectivenessMatrix B(4, 4);
-  B << 1, 1, 1, 1,    //
-      1, -1, 0, 0,    //
-      0, 0, 1, -1,    //
-      2, 2, 2, 2;     // row 4 = 2 row 1: rank 3
+  B << 1, 1, 1, 1,  //
+      1, -1, 0, 0,  //
+      0, 0, 1, -1,  //
+      2, 2, 2, 2;   // row 4 = 2 row 1: rank 3
   const Eigen::VectorXd u_max = Eigen::VectorXd::Ones(4);
   const Eigen::Vector4d inside(2.0, 0.0, 0.0, 4.0);  // B [0.5 0.5 0.5 0.5]
   const Eigen::Vector4d off_span(2.0, 0.0, 0.0, 3.0);
@@ -205,10 +206,10 @@ TEST(ExactPredicates, BandEdgesAreDecidedExactly) {
     const Eigen::Vector4d G(1.0, 1.0, 1.0, g4);
     return zonotope_side(cols(I4), std::span<const double>(two.data(), 4), point(G), half).side;
   };
-  EXPECT_EQ(side(1.25), Side::Interior);   // margin 0.75
-  EXPECT_EQ(side(1.5), Side::Boundary);    // margin 0.5 = epsilon
-  EXPECT_EQ(side(2.5), Side::Boundary);    // margin -0.5 = -epsilon
-  EXPECT_EQ(side(2.75), Side::Exterior);   // margin -0.75
+  EXPECT_EQ(side(1.25), Side::Interior);                                          // margin 0.75
+  EXPECT_EQ(side(1.5), Side::Boundary);                                           // margin 0.5 = epsilon
+  EXPECT_EQ(side(2.5), Side::Boundary);                                           // margin -0.5 = -epsilon
+  EXPECT_EQ(side(2.75), Side::Exterior);                                          // margin -0.75
   EXPECT_EQ(zono(I4, two, Eigen::Vector4d(1.0, 1.0, 1.0, 2.5)), Side::Exterior);  // zero band
 
   for (const auto& [t, full] : {std::pair{0.05, false}, std::pair{0.2, true}}) {

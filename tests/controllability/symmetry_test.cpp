@@ -114,13 +114,14 @@ TEST(EnumerationOverOrbits, SameSetsAsTheExhaustiveEnumeration) {
     for (const VerdictBand& band : bands) {
       const RotorSymmetry sym = RotorSymmetry::of(a, band);
       if (sym.order() > 1) ++symmetric;
-      const std::string what = a.name + " (group of " + std::to_string(sym.order()) + ", margin " +
-                               std::to_string(band.margin) + ")";
+      const std::string what =
+          a.name + " (group of " + std::to_string(sym.order()) + ", margin " + std::to_string(band.margin) + ")";
       for (ThrustLimit limit : {ThrustLimit::Rated, ThrustLimit::Unbounded}) {
         expect_same(enumerate_structure(a, limit, band, sym), enumerate_structure_exhaustive(a, limit, band),
                     what + (limit == ThrustLimit::Rated ? " rated" : " unbounded"));
       }
-      const QuadrotorSets q = quadrotor_sets(a, band, sym), q1 = quadrotor_sets(a, band, RotorSymmetry(a.rotor_count()));
+      const QuadrotorSets q = quadrotor_sets(a, band, sym),
+                          q1 = quadrotor_sets(a, band, RotorSymmetry(a.rotor_count()));
       EXPECT_EQ(q.controllable, q1.controllable) << what;
       EXPECT_EQ(q.boundary, q1.boundary) << what;
     }

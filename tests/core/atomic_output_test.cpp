@@ -225,8 +225,9 @@ TEST(AtomicOutput, ExternalProgramsWriteIntoTheStagingDirectory) {
     const fs::path plots = out.staging_dir("plots");
     test::write_text(plots / "fig.svg", "<svg/>");
     out.adopt("plots/fig.svg");
-    EXPECT_NE(error_of([&] { out.adopt("plots/missing.png"); }).find("plots/missing.png: was not produced: No such file"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of([&] { out.adopt("plots/missing.png"); }).find("plots/missing.png: was not produced: No such file"),
+        std::string::npos);
     fs::create_symlink(tmp / "out", plots / "link.png");
     EXPECT_NE(error_of([&] { out.adopt("plots/link.png"); }).find("was not produced"), std::string::npos);
     out.commit();

@@ -38,8 +38,8 @@ std::string shown_as(const std::string& name) {
     } else if (c == 0xE2 && i + 2 < v.size()) {
       // U+200E, U+200F, U+2028-U+202E, U+2066-U+2069: separators and bidirectional controls.
       const auto b = static_cast<unsigned char>(v[i + 1]), d = static_cast<unsigned char>(v[i + 2]);
-      const bool control = (b == 0x80 && (d == 0x8E || d == 0x8F || (d >= 0xA8 && d <= 0xAE))) ||
-                           (b == 0x81 && d >= 0xA6 && d <= 0xA9);
+      const bool control =
+          (b == 0x80 && (d == 0x8E || d == 0x8F || (d >= 0xA8 && d <= 0xAE))) || (b == 0x81 && d >= 0xA6 && d <= 0xA9);
       if (control) {
         out += ' ';
         i += 2;
@@ -102,7 +102,8 @@ TEST_P(HostileNameEscaping, GnuplotShowsTheNameAndRunsNothing) {
   const std::string s = gnuplot_string(name());
   EXPECT_EQ(s.find('\n'), std::string::npos);
   test::write_text(tmp_ / "t.gp", "print " + s + "\nset terminal svg\nset output 'out.svg'\nset title " + s +
-                                      " noenhanced\nset xtics noenhanced (" + s + " 0)\nplot x title " + s + " noenhanced\n");
+                                      " noenhanced\nset xtics noenhanced (" + s + " 0)\nplot x title " + s +
+                                      " noenhanced\n");
   const ProcessResult r = run_process({.argv = {"gnuplot", "t.gp"}, .cwd = tmp_.path()});
   EXPECT_EQ(r.exit_status, 0) << r.err;
   EXPECT_EQ(r.err, shown_as(name()) + "\n");
@@ -114,7 +115,8 @@ TEST_P(HostileNameEscaping, DotShowsTheNameAsALabelAndAsAnId) {
   if (!find_program("dot")) GTEST_SKIP() << "Graphviz dot not installed";
   const std::string s = dot_string(name());
   const std::string graph = "graph g {\n  a [label=" + s + "];\n  " + s + " -- a;\n}\n";
-  const ProcessResult r = run_process({.argv = {"dot", "-Tsvg"}, .cwd = tmp_.path(), .input = graph, .capture_output = true});
+  const ProcessResult r =
+      run_process({.argv = {"dot", "-Tsvg"}, .cwd = tmp_.path(), .input = graph, .capture_output = true});
   EXPECT_EQ(r.exit_status, 0) << r.err;
   EXPECT_EQ(r.err, "") << graph;
   // The node "a": its <title>, then the <text> of its label.
@@ -125,7 +127,8 @@ TEST_P(HostileNameEscaping, DotShowsTheNameAsALabelAndAsAnId) {
   EXPECT_EQ(label, shown_as(name())) << graph;
   // Exactly the two nodes of the graph: nothing was added by the name.
   std::size_t nodes = 0;
-  for (std::size_t at = r.out.find("class=\"node\""); at != std::string::npos; at = r.out.find("class=\"node\"", at + 1)) {
+  for (std::size_t at = r.out.find("class=\"node\""); at != std::string::npos;
+       at = r.out.find("class=\"node\"", at + 1)) {
     ++nodes;
   }
   EXPECT_EQ(nodes, 2u) << r.out;
@@ -197,12 +200,12 @@ TEST(Escape, ValidUtf8ReplacesEveryInvalidByte) {
   const std::string r = "\xEF\xBF\xBD";
   EXPECT_EQ(valid_utf8("plain"), "plain");
   EXPECT_EQ(valid_utf8("\xf0\x9f\x98\x80"), "\xf0\x9f\x98\x80");
-  EXPECT_EQ(valid_utf8("\xc0\xaf"), r + r);                 // overlong '/'
-  EXPECT_EQ(valid_utf8("\xe0\x80\xaf"), r + r + r);         // overlong, 3 bytes
-  EXPECT_EQ(valid_utf8("\xed\xa0\x80"), r + r + r);         // surrogate U+D800
-  EXPECT_EQ(valid_utf8("\xf4\x90\x80\x80"), r + r + r + r); // above U+10FFFF
-  EXPECT_EQ(valid_utf8("a\xe2\x82"), "a" + r + r);          // cut short
-  EXPECT_EQ(valid_utf8("\x80z"), r + "z");                  // lone continuation
+  EXPECT_EQ(valid_utf8("\xc0\xaf"), r + r);                  // overlong '/'
+  EXPECT_EQ(valid_utf8("\xe0\x80\xaf"), r + r + r);          // overlong, 3 bytes
+  EXPECT_EQ(valid_utf8("\xed\xa0\x80"), r + r + r);          // surrogate U+D800
+  EXPECT_EQ(valid_utf8("\xf4\x90\x80\x80"), r + r + r + r);  // above U+10FFFF
+  EXPECT_EQ(valid_utf8("a\xe2\x82"), "a" + r + r);           // cut short
+  EXPECT_EQ(valid_utf8("\x80z"), r + "z");                   // lone continuation
 }
 
 }  // namespace

@@ -38,9 +38,10 @@ TEST(HtmlPage, DocumentForbidsScriptsAndExternalLoadsAndEscapesText) {
   EXPECT_EQ(page.find("<script"), std::string::npos);
   EXPECT_EQ(link("plots/a b.svg", "A&B"), "<a href=\"plots/a%20b.svg\">A&amp;B</a>");
   EXPECT_EQ(svg_image("<svg/>", "\"x\""), "<img src=\"data:image/svg+xml;base64,PHN2Zy8+\" alt=\"&quot;x&quot;\">");
-  EXPECT_EQ(table({"a<", "b"}, {{"1", "<i>2</i>"}}),
-            "<table>\n<tr><th class=\"name\">a&lt;</th><th>b</th></tr>\n<tr><td class=\"name\">1</td><td><i>2</i></td></tr>\n"
-            "</table>\n");
+  EXPECT_EQ(
+      table({"a<", "b"}, {{"1", "<i>2</i>"}}),
+      "<table>\n<tr><th class=\"name\">a&lt;</th><th>b</th></tr>\n<tr><td class=\"name\">1</td><td><i>2</i></td></tr>\n"
+      "</table>\n");
 }
 
 }  // namespace

@@ -76,7 +76,6 @@ TEST(ReadInputFile, SymbolicLinksAreFollowed) {
   EXPECT_EQ(read_error(to_dev.string()), "is a character device, not a regular file");
 }
 
-
 // A path with a NUL byte (possible from Python or a std::string) is refused
 // before open(2) could read it only up to the NUL: "a.urdf\0x" never reads
 // the file a.urdf.
@@ -88,8 +87,8 @@ TEST(ReadInputFile, PathsThatNoFileCanHave) {
   const InputError e = test::expect_input_error([&] { (void)read_input_file(with_nul, {"a test file", 10}); });
   EXPECT_EQ(e.file(), good + "\\x00.yaml");  // printable: the NUL written out
   EXPECT_EQ(e.element(), "file");
-  EXPECT_EQ(e.problem(), "the path holds a NUL byte (at byte " + std::to_string(good.size()) +
-                             "), which no file name can hold");
+  EXPECT_EQ(e.problem(),
+            "the path holds a NUL byte (at byte " + std::to_string(good.size()) + "), which no file name can hold");
   const InputError empty = test::expect_input_error([&] { (void)read_input_file("", {"a test file", 10}); });
   EXPECT_EQ(std::string(empty.what()), "'': file: an empty path names no file");
 }

@@ -23,8 +23,8 @@ std::string name_error(const std::string& name) {
 
 TEST(CheckName, PrintableNamesPass) {
   for (const std::string name : {"Nominal", "A*", "a b", "it's", "say \"hi\"", "back\\slash", "$(id)", "`x`", "../x",
-                                 "-Tpng", "r\xc3\xa9sum\xc3\xa9", "\xf0\x9f\x9a\x81 drone", "\xd7\xa9\xd7\x9c\xd7\x95\xd7\x9d",
-                                 "....", "EOD", "\xe2\x80\x8b"}) {
+                                 "-Tpng", "r\xc3\xa9sum\xc3\xa9", "\xf0\x9f\x9a\x81 drone",
+                                 "\xd7\xa9\xd7\x9c\xd7\x95\xd7\x9d", "....", "EOD", "\xe2\x80\x8b"}) {
     EXPECT_NO_THROW(check_name(name, "f", "e")) << printable(name);
     EXPECT_TRUE(valid_name(name));
   }
@@ -45,8 +45,9 @@ TEST(CheckName, ControlAndBidiCharactersAreRefused) {
             "the name 'a\\nb' holds a line feed (U+000A) at byte 1: a name is one line of printable text");
   EXPECT_EQ(name_error(std::string("a\0b", 3)),
             "the name 'a\\x00b' holds a NUL byte (U+0000) at byte 1: a name is one line of printable text");
-  EXPECT_EQ(name_error("x\r"), "the name 'x\\r' holds a carriage return (U+000D) at byte 1: a name is one line of "
-                               "printable text");
+  EXPECT_EQ(name_error("x\r"),
+            "the name 'x\\r' holds a carriage return (U+000D) at byte 1: a name is one line of "
+            "printable text");
   EXPECT_EQ(name_error("\t"), "the name '\\t' holds a tab (U+0009) at byte 0: a name is one line of printable text");
   EXPECT_EQ(name_error("\x1b[31m"),
             "the name '\\x1b[31m' holds an escape character (U+001B) at byte 0: a name is one line of printable text");
@@ -54,16 +55,18 @@ TEST(CheckName, ControlAndBidiCharactersAreRefused) {
             "the name 'a\\x7f' holds a control character (U+007F) at byte 1: a name is one line of printable text");
   EXPECT_EQ(name_error("\xc2\x9b"),
             "the name '\\xc2\\x9b' holds a control character (U+009B) at byte 0: a name is one line of printable text");
-  EXPECT_EQ(name_error("a\xe2\x80\xa8" "b"),
+  EXPECT_EQ(name_error("a\xe2\x80\xa8"
+                       "b"),
             "the name 'a\\u2028b' holds a line separator (U+2028) at byte 1: a name is one line of printable text");
   EXPECT_EQ(name_error("\xe2\x80\xa9"),
             "the name '\\u2029' holds a paragraph separator (U+2029) at byte 0: a name is one line of printable text");
   const struct {
     const char* utf8;
     const char* code;
-  } bidi[] = {{"\xd8\x9c", "U+061C"}, {"\xe2\x80\x8e", "U+200E"}, {"\xe2\x80\x8f", "U+200F"}, {"\xe2\x80\xaa", "U+202A"},
-              {"\xe2\x80\xab", "U+202B"}, {"\xe2\x80\xac", "U+202C"}, {"\xe2\x80\xad", "U+202D"}, {"\xe2\x80\xae", "U+202E"},
-              {"\xe2\x81\xa6", "U+2066"}, {"\xe2\x81\xa7", "U+2067"}, {"\xe2\x81\xa8", "U+2068"}, {"\xe2\x81\xa9", "U+2069"}};
+  } bidi[] = {{"\xd8\x9c", "U+061C"},     {"\xe2\x80\x8e", "U+200E"}, {"\xe2\x80\x8f", "U+200F"},
+              {"\xe2\x80\xaa", "U+202A"}, {"\xe2\x80\xab", "U+202B"}, {"\xe2\x80\xac", "U+202C"},
+              {"\xe2\x80\xad", "U+202D"}, {"\xe2\x80\xae", "U+202E"}, {"\xe2\x81\xa6", "U+2066"},
+              {"\xe2\x81\xa7", "U+2067"}, {"\xe2\x81\xa8", "U+2068"}, {"\xe2\x81\xa9", "U+2069"}};
   for (const auto& b : bidi) {
     const std::string p = name_error(std::string("ab") + b.utf8 + "c");
     EXPECT_NE(p.find(std::string("holds a bidirectional formatting character (") + b.code + ") at byte 2"),
@@ -87,13 +90,22 @@ TEST(CheckName, InvalidUtf8IsRefused) {
 // bidirectional controls as \uXXXX, the C0 and C1 controls as their bytes;
 // the scripts get spaces for them.
 TEST(CheckName, EscapingSpellsSeparatorsAndBidiControls) {
-  EXPECT_EQ(printable("a\xe2\x80\xae" "b"), "a\\u202eb");
+  EXPECT_EQ(printable("a\xe2\x80\xae"
+                      "b"),
+            "a\\u202eb");
   EXPECT_EQ(printable("\xe2\x80\xa8\xe2\x81\xa6\xd8\x9c"), "\\u2028\\u2066\\u061c");
   EXPECT_EQ(one_line("x\xe2\x80\xa9y"), "x\\u2029y");
-  EXPECT_EQ(gnuplot_string("a\xe2\x80\xae" "b"), "'a b'");
-  EXPECT_EQ(dot_string("a\xe2\x80\xa8" "b"), "\"a b\"");
+  EXPECT_EQ(gnuplot_string("a\xe2\x80\xae"
+                           "b"),
+            "'a b'");
+  EXPECT_EQ(dot_string("a\xe2\x80\xa8"
+                       "b"),
+            "\"a b\"");
   // A whole InputError message is one line, whatever its parts hold.
-  const InputError e("f\nile", "el\xe2\x80\xa8" "ement", "pro\rblem");
+  const InputError e("f\nile",
+                     "el\xe2\x80\xa8"
+                     "ement",
+                     "pro\rblem");
   EXPECT_EQ(std::string(e.what()), "f\\nile: el\\u2028ement: pro\\rblem");
   EXPECT_EQ(e.file(), "f\nile");
 }

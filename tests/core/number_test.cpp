@@ -16,10 +16,19 @@ namespace hamr {
 namespace {
 
 TEST(ParseReal, DecimalSpellings) {
-  const std::pair<const char*, double> cases[] = {
-      {"0", 0.0},       {"-0", -0.0},     {"+1", 1.0},        {"1.", 1.0},       {".5", 0.5},
-      {"-.5", -0.5},    {"9.81", 9.81},   {"1e3", 1000.0},    {"1E+3", 1000.0},  {"2.5e-3", 2.5e-3},
-      {"00012", 12.0},  {"1e-310", 1e-310}, {"1.7976931348623157e308", std::numeric_limits<double>::max()}};
+  const std::pair<const char*, double> cases[] = {{"0", 0.0},
+                                                  {"-0", -0.0},
+                                                  {"+1", 1.0},
+                                                  {"1.", 1.0},
+                                                  {".5", 0.5},
+                                                  {"-.5", -0.5},
+                                                  {"9.81", 9.81},
+                                                  {"1e3", 1000.0},
+                                                  {"1E+3", 1000.0},
+                                                  {"2.5e-3", 2.5e-3},
+                                                  {"00012", 12.0},
+                                                  {"1e-310", 1e-310},
+                                                  {"1.7976931348623157e308", std::numeric_limits<double>::max()}};
   for (const auto& [text, value] : cases) {
     SCOPED_TRACE(text);
     const RealLiteral r = parse_real(text);
@@ -30,16 +39,31 @@ TEST(ParseReal, DecimalSpellings) {
 }
 
 TEST(ParseReal, EverythingElseIsRefusedWithItsReason) {
-  const std::pair<const char*, NumberFault> cases[] = {
-      {"", NumberFault::Empty},         {" 1", NumberFault::Syntax},       {"1 ", NumberFault::Syntax},
-      {"1.0abc", NumberFault::Syntax},  {"0x10", NumberFault::Syntax},     {"1_000", NumberFault::Syntax},
-      {"1e", NumberFault::Syntax},      {"1e+", NumberFault::Syntax},      {".", NumberFault::Syntax},
-      {"+-1", NumberFault::Syntax},     {"--1", NumberFault::Syntax},      {"1,5", NumberFault::Syntax},
-      {"nan", NumberFault::NotFinite},  {"-NaN", NumberFault::NotFinite},  {"inf", NumberFault::NotFinite},
-      {"Infinity", NumberFault::NotFinite}, {".inf", NumberFault::NotFinite}, {"-.Inf", NumberFault::NotFinite},
-      {".nan", NumberFault::NotFinite}, {"1e999", NumberFault::NotFinite}, {"-1e309", NumberFault::NotFinite},
-      {"0.001e312", NumberFault::NotFinite}, {"1e-400", NumberFault::Underflow}, {"0.0001e-321", NumberFault::Underflow},
-      {"100e-330", NumberFault::Underflow}};
+  const std::pair<const char*, NumberFault> cases[] = {{"", NumberFault::Empty},
+                                                       {" 1", NumberFault::Syntax},
+                                                       {"1 ", NumberFault::Syntax},
+                                                       {"1.0abc", NumberFault::Syntax},
+                                                       {"0x10", NumberFault::Syntax},
+                                                       {"1_000", NumberFault::Syntax},
+                                                       {"1e", NumberFault::Syntax},
+                                                       {"1e+", NumberFault::Syntax},
+                                                       {".", NumberFault::Syntax},
+                                                       {"+-1", NumberFault::Syntax},
+                                                       {"--1", NumberFault::Syntax},
+                                                       {"1,5", NumberFault::Syntax},
+                                                       {"nan", NumberFault::NotFinite},
+                                                       {"-NaN", NumberFault::NotFinite},
+                                                       {"inf", NumberFault::NotFinite},
+                                                       {"Infinity", NumberFault::NotFinite},
+                                                       {".inf", NumberFault::NotFinite},
+                                                       {"-.Inf", NumberFault::NotFinite},
+                                                       {".nan", NumberFault::NotFinite},
+                                                       {"1e999", NumberFault::NotFinite},
+                                                       {"-1e309", NumberFault::NotFinite},
+                                                       {"0.001e312", NumberFault::NotFinite},
+                                                       {"1e-400", NumberFault::Underflow},
+                                                       {"0.0001e-321", NumberFault::Underflow},
+                                                       {"100e-330", NumberFault::Underflow}};
   for (const auto& [text, fault] : cases) {
     SCOPED_TRACE(text);
     EXPECT_EQ(parse_real(text).fault, fault);
@@ -68,7 +92,10 @@ TEST(Messages, LongLiteralsAreAbbreviated) {
             "'100000000000000000000000...' (310 characters) is not a number");
   // Control characters never reach a message line: they are written out.
   EXPECT_EQ(quote("a\nb"), "'a\\nb'");
-  EXPECT_EQ(quote("\xe2\x80\xae" "evil"), "'\\u202e" "evil'");
+  EXPECT_EQ(quote("\xe2\x80\xae"
+                  "evil"),
+            "'\\u202e"
+            "evil'");
   EXPECT_EQ(quote(std::string(40, 'x') + "\n"), "'" + std::string(24, 'x') + "...' (41 characters)");
   // A cut never splits a UTF-8 sequence.
   EXPECT_EQ(quote(std::string(23, 'x') + "\xc3\xa9" + std::string(20, 'y')),

@@ -120,9 +120,13 @@ TEST(FindProgram, SearchesPathButNeverTheWorkingDirectory) {
 TEST(RunProcess, ConcurrentRunsKeepTheirOwnStreams) {
   std::vector<std::string> out(16);
   parallel_for(out.size(), 4, [&](std::size_t i) {
-    out[i] = run_process({.argv = {"cat"}, .input = std::string(100000 + i, 'a' + static_cast<char>(i)), .capture_output = true}).out;
+    out[i] =
+        run_process(
+            {.argv = {"cat"}, .input = std::string(100000 + i, 'a' + static_cast<char>(i)), .capture_output = true})
+            .out;
   });
-  for (std::size_t i = 0; i < out.size(); ++i) EXPECT_TRUE(out[i] == std::string(100000 + i, 'a' + static_cast<char>(i))) << i;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    EXPECT_TRUE(out[i] == std::string(100000 + i, 'a' + static_cast<char>(i))) << i;
 }
 
 }  // namespace

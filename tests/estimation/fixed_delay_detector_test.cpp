@@ -138,12 +138,10 @@ TEST(Faults, Validation) {
   EXPECT_NE(message_of([] { FaultInjector(8, {{-1, 1.0, 0.0}}); }).find("rotor index -1"), std::string::npos);
   EXPECT_NE(message_of([] { FaultInjector(8, {{0, 1.0, 1.5}}); }).find("effectiveness"), std::string::npos);
   EXPECT_NE(message_of([] { FaultInjector(8, {{0, 1.0, -0.1}}); }).find("effectiveness"), std::string::npos);
-  EXPECT_NE(message_of([] { FaultInjector(8, {{0, 1.0, std::nan("")}}); }).find("effectiveness"),
-            std::string::npos);
+  EXPECT_NE(message_of([] { FaultInjector(8, {{0, 1.0, std::nan("")}}); }).find("effectiveness"), std::string::npos);
   EXPECT_NE(message_of([] { FaultInjector(8, {{0, -1.0, 0.0}}); }).find("time"), std::string::npos);
   EXPECT_NE(message_of([inf] { FaultInjector(8, {{0, inf, 0.0}}); }).find("time"), std::string::npos);
-  EXPECT_NE(message_of([] { FaultInjector(8, {{1, 5.0, 0.0}, {1, 5.0, 0.5}}); }).find("same time"),
-            std::string::npos);
+  EXPECT_NE(message_of([] { FaultInjector(8, {{1, 5.0, 0.0}, {1, 5.0, 0.5}}); }).find("same time"), std::string::npos);
   EXPECT_THROW(FaultInjector(0), std::invalid_argument);
   EXPECT_THROW(FaultInjector(kMaxRotors + 1), std::invalid_argument);
   const FaultInjector ok(8, {{0, 120.0, 0.0}});

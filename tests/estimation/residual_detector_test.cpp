@@ -232,8 +232,8 @@ TEST(ResidualDetector, IsolateKernelRecoversTheLoss) {
   EXPECT_EQ(tiny.rotors, 0u);
   // A rotor that is not a candidate is never chosen.
   theta(2) = 0.6;
-  const auto without = ResidualDetector::isolate(G, A.transpose() * (-A * theta), all_rotors(8) & ~(RotorSet{1} << 2),
-                                                 1.0, 0.1);
+  const auto without =
+      ResidualDetector::isolate(G, A.transpose() * (-A * theta), all_rotors(8) & ~(RotorSet{1} << 2), 1.0, 0.1);
   EXPECT_NE(without.rotors & (RotorSet{1} << 2), RotorSet{1} << 2);
 }
 

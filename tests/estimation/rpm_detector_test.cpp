@@ -69,7 +69,8 @@ TEST(RpmDetector, ThresholdFromTheFalseAlarmRate) {
   RpmDetectorParameters p;
   const double h = rpm_threshold(p, kT, 8);
   const double Q = 0.5 * std::erfc(h / std::sqrt(2.0));
-  EXPECT_NEAR(8.0 * std::pow(Q, p.confirmation_samples), p.false_alarm_rate * kT / 3600.0, 1e-6 * p.false_alarm_rate * kT / 3600.0);
+  EXPECT_NEAR(8.0 * std::pow(Q, p.confirmation_samples), p.false_alarm_rate * kT / 3600.0,
+              1e-6 * p.false_alarm_rate * kT / 3600.0);
   p.confirmation_samples = 4;
   EXPECT_LT(rpm_threshold(p, kT, 8), h);  // more confirmation, a lower per-sample threshold
   const Airframe af = hamr::test::reference_octorotor();
@@ -181,7 +182,8 @@ TEST(RpmDetector, NoAlarmDuringACommandedStepWithFirstOrderMotors) {
       }
       det.step(k * kT, measured, u);
       without.step(k * kT, measured, u);
-      u = (k >= 20 && k < 40) ? Eigen::VectorXd(1.6 * hover) : (k >= 60 && k < 80 ? Eigen::VectorXd(0.5 * hover) : hover);
+      u = (k >= 20 && k < 40) ? Eigen::VectorXd(1.6 * hover)
+                              : (k >= 60 && k < 80 ? Eigen::VectorXd(0.5 * hover) : hover);
     }
     EXPECT_FALSE(det.diagnosis().first_declaration) << "seed " << seed;
     EXPECT_TRUE(without.diagnosis().first_declaration) << "seed " << seed;  // the step is fast enough to matter

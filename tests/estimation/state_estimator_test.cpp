@@ -38,7 +38,8 @@ TEST(StateEstimator, GainsAreTheLimitOfTheKalmanRecursion) {
   const StateEstimator e(s, kEstimatorSample, kG);
   Eigen::Matrix2d A, Q, P = Eigen::Matrix2d::Identity();
   A << 1.0, -kEstimatorSample, 0.0, 1.0;
-  Q << kEstimatorSample * std::pow(s.gyroscope.noise_density, 2), 0.0, 0.0, std::pow(s.gyroscope.random_walk, 2) * kEstimatorSample;
+  Q << kEstimatorSample * std::pow(s.gyroscope.noise_density, 2), 0.0, 0.0,
+      std::pow(s.gyroscope.random_walk, 2) * kEstimatorSample;
   const double R = s.tilt.sigma * s.tilt.sigma;
   Eigen::Vector2d K = Eigen::Vector2d::Zero();
   for (int k = 0; k < 200000; ++k) {

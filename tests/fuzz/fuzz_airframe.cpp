@@ -11,8 +11,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string xml(reinterpret_cast<const char*>(data), size);
-  hamr::fuzz::expect_success_or_input_error("fuzz_airframe", [&] {
-    (void)hamr::load_airframe_from_string(xml, "fuzz_input.urdf");
-  });
+  hamr::fuzz::expect_success_or_input_error("fuzz_airframe",
+                                            [&] { (void)hamr::load_airframe_from_string(xml, "fuzz_input.urdf"); });
   return 0;
 }

@@ -96,7 +96,8 @@ std::string structure(const std::string& script) {
 /// A mission model the reports read (the configuration's file and keys, the
 /// airframe's name), assembled directly: the runs are synthetic, nothing flies.
 struct Fixture {
-  hamr::mission::MissionModel model{{}, {}, hamr::sim::Trajectory{}, hamr::control::CascadeController(1.0, 9.81, {0.1, 0.1, 0.2}), {}};
+  hamr::mission::MissionModel model{
+      {}, {}, hamr::sim::Trajectory{}, hamr::control::CascadeController(1.0, 9.81, {0.1, 0.1, 0.2}), {}};
   Fixture() { model.config.file = "fuzz.yaml"; }
 };
 
@@ -133,7 +134,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   std::vector<std::string> files;
-  hamr::fuzz::expect_success_or_input_error("fuzz_reports", [&] { files = hamr::mission::run_file_names(names, "fuzz.yaml"); });
+  hamr::fuzz::expect_success_or_input_error("fuzz_reports",
+                                            [&] { files = hamr::mission::run_file_names(names, "fuzz.yaml"); });
   if (files.empty()) return 0;  // refused: the documented outcome
 
   static const std::regex portable_csv("runs/[A-Za-z0-9_][A-Za-z0-9_-]*_[A-Za-z0-9_][A-Za-z0-9_-]*\\.csv");

@@ -40,8 +40,9 @@ void expect_success_or_input_error(const char* target, F&& f) {
 class TempInputFile {
  public:
   TempInputFile(const std::string& target, const std::string& extension)
-      : path_((std::filesystem::temp_directory_path() /
-               ("hamr_" + target + "_" + std::to_string(::getpid()) + extension)).string()) {}
+      : path_(
+            (std::filesystem::temp_directory_path() / ("hamr_" + target + "_" + std::to_string(::getpid()) + extension))
+                .string()) {}
   ~TempInputFile() {
     std::error_code ec;
     std::filesystem::remove(path_, ec);

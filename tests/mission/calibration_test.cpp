@@ -149,7 +149,8 @@ TEST(Calibration, FreeConstantsOfEachReading) {
   EXPECT_THROW(parse_free_constants("delta", LoadReading::TimeAverage), std::invalid_argument);
   EXPECT_THROW(parse_free_constants("", LoadReading::TimeAverage), std::invalid_argument);
   reliability::ReliabilityParameters p;
-  for (FreeConstant k : {FreeConstant::c, FreeConstant::beta, FreeConstant::gamma, FreeConstant::tau_u, FreeConstant::tau_du}) {
+  for (FreeConstant k :
+       {FreeConstant::c, FreeConstant::beta, FreeConstant::gamma, FreeConstant::tau_u, FreeConstant::tau_du}) {
     set(p, k, 7.5);
     EXPECT_EQ(get(p, k), 7.5) << to_string(k);
   }
@@ -172,10 +173,11 @@ TEST(Calibration, ObservationYamlAndCsvReadTheSameRow) {
   const Observation y = load_text(dir, "row.yaml",
                                   "scenario: fault_free\ncase: Nominal\nR_s_tf: 0.269\n"
                                   "t_m: [448, after, '-', after, 660, ~, after, 279]\n");
-  const Observation c = load_text(dir, "row.csv",
-                                  "# Table 2, nominal fault-free\nquantity,observed\nscenario,fault_free\ncase,Nominal\n"
-                                  "R_s_tf,0.269\nt_m_1,448\nt_m_2,after\nt_m_3,-\nt_m_4,after\nt_m_5,660\nt_m_7,after\n"
-                                  "t_m_8,279\n");
+  const Observation c =
+      load_text(dir, "row.csv",
+                "# Table 2, nominal fault-free\nquantity,observed\nscenario,fault_free\ncase,Nominal\n"
+                "R_s_tf,0.269\nt_m_1,448\nt_m_2,after\nt_m_3,-\nt_m_4,after\nt_m_5,660\nt_m_7,after\n"
+                "t_m_8,279\n");
   for (const Observation* o : {&y, &c}) {
     EXPECT_EQ(o->scenario, "fault_free");
     EXPECT_EQ(o->case_name, "Nominal");
@@ -223,7 +225,8 @@ TEST(Calibration, BadObservationFilesAreErrorsNamingTheElement) {
     EXPECT_EQ(e.element(), c.element);
     EXPECT_NE(e.problem().find(c.problem), std::string::npos) << e.problem();
   }
-  const InputError missing = expect_input_error([&] { (void)load_observation((dir.path() / "none.csv").string(), 8, 684.0); });
+  const InputError missing =
+      expect_input_error([&] { (void)load_observation((dir.path() / "none.csv").string(), 8, 684.0); });
   EXPECT_EQ(missing.element(), "file");
 }
 

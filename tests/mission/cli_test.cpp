@@ -30,7 +30,8 @@ using hamr::test::shell_quote;
 /// nothing on stdout, and no output directory.
 void expect_rejected(const TempDir& dir, const std::string& mission, const std::string& key) {
   const fs::path out_dir = dir.path() / "out";
-  const Outcome o = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out_dir.string()) + " --no-plots");
+  const Outcome o =
+      run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out_dir.string()) + " --no-plots");
   EXPECT_EQ(o.status, 2) << o.err;
   EXPECT_EQ(count_lines(o.err), 1) << o.err;
   EXPECT_EQ(o.err.rfind("hamr: error: " + mission + ": " + key + ": ", 0), 0u) << o.err;
@@ -47,7 +48,8 @@ TEST(Cli, UnknownKeyExitsWithStatus2) {
 TEST(Cli, RotorOutsideTheAirframeExitsWithStatus2) {
   // Caught only once the airframe is compiled (validate_for), still before writing.
   TempDir dir("cli");
-  const std::string p = write_variant(dir, "bad.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 9; });
+  const std::string p =
+      write_variant(dir, "bad.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 9; });
   expect_rejected(dir, p, "scenarios.faulty.faults[0].rotor");
 }
 
@@ -84,14 +86,15 @@ TEST(Cli, FarSlowerRunsAreAWarningWithTheFactor) {
   EXPECT_LT(relative_run_cost(ring16), 2.0);
   const std::string p = write_variant(dir, "ring.yaml", [&](YAML::Node& r) {
     r["airframe"] = (dir.path() / "ring16.urdf").string();
-    r["reliability"]["initial"] = YAML::Load("[0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9]");
+    r["reliability"]["initial"] =
+        YAML::Load("[0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9]");
     r["trajectory"]["duration"] = 150;
     r["trajectory"]["field_length"] = 20;
     r["trajectory"]["field_width"] = 10;
     r["scenarios"] = YAML::Load("{s: {faults: [], cases: [Nominal]}}");
   });
-  const Outcome o = run_hamr(dir, "mission " + shell_quote(p) + " -o " + shell_quote((dir.path() / "out").string()) +
-                                      " -q --no-plots");
+  const Outcome o = run_hamr(
+      dir, "mission " + shell_quote(p) + " -o " + shell_quote((dir.path() / "out").string()) + " -q --no-plots");
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_EQ(o.err, "");
   std::vector<RotorSet> pairs;
@@ -111,7 +114,8 @@ TEST(Cli, ShortMissionWritesTheReports) {
   TempDir dir("cli");
   const std::string mission = HAMR_MISSION_TEST_DATA "/short_mission.yaml";
   const fs::path out_dir = dir.path() / "out";
-  const Outcome o = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out_dir.string()) + " --no-plots -q");
+  const Outcome o =
+      run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out_dir.string()) + " --no-plots -q");
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_TRUE(o.err.empty()) << o.err;
   EXPECT_TRUE(o.out.empty()) << "-q prints only errors: " << o.out;
@@ -182,15 +186,16 @@ TEST(Cli, ProgressLinesNameEveryRunInPlanOrderAndWhatWasWritten) {
   TempDir dir("cli");
   const std::string mission = HAMR_MISSION_TEST_DATA "/short_mission.yaml";
   const fs::path out = dir.path() / "o";
-  const Outcome o = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out.string()) + " --no-plots -j 2");
+  const Outcome o =
+      run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out.string()) + " --no-plots -j 2");
   ASSERT_EQ(o.status, 0) << o.err;
   std::vector<std::string> lines;
   std::istringstream in(o.out);
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   ASSERT_EQ(lines.size(), 1u + 11u + 1u + 5u) << o.out;
   const std::vector<std::pair<std::string, std::string>> plan = {
-      {"fault_free", "Nominal"}, {"fault_free", "A"}, {"fault_free", "A*"}, {"fault_free", "B"},
-      {"fault_free", "B*"},      {"faulty", "Nominal"}, {"faulty", "A"},    {"faulty", "A2"},
+      {"fault_free", "Nominal"}, {"fault_free", "A"},   {"fault_free", "A*"}, {"fault_free", "B"},
+      {"fault_free", "B*"},      {"faulty", "Nominal"}, {"faulty", "A"},      {"faulty", "A2"},
       {"faulty", "A*2"},         {"faulty", "B"},       {"faulty", "B*"}};
   for (std::size_t k = 0; k < plan.size(); ++k) {
     char head[32];
@@ -209,10 +214,10 @@ TEST(Cli, ProgressLinesNameEveryRunInPlanOrderAndWhatWasWritten) {
     }
   }
   EXPECT_EQ(lines[12].rfind("flew 11 runs in ", 0), 0u) << lines[12];
-  const std::vector<std::string> wrote = {"wrote " + (out / "table2.json").string(), "wrote " + (out / "table2.md").string(),
-                                          "wrote " + (out / "index.html").string(),
-                                          "wrote 11 files in " + (out / "runs").string() + " (11 .csv)",
-                                          "wrote 13 files in " + (out / "plots").string() + " (13 .gp)"};
+  const std::vector<std::string> wrote = {
+      "wrote " + (out / "table2.json").string(), "wrote " + (out / "table2.md").string(),
+      "wrote " + (out / "index.html").string(), "wrote 11 files in " + (out / "runs").string() + " (11 .csv)",
+      "wrote 13 files in " + (out / "plots").string() + " (13 .gp)"};
   EXPECT_EQ(std::vector<std::string>(lines.begin() + 13, lines.end()), wrote);
 }
 
@@ -259,7 +264,8 @@ TEST(Cli, CalibrateFitsToAnObservationFile) {
   EXPECT_NE(o.out.find("fitted (log10 grid, then pattern search; "), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("store in the mission file (reliability): udot_ref_per_umax: "), std::string::npos) << o.out;
   EXPECT_NE(o.out.find(" beta: "), std::string::npos) << o.out;
-  EXPECT_NE(o.out.find("| R_s(t_f) | 0.500 | 0.500 |"), std::string::npos) << "one observation, two constants: met\n" << o.out;
+  EXPECT_NE(o.out.find("| R_s(t_f) | 0.500 | 0.500 |"), std::string::npos) << "one observation, two constants: met\n"
+                                                                           << o.out;
   EXPECT_EQ(o.out.find("| t_m r1 |"), std::string::npos) << "unobserved rotors are not in the table";
   EXPECT_NE(o.err.find("grid: "), std::string::npos) << o.err;
 }
@@ -288,7 +294,8 @@ TEST(Cli, CalibrateBadInputExitsWithStatus2) {
   write_text(obs, "R_s_tf: 2\n");
   expect_calibrate_rejected(dir, mission + " --observed " + shell_quote(obs.string()),
                             "hamr: error: " + obs.string() + ": R_s_tf: ");
-  const std::string bad = write_variant(dir, "bad_mission.yaml", [](YAML::Node& r) { r["reliability"]["tau_u"] = 1.0; });
+  const std::string bad =
+      write_variant(dir, "bad_mission.yaml", [](YAML::Node& r) { r["reliability"]["tau_u"] = 1.0; });
   expect_calibrate_rejected(dir, shell_quote(bad), "hamr: error: " + bad + ": reliability.tau_u: ");
 }
 
@@ -314,8 +321,8 @@ TEST(Cli, ParetoWritesTheFrontAndItsFigures) {
   const fs::path mission = dir.path() / "m.yaml";
   write_text(mission, text);
   const fs::path out_dir = dir.path() / "out";
-  const Outcome o = run_hamr(dir, "pareto " + shell_quote(mission.string()) + " --points 3 --no-plots -q -o " +
-                                      shell_quote(out_dir.string()));
+  const Outcome o = run_hamr(
+      dir, "pareto " + shell_quote(mission.string()) + " --points 3 --no-plots -q -o " + shell_quote(out_dir.string()));
   ASSERT_EQ(o.status, 0) << o.err;
   const std::string csv = read_text(out_dir / "pareto.csv");
   EXPECT_EQ(count_lines(csv), 1 + 5 + 3);  // header, the 5 cases, the 3 weights (only fault_free lists Optimal)

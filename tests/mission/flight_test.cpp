@@ -186,7 +186,8 @@ TEST(Flight, HalvingTheIntegrationStepChangesResultsByLessThanATenthOfAPercent) 
       if (coarse.t_m[i] && fine.t_m[i]) dt_m = std::max(dt_m, relative_difference(*coarse.t_m[i], *fine.t_m[i]));
     }
     RecordProperty(scenario + "_" + c + "_dR_s_tf", sci(relative_difference(coarse.R_s_tf, fine.R_s_tf)));
-    RecordProperty(scenario + "_" + c + "_drms", sci(relative_difference(coarse.rms_position_error, fine.rms_position_error)));
+    RecordProperty(scenario + "_" + c + "_drms",
+                   sci(relative_difference(coarse.rms_position_error, fine.rms_position_error)));
     RecordProperty(scenario + "_" + c + "_dt_m_max", sci(dt_m));
   }
 }
@@ -313,7 +314,8 @@ TEST(Flight, CaseAMechanismRestrictsThePartnerOfTheFaultyRotor) {
   const auto& cuts = phi_s.min_cut_sets();
   EXPECT_NE(std::find(cuts.begin(), cuts.end(), r1 | r2), cuts.end()) << "{1,2} is a minimal cut set (47)";
   const RotorSet mesh1256 = 0b00110011;
-  EXPECT_TRUE(std::any_of(ca.meshes.begin(), ca.meshes.end(), [&](const reliability::Mesh& m) { return m.rotors == mesh1256; }));
+  EXPECT_TRUE(std::any_of(ca.meshes.begin(), ca.meshes.end(),
+                          [&](const reliability::Mesh& m) { return m.rotors == mesh1256; }));
 
   const ReferenceRuns& rr = reference_runs();
   const RunResult& a = rr.get("faulty", "A");
@@ -442,7 +444,8 @@ TEST(Flight, ThrustsStayWithinLimitsAndNothingIsNaN) {
                           std::isfinite(s.yaw_ref) && s.u.allFinite() && s.R.allFinite() && std::isfinite(s.R_S) &&
                           std::isfinite(s.position_error) && std::isfinite(s.unallocated);
       const bool in_limits = (s.u.array() >= 0.0).all() && (s.u.array() <= u_max.array()).all();
-      const bool probabilities = (s.R.array() >= 0.0).all() && (s.R.array() <= 1.0).all() && s.R_S >= 0.0 && s.R_S <= 1.0;
+      const bool probabilities =
+          (s.R.array() >= 0.0).all() && (s.R.array() <= 1.0).all() && s.R_S >= 0.0 && s.R_S <= 1.0;
       if (!(finite && in_limits && probabilities) && bad++ < 5) {
         ADD_FAILURE() << "t = " << s.t << ": finite " << finite << ", thrust in [0, u_max] " << in_limits
                       << ", probabilities " << probabilities << ", u = " << s.u.transpose();
@@ -479,9 +482,8 @@ TEST(Flight, FlyingTheSameCaseTwiceGivesIdenticalResults) {
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (std::size_t k = 0; k < a.samples.size(); ++k) {
     const Sample &p = a.samples[k], &q = b.samples[k];
-    ASSERT_TRUE(p.t == q.t && p.x == q.x && p.position_ref == q.position_ref && p.yaw_ref == q.yaw_ref &&
-                p.u == q.u && p.R == q.R && p.R_S == q.R_S && p.position_error == q.position_error &&
-                p.unallocated == q.unallocated)
+    ASSERT_TRUE(p.t == q.t && p.x == q.x && p.position_ref == q.position_ref && p.yaw_ref == q.yaw_ref && p.u == q.u &&
+                p.R == q.R && p.R_S == q.R_S && p.position_error == q.position_error && p.unallocated == q.unallocated)
         << "sample " << k << " differs";
   }
   EXPECT_EQ(a.R_s_tf, b.R_s_tf);
@@ -495,7 +497,6 @@ TEST(Flight, FlyingTheSameCaseTwiceGivesIdenticalResults) {
   EXPECT_EQ(a.R_s_tf, c.R_s_tf);
   EXPECT_EQ(a.t_m, c.t_m);
 }
-
 
 // ---- The reading on real signals (docs/prognostics.md, "The load-rate signal") ----
 

@@ -43,7 +43,7 @@ TEST_F(Lawnmower, StartsAndEndsAtTheStartOnTheGround) {
   EXPECT_LT(rlate.position.norm(), 1e-12);
   EXPECT_EQ(rf.velocity, Eigen::Vector3d::Zero());
   EXPECT_NEAR(wrap_yaw(rf.yaw - spec.start_yaw), 0.0, 1e-12);  // yaw back
-  EXPECT_NE(rf.yaw, r0.yaw);                                 // ... unwrapped, not reset
+  EXPECT_NE(rf.yaw, r0.yaw);                                   // ... unwrapped, not reset
 }
 
 // Samples of the mission at 1 ms.

@@ -17,8 +17,7 @@ namespace {
 
 /// The error names the file, the key path (exactly) and the problem (a
 /// fragment), and its one-line message is "FILE: KEY: PROBLEM".
-void expect_names(const InputError& e, const std::string& file, const std::string& key,
-                  const std::string& problem) {
+void expect_names(const InputError& e, const std::string& file, const std::string& key, const std::string& problem) {
   EXPECT_EQ(e.file(), file);
   EXPECT_EQ(e.element(), key);
   EXPECT_NE(e.problem().find(problem), std::string::npos) << "problem: " << e.problem();
@@ -87,13 +86,15 @@ TEST(MissionConfig, ReferenceFileHasTable3Values) {
   expect_case("FT", "B*", false, true);
   EXPECT_EQ(m.case_named("FT").saturation, allocation::Desaturation::Prioritized);
   for (const char* paper : {"Nominal", "A", "A*", "B", "B*", "A2", "A*2"})
-    EXPECT_EQ(m.case_named(paper).saturation, allocation::Desaturation::Paper) << paper;  // the paper's allocation, Table 2
+    EXPECT_EQ(m.case_named(paper).saturation, allocation::Desaturation::Paper)
+        << paper;  // the paper's allocation, Table 2
   // FT-INDI = FT with the incremental inner loop (docs/indi.md); every other case the LQR's.
   expect_case("FT-INDI", "B*", false, true);
   EXPECT_EQ(m.case_named("FT-INDI").saturation, allocation::Desaturation::Prioritized);
   EXPECT_EQ(m.case_named("FT-INDI").inner, InnerLoop::Indi);
   EXPECT_EQ(m.controller.inner, InnerLoop::Lqr);
-  for (const char* lqr : {"Nominal", "A", "A*", "B", "B*", "A2", "A*2", "FT"}) EXPECT_FALSE(m.case_named(lqr).inner) << lqr;
+  for (const char* lqr : {"Nominal", "A", "A*", "B", "B*", "A2", "A*2", "FT"})
+    EXPECT_FALSE(m.case_named(lqr).inner) << lqr;
 
   // Scenarios: fault-free, and rotor 1 blocked at 120 s (Section 7.3); the
   // same two with noisy sensors and the residual detector.
@@ -165,15 +166,15 @@ TEST(MissionConfig, UnknownTopLevelKey) {
 
 TEST(MissionConfig, UnknownNestedKey) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
-    r["controller"]["Qin"] = YAML::Load("[1, 2, 3, 4, 5, 6, 7, 8]");
-  });
+  const std::string p = write_variant(
+      dir, "m.yaml", [](YAML::Node& r) { r["controller"]["Qin"] = YAML::Load("[1, 2, 3, 4, 5, 6, 7, 8]"); });
   expect_names(load_error(p), p, "controller.Qin", "unknown key");
 }
 
 TEST(MissionConfig, UnknownKeyInFault) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["when"] = 3; });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["when"] = 3; });
   expect_names(load_error(p), p, "scenarios.faulty.faults[0].when", "unknown key");
 }
 
@@ -187,13 +188,15 @@ TEST(MissionConfig, StringForNumber) {
 
 TEST(MissionConfig, MapForList) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["controller"]["Q_in"] = YAML::Load("{z: 100}"); });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["controller"]["Q_in"] = YAML::Load("{z: 100}"); });
   expect_names(load_error(p), p, "controller.Q_in", "must be a list");
 }
 
 TEST(MissionConfig, MapForListOfCaseNames) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["cases"] = YAML::Load("{A: 1}"); });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["cases"] = YAML::Load("{A: 1}"); });
   expect_names(load_error(p), p, "scenarios.faulty.cases", "must be a list");
 }
 
@@ -205,7 +208,8 @@ TEST(MissionConfig, ListForSection) {
 
 TEST(MissionConfig, FractionalRotorNumber) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 1.5; });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 1.5; });
   expect_names(load_error(p), p, "scenarios.faulty.faults[0].rotor", "whole number");
 }
 
@@ -213,7 +217,8 @@ TEST(MissionConfig, FractionalRotorNumber) {
 
 TEST(MissionConfig, MissingCalibratedConstant) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["reliability"].remove("udot_ref_per_umax"); });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["reliability"].remove("udot_ref_per_umax"); });
   expect_names(load_error(p), p, "reliability.udot_ref_per_umax", "is missing");
 }
 
@@ -246,7 +251,8 @@ TEST(MissionConfig, TimeConstantReadingNeedsItsTimeConstants) {
 TEST(MissionConfig, KeysTheReadingDoesNotUseAreErrorsNamingThem) {
   TempDir dir("cfg");
   for (const char* key : {"tau_u", "tau_du"}) {
-    const std::string p = write_variant(dir, std::string(key) + ".yaml", [&](YAML::Node& r) { r["reliability"][key] = 10.0; });
+    const std::string p =
+        write_variant(dir, std::string(key) + ".yaml", [&](YAML::Node& r) { r["reliability"][key] = 10.0; });
     expect_names(load_error(p), p, std::string("reliability.") + key, "not used by reading time_average");
   }
 }
@@ -260,7 +266,8 @@ TEST(MissionConfig, InstantaneousReadingsTakeTheOneConstant) {
       {"instantaneous_load", reliability::LoadReading::InstantaneousLoad},
       {"instantaneous_rate", reliability::LoadReading::InstantaneousRate}};
   for (const auto& [name, reading] : readings) {
-    const std::string ok = write_variant(dir, std::string(name) + ".yaml", [&](YAML::Node& r) { r["reliability"]["reading"] = name; });
+    const std::string ok =
+        write_variant(dir, std::string(name) + ".yaml", [&](YAML::Node& r) { r["reliability"]["reading"] = name; });
     EXPECT_EQ(load_mission(ok).reliability.reading, reading) << name;
     const std::string bad = write_variant(dir, std::string(name) + "_tau.yaml", [&](YAML::Node& r) {
       r["reliability"]["reading"] = name;
@@ -289,9 +296,11 @@ TEST(MissionConfig, AllocationCriterionIsOffUnlessBothKeysAreGiven) {
   ASSERT_TRUE(m.loss_of_control.unallocated);
   EXPECT_DOUBLE_EQ(m.loss_of_control.unallocated->max_norm, 1.5);
   EXPECT_DOUBLE_EQ(m.loss_of_control.unallocated->duration, 0.5);
-  const std::string norm = write_variant(dir, "norm.yaml", [](YAML::Node& r) { r["loss_of_control"]["max_unallocated"] = 1.0; });
+  const std::string norm =
+      write_variant(dir, "norm.yaml", [](YAML::Node& r) { r["loss_of_control"]["max_unallocated"] = 1.0; });
   expect_names(load_error(norm), norm, "loss_of_control.max_unallocated", "unallocated_duration is missing");
-  const std::string dur = write_variant(dir, "dur.yaml", [](YAML::Node& r) { r["loss_of_control"]["unallocated_duration"] = 2.0; });
+  const std::string dur =
+      write_variant(dir, "dur.yaml", [](YAML::Node& r) { r["loss_of_control"]["unallocated_duration"] = 2.0; });
   expect_names(load_error(dur), dur, "loss_of_control.unallocated_duration", "max_unallocated is missing");
   const std::string neg = write_variant(dir, "neg.yaml", [](YAML::Node& r) {
     r["loss_of_control"]["max_unallocated"] = -1.0;
@@ -326,32 +335,39 @@ TEST(MissionConfig, CornersAndTheirKeys) {
     const std::string p = write_variant(dir, name + ".yaml", edit);
     expect_names(load_error(p), p, key, problem);
   };
-  expect_error("unknown", [](YAML::Node& r) { r["trajectory"]["corners"] = "round"; }, "trajectory.corners",
-               "unknown corners 'round'");
-  expect_error("time_without_ramp", [](YAML::Node& r) { r["trajectory"]["corner_time"] = 0.005; },
-               "trajectory.corner_time", "ramp only");
-  expect_error("ramp_without_time", [](YAML::Node& r) { r["trajectory"]["corners"] = "ramp"; }, "trajectory.corner_time",
-               "is missing");
-  expect_error("ramp_too_long",
-               [](YAML::Node& r) {
-                 r["trajectory"]["corners"] = "ramp";
-                 r["trajectory"]["corner_time"] = 0.05;
-               },
-               "trajectory.corner_time", "shorter than controller.inner_sample");
-  expect_error("yaw_with_smooth", [](YAML::Node& r) { r["trajectory"]["corner_yaw"] = "turn"; }, "trajectory.corner_yaw",
-               "step | ramp only");
-  expect_error("yaw_rate_with_yaw_step",
-               [](YAML::Node& r) {
-                 r["trajectory"]["corners"] = "step";
-                 r["trajectory"]["corner_yaw"] = "step";
-               },
-               "trajectory.yaw_rate", "not used by corner_yaw: step");
-  expect_error("unknown_yaw",
-               [](YAML::Node& r) {
-                 r["trajectory"]["corners"] = "step";
-                 r["trajectory"]["corner_yaw"] = "spin";
-               },
-               "trajectory.corner_yaw", "unknown corner_yaw 'spin'");
+  expect_error(
+      "unknown", [](YAML::Node& r) { r["trajectory"]["corners"] = "round"; }, "trajectory.corners",
+      "unknown corners 'round'");
+  expect_error(
+      "time_without_ramp", [](YAML::Node& r) { r["trajectory"]["corner_time"] = 0.005; }, "trajectory.corner_time",
+      "ramp only");
+  expect_error(
+      "ramp_without_time", [](YAML::Node& r) { r["trajectory"]["corners"] = "ramp"; }, "trajectory.corner_time",
+      "is missing");
+  expect_error(
+      "ramp_too_long",
+      [](YAML::Node& r) {
+        r["trajectory"]["corners"] = "ramp";
+        r["trajectory"]["corner_time"] = 0.05;
+      },
+      "trajectory.corner_time", "shorter than controller.inner_sample");
+  expect_error(
+      "yaw_with_smooth", [](YAML::Node& r) { r["trajectory"]["corner_yaw"] = "turn"; }, "trajectory.corner_yaw",
+      "step | ramp only");
+  expect_error(
+      "yaw_rate_with_yaw_step",
+      [](YAML::Node& r) {
+        r["trajectory"]["corners"] = "step";
+        r["trajectory"]["corner_yaw"] = "step";
+      },
+      "trajectory.yaw_rate", "not used by corner_yaw: step");
+  expect_error(
+      "unknown_yaw",
+      [](YAML::Node& r) {
+        r["trajectory"]["corners"] = "step";
+        r["trajectory"]["corner_yaw"] = "spin";
+      },
+      "trajectory.corner_yaw", "unknown corner_yaw 'spin'");
 }
 
 TEST(MissionConfig, MissingFddSection) {
@@ -382,7 +398,8 @@ TEST(MissionConfig, InfinityInList) {
 
 TEST(MissionConfig, NegativeInfinityFaultTime) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["time"] = "-.inf"; });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["time"] = "-.inf"; });
   expect_names(load_error(p), p, "scenarios.faulty.faults[0].time", "'-.inf' is not a finite number");
 }
 
@@ -400,7 +417,8 @@ TEST(MissionConfig, QinWithSevenEntries) {
 
 TEST(MissionConfig, RoWithThreeEntries) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["controller"]["R_o"] = YAML::Load("[1, 1, 1]"); });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["controller"]["R_o"] = YAML::Load("[1, 1, 1]"); });
   expect_names(load_error(p), p, "controller.R_o", "must have 2 entries");
 }
 
@@ -408,7 +426,8 @@ TEST(MissionConfig, RoWithThreeEntries) {
 
 TEST(MissionConfig, NegativeFaultTime) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["time"] = -1.0; });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["time"] = -1.0; });
   expect_names(load_error(p), p, "scenarios.faulty.faults[0].time", "inside the mission");
 }
 
@@ -416,10 +435,12 @@ TEST(MissionConfig, FaultTimeAtOrAfterMissionEnd) {
   TempDir dir("cfg");
   // t_f = 684 s (Table 3): 684 is outside [0, t_f), 1000 too; 683.5 is inside.
   for (double t : {684.0, 1000.0}) {
-    const std::string p = write_variant(dir, "m.yaml", [&](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["time"] = t; });
+    const std::string p =
+        write_variant(dir, "m.yaml", [&](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["time"] = t; });
     expect_names(load_error(p), p, "scenarios.faulty.faults[0].time", "inside the mission");
   }
-  const std::string ok = write_variant(dir, "ok.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["time"] = 683.5; });
+  const std::string ok =
+      write_variant(dir, "ok.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["time"] = 683.5; });
   EXPECT_DOUBLE_EQ(load_mission(ok).scenarios[1].faults[0].time, 683.5);
 }
 
@@ -435,12 +456,12 @@ TEST(MissionConfig, ShorterDurationRejectsTheReferenceFault) {
 TEST(MissionConfig, FaultEffectivenessOutOfRange) {
   TempDir dir("cfg");
   for (double xi : {-0.1, 1.0, 1.5}) {
-    const std::string p =
-        write_variant(dir, "m.yaml", [&](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["effectiveness"] = xi; });
+    const std::string p = write_variant(
+        dir, "m.yaml", [&](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["effectiveness"] = xi; });
     expect_names(load_error(p), p, "scenarios.faulty.faults[0].effectiveness", "[0, 1)");
   }
-  const std::string ok =
-      write_variant(dir, "ok.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["effectiveness"] = 0.5; });
+  const std::string ok = write_variant(
+      dir, "ok.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["effectiveness"] = 0.5; });
   EXPECT_DOUBLE_EQ(load_mission(ok).scenarios[1].faults[0].effectiveness, 0.5);
 }
 
@@ -448,19 +469,22 @@ TEST(MissionConfig, FaultEffectivenessOutOfRange) {
 
 TEST(MissionConfig, FaultOnRotorNineOfTheOctorotor) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 9; });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 9; });
   const MissionConfig m = load_mission(p);  // the rotor count is not known yet
   const InputError e = expect_input_error([&] { validate_for(m, reference_airframe().rotor_count()); });
   expect_names(e, p, "scenarios.faulty.faults[0].rotor", "rotor 9 does not exist");
   EXPECT_NE(e.problem().find("8 rotors"), std::string::npos) << e.problem();
   // Rotor 8 exists.
-  const std::string ok = write_variant(dir, "ok.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 8; });
+  const std::string ok =
+      write_variant(dir, "ok.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 8; });
   EXPECT_NO_THROW(validate_for(load_mission(ok), 8));
 }
 
 TEST(MissionConfig, FaultOnRotorZero) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 0; });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["rotor"] = 0; });
   expect_names(load_error(p), p, "scenarios.faulty.faults[0].rotor", "must lie in [1, 31], got 0");
 }
 
@@ -468,7 +492,8 @@ TEST(MissionConfig, FaultOnRotorZero) {
 
 TEST(MissionConfig, ScenarioNamesUnknownCase) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["cases"].push_back("C2"); });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["scenarios"]["faulty"]["cases"].push_back("C2"); });
   expect_names(load_error(p), p, "scenarios.faulty.cases[9]", "no case named 'C2'");
 }
 
@@ -505,7 +530,8 @@ TEST(MissionConfig, UnknownPolicy) {
 
 TEST(MissionConfig, NonBooleanAlgorithm2) {
   TempDir dir("cfg");
-  const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["cases"]["A2"]["algorithm2"] = "sometimes"; });
+  const std::string p =
+      write_variant(dir, "m.yaml", [](YAML::Node& r) { r["cases"]["A2"]["algorithm2"] = "sometimes"; });
   expect_names(load_error(p), p, "cases.A2.algorithm2", "true or false");
 }
 
@@ -594,11 +620,11 @@ TEST(MissionConfig, OutputSampleNotAMultipleOfInnerSample) {
   // fly() records every round(output_sample / t_s_i) inner steps: 0.27 s would
   // silently become 0.25 s, 0.01 s would become 0.05 s.
   for (double t_out : {0.27, 0.01}) {
-    const std::string p = write_variant(dir, "m.yaml", [&](YAML::Node& r) { r["simulation"]["output_sample"] = t_out; });
+    const std::string p =
+        write_variant(dir, "m.yaml", [&](YAML::Node& r) { r["simulation"]["output_sample"] = t_out; });
     expect_names(load_error(p), p, "simulation.output_sample", "multiple of controller.inner_sample");
   }
 }
-
 
 TEST(MissionConfig, DurationNotAMultipleOfInnerSample) {
   TempDir dir("cfg");
@@ -643,9 +669,11 @@ TEST(MissionConfig, QuotedNumberIsAString) {
 // Numbers in the strict syntax of hamr/core/number.hpp, not yaml-cpp's.
 TEST(MissionConfig, NumbersInTheStrictSyntax) {
   TempDir dir("cfg");
-  const std::pair<std::string, std::string> cases[] = {
-      {"0x10", "'0x10' is not a number"}, {"9.81abc", "'9.81abc' is not a number"}, {"1_000", "'1_000' is not a number"},
-      {"1e999", "'1e999' is not a finite number"}, {"1e-400", "'1e-400' is too small"}};
+  const std::pair<std::string, std::string> cases[] = {{"0x10", "'0x10' is not a number"},
+                                                       {"9.81abc", "'9.81abc' is not a number"},
+                                                       {"1_000", "'1_000' is not a number"},
+                                                       {"1e999", "'1e999' is not a finite number"},
+                                                       {"1e-400", "'1e-400' is too small"}};
   for (const auto& [text, problem] : cases) {
     SCOPED_TRACE(text);
     const std::string p = write_text_variant(dir, "m.yaml", "gravity: 9.81", "gravity: " + text);
@@ -672,7 +700,8 @@ TEST(MissionConfig, DuplicateKeysNameBothLines) {
 
 TEST(MissionConfig, AliasesAreRefused) {
   TempDir dir("cfg");
-  const std::string p = write_text_variant(dir, "m.yaml", "  R_in: [1, 1, 1, 1]", "  R_in: &w [1, 1, 1, 1]\n  R_o_: *w");
+  const std::string p =
+      write_text_variant(dir, "m.yaml", "  R_in: [1, 1, 1, 1]", "  R_in: &w [1, 1, 1, 1]\n  R_o_: *w");
   expect_names(load_error(p), p, "controller.R_o_", "aliases (*name) are not supported");
 }
 
@@ -691,10 +720,12 @@ TEST(MissionConfig, NestingAndKeyLengthAreBounded) {
   const InputError e = load_error(deep);
   EXPECT_EQ(e.element().rfind("x", 0), 0u) << e.element();
   EXPECT_NE(e.problem().find("deeper than 32 levels"), std::string::npos) << e.problem();
-  const std::string key = write_text_variant(dir, "k.yaml", "gravity: 9.81", "gravity: 9.81\n" + std::string(300, 'k') + ": 1");
+  const std::string key =
+      write_text_variant(dir, "k.yaml", "gravity: 9.81", "gravity: 9.81\n" + std::string(300, 'k') + ": 1");
   const InputError k = load_error(key);
   EXPECT_EQ(k.element(), "line 8");
-  EXPECT_NE(k.problem().find("(300 characters) on line 8 is longer than 200 characters"), std::string::npos) << k.problem();
+  EXPECT_NE(k.problem().find("(300 characters) on line 8 is longer than 200 characters"), std::string::npos)
+      << k.problem();
 }
 
 TEST(MissionConfig, BooleansAreTrueOrFalse) {
@@ -730,10 +761,14 @@ TEST(MissionConfig, HugeWeightsAndTimesAreRejected) {
     std::string key, problem;
   };
   const std::vector<Case> cases = {
-      {[](YAML::Node& r) { r["controller"]["Q_in"][0] = 1e308; }, "controller.Q_in[0]", "must lie in [0, 1e+09], got 1e+308"},
-      {[](YAML::Node& r) { r["controller"]["R_in"][1] = 0.0; }, "controller.R_in[1]", "must lie in [1e-09, 1e+09], got 0"},
-      {[](YAML::Node& r) { r["trajectory"]["duration"] = 1e7; }, "trajectory.duration", "must lie in [0.001, 86400] s, got 1e+07"},
-      {[](YAML::Node& r) { r["trajectory"]["altitude"] = 1e200; }, "trajectory.altitude", "must lie in [0.001, 1e+06] m"},
+      {[](YAML::Node& r) { r["controller"]["Q_in"][0] = 1e308; }, "controller.Q_in[0]",
+       "must lie in [0, 1e+09], got 1e+308"},
+      {[](YAML::Node& r) { r["controller"]["R_in"][1] = 0.0; }, "controller.R_in[1]",
+       "must lie in [1e-09, 1e+09], got 0"},
+      {[](YAML::Node& r) { r["trajectory"]["duration"] = 1e7; }, "trajectory.duration",
+       "must lie in [0.001, 86400] s, got 1e+07"},
+      {[](YAML::Node& r) { r["trajectory"]["altitude"] = 1e200; }, "trajectory.altitude",
+       "must lie in [0.001, 1e+06] m"},
       {[](YAML::Node& r) {
          r["reliability"]["reading"] = "time_constant";
          r["reliability"]["tau_u"] = 1e-300;
@@ -759,9 +794,11 @@ TEST(MissionConfig, TooManyPlantStepsNameBothKeys) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) { r["simulation"]["integration_step"] = 2e-6; });
   expect_names(load_error(p), p, "simulation.integration_step",
-               "trajectory.duration 684 s / integration_step 2e-06 s = 342000000 plant steps per run, more than the limit 1e+08");
+               "trajectory.duration 684 s / integration_step 2e-06 s = 342000000 plant steps per run, more than the "
+               "limit 1e+08");
   // 1e-5 s gives 6.84e7 steps: within the limit.
-  const std::string ok = write_variant(dir, "ok.yaml", [](YAML::Node& r) { r["simulation"]["integration_step"] = 1e-5; });
+  const std::string ok =
+      write_variant(dir, "ok.yaml", [](YAML::Node& r) { r["simulation"]["integration_step"] = 1e-5; });
   EXPECT_EQ(load_mission(ok).integration_step, 1e-5);
 }
 
@@ -773,7 +810,8 @@ TEST(MissionConfig, TooManyRecordedSamples) {
     r["trajectory"]["duration"] = 86400;
     r["simulation"]["output_sample"] = 0.05;
   });
-  expect_names(load_error(p), p, "simulation.output_sample", "19 runs record 32832019 samples together, more than the limit 4e+06");
+  expect_names(load_error(p), p, "simulation.output_sample",
+               "19 runs record 32832019 samples together, more than the limit 4e+06");
 }
 
 // limits::kMaxMissionRuns: 1000 runs of `hamr mission`.
@@ -786,7 +824,8 @@ TEST(MissionConfig, TooManyRuns) {
       r["scenarios"][name]["cases"] = YAML::Load("[Nominal, A, B, A*, B*]");
     }
   });
-  expect_names(load_error(p), p, "scenarios", "name 1019 runs (cases of all scenarios together), more than the limit 1000");
+  expect_names(load_error(p), p, "scenarios",
+               "name 1019 runs (cases of all scenarios together), more than the limit 1000");
 }
 
 // A controller design that fails (within the weights' limits, Q/R = 1e18 makes
@@ -841,9 +880,8 @@ TEST(MissionConfig, SensorNoisesWithoutAKalmanFilterNameTheSensorsKey) {
     InputError e = expect_input_error([&] { (void)load_mission(top); });
     expect_names(e, top, "sensors", "no steady-state Kalman filter for these sensor noises (solve_dare: ");
     EXPECT_NE(e.problem().find("or use estimator: direct"), std::string::npos) << e.problem();
-    const std::string scenario = write_variant(dir, "s.yaml", [&](YAML::Node& r) {
-      r["scenarios"]["fault_free"]["sensors"] = YAML::Load(noisy);
-    });
+    const std::string scenario = write_variant(
+        dir, "s.yaml", [&](YAML::Node& r) { r["scenarios"]["fault_free"]["sensors"] = YAML::Load(noisy); });
     e = expect_input_error([&] { (void)load_mission(scenario); });
     expect_names(e, scenario, "scenarios.fault_free.sensors", "no steady-state Kalman filter");
   }
@@ -871,8 +909,9 @@ TEST(MissionConfig, ReferenceDefaultsAreThePapers) {
 TEST(MissionConfig, SensorsPlantResidualFddAndSaturationLoad) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
-    r["sensors"] = YAML::Load("{type: imu_gnss, seed: 7, estimator: direct, gyroscope: {noise_density: 1e-4}, "
-                              "position: {sigma: 0.02}}");
+    r["sensors"] = YAML::Load(
+        "{type: imu_gnss, seed: 7, estimator: direct, gyroscope: {noise_density: 1e-4}, "
+        "position: {sigma: 0.02}}");
     r["plant"]["motor_dynamics"] = "first_order";
     r["plant"]["max_rotor_acceleration"] = 20000.0;
     r["fdd"] = YAML::Load("{type: residual, false_alarm_rate: 0.01, confirmation_samples: 3, min_loss: 0.2}");
@@ -909,7 +948,8 @@ TEST(MissionConfig, SensorsPlantResidualFddAndSaturationLoad) {
 TEST(MissionConfig, RpmFddAndFaultKindLoad) {
   TempDir dir("cfg");
   const std::string p = write_variant(dir, "m.yaml", [](YAML::Node& r) {
-    r["fdd"] = YAML::Load("{type: rpm, false_alarm_rate: 0.01, confirmation_samples: 3, revision_time: 0.2, min_speed: 0.2}");
+    r["fdd"] =
+        YAML::Load("{type: rpm, false_alarm_rate: 0.01, confirmation_samples: 3, revision_time: 0.2, min_speed: 0.2}");
     r["scenarios"]["faulty"]["faults"][0]["kind"] = "propeller";
   });
   const MissionConfig m = load_mission(p);
@@ -937,7 +977,8 @@ TEST(MissionConfig, BadSensorsPlantFddAndSaturation) {
       {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: lidar}"); }, "sensors.type", "unknown sensors type"},
       {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, estimator: ekf}"); }, "sensors.estimator",
        "unknown estimator"},
-      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, seed: -1}"); }, "sensors.seed", "must lie in [0, 1000000000]"},
+      {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, seed: -1}"); }, "sensors.seed",
+       "must lie in [0, 1000000000]"},
       {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, gyroscope: {noise_density: -1}}"); },
        "sensors.gyroscope.noise_density", "non-negative"},
       {[](YAML::Node& r) { r["sensors"] = YAML::Load("{type: imu_gnss, accelerometer: {bias_correlation_time: 0}}"); },
@@ -959,12 +1000,12 @@ TEST(MissionConfig, BadSensorsPlantFddAndSaturation) {
        "false_alarm_rate"},
       {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: fixed_delay}"); }, "fdd.detection_delay", "missing"},
       {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: rpm, min_speed: 1.5}"); }, "fdd.min_speed", "(0, 1)"},
-      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: rpm, confirmation_samples: 0}"); },
-       "fdd.confirmation_samples", "[1, 100]"},
+      {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: rpm, confirmation_samples: 0}"); }, "fdd.confirmation_samples",
+       "[1, 100]"},
       {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: rpm, min_loss: 0.1}"); }, "fdd.min_loss", "unknown key"},
       {[](YAML::Node& r) { r["fdd"] = YAML::Load("{type: rpm, false_alarm_rate: 1e9}"); }, "fdd", "false_alarm_rate"},
-      {[](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["kind"] = "blade"; }, "scenarios.faulty.faults[0].kind",
-       "unknown fault kind 'blade' (known: motor, propeller)"},
+      {[](YAML::Node& r) { r["scenarios"]["faulty"]["faults"][0]["kind"] = "blade"; },
+       "scenarios.faulty.faults[0].kind", "unknown fault kind 'blade' (known: motor, propeller)"},
       {[](YAML::Node& r) { r["cases"]["B*"]["saturation"] = "soft"; }, "cases.B*.saturation", "unknown saturation"},
       {[](YAML::Node& r) { r["scenarios"]["faulty"]["fdd"] = YAML::Load("{type: residual, warmup_time: -1}"); },
        "scenarios.faulty.fdd.warmup_time", "non-negative"},

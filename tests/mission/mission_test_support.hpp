@@ -72,8 +72,8 @@ inline std::vector<std::string> files_under(const fs::path& dir) {
   return out;
 }
 
-using hamr::test::expect_input_error;
 using hamr::test::count_lines;
+using hamr::test::expect_input_error;
 
 /// Runs `env hamr ARGS` (ARGS shell syntax, `env` a prefix such as
 /// "env PATH=... "), stdout and stderr captured into files of `dir`.
@@ -142,10 +142,10 @@ inline const ReferenceRuns& reference_runs() {
 /// Eq. (40) of the paper written out literally (R indexed 1..8 as R[i-1]).
 inline double eq40_system_reliability(const Eigen::VectorXd& Rv) {
   auto R = [&](int i) { return Rv(i - 1); };
-  return R(1) * R(3) * R(5) * R(7) + R(1) * R(4) * R(5) * R(8) + R(2) * R(3) * R(6) * R(7) +
-         R(2) * R(4) * R(6) * R(8) - R(1) * R(2) * R(3) * R(5) * R(6) * R(7) -
-         R(1) * R(2) * R(4) * R(5) * R(6) * R(8) - R(1) * R(3) * R(4) * R(5) * R(7) * R(8) -
-         R(2) * R(3) * R(4) * R(6) * R(7) * R(8) + R(1) * R(2) * R(3) * R(4) * R(5) * R(6) * R(7) * R(8);
+  return R(1) * R(3) * R(5) * R(7) + R(1) * R(4) * R(5) * R(8) + R(2) * R(3) * R(6) * R(7) + R(2) * R(4) * R(6) * R(8) -
+         R(1) * R(2) * R(3) * R(5) * R(6) * R(7) - R(1) * R(2) * R(4) * R(5) * R(6) * R(8) -
+         R(1) * R(3) * R(4) * R(5) * R(7) * R(8) - R(2) * R(3) * R(4) * R(6) * R(7) * R(8) +
+         R(1) * R(2) * R(3) * R(4) * R(5) * R(6) * R(7) * R(8);
 }
 
 /// Birnbaum importance (41) from the literal (40): I_B,i = R_S(1_i) - R_S(0_i).

@@ -76,7 +76,8 @@ TEST_P(MissionHostileName, NamesReachNoCommandAndEveryFileIsInsideTheOutput) {
   for (const auto& h : hamr::test::hostile_names(canary)) {
     if (h.label == GetParam().label) name = h.text;
   }
-  const std::string mission = write_short_mission(dir, "m.yaml", {{name, "Nominal"}, {"B", "B"}}, {{name, {name, "B"}}});
+  const std::string mission =
+      write_short_mission(dir, "m.yaml", {{name, "Nominal"}, {"B", "B"}}, {{name, {name, "B"}}});
   const fs::path out = dir.path() / "out";
   const CommandResult r = run_hamr(dir, "mission " + shell_quote(mission) + " -o " + shell_quote(out.string()));
   expect_printable_lines(r.out);
@@ -94,7 +95,7 @@ TEST_P(MissionHostileName, NamesReachNoCommandAndEveryFileIsInsideTheOutput) {
   EXPECT_EQ(r.err, "");
   const std::string part = file_name_part(name, "", "");
   const std::vector<std::string> figures = {"altitude", "component_reliability", "system_reliability",
-                                            "thrusts", "tracking_errors", "trajectory"};
+                                            "thrusts",  "tracking_errors",       "trajectory"};
   std::vector<std::string> expected = {"index.html", "runs/" + part + "_" + part + ".csv", "runs/" + part + "_B.csv",
                                        "table2.json", "table2.md"};
   for (const std::string& f : figures) {
@@ -139,10 +140,10 @@ void expect_collision(const TempDir& dir, const std::string& mission, const std:
 
 TEST(MissionFileNames, CasesAStarAndAstarCollide) {
   TempDir dir("names");
-  const std::string m =
-      write_short_mission(dir, "m.yaml", {{"A*", "A*"}, {"Astar", "A"}}, {{"s", {"A*", "Astar"}}});
-  expect_collision(dir, m, "scenarios.s.cases[1]: ",
-                   "scenario 's', case 'Astar' and scenario 's', case 'A*' map to the same output file runs/s_Astar.csv");
+  const std::string m = write_short_mission(dir, "m.yaml", {{"A*", "A*"}, {"Astar", "A"}}, {{"s", {"A*", "Astar"}}});
+  expect_collision(
+      dir, m, "scenarios.s.cases[1]: ",
+      "scenario 's', case 'Astar' and scenario 's', case 'A*' map to the same output file runs/s_Astar.csv");
 }
 
 TEST(MissionFileNames, ScenariosABAndADotBCollide) {
@@ -239,8 +240,8 @@ TEST(MissionOutput, AnInterruptedMissionsStagingIsRemovedByTheNextRun) {
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     ASSERT_TRUE(WIFSIGNALED(status)) << "the mission finished before the signal";
     ASSERT_EQ(staging_in(out).size(), 1u) << "what the issue saw: the staging directory is left behind";
-    const CommandResult r = run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(out.string()) +
-                                              " --no-plots -q");
+    const CommandResult r =
+        run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(out.string()) + " --no-plots -q");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(staging_in(out).empty());
     EXPECT_TRUE(fs::exists(out / "table2.md"));
@@ -268,7 +269,8 @@ TEST(MissionOutput, PlantedSymbolicLinksAreNeverFollowed) {
   fs::create_directories(out / "runs");
   fs::create_symlink(victim, out / "runs/faulty_B.csv");
   fs::create_symlink(victim, out / "table2.md");
-  CommandResult r = run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(out.string()) + " --no-plots -q");
+  CommandResult r =
+      run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(out.string()) + " --no-plots -q");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(read_text(victim), "precious");
   EXPECT_FALSE(fs::is_symlink(out / "runs/faulty_B.csv"));
@@ -290,11 +292,13 @@ TEST(MissionOutput, AFailingGnuplotIsAnErrorAndLeavesNoOutput) {
   TempDir dir("gnuplot");
   const std::string env = hamr::test::fake_program(dir.path(), "gnuplot", "fake gnuplot: cannot render", 3);
   const fs::path out = dir.path() / "out";
-  const CommandResult r = run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(out.string()) + " -q", env);
+  const CommandResult r =
+      run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(out.string()) + " -q", env);
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("^hamr: error: .*/out/plots/[a-z_]+\\.gp: gnuplot failed: exit status 3: "
-                                                  "fake gnuplot: cannot render\n$")))
+  EXPECT_TRUE(
+      std::regex_search(r.err, std::regex("^hamr: error: .*/out/plots/[a-z_]+\\.gp: gnuplot failed: exit status 3: "
+                                          "fake gnuplot: cannot render\n$")))
       << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
@@ -303,7 +307,8 @@ TEST(MissionOutput, AMissingGnuplotIsAWarningAndTheRestIsWritten) {
   TempDir dir("gnuplot");
   const fs::path out = dir.path() / "out";
   const CommandResult r =
-      run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(out.string()) + " -q", "env PATH=/nonexistent ");
+      run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(out.string()) + " -q",
+               "env PATH=/nonexistent ");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_EQ(r.err.rfind("hamr: warning: gnuplot is not on PATH: figures not rendered", 0), 0u) << r.err;
@@ -316,8 +321,14 @@ TEST(MissionOutput, AMissingGnuplotIsAWarningAndTheRestIsWritten) {
 TEST(MissionOutput, FilesAreIdenticalForAnyThreadCount) {
   TempDir dir("threads");
   const fs::path one = dir.path() / "one", two = dir.path() / "two";
-  ASSERT_EQ(run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(one.string()) + " -q --no-plots -j 1").status, 0);
-  ASSERT_EQ(run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(two.string()) + " -q --no-plots -j 2").status, 0);
+  ASSERT_EQ(run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(one.string()) +
+                              " -q --no-plots -j 1")
+                .status,
+            0);
+  ASSERT_EQ(run_hamr(dir, "mission " + shell_quote(kShortMission) + " -o " + shell_quote(two.string()) +
+                              " -q --no-plots -j 2")
+                .status,
+            0);
   const std::vector<std::string> files = files_under(one);
   ASSERT_EQ(files.size(), 11u + 2u + 13u + 1u);  // runs, table2.md and .json, scripts, index.html
   EXPECT_EQ(files_under(two), files);

@@ -44,8 +44,9 @@ RunResult run(const std::string& c, double R_S, std::optional<double> t_m8) {
 // Front: the swept points no other swept point dominates; d(P) of pareto.hpp.
 TEST(Pareto, FrontAndDistances) {
   MissionConfig s = pareto_mission(reference_config(), 3);  // Optimal_w000, _w050, _w100
-  const std::vector<RunResult> runs{run("A*", 0.30, 250.0), run("Nominal", 0.20, 300.0), run("Optimal_w000", 0.25, 260.0),
-                                    run("Optimal_w050", 0.24, 250.0), run("Optimal_w100", 0.22, std::nullopt)};
+  const std::vector<RunResult> runs{run("A*", 0.30, 250.0), run("Nominal", 0.20, 300.0),
+                                    run("Optimal_w000", 0.25, 260.0), run("Optimal_w050", 0.24, 250.0),
+                                    run("Optimal_w100", 0.22, std::nullopt)};
   const std::vector<ParetoPoint> p = pareto_points(runs, s);
   ASSERT_EQ(p.size(), 5u);
   EXPECT_FALSE(p[0].swept);

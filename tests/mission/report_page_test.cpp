@@ -38,8 +38,8 @@ TEST(MissionPage, LinksEveryFileEmbedsEveryFigureAndLoadsInABrowser) {
   TempDir dir("page");
   const std::string mission = write_markup_mission(dir);
   const fs::path out = dir.path() / "out";
-  const auto r = run_hamr(dir, "mission " + hamr::test::shell_quote(mission) + " -q --ulog -o " +
-                                   hamr::test::shell_quote(out.string()));
+  const auto r = run_hamr(
+      dir, "mission " + hamr::test::shell_quote(mission) + " -q --ulog -o " + hamr::test::shell_quote(out.string()));
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string page = read_text(out / "index.html");
   // The name only escaped, once per table row, figure legend aside (the figures are images).
@@ -74,7 +74,8 @@ TEST(MissionPage, LinksEveryFileEmbedsEveryFigureAndLoadsInABrowser) {
   }
   TempDir scratch("browser");
   std::vector<std::string> linked;
-  const hamr::test::LoadedPage loaded = hamr::test::expect_page_loads(*browser, out / "index.html", scratch.path(), &linked);
+  const hamr::test::LoadedPage loaded =
+      hamr::test::expect_page_loads(*browser, out / "index.html", scratch.path(), &linked);
   // The browser's DOM has the name as text, not as markup.
   EXPECT_EQ(loaded.dom.find("<b>bold</b>"), std::string::npos);
   EXPECT_NE(loaded.dom.find("&lt;b&gt;bold&lt;/b&gt; &amp;"), std::string::npos);

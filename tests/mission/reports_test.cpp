@@ -42,7 +42,8 @@ TEST(Reports, Table2JsonHasThePaperLayout) {
   const json j = table2_json(rr.runs);
   EXPECT_EQ(keys_of(j), (std::set<std::string>{"fault_free", "faulty", "fault_free_detector", "faulty_detector"}));
   EXPECT_EQ(keys_of(j.at("fault_free")), (std::set<std::string>{"Nominal", "A", "A*", "B", "B*", "Optimal"}));
-  EXPECT_EQ(keys_of(j.at("faulty")), (std::set<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*", "FT", "FT-INDI", "Optimal"}));
+  EXPECT_EQ(keys_of(j.at("faulty")),
+            (std::set<std::string>{"Nominal", "A", "A2", "A*2", "B", "B*", "FT", "FT-INDI", "Optimal"}));
   EXPECT_EQ(keys_of(j.at("faulty_detector")), (std::set<std::string>{"B*", "FT"}));
   for (const RunResult& r : rr.runs) {
     SCOPED_TRACE(r.scenario + "/" + r.case_name);
@@ -109,8 +110,8 @@ TEST(Reports, MaintenanceTimesMatchTheReliabilityTrace) {
 
 TEST(Reports, RunCsvHasHeaderAndOneRowPerSample) {
   const ReferenceRuns& rr = reference_runs();
-  std::vector<std::string> expected = {"t",  "x",  "y",  "z",  "phi",   "theta", "psi",   "vx",   "vy",
-                                       "vz", "p",  "q",  "r",  "x_ref", "y_ref", "z_ref", "psi_ref"};
+  std::vector<std::string> expected = {"t",  "x", "y", "z", "phi",   "theta", "psi",   "vx",     "vy",
+                                       "vz", "p", "q", "r", "x_ref", "y_ref", "z_ref", "psi_ref"};
   // (built with += : GCC 12 warns falsely (-Wrestrict) on "u" + std::to_string(i))
   for (const char* prefix : {"u", "R"}) {
     for (int i = 1; i <= 8; ++i) {
@@ -132,10 +133,10 @@ TEST(Reports, RunCsvHasHeaderAndOneRowPerSample) {
       ASSERT_EQ(f.size(), expected.size()) << "row " << k;
       const Sample& s = r->samples[k - 1];
       EXPECT_NEAR(std::stod(f[0]), s.t, 1e-4);
-      EXPECT_NEAR(std::stod(f[3]), s.x(2), 1e-7 * (1.0 + std::abs(s.x(2))));    // z
-      EXPECT_NEAR(std::stod(f[17]), s.u(0), 1e-7 * (1.0 + s.u(0)));             // u1
-      EXPECT_NEAR(std::stod(f[25]), s.R(0), 1e-8);                              // R1
-      EXPECT_NEAR(std::stod(f[33]), s.R_S, 1e-8);                               // R_S
+      EXPECT_NEAR(std::stod(f[3]), s.x(2), 1e-7 * (1.0 + std::abs(s.x(2))));  // z
+      EXPECT_NEAR(std::stod(f[17]), s.u(0), 1e-7 * (1.0 + s.u(0)));           // u1
+      EXPECT_NEAR(std::stod(f[25]), s.R(0), 1e-8);                            // R1
+      EXPECT_NEAR(std::stod(f[33]), s.R_S, 1e-8);                             // R_S
     }
   }
 }

@@ -71,8 +71,7 @@ Eigen::Vector4d ball_point(std::mt19937_64& rng, const Eigen::Vector4d& c, doubl
 /// [0, u_max] (von Neumann; for two closed convex sets with a non-empty
 /// intersection the iterates converge to a point of it). Returns the relative
 /// residual |B u - u_v| / |u_v| of the final clamped iterate.
-double witness_residual(const hamr::EffectivenessMatrix& B, const Eigen::VectorXd& u_max,
-                        const Eigen::Vector4d& u_v) {
+double witness_residual(const hamr::EffectivenessMatrix& B, const Eigen::VectorXd& u_max, const Eigen::Vector4d& u_v) {
   const Eigen::Matrix4d M = B * B.transpose();
   const Eigen::LDLT<Eigen::Matrix4d> ldlt(M);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(B.cols());
@@ -134,8 +133,7 @@ TEST(AllocationProperty, FeasibleVirtualControlsOnRandomAirframes_Eq26_27_33) {
       const Eigen::Vector4d u_v = s < 0 ? G : ball_point(rng, G, 0.5 * a.acai);
       const std::string what = "n=" + std::to_string(n) + " sample " + std::to_string(s);
 
-      const AllocationResult nominal =
-          alloc.allocate(u_v, xi, w_nominal, default_options(Policy::Nominal));
+      const AllocationResult nominal = alloc.allocate(u_v, xi, w_nominal, default_options(Policy::Nominal));
       check_allocation(af, u_v, nominal, "nominal " + what);
       nominal_exact += nominal.status == AllocationStatus::Exact;
 

@@ -30,7 +30,6 @@ Eigen::MatrixXd random_matrix(std::mt19937_64& rng, int r, int c) {
   return M;
 }
 
-
 TEST(DareProperty, RandomStabilisableDetectableSystems) {
   int unstable_open_loop = 0;
   for (std::uint64_t seed = 3000; seed < 3300; ++seed) {

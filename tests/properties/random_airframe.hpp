@@ -51,8 +51,7 @@ inline Airframe random_property_airframe(int n, std::uint64_t seed, RandomAirfra
     if (unit(rng) < 0.2) {
       const double tilt = uniform(0.0, 20.0) * std::numbers::pi / 180.0;
       const double azimuth = uniform(0.0, 2.0 * std::numbers::pi);
-      r.axis = Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
-                               std::cos(tilt))
+      r.axis = Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), std::cos(tilt))
                    .normalized();
     }
     r.spin = unit(rng) < 0.5 ? Spin::CW : Spin::CCW;

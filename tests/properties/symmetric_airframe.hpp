@@ -50,17 +50,17 @@ namespace hamr::test {
 struct SymmetricLayout {
   std::string name = "symmetric";
   int arms = 4;
-  int levels = 1;           ///< 1: planar, 2: coaxial
-  std::string spins;        ///< 'P' (cw) / 'N' (ccw) per rotor index a * levels + l
-  double offset_deg = 0.0;  ///< angle of arm 0
-  double tilt_deg = 0.0;    ///< alternate tilt of the arms about their axes
-  double arm = 0.3;         ///< [m]
-  double height = 0.05;     ///< coaxial z offset [m]
-  double yaw_ratio = 0.016; ///< momentConstant [m]
-  double body_mass = 2.0;   ///< base link [kg]
-  double rotor_mass = 0.01; ///< each rotor link [kg]
-  double k_b = 1e-5;        ///< motorConstant [N s^2]
-  double omega_max = 1000;  ///< maxRotVelocity [rad/s]
+  int levels = 1;            ///< 1: planar, 2: coaxial
+  std::string spins;         ///< 'P' (cw) / 'N' (ccw) per rotor index a * levels + l
+  double offset_deg = 0.0;   ///< angle of arm 0
+  double tilt_deg = 0.0;     ///< alternate tilt of the arms about their axes
+  double arm = 0.3;          ///< [m]
+  double height = 0.05;      ///< coaxial z offset [m]
+  double yaw_ratio = 0.016;  ///< momentConstant [m]
+  double body_mass = 2.0;    ///< base link [kg]
+  double rotor_mass = 0.01;  ///< each rotor link [kg]
+  double k_b = 1e-5;         ///< motorConstant [N s^2]
+  double omega_max = 1000;   ///< maxRotVelocity [rad/s]
 
   int rotor_count() const { return arms * levels; }
   double total_mass() const { return body_mass + rotor_count() * rotor_mass; }
@@ -111,9 +111,9 @@ inline std::string symmetric_urdf(const SymmetricLayout& L, Writing w, double ps
   const auto triple = [&](double a, double b, double c) { return num(a) + " " + num(b) + " " + num(c); };
   std::string s = "<?xml version=\"1.0\"?>\n<robot name=\"" + L.name + "\">\n";
   s += "  <link name=\"base_link\">\n    <inertial>\n      <origin xyz=\"" + triple(0, 0, 0) + "\" rpy=\"" +
-       triple(0, 0, 0) + "\"/>\n      <mass value=\"" + num(L.body_mass) + "\"/>\n      <inertia ixx=\"" +
-       num(0.05) + "\" ixy=\"" + num(0) + "\" ixz=\"" + num(0) + "\" iyy=\"" + num(0.05) + "\" iyz=\"" + num(0) +
-       "\" izz=\"" + num(0.09) + "\"/>\n    </inertial>\n  </link>\n";
+       triple(0, 0, 0) + "\"/>\n      <mass value=\"" + num(L.body_mass) + "\"/>\n      <inertia ixx=\"" + num(0.05) +
+       "\" ixy=\"" + num(0) + "\" ixz=\"" + num(0) + "\" iyy=\"" + num(0.05) + "\" iyz=\"" + num(0) + "\" izz=\"" +
+       num(0.09) + "\"/>\n    </inertial>\n  </link>\n";
   for (int a = 0; a < L.arms; ++a) {
     const double deg = L.offset_deg + turn - 360.0 / L.arms * a;
     const double rad = deg * std::numbers::pi / 180.0;
@@ -127,16 +127,17 @@ inline std::string symmetric_urdf(const SymmetricLayout& L, Writing w, double ps
            triple(L.arm * std::cos(rad), L.arm * std::sin(rad), z) + "\" rpy=\"" +
            triple(roll, 0, roll == 0.0 ? 0.0 : rad) + "\"/>\n    <axis xyz=\"" + triple(0, 0, 1) +
            "\"/>\n    <parent link=\"base_link\"/>\n    <child link=\"rotor_" + n + "\"/>\n  </joint>\n";
-      s += "  <link name=\"rotor_" + n + "\">\n    <inertial>\n      <origin xyz=\"" + triple(0, 0, 0) +
-           "\" rpy=\"" + triple(0, 0, 0) + "\"/>\n      <mass value=\"" + num(L.rotor_mass) +
-           "\"/>\n      <inertia ixx=\"" + num(rj) + "\" ixy=\"" + num(0) + "\" ixz=\"" + num(0) + "\" iyy=\"" +
-           num(rj) + "\" iyz=\"" + num(0) + "\" izz=\"" + num(2 * rj) + "\"/>\n    </inertial>\n  </link>\n";
+      s += "  <link name=\"rotor_" + n + "\">\n    <inertial>\n      <origin xyz=\"" + triple(0, 0, 0) + "\" rpy=\"" +
+           triple(0, 0, 0) + "\"/>\n      <mass value=\"" + num(L.rotor_mass) + "\"/>\n      <inertia ixx=\"" +
+           num(rj) + "\" ixy=\"" + num(0) + "\" ixz=\"" + num(0) + "\" iyy=\"" + num(rj) + "\" iyz=\"" + num(0) +
+           "\" izz=\"" + num(2 * rj) + "\"/>\n    </inertial>\n  </link>\n";
       s += "  <gazebo>\n    <plugin name=\"rotor_" + n +
            "_motor_model\" filename=\"librotors_gazebo_motor_model.so\">\n      <jointName>rotor_" + n +
            "_joint</jointName>\n      <turningDirection>" + (cw ? "cw" : "ccw") +
            "</turningDirection>\n      <motorConstant>" + num(L.k_b) + "</motorConstant>\n      <momentConstant>" +
            num(L.yaw_ratio) + "</momentConstant>\n      <maxRotVelocity>" + num(L.omega_max) +
-           "</maxRotVelocity>\n      <motorNumber>" + std::to_string(k) + "</motorNumber>\n    </plugin>\n  </gazebo>\n";
+           "</maxRotVelocity>\n      <motorNumber>" + std::to_string(k) +
+           "</motorNumber>\n    </plugin>\n  </gazebo>\n";
     }
   }
   return s + "</robot>\n";

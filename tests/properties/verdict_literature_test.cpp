@@ -121,7 +121,8 @@ TEST(VerdictLiterature, Du2015PpnnpnRotorsFiveAndSixAreFatal) {
         std::printf("Du et al. PPNNPN single-failure ACAI [N]: %.4f %.4f %.4f %.4f %.4f %.4f\n", acai[0], acai[1],
                     acai[2], acai[3], acai[4], acai[5]);
       }
-      for (int i = 0; i < 6; ++i) EXPECT_NEAR(acai[static_cast<std::size_t>(i)], reference[static_cast<std::size_t>(i)], epsilon);
+      for (int i = 0; i < 6; ++i)
+        EXPECT_NEAR(acai[static_cast<std::size_t>(i)], reference[static_cast<std::size_t>(i)], epsilon);
     }
   }
 }

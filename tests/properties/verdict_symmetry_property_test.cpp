@@ -55,27 +55,33 @@ VerdictTable verdicts(const hamr::Airframe& af) {
   for (RotorSet s = 0; s <= hamr::all_rotors(n); ++s) {
     const hc::Assessment r = hc::assess(af, s, hc::ThrustLimit::Rated, band);
     const hc::Assessment u = hc::assess(af, s, hc::ThrustLimit::Unbounded, band);
-    t.bits[s] = static_cast<std::uint8_t>((r.controllable ? 1 : 0) | (r.boundary ? 2 : 0) |
-                                          (u.controllable ? 4 : 0) | (u.boundary ? 8 : 0));
+    t.bits[s] = static_cast<std::uint8_t>((r.controllable ? 1 : 0) | (r.boundary ? 2 : 0) | (u.controllable ? 4 : 0) |
+                                          (u.boundary ? 8 : 0));
     t.acai[s] = r.acai;
   }
   return t;
 }
 
 std::string bits_text(std::uint8_t b) {
-  return std::string("rated ") + ((b & 1) ? "controllable" : (b & 2) ? "boundary" : "uncontrollable") +
-         ", unbounded " + ((b & 4) ? "controllable" : (b & 8) ? "boundary" : "uncontrollable");
+  return std::string("rated ") +
+         ((b & 1)   ? "controllable"
+          : (b & 2) ? "boundary"
+                    : "uncontrollable") +
+         ", unbounded " +
+         ((b & 4)   ? "controllable"
+          : (b & 8) ? "boundary"
+                    : "uncontrollable");
 }
 
 /// What the checks saw, over all airframes.
 struct Stats {
   int airframes = 0;
   long long verdicts = 0;
-  long long boundary = 0;          ///< boundary decisions (rated or unbounded) in the repr writing
-  long long controllable = 0;      ///< rated controllable sets
-  int nontrivial_symmetries = 0;   ///< over all airframes
-  double max_acai_shift = 0.0;     ///< max |ACAI_w - ACAI_repr| / epsilon over controllable sets
-  double min_clear_acai = 1e300;   ///< min |ACAI| / epsilon over decided sets (not boundary)
+  long long boundary = 0;         ///< boundary decisions (rated or unbounded) in the repr writing
+  long long controllable = 0;     ///< rated controllable sets
+  int nontrivial_symmetries = 0;  ///< over all airframes
+  double max_acai_shift = 0.0;    ///< max |ACAI_w - ACAI_repr| / epsilon over controllable sets
+  double min_clear_acai = 1e300;  ///< min |ACAI| / epsilon over decided sets (not boundary)
 };
 
 /// Every check of the file comment on one layout.
@@ -134,9 +140,9 @@ void check_layout(const SymmetricLayout& L, std::uint64_t seed, Stats& st) {
       const VerdictTable& t = tables[w];
       if (t.bits[s] != t0.bits[s]) {
         ++failures;
-        ADD_FAILURE() << hamr::to_string(s) << ": " << bits_text(t0.bits[s]) << " (ACAI " << t0.acai[s]
-                      << ") in repr, " << bits_text(t.bits[s]) << " (ACAI " << t.acai[s] << ") when written "
-                      << to_string(writings[w]) << ", margin " << t0.margin;
+        ADD_FAILURE() << hamr::to_string(s) << ": " << bits_text(t0.bits[s]) << " (ACAI " << t0.acai[s] << ") in repr, "
+                      << bits_text(t.bits[s]) << " (ACAI " << t.acai[s] << ") when written " << to_string(writings[w])
+                      << ", margin " << t0.margin;
       }
       if (t0.bits[s] & 1) {
         const double shift = std::abs(t.acai[s] - t0.acai[s]) / t0.margin;
@@ -219,7 +225,7 @@ TEST(VerdictSymmetry, RegularPolygonsEverySymmetricSpinPattern) {
   }
   report("n-gons 4, 6, 8", st);
   EXPECT_EQ(st.airframes, 4 + 8 + 16);
-  EXPECT_GT(st.boundary, 100);     // the band decides often: the test is not vacuous
+  EXPECT_GT(st.boundary, 100);  // the band decides often: the test is not vacuous
   EXPECT_GT(st.controllable, 100);
 }
 

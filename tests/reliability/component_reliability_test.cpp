@@ -52,7 +52,8 @@ ReliabilityParameters one_constant_parameters(LoadReading r) {
   return p;
 }
 constexpr std::array<LoadReading, 4> kOneConstantReadings{LoadReading::TimeAverage, LoadReading::Instantaneous,
-                                                          LoadReading::InstantaneousLoad, LoadReading::InstantaneousRate};
+                                                          LoadReading::InstantaneousLoad,
+                                                          LoadReading::InstantaneousRate};
 
 /// Closed form of (34)-(37), time_constant reading, constant thrust
 /// (G_du = 0): lambda is linear in t, Lambda(t) = lambda0 (t + beta_eff a
@@ -126,7 +127,8 @@ void expect_constant_load_closed_form(const ReliabilityParameters& p, double ear
     if (k % 100 != 0) continue;
     for (int i = 0; i < 3; ++i) {
       const auto& c = cf[static_cast<std::size_t>(i)];
-      EXPECT_NEAR(std::log(R0[i] / cr.R()[i]), c.Lambda(t), 1e-11 * (1.0 + c.Lambda(t))) << "rotor " << i + 1 << " t " << t;
+      EXPECT_NEAR(std::log(R0[i] / cr.R()[i]), c.Lambda(t), 1e-11 * (1.0 + c.Lambda(t)))
+          << "rotor " << i + 1 << " t " << t;
       EXPECT_NEAR(cr.lambda()[i], c.lambda(t), 1e-12 * c.lambda(t)) << "rotor " << i + 1 << " t " << t;
     }
     extra(cr, k);
@@ -145,28 +147,28 @@ void expect_constant_load_closed_form(const ReliabilityParameters& p, double ear
 // (u_norm = a, du = 0): the readings differ only where the load changes.
 TEST(ComponentReliability, TimeAverageConstantLoadClosedFormWithBetaSwitch) {
   for (const LoadReading r : kOneConstantReadings) {
-  SCOPED_TRACE(to_string(r));
-  const auto p = one_constant_parameters(r);
-  const Eigen::Vector3d R0(0.95, 0.83, 0.55);  // as in expect_constant_load_closed_form
-  const ComponentReliability fresh(p, R0, Eigen::Vector3d(kUmax, kUmax, 30.0));
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(fresh.lambda()[i], p.lambda0) << "lambda(0) = lambda0";
-    EXPECT_EQ(fresh.G_u()[i], 0.0);
-  }
-  const Eigen::Vector3d a(18.0 / kUmax, 12.0 / kUmax, 20.0 / 30.0);
-  expect_constant_load_closed_form<ConstantLoadAverage>(p, 50.0, [&](const ComponentReliability& cr, int k) {
-    const double t = k * 0.05;
+    SCOPED_TRACE(to_string(r));
+    const auto p = one_constant_parameters(r);
+    const Eigen::Vector3d R0(0.95, 0.83, 0.55);  // as in expect_constant_load_closed_form
+    const ComponentReliability fresh(p, R0, Eigen::Vector3d(kUmax, kUmax, 30.0));
     for (int i = 0; i < 3; ++i) {
-      // I_u is a sum of k terms and t a sum of k steps: k rounding errors each.
-      EXPECT_NEAR(cr.G_u()[i], a[i], 4.0 * k * DBL_EPSILON * a[i]) << "rotor " << i + 1;
-      EXPECT_EQ(cr.G_du()[i], 0.0) << "rotor " << i + 1;
-      // The split of Lambda along the terms of (37): no rate term, baseline lambda0 t.
-      const FailureIntegralTerms terms = cr.failure_integral_terms(i);
-      EXPECT_NEAR(terms.baseline, p.lambda0 * t, 1e-12);
-      EXPECT_EQ(terms.rate, 0.0);
-      EXPECT_NEAR(terms.total(), std::log(R0[i] / cr.R()[i]), 1e-11);
+      EXPECT_EQ(fresh.lambda()[i], p.lambda0) << "lambda(0) = lambda0";
+      EXPECT_EQ(fresh.G_u()[i], 0.0);
     }
-  });
+    const Eigen::Vector3d a(18.0 / kUmax, 12.0 / kUmax, 20.0 / 30.0);
+    expect_constant_load_closed_form<ConstantLoadAverage>(p, 50.0, [&](const ComponentReliability& cr, int k) {
+      const double t = k * 0.05;
+      for (int i = 0; i < 3; ++i) {
+        // I_u is a sum of k terms and t a sum of k steps: k rounding errors each.
+        EXPECT_NEAR(cr.G_u()[i], a[i], 4.0 * k * DBL_EPSILON * a[i]) << "rotor " << i + 1;
+        EXPECT_EQ(cr.G_du()[i], 0.0) << "rotor " << i + 1;
+        // The split of Lambda along the terms of (37): no rate term, baseline lambda0 t.
+        const FailureIntegralTerms terms = cr.failure_integral_terms(i);
+        EXPECT_NEAR(terms.baseline, p.lambda0 * t, 1e-12);
+        EXPECT_EQ(terms.rate, 0.0);
+        EXPECT_NEAR(terms.total(), std::log(R0[i] / cr.R()[i]), 1e-11);
+      }
+    });
   }
 }
 
@@ -199,7 +201,8 @@ TEST(ComponentReliability, TimeAverageRampClosedForm) {
       const double s = t - dt, kk = slope[i];
       const double Gu_dd = kk * dt * dt / (kUmax * s * s * s);
       const double Gdu_dd = -2.0 * std::abs(kk) * dt / (c * kUmax * s * s * s);
-      bound[static_cast<std::size_t>(i)] += dt * dt * dt / 12.0 * p.lambda0 * (p.beta * std::abs(Gu_dd) + p.gamma * std::abs(Gdu_dd));
+      bound[static_cast<std::size_t>(i)] +=
+          dt * dt * dt / 12.0 * p.lambda0 * (p.beta * std::abs(Gu_dd) + p.gamma * std::abs(Gdu_dd));
     }
     if (k % 250 != 0) continue;
     for (int i = 0; i < 2; ++i) {
@@ -213,7 +216,8 @@ TEST(ComponentReliability, TimeAverageRampClosedForm) {
       EXPECT_NEAR(cr.lambda()[i], lambda, 8.0 * k * DBL_EPSILON * lambda) << "rotor " << i + 1 << " t " << t;
       // int_0^t G_u and int_0^t G_du: constant u0 on [0, dt], then the ramp.
       const double L = std::log(t / dt);
-      const double int_Gu = u0[i] * t / kUmax + kk / (2.0 * kUmax) * ((t * t - dt * dt) / 2.0 - 2.0 * dt * tp + dt * dt * L);
+      const double int_Gu =
+          u0[i] * t / kUmax + kk / (2.0 * kUmax) * ((t * t - dt * dt) / 2.0 - 2.0 * dt * tp + dt * dt * L);
       const double int_Gdu = ak / (c * kUmax) * (tp - dt * L);
       const double Lambda = p.lambda0 * (t + p.beta * int_Gu + p.gamma * int_Gdu);
       ASSERT_GT(cr.R()[i], p.R_th);  // no switch in this test
@@ -252,10 +256,10 @@ std::pair<double, double> flight_of(const ReliabilityParameters& p, double dt, d
 // misses |u(dt) - u(0)|, first order in dt unless u'(0) = 0.
 TEST(ComponentReliability, TrapezoidSchemeConvergesToTheFineStepReference) {
   const auto u_of_t = [](double t) { return 10.0 + 3.0 * (1.0 - std::cos(0.7 * t)) + 1.5 * (1.0 - std::cos(2.3 * t)); };
-  for (ReliabilityParameters p : {time_average_parameters(), time_constant_parameters(),
-                                  one_constant_parameters(LoadReading::Instantaneous),
-                                  one_constant_parameters(LoadReading::InstantaneousLoad),
-                                  one_constant_parameters(LoadReading::InstantaneousRate)}) {
+  for (ReliabilityParameters p :
+       {time_average_parameters(), time_constant_parameters(), one_constant_parameters(LoadReading::Instantaneous),
+        one_constant_parameters(LoadReading::InstantaneousLoad),
+        one_constant_parameters(LoadReading::InstantaneousRate)}) {
     SCOPED_TRACE(to_string(p.reading));
     p.lambda0 = 2e-4;
     const double t_end = 300.0, dt = 0.05;
@@ -286,8 +290,8 @@ TEST(ComponentReliability, TimeConstantConstantLoadClosedFormWithBetaSwitch) {
 // t_m falls strictly inside a step and is located there, not at a sample
 // (both readings; their closed forms).
 TEST(ComponentReliability, MaintenanceTimeInterpolatedInsideStep) {
-  for (const ReliabilityParameters& p : {time_average_parameters(), time_constant_parameters(),
-                                         one_constant_parameters(LoadReading::Instantaneous)}) {
+  for (const ReliabilityParameters& p :
+       {time_average_parameters(), time_constant_parameters(), one_constant_parameters(LoadReading::Instantaneous)}) {
     SCOPED_TRACE(to_string(p.reading));
     Eigen::VectorXd R0(1), u_max(1), u(1);
     R0 << 0.9;
@@ -342,8 +346,9 @@ TEST(ComponentReliability, TimeConstantRampClosedForm) {
       const double G_du = kk * tp / (udot_ref * p.tau_du);
       const double lambda = p.lambda0 * (1.0 + p.beta * G_u + p.gamma * G_du);
       EXPECT_NEAR(cr.lambda()[i], lambda, 1e-13 * lambda) << "rotor " << i + 1 << " t " << t;
-      const double Lambda = p.lambda0 * (t + p.beta / (kUmax * p.tau_u) * (u0[i] * t * t / 2.0 + slope[i] * tp * tp * tp / 6.0) +
-                                         p.gamma * kk * tp * tp / (2.0 * udot_ref * p.tau_du));
+      const double Lambda =
+          p.lambda0 * (t + p.beta / (kUmax * p.tau_u) * (u0[i] * t * t / 2.0 + slope[i] * tp * tp * tp / 6.0) +
+                       p.gamma * kk * tp * tp / (2.0 * udot_ref * p.tau_du));
       const double lambda_dd = p.lambda0 * p.beta * slope[i] / (kUmax * p.tau_u);
       const double trapezoid_error = tp * dt * dt * lambda_dd / 12.0;
       ASSERT_GT(cr.R()[i], p.R_th);  // no switch in this test
@@ -407,7 +412,8 @@ TEST(ComponentReliability, SetFaulty) {
 // up to rounding; with one running-average term the bound of that test holds.
 // t_m is inside a step and the tenfold beta applies to the current load after it.
 TEST(ComponentReliability, InstantaneousReadingsRampClosedForm) {
-  for (const LoadReading r : {LoadReading::Instantaneous, LoadReading::InstantaneousLoad, LoadReading::InstantaneousRate}) {
+  for (const LoadReading r :
+       {LoadReading::Instantaneous, LoadReading::InstantaneousLoad, LoadReading::InstantaneousRate}) {
     SCOPED_TRACE(to_string(r));
     auto p = one_constant_parameters(r);
     p.lambda0 = 2e-4;
@@ -433,8 +439,9 @@ TEST(ComponentReliability, InstantaneousReadingsRampClosedForm) {
       const double L = std::log(t / dt);
       const double G_u = inst_u ? u[0] / kUmax : (u0 * t + kk * tp * tp / 2.0) / (kUmax * t);
       const double G_du = inst_du ? kk / (c * kUmax) : kk * tp / (c * kUmax * t);
-      const double int_Gu = inst_u ? (u0 * t + kk * tp * tp / 2.0) / kUmax
-                                   : u0 * t / kUmax + kk / (2.0 * kUmax) * ((t * t - dt * dt) / 2.0 - 2.0 * dt * tp + dt * dt * L);
+      const double int_Gu =
+          inst_u ? (u0 * t + kk * tp * tp / 2.0) / kUmax
+                 : u0 * t / kUmax + kk / (2.0 * kUmax) * ((t * t - dt * dt) / 2.0 - 2.0 * dt * tp + dt * dt * L);
       const double int_Gdu = inst_du ? kk * tp / (c * kUmax) : kk / (c * kUmax) * (tp - dt * L);
       EXPECT_NEAR(cr.G_u()[0], G_u, 4.0 * k * DBL_EPSILON) << "t " << t;
       // An instantaneous G_du is one difference |u_k - u_(k-1)| of two thrusts
@@ -442,7 +449,8 @@ TEST(ComponentReliability, InstantaneousReadingsRampClosedForm) {
       const double du_rounding = 2.0 * DBL_EPSILON * u[0] / (kk * dt);
       EXPECT_NEAR(cr.G_du()[0], G_du, (inst_du ? 2.0 * du_rounding : 4.0 * k * DBL_EPSILON) * G_du) << "t " << t;
       const double lambda = p.lambda0 * (1.0 + p.beta * G_u + p.gamma * G_du);
-      EXPECT_NEAR(cr.lambda()[0], lambda, (8.0 * k * DBL_EPSILON + (inst_du ? 2.0 * du_rounding : 0.0)) * lambda) << "t " << t;
+      EXPECT_NEAR(cr.lambda()[0], lambda, (8.0 * k * DBL_EPSILON + (inst_du ? 2.0 * du_rounding : 0.0)) * lambda)
+          << "t " << t;
       ASSERT_GT(cr.R()[0], p.R_th);  // no switch in this part
       const double Lambda = p.lambda0 * (t + p.beta * int_Gu + p.gamma * int_Gdu);
       EXPECT_NEAR(std::log(R0[0] / cr.R()[0]), Lambda, bound + 1e-12) << "t " << t;
@@ -471,8 +479,8 @@ TEST(ComponentReliability, InstantaneousReadingFollowsTheCurrentLoad) {
   const double L10 = std::log(R0[0] / cr.R()[0]);
   EXPECT_NEAR(L10, p.lambda0 * 10.0 * (1.0 + p.beta * u_lo / kUmax), 1e-14);
   u << u_hi;
-  cr.step(dt, u);  // the step, linear inside the sample
-  for (int k = 0; k < 199; ++k) cr.step(dt, u);  // 10 s in all at u_hi
+  cr.step(dt, u);                                                                 // the step, linear inside the sample
+  for (int k = 0; k < 199; ++k) cr.step(dt, u);                                   // 10 s in all at u_hi
   EXPECT_NEAR(cr.lambda()[0], p.lambda0 * (1.0 + p.beta * u_hi / kUmax), 1e-15);  // no memory of u_lo
   const double rate = p.lambda0 * p.gamma * (u_hi - u_lo) / (p.udot_ref_per_umax * kUmax);
   const double load = p.lambda0 * (10.0 * (1.0 + p.beta * u_hi / kUmax) - 0.5 * dt * p.beta * (u_hi - u_lo) / kUmax);

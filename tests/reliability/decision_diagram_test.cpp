@@ -22,8 +22,8 @@ namespace {
 
 using bdd::DecisionDiagram;
 using bdd::Node;
-using test::S;
 using test::paths38;
+using test::S;
 
 bool contains_a_set(const std::vector<RotorSet>& sets, RotorSet up) {
   return std::any_of(sets.begin(), sets.end(), [up](RotorSet p) { return is_subset(p, up); });
@@ -33,7 +33,8 @@ std::vector<RotorSet> random_family(std::mt19937& rng, int n, int count) {
   std::uniform_int_distribution<RotorSet> mask(1, all_rotors(n));
   std::vector<RotorSet> out(static_cast<std::size_t>(count));
   for (RotorSet& p : out) {
-    do p = mask(rng) & mask(rng); while (p == 0);
+    do p = mask(rng) & mask(rng);
+    while (p == 0);
   }
   return out;
 }

@@ -21,8 +21,8 @@
 namespace hamr::reliability {
 namespace {
 
-using test::S;
 using test::paths38;  // minimal path sets (38)
+using test::S;
 
 std::size_t count(const std::string& hay, const std::string& needle) {
   std::size_t c = 0;
@@ -120,8 +120,8 @@ TEST(Meshes, RandomStructuresFactorise) {
       for (RotorSet up = 0; up <= all_rotors(n); ++up) {
         bool product = true;
         for (const Mesh& m : ms) {
-          product = product && std::any_of(m.chains.begin(), m.chains.end(),
-                                           [up](RotorSet ch) { return is_subset(ch, up); });
+          product =
+              product && std::any_of(m.chains.begin(), m.chains.end(), [up](RotorSet ch) { return is_subset(ch, up); });
         }
         ASSERT_EQ(product, phi(up)) << to_string(up);
       }
@@ -189,10 +189,10 @@ TEST(RbdDot, OctorotorStructure) {
   EXPECT_NE(dot.find("mesh {1,2,5,6}"), std::string::npos);
   EXPECT_NE(dot.find("mesh {3,4,7,8}"), std::string::npos);
   for (int r = 1; r <= 8; ++r) EXPECT_EQ(count(dot, "[label=\"r" + std::to_string(r) + "\"]"), 1u) << r;
-  EXPECT_EQ(count(dot, "\"in\" --"), 2u);   // two chains leave the left terminal
-  EXPECT_EQ(count(dot, "-- \"out\""), 2u);  // two chains reach the right terminal
-  EXPECT_EQ(count(dot, "-- \"j1\";"), 2u);  // mesh 1 ends at the junction
-  EXPECT_EQ(count(dot, "\"j1\" --"), 2u);   // mesh 2 starts there
+  EXPECT_EQ(count(dot, "\"in\" --"), 2u);                      // two chains leave the left terminal
+  EXPECT_EQ(count(dot, "-- \"out\""), 2u);                     // two chains reach the right terminal
+  EXPECT_EQ(count(dot, "-- \"j1\";"), 2u);                     // mesh 1 ends at the junction
+  EXPECT_EQ(count(dot, "\"j1\" --"), 2u);                      // mesh 2 starts there
   EXPECT_EQ(dot, rbd_dot(phi, ms, "PPNNPPNN \"octorotor\""));  // deterministic
 }
 
@@ -228,7 +228,6 @@ TEST(RbdDot, GraphvizAcceptsIt) {
   EXPECT_NE(s.find("<svg"), std::string::npos);
   EXPECT_EQ(count(s, "class=\"cluster\""), 2u);
 }
-
 
 // A mesh of more than kMaxDrawnMeshBoxes boxes is drawn grouped: one box with
 // its rotors, chain and cut-set counts and its smallest cut sets; a small

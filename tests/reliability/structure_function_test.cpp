@@ -16,8 +16,8 @@
 namespace hamr::reliability {
 namespace {
 
-using test::S;
 using test::paths38;  // minimal path sets (38)
+using test::S;
 
 /// Brute force: sum over all 2^n states of Phi(state) * P(state).
 double brute_force_reliability(const std::vector<RotorSet>& paths, const std::vector<double>& R) {
@@ -27,7 +27,8 @@ double brute_force_reliability(const std::vector<RotorSet>& paths, const std::ve
     const bool works = std::any_of(paths.begin(), paths.end(), [up](RotorSet p) { return is_subset(p, up); });
     if (!works) continue;
     double prob = 1.0;
-    for (int i = 0; i < n; ++i) prob *= contains(up, i) ? R[static_cast<std::size_t>(i)] : 1.0 - R[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n; ++i)
+      prob *= contains(up, i) ? R[static_cast<std::size_t>(i)] : 1.0 - R[static_cast<std::size_t>(i)];
     sum += prob;
   }
   return sum;
@@ -59,7 +60,8 @@ std::vector<RotorSet> random_paths(std::mt19937& rng, int n) {
   std::vector<RotorSet> paths(static_cast<std::size_t>(count(rng)));
   // Sparse-ish masks (AND of two random masks) give varied path sizes.
   for (RotorSet& p : paths) {
-    do p = mask(rng) & mask(rng); while (p == 0);
+    do p = mask(rng) & mask(rng);
+    while (p == 0);
   }
   return paths;
 }
@@ -69,9 +71,9 @@ std::vector<RotorSet> random_paths(std::mt19937& rng, int n) {
 TEST(StructureFunction, OctorotorPolynomialIsEq40) {
   const auto phi = StructureFunction::from_path_sets(8, paths38());
   const std::vector<Term> expected = {
-      {S({1, 3, 5, 7}), +1},          {S({1, 4, 5, 8}), +1},          {S({2, 3, 6, 7}), +1},
-      {S({2, 4, 6, 8}), +1},          {S({1, 2, 3, 5, 6, 7}), -1},    {S({1, 2, 4, 5, 6, 8}), -1},
-      {S({1, 3, 4, 5, 7, 8}), -1},    {S({2, 3, 4, 6, 7, 8}), -1},    {S({1, 2, 3, 4, 5, 6, 7, 8}), +1},
+      {S({1, 3, 5, 7}), +1},       {S({1, 4, 5, 8}), +1},       {S({2, 3, 6, 7}), +1},
+      {S({2, 4, 6, 8}), +1},       {S({1, 2, 3, 5, 6, 7}), -1}, {S({1, 2, 4, 5, 6, 8}), -1},
+      {S({1, 3, 4, 5, 7, 8}), -1}, {S({2, 3, 4, 6, 7, 8}), -1}, {S({1, 2, 3, 4, 5, 6, 7, 8}), +1},
   };
   ASSERT_EQ(phi.terms().size(), expected.size());
   for (std::size_t k = 0; k < expected.size(); ++k) {
@@ -103,8 +105,8 @@ TEST(StructureFunction, OctorotorReliabilityIsProductOfMeshes) {
   for (int trial = 0; trial < 200; ++trial) {
     const auto R = random_R(rng, 8);
     auto r = [&](int k) { return R[static_cast<std::size_t>(k - 1)]; };
-    const double product = (1.0 - (1.0 - r(1) * r(5)) * (1.0 - r(2) * r(6))) *
-                           (1.0 - (1.0 - r(3) * r(7)) * (1.0 - r(4) * r(8)));
+    const double product =
+        (1.0 - (1.0 - r(1) * r(5)) * (1.0 - r(2) * r(6))) * (1.0 - (1.0 - r(3) * r(7)) * (1.0 - r(4) * r(8)));
     EXPECT_NEAR(phi.reliability(R), product, 1e-14);
   }
 }
@@ -200,8 +202,8 @@ TEST(StructureFunction, BridgeStructure) {
   const auto phi = StructureFunction::from_path_sets(5, paths);
   // The textbook bridge polynomial (e.g. Gertsbakh 2001).
   std::vector<Term> expected = {
-      {S({1, 4}, 5), 1},        {S({2, 5}, 5), 1},        {S({1, 3, 5}, 5), 1},     {S({2, 3, 4}, 5), 1},
-      {S({1, 2, 3, 4}, 5), -1}, {S({1, 2, 3, 5}, 5), -1}, {S({1, 2, 4, 5}, 5), -1}, {S({1, 3, 4, 5}, 5), -1},
+      {S({1, 4}, 5), 1},        {S({2, 5}, 5), 1},          {S({1, 3, 5}, 5), 1},     {S({2, 3, 4}, 5), 1},
+      {S({1, 2, 3, 4}, 5), -1}, {S({1, 2, 3, 5}, 5), -1},   {S({1, 2, 4, 5}, 5), -1}, {S({1, 3, 4, 5}, 5), -1},
       {S({2, 3, 4, 5}, 5), -1}, {S({1, 2, 3, 4, 5}, 5), 2},
   };
   ASSERT_EQ(phi.terms().size(), expected.size());

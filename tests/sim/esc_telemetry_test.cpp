@@ -62,9 +62,8 @@ TEST(EscTelemetry, SeededNoiseOfTheStatedLevel) {
 }
 
 TEST(Faults, SpeedFactorByKind) {
-  const FaultInjector inj(4, {{0, 1.0, 0.25, FaultKind::Motor},
-                              {1, 1.0, 0.25, FaultKind::Propeller},
-                              {2, 2.0, 0.0, FaultKind::Motor}});
+  const FaultInjector inj(
+      4, {{0, 1.0, 0.25, FaultKind::Motor}, {1, 1.0, 0.25, FaultKind::Propeller}, {2, 2.0, 0.0, FaultKind::Motor}});
   Eigen::VectorXd f, xi;
   inj.speed_factor(0.5, f);
   EXPECT_EQ(f, Eigen::VectorXd::Ones(4));

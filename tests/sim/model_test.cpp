@@ -31,32 +31,32 @@ State paper_model(const State& x, const Eigen::VectorXd& u) {
   const double s45 = std::sin(std::numbers::pi / 4.0), c45 = std::cos(std::numbers::pi / 4.0);
   const double k = kd / kb;
   Eigen::Matrix<double, 4, 8> B;
-  B << 1, 1, 1, 1, 1, 1, 1, 1,                                       //
-      0, -l * s45, -l, -l * s45, 0, l * s45, l, l * s45,            //
-      -l, -l * c45, 0, +l * c45, l, l * c45, 0, -l * c45,           //
+  B << 1, 1, 1, 1, 1, 1, 1, 1,                             //
+      0, -l * s45, -l, -l * s45, 0, l * s45, l, l * s45,   //
+      -l, -l * c45, 0, +l * c45, l, l * c45, 0, -l * c45,  //
       +k, +k, -k, -k, +k, +k, -k, -k;
   const Eigen::Vector4d uv = B * u;  // [T tau_x tau_y tau_z]
   const double T = uv(0), tx = uv(1), ty = uv(2), tz = uv(3);
   Eigen::Matrix<double, 8, 1> W;
-  for (int i = 0; i < 8; ++i) W(i) = std::sqrt(u(i) / kb);  // u_T,i = k_b Omega_i^2
+  for (int i = 0; i < 8; ++i) W(i) = std::sqrt(u(i) / kb);                   // u_T,i = k_b Omega_i^2
   const double Wp = -W(0) - W(1) + W(2) + W(3) - W(4) - W(5) + W(6) + W(7);  // (19)
 
   const double phi = x(3), th = x(4), psi = x(5), vx = x(6), vy = x(7), vz = x(8);
   const double p = x(9), q = x(10), r = x(11);
   using std::cos, std::sin, std::tan;
   State d;
-  d(0) = vx;                                                                    // (7)
-  d(1) = vy;                                                                    // (8)
-  d(2) = vz;                                                                    // (9)
-  d(6) = (cos(phi) * sin(th) * cos(psi) + sin(phi) * sin(psi)) * T / m;         // (10)
-  d(7) = (cos(phi) * sin(th) * sin(psi) - sin(phi) * cos(psi)) * T / m;         // (11)
-  d(8) = cos(phi) * cos(th) * T / m - g;                                        // (12)
-  d(3) = p + sin(phi) * tan(th) * q + cos(phi) * tan(th) * r;                   // (13)
-  d(4) = cos(phi) * q - sin(phi) * r;                                           // (14)
-  d(5) = sin(phi) / cos(th) * q + cos(phi) / cos(th) * r;                       // (15)
-  d(9) = (-(Jzz - Jyy) * q * r - Jp * q * Wp + tx) / Jxx;                       // (16)
-  d(10) = ((Jzz - Jxx) * p * r + Jp * p * Wp + ty) / Jyy;                       // (17)
-  d(11) = (-(Jyy - Jxx) * p * q + tz) / Jzz;                                    // (18)
+  d(0) = vx;                                                             // (7)
+  d(1) = vy;                                                             // (8)
+  d(2) = vz;                                                             // (9)
+  d(6) = (cos(phi) * sin(th) * cos(psi) + sin(phi) * sin(psi)) * T / m;  // (10)
+  d(7) = (cos(phi) * sin(th) * sin(psi) - sin(phi) * cos(psi)) * T / m;  // (11)
+  d(8) = cos(phi) * cos(th) * T / m - g;                                 // (12)
+  d(3) = p + sin(phi) * tan(th) * q + cos(phi) * tan(th) * r;            // (13)
+  d(4) = cos(phi) * q - sin(phi) * r;                                    // (14)
+  d(5) = sin(phi) / cos(th) * q + cos(phi) / cos(th) * r;                // (15)
+  d(9) = (-(Jzz - Jyy) * q * r - Jp * q * Wp + tx) / Jxx;                // (16)
+  d(10) = ((Jzz - Jxx) * p * r + Jp * p * Wp + ty) / Jyy;                // (17)
+  d(11) = (-(Jyy - Jxx) * p * q + tz) / Jzz;                             // (18)
   return d;
 }
 
@@ -64,8 +64,8 @@ State random_state(std::mt19937& rng) {
   std::uniform_real_distribution<double> pos(-50.0, 50.0), ang(-1.2, 1.2), yaw(-7.0, 7.0), vel(-8.0, 8.0),
       rate(-4.0, 4.0);
   State x;
-  x << pos(rng), pos(rng), pos(rng), ang(rng), ang(rng), yaw(rng), vel(rng), vel(rng), vel(rng), rate(rng),
-      rate(rng), rate(rng);
+  x << pos(rng), pos(rng), pos(rng), ang(rng), ang(rng), yaw(rng), vel(rng), vel(rng), vel(rng), rate(rng), rate(rng),
+      rate(rng);
   return x;
 }
 
@@ -115,10 +115,10 @@ TEST(MultirotorModel, RotationAndEulerRateMatricesAreEqs1And6) {
   const double phi = 0.3, th = -0.4, psi = 1.1;
   const Eigen::Matrix3d R = rotation_body_to_inertial(phi, th, psi);
   // (1) is the z-y-x sequence R_z(psi) R_y(theta) R_x(phi).
-  const Eigen::Matrix3d Rzyx = (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
-                                Eigen::AngleAxisd(th, Eigen::Vector3d::UnitY()) *
-                                Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()))
-                                   .toRotationMatrix();
+  const Eigen::Matrix3d Rzyx =
+      (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(th, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   EXPECT_LT((R - Rzyx).cwiseAbs().maxCoeff(), 1e-15);
   // (6) inverts omega = E(eta) eta_dot, E = [e_x, R_x^T e_y, R_x^T R_y^T e_z].
   const Eigen::Matrix3d Rx = Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()).toRotationMatrix();

@@ -36,11 +36,11 @@ inline std::optional<std::filesystem::path> find_browser() {
 }
 
 struct LoadedPage {
-  bool ok = false;                    ///< the browser exited with status 0
-  std::string reason;                 ///< ProcessResult::reason() otherwise
-  std::string dom;                    ///< the serialised DOM
-  std::vector<std::string> console;   ///< the console messages (whole log lines)
-  std::string screenshot;             ///< the PNG bytes (empty when none was written)
+  bool ok = false;                   ///< the browser exited with status 0
+  std::string reason;                ///< ProcessResult::reason() otherwise
+  std::string dom;                   ///< the serialised DOM
+  std::vector<std::string> console;  ///< the console messages (whole log lines)
+  std::string screenshot;            ///< the PNG bytes (empty when none was written)
 };
 
 /// Loads `page` (an absolute path) at a window of width x height into
@@ -153,9 +153,9 @@ inline LoadedPage expect_page_loads(const std::filesystem::path& browser, const 
     const std::string data = "data:image/svg+xml;base64,";
     if (target.rfind(data, 0) == 0) {
       EXPECT_GT(target.size(), data.size() + 100) << "an empty figure";
-      EXPECT_EQ(target.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=",
-                                         data.size()),
-                std::string::npos);
+      EXPECT_EQ(
+          target.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=", data.size()),
+          std::string::npos);
       continue;
     }
     EXPECT_EQ(target.find(':'), std::string::npos) << "not a relative link: " << target;

@@ -31,21 +31,38 @@ inline std::string chain_urdf(int links, double link_mass = 0.0) {
   std::string last;  // number of the last chain link; empty: the chain is empty
   for (int k = 1; k <= links; ++k) {
     const std::string n = std::to_string(k);
-    add({"<joint name=\"c", n, "\" type=\"fixed\"><origin xyz=\"0 0 0\"/><parent link=\"", last.empty() ? "base_link" : "l",
-         last, "\"/><child link=\"l", n, "\"/></joint><link name=\"l", n, "\">", mass, "</link>\n"});
+    add({"<joint name=\"c", n, "\" type=\"fixed\"><origin xyz=\"0 0 0\"/><parent link=\"",
+         last.empty() ? "base_link" : "l", last, "\"/><child link=\"l", n, "\"/></joint><link name=\"l", n, "\">", mass,
+         "</link>\n"});
     last = n;
   }
   const char* xyz[4] = {"0.2 0 0", "0 -0.2 0", "-0.2 0 0", "0 0.2 0"};
   const char* spin[4] = {"cw", "ccw", "cw", "ccw"};
   for (int r = 0; r < 4; ++r) {
     const std::string n = std::to_string(r);
-    add({"<joint name=\"rotor_", n, "_joint\" type=\"continuous\"><origin xyz=\"", xyz[r],
-         "\"/><axis xyz=\"0 0 1\"/><parent link=\"", last.empty() ? "base_link" : "l", last, "\"/><child link=\"rotor_", n, "\"/></joint>\n",
-         "<link name=\"rotor_", n, "\"><inertial><mass value=\"0.01\"/><inertia ixx=\"1e-5\" ixy=\"0\" ixz=\"0\" ",
+    add({"<joint name=\"rotor_",
+         n,
+         "_joint\" type=\"continuous\"><origin xyz=\"",
+         xyz[r],
+         "\"/><axis xyz=\"0 0 1\"/><parent link=\"",
+         last.empty() ? "base_link" : "l",
+         last,
+         "\"/><child link=\"rotor_",
+         n,
+         "\"/></joint>\n",
+         "<link name=\"rotor_",
+         n,
+         "\"><inertial><mass value=\"0.01\"/><inertia ixx=\"1e-5\" ixy=\"0\" ixz=\"0\" ",
          "iyy=\"1e-5\" iyz=\"0\" izz=\"2e-5\"/></inertial></link>\n",
-         "<gazebo><plugin name=\"motor_", n, "\" filename=\"librotors_gazebo_motor_model.so\"><jointName>rotor_", n,
-         "_joint</jointName><turningDirection>", spin[r], "</turningDirection><motorConstant>1e-5</motorConstant>",
-         "<momentConstant>0.016</momentConstant><maxRotVelocity>1000</maxRotVelocity><motorNumber>", n,
+         "<gazebo><plugin name=\"motor_",
+         n,
+         "\" filename=\"librotors_gazebo_motor_model.so\"><jointName>rotor_",
+         n,
+         "_joint</jointName><turningDirection>",
+         spin[r],
+         "</turningDirection><motorConstant>1e-5</motorConstant>",
+         "<momentConstant>0.016</momentConstant><maxRotVelocity>1000</maxRotVelocity><motorNumber>",
+         n,
          "</motorNumber></plugin></gazebo>\n"});
   }
   s.append("</robot>\n");

@@ -45,8 +45,12 @@ inline std::vector<HostileName> hostile_names(const std::string& canary) {
       {"dot_statement_break", "\"]; x [shape=box label=\""},
       {"terminal_escape", "\x1b[31mred\x1b[0m\xc2\x9b"},
       {"bidi_override", "evil\xe2\x80\xaetxt.exe"},  // U+202E: reads "evilexe.txt"
-      {"bidi_isolate", "a\xe2\x81\xa7" "b\xe2\x81\xa9"},  // U+2067 ... U+2069
-      {"line_separator", "a\xe2\x80\xa8" "b"},          // U+2028
+      {"bidi_isolate",
+       "a\xe2\x81\xa7"
+       "b\xe2\x81\xa9"},  // U+2067 ... U+2069
+      {"line_separator",
+       "a\xe2\x80\xa8"
+       "b"},  // U+2028
       {"path_traversal", "../../etc/x"},
       {"absolute_path", "/tmp/x"},
       {"dash_option", "-Tpng"},

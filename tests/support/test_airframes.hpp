@@ -83,11 +83,12 @@ inline Airframe reference_octorotor(double u_max = kKb * kOmegaMax * kOmegaMax) 
   a.name = "octo_ppnnppnn";
   a.mass = hamr::test::table1::kMass;
   a.gravity = hamr::test::table1::kGravity;
-  a.inertia = Eigen::Vector3d(hamr::test::table1::kJxx, hamr::test::table1::kJxx, hamr::test::table1::kJzz).asDiagonal();
+  a.inertia =
+      Eigen::Vector3d(hamr::test::table1::kJxx, hamr::test::table1::kJxx, hamr::test::table1::kJzz).asDiagonal();
   const std::string spins = "PPNNPPNN";
   for (int i = 0; i < 8; ++i) {
-    Rotor r = vertical_rotor(i + 1, kArm, -45.0 * i, 0.0, spin_of(spins[static_cast<std::size_t>(i)]), kKb,
-                             kKd / kKb, u_max);
+    Rotor r =
+        vertical_rotor(i + 1, kArm, -45.0 * i, 0.0, spin_of(spins[static_cast<std::size_t>(i)]), kKb, kKd / kKb, u_max);
     r.J_p = kJp;
     a.rotors.push_back(r);
   }

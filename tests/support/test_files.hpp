@@ -96,8 +96,8 @@ inline int count_lines(const std::string& s) { return static_cast<int>(std::coun
 inline std::string fake_program(const fs::path& dir, const std::string& name, const std::string& message, int status) {
   const fs::path bin = dir / "bin";
   fs::create_directories(bin);
-  write_text(bin / name, "#!/bin/sh\ncat >/dev/null\necho " + shell_quote(message) + " >&2\nexit " +
-                             std::to_string(status) + "\n");
+  write_text(bin / name,
+             "#!/bin/sh\ncat >/dev/null\necho " + shell_quote(message) + " >&2\nexit " + std::to_string(status) + "\n");
   fs::permissions(bin / name, fs::perms::owner_all);
   return "env PATH=" + shell_quote(bin.string()) + ":\"$PATH\" ";
 }

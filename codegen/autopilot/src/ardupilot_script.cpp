@@ -25,9 +25,9 @@ std::vector<int> testing_order(const Airframe& urdf, const MotorPlan& plan) {
 }  // namespace
 
 int ardupilot_motor_function(int motor) {
-  if (motor <= 8) return 32 + motor;    // k_motor1 .. k_motor8 = 33 .. 40
-  if (motor <= 12) return 73 + motor;   // k_motor9 .. k_motor12 = 82 .. 85
-  return 147 + motor;                   // k_motor13 .. k_motor32 = 160 .. 179
+  if (motor <= 8) return 32 + motor;   // k_motor1 .. k_motor8 = 33 .. 40
+  if (motor <= 12) return 73 + motor;  // k_motor9 .. k_motor12 = 82 .. 85
+  return 147 + motor;                  // k_motor13 .. k_motor32 = 160 .. 179
 }
 
 bool ardupilot_needs_script(const CompiledAirframe& c, const ExportOptions& options) {

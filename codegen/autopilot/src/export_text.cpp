@@ -38,8 +38,8 @@ void require_rotor_count(const CompiledAirframe& c, Autopilot autopilot, int max
   const int n = c.rotor_count();
   if (n <= max) return;
   throw InputError(c.airframe.source_file, std::string("--format ") + to_string(autopilot),
-                   std::to_string(n) + " rotors: " + display_name(autopilot) + " takes at most " +
-                       std::to_string(max) + " (" + where + ")");
+                   std::to_string(n) + " rotors: " + display_name(autopilot) + " takes at most " + std::to_string(max) +
+                       " (" + where + ")");
 }
 
 void comment_line(std::string& out, const std::string& prefix, const std::string& text) {
@@ -58,8 +58,9 @@ std::string lateral_force_comment(const Airframe& a, const MotorMix& M, const st
   if (!(tilt > kZeroFactor)) return "";
   const Eigen::Matrix<double, 2, 4> F = horizontal_force(a, M);
   std::string s;
-  comment_line(s, prefix, "Tilted rotors: up to " + fixed_text(tilt, 4) + " of a rotor's thrust is horizontal. " + autopilot +
-                              "'s");
+  comment_line(
+      s, prefix,
+      "Tilted rotors: up to " + fixed_text(tilt, 4) + " of a rotor's thrust is horizontal. " + autopilot + "'s");
   comment_line(s, prefix, "motor matrix has no lateral force: it neither models nor compensates the horizontal force");
   comment_line(s, prefix, "[N] (hamr body frame, x forward, y left) that a unit command of each column produces:");
   const char* names[4] = {"throttle", "roll", "pitch", "yaw"};

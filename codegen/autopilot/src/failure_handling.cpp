@@ -108,7 +108,8 @@ std::string failure_comment(const std::vector<SingleFailure>& failures, Autopilo
     at = nl == std::string::npos ? nl : nl + 1;
   }
   const bool mix_column = autopilot != Autopilot::PX4;
-  line(std::string("  rotor  hamr                          ") + (mix_column ? "fixed mix  " : "") + display_name(autopilot));
+  line(std::string("  rotor  hamr                          ") + (mix_column ? "fixed mix  " : "") +
+       display_name(autopilot));
   std::vector<int> hamr_ok, hamr_boundary, autopilot_ok, differ;
   for (const SingleFailure& f : failures) {
     char buf[160];

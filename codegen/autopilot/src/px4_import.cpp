@@ -96,10 +96,9 @@ double Importer::value(const std::string& name, const Bounds& b, const std::stri
 void Importer::check_airframe_type() const {
   const auto it = p_.find("CA_AIRFRAME");
   if (it == p_.end() || it->second == 0.0) return;
-  static const char* const kTypes[] = {"Multirotor",           "Fixed-wing",          "Standard VTOL",
-                                       "Tiltrotor VTOL",       "Tailsitter VTOL",     "Rover (Ackermann)",
-                                       "Rover (Differential)", "Motors (6DOF)",       "Multirotor with Tilt",
-                                       "Custom"};
+  static const char* const kTypes[] = {
+      "Multirotor",        "Fixed-wing",           "Standard VTOL", "Tiltrotor VTOL",       "Tailsitter VTOL",
+      "Rover (Ackermann)", "Rover (Differential)", "Motors (6DOF)", "Multirotor with Tilt", "Custom"};
   const double v = it->second;
   std::string what = number_text(v);
   if (v >= 0.0 && v < 10.0 && v == std::floor(v)) what += std::string(" (") + kTypes[static_cast<int>(v)] + ")";
@@ -150,7 +149,8 @@ Px4Rotor Importer::rotor(int i) const {
     refuse(rotor_parameter(i, "AX/AY/AZ"), "(" + number_text(r.axis.x()) + ", " + number_text(r.axis.y()) + ", " +
                                                number_text(r.axis.z()) +
                                                ") is a zero axis: a rotor's thrust needs a direction (length at "
-                                               "least " + number_text(limits::kMinAxisLength) + ")");
+                                               "least " +
+                                               number_text(limits::kMinAxisLength) + ")");
   }
   const std::string ct = rotor_parameter(i, "CT");
   r.ct = value(ct, closed(0.0, kPx4MaxCt, "N"), module);
@@ -163,8 +163,9 @@ Px4Rotor Importer::rotor(int i) const {
   const std::string km = rotor_parameter(i, "KM");
   r.km = value(km, closed(-kPx4MaxKm, kPx4MaxKm, "m"), module);
   if (!(std::fabs(r.km) >= limits::kMomentConstant.lo)) {
-    refuse(km, number_text(r.km) + ": a rotor without reaction torque has no spin direction (KM > 0 for "
-                                    "counter-clockwise, < 0 for clockwise rotors)");
+    refuse(km, number_text(r.km) +
+                   ": a rotor without reaction torque has no spin direction (KM > 0 for "
+                   "counter-clockwise, < 0 for clockwise rotors)");
   }
   return r;
 }
@@ -203,8 +204,7 @@ Eigen::Matrix3d Importer::inertia(const std::vector<Px4Rotor>& rotors, double m)
   if (o_.inertia) {
     const char* axes[3] = {"ixx", "iyy", "izz"};
     for (int k = 0; k < 3; ++k) {
-      require_within((*o_.inertia)(k), limits::kPrincipalInertia, source_, "--inertia",
-                     std::string(axes[k]) + " ");
+      require_within((*o_.inertia)(k), limits::kPrincipalInertia, source_, "--inertia", std::string(axes[k]) + " ");
     }
     return o_.inertia->asDiagonal();
   }
@@ -253,8 +253,8 @@ std::string Importer::urdf(const std::string& robot, const std::vector<Px4Rotor>
   s += "  <link name=\"base_link\">\n    <inertial>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n";
   s += "      <mass value=\"" + urdf_number(m) + "\"/>\n";
   s += "      <inertia ixx=\"" + urdf_number(I(0, 0)) + "\" ixy=\"" + urdf_number(I(0, 1)) + "\" ixz=\"" +
-       urdf_number(I(0, 2)) + "\" iyy=\"" + urdf_number(I(1, 1)) + "\" iyz=\"" + urdf_number(I(1, 2)) +
-       "\" izz=\"" + urdf_number(I(2, 2)) + "\"/>\n";
+       urdf_number(I(0, 2)) + "\" iyy=\"" + urdf_number(I(1, 1)) + "\" iyz=\"" + urdf_number(I(1, 2)) + "\" izz=\"" +
+       urdf_number(I(2, 2)) + "\"/>\n";
   s += "    </inertial>\n  </link>\n";
   for (int i = 0; i < n; ++i) {
     const Px4Rotor& r = rotors[static_cast<std::size_t>(i)];

@@ -23,7 +23,8 @@ std::vector<std::pair<std::string, flightlog::ParamValue>> px4_log_parameters(co
       out.emplace_back(name, static_cast<float>(v));
     }
   }
-  if (const std::optional<double> h = px4_hover_thrust(c.airframe)) out.emplace_back("MPC_THR_HOVER", static_cast<float>(*h));
+  if (const std::optional<double> h = px4_hover_thrust(c.airframe))
+    out.emplace_back("MPC_THR_HOVER", static_cast<float>(*h));
   return out;
 }
 
@@ -54,14 +55,16 @@ assess::LogAirframe log_airframe(const flightlog::FlightLog& log, const std::opt
       std::string problem = "missing from the log";
       if (missing.size() > 1) problem += " (and " + std::to_string(missing.size() - 1) + " more)";
       throw InputError(log.file, missing.front(),
-                       problem + ": the airframe comes from the log's CA_ROTOR_COUNT, CA_ROTORn_PX .. _KM and "
-                                 "MPC_THR_HOVER, or from --airframe FILE.urdf");
+                       problem +
+                           ": the airframe comes from the log's CA_ROTOR_COUNT, CA_ROTORn_PX .. _KM and "
+                           "MPC_THR_HOVER, or from --airframe FILE.urdf");
     }
     Px4ImportOptions o;
     o.gravity = gravity;
     const ImportedAirframe a = import_px4_airframe(params, log.file, o);
     char note[96];
-    std::snprintf(note, sizeof note, "mass %.6g kg from MPC_THR_HOVER %.6g", a.airframe.mass, params.at("MPC_THR_HOVER"));
+    std::snprintf(note, sizeof note, "mass %.6g kg from MPC_THR_HOVER %.6g", a.airframe.mass,
+                  params.at("MPC_THR_HOVER"));
     out.source = {true, log.file, std::string(note) + (a.inertia_estimated ? ", inertia estimated" : "")};
     out.compiled = compile_airframe(a.airframe);
   }

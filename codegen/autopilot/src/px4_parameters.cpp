@@ -49,7 +49,8 @@ std::string px4_parameters(const CompiledAirframe& uc, const ExportOptions& opti
     const Eigen::Vector3d pos = to_frd(r.position - a.com);
     const Eigen::Vector3d axis = to_frd(r.axis);
     const double km = px4_km(r);
-    if (pos.cwiseAbs().maxCoeff() > kPx4MaxPosition) refuse(which + "position beyond PX4's +-100 m (CA_ROTOR*_PX/PY/PZ)");
+    if (pos.cwiseAbs().maxCoeff() > kPx4MaxPosition)
+      refuse(which + "position beyond PX4's +-100 m (CA_ROTOR*_PX/PY/PZ)");
     if (r.u_max > kPx4MaxCt) {
       refuse(which + "u_max " + detail::float32_text(r.u_max) + " N is above PX4's CA_ROTOR*_CT maximum of 100");
     }
@@ -65,8 +66,8 @@ std::string px4_parameters(const CompiledAirframe& uc, const ExportOptions& opti
   auto line = [&s](const std::string& text) { detail::comment_line(s, "#", text); };
   s += "# Onboard parameters for Vehicle 1\n";
   line("");
-  line("PX4 control allocation (multirotor) for airframe '" + detail::comment_safe(a.name) + "', " +
-       std::to_string(n) + " rotors, " + detail::source_text(c) + ",");
+  line("PX4 control allocation (multirotor) for airframe '" + detail::comment_safe(a.name) + "', " + std::to_string(n) +
+       " rotors, " + detail::source_text(c) + ",");
   line("written by `hamr export --format px4`. QGroundControl: Vehicle Setup > Parameters > Tools >");
   line("Load from file (vehicle id 1), then reboot.");
   line("Frame: PX4's FRD body frame (x forward, y right, z down), about the centre of mass; hamr's");

@@ -80,7 +80,9 @@ json sets_json(const controllability::StructureSets& s) {
 struct BoundaryCounts {
   int healthy = 0, single_failures = 0, quadrotors = 0;
   int rated_path = 0, rated_cut = 0, unbounded_path = 0, unbounded_cut = 0;
-  int total() const { return healthy + single_failures + quadrotors + rated_path + rated_cut + unbounded_path + unbounded_cut; }
+  int total() const {
+    return healthy + single_failures + quadrotors + rated_path + rated_cut + unbounded_path + unbounded_cut;
+  }
 };
 
 BoundaryCounts boundary_counts(const CompiledAirframe& c) {
@@ -221,12 +223,11 @@ std::string summary(const CompiledAirframe& c) {
   std::snprintf(line, sizeof line, "%s: %d rotors, mass %.4g kg, thrust-to-weight %.3g\n", printable(a.name).c_str(),
                 a.rotor_count(), a.mass, lift / (a.mass * a.gravity));
   s << line;
-  std::snprintf(line, sizeof line, "  ACAI healthy %.6g N (%s); single failures tolerated: %d of %d\n",
-                c.healthy.acai, c.healthy.controllable ? "controllable" : "NOT controllable", tolerated,
-                a.rotor_count());
+  std::snprintf(line, sizeof line, "  ACAI healthy %.6g N (%s); single failures tolerated: %d of %d\n", c.healthy.acai,
+                c.healthy.controllable ? "controllable" : "NOT controllable", tolerated, a.rotor_count());
   s << line;
-  s << "  controllable quadrotors: " << c.controllable_quadrotors.size() << "; rated min path/cut sets: "
-    << c.rated.min_path_sets.size() << "/" << c.rated.min_cut_sets.size()
+  s << "  controllable quadrotors: " << c.controllable_quadrotors.size()
+    << "; rated min path/cut sets: " << c.rated.min_path_sets.size() << "/" << c.rated.min_cut_sets.size()
     << "; unbounded: " << c.unbounded.min_path_sets.size() << "/" << c.unbounded.min_cut_sets.size() << "\n";
   const BoundaryCounts b = boundary_counts(c);
   std::snprintf(line, sizeof line, "  verdict margin %.3g N (%s), volume tolerance %.3g; boundary decisions: %d",
@@ -257,8 +258,8 @@ std::string summary(const CompiledAirframe& c) {
 
 std::string rbd_dot(const CompiledAirframe& c) {
   if (c.structure) return reliability::rbd_dot(*c.structure, c.meshes, c.airframe.name);
-  return "graph rbd {\n  label=" + dot_string(c.airframe.name + ": no controllable rotor set, no reliability block diagram") +
-         ";\n}\n";
+  return "graph rbd {\n  label=" +
+         dot_string(c.airframe.name + ": no controllable rotor set, no reliability block diagram") + ";\n}\n";
 }
 
 WrittenOutputs write_outputs(const CompiledAirframe& c, AtomicOutput& out, bool svg,
@@ -293,10 +294,8 @@ WrittenOutputs write_outputs(const CompiledAirframe& c, AtomicOutput& out, bool 
   }
   // The DOT text on standard input, the SVG from standard output: no file
   // name reaches dot's command line.
-  const ProcessResult r = run_process({.argv = {program->string(), "-Tsvg"},
-                                       .input = dot,
-                                       .capture_output = true,
-                                       .timeout = dot_timeout});
+  const ProcessResult r =
+      run_process({.argv = {program->string(), "-Tsvg"}, .input = dot, .capture_output = true, .timeout = dot_timeout});
   if (r.timed_out) {
     result.dot_timed_out = r.reason();
     return result;

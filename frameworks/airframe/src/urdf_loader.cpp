@@ -139,7 +139,8 @@ void parse_xml(const std::string& text, std::size_t max_links, UrdfDocument& doc
   doc.robot = robot;
   // Every name of the file by the one rule (hamr/core/names.hpp), before any use.
   // (A missing name attribute is urdfdom's to report, in step 4.)
-  if (const char* robot_name = robot->Attribute("name")) check_name(robot_name, doc.file, "robot name" + at_line(robot));
+  if (const char* robot_name = robot->Attribute("name"))
+    check_name(robot_name, doc.file, "robot name" + at_line(robot));
   doc.robot_element = "robot " + name_of(robot);
   for (const char* tag : {"joint", "link"}) {
     auto& by_name = std::string_view(tag) == "joint" ? doc.joints : doc.links;
@@ -165,9 +166,9 @@ void parse_xml(const std::string& text, std::size_t max_links, UrdfDocument& doc
 /// An element's name for messages, "joint 'c1' <origin>", built only when a
 /// message needs it (the checks below run for every link and joint).
 struct ElementName {
-  const char* kind;          ///< "link", "joint"
-  const XMLElement* owner;   ///< the <link> or <joint>
-  const char* path;          ///< "", " <inertial>", " <inertial> <mass>", ...
+  const char* kind;         ///< "link", "joint"
+  const XMLElement* owner;  ///< the <link> or <joint>
+  const char* path;         ///< "", " <inertial>", " <inertial> <mass>", ...
   std::string text() const { return std::string(kind) + " " + name_of(owner) + path; }
 };
 
@@ -330,9 +331,7 @@ class CapturingOutputHandler final : public console_bridge::OutputHandler {
 class ConsoleCapture {
  public:
   explicit ConsoleCapture(CapturingOutputHandler* handler)
-      : lock_(mutex()),
-        previous_(console_bridge::getOutputHandler()),
-        level_(console_bridge::getLogLevel()) {
+      : lock_(mutex()), previous_(console_bridge::getOutputHandler()), level_(console_bridge::getLogLevel()) {
     console_bridge::useOutputHandler(handler);
     console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
   }
@@ -430,8 +429,8 @@ struct MassProperties {
 struct LinkMass {
   std::string name;
   double m;
-  Eigen::Vector3d c;   ///< CoM in the base frame
-  Eigen::Matrix3d I;   ///< about its CoM, base axes
+  Eigen::Vector3d c;  ///< CoM in the base frame
+  Eigen::Matrix3d I;  ///< about its CoM, base axes
 };
 
 /// Composite of rigid bodies: M = sum m_i, c = sum m_i c_i / M,
@@ -474,7 +473,7 @@ MassProperties composite(const std::vector<LinkMass>& links) {
 
 struct MotorBlock {
   const XMLElement* plugin = nullptr;
-  std::string element;          ///< "plugin 'name' (line n)" for messages
+  std::string element;  ///< "plugin 'name' (line n)" for messages
   std::string joint;
   std::optional<std::string> link;
   Spin spin = Spin::CW;
@@ -631,9 +630,9 @@ MassProperties composite_mass(const UrdfDocument& doc, const urdf::ModelInterfac
     if (scale > 0.0) {
       const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues()(0);
       if (lmin < -1e-12 * scale) {
-        throw InputError(doc.file, el(),
-                         "inertia tensor is not positive semi-definite (smallest principal moment " + approx_text(lmin) +
-                             ")");
+        throw InputError(
+            doc.file, el(),
+            "inertia tensor is not positive semi-definite (smallest principal moment " + approx_text(lmin) + ")");
       }
     }
     const auto lf = frames.find(name);
@@ -665,14 +664,16 @@ std::vector<Rotor> make_rotors(const UrdfDocument& doc, const urdf::ModelInterfa
     const urdf::JointConstSharedPtr j = model.getJoint(b.joint);
     if (!j) throw InputError(file, b.element, "jointName " + quote(b.joint) + " names no joint of the URDF");
     if (const auto [it, fresh] = by_joint.emplace(b.joint, &b); !fresh) {
-      throw InputError(file, b.element,
-                       "duplicate rotor: joint " + quote(b.joint) + " already carries the rotor of " + it->second->element);
+      throw InputError(
+          file, b.element,
+          "duplicate rotor: joint " + quote(b.joint) + " already carries the rotor of " + it->second->element);
     }
     const std::string jel = doc.joint_element(b.joint);
     if (j->type != urdf::Joint::CONTINUOUS && j->type != urdf::Joint::REVOLUTE) {
       throw InputError(file, jel,
-                       "rotor joint (of " + b.element + ") must be 'continuous' or 'revolute' (a rotor spins about "
-                       "the joint axis; fixed, prismatic, planar and floating joints have no spin axis)");
+                       "rotor joint (of " + b.element +
+                           ") must be 'continuous' or 'revolute' (a rotor spins about "
+                           "the joint axis; fixed, prismatic, planar and floating joints have no spin axis)");
     }
     const auto xit = doc.joints.find(b.joint);
     if (xit == doc.joints.end() || !xit->second->FirstChildElement("axis")) {
@@ -796,23 +797,22 @@ Airframe load_airframe(const std::string& path, const LoadOptions& options) {
   return load_airframe_from_string(read_input_file(path, limits::kAirframeFile), path, options);
 }
 
-Airframe load_airframe_from_string(const std::string& urdf_xml, const std::string& path,
-                                   const LoadOptions& options) {
+Airframe load_airframe_from_string(const std::string& urdf_xml, const std::string& path, const LoadOptions& options) {
   if (!(std::isfinite(options.gravity) && limits::kGravity.contains(options.gravity))) {
     throw std::invalid_argument("load_airframe: LoadOptions::gravity " + limits::kGravity.violation(options.gravity));
   }
   UrdfDocument doc;
   doc.file = path;
-  parse_xml(urdf_xml, options.max_links, doc);                                // 1
-  check_numbers(doc);                                                         // 2
-  check_tree(doc);                                                            // 3
+  parse_xml(urdf_xml, options.max_links, doc);                                    // 1
+  check_numbers(doc);                                                             // 2
+  check_tree(doc);                                                                // 3
   const urdf::ModelInterfaceSharedPtr model = parse_with_urdfdom(urdf_xml, doc);  // 4
-  const std::vector<MotorBlock> blocks = read_motor_blocks(doc);             // 5
-  const LinkFrames frames = compose_link_frames(doc, *model);                // 6
-  const MassProperties mp = composite_mass(doc, *model, frames);             // 7
-  std::vector<Rotor> rotors = make_rotors(doc, *model, frames, blocks);      // 8
-  number_rotors(doc, blocks, rotors);                                        // 9
-  check_hover(doc, rotors, mp, options.gravity);                             // 10
+  const std::vector<MotorBlock> blocks = read_motor_blocks(doc);                  // 5
+  const LinkFrames frames = compose_link_frames(doc, *model);                     // 6
+  const MassProperties mp = composite_mass(doc, *model, frames);                  // 7
+  std::vector<Rotor> rotors = make_rotors(doc, *model, frames, blocks);           // 8
+  number_rotors(doc, blocks, rotors);                                             // 9
+  check_hover(doc, rotors, mp, options.gravity);                                  // 10
 
   Airframe af;
   af.name = model->getName();

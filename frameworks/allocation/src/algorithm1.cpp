@@ -25,8 +25,7 @@ void clamp_into(Eigen::Ref<Eigen::VectorXd> u, const Eigen::Ref<const Eigen::Vec
 }
 
 /// B u without temporaries.
-Eigen::Vector4d apply(const Eigen::Ref<const EffectivenessMatrix>& B,
-                      const Eigen::Ref<const Eigen::VectorXd>& u) {
+Eigen::Vector4d apply(const Eigen::Ref<const EffectivenessMatrix>& B, const Eigen::Ref<const Eigen::VectorXd>& u) {
   Eigen::Vector4d v = Eigen::Vector4d::Zero();
   for (Eigen::Index i = 0; i < B.cols(); ++i) v += B.col(i) * u[i];
   return v;
@@ -59,8 +58,7 @@ std::array<Eigen::Vector4d, 2> partition_thrust_torque(const Eigen::Vector4d& u_
   return {Eigen::Vector4d(u_v[0], 0.0, 0.0, 0.0), Eigen::Vector4d(0.0, u_v[1], u_v[2], u_v[3])};
 }
 
-bool within_bounds(const Eigen::Ref<const Eigen::VectorXd>& u_T,
-                   const Eigen::Ref<const Eigen::VectorXd>& u_min,
+bool within_bounds(const Eigen::Ref<const Eigen::VectorXd>& u_T, const Eigen::Ref<const Eigen::VectorXd>& u_min,
                    const Eigen::Ref<const Eigen::VectorXd>& u_max, double tol) {
   for (Eigen::Index i = 0; i < u_T.size(); ++i) {
     if (!(u_T[i] >= u_min[i] - tol && u_T[i] <= u_max[i] + tol)) return false;
@@ -70,8 +68,8 @@ bool within_bounds(const Eigen::Ref<const Eigen::VectorXd>& u_T,
 
 Algorithm1Workspace::Algorithm1Workspace(int n) {
   if (n < 1 || n > kMaxRotors) {
-    throw std::invalid_argument("Algorithm1Workspace: rotor count " + std::to_string(n) +
-                                " outside [1, " + std::to_string(kMaxRotors) + "]");
+    throw std::invalid_argument("Algorithm1Workspace: rotor count " + std::to_string(n) + " outside [1, " +
+                                std::to_string(kMaxRotors) + "]");
   }
   part = Eigen::VectorXd::Zero(n);
   identity = Eigen::VectorXd::Ones(n);
@@ -90,18 +88,15 @@ const GeneralizedInverseFactor& Algorithm1Workspace::factor_for(const Eigen::Ref
   return f;
 }
 
-void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
-                std::span<const VirtualControlPart> parts,
-                const Eigen::Ref<const Eigen::VectorXd>& u_min,
-                const Eigen::Ref<const Eigen::VectorXd>& u_max, const AllocationOptions& options,
-                Algorithm1Workspace& workspace, AllocationResult& out) {
+void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA, std::span<const VirtualControlPart> parts,
+                const Eigen::Ref<const Eigen::VectorXd>& u_min, const Eigen::Ref<const Eigen::VectorXd>& u_max,
+                const AllocationOptions& options, Algorithm1Workspace& workspace, AllocationResult& out) {
   const Eigen::Index n = B_CA.cols();
   detail::check_rotor_bounds(n, u_min, u_max, -1, "Algorithm 1: ");
   if (parts.empty()) throw std::invalid_argument("Algorithm 1: no sub-vectors u_v,i (30)");
   if (workspace.rotor_count() != n) {
-    throw std::invalid_argument("Algorithm 1: workspace made for " +
-                                std::to_string(workspace.rotor_count()) + " rotors, B_CA has " +
-                                std::to_string(n));
+    throw std::invalid_argument("Algorithm 1: workspace made for " + std::to_string(workspace.rotor_count()) +
+                                " rotors, B_CA has " + std::to_string(n));
   }
   if (!(options.bound_tolerance >= 0.0 && std::isfinite(options.bound_tolerance))) {
     throw std::invalid_argument("Algorithm 1: bound_tolerance must be finite and >= 0");
@@ -111,15 +106,13 @@ void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const auto& W = parts[p].W_inv;
     if (W.size() != n) {
-      throw std::invalid_argument("Algorithm 1: W_" + std::to_string(p + 1) + "_inv has " +
-                                  std::to_string(W.size()) + " entries, expected " +
-                                  std::to_string(n));
+      throw std::invalid_argument("Algorithm 1: W_" + std::to_string(p + 1) + "_inv has " + std::to_string(W.size()) +
+                                  " entries, expected " + std::to_string(n));
     }
     for (Eigen::Index i = 0; i < n; ++i) {
       if (!(W[i] >= 0.0 && std::isfinite(W[i]))) {
-        throw std::invalid_argument("Algorithm 1: W_" + std::to_string(p + 1) + "_inv entry " +
-                                    std::to_string(i + 1) + " = " + std::to_string(W[i]) +
-                                    " is not a finite non-negative weight");
+        throw std::invalid_argument("Algorithm 1: W_" + std::to_string(p + 1) + "_inv entry " + std::to_string(i + 1) +
+                                    " = " + std::to_string(W[i]) + " is not a finite non-negative weight");
       }
     }
     if (!parts[p].u_v.allFinite()) {
@@ -185,16 +178,15 @@ void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
   const AllocationStatus status = last_singular ? AllocationStatus::Singular : AllocationStatus::Saturated;
   if (d == Desaturation::Prioritized) {
     // Stage 5: lexicographic bounded solve, roll/pitch > thrust > yaw.
-    const PrioritizedReport p = prioritized_bounded_least_squares(B_CA, u_v, u_min, u_max, u, kAttitudeThrustYaw,
-                                                                  options.rcond_threshold);
+    const PrioritizedReport p =
+        prioritized_bounded_least_squares(B_CA, u_v, u_min, u_max, u, kAttitudeThrustYaw, options.rcond_threshold);
     out.bls_solves = p.solves;
     out.bls_converged = p.converged;
     finish(status, AllocationStage::Prioritized);
     return;
   }
   // Stage 4: bounded least squares (exact whenever (26) has a bounded solution).
-  const BoundedLeastSquaresReport bls =
-      bounded_least_squares(B_CA, u_v, u_min, u_max, u, options.rcond_threshold);
+  const BoundedLeastSquaresReport bls = bounded_least_squares(B_CA, u_v, u_min, u_max, u, options.rcond_threshold);
   out.bls_solves = bls.solves;
   out.bls_converged = bls.converged;
   finish(status, AllocationStage::BoundedLeastSquares);

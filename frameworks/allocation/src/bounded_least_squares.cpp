@@ -86,8 +86,8 @@ void check_rotor_bounds(Eigen::Index n, const Eigen::Ref<const Eigen::VectorXd>&
 
 void check_bounded_problem(const Eigen::Ref<const EffectivenessMatrix>& B, const Eigen::Vector4d& u_v,
                            const Eigen::Ref<const Eigen::VectorXd>& u_min,
-                           const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size,
-                           double rcond_threshold, const char* who) {
+                           const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size, double rcond_threshold,
+                           const char* who) {
   check_rotor_bounds(B.cols(), u_min, u_max, u_size, who);
   const auto w = [who] { return std::string(who); };
   if (!u_v.allFinite() || !B.allFinite()) throw std::invalid_argument(w() + "u_v or B_CA is not finite");

@@ -24,8 +24,8 @@ using QpRotors = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRotors, 1>;
 
 /// mu = (A_F A_F^T)^{-1} rhs over the free columns: LDL^T when well
 /// conditioned, the eigen-decomposition pseudo-inverse otherwise.
-Eigen::Vector4d qp_solve_free(const QpColumns& A, const std::array<QpBound, kMaxRotors>& state, const Eigen::Vector4d& rhs,
-                           double rcond_threshold) {
+Eigen::Vector4d qp_solve_free(const QpColumns& A, const std::array<QpBound, kMaxRotors>& state,
+                              const Eigen::Vector4d& rhs, double rcond_threshold) {
   Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
   for (Eigen::Index i = 0; i < A.cols(); ++i) {
     if (state[static_cast<std::size_t>(i)] == QpBound::Free) M.noalias() += A.col(i) * A.col(i).transpose();
@@ -103,7 +103,7 @@ QuadraticAllocationReport bounded_quadratic_allocation(const Eigen::Ref<const Ef
       u[i] = b == QpBound::Fixed   ? 0.0
              : b == QpBound::Lower ? u_min[i]
              : b == QpBound::Upper ? u_max[i]
-                                 : std::clamp(x[i] / root[i], u_min[i], u_max[i]);
+                                   : std::clamp(x[i] / root[i], u_min[i], u_max[i]);
     }
   };
 

@@ -14,8 +14,8 @@ namespace {
 int checked_rotor_count(const EffectivenessMatrix& B_str) {
   const Eigen::Index n = B_str.cols();
   if (n < 1 || n > kMaxRotors) {
-    throw std::invalid_argument("ControlAllocator: B_str has " + std::to_string(n) +
-                                " columns, expected 1.." + std::to_string(kMaxRotors));
+    throw std::invalid_argument("ControlAllocator: B_str has " + std::to_string(n) + " columns, expected 1.." +
+                                std::to_string(kMaxRotors));
   }
   if (!B_str.allFinite()) throw std::invalid_argument("ControlAllocator: B_str is not finite");
   return static_cast<int>(n);
@@ -27,8 +27,8 @@ ControlAllocator::ControlAllocator(const EffectivenessMatrix& B_str, const Eigen
     : B_str_(B_str), B_CA_(B_str), workspace_(checked_rotor_count(B_str)) {
   const Eigen::Index n = B_str_.cols();
   if (u_max.size() != n) {
-    throw std::invalid_argument("ControlAllocator: u_max has " + std::to_string(u_max.size()) +
-                                " entries, B_str has " + std::to_string(n) + " columns");
+    throw std::invalid_argument("ControlAllocator: u_max has " + std::to_string(u_max.size()) + " entries, B_str has " +
+                                std::to_string(n) + " columns");
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!(u_max[i] > 0.0 && std::isfinite(u_max[i]))) {
@@ -49,22 +49,18 @@ AllocationResult ControlAllocator::make_result() const {
   return r;
 }
 
-void ControlAllocator::allocate(const Eigen::Vector4d& u_v,
-                                const Eigen::Ref<const Eigen::VectorXd>& xi,
+void ControlAllocator::allocate(const Eigen::Vector4d& u_v, const Eigen::Ref<const Eigen::VectorXd>& xi,
                                 const AllocationWeights& weights, const AllocationOptions& options,
                                 AllocationResult& out) {
   const Eigen::Index n = B_str_.cols();
   if (weights.W1_inv.size() != n || (weights.partitioned && weights.W2_inv.size() != n)) {
-    throw std::invalid_argument("ControlAllocator: weights have " +
-                                std::to_string(weights.W1_inv.size()) + "/" +
-                                std::to_string(weights.W2_inv.size()) + " entries, expected " +
-                                std::to_string(n));
+    throw std::invalid_argument("ControlAllocator: weights have " + std::to_string(weights.W1_inv.size()) + "/" +
+                                std::to_string(weights.W2_inv.size()) + " entries, expected " + std::to_string(n));
   }
   effective_matrix(B_str_, xi, B_CA_);  // (28), checks xi
   if (weights.partitioned) {
     const std::array<Eigen::Vector4d, 2> u = partition_thrust_torque(u_v);  // (44)
-    const std::array<VirtualControlPart, 2> parts{
-        {{u[0], weights.W1_inv}, {u[1], weights.W2_inv}}};
+    const std::array<VirtualControlPart, 2> parts{{{u[0], weights.W1_inv}, {u[1], weights.W2_inv}}};
     algorithm1(B_CA_, parts, u_min_, u_max_, options, workspace_, out);
   } else {
     const std::array<VirtualControlPart, 1> parts{{{u_v, weights.W1_inv}}};
@@ -72,10 +68,8 @@ void ControlAllocator::allocate(const Eigen::Vector4d& u_v,
   }
 }
 
-AllocationResult ControlAllocator::allocate(const Eigen::Vector4d& u_v,
-                                            const Eigen::Ref<const Eigen::VectorXd>& xi,
-                                            const AllocationWeights& weights,
-                                            const AllocationOptions& options) {
+AllocationResult ControlAllocator::allocate(const Eigen::Vector4d& u_v, const Eigen::Ref<const Eigen::VectorXd>& xi,
+                                            const AllocationWeights& weights, const AllocationOptions& options) {
   AllocationResult r = make_result();
   allocate(u_v, xi, weights, options, r);
   return r;

@@ -8,17 +8,17 @@
 
 namespace hamr::allocation {
 
-void effective_matrix(const Eigen::Ref<const EffectivenessMatrix>& B_str,
-                      const Eigen::Ref<const Eigen::VectorXd>& xi, EffectivenessMatrix& B_CA) {
+void effective_matrix(const Eigen::Ref<const EffectivenessMatrix>& B_str, const Eigen::Ref<const Eigen::VectorXd>& xi,
+                      EffectivenessMatrix& B_CA) {
   const Eigen::Index n = B_str.cols();
   if (xi.size() != n) {
-    throw std::invalid_argument("effective_matrix: xi has " + std::to_string(xi.size()) +
-                                " entries, B_str has " + std::to_string(n) + " columns");
+    throw std::invalid_argument("effective_matrix: xi has " + std::to_string(xi.size()) + " entries, B_str has " +
+                                std::to_string(n) + " columns");
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!(xi[i] >= 0.0 && xi[i] <= 1.0)) {
-      throw std::invalid_argument("effective_matrix: xi_" + std::to_string(i + 1) + " = " +
-                                  std::to_string(xi[i]) + " is not in [0, 1]");
+      throw std::invalid_argument("effective_matrix: xi_" + std::to_string(i + 1) + " = " + std::to_string(xi[i]) +
+                                  " is not in [0, 1]");
     }
   }
   if (B_CA.cols() != n) B_CA.resize(4, n);
@@ -32,9 +32,8 @@ void check_inputs(const Eigen::Ref<const EffectivenessMatrix>& B_CA, const Eigen
                   Eigen::Index u_T_size, double rcond_threshold) {
   const Eigen::Index n = B_CA.cols();
   if (W_inv.size() != n || u_T_size != n) {
-    throw std::invalid_argument("generalized inverse (27): W_inv has " +
-                                std::to_string(W_inv.size()) + " entries and u_T " +
-                                std::to_string(u_T_size) + ", B_CA has " + std::to_string(n) +
+    throw std::invalid_argument("generalized inverse (27): W_inv has " + std::to_string(W_inv.size()) +
+                                " entries and u_T " + std::to_string(u_T_size) + ", B_CA has " + std::to_string(n) +
                                 " columns");
   }
   if (!(rcond_threshold > 0.0 && rcond_threshold < 1.0)) {
@@ -42,17 +41,17 @@ void check_inputs(const Eigen::Ref<const EffectivenessMatrix>& B_CA, const Eigen
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!(W_inv[i] >= 0.0 && std::isfinite(W_inv[i]))) {
-      throw std::invalid_argument("generalized inverse (27): W_inv_" + std::to_string(i + 1) +
-                                  " = " + std::to_string(W_inv[i]) +
-                                  " is not a finite non-negative weight");
+      throw std::invalid_argument("generalized inverse (27): W_inv_" + std::to_string(i + 1) + " = " +
+                                  std::to_string(W_inv[i]) + " is not a finite non-negative weight");
     }
   }
 }
 
 /// M of (27) equilibrated (d) and factorised (ldlt); status Regular when M is
 /// regular and well conditioned.
-InverseReport factor_M(const Eigen::Ref<const EffectivenessMatrix>& B_CA, const Eigen::Ref<const Eigen::VectorXd>& W_inv,
-                       double rcond_threshold, Eigen::Vector4d& d, Eigen::LDLT<Eigen::Matrix4d>& ldlt) {
+InverseReport factor_M(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
+                       const Eigen::Ref<const Eigen::VectorXd>& W_inv, double rcond_threshold, Eigen::Vector4d& d,
+                       Eigen::LDLT<Eigen::Matrix4d>& ldlt) {
   InverseReport report;
   // M = B_CA W_inv B_CA^T = sum_i W_inv_i b_i b_i^T (fixed-size, no temporaries).
   Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
@@ -126,9 +125,8 @@ InverseReport GeneralizedInverseFactor::solve(const Eigen::Vector4d& u_v, Eigen:
 }
 
 InverseReport solve_generalized_inverse(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
-                                        const Eigen::Ref<const Eigen::VectorXd>& W_inv,
-                                        const Eigen::Vector4d& u_v, Eigen::Ref<Eigen::VectorXd> u_T,
-                                        double rcond_threshold) {
+                                        const Eigen::Ref<const Eigen::VectorXd>& W_inv, const Eigen::Vector4d& u_v,
+                                        Eigen::Ref<Eigen::VectorXd> u_T, double rcond_threshold) {
   check_inputs(B_CA, W_inv, u_T.size(), rcond_threshold);
   if (!u_v.allFinite()) throw std::invalid_argument("generalized inverse (27): u_v is not finite");
   Eigen::Vector4d d = Eigen::Vector4d::Zero();
@@ -138,8 +136,8 @@ InverseReport solve_generalized_inverse(const Eigen::Ref<const EffectivenessMatr
 }
 
 GeneralizedInverseResult generalized_inverse(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
-                                             const Eigen::Ref<const Eigen::VectorXd>& W_inv,
-                                             const Eigen::Vector4d& u_v, double rcond_threshold) {
+                                             const Eigen::Ref<const Eigen::VectorXd>& W_inv, const Eigen::Vector4d& u_v,
+                                             double rcond_threshold) {
   GeneralizedInverseResult result;
   result.u_T = Eigen::VectorXd::Zero(B_CA.cols());
   const InverseReport r = solve_generalized_inverse(B_CA, W_inv, u_v, result.u_T, rcond_threshold);

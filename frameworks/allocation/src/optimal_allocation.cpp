@@ -26,22 +26,24 @@ double optimal_probability(double x, const char* what, Eigen::Index i) {
 
 void optimal_check_size(Eigen::Index got, Eigen::Index n, const char* what) {
   if (got != n) {
-    throw std::invalid_argument(std::string(kOptimalWho) + what + " has " + std::to_string(got) + " entries, expected " +
-                                std::to_string(n));
+    throw std::invalid_argument(std::string(kOptimalWho) + what + " has " + std::to_string(got) +
+                                " entries, expected " + std::to_string(n));
   }
 }
 
 }  // namespace
 
 void check(const OptimalAllocationParameters& p) {
-  if (!(p.weight >= 0.0 && p.weight <= 1.0)) throw std::invalid_argument(std::string(kOptimalWho) + "weight must be in [0, 1]");
+  if (!(p.weight >= 0.0 && p.weight <= 1.0))
+    throw std::invalid_argument(std::string(kOptimalWho) + "weight must be in [0, 1]");
   if (!(std::isfinite(p.authority) && p.authority >= 0.0)) {
     throw std::invalid_argument(std::string(kOptimalWho) + "authority must be finite and >= 0");
   }
   if (!(std::isfinite(p.concentration) && p.concentration >= 0.0)) {
     throw std::invalid_argument(std::string(kOptimalWho) + "concentration must be finite and >= 0");
   }
-  if (!(p.R_th > 0.0 && p.R_th <= 1.0)) throw std::invalid_argument(std::string(kOptimalWho) + "R_th must be in (0, 1]");
+  if (!(p.R_th > 0.0 && p.R_th <= 1.0))
+    throw std::invalid_argument(std::string(kOptimalWho) + "R_th must be in (0, 1]");
 }
 
 int protected_rotor(const Eigen::Ref<const Eigen::VectorXd>& R, const Eigen::Ref<const Eigen::VectorXd>& xi,
@@ -62,8 +64,7 @@ int protected_rotor(const Eigen::Ref<const Eigen::VectorXd>& R, const Eigen::Ref
   return k;
 }
 
-void predicted_loss_direction(const Eigen::Ref<const Eigen::VectorXd>& I_B,
-                              const Eigen::Ref<const Eigen::VectorXd>& R,
+void predicted_loss_direction(const Eigen::Ref<const Eigen::VectorXd>& I_B, const Eigen::Ref<const Eigen::VectorXd>& R,
                               const Eigen::Ref<const Eigen::VectorXd>& xi, const OptimalAllocationParameters& params,
                               Eigen::Ref<Eigen::VectorXd> p) {
   check(params);
@@ -88,7 +89,8 @@ void predicted_loss_direction(const Eigen::Ref<const Eigen::VectorXd>& I_B,
   // Every rotor as close to R_th as k (symmetric inputs, symmetric answers).
   const double margin = std::log(std::clamp(R[k], 0.0, 1.0) / params.R_th);
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (xi[i] > 0.0 && std::log(std::clamp(R[i], 0.0, 1.0) / params.R_th) <= margin * (1.0 + 1e-12)) p[i] += params.weight;
+    if (xi[i] > 0.0 && std::log(std::clamp(R[i], 0.0, 1.0) / params.R_th) <= margin * (1.0 + 1e-12))
+      p[i] += params.weight;
   }
 }
 
@@ -96,8 +98,8 @@ OptimalAllocator::OptimalAllocator(const EffectivenessMatrix& B_str, const Eigen
     : B_str_(B_str), B_CA_(B_str) {
   const Eigen::Index n = B_str.cols();
   if (n < 1 || n > kMaxRotors || !B_str.allFinite()) {
-    throw std::invalid_argument(std::string(kOptimalWho) + "B_str must be finite with 1.." + std::to_string(kMaxRotors) +
-                                " columns");
+    throw std::invalid_argument(std::string(kOptimalWho) + "B_str must be finite with 1.." +
+                                std::to_string(kMaxRotors) + " columns");
   }
   optimal_check_size(u_max.size(), n, "u_max");
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -151,4 +153,3 @@ QuadraticAllocationReport OptimalAllocator::allocate(const Eigen::Vector4d& u_v,
 }
 
 }  // namespace hamr::allocation
-

@@ -12,17 +12,16 @@ namespace {
 /// Checks a probability-like value (I_B_i or R_i) and clamps rounding excess.
 double probability(double x, const char* what, Eigen::Index i) {
   if (!(std::isfinite(x) && x >= -kProbabilityTolerance && x <= 1.0 + kProbabilityTolerance)) {
-    throw std::invalid_argument(std::string("allocation policy: ") + what + "_" +
-                                std::to_string(i + 1) + " = " + std::to_string(x) +
-                                " is not in [0, 1]");
+    throw std::invalid_argument(std::string("allocation policy: ") + what + "_" + std::to_string(i + 1) + " = " +
+                                std::to_string(x) + " is not in [0, 1]");
   }
   return std::clamp(x, 0.0, 1.0);
 }
 
 void check_sizes(Eigen::Index in, Eigen::Index out) {
   if (in != out) {
-    throw std::invalid_argument("allocation policy: input has " + std::to_string(in) +
-                                " entries, output " + std::to_string(out));
+    throw std::invalid_argument("allocation policy: input has " + std::to_string(in) + " entries, output " +
+                                std::to_string(out));
   }
 }
 
@@ -45,8 +44,7 @@ void weights_case_A(const Eigen::Ref<const Eigen::VectorXd>& I_B, Eigen::Ref<Eig
   for (Eigen::Index i = 0; i < I_B.size(); ++i) out[i] = 1.0 - probability(I_B[i], "I_B", i);
 }
 
-void weights_case_A_star_2(const Eigen::Ref<const Eigen::VectorXd>& I_B,
-                           Eigen::Ref<Eigen::VectorXd> out) {
+void weights_case_A_star_2(const Eigen::Ref<const Eigen::VectorXd>& I_B, Eigen::Ref<Eigen::VectorXd> out) {
   check_sizes(I_B.size(), out.size());
   for (Eigen::Index i = 0; i < I_B.size(); ++i) {
     const double w = 1.0 - probability(I_B[i], "I_B", i);
@@ -63,8 +61,7 @@ void weights_case_B(const Eigen::Ref<const Eigen::VectorXd>& R, Eigen::Ref<Eigen
   }
 }
 
-void weights_case_B_star_2(const Eigen::Ref<const Eigen::VectorXd>& R,
-                           Eigen::Ref<Eigen::VectorXd> out) {
+void weights_case_B_star_2(const Eigen::Ref<const Eigen::VectorXd>& R, Eigen::Ref<Eigen::VectorXd> out) {
   check_sizes(R.size(), out.size());
   for (Eigen::Index i = 0; i < R.size(); ++i) {
     const double r = probability(R[i], "R", i);
@@ -72,13 +69,12 @@ void weights_case_B_star_2(const Eigen::Ref<const Eigen::VectorXd>& R,
   }
 }
 
-void policy_weights(Policy p, const Eigen::Ref<const Eigen::VectorXd>& I_B,
-                    const Eigen::Ref<const Eigen::VectorXd>& R, AllocationWeights& out) {
+void policy_weights(Policy p, const Eigen::Ref<const Eigen::VectorXd>& I_B, const Eigen::Ref<const Eigen::VectorXd>& R,
+                    AllocationWeights& out) {
   const Eigen::Index n = I_B.size();
   if (n < 1 || R.size() != n) {
-    throw std::invalid_argument("allocation policy: I_B has " + std::to_string(n) +
-                                " entries and R " + std::to_string(R.size()) +
-                                " (need the same size >= 1)");
+    throw std::invalid_argument("allocation policy: I_B has " + std::to_string(n) + " entries and R " +
+                                std::to_string(R.size()) + " (need the same size >= 1)");
   }
   check_all(I_B, "I_B");
   check_all(R, "R");

@@ -48,8 +48,8 @@ struct EqualityBasis {
   Eigen::Matrix<double, Eigen::Dynamic, 4, 0, kMaxRotors, 4> w;  ///< columns w_k, k < rank
 };
 
-void equality_basis(const Eigen::Ref<const EffectivenessMatrix>& B, const RotorBounds& state,
-                    const Eigen::Vector4d& E, double rcond_threshold, EqualityBasis& basis) {
+void equality_basis(const Eigen::Ref<const EffectivenessMatrix>& B, const RotorBounds& state, const Eigen::Vector4d& E,
+                    double rcond_threshold, EqualityBasis& basis) {
   const Eigen::Index n = B.cols();
   Eigen::Matrix4d gram = Eigen::Matrix4d::Zero();
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -78,13 +78,13 @@ void equality_basis(const Eigen::Ref<const EffectivenessMatrix>& B, const RotorB
 
 /// The multipliers mu = M_E^+ B_{E,F} (B_{L,F}^T r_L) of the equality rows.
 Eigen::Vector4d equality_multipliers(const Eigen::Ref<const EffectivenessMatrix>& B, const RotorBounds& state,
-                                     const Eigen::Vector4d& L, const Eigen::Vector4d& r_L,
-                                     const EqualityBasis& basis) {
+                                     const Eigen::Vector4d& L, const Eigen::Vector4d& r_L, const EqualityBasis& basis) {
   Eigen::Vector4d mu = Eigen::Vector4d::Zero();
   for (int k = 0; k < basis.rank; ++k) {
     double s = 0.0;  // w_k . (B_L^T r_L)
     for (Eigen::Index i = 0; i < B.cols(); ++i) {
-      if (state[static_cast<std::size_t>(i)] == RotorBound::Free) s += basis.w(i, k) * L.cwiseProduct(B.col(i)).dot(r_L);
+      if (state[static_cast<std::size_t>(i)] == RotorBound::Free)
+        s += basis.w(i, k) * L.cwiseProduct(B.col(i)).dot(r_L);
     }
     mu += (s * basis.inv_sqrt_lambda[k]) * basis.v.col(k);
   }
@@ -173,8 +173,7 @@ bool solve_stage(const Eigen::Ref<const EffectivenessMatrix>& B, const Eigen::Ve
       Eigen::Index stop = -1;
       for (Eigen::Index i = 0; i < n; ++i) {
         if (state[static_cast<std::size_t>(i)] != RotorBound::Free || delta[i] == 0.0) continue;
-        const double room =
-            std::max(delta[i] > 0.0 ? (u_max[i] - u[i]) / delta[i] : (u_min[i] - u[i]) / delta[i], 0.0);
+        const double room = std::max(delta[i] > 0.0 ? (u_max[i] - u[i]) / delta[i] : (u_min[i] - u[i]) / delta[i], 0.0);
         if (room < alpha) {
           alpha = room;
           stop = i;

@@ -61,8 +61,8 @@ Assessment assess(const FlightThrusts& flight, const CompiledAirframe& ca, const
     for (int i = 0; i < n; ++i) {
       const double r = o.initial[static_cast<std::size_t>(i)];
       if (!(r >= 0.0 && r <= 1.0)) {
-        throw InputError(log_file, "--initial", "rotor " + std::to_string(i + 1) + ": " + number_text(r) +
-                                                    " is not a reliability in [0, 1]");
+        throw InputError(log_file, "--initial",
+                         "rotor " + std::to_string(i + 1) + ": " + number_text(r) + " is not a reliability in [0, 1]");
       }
       a.R0(i) = r;
     }

@@ -91,9 +91,10 @@ json assessment_json(const AssessmentReport& r) {
                          {"baseline", t.baseline},
                          {"load", t.load},
                          {"rate", t.rate},
-                         {"shares", {{"baseline", total > 0 ? t.baseline / total : 0.0},
-                                     {"load", total > 0 ? t.load / total : 0.0},
-                                     {"rate", total > 0 ? t.rate / total : 0.0}}}});
+                         {"shares",
+                          {{"baseline", total > 0 ? t.baseline / total : 0.0},
+                           {"load", total > 0 ? t.load / total : 0.0},
+                           {"rate", total > 0 ? t.rate / total : 0.0}}}});
     all.baseline += t.baseline;
     all.load += t.load;
     all.rate += t.rate;
@@ -140,53 +141,62 @@ json assessment_json(const AssessmentReport& r) {
       {"t_m", t_m},
       {"faulty", rotor_list(a.faulty)},
       {"failures", failures},
-      {"lambda", {{"per_rotor", per_rotor},
-                  {"shares", {{"baseline", total > 0 ? all.baseline / total : 0.0},
-                              {"load", total > 0 ? all.load / total : 0.0},
-                              {"rate", total > 0 ? all.rate / total : 0.0}}}}},
-      {"airframe", {{"name", ca.airframe.name},
-                    {"source", r.airframe_source.from_log ? "log parameters" : "file"},
-                    {"file", r.airframe_source.file},
-                    {"note", r.airframe_source.note},
-                    {"mass", ca.airframe.mass},
-                    {"u_max", u_max}}},
-      {"verdicts", {{"all_rotors_controllable", ca.healthy.controllable},
-                    {"single_failures_survived", set_list(v.single_survived)},
-                    {"single_failures_lost", set_list(v.single_lost)},
-                    {"double_failures_survived", set_list(v.double_survived)},
-                    {"double_failures_lost", set_list(v.double_lost)},
-                    {"px4", {{"handling", kPx4Handling},
-                             {"CA_FAILURE_MODE", r.px4.log_failure_mode ? json(*r.px4.log_failure_mode) : json(nullptr)},
-                             {"note", px4_note(r.px4)},
-                             {"survives_loss_of", set_list(px4_survived(r.px4, true))},
-                             {"lost_after_loss_of", set_list(px4_survived(r.px4, false))}}}}},
+      {"lambda",
+       {{"per_rotor", per_rotor},
+        {"shares",
+         {{"baseline", total > 0 ? all.baseline / total : 0.0},
+          {"load", total > 0 ? all.load / total : 0.0},
+          {"rate", total > 0 ? all.rate / total : 0.0}}}}},
+      {"airframe",
+       {{"name", ca.airframe.name},
+        {"source", r.airframe_source.from_log ? "log parameters" : "file"},
+        {"file", r.airframe_source.file},
+        {"note", r.airframe_source.note},
+        {"mass", ca.airframe.mass},
+        {"u_max", u_max}}},
+      {"verdicts",
+       {{"all_rotors_controllable", ca.healthy.controllable},
+        {"single_failures_survived", set_list(v.single_survived)},
+        {"single_failures_lost", set_list(v.single_lost)},
+        {"double_failures_survived", set_list(v.double_survived)},
+        {"double_failures_lost", set_list(v.double_lost)},
+        {"px4",
+         {{"handling", kPx4Handling},
+          {"CA_FAILURE_MODE", r.px4.log_failure_mode ? json(*r.px4.log_failure_mode) : json(nullptr)},
+          {"note", px4_note(r.px4)},
+          {"survives_loss_of", set_list(px4_survived(r.px4, true))},
+          {"lost_after_loss_of", set_list(px4_survived(r.px4, false))}}}}},
       {"thrusts", thrusts},
-      {"flight_interval", {{"rule", iv.rule},
-                           {"start_us", iv.start_us},
-                           {"end_us", iv.end_us},
-                           {"start_s", 1e-6 * static_cast<double>(iv.start_us - std::min(iv.start_us, iv.log_start_us))},
-                           {"duration_s", iv.duration()},
-                           {"segments", iv.segments},
-                           {"on_ground_s", iv.on_ground}}},
-      {"samples", {{"topic_rows", st.topic_rows},
-                   {"in_interval", st.interval_rows},
-                   {"non_increasing_dropped", st.non_increasing},
-                   {"used", f.samples()},
-                   {"assessed", a.samples()},
-                   {"resample_hz", r.resample_hz ? json(*r.resample_hz) : json(nullptr)},
-                   {"nan_as_zero", st.nan},
-                   {"clamped", st.clamped}}},
-      {"rate", {{"median_hz", 1.0 / st.median_period},
-                {"mean_hz", st.mean_rate},
-                {"median_period_s", st.median_period},
-                {"min_period_s", st.min_period},
-                {"max_period_s", st.max_period}}},
-      {"gaps", {{"limit_s", st.gap_limit},
-                {"count", st.gaps},
-                {"longest_s", st.longest_gap},
-                {"total_s", st.gap_time},
-                {"dropouts", st.dropouts},
-                {"dropout_s", st.dropout_time}}},
+      {"flight_interval",
+       {{"rule", iv.rule},
+        {"start_us", iv.start_us},
+        {"end_us", iv.end_us},
+        {"start_s", 1e-6 * static_cast<double>(iv.start_us - std::min(iv.start_us, iv.log_start_us))},
+        {"duration_s", iv.duration()},
+        {"segments", iv.segments},
+        {"on_ground_s", iv.on_ground}}},
+      {"samples",
+       {{"topic_rows", st.topic_rows},
+        {"in_interval", st.interval_rows},
+        {"non_increasing_dropped", st.non_increasing},
+        {"used", f.samples()},
+        {"assessed", a.samples()},
+        {"resample_hz", r.resample_hz ? json(*r.resample_hz) : json(nullptr)},
+        {"nan_as_zero", st.nan},
+        {"clamped", st.clamped}}},
+      {"rate",
+       {{"median_hz", 1.0 / st.median_period},
+        {"mean_hz", st.mean_rate},
+        {"median_period_s", st.median_period},
+        {"min_period_s", st.min_period},
+        {"max_period_s", st.max_period}}},
+      {"gaps",
+       {{"limit_s", st.gap_limit},
+        {"count", st.gaps},
+        {"longest_s", st.longest_gap},
+        {"total_s", st.gap_time},
+        {"dropouts", st.dropouts},
+        {"dropout_s", st.dropout_time}}},
       {"reliability", reliability},
   };
   return out;
@@ -241,17 +251,18 @@ std::vector<std::pair<std::string, std::string>> assessment_plot_scripts(const A
   const std::string x = "  set xlabel 't [s] from the start of the flight'\n";
   std::vector<std::pair<std::string, std::string>> out;
   {
-    std::string g = gnuplot_script_head("component reliability R_i(t), hamr assess", data, "component_reliability",
-                                        "900,500");
+    std::string g =
+        gnuplot_script_head("component reliability R_i(t), hamr assess", data, "component_reliability", "900,500");
     g += "  set title 'Component reliability R_i" + of + " noenhanced\n" + x + "  set ylabel 'R_i'\n" +
          "  set arrow 1 from graph 0, first " + fmt("%.6g", r.parameters.R_th) + " to graph 1, first " +
-         fmt("%.6g", r.parameters.R_th) + " nohead dt 2 lc rgb 'gray'\n" + "  plot for [i=" +
-         std::to_string(n + 2) + ":" + std::to_string(2 * n + 1) + "] $a using 1:i with lines title sprintf('r%d', i - " +
+         fmt("%.6g", r.parameters.R_th) + " nohead dt 2 lc rgb 'gray'\n" + "  plot for [i=" + std::to_string(n + 2) +
+         ":" + std::to_string(2 * n + 1) + "] $a using 1:i with lines title sprintf('r%d', i - " +
          std::to_string(n + 1) + ")\n  unset arrow 1\n}\n";
     out.emplace_back("component_reliability.gp", g);
   }
   {
-    std::string g = gnuplot_script_head("system reliability R_S(t), hamr assess", data, "system_reliability", "900,500");
+    std::string g =
+        gnuplot_script_head("system reliability R_S(t), hamr assess", data, "system_reliability", "900,500");
     g += "  set title 'System reliability R_S" + of + " noenhanced\n" + x + "  set ylabel 'R_S'\n" +
          "  plot $a using 1:" + std::to_string(2 * n + 2) + " with lines lw 2 title 'R_S'\n}\n";
     out.emplace_back("system_reliability.gp", g);
@@ -275,7 +286,8 @@ std::string assessment_summary(const AssessmentReport& r) {
   const int n = a.rotors;
   std::ostringstream o;
   o << "assess " << printable(r.log_file) << ": airframe " << printable(ca.airframe.name) << ", " << n << " rotors ("
-    << (r.airframe_source.from_log ? "from the log's CA_ROTOR* parameters" : "from " + printable(r.airframe_source.file))
+    << (r.airframe_source.from_log ? "from the log's CA_ROTOR* parameters"
+                                   : "from " + printable(r.airframe_source.file))
     << (r.airframe_source.note.empty() ? "" : "; " + r.airframe_source.note) << ")\n";
   o << "thrusts: " << s.topic << " channels";
   for (std::size_t k = 0; k < s.channels.size(); ++k) o << (k ? "," : " ") << s.channels[k];
@@ -314,8 +326,8 @@ std::string assessment_summary(const AssessmentReport& r) {
     o << line;
   }
   const FailureVerdicts v = failure_verdicts(ca);
-  o << "verdicts: survives the loss of " << sets_text(v.single_survived) << " (single), "
-    << v.double_survived.size() << " of " << v.double_survived.size() + v.double_lost.size() << " pairs"
+  o << "verdicts: survives the loss of " << sets_text(v.single_survived) << " (single), " << v.double_survived.size()
+    << " of " << v.double_survived.size() + v.double_lost.size() << " pairs"
     << (v.double_survived.empty() ? "" : ": " + sets_text(v.double_survived, 8)) << "\n";
   o << "PX4 (CA_FAILURE_MODE 1) keeps a controllable hover after losing " << sets_text(px4_survived(r.px4, true))
     << "; " << px4_note(r.px4) << "\n";

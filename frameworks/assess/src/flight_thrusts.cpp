@@ -21,7 +21,8 @@ constexpr int kOutputChannels = 16;  // actuator_outputs.output[16]
 double seconds(std::uint64_t us) { return 1e-6 * static_cast<double>(us); }
 
 std::string channel_text(const std::string& topic, int c) {
-  return topic == "actuator_motors" ? "control[" + std::to_string(c - 1) + "]" : "output[" + std::to_string(c - 1) + "]";
+  return topic == "actuator_motors" ? "control[" + std::to_string(c - 1) + "]"
+                                    : "output[" + std::to_string(c - 1) + "]";
 }
 
 /// A boolean of a status topic over time: its rows' values (latest wins).
@@ -56,9 +57,10 @@ FlightInterval flight_interval(const FlightLog& log, const Topic& thrust) {
     out.segments = 1;
     return out;
   }
-  out.rule = armed.topic && air.topic ? "armed (actuator_armed.armed) and in the air (vehicle_land_detected.landed false)"
-             : armed.topic            ? "armed (actuator_armed.armed; the log has no vehicle_land_detected)"
-                                      : "in the air (vehicle_land_detected.landed false; the log has no actuator_armed)";
+  out.rule = armed.topic && air.topic
+                 ? "armed (actuator_armed.armed) and in the air (vehicle_land_detected.landed false)"
+             : armed.topic ? "armed (actuator_armed.armed; the log has no vehicle_land_detected)"
+                           : "in the air (vehicle_land_detected.landed false; the log has no actuator_armed)";
   std::set<std::uint64_t> times;
   for (const Flag* f : flags) times.insert(f->topic->timestamps().begin(), f->topic->timestamps().end());
   std::vector<std::size_t> next(flags.size(), 0);
@@ -100,8 +102,8 @@ FlightInterval flight_interval(const FlightLog& log, const Topic& thrust) {
 std::vector<int> channels_of(const FlightLog& log, const ThrustOptions& o, int n, const std::string& topic,
                              int available) {
   std::vector<int> c = o.motors;
-  const std::string what = topic == "actuator_motors" ? "motors (actuator_motors.control)"
-                                                      : "outputs (actuator_outputs.noutputs)";
+  const std::string what =
+      topic == "actuator_motors" ? "motors (actuator_motors.control)" : "outputs (actuator_outputs.noutputs)";
   if (c.empty()) {
     if (n > available) {
       throw InputError(log.file, topic,
@@ -126,8 +128,8 @@ std::vector<int> channels_of(const FlightLog& log, const ThrustOptions& o, int n
     for (std::size_t j = 0; j < i; ++j) {
       if (c[j] == c[i]) {
         throw InputError(log.file, "--motors",
-                         "channel " + std::to_string(c[i]) + " is given for rotors " + std::to_string(j + 1) +
-                             " and " + std::to_string(i + 1));
+                         "channel " + std::to_string(c[i]) + " is given for rotors " + std::to_string(j + 1) + " and " +
+                             std::to_string(i + 1));
       }
     }
   }
@@ -186,9 +188,9 @@ FlightThrusts flight_thrusts(const FlightLog& log, const Eigen::VectorXd& u_max,
     rows.push_back(k);
   }
   if (rows.size() < 2) {
-    throw InputError(log.file, src.topic,
-                     "has " + std::to_string(rows.size()) + " row(s) in the flight (" + iv.rule +
-                         "): at least 2 are needed");
+    throw InputError(
+        log.file, src.topic,
+        "has " + std::to_string(rows.size()) + " row(s) in the flight (" + iv.rule + "): at least 2 are needed");
   }
   if (static_cast<double>(rows.size()) > limits::kMaxAssessSamples) {
     throw InputError(log.file, src.topic,
@@ -265,8 +267,9 @@ FlightThrusts flight_thrusts(const FlightLog& log, const Eigen::VectorXd& u_max,
     if (nan == N) {
       throw InputError(log.file, motors ? "--motors" : src.topic,
                        "rotor " + std::to_string(i + 1) + "'s channel " + channel_text(src.topic, c) + " of " +
-                           src.topic + " is NaN (an unused motor) in every sample of the flight: map the rotors with "
-                                       "--motors");
+                           src.topic +
+                           " is NaN (an unused motor) in every sample of the flight: map the rotors with "
+                           "--motors");
     }
   }
 

@@ -15,7 +15,8 @@ std::string mission_file_or_default(const std::optional<std::string>& given, con
   throw InputError(log_file, "--mission",
                    "not given, and the reference mission is found neither in the source tree (" +
                        std::string(HAMR_REFERENCE_MISSION_SOURCE) + ") nor installed (" +
-                       HAMR_REFERENCE_MISSION_INSTALLED + "): pass --mission MISSION.yaml for the reliability parameters");
+                       HAMR_REFERENCE_MISSION_INSTALLED +
+                       "): pass --mission MISSION.yaml for the reliability parameters");
 }
 
 AssessmentReport LogAssessment::report() const {

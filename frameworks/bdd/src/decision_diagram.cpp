@@ -17,7 +17,8 @@ DecisionDiagram::DecisionDiagram(int variables, std::vector<Node> nodes, std::ui
   if (root_ >= nodes_.size() || (nodes_.size() > 2 && root_ != nodes_.size() - 1)) {
     bad("the root is not the last node");
   }
-  for (std::size_t k = 0; k < 2; ++k) nodes_[k] = Node{n_, static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k)};
+  for (std::size_t k = 0; k < 2; ++k)
+    nodes_[k] = Node{n_, static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(k)};
   for (std::size_t k = 2; k < nodes_.size(); ++k) {
     const Node& v = nodes_[k];
     if (v.var < 0 || v.var >= n_) bad("node " + std::to_string(k) + " tests variable " + std::to_string(v.var));

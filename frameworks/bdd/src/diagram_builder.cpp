@@ -31,7 +31,7 @@ class Session {
     g_error = 0;
     bdd_error_hook(record_error);
     if (bdd_init(100000, 10000) < 0) throw std::runtime_error("BuDDy: bdd_init failed");
-    bdd_gbc_hook(nullptr);       // no garbage collection messages on stdout
+    bdd_gbc_hook(nullptr);  // no garbage collection messages on stdout
     bdd_resize_hook(nullptr);
     bdd_setmaxnodenum(kMaxBuildNodes);
     bdd_setmaxincrease(1 << 20);

@@ -113,7 +113,8 @@ FaultFreeRuns fault_free_runs(const YamlMap& root) {
   const YamlMap m = root.map("fault_free");
   FaultFreeRuns f;
   f.runs = static_cast<int>(m.whole("runs", 1, lim::kMaxFaultFreeRuns));
-  f.first_seed = static_cast<std::uint64_t>(m.whole("first_seed", 0, lim::kMaxWhole, static_cast<long long>(f.first_seed)));
+  f.first_seed =
+      static_cast<std::uint64_t>(m.whole("first_seed", 0, lim::kMaxWhole, static_cast<long long>(f.first_seed)));
   m.reject_unknown();
   const std::uint64_t last = f.first_seed + static_cast<std::uint64_t>(f.runs) - 1;
   if (last > static_cast<std::uint64_t>(lim::kMaxWhole)) {
@@ -132,9 +133,8 @@ CampaignConfig load_campaign_config(const std::string& path) {
   YamlMap root(config::load_yaml_file(path), path, "");
 
   const std::filesystem::path mission = root.string("mission");
-  c.mission = mission.is_absolute()
-                  ? mission.string()
-                  : (std::filesystem::path(path).parent_path() / mission).lexically_normal().string();
+  c.mission = mission.is_absolute() ? mission.string()
+                                    : (std::filesystem::path(path).parent_path() / mission).lexically_normal().string();
 
   if (root.has("fault_sets")) {
     const YAML::Node fs = root.raw("fault_sets");
@@ -192,12 +192,9 @@ CampaignConfig load_campaign_config(const std::string& path) {
   }
   if (root.has("fault_free")) c.fault_free = fault_free_runs(root);
   c.sensors = settings_list<mission::SensorsConfig>(
-      root, "sensors", [](const YamlMap& parent, const std::string& key) {
-        return config::read_sensors(parent, key);
-      });
-  c.plant = settings_list<mission::PlantConfig>(root, "plant", [](const YamlMap& parent, const std::string& key) {
-    return config::read_plant(parent.map(key));
-  });
+      root, "sensors", [](const YamlMap& parent, const std::string& key) { return config::read_sensors(parent, key); });
+  c.plant = settings_list<mission::PlantConfig>(
+      root, "plant", [](const YamlMap& parent, const std::string& key) { return config::read_plant(parent.map(key)); });
   c.fdd = settings_list<mission::FddConfig>(root, "fdd", [](const YamlMap& parent, const std::string& key) {
     std::optional<double> delay;
     mission::FddConfig f = config::read_fdd(parent.map(key), delay, false);
@@ -235,8 +232,7 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
   for (std::size_t k = 0; k < fdds.size(); ++k) {
     if (fdds[k].type != config::FddType::FixedDelay && !c.detection_delays.empty()) {
       fail("detection_delays", "applies to the fdd type fixed_delay only; this campaign flies the " +
-                                   std::string(name_of(config::kFddTypeNames, fdds[k].type)) +
-                                   " detector");
+                                   std::string(name_of(config::kFddTypeNames, fdds[k].type)) + " detector");
     }
   }
   for (std::size_t k = 0; k < c.fdd.size(); ++k) {
@@ -248,7 +244,7 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
   }
   for (std::size_t k = 0; k < c.sensors.size(); ++k) {
     config::check_estimator(c.sensors[k], m.controller.inner_sample, m.gravity, c.file,
-                                     c.sensors.size() > 1 ? item("sensors", k) : "sensors");
+                            c.sensors.size() > 1 ? item("sensors", k) : "sensors");
   }
   const std::vector<mission::SensorsConfig> sensors =
       c.sensors.empty() ? std::vector<mission::SensorsConfig>{m.sensors} : c.sensors;
@@ -268,8 +264,8 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
   if (cases.size() > 12) known += ", ...";
   for (std::size_t k = 0; k < c.policies.size(); ++k) {
     if (!cases.count(c.policies[k])) {
-      fail(item("policies", k), "no case named " + quote(c.policies[k]) + " in the cases of " + m.file + " (known: " +
-                                    known + ")");
+      fail(item("policies", k),
+           "no case named " + quote(c.policies[k]) + " in the cases of " + m.file + " (known: " + known + ")");
     }
   }
   check_plan_size(c, m, rotor_count);
@@ -278,8 +274,8 @@ void validate_for(const CampaignConfig& c, const mission::MissionConfig& m, int 
 void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, int rotor_count) {
   struct Factor {
     long double count;
-    std::string key;   ///< the key that sets it
-    const char* what;  ///< plural noun
+    std::string key;                ///< the key that sets it
+    const char* what;               ///< plural noun
     bool omitted_when_one = false;  ///< left out of the message when 1 (the settings lists)
   };
   long double sets = static_cast<long double>(c.fault_sets.size());
@@ -304,7 +300,11 @@ void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, i
       cases,
   };
   const Factor fault_free[] = {{static_cast<long double>(c.fault_free.runs), "fault_free.runs", "fault-free runs"},
-                               samples, settings[0], settings[1], settings[2], cases};
+                               samples,
+                               settings[0],
+                               settings[1],
+                               settings[2],
+                               cases};
   const Factor* largest = &faulty[0];
   // "a x b x c" and its product; the largest factor so far in `largest`.
   const auto product = [&](const auto& factors, std::string& text) {
@@ -349,8 +349,8 @@ void check_plan_size(const CampaignConfig& c, const mission::MissionConfig& m, i
     throw InputError(c.file, key,
                      text + " = " + approx_text(static_cast<double>(total)) + " runs need about " +
                          kilo(static_cast<double>(bytes) / 1e6) + " GB of memory (" + kilo(per_run) + " kB per run" +
-                         (sample_count > 1 ? " and " + kilo(per_sample) + " kB per R0 sample" : "") +
-                         " for " + std::to_string(rotor_count) +
+                         (sample_count > 1 ? " and " + kilo(per_sample) + " kB per R0 sample" : "") + " for " +
+                         std::to_string(rotor_count) +
                          " rotors: the plan, the records, the results and the summary are held in memory), more than "
                          "the limit of " +
                          std::to_string(limits::kMaxCampaignMemory >> 30) + " GiB; split the campaign");
@@ -363,10 +363,10 @@ std::uint64_t campaign_memory(std::uint64_t runs, std::uint64_t samples, int rot
   // A results row: about 40 fields of at most 24 characters, 4 per rotor.
   const std::uint64_t row = 400 + 4 * 25 * n;
   const std::uint64_t record = sizeof(RunRecord) + 8 * n + 16 * n + 2 * kHeapBlock + row / 4;  // + strings
-  const std::uint64_t per_run = sizeof(PlannedRun) + 64 +   // the plan, its text line
-                                2 * record +                 // flown (or read back) and merged
-                                2 * (row + kHeapBlock) +     // results.csv's text, a partial file's text and lines
-                                2048;                        // its entry of summary.json (parsed and dumped)
+  const std::uint64_t per_run = sizeof(PlannedRun) + 64 +  // the plan, its text line
+                                2 * record +               // flown (or read back) and merged
+                                2 * (row + kHeapBlock) +   // results.csv's text, a partial file's text and lines
+                                2048;                      // its entry of summary.json (parsed and dumped)
   const std::uint64_t per_sample = sizeof(std::vector<double>) + 8 * n + kHeapBlock + 25 * n + 8;
   const std::uint64_t cap = std::numeric_limits<std::uint64_t>::max() / 4;
   if (runs > cap / per_run || samples > cap / per_sample) return cap;

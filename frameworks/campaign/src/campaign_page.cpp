@@ -91,8 +91,10 @@ std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& recor
           count(all.agreements()) + " agree with the compiler's prediction at rated thrust, " +
           count(all.disagreements()) + " disagree.</p>\n";
 
-  body += "<h2>Confusion matrix</h2>\n<p>Rows: the compiler's prediction at rated thrust; columns: the flight's "
-          "outcome.</p>\n" + matrix_table(all);
+  body +=
+      "<h2>Confusion matrix</h2>\n<p>Rows: the compiler's prediction at rated thrust; columns: the flight's "
+      "outcome.</p>\n" +
+      matrix_table(all);
 
   body += "<h2>Per case</h2>\n";
   {
@@ -101,12 +103,12 @@ std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& recor
       const auto m = summary.matrix.by_case.find(cc.name);
       if (m == summary.matrix.by_case.end()) continue;
       const auto& [yes, no] = m->second.counts;
-      rows.push_back({html_text(cc.name), count(yes[0]), count(yes[1]), count(no[0]), count(no[1]),
-                      count(m->second.errors())});
+      rows.push_back(
+          {html_text(cc.name), count(yes[0]), count(yes[1]), count(no[0]), count(no[1]), count(m->second.errors())});
     }
-    body += html::table({"case", "controllable: kept", "controllable: lost", "uncontrollable: kept",
-                         "uncontrollable: lost", "errors"},
-                        rows);
+    body += html::table(
+        {"case", "controllable: kept", "controllable: lost", "uncontrollable: kept", "uncontrollable: lost", "errors"},
+        rows);
   }
 
   body += "<h2>Disagreements by cause</h2>\n";
@@ -126,8 +128,8 @@ std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& recor
     body += "<h2>Detection</h2>\n" +
             html::table({"flown runs", "false alarms", "missed", "wrong rotor", "correct", "detection time min",
                          "median", "max"},
-                        {{count(d.runs), count(d.false_alarms), count(d.missed), count(d.wrong_rotor),
-                          count(d.correct), seconds(t.min), seconds(t.median), seconds(t.max)}});
+                        {{count(d.runs), count(d.false_alarms), count(d.missed), count(d.wrong_rotor), count(d.correct),
+                          seconds(t.min), seconds(t.median), seconds(t.max)}});
   }
 
   // The grid: fault sets x cases.
@@ -145,8 +147,9 @@ std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& recor
     const Explanation* e = summary.explanation_of(position);
     ++cells[row->second][column->second][class_index(grid_class(r, e ? to_string(e->cause) : ""))];
   }
-  body += "<h2>Fault sets x cases</h2>\n<p>Each cell: the runs of one fault set under one case (kept control / "
-          "runs), coloured by their outcome; the title of a cell gives every count.</p>\n<p class=\"legend\">";
+  body +=
+      "<h2>Fault sets x cases</h2>\n<p>Each cell: the runs of one fault set under one case (kept control / "
+      "runs), coloured by their outcome; the title of a cell gives every count.</p>\n<p class=\"legend\">";
   for (const GridClass& g : kClasses) body += "<span class=\"" + std::string(g.name) + "\">" + g.legend + "</span>";
   body += "</p>\n<table class=\"grid\">\n<tr><th class=\"name\">fault set</th><th>predicted</th><th>ACAI</th>";
   for (const auto& cc : p.cases) body += "<th>" + html_text(cc.name) + "</th>";
@@ -170,7 +173,8 @@ std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& recor
       }
       std::string title;
       for (std::size_t j = 0; j < kClassCount; ++j) {
-        if (n[j] > 0) title += (title.empty() ? "" : ", ") + std::string(kClasses[j].legend) + ": " + std::to_string(n[j]);
+        if (n[j] > 0)
+          title += (title.empty() ? "" : ", ") + std::string(kClasses[j].legend) + ": " + std::to_string(n[j]);
       }
       body += "<td class=\"" + std::string(kClasses[shown].name) + "\" title=\"" + html_text(title) + "\">" +
               std::to_string(n[0] + n[2]) + "/" + std::to_string(runs) + "</td>";

@@ -52,7 +52,8 @@ std::vector<RunRecord> read_finished_runs(ProcessGroup& group, const PartialStor
   const bool same = group.same_everywhere(digest(earlier));
   group.run_phase([&] {
     if (!same) {
-      throw std::runtime_error(store.dir().string() + ": the ranks found different finished runs in the partial "
+      throw std::runtime_error(store.dir().string() +
+                               ": the ranks found different finished runs in the partial "
                                "files; the output directory must be on a file system shared by every rank");
     }
   });

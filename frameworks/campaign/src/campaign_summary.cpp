@@ -186,11 +186,14 @@ nlohmann::json to_json(const CampaignSummary& s, const std::vector<RunRecord>& r
 
 nlohmann::json summary_json(const std::vector<RunRecord>& records) { return to_json(summarize(records), records); }
 
-nlohmann::json summary_document(const Campaign& c, const CampaignSummary& summary, const std::vector<RunRecord>& records) {
+nlohmann::json summary_document(const Campaign& c, const CampaignSummary& summary,
+                                const std::vector<RunRecord>& records) {
   const RunPlan& p = c.plan;
   nlohmann::json cases = nlohmann::json::array();
   for (const auto& cc : p.cases) {
-    cases.push_back({{"name", cc.name}, {"policy", to_string(cc.policy)}, {"algorithm2", cc.algorithm2},
+    cases.push_back({{"name", cc.name},
+                     {"policy", to_string(cc.policy)},
+                     {"algorithm2", cc.algorithm2},
                      {"redefine_on_bounds", cc.redefine_on_bounds}});
   }
   nlohmann::json sets = nlohmann::json::array();
@@ -228,6 +231,5 @@ nlohmann::json summary_document(const Campaign& c, const CampaignSummary& summar
                {"runs", p.size()}};
   return j;
 }
-
 
 }  // namespace hamr::campaign

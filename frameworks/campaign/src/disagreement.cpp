@@ -68,12 +68,11 @@ Explanation explain(const RunRecord& r, const std::vector<const RunRecord*>& sib
     }
     std::string list;
     for (const std::string& c : names) list += (list.empty() ? "" : ", ") + c;
-    return {DisagreementCause::AllocationPolicy,
-            lost_text + "; lost with every delay up to this one, while " + list +
-                format(" kept control with a delay of %.6g s", other_delay)};
+    return {DisagreementCause::AllocationPolicy, lost_text + "; lost with every delay up to this one, while " + list +
+                                                     format(" kept control with a delay of %.6g s", other_delay)};
   }
-  return {DisagreementCause::FailedRecovery, lost_text + ": the recovery after the blind interval failed (" +
-                                                r.lost_control_reason + ")"};
+  return {DisagreementCause::FailedRecovery,
+          lost_text + ": the recovery after the blind interval failed (" + r.lost_control_reason + ")"};
 }
 
 }  // namespace

@@ -75,7 +75,8 @@ std::size_t execute(const Campaign& c, const std::vector<std::size_t>& indices, 
   const std::size_t todo = options.max_runs ? std::min(options.max_runs, indices.size()) : indices.size();
   if (todo == 0) return 0;
   for (std::size_t k = 0; k < todo; ++k) {
-    if (indices[k] >= c.plan.size()) throw std::out_of_range("execute: the plan has no run " + std::to_string(indices[k]));
+    if (indices[k] >= c.plan.size())
+      throw std::out_of_range("execute: the plan has no run " + std::to_string(indices[k]));
   }
   ExecuteOptions o = options;
   o.threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(worker_threads(options)), todo));

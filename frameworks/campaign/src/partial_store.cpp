@@ -104,9 +104,7 @@ std::string PartialStore::tag() const {
   return std::string(kPartialTag) + "; fingerprint " + c_.fingerprint + "; runs " + std::to_string(c_.plan.size());
 }
 
-std::string PartialStore::row_header() const {
-  return csv_header(c_.plan.rotor_count) + "," + kRowChecksumColumn;
-}
+std::string PartialStore::row_header() const { return csv_header(c_.plan.rotor_count) + "," + kRowChecksumColumn; }
 
 std::string PartialStore::row_checksum(const std::string& line) const {
   return fnv1a64_hex(c_.fingerprint + "\n" + line);
@@ -159,8 +157,8 @@ std::vector<ForeignFile> PartialStore::foreign_files() const {
         problem = "is not the summary of a hamr campaign";
       } else if (j["fingerprint"] != c_.fingerprint) {
         element = "fingerprint";
-        problem = "holds the finished results of another campaign (fingerprint " +
-                  j["fingerprint"].get<std::string>() + "; this campaign has fingerprint " + c_.fingerprint + ")";
+        problem = "holds the finished results of another campaign (fingerprint " + j["fingerprint"].get<std::string>() +
+                  "; this campaign has fingerprint " + c_.fingerprint + ")";
       }
     }
     if (problem) {
@@ -169,8 +167,9 @@ std::vector<ForeignFile> PartialStore::foreign_files() const {
       if (entry_exists(page_file())) out.push_back({page_file(), "file", "goes with " + summary.string()});
     }
   } else if (entry_exists(results)) {
-    out.push_back({results, "file", "holds finished results without a summary.json, so they are not known to be "
-                                    "this campaign's"});
+    out.push_back({results, "file",
+                   "holds finished results without a summary.json, so they are not known to be "
+                   "this campaign's"});
   }
   for (const fs::path& file : partial_files()) {
     std::istringstream in(read_input_head(file.string(), limits::kCampaignFile, kPartialHead));
@@ -185,9 +184,9 @@ std::vector<ForeignFile> PartialStore::foreign_files() const {
 }
 
 InputError PartialStore::refusal(const ForeignFile& f) const {
-  return InputError(f.file.string(), f.element,
-                    f.problem + ": run with --force to replace it, or choose another output directory than " +
-                        dir_.string());
+  return InputError(
+      f.file.string(), f.element,
+      f.problem + ": run with --force to replace it, or choose another output directory than " + dir_.string());
 }
 
 void PartialStore::remove_file(const fs::path& file) {
@@ -202,7 +201,8 @@ std::vector<PartialStore::Row> PartialStore::read_rows(const fs::path& file) con
   if (!is_regular(file)) throw InputError(file.string(), "file", "is not a regular file");
   const std::vector<std::string> lines = complete_lines(read_whole_file(file));
   if (lines.empty()) return out;  // not even a tag line: nothing was finished
-  if (auto f = foreign_partial(file, lines[0], lines.size() > 1 ? std::optional<std::string>(lines[1]) : std::nullopt)) {
+  if (auto f =
+          foreign_partial(file, lines[0], lines.size() > 1 ? std::optional<std::string>(lines[1]) : std::nullopt)) {
     throw refusal(*f);
   }
   std::vector<std::size_t> at(c_.plan.size(), SIZE_MAX);  // run index -> its row in out
@@ -241,8 +241,9 @@ std::vector<RunRecord> PartialStore::read(const fs::path& file) const {
 
 std::vector<RunRecord> PartialStore::merge(std::vector<RunRecord> runs) {
   std::stable_sort(runs.begin(), runs.end(), [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
-  runs.erase(std::unique(runs.begin(), runs.end(), [](const RunRecord& a, const RunRecord& b) { return a.index == b.index; }),
-             runs.end());
+  runs.erase(
+      std::unique(runs.begin(), runs.end(), [](const RunRecord& a, const RunRecord& b) { return a.index == b.index; }),
+      runs.end());
   return runs;
 }
 

@@ -133,7 +133,8 @@ ProcessGroup& ProcessGroup::world() {
     MPI_Comm_free(&node);
     if (expected > impl->size) {
       throw std::runtime_error("launched as one of " + std::to_string(expected) + " processes, but MPI sees " +
-                               std::to_string(impl->size) + ": every process would fly every run; use the mpirun "
+                               std::to_string(impl->size) +
+                               ": every process would fly every run; use the mpirun "
                                "of the MPI this hamr was built with (Open MPI)");
     }
     return std::unique_ptr<ProcessGroup>(new ProcessGroup(std::move(impl)));
@@ -209,12 +210,14 @@ std::optional<PhaseError> ProcessGroup::first_error(const std::optional<PhaseErr
   if (root == size()) return std::nullopt;
   // The root's error as one blob: kind, file, element, message ('\0'-separated).
   std::string blob;
-  if (rank() == root) blob = std::string(mine->input_error ? "I" : "E") + '\0' + mine->file + '\0' + mine->element + '\0' + mine->message;
+  if (rank() == root)
+    blob = std::string(mine->input_error ? "I" : "E") + '\0' + mine->file + '\0' + mine->element + '\0' + mine->message;
   std::uint64_t length = blob.size();
   MPI_Ibcast(&length, 1, MPI_UINT64_T, root, impl_->comm, &request);
   wait_politely(request);
   blob.resize(static_cast<std::size_t>(length));
-  MPI_Ibcast(blob.data(), static_cast<int>(std::min<std::uint64_t>(length, INT_MAX)), MPI_CHAR, root, impl_->comm, &request);
+  MPI_Ibcast(blob.data(), static_cast<int>(std::min<std::uint64_t>(length, INT_MAX)), MPI_CHAR, root, impl_->comm,
+             &request);
   wait_politely(request);
   PhaseError e;
   e.rank = root;

@@ -190,7 +190,8 @@ constexpr CsvColumn enum_column(const char* name) {
 const CsvColumn kCsvColumns[] = {
     {"index", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.index); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.index); }},
-    {"fault_set", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return detail::rotor_list(r.fault_set); },
+    {"fault_set", false, CsvPresence::Always,
+     [](const RunRecord& r, std::size_t) { return detail::rotor_list(r.fault_set); },
      [](const std::string& s, std::size_t, int n, RunRecord& r) { return parse_rotors(s, n, r.fault_set); }},
     {"fault_count", false, CsvPresence::Always,
      [](const RunRecord& r, std::size_t) { return std::to_string(set_size(r.fault_set)); }, nullptr},
@@ -199,7 +200,8 @@ const CsvColumn kCsvColumns[] = {
     number_column<&RunRecord::effectiveness>("effectiveness", CsvPresence::Always),
     text_column<&RunRecord::case_name, false>("case", CsvPresence::Always),
     enum_column<&RunRecord::policy, allocation::kPolicyNames>("policy"),
-    {"algorithm2", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::string(r.algorithm2 ? "1" : "0"); },
+    {"algorithm2", false, CsvPresence::Always,
+     [](const RunRecord& r, std::size_t) { return std::string(r.algorithm2 ? "1" : "0"); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_flag(s, r.algorithm2); }},
     {"sample", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.sample); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.sample); }},
@@ -218,24 +220,30 @@ const CsvColumn kCsvColumns[] = {
        r.sensor_seed = v;
        return true;
      }},
-    {"R0", true, CsvPresence::Always, [](const RunRecord& r, std::size_t i) { return number(r.initial_reliability[i]); },
+    {"R0", true, CsvPresence::Always,
+     [](const RunRecord& r, std::size_t i) { return number(r.initial_reliability[i]); },
      [](const std::string& s, std::size_t i, int, RunRecord& r) { return parse_double(s, r.initial_reliability[i]); }},
     {"predicted", false, CsvPresence::Always,
-     [](const RunRecord& r, std::size_t) { return std::string(r.prediction.controllable ? "controllable" : "uncontrollable"); },
+     [](const RunRecord& r, std::size_t) {
+       return std::string(r.prediction.controllable ? "controllable" : "uncontrollable");
+     },
      [](const std::string& s, std::size_t, int, RunRecord& r) {
        r.prediction.controllable = s == "controllable";
        return s == "controllable" || s == "uncontrollable";
      }},
     {"acai", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return number(r.prediction.acai); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_double(s, r.prediction.acai); }},
-    {"rank", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::to_string(r.prediction.rank); },
+    {"rank", false, CsvPresence::Always,
+     [](const RunRecord& r, std::size_t) { return std::to_string(r.prediction.rank); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_whole(s, r.prediction.rank); }},
-    {"exact", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::string(r.prediction.exact ? "1" : "0"); },
+    {"exact", false, CsvPresence::Always,
+     [](const RunRecord& r, std::size_t) { return std::string(r.prediction.exact ? "1" : "0"); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_flag(s, r.prediction.exact); }},
-    {"outcome", false, CsvPresence::Always, [](const RunRecord& r, std::size_t) { return std::string(to_string(r.outcome)); },
+    {"outcome", false, CsvPresence::Always,
+     [](const RunRecord& r, std::size_t) { return std::string(to_string(r.outcome)); },
      [](const std::string& s, std::size_t, int, RunRecord& r) { return parse_outcome(s, r.outcome); }},
-    {"agrees", false, CsvPresence::Flown, [](const RunRecord& r, std::size_t) { return std::string(r.agrees() ? "1" : "0"); },
-     nullptr},
+    {"agrees", false, CsvPresence::Flown,
+     [](const RunRecord& r, std::size_t) { return std::string(r.agrees() ? "1" : "0"); }, nullptr},
     optional_column<&RunRecord::lost_control_at>("lost_control_at"),
     text_column<&RunRecord::lost_control_reason, true>("lost_control_reason", CsvPresence::Flown),
     optional_column<&RunRecord::detection_time>("detection_time"),
@@ -265,7 +273,9 @@ const CsvColumn kCsvColumns[] = {
     count_column<&RunRecord::steps_singular>("steps_singular"),
     count_column<&RunRecord::steps_redefined>("steps_redefined"),
     {"error", false, CsvPresence::Failed,
-     [](const RunRecord& r, std::size_t) { return clean_text(r.error.empty() ? std::string("unknown error") : r.error); },
+     [](const RunRecord& r, std::size_t) {
+       return clean_text(r.error.empty() ? std::string("unknown error") : r.error);
+     },
      [](const std::string& s, std::size_t, int, RunRecord& r) {
        r.error = s;
        return true;

@@ -80,7 +80,8 @@ RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, cons
   p.random_initial_reliability = rr.samples > 0;
   if (p.random_initial_reliability) {
     for (int k = 0; k < rr.samples; ++k) {
-      p.initial_reliabilities.push_back(initial_reliability_sample(rr.seed, static_cast<std::uint64_t>(k), n, rr.min, rr.max));
+      p.initial_reliabilities.push_back(
+          initial_reliability_sample(rr.seed, static_cast<std::uint64_t>(k), n, rr.min, rr.max));
     }
   } else {
     p.initial_reliabilities.push_back(m.initial_reliability);
@@ -154,7 +155,8 @@ std::string canonical_text(const RunPlan& p) {
     s += "\n";
   }
   for (const auto& c : p.cases) {
-    s += "case " + c.name + " " + to_string(c.policy) + " " + (c.algorithm2 ? "1" : "0") + " " + (c.redefine_on_bounds ? "1" : "0");
+    s += "case " + c.name + " " + to_string(c.policy) + " " + (c.algorithm2 ? "1" : "0") + " " +
+         (c.redefine_on_bounds ? "1" : "0");
     if (c.policy == allocation::Policy::Optimal) {  // the parameters of optimal_allocation.hpp
       s += " " + number(c.weight) + " " + number(c.authority) + " " + number(c.concentration);
     }
@@ -174,10 +176,10 @@ std::string canonical_text(const RunPlan& p) {
     s += "fault_free " + std::to_string(p.fault_free.runs) + " " + std::to_string(p.fault_free.first_seed) + "\n";
   }
   for (const PlannedRun& r : p.runs) {
-    s += "run " + std::to_string(r.index) + " " + std::to_string(r.fault_set) + " " + std::to_string(r.fault_time) + " " +
-         std::to_string(r.delay) + " " + std::to_string(r.sample) + " " + std::to_string(r.setting) + " " +
-         std::to_string(r.case_index) + " " +
-         (r.sensor_seed ? std::to_string(*r.sensor_seed) : std::string("-")) + "\n";
+    s += "run " + std::to_string(r.index) + " " + std::to_string(r.fault_set) + " " + std::to_string(r.fault_time) +
+         " " + std::to_string(r.delay) + " " + std::to_string(r.sample) + " " + std::to_string(r.setting) + " " +
+         std::to_string(r.case_index) + " " + (r.sensor_seed ? std::to_string(*r.sensor_seed) : std::string("-")) +
+         "\n";
   }
   return s;
 }

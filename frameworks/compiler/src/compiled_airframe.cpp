@@ -86,8 +86,7 @@ CompiledAirframe compile_airframe(Airframe airframe, const CompileOptions& optio
     c.controllable_quadrotors = std::move(quads.controllable);
     c.boundary_quadrotors = std::move(quads.boundary);
     c.rated = controllability::enumerate_structure(a, ThrustLimit::Rated, band, c.symmetry, options.max_orbits);
-    c.unbounded =
-        controllability::enumerate_structure(a, ThrustLimit::Unbounded, band, c.symmetry, options.max_orbits);
+    c.unbounded = controllability::enumerate_structure(a, ThrustLimit::Unbounded, band, c.symmetry, options.max_orbits);
 
     // Section 5.1: the RBD is built on the controllable quadrotor configurations.
     if (!c.controllable_quadrotors.empty()) {

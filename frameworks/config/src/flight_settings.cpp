@@ -76,7 +76,6 @@ void validate_fdd(const FddConfig& f, double inner_sample) {
   if (f.type == FddType::Rpm) estimation::validate(f.rpm, inner_sample);
 }
 
-
 std::string settings_text(const SensorsConfig& c) {
   std::string s = "sensors";
   FieldText t(s, /*named=*/true);

@@ -5,7 +5,6 @@
 #include <map>
 #include <sstream>
 
-
 namespace hamr::config {
 
 YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
@@ -116,7 +115,8 @@ std::vector<double> YamlMap::numbers(const std::string& key, const Bounds& b) co
   for (std::size_t k = 0; k < v.size(); ++k) out.push_back(number_of(key + "[" + std::to_string(k) + "]", v[k], b));
   return out;
 }
-std::vector<double> YamlMap::numbers(const std::string& key, const Bounds& b, const std::vector<double>& fallback) const {
+std::vector<double> YamlMap::numbers(const std::string& key, const Bounds& b,
+                                     const std::vector<double>& fallback) const {
   return has(key) ? numbers(key, b) : (read_.insert(key), fallback);
 }
 std::vector<double> YamlMap::numbers(const std::string& key, const std::vector<double>& fallback) const {
@@ -198,10 +198,10 @@ class StructureCheck final : public YAML::EventHandler {
  private:
   struct Level {
     bool map = false;
-    std::string path;              ///< key path of this map or list ("" at the top)
-    bool at_key = true;            ///< (maps) the next node is a key
-    std::string key;               ///< (maps) the key of the value that follows
-    std::size_t index = 0;         ///< (lists) index of the next item
+    std::string path;                  ///< key path of this map or list ("" at the top)
+    bool at_key = true;                ///< (maps) the next node is a key
+    std::string key;                   ///< (maps) the key of the value that follows
+    std::size_t index = 0;             ///< (lists) index of the next item
     std::map<std::string, int> lines;  ///< (maps) key -> line
   };
 
@@ -221,8 +221,9 @@ class StructureCheck final : public YAML::EventHandler {
   bool key(const YAML::Mark& mark, const std::string* scalar) {
     if (levels_.empty() || !levels_.back().map || !levels_.back().at_key) return false;
     Level& l = levels_.back();
-    if (scalar == nullptr) throw InputError(file_, l.path.empty() ? "line " + line_of(mark) : l.path,
-                                            "a key on line " + line_of(mark) + " is not a plain name");
+    if (scalar == nullptr)
+      throw InputError(file_, l.path.empty() ? "line " + line_of(mark) : l.path,
+                       "a key on line " + line_of(mark) + " is not a plain name");
     if (scalar->size() > limits::kMaxKeyLength) {
       throw InputError(file_, l.path.empty() ? "line " + line_of(mark) : l.path,
                        "the key " + quote(*scalar) + " on line " + line_of(mark) + " is longer than " +

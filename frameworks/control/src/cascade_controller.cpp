@@ -71,8 +71,10 @@ CascadeController::CascadeController(double mass, double gravity, const Eigen::V
     : mass_(mass), gravity_(gravity), inertia_diag_(inertia_diag), gains_(gains) {
   if (!positive_finite(mass)) throw std::invalid_argument("CascadeController: mass must be positive and finite");
   if (!positive_finite(gravity)) throw std::invalid_argument("CascadeController: gravity must be positive and finite");
-  if (!positive_finite(gains.t_s_in)) throw std::invalid_argument("CascadeController: t_s_in must be positive and finite");
-  if (!positive_finite(gains.t_s_o)) throw std::invalid_argument("CascadeController: t_s_o must be positive and finite");
+  if (!positive_finite(gains.t_s_in))
+    throw std::invalid_argument("CascadeController: t_s_in must be positive and finite");
+  if (!positive_finite(gains.t_s_o))
+    throw std::invalid_argument("CascadeController: t_s_o must be positive and finite");
   if (!std::isfinite(gains.max_tilt) || !(gains.max_tilt > 0.0) || !(gains.max_tilt < std::numbers::pi / 2)) {
     throw std::invalid_argument("CascadeController: max_tilt must lie in (0, pi/2)");
   }

@@ -21,18 +21,14 @@ namespace {
 constexpr double kSymmetryTol = 1e-10;      // relative to the largest entry
 constexpr double kSemidefiniteTol = 1e-10;  // relative to max(1, ||Q||_2)
 constexpr int kMaxIterations = 100;
-constexpr double kConvergenceTol = 1e-13;   // relative change of H_k in the 1-norm
-constexpr double kResidualTol = 1e-8;       // relative residual of the DARE
+constexpr double kConvergenceTol = 1e-13;  // relative change of H_k in the 1-norm
+constexpr double kResidualTol = 1e-8;      // relative residual of the DARE
 
 double sqrt_eps() { return std::sqrt(std::numeric_limits<double>::epsilon()); }
 
-std::string dims(const Eigen::MatrixXd& M) {
-  return std::to_string(M.rows()) + "x" + std::to_string(M.cols());
-}
+std::string dims(const Eigen::MatrixXd& M) { return std::to_string(M.rows()) + "x" + std::to_string(M.cols()); }
 
-[[noreturn]] void fail(const std::string& what) {
-  throw std::invalid_argument("solve_dare: " + what);
-}
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("solve_dare: " + what); }
 
 bool is_symmetric(const Eigen::MatrixXd& M) {
   const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
@@ -82,8 +78,7 @@ bool stabilizable_unchecked(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) 
 
 void check_pair(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const char* fn) {
   if (A.rows() == 0 || A.rows() != A.cols() || B.rows() != A.rows() || B.cols() == 0) {
-    throw std::invalid_argument(std::string(fn) + ": size mismatch (A " + dims(A) + ", second matrix " +
-                                dims(B) + ")");
+    throw std::invalid_argument(std::string(fn) + ": size mismatch (A " + dims(A) + ", second matrix " + dims(B) + ")");
   }
   if (!A.allFinite() || !B.allFinite()) {
     throw std::invalid_argument(std::string(fn) + ": non-finite entry");
@@ -128,8 +123,10 @@ Eigen::MatrixXd solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, c
   // --- Preconditions -------------------------------------------------------
   if (n == 0 || A.cols() != n) fail("A must be square and non-empty, got " + dims(A));
   if (m == 0 || B.rows() != n) fail("B must be " + std::to_string(n) + "xm with m >= 1, got " + dims(B));
-  if (Q.rows() != n || Q.cols() != n) fail("Q must be " + std::to_string(n) + "x" + std::to_string(n) + ", got " + dims(Q));
-  if (R.rows() != m || R.cols() != m) fail("R must be " + std::to_string(m) + "x" + std::to_string(m) + ", got " + dims(R));
+  if (Q.rows() != n || Q.cols() != n)
+    fail("Q must be " + std::to_string(n) + "x" + std::to_string(n) + ", got " + dims(Q));
+  if (R.rows() != m || R.cols() != m)
+    fail("R must be " + std::to_string(m) + "x" + std::to_string(m) + ", got " + dims(R));
   if (!A.allFinite()) fail("A has a non-finite entry");
   if (!B.allFinite()) fail("B has a non-finite entry");
   if (!Q.allFinite()) fail("Q has a non-finite entry");

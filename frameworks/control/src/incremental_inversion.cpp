@@ -46,15 +46,16 @@ void IncrementalInversion::start(const Eigen::Vector3d& omega0) {
 void IncrementalInversion::measure(const Eigen::Vector3d& omega, const Eigen::Vector3d& specific_force,
                                    const Eigen::Ref<const Eigen::VectorXd>& u_mean) {
   if (!started_) throw std::invalid_argument("IncrementalInversion::measure: called before start()");
-  if (u_mean.size() != u0_f_.size()) throw std::invalid_argument("IncrementalInversion::measure: thrusts size mismatch");
+  if (u_mean.size() != u0_f_.size())
+    throw std::invalid_argument("IncrementalInversion::measure: thrusts size mismatch");
   if (!omega.allFinite() || !specific_force.allFinite() || !u_mean.allFinite()) {
     throw std::invalid_argument("IncrementalInversion::measure: non-finite input");
   }
   const int n = rotor_count();
-  channels_(0) = specific_force.z();                                    // (INDI-1), thrust row
-  channels_.segment<3>(1) = (omega - omega_prev_) / p_.sample_time;     // (INDI-1), torque rows
-  channels_.tail(n) = u_mean;                                           // (INDI-2)
-  if (filter_) filter_->step(channels_, channels_);                     // (INDI-3), one filter for both
+  channels_(0) = specific_force.z();                                 // (INDI-1), thrust row
+  channels_.segment<3>(1) = (omega - omega_prev_) / p_.sample_time;  // (INDI-1), torque rows
+  channels_.tail(n) = u_mean;                                        // (INDI-2)
+  if (filter_) filter_->step(channels_, channels_);                  // (INDI-3), one filter for both
   y_f_ = channels_.head<4>();
   u0_f_ = channels_.tail(n);
   omega_prev_ = omega;

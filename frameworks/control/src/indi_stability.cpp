@@ -10,8 +10,8 @@
 namespace hamr::control {
 
 Eigen::Matrix<double, Eigen::Dynamic, 4> allocation_map(const allocation::EffectivenessMatrix& B_model,
-                                                        const Eigen::VectorXd& W1_inv,
-                                                        const Eigen::VectorXd& W2_inv, bool partitioned) {
+                                                        const Eigen::VectorXd& W1_inv, const Eigen::VectorXd& W2_inv,
+                                                        bool partitioned) {
   const Eigen::Index n = B_model.cols();
   Eigen::Matrix<double, Eigen::Dynamic, 4> A(n, 4);
   Eigen::VectorXd column(n);

@@ -239,12 +239,9 @@ double distance_to_zonotope(const EffectivenessMatrix& B, const Eigen::VectorXd&
 double consistent_acai(double value, exact::Side side, double margin) {
   const double above = std::nextafter(margin, kInf);
   switch (side) {
-    case exact::Side::Interior:
-      return std::max(value, above);
-    case exact::Side::Boundary:
-      return 0.0;
-    case exact::Side::Exterior:
-      return std::min(value, -above);
+    case exact::Side::Interior: return std::max(value, above);
+    case exact::Side::Boundary: return 0.0;
+    case exact::Side::Exterior: return std::min(value, -above);
   }
   return value;
 }
@@ -252,16 +249,18 @@ double consistent_acai(double value, exact::Side side, double margin) {
 void check_data(const EffectivenessMatrix& B, const Eigen::Vector4d& G, const char* where) {
   const auto in_domain = [](double v) { return std::isfinite(v) && std::abs(v) <= exact::kMaxMagnitude; };
   if (!B.unaryExpr(in_domain).all()) {
-    throw std::invalid_argument(std::string(where) + ": B has entries that are not finite numbers of magnitude <= 2^100");
+    throw std::invalid_argument(std::string(where) +
+                                ": B has entries that are not finite numbers of magnitude <= 2^100");
   }
   if (!G.unaryExpr(in_domain).all()) {
-    throw std::invalid_argument(std::string(where) + ": G has entries that are not finite numbers of magnitude <= 2^100");
+    throw std::invalid_argument(std::string(where) +
+                                ": G has entries that are not finite numbers of magnitude <= 2^100");
   }
 }
 
 void check_band(const VerdictBand& band, const char* where) {
-  if (!(std::isfinite(band.margin) && band.margin >= 0.0 && band.margin <= exact::kMaxMagnitude &&
-        band.volume >= 0.0 && band.volume < 1.0)) {
+  if (!(std::isfinite(band.margin) && band.margin >= 0.0 && band.margin <= exact::kMaxMagnitude && band.volume >= 0.0 &&
+        band.volume < 1.0)) {
     throw std::invalid_argument(std::string(where) + ": the band needs 0 <= margin <= 2^100 and 0 <= volume < 1");
   }
 }
@@ -274,9 +273,10 @@ void assess_flat_rated(const EffectivenessMatrix& B, const Eigen::VectorXd& u_ma
   exact::Side side = dist <= band.margin ? exact::Side::Boundary : exact::Side::Exterior;
   if (band.volume == 0.0) {  // a zero band: whether G lies in the flat set is decided exactly
     a.exact = true;
-    side = exact::zonotope_side(colmajor(B), std::span<const double>(u_max.data(), static_cast<std::size_t>(u_max.size())),
-                                std::span<const double, 4>(G.data(), 4))
-               .side;
+    side =
+        exact::zonotope_side(colmajor(B), std::span<const double>(u_max.data(), static_cast<std::size_t>(u_max.size())),
+                             std::span<const double, 4>(G.data(), 4))
+            .side;
   }
   a.boundary = side == exact::Side::Boundary;
   a.acai = consistent_acai(-dist, side, band.margin);
@@ -300,9 +300,9 @@ Assessment assess_rated(const EffectivenessMatrix& B, const Eigen::VectorXd& u_m
   exact::Side side;
   if (scan.uncertain) {
     a.exact = true;
-    const exact::Verdict v = exact::zonotope_side(
-        colmajor(B), std::span<const double>(u_max.data(), static_cast<std::size_t>(S)),
-        std::span<const double, 4>(G.data(), 4), exact_band(band));
+    const exact::Verdict v =
+        exact::zonotope_side(colmajor(B), std::span<const double>(u_max.data(), static_cast<std::size_t>(S)),
+                             std::span<const double, 4>(G.data(), 4), exact_band(band));
     full_rank = v.full_rank;
     side = v.side;
   } else {
@@ -345,7 +345,8 @@ Assessment assess_unbounded(const EffectivenessMatrix& B, const Eigen::Vector4d&
                                                         : exact::Side::Boundary;
   if (scan.uncertain || (!full_rank && band.volume == 0.0)) {
     a.exact = true;
-    const exact::Verdict v = exact::cone_side(colmajor(B), S, std::span<const double, 4>(G.data(), 4), exact_band(band));
+    const exact::Verdict v =
+        exact::cone_side(colmajor(B), S, std::span<const double, 4>(G.data(), 4), exact_band(band));
     full_rank = v.full_rank;
     side = v.side;
   }
@@ -410,8 +411,7 @@ Assessment assess(const EffectivenessMatrix& B, const Eigen::VectorXd& u_max, co
     throw std::invalid_argument("hamr::controllability::assess: B has " + std::to_string(B.cols()) +
                                 " columns but u_max has " + std::to_string(u_max.size()) + " entries");
   }
-  if (u_max.size() > 0 &&
-      !(u_max.allFinite() && u_max.minCoeff() > 0.0 && u_max.maxCoeff() <= exact::kMaxMagnitude)) {
+  if (u_max.size() > 0 && !(u_max.allFinite() && u_max.minCoeff() > 0.0 && u_max.maxCoeff() <= exact::kMaxMagnitude)) {
     throw std::invalid_argument("hamr::controllability::assess: u_max must be positive, finite and <= 2^100");
   }
   return assess_rated(B, u_max, G, band);
@@ -426,8 +426,7 @@ Assessment assess(const Airframe& airframe, RotorSet healthy, ThrustLimit limit,
   }
   if (n > kMaxRotors || !is_subset(healthy, all_rotors(n))) {
     throw std::invalid_argument("hamr::controllability::assess: rotor set " + to_string(healthy) +
-                                " is not a subset of the " + std::to_string(n) + " rotors of '" + airframe.name +
-                                "'");
+                                " is not a subset of the " + std::to_string(n) + " rotors of '" + airframe.name + "'");
   }
   const int S = set_size(healthy);
   EffectivenessMatrix B(4, S);

@@ -130,8 +130,7 @@ std::vector<RotorSet> minimal_true_sets_by_orbits(int n, int min_size, const Rot
 void check_rotor_count(int n, const char* where) {
   if (n < 0 || n > kMaxEnumeratedRotors) {
     throw std::invalid_argument(std::string(where) + ": " + std::to_string(n) +
-                                " rotors; subset enumeration accepts at most " +
-                                std::to_string(kMaxEnumeratedRotors));
+                                " rotors; subset enumeration accepts at most " + std::to_string(kMaxEnumeratedRotors));
   }
 }
 
@@ -151,8 +150,8 @@ StructureSets enumerate_structure(const Airframe& airframe, ThrustLimit limit, c
   OrbitVerdicts verdicts(airframe, limit, band, symmetry);
   StructureSets out;
   // Fewer than 4 rotors have rank < 4 and are never controllable.
-  out.min_path_sets = minimal_true_sets_by_orbits(
-      n, 4, symmetry, max_orbits, [&](RotorSet s) { return verdicts.at(s).controllable; });
+  out.min_path_sets =
+      minimal_true_sets_by_orbits(n, 4, symmetry, max_orbits, [&](RotorSet s) { return verdicts.at(s).controllable; });
   out.min_cut_sets = minimal_transversals(out.min_path_sets, n);
   for (RotorSet p : out.min_path_sets) {
     bool b = false;
@@ -194,8 +193,8 @@ QuadrotorSets quadrotor_sets(const Airframe& airframe, const VerdictBand& band) 
 QuadrotorSets quadrotor_sets(const Airframe& airframe, const VerdictBand& band, const RotorSymmetry& symmetry) {
   const int n = airframe.rotor_count();
   if (n > kMaxRotors || symmetry.rotor_count() != n) {
-    throw std::invalid_argument("hamr::controllability::quadrotor_sets: " + std::to_string(n) +
-                                " rotors; at most " + std::to_string(kMaxRotors) + " are supported");
+    throw std::invalid_argument("hamr::controllability::quadrotor_sets: " + std::to_string(n) + " rotors; at most " +
+                                std::to_string(kMaxRotors) + " are supported");
   }
   OrbitVerdicts verdicts(airframe, ThrustLimit::Rated, band, symmetry);
   QuadrotorSets out;
@@ -228,9 +227,9 @@ std::vector<RotorSet> minimal_transversals(const std::vector<RotorSet>& sets, in
   // The minimal transversals of a family are the minimal solutions of the
   // dual of "contains a set of the family" (hamr::bdd: the diagram of the
   // family, children and terminals exchanged).
-  if (n == 0) return std::any_of(sets.begin(), sets.end(), [](RotorSet s) { return s == 0; })
-                          ? std::vector<RotorSet>{}
-                          : std::vector<RotorSet>{0};
+  if (n == 0)
+    return std::any_of(sets.begin(), sets.end(), [](RotorSet s) { return s == 0; }) ? std::vector<RotorSet>{}
+                                                                                    : std::vector<RotorSet>{0};
   return bdd::diagram_of_path_sets(n, sets).dual().minimal_solutions();
 }
 

@@ -116,8 +116,8 @@ RotorSymmetry RotorSymmetry::of(const Airframe& airframe, const VerdictBand& ban
     if (!same_rotor_data(a, a2) || std::abs(tau[a].norm() - tau[a2].norm()) > tol[a] + tol[a2]) continue;
     for (std::size_t b2 = 0; b2 < N; ++b2) {
       if (b2 == a2 || !same_rotor_data(b, b2) || std::abs(tau[b].norm() - tau[b2].norm()) > tol[b] + tol[b2] ||
-          std::abs(tau[a].dot(tau[b]) - tau[a2].dot(tau[b2])) > tol[a] * tau[b].norm() + tol[b] * tau[a].norm() +
-                                                                      tol[a2] * tau[b2].norm() + tol[b2] * tau[a2].norm()) {
+          std::abs(tau[a].dot(tau[b]) - tau[a2].dot(tau[b2])) >
+              tol[a] * tau[b].norm() + tol[b] * tau[a].norm() + tol[a2] * tau[b2].norm() + tol[b2] * tau[a2].norm()) {
         continue;
       }
       for (double sign : {1.0, -1.0}) {

@@ -157,7 +157,8 @@ std::size_t remove_stale_staging(const fs::path& dir) {
     // A live owner holds the lock for the directory's life (the kernel drops
     // it when the process ends, however it ends): not ours to touch.
     if (!lock_file(fd.get(), LOCK_EX | LOCK_NB)) continue;
-    struct stat marker {}, st {};
+    struct stat marker {
+    }, st{};
     const bool marked = ::fstatat(fd.get(), kOwnerMarker, &marker, AT_SYMLINK_NOFOLLOW) == 0;
     const bool old = ::fstat(fd.get(), &st) == 0 && std::time(nullptr) - st.st_mtime > kUnmarkedStaleSeconds;
     if (!marked && !old) continue;  // its owner may be between mkdtemp and its lock: leave it
@@ -335,7 +336,7 @@ std::vector<fs::path> AtomicOutput::commit() {
   std::lock_guard lock(mutex_);
   // Phase 1: open (create) every target directory without following links and
   // check every target; nothing is moved yet.
-  std::map<std::string, int> target_dirs;  // relative directory -> fd (owned, except "")
+  std::map<std::string, int> target_dirs;         // relative directory -> fd (owned, except "")
   std::vector<std::pair<int, std::string>> made;  // directories created here: (parent fd, name)
   struct CloseAll {
     std::map<std::string, int>& dirs;
@@ -351,8 +352,8 @@ std::vector<fs::path> AtomicOutput::commit() {
     if (const auto it = target_dirs.find(key); it != target_dirs.end()) return it->second;
     const int parent = self(relative_dir.parent_path(), self);
     bool was_made = false;
-    const int fd = open_directory_at(parent, relative_dir.filename().string(), true, 0777, root_ / relative_dir,
-                                     &was_made);
+    const int fd =
+        open_directory_at(parent, relative_dir.filename().string(), true, 0777, root_ / relative_dir, &was_made);
     if (was_made) made.emplace_back(parent, relative_dir.filename().string());
     target_dirs.emplace(key, fd);
     return fd;

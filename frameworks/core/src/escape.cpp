@@ -21,7 +21,9 @@ bool control(std::string_view seq) { return detail::control_code_point(detail::u
 std::string valid_utf8(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  walk_utf8(text, [&](std::string_view seq, std::size_t) { out += seq; }, [&](unsigned char, std::size_t) { out += kReplacement; });
+  walk_utf8(
+      text, [&](std::string_view seq, std::size_t) { out += seq; },
+      [&](unsigned char, std::size_t) { out += kReplacement; });
   return out;
 }
 

@@ -9,8 +9,8 @@ std::string file_name_part(std::string_view name, const std::string& file, const
   std::string out;
   out.reserve(name.size());
   for (char ch : name) {
-    const bool keep = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' ||
-                      ch == '-';
+    const bool keep =
+        (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
     if (ch == '*') {
       out += "star";
     } else {
@@ -19,8 +19,9 @@ std::string file_name_part(std::string_view name, const std::string& file, const
   }
   if (out.front() == '-') out.front() = '_';
   if (out.size() > kMaxFileNamePart) {
-    throw InputError(file, element, "the name is too long for a file name (" + std::to_string(out.size()) +
-                                        " characters as a file name; at most " + std::to_string(kMaxFileNamePart) + ")");
+    throw InputError(file, element,
+                     "the name is too long for a file name (" + std::to_string(out.size()) +
+                         " characters as a file name; at most " + std::to_string(kMaxFileNamePart) + ")");
   }
   return out;
 }

@@ -30,9 +30,11 @@ std::string gnuplot_script_head(const std::string& comment, const std::string& d
   return "# " + comment + "\n" + data +
          "set key outside right top noenhanced\nset grid\n"
          "do for [fmt in 'png svg'] {\n"
-         "  if (fmt eq 'png') { set terminal pngcairo size " + size + " font ',9' } else { set terminal svg size " +
-         size + " font 'sans,9' }\n"
-         "  set output " + gnuplot_string(stem) + ".'.'.fmt\n";
+         "  if (fmt eq 'png') { set terminal pngcairo size " +
+         size + " font ',9' } else { set terminal svg size " + size +
+         " font 'sans,9' }\n"
+         "  set output " +
+         gnuplot_string(stem) + ".'.'.fmt\n";
 }
 
 FigureSummary write_figures(AtomicOutput& out, const fs::path& dir,
@@ -62,7 +64,8 @@ FigureSummary write_figures(AtomicOutput& out, const fs::path& dir,
   for (std::size_t i = 0; i < scripts.size(); ++i) {
     const std::string& name = scripts[i].first;
     if (!results[i].ok()) {
-      throw std::runtime_error(printable((out.root() / dir / name).string()) + ": gnuplot failed: " + results[i].reason());
+      throw std::runtime_error(printable((out.root() / dir / name).string()) +
+                               ": gnuplot failed: " + results[i].reason());
     }
     const std::string stem = name.substr(0, name.size() - 3);
     out.adopt(dir / (stem + ".png"));

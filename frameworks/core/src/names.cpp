@@ -48,8 +48,8 @@ std::optional<std::string> name_problem(std::string_view name) {
         if (problem) return;
         char hex[8];
         std::snprintf(hex, sizeof hex, "0x%02x", b);
-        problem = "the name " + quote(name) + " is not valid UTF-8 (the byte " + hex + " at byte " +
-                  std::to_string(at) + ")";
+        problem =
+            "the name " + quote(name) + " is not valid UTF-8 (the byte " + hex + " at byte " + std::to_string(at) + ")";
       });
   return problem;
 }

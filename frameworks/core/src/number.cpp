@@ -193,8 +193,9 @@ long long read_whole(std::string_view text, long long lo, long long hi, const st
   const WholeLiteral w = parse_whole(text);
   if (!w.ok()) throw InputError(file, element, literal_problem(text, w.fault));
   if (w.value < lo || w.value > hi) {
-    throw InputError(file, element,
-                     "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(w.value));
+    throw InputError(
+        file, element,
+        "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(w.value));
   }
   return w.value;
 }

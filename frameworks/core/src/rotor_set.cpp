@@ -24,8 +24,7 @@ RotorSet from_numbers(const std::vector<int>& nums, int n) {
   RotorSet s = 0;
   for (int k : nums) {
     if (k < 1 || k > n) {
-      throw std::out_of_range("rotor number " + std::to_string(k) + " outside [1, " +
-                              std::to_string(n) + "]");
+      throw std::out_of_range("rotor number " + std::to_string(k) + " outside [1, " + std::to_string(n) + "]");
     }
     s |= RotorSet{1} << (k - 1);
   }

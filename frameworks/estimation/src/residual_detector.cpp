@@ -28,7 +28,8 @@ void validate(const ResidualDetectorParameters& p, double sample_time) {
   if (!(std::isfinite(p.baseline_time_constant) && p.baseline_time_constant > 0.0)) {
     throw std::invalid_argument("residual detector: baseline_time_constant must be finite and > 0");
   }
-  if (!(p.min_loss > 0.0 && p.min_loss < 1.0)) throw std::invalid_argument("residual detector: min_loss must lie in (0, 1)");
+  if (!(p.min_loss > 0.0 && p.min_loss < 1.0))
+    throw std::invalid_argument("residual detector: min_loss must lie in (0, 1)");
 }
 
 double onset_threshold(double false_alarm_rate, double sample_time, int rotor_count) {
@@ -73,8 +74,8 @@ ResidualDetector::ResidualDetector(const Airframe& airframe, const ResidualDetec
 }
 
 ResidualDetector::Hypothesis ResidualDetector::isolate(const Eigen::Ref<const Eigen::MatrixXd>& G,
-                                                       const Eigen::Ref<const Eigen::VectorXd>& c,
-                                                       RotorSet candidates, double pair_margin, double min_loss) {
+                                                       const Eigen::Ref<const Eigen::VectorXd>& c, RotorSet candidates,
+                                                       double pair_margin, double min_loss) {
   const int n = static_cast<int>(c.size());
   Hypothesis single, pair;
   for (int i = 0; i < n; ++i) {
@@ -195,8 +196,8 @@ void ResidualDetector::step(double t, const Eigen::Vector3d& omega, const Eigen:
   Eigen::Vector3d h_r = Eigen::Vector3d::Zero();
   for (int i = 0; i < n_; ++i) {
     scale_(i) = xi0_(i) * u_bar_(i);
-    momentum_.col(i) = (model_.J_p()(i) * model_.spin_sign()(i) * std::sqrt(scale_(i) / model_.k_b()(i))) *
-                       model_.axes().col(i);
+    momentum_.col(i) =
+        (model_.J_p()(i) * model_.spin_sign()(i) * std::sqrt(scale_(i) / model_.k_b()(i))) * model_.axes().col(i);
     h_r += momentum_.col(i);
   }
   Eigen::Matrix<double, 6, 1> r;

@@ -14,7 +14,8 @@ void validate(const RpmDetectorParameters& p, double sample_time) {
   if (!(std::isfinite(p.revision_time) && p.revision_time >= 0.0)) {
     throw std::invalid_argument("rpm detector: revision_time must be finite and >= 0");
   }
-  if (!(p.min_speed > 0.0 && p.min_speed < 1.0)) throw std::invalid_argument("rpm detector: min_speed must lie in (0, 1)");
+  if (!(p.min_speed > 0.0 && p.min_speed < 1.0))
+    throw std::invalid_argument("rpm detector: min_speed must lie in (0, 1)");
 }
 
 double rpm_threshold(const RpmDetectorParameters& p, double sample_time, int rotor_count) {

@@ -72,8 +72,8 @@ void StateEstimator::update(const sim::Measurement& y, sim::State& x_hat) {
     const double n = align_n_;
     eta_ = att0_ + sum_datt_ / n;
     b_gyro_ = sum_gyro_ / n;
-    b_accel_ = sim::rotation_body_to_inertial(eta_(0), eta_(1), eta_(2)) * (sum_accel_ / n) -
-               Eigen::Vector3d(0.0, 0.0, g_);
+    b_accel_ =
+        sim::rotation_body_to_inertial(eta_(0), eta_(1), eta_(2)) * (sum_accel_ / n) - Eigen::Vector3d(0.0, 0.0, g_);
     p_ = sum_pos_ / n;
     v_ = sum_vel_ / n;
     omega_prev_ = b_gyro_;

@@ -111,12 +111,9 @@ int rank_of(Matrix<Q> m, int first = -1, int* pivots_in_first = nullptr) {
 template <class T>
 T det_small(const std::array<std::array<const T*, 3>, 3>& e, int k) {
   switch (k) {
-    case 0:
-      return T(1);
-    case 1:
-      return *e[0][0];
-    case 2:
-      return *e[0][0] * *e[1][1] - *e[0][1] * *e[1][0];
+    case 0: return T(1);
+    case 1: return *e[0][0];
+    case 2: return *e[0][0] * *e[1][1] - *e[0][1] * *e[1][0];
     default:
       return *e[0][0] * (*e[1][1] * *e[2][2] - *e[1][2] * *e[2][1]) -
              *e[0][1] * (*e[1][0] * *e[2][2] - *e[1][2] * *e[2][0]) +
@@ -286,8 +283,8 @@ TripleVerdict zonotope_triple(const Data<T>& d, const std::array<int, 3>& cols, 
     width += CGAL::abs(s) * d.u[static_cast<std::size_t>(c)];
   }
   const T X = T(0.5) * width - CGAL::abs(dot_vec(n, d.delta, r));  // |n| times the facet margin
-  const int over = sign_plus_root(X, nn2, -band.margin);            // margin - epsilon
-  const int under = sign_plus_root(X, nn2, band.margin);            // margin + epsilon
+  const int over = sign_plus_root(X, nn2, -band.margin);           // margin - epsilon
+  const int under = sign_plus_root(X, nn2, band.margin);           // margin + epsilon
   if (over == kUnknown || under == kUnknown) v.undecided = true;
   if (v.undecided) return v;
   v.facet = over == 1 ? Facet::Inside : (under == -1 ? Facet::Outside : Facet::On);
@@ -314,7 +311,7 @@ TripleVerdict cone_triple(const Data<T>& d, const std::array<int, 3>& cols, cons
     neg = neg || below == -1;
   }
   v.evidence = pos || neg;
-  if (v.undecided || pos == neg) return v;  // both sides: not supporting; neither: no facet
+  if (v.undecided || pos == neg) return v;                        // both sides: not supporting; neither: no facet
   const T g = pos ? dot_vec(n, d.G, r) : T(-dot_vec(n, d.G, r));  // |n| times the distance of G
   const int over = sign_plus_root(g, nn2, -band.margin);
   const int under = sign_plus_root(g, nn2, band.margin);
@@ -387,8 +384,7 @@ Reduced reduce(const Matrix<Q>& B, const Vec4<Q>& G) {
 
 void check_number(double v, const char* what) {
   if (!std::isfinite(v) || std::abs(v) > kMaxMagnitude) {
-    throw std::invalid_argument(std::string("hamr::exact: ") + what +
-                                " is not a finite number of magnitude <= 2^100");
+    throw std::invalid_argument(std::string("hamr::exact: ") + what + " is not a finite number of magnitude <= 2^100");
   }
 }
 
@@ -479,8 +475,8 @@ Verdict decide(const std::vector<double>& b, int S, const Vec& G, const std::vec
 
 }  // namespace
 
-Verdict zonotope_side(std::span<const double> B_colmajor, std::span<const double> u_max,
-                      std::span<const double, 4> G, Band band) {
+Verdict zonotope_side(std::span<const double> B_colmajor, std::span<const double> u_max, std::span<const double, 4> G,
+                      Band band) {
   check_band(band);
   const int S_all = static_cast<int>(u_max.size());
   const std::vector<double> b_all = checked_matrix(B_colmajor, S_all);
@@ -496,8 +492,9 @@ Verdict zonotope_side(std::span<const double> B_colmajor, std::span<const double
     u.push_back(uj);
   }
   const int S = static_cast<int>(u.size());
-  return decide(b, S, g, &u, band,
-                [](const auto& d, const std::array<int, 3>& cols, const Band& bd) { return zonotope_triple(d, cols, bd); });
+  return decide(b, S, g, &u, band, [](const auto& d, const std::array<int, 3>& cols, const Band& bd) {
+    return zonotope_triple(d, cols, bd);
+  });
 }
 
 Verdict cone_side(std::span<const double> B_colmajor, int columns, std::span<const double, 4> G, Band band) {

@@ -71,32 +71,19 @@ InfoValue scalar(BasicType t, T v) {
 
 std::string message_kind(std::uint8_t msg_type) {
   switch (static_cast<MessageType>(msg_type)) {
-    case MessageType::FlagBits:
-      return "flag bits message";
-    case MessageType::Format:
-      return "format message";
-    case MessageType::Info:
-      return "info message";
-    case MessageType::MultiInfo:
-      return "multi-info message";
-    case MessageType::Parameter:
-      return "parameter message";
-    case MessageType::DefaultParameter:
-      return "default parameter message";
-    case MessageType::Subscription:
-      return "subscription message";
-    case MessageType::Unsubscription:
-      return "unsubscription message";
-    case MessageType::Data:
-      return "data message";
-    case MessageType::Logging:
-      return "logged string message";
-    case MessageType::TaggedLogging:
-      return "tagged logged string message";
-    case MessageType::Sync:
-      return "sync message";
-    case MessageType::Dropout:
-      return "dropout message";
+    case MessageType::FlagBits: return "flag bits message";
+    case MessageType::Format: return "format message";
+    case MessageType::Info: return "info message";
+    case MessageType::MultiInfo: return "multi-info message";
+    case MessageType::Parameter: return "parameter message";
+    case MessageType::DefaultParameter: return "default parameter message";
+    case MessageType::Subscription: return "subscription message";
+    case MessageType::Unsubscription: return "unsubscription message";
+    case MessageType::Data: return "data message";
+    case MessageType::Logging: return "logged string message";
+    case MessageType::TaggedLogging: return "tagged logged string message";
+    case MessageType::Sync: return "sync message";
+    case MessageType::Dropout: return "dropout message";
   }
   char text[32];
   std::snprintf(text, sizeof text, "message of type 0x%02x", msg_type);
@@ -170,54 +157,33 @@ bool is_field_name(std::string_view s) { return name_chars(s, false); }
 
 double decode_number(BasicType t, const std::uint8_t* p) {
   switch (t) {
-    case BasicType::Int8:
-      return load<std::int8_t>(p);
-    case BasicType::UInt8:
-      return load<std::uint8_t>(p);
-    case BasicType::Int16:
-      return load<std::int16_t>(p);
-    case BasicType::UInt16:
-      return load<std::uint16_t>(p);
-    case BasicType::Int32:
-      return load<std::int32_t>(p);
-    case BasicType::UInt32:
-      return load<std::uint32_t>(p);
-    case BasicType::Int64:
-      return static_cast<double>(load<std::int64_t>(p));
-    case BasicType::UInt64:
-      return static_cast<double>(load<std::uint64_t>(p));
-    case BasicType::Float:
-      return load<float>(p);
-    case BasicType::Double:
-      return load<double>(p);
-    case BasicType::Bool:
-      return p[0] != 0 ? 1.0 : 0.0;
-    case BasicType::Char:
-      return p[0];
+    case BasicType::Int8: return load<std::int8_t>(p);
+    case BasicType::UInt8: return load<std::uint8_t>(p);
+    case BasicType::Int16: return load<std::int16_t>(p);
+    case BasicType::UInt16: return load<std::uint16_t>(p);
+    case BasicType::Int32: return load<std::int32_t>(p);
+    case BasicType::UInt32: return load<std::uint32_t>(p);
+    case BasicType::Int64: return static_cast<double>(load<std::int64_t>(p));
+    case BasicType::UInt64: return static_cast<double>(load<std::uint64_t>(p));
+    case BasicType::Float: return load<float>(p);
+    case BasicType::Double: return load<double>(p);
+    case BasicType::Bool: return p[0] != 0 ? 1.0 : 0.0;
+    case BasicType::Char: return p[0];
   }
   return 0.0;
 }
 
 void encode_number(BasicType t, double v, std::uint8_t* p) {
   switch (t) {
-    case BasicType::Int8:
-      return encode_whole<std::int8_t>(v, p, t);
-    case BasicType::UInt8:
-      return encode_whole<std::uint8_t>(v, p, t);
-    case BasicType::Int16:
-      return encode_whole<std::int16_t>(v, p, t);
-    case BasicType::UInt16:
-      return encode_whole<std::uint16_t>(v, p, t);
-    case BasicType::Int32:
-      return encode_whole<std::int32_t>(v, p, t);
-    case BasicType::UInt32:
-      return encode_whole<std::uint32_t>(v, p, t);
-    case BasicType::Int64:
-      return encode_whole<std::int64_t>(v, p, t);
-    case BasicType::UInt64:
-      return encode_whole<std::uint64_t>(v, p, t);
-    case BasicType::Char:
-      return encode_whole<std::uint8_t>(v, p, t);
+    case BasicType::Int8: return encode_whole<std::int8_t>(v, p, t);
+    case BasicType::UInt8: return encode_whole<std::uint8_t>(v, p, t);
+    case BasicType::Int16: return encode_whole<std::int16_t>(v, p, t);
+    case BasicType::UInt16: return encode_whole<std::uint16_t>(v, p, t);
+    case BasicType::Int32: return encode_whole<std::int32_t>(v, p, t);
+    case BasicType::UInt32: return encode_whole<std::uint32_t>(v, p, t);
+    case BasicType::Int64: return encode_whole<std::int64_t>(v, p, t);
+    case BasicType::UInt64: return encode_whole<std::uint64_t>(v, p, t);
+    case BasicType::Char: return encode_whole<std::uint8_t>(v, p, t);
     case BasicType::Bool:
       if (v != 0.0 && v != 1.0) throw std::invalid_argument(number_text(v) + " is not a bool (0 or 1)");
       p[0] = v != 0.0 ? 1 : 0;
@@ -230,9 +196,7 @@ void encode_number(BasicType t, double v, std::uint8_t* p) {
       std::memcpy(p, &x, sizeof x);
       return;
     }
-    case BasicType::Double:
-      std::memcpy(p, &v, sizeof v);
-      return;
+    case BasicType::Double: std::memcpy(p, &v, sizeof v); return;
   }
 }
 
@@ -258,17 +222,14 @@ double InfoValue::number(std::size_t i) const {
 std::int64_t InfoValue::integer(std::size_t i) const {
   const auto* p = reinterpret_cast<const std::uint8_t*>(bytes.data()) + i * type_size(type);
   switch (type) {
-    case BasicType::Int64:
-      return load<std::int64_t>(p);
-    case BasicType::UInt64:
-      return static_cast<std::int64_t>(load<std::uint64_t>(p));
+    case BasicType::Int64: return load<std::int64_t>(p);
+    case BasicType::UInt64: return static_cast<std::int64_t>(load<std::uint64_t>(p));
     case BasicType::Float:
     case BasicType::Double: {
       const double x = number(i);
       return std::fabs(x) < 9.2e18 ? static_cast<std::int64_t>(x) : 0;  // NaN, infinities, out of range: 0
     }
-    default:
-      return static_cast<std::int64_t>(decode_number(type, p));
+    default: return static_cast<std::int64_t>(decode_number(type, p));
   }
 }
 

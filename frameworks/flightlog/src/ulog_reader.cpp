@@ -200,28 +200,19 @@ class Reader {
         lists.back().push_back(std::move(value));
         return;
       }
-      case MessageType::Parameter:
-        return parameter(at, type, b);
-      case MessageType::DefaultParameter:
-        return default_parameter(at, type, b);
-      case MessageType::Subscription:
-        return subscription(at, b);
+      case MessageType::Parameter: return parameter(at, type, b);
+      case MessageType::DefaultParameter: return default_parameter(at, type, b);
+      case MessageType::Subscription: return subscription(at, b);
       case MessageType::Logging:
-      case MessageType::TaggedLogging:
-        return logged_string(at, type, b);
+      case MessageType::TaggedLogging: return logged_string(at, type, b);
       case MessageType::Dropout:
         if (b.size() < 2) bad(at, type, "has " + num(b.size()) + " bytes, fewer than the 2 of its duration");
         count_within(at, type, log_.dropouts.size(), limits::kMaxUlogEvents, "dropouts");
         log_.dropouts.push_back(Dropout{last_time_, load<std::uint16_t>(bytes(b))});
         return;
-      case MessageType::Sync:
-        ++log_.sync_messages;
-        return;
-      case MessageType::Unsubscription:
-        ++log_.skipped.ignored;
-        return;
-      case MessageType::Data:
-        return;  // handled by data()
+      case MessageType::Sync: ++log_.sync_messages; return;
+      case MessageType::Unsubscription: ++log_.skipped.ignored; return;
+      case MessageType::Data: return;  // handled by data()
     }
     ++log_.skipped.unknown_type;
   }

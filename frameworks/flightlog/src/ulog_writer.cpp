@@ -96,7 +96,7 @@ struct UlogWriter::State {
   std::string definitions;  ///< F, I, M, P, Q
   std::string data;         ///< the data section
   bool default_parameters = false;
-  bool data_section = false;  ///< a subscription or logged string was written: the data section has begun
+  bool data_section = false;                ///< a subscription or logged string was written: the data section has begun
   std::vector<Subscription> subscriptions;  ///< index = msg_id
   std::set<std::pair<int, std::uint8_t>> instances;
   std::vector<std::uint8_t> scratch;  ///< a row being encoded

@@ -47,7 +47,6 @@ reliability::ComponentReliability replay_state(const NominalFlight& f, const Rel
   return h;
 }
 
-
 }  // namespace
 
 Eigen::Index NominalFlight::fault_step() const {
@@ -61,7 +60,8 @@ Eigen::Index NominalFlight::fault_step() const {
 namespace {
 
 bool same_faults(const std::vector<FaultConfig>& a, const std::vector<FaultConfig>& b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const FaultConfig& x, const FaultConfig& y) {
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](const FaultConfig& x, const FaultConfig& y) {
            return x.rotor == y.rotor && x.time == y.time && x.effectiveness == y.effectiveness && x.kind == y.kind;
          });
 }
@@ -94,9 +94,11 @@ std::pair<const ScenarioConfig*, const CaseConfig*> calibration_flight(const Mis
   }
   if (!scenario) {
     if (!obs.scenario.empty()) {
-      throw InputError(obs.source, "scenario", "the mission " + m.file + " has no scenario named " + quote(obs.scenario));
+      throw InputError(obs.source, "scenario",
+                       "the mission " + m.file + " has no scenario named " + quote(obs.scenario));
     }
-    throw InputError(m.file, "scenarios", "no scenario " + faults_text(obs.faults) + " to compare " + obs.source + " with");
+    throw InputError(m.file, "scenarios",
+                     "no scenario " + faults_text(obs.faults) + " to compare " + obs.source + " with");
   }
   const CaseConfig* c = nullptr;
   for (const std::string& name : scenario->cases) {
@@ -108,15 +110,16 @@ std::pair<const ScenarioConfig*, const CaseConfig*> calibration_flight(const Mis
   }
   if (!c) {
     if (!obs.case_name.empty()) {
-      throw InputError(obs.source, "case",
-                       "the scenario " + quote(scenario->name) + " of " + m.file + " has no case named " +
-                           quote(obs.case_name));
+      throw InputError(
+          obs.source, "case",
+          "the scenario " + quote(scenario->name) + " of " + m.file + " has no case named " + quote(obs.case_name));
     }
     throw InputError(m.file, "scenarios." + scenario->name + ".cases", "has no case with policy Nominal");
   }
   if (c->policy != allocation::Policy::Nominal) {
     throw InputError(m.file, "cases." + c->name,
-                     std::string("has policy ") + to_string(c->policy) + "; only a Nominal case flies independently of the reliabilities");
+                     std::string("has policy ") + to_string(c->policy) +
+                         "; only a Nominal case flies independently of the reliabilities");
   }
   return {scenario, c};
 }
@@ -164,7 +167,8 @@ Replay replay(const CompiledAirframe& ca, const NominalFlight& f, const Reliabil
   const int n = ca.rotor_count();
   Replay out;
   out.max_G_du = Eigen::VectorXd::Zero(n);
-  const reliability::ComponentReliability h = replay_state(f, p, ca.airframe.u_max(), &out.max_G_du, &out.terms_before_fault);
+  const reliability::ComponentReliability h =
+      replay_state(f, p, ca.airframe.u_max(), &out.max_G_du, &out.terms_before_fault);
   if (f.fault_step() >= 0) out.fault_time = static_cast<double>(f.fault_step()) * f.dt;
   out.R_s_tf = ca.system_reliability({h.R().data(), static_cast<std::size_t>(n)});
   for (int i = 0; i < n; ++i) {

@@ -56,7 +56,7 @@ double pattern_search(const std::function<double(const std::vector<double>&)>& f
 
 std::pair<double, double> log10_range(FreeConstant k) {
   switch (k) {
-    case FreeConstant::c: return {-3.0, 4.0};       // 1/s
+    case FreeConstant::c: return {-3.0, 4.0};  // 1/s
     case FreeConstant::beta: return {-2.0, 2.0};
     case FreeConstant::gamma: return {0.0, 5.0};
     case FreeConstant::tau_u: return {-1.0, 8.0};   // s
@@ -118,12 +118,14 @@ void set(ReliabilityParameters& p, FreeConstant k, double v) {
 double total_cost(const CompiledAirframe& ca, const std::vector<CalibrationPoint>& points,
                   const ReliabilityParameters& p) {
   double c = 0.0;
-  for (const CalibrationPoint& pt : points) c += cost(residuals(replay(ca, pt.flight, p), pt.observation, pt.flight.t_f));
+  for (const CalibrationPoint& pt : points)
+    c += cost(residuals(replay(ca, pt.flight, p), pt.observation, pt.flight.t_f));
   return c;
 }
 
-FitResult fit(const CompiledAirframe& ca, const std::vector<CalibrationPoint>& points, const ReliabilityParameters& start,
-              const std::vector<FreeConstant>& free, const std::function<void(const std::string&)>& progress) {
+FitResult fit(const CompiledAirframe& ca, const std::vector<CalibrationPoint>& points,
+              const ReliabilityParameters& start, const std::vector<FreeConstant>& free,
+              const std::function<void(const std::string&)>& progress) {
   if (free.empty()) throw std::invalid_argument("fit: no constant to fit");
   if (points.empty()) throw std::invalid_argument("fit: no observation to fit");
   const auto say = [&](const std::string& s) {
@@ -138,7 +140,8 @@ FitResult fit(const CompiledAirframe& ca, const std::vector<CalibrationPoint>& p
   const auto f = [&](const std::vector<double>& x) { return total_cost(ca, points, params_at(x)); };
 
   // Grid: at most about 1600 points in all, at most 141 per constant.
-  const int per_dim = std::clamp(static_cast<int>(std::floor(std::pow(1600.0, 1.0 / static_cast<double>(d)) + 1e-9)), 3, 141);
+  const int per_dim =
+      std::clamp(static_cast<int>(std::floor(std::pow(1600.0, 1.0 / static_cast<double>(d)) + 1e-9)), 3, 141);
   std::size_t total = 1;
   for (std::size_t j = 0; j < d; ++j) total *= static_cast<std::size_t>(per_dim);
   say("grid: " + std::to_string(total) + " points (" + std::to_string(per_dim) + " per constant)");
@@ -170,7 +173,8 @@ FitResult fit(const CompiledAirframe& ca, const std::vector<CalibrationPoint>& p
   for (std::size_t s = 0; s < starts; ++s) {
     std::vector<double> x = grid[s].second;
     const double c = pattern_search(f, x, grid[s].first, spacing / 2.0, lower, upper, evaluations);
-    say("pattern search " + std::to_string(s + 1) + "/" + std::to_string(starts) + ": cost " + format_number("%.6g", c));
+    say("pattern search " + std::to_string(s + 1) + "/" + std::to_string(starts) + ": cost " +
+        format_number("%.6g", c));
     if (c < best.cost) {
       best.cost = c;
       best.parameters = params_at(x);

@@ -25,8 +25,8 @@ std::string calibration_report(const Replay& r, const Observation& obs, double t
   const std::vector<Residual> rs = residuals(r, obs, t_f);
   o << "| quantity | observed (" << obs.source << ") | hamr | relative residual |\n|---|---|---|---|\n";
   for (const Residual& x : rs) {
-    o << "| " << x.quantity << " | " << x.observed << " | " << x.got << " | " << format_number("%+.1f%%", 100.0 * x.relative)
-      << " |\n";
+    o << "| " << x.quantity << " | " << x.observed << " | " << x.got << " | "
+      << format_number("%+.1f%%", 100.0 * x.relative) << " |\n";
   }
   o << "\ncost (sum of squared relative residuals) = " << format_number("%.4g", cost(rs)) << "\n\n";
   o << "| rotor | t_m | Lambda(t_f) | baseline | load beta G_u | rate gamma G_du | G_u(t_f) | G_du(t_f) | max G_du |\n"
@@ -52,7 +52,9 @@ std::string calibration_report(const Replay& r, const Observation& obs, double t
                                                 r.terms[i].rate - b.rate};
       const auto shares = [&](const reliability::FailureIntegralTerms& t) {
         const double L = t.total();
-        const auto share = [&](double v) { return L > 0.0 ? format_number("%.1f%%", 100.0 * v / L) : std::string("-"); };
+        const auto share = [&](double v) {
+          return L > 0.0 ? format_number("%.1f%%", 100.0 * v / L) : std::string("-");
+        };
         return format_number("%.4f", L) + " | " + share(t.baseline) + " | " + share(t.load) + " | " + share(t.rate);
       };
       o << "| " << i + 1 << " | " << shares(b) << " | " << shares(a) << " |\n";

@@ -14,8 +14,10 @@ LoopComponent* ClosedLoop::find(const std::string& role) const {
 
 void ClosedLoop::replace(std::unique_ptr<LoopComponent> replacement) {
   LoopComponent* old = find(replacement->role());
-  if (!old) throw std::invalid_argument(std::string("ClosedLoop::replace: no component of role ") + replacement->role());
-  for (auto* order : {&sample_order, &advance_order}) std::replace(order->begin(), order->end(), old, replacement.get());
+  if (!old)
+    throw std::invalid_argument(std::string("ClosedLoop::replace: no component of role ") + replacement->role());
+  for (auto* order : {&sample_order, &advance_order})
+    std::replace(order->begin(), order->end(), old, replacement.get());
   for (auto& c : components) {
     if (c.get() == old) c = std::move(replacement);
   }

@@ -104,8 +104,8 @@ double lawnmower_cruise_speed(const LawnmowerSpec& spec) {
   const double fastest = build_lawnmower(spec, spec.max_speed).duration();
   if (fastest > spec.total_duration) {
     std::ostringstream os;
-    os << "lawnmower: total duration " << spec.total_duration << " s is infeasible: the path takes at least "
-       << fastest << " s at max_speed = " << spec.max_speed << " m/s";
+    os << "lawnmower: total duration " << spec.total_duration << " s is infeasible: the path takes at least " << fastest
+       << " s at max_speed = " << spec.max_speed << " m/s";
     throw std::invalid_argument(os.str());
   }
   // The duration is continuous and non-increasing in V (strictly decreasing

@@ -182,8 +182,7 @@ class DirectEstimate final : public LoopComponent {
 class KalmanEstimate final : public LoopComponent {
  public:
   const char* role() const override { return "estimator"; }
-  KalmanEstimate(const sim::SensorParameters& p, double dt, double gravity, sim::SensorModel& sensors,
-                 double alignment)
+  KalmanEstimate(const sim::SensorParameters& p, double dt, double gravity, sim::SensorModel& sensors, double alignment)
       : estimator_(p, dt, gravity),
         sensors_(sensors),
         gravity_(gravity),
@@ -221,8 +220,8 @@ class Controller final : public LoopComponent {
   void sample(LoopSignals& s) override {
     s.ref = trajectory_.at(s.t);
     if (s.k % outer_every_ == 0) {
-      tilt_ref_ = controller_.outer(s.x_hat, {s.ref.position.x(), s.ref.position.y(), s.ref.velocity.x(),
-                                              s.ref.velocity.y()});
+      tilt_ref_ =
+          controller_.outer(s.x_hat, {s.ref.position.x(), s.ref.position.y(), s.ref.velocity.x(), s.ref.velocity.y()});
     }
     s.u_v = controller_.inner(s.x_hat, {s.ref.position.z(), tilt_ref_(0), tilt_ref_(1), s.ref.yaw, s.ref.velocity.z()});
   }
@@ -280,8 +279,7 @@ class IndiInnerLoop final : public LoopComponent {
       Eigen::Vector3d f = s.y.accelerometer;
       if (kalman_) {
         // The estimator's bias b_a is inertial (a = R f - g e_z - b_a): in the body R^T b_a.
-        f -= sim::rotation_body_to_inertial(s.x_hat(sim::idx::phi), s.x_hat(sim::idx::theta),
-                                            s.x_hat(sim::idx::psi))
+        f -= sim::rotation_body_to_inertial(s.x_hat(sim::idx::phi), s.x_hat(sim::idx::theta), s.x_hat(sim::idx::psi))
                  .transpose() *
              kalman_->accelerometer_bias();
       }
@@ -331,8 +329,7 @@ class Prognostics final : public LoopComponent {
   const char* role() const override { return "prognostics"; }
   Prognostics(const MissionConfig& m, const std::vector<double>& R0, const Airframe& af,
               const reliability::StructureFunction& phi)
-      : health_(m.reliability, Eigen::Map<const Eigen::VectorXd>(R0.data(), af.rotor_count()), af.u_max()),
-        phi_(phi) {}
+      : health_(m.reliability, Eigen::Map<const Eigen::VectorXd>(R0.data(), af.rotor_count()), af.u_max()), phi_(phi) {}
   void start(LoopSignals& s) override { s.R = &health_.R(); }
   void sample(LoopSignals& s) override {
     for (int i = 0; i < static_cast<int>(health_.R().size()); ++i) {
@@ -502,7 +499,8 @@ class Monitor final : public LoopComponent {
     r.max_position_error = pos_err_.max;
     r.rms_yaw_error = yaw_err_.rms();
     r.max_yaw_error = yaw_err_.max;
-    if (r.detection_time && !r.lost_control_at) r.recovered_at = std::max(*r.detection_time, grid_time(last_large_error_));
+    if (r.detection_time && !r.lost_control_at)
+      r.recovered_at = std::max(*r.detection_time, grid_time(last_large_error_));
   }
 
  private:
@@ -587,8 +585,8 @@ ClosedLoop build_closed_loop(const MissionModel& model, const ScenarioConfig& sc
   } else if (f.sensors.estimator == config::Estimator::Direct) {
     estimator = std::make_unique<DirectEstimate>();
   } else {
-    auto ke = std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity, noisy->model(),
-                                               f.sensors.alignment);
+    auto ke =
+        std::make_unique<KalmanEstimate>(f.sensors.parameters, dt, af.gravity, noisy->model(), f.sensors.alignment);
     kalman = &ke->estimator();
     estimator = std::move(ke);
   }
@@ -602,10 +600,9 @@ ClosedLoop build_closed_loop(const MissionModel& model, const ScenarioConfig& sc
     case config::FddType::Residual: {
       // Thresholds from the noise of the sensors (of the default sensors when the state is exact).
       const sim::SensorParameters& p = f.sensors.enabled ? f.sensors.parameters : sim::SensorParameters{};
-      const estimation::ResidualNoise noise{noisy ? noisy->model().accelerometer_sigma()
-                                                  : p.accelerometer.noise_density / std::sqrt(dt),
-                                            noisy ? noisy->model().gyroscope_sigma()
-                                                  : p.gyroscope.noise_density / std::sqrt(dt)};
+      const estimation::ResidualNoise noise{
+          noisy ? noisy->model().accelerometer_sigma() : p.accelerometer.noise_density / std::sqrt(dt),
+          noisy ? noisy->model().gyroscope_sigma() : p.gyroscope.noise_density / std::sqrt(dt)};
       detector = std::make_unique<estimation::ResidualDetector>(af, f.fdd.residual, noise, dt, plant->motors());
       break;
     }
@@ -620,8 +617,8 @@ ClosedLoop build_closed_loop(const MissionModel& model, const ScenarioConfig& sc
     }
   }
   auto fdd = std::make_unique<FaultDiagnosis>(std::move(detector));
-  const std::vector<double>& R0 = options.initial_reliability.empty() ? m.initial_reliability
-                                                                      : options.initial_reliability;
+  const std::vector<double>& R0 =
+      options.initial_reliability.empty() ? m.initial_reliability : options.initial_reliability;
   if (static_cast<int>(R0.size()) != n) {
     throw std::invalid_argument("fly: " + std::to_string(R0.size()) + " initial reliabilities for " +
                                 std::to_string(n) + " rotors");

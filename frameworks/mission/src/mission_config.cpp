@@ -21,7 +21,6 @@ namespace {
 using config::YamlMap;
 namespace lim = hamr::limits;
 
-
 void check_size(const YamlMap& m, const std::string& key, const std::vector<double>& v, std::size_t n) {
   if (v.size() != n) m.fail(key, "must have " + std::to_string(n) + " entries, has " + std::to_string(v.size()));
 }
@@ -68,8 +67,10 @@ ControllerConfig read_controller(const YamlMap& m) {
   check_size(m, "R_in", c.R_in, 4);
   check_size(m, "Q_o", c.Q_o, 4);
   check_size(m, "R_o", c.R_o, 2);
-  if (!whole_multiple(c.outer_sample, c.inner_sample)) m.fail("outer_sample", "must be a whole multiple of inner_sample");
-  if (!(c.indi_cutoff * c.inner_sample < 0.5)) m.fail("indi_cutoff", "must be below the Nyquist frequency 1 / (2 inner_sample)");
+  if (!whole_multiple(c.outer_sample, c.inner_sample))
+    m.fail("outer_sample", "must be a whole multiple of inner_sample");
+  if (!(c.indi_cutoff * c.inner_sample < 0.5))
+    m.fail("indi_cutoff", "must be below the Nyquist frequency 1 / (2 inner_sample)");
   return c;
 }
 
@@ -100,7 +101,8 @@ TrajectoryConfig read_trajectory(const YamlMap& m, double inner_sample) {
   if (t.corners == LawnmowerCorners::Ramp) {
     t.corner_time = m.positive("corner_time");
     if (t.corner_time >= inner_sample) {
-      m.fail("corner_time", "must be shorter than controller.inner_sample (a ramp far shorter than the control sample)");
+      m.fail("corner_time",
+             "must be shorter than controller.inner_sample (a ramp far shorter than the control sample)");
     }
   } else if (m.has("corner_time")) {
     m.fail("corner_time", "is used by corners: ramp only");
@@ -131,7 +133,8 @@ reliability::ReliabilityParameters read_reliability(const YamlMap& m, std::vecto
     p.tau_du = m.positive("tau_du");
   } else {
     for (const char* key : {"tau_u", "tau_du"}) {
-      if (m.has(key)) m.fail(key, std::string("is not used by reading ") + to_string(p.reading) + " (only by time_constant)");
+      if (m.has(key))
+        m.fail(key, std::string("is not used by reading ") + to_string(p.reading) + " (only by time_constant)");
     }
   }
   m.reject_unknown();
@@ -170,10 +173,10 @@ void check_work_per_run(const YamlMap& root, const MissionConfig& m) {
   check_plant_step(m, m.integration_step, root.file(), "simulation.integration_step");
   const double samples = t_f / m.output_sample + 1.0;
   if (samples > lim::kMaxRecordedSamples) {
-    root.fail("simulation.output_sample",
-              "trajectory.duration " + number_text(t_f) + " s / output_sample " + number_text(m.output_sample) +
-                  " s gives " + approx_text(samples) + " recorded samples per run, more than the limit " +
-                  number_text(lim::kMaxRecordedSamples));
+    root.fail("simulation.output_sample", "trajectory.duration " + number_text(t_f) + " s / output_sample " +
+                                              number_text(m.output_sample) + " s gives " + approx_text(samples) +
+                                              " recorded samples per run, more than the limit " +
+                                              number_text(lim::kMaxRecordedSamples));
   }
 }
 
@@ -183,14 +186,17 @@ void check_mission_work(const YamlMap& root, const MissionConfig& m) {
   std::size_t runs = 0;
   for (const ScenarioConfig& s : m.scenarios) runs += s.cases.size();
   if (runs > lim::kMaxMissionRuns) {
-    root.fail("scenarios", "name " + std::to_string(runs) + " runs (cases of all scenarios together), more than the "
-                           "limit " + std::to_string(lim::kMaxMissionRuns) + "; use a campaign for more");
+    root.fail("scenarios", "name " + std::to_string(runs) +
+                               " runs (cases of all scenarios together), more than the "
+                               "limit " +
+                               std::to_string(lim::kMaxMissionRuns) + "; use a campaign for more");
   }
   const double samples = static_cast<double>(runs) * (m.trajectory.duration / m.output_sample + 1.0);
   if (samples > lim::kMaxRecordedSamples) {
-    root.fail("simulation.output_sample",
-              std::to_string(runs) + " runs record " + approx_text(samples) + " samples together, more than the limit " +
-                  number_text(lim::kMaxRecordedSamples) + " (raise output_sample or fly fewer cases)");
+    root.fail("simulation.output_sample", std::to_string(runs) + " runs record " + approx_text(samples) +
+                                              " samples together, more than the limit " +
+                                              number_text(lim::kMaxRecordedSamples) +
+                                              " (raise output_sample or fly fewer cases)");
   }
 }
 
@@ -209,8 +215,9 @@ MissionConfig load_mission(const std::string& path) {
 MissionConfig load_mission_text(const std::string& text, const std::string& path,
                                 const std::filesystem::path& base_dir) {
   if (text.size() > lim::kYamlFile.max_bytes) {
-    throw InputError(path, "file", "is larger than the limit of " + std::to_string(lim::kYamlFile.max_bytes) +
-                                       " bytes for " + lim::kYamlFile.kind);
+    throw InputError(path, "file",
+                     "is larger than the limit of " + std::to_string(lim::kYamlFile.max_bytes) + " bytes for " +
+                         lim::kYamlFile.kind);
   }
   MissionConfig m;
   m.file = path;
@@ -336,15 +343,15 @@ void check_plant_step(const MissionConfig& m, double h, const std::string& file,
   if (!std::isfinite(h)) throw InputError(file, key, number_text(h) + " is not a finite number");
   if (!lim::kTimeStep.contains(h)) throw InputError(file, key, lim::kTimeStep.violation(h));
   if (h > m.controller.inner_sample) {
-    throw InputError(file, key, "must not exceed controller.inner_sample (" + number_text(m.controller.inner_sample) +
-                                    " s)");
+    throw InputError(file, key,
+                     "must not exceed controller.inner_sample (" + number_text(m.controller.inner_sample) + " s)");
   }
   const double t_f = m.trajectory.duration;
   const double plant_steps = t_f / h;
   if (plant_steps > lim::kMaxPlantSteps) {
     throw InputError(file, key,
-                     "trajectory.duration " + number_text(t_f) + " s / integration_step " + number_text(h) + " s = " +
-                         approx_text(plant_steps) + " plant steps per run, more than the limit " +
+                     "trajectory.duration " + number_text(t_f) + " s / integration_step " + number_text(h) +
+                         " s = " + approx_text(plant_steps) + " plant steps per run, more than the limit " +
                          number_text(lim::kMaxPlantSteps));
   }
 }
@@ -382,7 +389,8 @@ void validate_for(const MissionConfig& m, int rotor_count) {
                      std::to_string(runs) + " runs record " + approx_text(samples) + " samples of " +
                          std::to_string(rotor_count) + " rotors, about " + gb + " GB of memory (" +
                          std::to_string(sample_memory(rotor_count)) + " bytes per sample), more than the limit of " +
-                         std::to_string(lim::kMaxMissionMemory >> 30) + " GiB (raise output_sample or fly fewer cases)");
+                         std::to_string(lim::kMaxMissionMemory >> 30) +
+                         " GiB (raise output_sample or fly fewer cases)");
   }
   for (const ScenarioConfig& s : m.scenarios) {
     for (std::size_t k = 0; k < s.faults.size(); ++k) {

@@ -55,7 +55,7 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
     if (rs.empty() || !scenario_plotted(model.config, s)) continue;
     const std::string part = file_name_part(s, file, "scenarios." + printable(s));
     const std::string named = "scenario '" + printable(s) + "'";  // comments: one line, ends in a quote
-    const std::string title_s = "'('." + q(s) + ".')'";            // "(S)" as a gnuplot expression
+    const std::string title_s = "'('." + q(s) + ".')'";           // "(S)" as a gnuplot expression
     auto data = [&](int count, auto column, double from = -std::numeric_limits<double>::infinity(),
                     double to = std::numeric_limits<double>::infinity()) {
       std::string d;
@@ -66,12 +66,14 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
     {
       const std::string stem = "trajectory_" + part;
       // columns: x y psi x_ref y_ref
-      std::string g = gnuplot_script_head("Fig. 5: reference trajectory and flown paths, " + named,
-                                  data(5, [](const Sample& x, int c) {
-                                    return c < 2 ? x.x(c) : c == 2 ? x.x(5) : x.position_ref(c - 3);
-                                  }),
-                                  stem, "900,700");
-      g += "  set title 'Trajectory '." + title_s + ".': reference and flown paths; arrows = heading' noenhanced\n"
+      std::string g = gnuplot_script_head(
+          "Fig. 5: reference trajectory and flown paths, " + named,
+          data(5, [](const Sample& x, int c) { return c < 2    ? x.x(c)
+                                                      : c == 2 ? x.x(5)
+                                                               : x.position_ref(c - 3); }),
+          stem, "900,700");
+      g += "  set title 'Trajectory '." + title_s +
+           ".': reference and flown paths; arrows = heading' noenhanced\n"
            "  set xlabel 'x [m]'; set ylabel 'y [m]'; set size ratio -1\n"
            "  plot $r1 using 4:5 with lines lw 2 lc rgb 'black' title 'reference', \\\n";
       for (std::size_t k = 0; k < rs.size(); ++k) {
@@ -85,11 +87,12 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
     {
       const std::string stem = "altitude_" + part;
       // columns: t z z_ref
-      std::string g = gnuplot_script_head("altitude vs time, " + named,
-                                  data(3, [](const Sample& x, int c) {
-                                    return c == 0 ? x.t : c == 1 ? x.x(2) : x.position_ref(2);
-                                  }),
-                                  stem, "900,400");
+      std::string g = gnuplot_script_head(
+          "altitude vs time, " + named,
+          data(3, [](const Sample& x, int c) { return c == 0   ? x.t
+                                                      : c == 1 ? x.x(2)
+                                                               : x.position_ref(2); }), stem,
+          "900,400");
       g += "  set title 'Altitude '." + title_s + " noenhanced; " + t_label +
            "; set ylabel 'z [m]'\n  plot $r1 using 1:3 with lines lw 2 lc rgb 'black' title 'reference'";
       for (std::size_t k = 0; k < rs.size(); ++k) {
@@ -101,9 +104,9 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
     // Figs. 6/7: system reliability.
     {
       const std::string stem = "system_reliability_" + part;
-      std::string g = gnuplot_script_head("Figs. 6-7: system reliability R_S, " + named,
-                                  data(2, [](const Sample& x, int c) { return c == 0 ? x.t : x.R_S; }), stem,
-                                  "900,500");
+      std::string g =
+          gnuplot_script_head("Figs. 6-7: system reliability R_S, " + named,
+                              data(2, [](const Sample& x, int c) { return c == 0 ? x.t : x.R_S; }), stem, "900,500");
       g += "  set title 'System reliability R_S '." + title_s + " noenhanced; " + t_label +
            "; set ylabel 'R_S'\n  plot ";
       for (std::size_t k = 0; k < rs.size(); ++k) {
@@ -120,8 +123,8 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
       // columns: t, then R_1..R_n or u_1..u_n
       const auto column = [kind](const Sample& x, int c) { return c == 0 ? x.t : kind == 0 ? x.R(c - 1) : x.u(c - 1); };
       std::string g = gnuplot_script_head(kind == 0 ? "Figs. 8-9: component reliability R_i per case, " + named
-                                            : "Figs. 12-13: thrust per rotor per case, " + named,
-                                  data(n + 1, column), stem, "1200," + std::to_string(320 * rows));
+                                                    : "Figs. 12-13: thrust per rotor per case, " + named,
+                                          data(n + 1, column), stem, "1200," + std::to_string(320 * rows));
       g += "  set multiplot layout " + std::to_string(rows) + ",2 title " +
            (kind == 0 ? "'Component reliability R_i '." : "'Rotor thrust u_i [N] '.") + title_s + " noenhanced\n";
       for (std::size_t k = 0; k < rs.size(); ++k) {
@@ -145,15 +148,17 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
       const double td = *faulty->detection_time;
       const std::string stem = "recovery_" + part;
       // columns: t |e| z, the 30 s around the report only
-      std::string g = gnuplot_script_head("Fig. 11: recovery after the fault, " + named,
-                                  data(3,
-                                       [](const Sample& x, int c) {
-                                         return c == 0 ? x.t : c == 1 ? x.position_error : x.x(2);
-                                       },
-                                       td - 7.0, td + 25.0),
-                                  stem, "1000,700");
+      std::string g = gnuplot_script_head(
+          "Fig. 11: recovery after the fault, " + named,
+          data(
+              3, [](const Sample& x, int c) { return c == 0   ? x.t
+                                                     : c == 1 ? x.position_error
+                                                              : x.x(2); }, td - 7.0,
+              td + 25.0),
+          stem, "1000,700");
       g += "  set multiplot layout 2,1 title 'Recovery after the fault '." + title_s + ".', FDD report at " + fmt(td) +
-           " s' noenhanced\n  set xrange [" + fmt(td - 6) + ":" + fmt(td + 24) + "]\n"
+           " s' noenhanced\n  set xrange [" + fmt(td - 6) + ":" + fmt(td + 24) +
+           "]\n"
            "  set title 'position error'; set ylabel '|e| [m]'\n  plot ";
       for (std::size_t k = 0; k < rs.size(); ++k) {
         g += (k ? ", " : "") + block_name(k) + " using 1:2 with lines lw 2 title " + q(rs[k]->case_name);
@@ -178,7 +183,8 @@ std::vector<std::pair<std::string, std::string>> plot_scripts(const std::vector<
       }
       d += "EOD\nset xtics noenhanced (" + tics + ")\n";
       std::string g = gnuplot_script_head("tracking errors (RMS, max) per run, " + named, d, stem, "900,450");
-      g += "  set title 'Position tracking error '." + title_s + " noenhanced; set style data histograms; "
+      g += "  set title 'Position tracking error '." + title_s +
+           " noenhanced; set style data histograms; "
            "set style fill solid 0.6\n  set ylabel '[m]'; set yrange [0:*]\n"
            "  plot $errors using 1 title 'RMS', '' using 2 title 'max'\n  set yrange [*:*]\n}\n";
       out.emplace_back(stem + ".gp", g);

@@ -53,8 +53,10 @@ control::CascadeController design_controller(const MissionConfig& m, const Airfr
     return control::CascadeController(af.mass, af.gravity, af.inertia.diagonal(), gains_of(m.controller));
   } catch (const std::exception& e) {  // NumericalError, std::invalid_argument
     throw InputError(m.file, "controller",
-                     "no cascade LQR for airframe '" + af.name + "' (" + af.source_file + ") with these weights and "
-                     "samples: " + e.what());
+                     "no cascade LQR for airframe '" + af.name + "' (" + af.source_file +
+                         ") with these weights and "
+                         "samples: " +
+                         e.what());
   }
 }
 

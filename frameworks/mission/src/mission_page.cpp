@@ -82,7 +82,8 @@ std::string mission_page(const std::vector<RunResult>& runs, const MissionModel&
     for (const FigureKind& f : kFigures) {
       const std::string stem = std::string(f.prefix) + "_" + part;
       const auto it = files.figures.find(stem);
-      if (it != files.figures.end()) body += figure(stem, std::string(f.caption) + ", scenario " + t.scenario, it->second);
+      if (it != files.figures.end())
+        body += figure(stem, std::string(f.caption) + ", scenario " + t.scenario, it->second);
     }
   }
   return html::document("hamr mission: " + m.file, body);

@@ -53,7 +53,8 @@ ObservedMaintenance maintenance_value(const std::string& file, const std::string
 }
 
 void require_something_observed(const Observation& o) {
-  const bool any = o.R_s_tf || std::any_of(o.t_m.begin(), o.t_m.end(), [](const ObservedMaintenance& m) { return m.observed; });
+  const bool any =
+      o.R_s_tf || std::any_of(o.t_m.begin(), o.t_m.end(), [](const ObservedMaintenance& m) { return m.observed; });
   if (!any) throw InputError(o.source, "document", "observes nothing (give R_s_tf or at least one t_m)");
 }
 
@@ -74,8 +75,8 @@ Observation load_yaml_observation(const std::string& path, int n, double t_f) {
   if (t_m) {
     if (!t_m.IsSequence()) root.fail("t_m", "must be a list with one entry per rotor");
     if (static_cast<int>(t_m.size()) != n) {
-      root.fail("t_m", "has " + std::to_string(t_m.size()) + " entries but the airframe has " + std::to_string(n) +
-                           " rotors");
+      root.fail("t_m",
+                "has " + std::to_string(t_m.size()) + " entries but the airframe has " + std::to_string(n) + " rotors");
     }
     for (std::size_t i = 0; i < t_m.size(); ++i) {
       const std::string element = "t_m[" + std::to_string(i) + "]";
@@ -106,9 +107,11 @@ Observation load_csv_observation(const std::string& path, int n, double t_f) {
     if (comma == std::string::npos || t.find(',', comma + 1) != std::string::npos) {
       throw InputError(path, where, "must have two fields 'quantity,observed'");
     }
-    const std::string key(trim(std::string_view(t).substr(0, comma))), value(trim(std::string_view(t).substr(comma + 1)));
+    const std::string key(trim(std::string_view(t).substr(0, comma))),
+        value(trim(std::string_view(t).substr(comma + 1)));
     if (!header) {
-      if (key != "quantity" || value != "observed") throw InputError(path, where, "the header must be 'quantity,observed'");
+      if (key != "quantity" || value != "observed")
+        throw InputError(path, where, "the header must be 'quantity,observed'");
       header = true;
       continue;
     }
@@ -138,7 +141,6 @@ Observation load_csv_observation(const std::string& path, int n, double t_f) {
   if (!header) throw InputError(path, "document", "is empty (expected the header 'quantity,observed')");
   return o;
 }
-
 
 }  // namespace
 

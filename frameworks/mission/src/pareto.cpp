@@ -52,8 +52,9 @@ int weakest_rotor(const MissionConfig& m) {
 
 MissionConfig pareto_mission(const MissionConfig& m, int points) {
   if (points < kMinParetoPoints || points > kMaxParetoPoints) {
-    throw InputError(m.file, "--points", "must lie in [" + std::to_string(kMinParetoPoints) + ", " +
-                                             std::to_string(kMaxParetoPoints) + "], got " + std::to_string(points));
+    throw InputError(m.file, "--points",
+                     "must lie in [" + std::to_string(kMinParetoPoints) + ", " + std::to_string(kMaxParetoPoints) +
+                         "], got " + std::to_string(points));
   }
   MissionConfig s = m;
   s.cases.clear();
@@ -71,8 +72,8 @@ MissionConfig pareto_mission(const MissionConfig& m, int points) {
       w.name = sweep_name(c.name, percent);
       w.weight = k / static_cast<double>(points - 1);
       if (names.count(w.name)) {
-        throw InputError(m.file, "cases." + printable(c.name), "the sweep's case name " + quote(w.name) +
-                                                                   " is taken by another case");
+        throw InputError(m.file, "cases." + printable(c.name),
+                         "the sweep's case name " + quote(w.name) + " is taken by another case");
       }
       check_name(w.name, m.file, "cases." + printable(c.name));
       swept[c.name].push_back(w.name);
@@ -93,7 +94,8 @@ MissionConfig pareto_mission(const MissionConfig& m, int points) {
     }
     sc.cases = std::move(cases);
   }
-  if (!listed) throw InputError(m.file, "cases", "no case with policy: optimal is listed in a scenario: nothing to sweep");
+  if (!listed)
+    throw InputError(m.file, "cases", "no case with policy: optimal is listed in a scenario: nothing to sweep");
   // Only the scenarios with a sweep fly.
   std::erase_if(s.scenarios, [&](const ScenarioConfig& sc) {
     return std::none_of(sc.cases.begin(), sc.cases.end(), [&](const std::string& c) {
@@ -147,8 +149,9 @@ std::vector<ParetoPoint> pareto_points(const std::vector<RunResult>& runs, const
 }
 
 std::string pareto_csv(const std::vector<ParetoPoint>& points) {
-  std::string s = "scenario,case,swept,weight,R_S_tf,t_m_weakest,censored,lost_control,rms_position_error,on_front,"
-                  "distance_to_front\n";
+  std::string s =
+      "scenario,case,swept,weight,R_S_tf,t_m_weakest,censored,lost_control,rms_position_error,on_front,"
+      "distance_to_front\n";
   for (const ParetoPoint& p : points) {
     s += pareto_field(p.scenario) + "," + pareto_field(p.case_name) + "," + (p.swept ? "1" : "0") + "," +
          number(p.weight) + "," + number(p.R_S) + "," + number(p.t_m) + "," + (p.censored ? "1" : "0") + "," +
@@ -169,7 +172,8 @@ std::string pareto_markdown(const std::vector<ParetoPoint>& points, const Missio
     if (std::find(scenarios.begin(), scenarios.end(), p.scenario) == scenarios.end()) scenarios.push_back(p.scenario);
   }
   for (const std::string& sc : scenarios) {
-    s += "\n## Scenario " + printable(sc) + "\n\n| Case | w | R_S(t_f) | t_m weakest [s] | RMS pos. err. [m] | front | "
+    s += "\n## Scenario " + printable(sc) +
+         "\n\n| Case | w | R_S(t_f) | t_m weakest [s] | RMS pos. err. [m] | front | "
          "distance |\n|---|---|---|---|---|---|---|\n";
     for (const ParetoPoint& p : points) {
       if (p.scenario != sc) continue;

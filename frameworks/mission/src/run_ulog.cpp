@@ -58,7 +58,8 @@ std::string rotors_text(RotorSet s) {
 
 /// One subscription: its id, a reusable row and its field references.
 struct Topic {
-  Topic(UlogWriter& w, const std::string& name) : id(w.subscribe(name)), row(w.row(id)), timestamp(row.field("timestamp")) {}
+  Topic(UlogWriter& w, const std::string& name)
+      : id(w.subscribe(name)), row(w.row(id)), timestamp(row.field("timestamp")) {}
   FieldRef field(const std::string& path) const { return row.field(path); }
   void put(UlogWriter& w, std::uint64_t t) {
     row.set_uint(timestamp, t);
@@ -78,7 +79,8 @@ class RunLog {
     const Airframe& af = model.airframe.airframe;
     w_.add_info("sys_name", "hamr");
     w_.add_info("ver_sw", o.version);
-    if (const auto release = release_number(o.version)) w_.add_info("ver_sw_release", flightlog::InfoValue::of(*release));
+    if (const auto release = release_number(o.version))
+      w_.add_info("ver_sw_release", flightlog::InfoValue::of(*release));
     w_.add_info("sys_airframe", af.name);
     w_.add_info("hamr_mission", m.file);
     w_.add_info("hamr_scenario", r.scenario);
@@ -100,8 +102,8 @@ class RunLog {
     const std::size_t N = tr_.samples();
     const double t_end = static_cast<double>(N) * tr_.dt;
 
-    w_.log(LogLevel::Info, 0, "hamr: scenario '" + printable(r_.scenario) + "', case '" + printable(r_.case_name) +
-                                  "': take-off");
+    w_.log(LogLevel::Info, 0,
+           "hamr: scenario '" + printable(r_.scenario) + "', case '" + printable(r_.case_name) + "': take-off");
     set_flags(armed, {"armed", "prearmed", "ready_to_arm"}, true);
     armed.put(w_, 0);
     set_flags(land, {"landed", "maybe_landed", "ground_contact"}, false);
@@ -145,7 +147,8 @@ class RunLog {
       put_attitude(attitude, x, t);
     }
     // Samples recorded after the last inner sample (none in a full run).
-    for (; next_health < r_.samples.size(); ++next_health) put_health(health, r_.samples[next_health], us(r_.samples[next_health].t));
+    for (; next_health < r_.samples.size(); ++next_health)
+      put_health(health, r_.samples[next_health], us(r_.samples[next_health].t));
 
     const std::uint64_t end = us(grid_time(t_end));
     if (r_.lost_control_at) {
@@ -170,8 +173,8 @@ class RunLog {
     injected_ |= RotorSet{1} << i;
     xi_(i) = f.effectiveness;
     w_.log(LogLevel::Warning, t,
-           "hamr: fault injected: rotor " + std::to_string(f.rotor) + ", effectiveness " + number_text(f.effectiveness) +
-               " (" + sim::to_string(f.kind) + ")");
+           "hamr: fault injected: rotor " + std::to_string(f.rotor) + ", effectiveness " +
+               number_text(f.effectiveness) + " (" + sim::to_string(f.kind) + ")");
   }
 
   void declare(const RunTrace::FddChange& c, std::uint64_t t) {
@@ -199,7 +202,8 @@ class RunLog {
   }
 
   void put_health(Topic& topic, const Sample& s, std::uint64_t t) {
-    for (int i = 0; i < kUlogMotors; ++i) topic.row.set("reliability[" + std::to_string(i) + "]", i < n_ ? s.R(i) : kNaN);
+    for (int i = 0; i < kUlogMotors; ++i)
+      topic.row.set("reliability[" + std::to_string(i) + "]", i < n_ ? s.R(i) : kNaN);
     topic.row.set("system_reliability", s.R_S);
     topic.put(w_, t);
   }
@@ -213,12 +217,12 @@ class RunLog {
     row.set("z_deriv", -x[sim::idx::vz]);
     row.set("heading", control::wrap_to_pi(-static_cast<double>(x[sim::idx::psi])));
     row.set("dist_bottom", std::max(0.0f, x[sim::idx::z]));
-    for (const char* unknown : {"ax", "ay", "az", "heading_var", "unaided_heading", "vxy_max", "vz_max", "hagl_min",
-                                "hagl_max", "ref_alt"}) {
+    for (const char* unknown :
+         {"ax", "ay", "az", "heading_var", "unaided_heading", "vxy_max", "vz_max", "hagl_min", "hagl_max", "ref_alt"}) {
       row.set(unknown, kNaN);
     }
-    for (const char* valid : {"xy_valid", "z_valid", "v_xy_valid", "v_z_valid", "heading_good_for_control",
-                              "dist_bottom_valid"}) {
+    for (const char* valid :
+         {"xy_valid", "z_valid", "v_xy_valid", "v_z_valid", "heading_good_for_control", "dist_bottom_valid"}) {
       row.set(valid, 1.0);
     }
     topic.put(w_, t);
@@ -255,7 +259,8 @@ void check_ulog(const MissionConfig& m, int rotor_count) {
   if (samples > limits::kMaxTraceSamples) {
     throw InputError(m.file, "trajectory.duration",
                      "gives " + number_text(std::round(samples)) + " inner samples per run, more than the " +
-                         number_text(limits::kMaxTraceSamples) + " --ulog records (a run's log would pass the "
+                         number_text(limits::kMaxTraceSamples) +
+                         " --ulog records (a run's log would pass the "
                          "reader's 1 GiB)");
   }
 }

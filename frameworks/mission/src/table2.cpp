@@ -52,11 +52,12 @@ json table2_json(const std::vector<RunResult>& runs) {
                 {"rms_yaw_error", r.rms_yaw_error},
                 {"max_yaw_error", r.max_yaw_error},
                 {"final_time", r.final_time},
-                {"allocation", {{"steps", r.steps},
-                                {"weights_redefined", r.steps_redefined},
-                                {"saturated", r.steps_saturated},
-                                {"singular", r.steps_singular},
-                                {"max_unallocated", r.max_unallocated}}}};
+                {"allocation",
+                 {{"steps", r.steps},
+                  {"weights_redefined", r.steps_redefined},
+                  {"saturated", r.steps_saturated},
+                  {"singular", r.steps_singular},
+                  {"max_unallocated", r.max_unallocated}}}};
     if (r.lost_control_at) run["lost_control_reason"] = r.lost_control_reason;
     if (r.detection_time) {
       run["detection_time"] = *r.detection_time;
@@ -71,8 +72,8 @@ std::vector<Table2Scenario> table2_tables(const std::vector<RunResult>& runs) {
   const int n = report_detail::rotor_count(runs);
   std::vector<std::string> header = {"Case", "R_s(t_f)"};
   for (int i = 1; i <= n; ++i) header.push_back("t_m r" + std::to_string(i));
-  for (const char* h : {"lost control at", "RMS pos. err. [m]", "max pos. err. [m]", "RMS yaw err. [rad]",
-                        "max yaw err. [rad]"}) {
+  for (const char* h :
+       {"lost control at", "RMS pos. err. [m]", "max pos. err. [m]", "RMS yaw err. [rad]", "max yaw err. [rad]"}) {
     header.emplace_back(h);
   }
   std::vector<Table2Scenario> out;
@@ -104,8 +105,8 @@ std::string table2_title(const MissionModel& model) {
 std::string table2_markdown(const std::vector<RunResult>& runs, const MissionModel& model) {
   std::ostringstream o;
   const auto& cfg = model.config;
-  o << "# Table 2: policy results (" << markdown_cell(model.airframe.airframe.name) << ", t_f = " << fmt(cfg.trajectory.duration)
-    << " s, R_th = " << fmt(cfg.reliability.R_th) << ")\n\n"
+  o << "# Table 2: policy results (" << markdown_cell(model.airframe.airframe.name)
+    << ", t_f = " << fmt(cfg.trajectory.duration) << " s, R_th = " << fmt(cfg.reliability.R_th) << ")\n\n"
     << "t_m is the first time R_i reaches R_th; '-' means after the end of the run; 'faulty' marks a rotor "
        "declared faulty by the FDD.\n";
   for (Table2Scenario& t : table2_tables(runs)) {

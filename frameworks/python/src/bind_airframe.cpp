@@ -77,8 +77,10 @@ void bind_airframe(py::module_& m) {
   a.def_property_readonly("name", [](const CompiledAirframe& c) { return c.airframe.name; })
       .def_property_readonly("source", [](const CompiledAirframe& c) { return c.airframe.source_file; })
       .def_property_readonly("rotor_count", &CompiledAirframe::rotor_count)
-      .def_property_readonly("mass", [](const CompiledAirframe& c) { return c.airframe.mass; }, "[kg]")
-      .def_property_readonly("gravity", [](const CompiledAirframe& c) { return c.airframe.gravity; }, "[m/s^2]")
+      .def_property_readonly(
+          "mass", [](const CompiledAirframe& c) { return c.airframe.mass; }, "[kg]")
+      .def_property_readonly(
+          "gravity", [](const CompiledAirframe& c) { return c.airframe.gravity; }, "[m/s^2]")
       .def_property_readonly(
           "hover_thrust", [](const CompiledAirframe& c) { return c.airframe.mass * c.airframe.gravity; }, "m g [N]")
       .def_property_readonly(
@@ -154,12 +156,11 @@ void bind_airframe(py::module_& m) {
           },
           py::arg("limit") = "rated",
           "per set of min_cut_sets(limit), in that order: the rotors left after losing it are on the boundary")
-      .def_property_readonly("rbd_source", [](const CompiledAirframe& c) { return std::string(to_string(c.rbd_source)); })
+      .def_property_readonly("rbd_source",
+                             [](const CompiledAirframe& c) { return std::string(to_string(c.rbd_source)); })
       .def_property_readonly(
           "rbd_path_sets",
-          [](const CompiledAirframe& c) {
-            return c.structure ? rotor_sets(c.structure->min_path_sets()) : py::list();
-          },
+          [](const CompiledAirframe& c) { return c.structure ? rotor_sets(c.structure->min_path_sets()) : py::list(); },
           "path sets of the reliability block diagram (39)")
       .def_property_readonly(
           "rbd_min_cut_sets",
@@ -240,7 +241,8 @@ void bind_airframe(py::module_& m) {
         return std::make_shared<CompiledAirframe>(compile_airframe_file(path_argument("path", path), load, compile));
       },
       py::arg("path"), py::arg("gravity") = 9.81, py::arg("margin") = py::none(),
-      "Compiles an airframe file (URDF with RotorS motor blocks; str or os.PathLike), as `hamr compile` (margin: epsilon [N] of the "
+      "Compiles an airframe file (URDF with RotorS motor blocks; str or os.PathLike), as `hamr compile` (margin: "
+      "epsilon [N] of the "
       "verdict rule, as --margin; None: the default). Raises hamr.InputError.");
 }
 

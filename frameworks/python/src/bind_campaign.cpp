@@ -106,7 +106,8 @@ py::object column_array(const std::string& name, const std::vector<std::string>&
   if (whole) {
     py::array_t<std::int64_t> a(static_cast<py::ssize_t>(values.size()));
     auto v = a.mutable_unchecked<1>();
-    for (std::size_t i = 0; i < values.size(); ++i) v(static_cast<py::ssize_t>(i)) = static_cast<std::int64_t>(values[i]);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      v(static_cast<py::ssize_t>(i)) = static_cast<std::int64_t>(values[i]);
     return a;
   }
   py::array_t<double> a(static_cast<py::ssize_t>(values.size()));
@@ -137,7 +138,8 @@ void bind_campaign(py::module_& m) {
       [](const py::object& path_arg, const py::object& threads_arg, const py::object& output_arg,
          const py::object& max_runs_arg, bool force) {
         // The CLI's options and limits: -j [0, 1024], --max-runs [0, 1e7].
-        const int threads = static_cast<int>(whole_argument("hamr.campaign", "threads", threads_arg, 0, limits::kMaxThreads));
+        const int threads =
+            static_cast<int>(whole_argument("hamr.campaign", "threads", threads_arg, 0, limits::kMaxThreads));
         const auto max_runs = static_cast<std::size_t>(whole_argument(
             "hamr.campaign", "max_runs", max_runs_arg, 0, static_cast<long long>(limits::kMaxCampaignRuns)));
         const std::string path = path_argument("path", path_arg);

@@ -23,30 +23,18 @@ using flightlog::FlightLog;
 
 const char* numpy_type(BasicType t) {
   switch (t) {
-    case BasicType::Int8:
-      return "<i1";
-    case BasicType::UInt8:
-      return "<u1";
-    case BasicType::Int16:
-      return "<i2";
-    case BasicType::UInt16:
-      return "<u2";
-    case BasicType::Int32:
-      return "<i4";
-    case BasicType::UInt32:
-      return "<u4";
-    case BasicType::Int64:
-      return "<i8";
-    case BasicType::UInt64:
-      return "<u8";
-    case BasicType::Float:
-      return "<f4";
-    case BasicType::Double:
-      return "<f8";
-    case BasicType::Bool:
-      return "?";
-    case BasicType::Char:
-      return "<i1";
+    case BasicType::Int8: return "<i1";
+    case BasicType::UInt8: return "<u1";
+    case BasicType::Int16: return "<i2";
+    case BasicType::UInt16: return "<u2";
+    case BasicType::Int32: return "<i4";
+    case BasicType::UInt32: return "<u4";
+    case BasicType::Int64: return "<i8";
+    case BasicType::UInt64: return "<u8";
+    case BasicType::Float: return "<f4";
+    case BasicType::Double: return "<f8";
+    case BasicType::Bool: return "?";
+    case BasicType::Char: return "<i1";
   }
   return "<u1";
 }
@@ -85,14 +73,11 @@ py::object info_value(const flightlog::InfoValue& v) {
   }
   switch (v.type) {
     case BasicType::Float:
-    case BasicType::Double:
-      return py::float_(v.number());
-    case BasicType::Bool:
-      return py::bool_(v.integer() != 0);
+    case BasicType::Double: return py::float_(v.number());
+    case BasicType::Bool: return py::bool_(v.integer() != 0);
     case BasicType::UInt64:
       return py::int_(flightlog::load<std::uint64_t>(reinterpret_cast<const std::uint8_t*>(v.bytes.data())));
-    default:
-      return py::int_(v.integer());
+    default: return py::int_(v.integer());
   }
 }
 

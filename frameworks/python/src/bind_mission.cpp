@@ -105,8 +105,8 @@ py::dict controller_design(const mission::MissionModel& model) {
   py::dict d;
   d["inner"] = loop(kInnerStates, kInnerInputs, inner, gains.t_s_in, c.Ad_in(), c.Bd_in(), gains.Q_in, gains.R_in,
                     c.P_in(), c.K_in());
-  d["outer"] = loop(kOuterStates, kOuterInputs, outer, gains.t_s_o, c.Ad_o(), c.Bd_o(), gains.Q_o, gains.R_o,
-                    c.P_o(), c.K_o());
+  d["outer"] =
+      loop(kOuterStates, kOuterInputs, outer, gains.t_s_o, c.Ad_o(), c.Bd_o(), gains.Q_o, gains.R_o, c.P_o(), c.K_o());
   d["hover"] = Eigen::VectorXd(c.u_v_ff());
   d["mass"] = c.mass();
   d["gravity"] = c.gravity();
@@ -159,15 +159,14 @@ py::object run_object(const mission::RunResult& r, int n) {
 void bind_mission(py::module_& m) {
   m.attr("STATE_COLUMNS") = state_columns();
   py::class_<FlightRecord>(m, "Run", py::dynamic_attr(),
-                                   "One flight: scenario, case; time series t [s], state (N x 12: x y z phi theta psi "
-                                   "vx vy vz p q r), position_ref (N x 3), yaw_ref, thrusts (N x n, delivered [N]), "
-                                   "R (N x n), R_S, position_error [m], unallocated; faulty (rotors declared faulty); "
-                                   "table2 (its entry of table2.json) whose keys are also attributes (R_s_tf, t_m, "
-                                   "lost_control_at, rms_position_error, ...); state_columns (= hamr.STATE_COLUMNS).")
+                           "One flight: scenario, case; time series t [s], state (N x 12: x y z phi theta psi "
+                           "vx vy vz p q r), position_ref (N x 3), yaw_ref, thrusts (N x n, delivered [N]), "
+                           "R (N x n), R_S, position_error [m], unallocated; faulty (rotors declared faulty); "
+                           "table2 (its entry of table2.json) whose keys are also attributes (R_s_tf, t_m, "
+                           "lost_control_at, rms_position_error, ...); state_columns (= hamr.STATE_COLUMNS).")
       .def("__repr__", [](const py::object& self) { return run_repr(self); });
   m.def(
-      "controller",
-      [](const py::object& mission_arg) { return controller_design(load_mission_argument(mission_arg)); },
+      "controller", [](const py::object& mission_arg) { return controller_design(load_mission_argument(mission_arg)); },
       py::arg("mission"),
       "The cascade LQR a mission designs for its airframe (Section 3.1, as hamr.fly and `hamr mission` fly it): "
       "{'inner': {...}, 'outer': {...}, 'hover', 'mass', 'gravity', 'inertia', 'max_tilt'}; per loop 'states' "
@@ -178,7 +177,7 @@ void bind_mission(py::module_& m) {
   m.def(
       "fly",
       [](const py::object& mission_arg, const std::string& scenario, const std::string& case_name,
-          double integration_step) {
+         double integration_step) {
         // The model of `hamr mission`: every check before its flights.
         const mission::MissionModel model = load_mission_argument(mission_arg);
         const mission::MissionConfig& config = model.config;
@@ -198,7 +197,8 @@ void bind_mission(py::module_& m) {
       "Flies one case of one scenario of a mission file (str or os.PathLike) or of a mission given as a dict (the "
       "content of a mission file; read as its YAML text, with the same checks and limits; a relative airframe path "
       "is relative to the current directory), as `hamr mission` does (integration_step > 0 overrides "
-      "the plant step, within the limits of simulation.integration_step). Returns a hamr.Run. Raises hamr.InputError for bad input.");
+      "the plant step, within the limits of simulation.integration_step). Returns a hamr.Run. Raises hamr.InputError "
+      "for bad input.");
 }
 
 }  // namespace hamr::python

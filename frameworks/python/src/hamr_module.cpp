@@ -28,7 +28,11 @@ double argument_within(const char* name, double v, const Bounds& b) { return arg
 
 double argument_within(const char* where, const char* name, double v, const Bounds& b) {
   if (!std::isfinite(v)) {
-    throw InputError(where, name, std::string(std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf") + " is not a finite number");
+    throw InputError(where, name,
+                     std::string(std::isnan(v) ? "nan"
+                                 : v > 0       ? "inf"
+                                               : "-inf") +
+                         " is not a finite number");
   }
   if (!b.contains(v)) throw InputError(where, name, b.violation(v));
   return v;
@@ -90,10 +94,11 @@ py::object to_python(const nlohmann::json& j) {
 PYBIND11_MODULE(hamr, m) {
   namespace hp = hamr::python;
   m.attr("__version__") = HAMR_VERSION;  // CMake's project(VERSION), as `hamr --version`
-  m.doc() = "hamr: health-aware multirotor control. Airframe compiler (controllability, path and cut sets, "
-            "reliability block diagram), closed-loop flights of mission files, fault campaigns, PX4 ULog flight "
-            "logs and their reliability assessment; the libraries of the hamr tool, with rotor sets as tuples of "
-            "1-based rotor numbers and numpy arrays.";
+  m.doc() =
+      "hamr: health-aware multirotor control. Airframe compiler (controllability, path and cut sets, "
+      "reliability block diagram), closed-loop flights of mission files, fault campaigns, PX4 ULog flight "
+      "logs and their reliability assessment; the libraries of the hamr tool, with rotor sets as tuples of "
+      "1-based rotor numbers and numpy arrays.";
   // Bad input: the CLI's one-line "FILE: ELEMENT: PROBLEM" message, a ValueError.
   // Held for the life of the process (never destroyed: the interpreter may be gone by then).
   static auto* input_error = new pybind11::exception<hamr::InputError>(m, "InputError", PyExc_ValueError);

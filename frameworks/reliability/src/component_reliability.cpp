@@ -36,8 +36,7 @@ ComponentReliability::ComponentReliability(const ReliabilityParameters& p, const
     : p_(p), R0_(R0), u_max_(u_max) {
   const Eigen::Index n = R0.size();
   require(n >= 1, "R0 is empty");
-  require(u_max.size() == n, "u_max has size " + std::to_string(u_max.size()) + ", R0 has size " +
-                                 std::to_string(n));
+  require(u_max.size() == n, "u_max has size " + std::to_string(u_max.size()) + ", R0 has size " + std::to_string(n));
   for (Eigen::Index i = 0; i < n; ++i) {
     require(R0[i] >= 0.0 && R0[i] <= 1.0, "R0 of rotor " + std::to_string(i + 1) + " outside [0, 1]");
     require(finite_pos(u_max[i]), "u_max of rotor " + std::to_string(i + 1) + " must be positive");
@@ -56,11 +55,13 @@ ComponentReliability::ComponentReliability(const ReliabilityParameters& p, const
   require(finite_nonneg(p.rate_cutoff), "rate_cutoff must be finite and >= 0");
   require(finite_nonneg(p.rate_gate) && p.rate_gate < 1.0, "rate_gate must lie in [0, 1)");
   rate_signal_.reserve(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) rate_signal_.emplace_back(LoadRateSignalParameters{p.rate_cutoff, p.rate_gate * u_max[i]});
+  for (Eigen::Index i = 0; i < n; ++i)
+    rate_signal_.emplace_back(LoadRateSignalParameters{p.rate_cutoff, p.rate_gate * u_max[i]});
 
   R_ = R0_;
   lambda_ = Eigen::VectorXd::Constant(n, p.lambda0);
-  for (Eigen::VectorXd* v : {&I_u_, &I_du_, &G_u_, &G_du_, &Lambda_, &u_prev_, &Lambda_base_, &Lambda_load_, &Lambda_rate_}) {
+  for (Eigen::VectorXd* v :
+       {&I_u_, &I_du_, &G_u_, &G_du_, &Lambda_, &u_prev_, &Lambda_base_, &Lambda_load_, &Lambda_rate_}) {
     *v = Eigen::VectorXd::Zero(n);
   }
   t_m_.assign(static_cast<std::size_t>(n), -1.0);
@@ -74,8 +75,8 @@ void ComponentReliability::step(double dt, const Eigen::Ref<const Eigen::VectorX
   const Eigen::Index n = R_.size();
   if (!finite_pos(dt)) throw std::invalid_argument("ComponentReliability::step: dt must be positive");
   if (u.size() != n) {
-    throw std::invalid_argument("ComponentReliability::step: u has size " + std::to_string(u.size()) +
-                                ", expected " + std::to_string(n));
+    throw std::invalid_argument("ComponentReliability::step: u has size " + std::to_string(u.size()) + ", expected " +
+                                std::to_string(n));
   }
   if (!u.allFinite()) throw std::invalid_argument("ComponentReliability::step: non-finite thrust");
 
@@ -102,7 +103,7 @@ void ComponentReliability::step(double dt, const Eigen::Ref<const Eigen::VectorX
     // An instantaneous term is u_norm at the sample (u linear in the step) or
     // the step's constant |du_norm/dv|.
     LoadTerms G0 = t0 > 0.0 || p_.reading == LoadReading::TimeConstant ? load_terms(p_, Iu0, Idu0, t0)
-                                                                          : LoadTerms{un0, dI_du / dt};
+                                                                       : LoadTerms{un0, dI_du / dt};
     LoadTerms G1 = load_terms(p_, Iu1, Idu1, t1);
     const bool inst_u = instantaneous_u(p_.reading), inst_du = instantaneous_du(p_.reading);
     if (inst_u) {
@@ -189,8 +190,8 @@ FailureIntegralTerms ComponentReliability::failure_integral_terms(int i) const {
 
 void ComponentReliability::set_faulty(int i) {
   if (i < 0 || i >= R_.size()) {
-    throw std::invalid_argument("ComponentReliability::set_faulty: rotor index " + std::to_string(i) +
-                                " outside [0, " + std::to_string(R_.size() - 1) + "]");
+    throw std::invalid_argument("ComponentReliability::set_faulty: rotor index " + std::to_string(i) + " outside [0, " +
+                                std::to_string(R_.size() - 1) + "]");
   }
   faulty_[static_cast<std::size_t>(i)] = true;
   R_[i] = 0.0;

@@ -22,7 +22,8 @@ LoadRateSignal::LoadRateSignal(const LoadRateSignalParameters& p)
   if (!(std::isfinite(p.cutoff_hz) && p.cutoff_hz >= 0.0)) {
     throw std::invalid_argument("LoadRateSignal: cutoff must be finite and >= 0");
   }
-  if (!(std::isfinite(p.gate) && p.gate >= 0.0)) throw std::invalid_argument("LoadRateSignal: gate must be finite and >= 0");
+  if (!(std::isfinite(p.gate) && p.gate >= 0.0))
+    throw std::invalid_argument("LoadRateSignal: gate must be finite and >= 0");
 }
 
 void LoadRateSignal::reset(double u) { u_ = x1_ = x2_ = v_ = u; }

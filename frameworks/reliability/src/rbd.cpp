@@ -33,7 +33,8 @@ std::vector<Mesh> meshes(const StructureFunction& phi) {
 
   std::vector<RotorSet> groups(static_cast<std::size_t>(count), 0);
   for (int i = 0; i < n; ++i) {
-    if (contains(relevant, i)) groups[static_cast<std::size_t>(component[static_cast<std::size_t>(i)])] |= RotorSet{1} << i;
+    if (contains(relevant, i))
+      groups[static_cast<std::size_t>(component[static_cast<std::size_t>(i)])] |= RotorSet{1} << i;
   }
   std::vector<Mesh> out;
   for (RotorSet m : groups) {
@@ -47,15 +48,13 @@ std::vector<Mesh> meshes(const StructureFunction& phi) {
     sort_lexicographic(mesh.chains);
     out.push_back(std::move(mesh));
   }
-  std::sort(out.begin(), out.end(), [](const Mesh& a, const Mesh& b) {
-    return std::countr_zero(a.rotors) < std::countr_zero(b.rotors);
-  });
+  std::sort(out.begin(), out.end(),
+            [](const Mesh& a, const Mesh& b) { return std::countr_zero(a.rotors) < std::countr_zero(b.rotors); });
   return out;
 }
 
-void relaxed_importance(const StructureFunction& phi, const std::vector<Mesh>& meshes,
-                        std::span<const double> R, RotorSet down, std::span<double> scratch,
-                        std::span<double> I_B) {
+void relaxed_importance(const StructureFunction& phi, const std::vector<Mesh>& meshes, std::span<const double> R,
+                        RotorSet down, std::span<double> scratch, std::span<double> I_B) {
   const auto n = static_cast<std::size_t>(phi.rotor_count());
   if (R.size() != n || scratch.size() != n || I_B.size() != n) {
     throw std::invalid_argument("relaxed_importance: R, scratch and I_B must have the rotor count " +
@@ -93,15 +92,15 @@ std::string grouped_label(const StructureFunction& phi, const Mesh& mesh) {
                       " parallel chains of " + size_range(mesh.chains) + " rotors (not drawn)\\n" +
                       std::to_string(cuts.size()) + " minimal cut sets of " + size_range(cuts) + " rotors";
   const std::size_t shown = std::min<std::size_t>(cuts.size(), 8);
-  for (std::size_t i = 0; i < shown; ++i) label += (i == 0 ? ":\\n" : (i % 4 == 0 ? ",\\n" : ", ")) + to_string(cuts[i]);
+  for (std::size_t i = 0; i < shown; ++i)
+    label += (i == 0 ? ":\\n" : (i % 4 == 0 ? ",\\n" : ", ")) + to_string(cuts[i]);
   if (shown < cuts.size()) label += ", ...";
   return label;
 }
 
 }  // namespace
 
-std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshes,
-                    const std::string& title) {
+std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshes, const std::string& title) {
   if (meshes.empty()) throw std::invalid_argument("rbd_dot: no mesh to draw");
   const int n = phi.rotor_count();
   std::ostringstream o;

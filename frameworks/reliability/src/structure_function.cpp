@@ -128,8 +128,8 @@ void probabilities(const bdd::DecisionDiagram& d, std::span<const double> R, Nod
 
 StructureFunction StructureFunction::from_path_sets(int n, std::vector<RotorSet> path_sets) {
   if (n < 1 || n > kMaxStructureRotors) {
-    throw std::invalid_argument("StructureFunction: rotor count " + std::to_string(n) +
-                                " outside [1, " + std::to_string(kMaxStructureRotors) + "]");
+    throw std::invalid_argument("StructureFunction: rotor count " + std::to_string(n) + " outside [1, " +
+                                std::to_string(kMaxStructureRotors) + "]");
   }
   if (path_sets.empty()) {
     throw std::invalid_argument("StructureFunction: no path set (the system can never work)");
@@ -138,8 +138,8 @@ StructureFunction StructureFunction::from_path_sets(int n, std::vector<RotorSet>
   for (RotorSet p : path_sets) {
     if (p == 0) throw std::invalid_argument("StructureFunction: empty path set");
     if (!is_subset(p, all)) {
-      throw std::invalid_argument("StructureFunction: path set " + to_string(p) +
-                                  " holds a rotor outside 1.." + std::to_string(n));
+      throw std::invalid_argument("StructureFunction: path set " + to_string(p) + " holds a rotor outside 1.." +
+                                  std::to_string(n));
     }
   }
 

@@ -20,7 +20,8 @@ double period_us(double omega, int pole_pairs) { return 2.0 * std::numbers::pi *
 }  // namespace
 
 void validate(const EscTelemetryParameters& p) {
-  if (p.pole_pairs < 1 || p.pole_pairs > 50) throw std::invalid_argument("ESC telemetry: pole_pairs must lie in [1, 50]");
+  if (p.pole_pairs < 1 || p.pole_pairs > 50)
+    throw std::invalid_argument("ESC telemetry: pole_pairs must lie in [1, 50]");
   if (!(p.relative_noise >= 0.0 && p.relative_noise < 0.5)) {
     throw std::invalid_argument("ESC telemetry: relative_noise must lie in [0, 0.5)");
   }

@@ -63,8 +63,8 @@ int step_count(double dt, double h_max) {
 
 namespace detail {
 
-void advance_array_state(const MultirotorModel& model, State& x, const Eigen::VectorXd& u, double dt,
-                         double h_max, double t0) {
+void advance_array_state(const MultirotorModel& model, State& x, const Eigen::VectorXd& u, double dt, double h_max,
+                         double t0) {
   validate(model, u, dt, h_max, t0);
   if (!x.allFinite()) diverged(t0, "state is not finite");
   const int N = step_count(dt, h_max);
@@ -84,8 +84,8 @@ void advance_array_state(const MultirotorModel& model, State& x, const Eigen::Ve
   }
 }
 
-void advance_eigen_state(const MultirotorModel& model, State& x, const Eigen::VectorXd& u, double dt,
-                         double h_max, double t0) {
+void advance_eigen_state(const MultirotorModel& model, State& x, const Eigen::VectorXd& u, double dt, double h_max,
+                         double t0) {
   validate(model, u, dt, h_max, t0);
   if (!x.allFinite()) diverged(t0, "state is not finite");
   const int N = step_count(dt, h_max);
@@ -102,8 +102,8 @@ void advance_eigen_state(const MultirotorModel& model, State& x, const Eigen::Ve
 
 }  // namespace detail
 
-void advance(const MultirotorModel& model, State& x, const ThrustProfile& profile, Eigen::VectorXd& scratch,
-             double dt, double h_max, double t0) {
+void advance(const MultirotorModel& model, State& x, const ThrustProfile& profile, Eigen::VectorXd& scratch, double dt,
+             double h_max, double t0) {
   if (scratch.size() != model.rotor_count()) scratch.resize(model.rotor_count());
   profile.thrust_at(0.0, scratch);
   validate(model, scratch, dt, h_max, t0);

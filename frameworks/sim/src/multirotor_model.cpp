@@ -34,9 +34,9 @@ MultirotorModel::MultirotorModel(const Airframe& a) {
   const int n = a.rotor_count();
   if (n < 1) throw std::invalid_argument("MultirotorModel: airframe '" + a.name + "' has no rotors");
   if (a.wrench.cols() != n) {
-    throw std::invalid_argument("MultirotorModel: airframe '" + a.name +
-                                "' wrench has " + std::to_string(a.wrench.cols()) + " columns for " +
-                                std::to_string(n) + " rotors; call Airframe::finalize() first");
+    throw std::invalid_argument("MultirotorModel: airframe '" + a.name + "' wrench has " +
+                                std::to_string(a.wrench.cols()) + " columns for " + std::to_string(n) +
+                                " rotors; call Airframe::finalize() first");
   }
   if (!a.wrench.allFinite()) throw std::invalid_argument("MultirotorModel: wrench map is not finite");
   if (!(std::isfinite(a.mass) && a.mass > 0.0)) {
@@ -145,8 +145,7 @@ void MultirotorModel::delivered_thrust(const Eigen::Ref<const Eigen::VectorXd>& 
   for (int i = 0; i < rotor_count(); ++i) out(i) = xi_true(i) * std::clamp(u_cmd(i), 0.0, u_max_(i));
 }
 
-Eigen::VectorXd MultirotorModel::delivered_thrust(const Eigen::VectorXd& u_cmd,
-                                                  const Eigen::VectorXd& xi_true) const {
+Eigen::VectorXd MultirotorModel::delivered_thrust(const Eigen::VectorXd& u_cmd, const Eigen::VectorXd& xi_true) const {
   Eigen::VectorXd out(rotor_count());
   delivered_thrust(u_cmd, xi_true, out);
   return out;

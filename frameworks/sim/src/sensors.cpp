@@ -13,7 +13,8 @@ namespace {
 constexpr double kDegree = std::numbers::pi / 180.0;
 
 void check_nonnegative(double v, const char* what) {
-  if (!(std::isfinite(v) && v >= 0.0)) throw std::invalid_argument(std::string("sensors: ") + what + " must be finite and >= 0");
+  if (!(std::isfinite(v) && v >= 0.0))
+    throw std::invalid_argument(std::string("sensors: ") + what + " must be finite and >= 0");
 }
 
 void check_imu(const ImuNoise& n, const char* which) {
@@ -33,7 +34,7 @@ ImuNoise adis16448_gyroscope() {
   n.noise_density = 2.0 * 35.0 / 3600.0 * kDegree;  // 2 x 35 deg/h/sqrt(Hz)
   n.random_walk = 2.0 * 4.0 / 3600.0 * kDegree;     // 2 x 4 deg/h/sqrt(Hz) per s
   n.bias_correlation_time = 1.0e3;
-  n.turn_on_bias_sigma = 0.5 * kDegree;             // 0.5 deg/s
+  n.turn_on_bias_sigma = 0.5 * kDegree;  // 0.5 deg/s
   return n;
 }
 

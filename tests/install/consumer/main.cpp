@@ -32,7 +32,8 @@ int main() {
   check(c.rotor_count() == gen::kRotorCount, "generated header = compiled airframe");
   gen::Reliabilities R{};
   std::vector<double> r(static_cast<std::size_t>(gen::kRotorCount));
-  for (int i = 0; i < gen::kRotorCount; ++i) R[static_cast<std::size_t>(i)] = r[static_cast<std::size_t>(i)] = 0.9 - 0.02 * i;
+  for (int i = 0; i < gen::kRotorCount; ++i)
+    R[static_cast<std::size_t>(i)] = r[static_cast<std::size_t>(i)] = 0.9 - 0.02 * i;
   check(std::abs(gen::R_S(R) - c.system_reliability(r)) < 1e-12, "R_S of the header = R_S of the library");
   check(hamr::codegen::report_json(c)["rotor_count"] == gen::kRotorCount, "JSON report");
   const auto px4 = hamr::autopilot::export_airframe(c, hamr::autopilot::Autopilot::PX4).front();

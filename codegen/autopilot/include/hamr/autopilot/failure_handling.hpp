@@ -35,10 +35,10 @@
 namespace hamr::autopilot {
 
 struct SingleFailure {
-  int rotor = 0;                         ///< 1-based rotor number
-  controllability::Assessment hamr;      ///< the other rotors, rated thrust
-  bool fixed_mix_hover = false;          ///< fixed-mix criterion (ArduPilot, Betaflight; false for PX4)
-  bool autopilot_survives = false;       ///< the autopilot's own handling keeps a controllable hover
+  int rotor = 0;                     ///< 1-based rotor number
+  controllability::Assessment hamr;  ///< the other rotors, rated thrust
+  bool fixed_mix_hover = false;      ///< fixed-mix criterion (ArduPilot, Betaflight; false for PX4)
+  bool autopilot_survives = false;   ///< the autopilot's own handling keeps a controllable hover
 };
 
 /// The fixed-mix criterion above for the loss of rotor index `lost` (0-based):

@@ -98,10 +98,10 @@ struct Px4ImportOptions {
 };
 
 struct ImportedAirframe {
-  std::string name;       ///< robot name, [A-Za-z0-9_-], 1 to 64 characters
-  std::string file_name;  ///< name + ".urdf"
-  std::string urdf;       ///< the URDF text (what `hamr import` writes)
-  Airframe airframe;      ///< the URDF loaded (load_airframe_from_string, source_file = source)
+  std::string name;                     ///< robot name, [A-Za-z0-9_-], 1 to 64 characters
+  std::string file_name;                ///< name + ".urdf"
+  std::string urdf;                     ///< the URDF text (what `hamr import` writes)
+  Airframe airframe;                    ///< the URDF loaded (load_airframe_from_string, source_file = source)
   bool mass_from_hover_thrust = false;  ///< the mass came from MPC_THR_HOVER (not the option)
   bool inertia_estimated = false;       ///< the inertia is the point-mass estimate (not the option)
 };

@@ -69,14 +69,14 @@ struct StockMotor {
 
 struct StockFrame {
   Autopilot autopilot;
-  const char* name;         ///< "quad X", "hexa +", "coaxial X8", "Y6", ...
-  const char* builtin;      ///< how the autopilot selects it, e.g. "FRAME_CLASS 1 (QUAD), FRAME_TYPE 1 (X)"
-  const char* source;       ///< where the table is, e.g. "AP_MotorsMatrix.cpp setup_quad_matrix"
-  int frame_class = -1;     ///< ArduPilot FRAME_CLASS, -1 for the others
-  int frame_type = -1;      ///< ArduPilot FRAME_TYPE, -1 for the others
-  const char* mixer = "";   ///< Betaflight `mixer` name ("" for the others)
+  const char* name;        ///< "quad X", "hexa +", "coaxial X8", "Y6", ...
+  const char* builtin;     ///< how the autopilot selects it, e.g. "FRAME_CLASS 1 (QUAD), FRAME_TYPE 1 (X)"
+  const char* source;      ///< where the table is, e.g. "AP_MotorsMatrix.cpp setup_quad_matrix"
+  int frame_class = -1;    ///< ArduPilot FRAME_CLASS, -1 for the others
+  int frame_type = -1;     ///< ArduPilot FRAME_TYPE, -1 for the others
+  const char* mixer = "";  ///< Betaflight `mixer` name ("" for the others)
   bool builtin_mix_equals_geometry = true;  ///< false: Betaflight's Y6 (MultiWii's roll and pitch scaled apart)
-  bool reversed = false;    ///< ArduPilot's variant of another frame with every spin reversed (H, PLUSREV)
+  bool reversed = false;           ///< ArduPilot's variant of another frame with every spin reversed (H, PLUSREV)
   std::vector<StockMotor> motors;  ///< in the autopilot's motor order (motor 1 first)
 };
 
@@ -88,16 +88,16 @@ Eigen::Vector2d stock_position(const StockMotor& m);
 
 /// The outcome for one autopilot.
 struct StockMatch {
-  const StockFrame* frame = nullptr;  ///< the matched frame; nullptr: custom
-  bool mirrored = false;              ///< every spin opposite to the frame's (frame is set)
-  std::vector<int> motor_of_rotor;    ///< rotor index -> motor index (0-based), when frame is set
-  std::vector<int> rotor_of_motor;    ///< motor index -> rotor index
-  std::vector<int> level_swapped;     ///< motors (0-based) whose rotor's level differs from the stock diagram's
-  double deviation = 0.0;             ///< of the matched frame, or of the closest frame
-  bool exact = false;                 ///< deviation <= kStockPrecision
-  bool boundary = false;              ///< the closest frame is within kStockPrecision of the tolerance
+  const StockFrame* frame = nullptr;    ///< the matched frame; nullptr: custom
+  bool mirrored = false;                ///< every spin opposite to the frame's (frame is set)
+  std::vector<int> motor_of_rotor;      ///< rotor index -> motor index (0-based), when frame is set
+  std::vector<int> rotor_of_motor;      ///< motor index -> rotor index
+  std::vector<int> level_swapped;       ///< motors (0-based) whose rotor's level differs from the stock diagram's
+  double deviation = 0.0;               ///< of the matched frame, or of the closest frame
+  bool exact = false;                   ///< deviation <= kStockPrecision
+  bool boundary = false;                ///< the closest frame is within kStockPrecision of the tolerance
   const StockFrame* closest = nullptr;  ///< the closest frame of the right rotor count (when frame is null)
-  std::string why_not;                ///< for a custom airframe: what differs from the closest frame
+  std::string why_not;                  ///< for a custom airframe: what differs from the closest frame
 };
 
 /// The decision above for the autopilot's frames. A mirrored match is
@@ -115,8 +115,8 @@ std::vector<int> clockwise_testing_order(const Airframe& a);
 /// The motor plan of an export: which rotor drives which motor/output.
 struct MotorPlan {
   MotorOrder order = MotorOrder::Urdf;
-  StockMatch match;                  ///< always computed
-  std::vector<int> rotor_of_motor;   ///< motor index -> rotor index (identity for URDF order)
+  StockMatch match;                 ///< always computed
+  std::vector<int> rotor_of_motor;  ///< motor index -> rotor index (identity for URDF order)
   bool stock() const { return order == MotorOrder::Stock && match.frame != nullptr; }
 };
 

@@ -51,7 +51,7 @@ WrittenOutputs write_outputs(const CompiledAirframe& c, AtomicOutput& out, bool 
 
 /// write_outputs into `dir` (created if needed), committed: every file
 /// appears, or none. Returns the paths written.
-std::vector<std::filesystem::path> write_outputs(const CompiledAirframe& c,
-                                                 const std::filesystem::path& dir, bool svg = true);
+std::vector<std::filesystem::path> write_outputs(const CompiledAirframe& c, const std::filesystem::path& dir,
+                                                 bool svg = true);
 
 }  // namespace hamr::codegen

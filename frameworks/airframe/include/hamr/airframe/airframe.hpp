@@ -32,17 +32,17 @@ inline constexpr double kDefaultTimeConstantDown = 1.0 / 40.0;
 
 /// One rotor, in the base-link frame.
 struct Rotor {
-  int number = 0;              ///< 1-based rotor number (RotorS motorNumber + 1, or file order)
-  std::string joint;           ///< URDF joint name carrying the rotor
-  std::string link;            ///< URDF child link of that joint (the propeller)
+  int number = 0;                                      ///< 1-based rotor number (RotorS motorNumber + 1, or file order)
+  std::string joint;                                   ///< URDF joint name carrying the rotor
+  std::string link;                                    ///< URDF child link of that joint (the propeller)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< hub position in the base frame [m]
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();     ///< unit thrust axis in the base frame
   Spin spin = Spin::CW;
-  double k_b = 0.0;            ///< thrust factor, u_T = k_b Omega^2 [N s^2] (motorConstant)
-  double yaw_ratio = 0.0;      ///< kappa = k_d / k_b [m] (momentConstant)
+  double k_b = 0.0;               ///< thrust factor, u_T = k_b Omega^2 [N s^2] (motorConstant)
+  double yaw_ratio = 0.0;         ///< kappa = k_d / k_b [m] (momentConstant)
   double max_rot_velocity = 0.0;  ///< [rad/s] (maxRotVelocity)
-  double u_max = 0.0;          ///< rated thrust limit k_b * maxRotVelocity^2 [N]
-  double J_p = 0.0;            ///< rotating-part inertia about the axis [kg m^2]
+  double u_max = 0.0;             ///< rated thrust limit k_b * maxRotVelocity^2 [N]
+  double J_p = 0.0;               ///< rotating-part inertia about the axis [kg m^2]
   /// First-order rotor-speed response (RotorS timeConstantUp / timeConstantDown
   /// [s], optional in the motor block): the time constant while the speed
   /// rises / falls. Defaults are RotorS's own (gazebo_motor_model.h:
@@ -67,13 +67,13 @@ using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 /// A loaded airframe. Immutable model data; built by load_airframe() or by
 /// hand (then call finalize()).
 struct Airframe {
-  std::string name;           ///< URDF robot name
-  std::string source_file;    ///< file it was read from ("" when built in code)
-  double mass = 0.0;          ///< composite mass of all links [kg]
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();        ///< composite centre of mass, base frame [m]
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    ///< composite inertia about the CoM, base axes [kg m^2]
-  double gravity = 9.81;      ///< [m/s^2]; not part of URDF, set by the caller
-  std::vector<Rotor> rotors;  ///< sorted by rotor number
+  std::string name;                                   ///< URDF robot name
+  std::string source_file;                            ///< file it was read from ("" when built in code)
+  double mass = 0.0;                                  ///< composite mass of all links [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< composite centre of mass, base frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< composite inertia about the CoM, base axes [kg m^2]
+  double gravity = 9.81;                              ///< [m/s^2]; not part of URDF, set by the caller
+  std::vector<Rotor> rotors;                          ///< sorted by rotor number
 
   WrenchMatrix wrench;        ///< 6 x n, torques about the CoM (filled by finalize())
   EffectivenessMatrix B_str;  ///< 4 x n, rows 3..6 of wrench (filled by finalize())

@@ -61,7 +61,7 @@
 namespace hamr {
 
 struct LoadOptions {
-  double gravity = 9.81;   ///< [m/s^2], stored in Airframe::gravity; within limits::kGravity
+  double gravity = 9.81;  ///< [m/s^2], stored in Airframe::gravity; within limits::kGravity
   /// The most <link> and the most <joint> elements accepted (each).
   std::size_t max_links = limits::kMaxLinks;
 };

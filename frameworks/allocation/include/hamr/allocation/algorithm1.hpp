@@ -83,11 +83,11 @@ enum class AllocationStatus {
 
 /// The stage that produced u_T.
 enum class AllocationStage {
-  PolicyWeights,    ///< (31)-(32) with the caller's weights
-  IdentityWeights,  ///< (27) with W = I (Algorithm 1's redefinition)
-  Clamped,          ///< policy-weight (27) clamped into the bounds
+  PolicyWeights,        ///< (31)-(32) with the caller's weights
+  IdentityWeights,      ///< (27) with W = I (Algorithm 1's redefinition)
+  Clamped,              ///< policy-weight (27) clamped into the bounds
   BoundedLeastSquares,  ///< bounded least squares (bounded_least_squares.hpp)
-  Prioritized,      ///< prioritised desaturation (prioritized_desaturation.hpp)
+  Prioritized,          ///< prioritised desaturation (prioritized_desaturation.hpp)
 };
 
 /// What resolves a violation of (33) (stages 3-5 of the file comment).
@@ -99,12 +99,11 @@ enum class Desaturation {
 };
 
 /// The names in mission files (`saturation:`), reports and bindings.
-inline constexpr EnumNames<Desaturation, 4> kDesaturationNames{
-    "saturation",
-    {{{Desaturation::Paper, "paper"},
-      {Desaturation::Clamp, "clamp"},
-      {Desaturation::BoundedLeastSquares, "least_squares"},
-      {Desaturation::Prioritized, "prioritized"}}}};
+inline constexpr EnumNames<Desaturation, 4> kDesaturationNames{"saturation",
+                                                               {{{Desaturation::Paper, "paper"},
+                                                                 {Desaturation::Clamp, "clamp"},
+                                                                 {Desaturation::BoundedLeastSquares, "least_squares"},
+                                                                 {Desaturation::Prioritized, "prioritized"}}}};
 /// "paper", "clamp", "least_squares", "prioritized" (kDesaturationNames).
 inline const char* to_string(Desaturation d) { return name_of(kDesaturationNames, d).data(); }
 
@@ -126,7 +125,7 @@ struct AllocationOptions {
 /// Result of one allocation. Sized by the allocator; reusing it across calls
 /// does no heap allocation.
 struct AllocationResult {
-  Eigen::VectorXd u_T;                                  ///< rotor thrusts [N], in bounds
+  Eigen::VectorXd u_T;                                    ///< rotor thrusts [N], in bounds
   Eigen::Vector4d unallocated = Eigen::Vector4d::Zero();  ///< u_v - B_CA u_T
   AllocationStatus status = AllocationStatus::Singular;
   AllocationStage stage = AllocationStage::BoundedLeastSquares;
@@ -147,8 +146,7 @@ struct VirtualControlPart {
 std::array<Eigen::Vector4d, 2> partition_thrust_torque(const Eigen::Vector4d& u_v);
 
 /// Closed-bound test of (33) with tolerance tol.
-bool within_bounds(const Eigen::Ref<const Eigen::VectorXd>& u_T,
-                   const Eigen::Ref<const Eigen::VectorXd>& u_min,
+bool within_bounds(const Eigen::Ref<const Eigen::VectorXd>& u_T, const Eigen::Ref<const Eigen::VectorXd>& u_min,
                    const Eigen::Ref<const Eigen::VectorXd>& u_max, double tol);
 
 /// Scratch storage of Algorithm 1 for n rotors (allocated once).
@@ -170,10 +168,8 @@ struct Algorithm1Workspace {
 /// Algorithm 1 with its fallbacks (stages 1-4 above) for the sub-vectors
 /// `parts` of (30), written into `out` (out.u_T resized to n if needed; no heap
 /// allocation when it already has n entries).
-void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
-                std::span<const VirtualControlPart> parts,
-                const Eigen::Ref<const Eigen::VectorXd>& u_min,
-                const Eigen::Ref<const Eigen::VectorXd>& u_max, const AllocationOptions& options,
-                Algorithm1Workspace& workspace, AllocationResult& out);
+void algorithm1(const Eigen::Ref<const EffectivenessMatrix>& B_CA, std::span<const VirtualControlPart> parts,
+                const Eigen::Ref<const Eigen::VectorXd>& u_min, const Eigen::Ref<const Eigen::VectorXd>& u_max,
+                const AllocationOptions& options, Algorithm1Workspace& workspace, AllocationResult& out);
 
 }  // namespace hamr::allocation

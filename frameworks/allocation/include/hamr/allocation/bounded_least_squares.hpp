@@ -75,8 +75,8 @@ void check_rotor_bounds(Eigen::Index n, const Eigen::Ref<const Eigen::VectorXd>&
 /// prioritized_bounded_least_squares(); `who` prefixes the messages.
 void check_bounded_problem(const Eigen::Ref<const EffectivenessMatrix>& B_CA, const Eigen::Vector4d& u_v,
                            const Eigen::Ref<const Eigen::VectorXd>& u_min,
-                           const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size,
-                           double rcond_threshold, const char* who);
+                           const Eigen::Ref<const Eigen::VectorXd>& u_max, Eigen::Index u_size, double rcond_threshold,
+                           const char* who);
 
 /// M^+ rhs for a symmetric positive semi-definite 4 x 4 M (a sum of b_i b_i^T
 /// over free columns): the eigen-decomposition pseudo-inverse with the

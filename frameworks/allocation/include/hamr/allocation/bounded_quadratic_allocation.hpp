@@ -80,13 +80,10 @@ struct QuadraticAllocationReport {
 };
 
 /// Solves (QP) into u (size n).
-QuadraticAllocationReport bounded_quadratic_allocation(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
-                                                       const Eigen::Vector4d& u_v,
-                                                       const Eigen::Ref<const Eigen::VectorXd>& u_min,
-                                                       const Eigen::Ref<const Eigen::VectorXd>& u_max,
-                                                       const Eigen::Ref<const Eigen::VectorXd>& h,
-                                                       const Eigen::Ref<const Eigen::VectorXd>& c,
-                                                       Eigen::Ref<Eigen::VectorXd> u,
-                                                       double rcond_threshold = kDefaultRcondThreshold);
+QuadraticAllocationReport bounded_quadratic_allocation(
+    const Eigen::Ref<const EffectivenessMatrix>& B_CA, const Eigen::Vector4d& u_v,
+    const Eigen::Ref<const Eigen::VectorXd>& u_min, const Eigen::Ref<const Eigen::VectorXd>& u_max,
+    const Eigen::Ref<const Eigen::VectorXd>& h, const Eigen::Ref<const Eigen::VectorXd>& c,
+    Eigen::Ref<Eigen::VectorXd> u, double rcond_threshold = kDefaultRcondThreshold);
 
 }  // namespace hamr::allocation

@@ -47,8 +47,7 @@ class ControlAllocator {
   /// std::invalid_argument on bad input; never writes NaN/inf or thrusts
   /// outside [0, u_max].
   void allocate(const Eigen::Vector4d& u_v, const Eigen::Ref<const Eigen::VectorXd>& xi,
-                const AllocationWeights& weights, const AllocationOptions& options,
-                AllocationResult& out);
+                const AllocationWeights& weights, const AllocationOptions& options, AllocationResult& out);
 
   /// Convenience form returning a new result.
   AllocationResult allocate(const Eigen::Vector4d& u_v, const Eigen::Ref<const Eigen::VectorXd>& xi,

@@ -71,8 +71,8 @@ struct GeneralizedInverseResult {
 /// B_CA = B_str diag(xi), eq. (28), written into B_CA (must be 4 x n already
 /// or resizable). Throws std::invalid_argument when xi has the wrong size or an
 /// entry outside [0, 1] or non-finite. No heap allocation when B_CA is sized.
-void effective_matrix(const Eigen::Ref<const EffectivenessMatrix>& B_str,
-                      const Eigen::Ref<const Eigen::VectorXd>& xi, EffectivenessMatrix& B_CA);
+void effective_matrix(const Eigen::Ref<const EffectivenessMatrix>& B_str, const Eigen::Ref<const Eigen::VectorXd>& xi,
+                      EffectivenessMatrix& B_CA);
 
 /// M = B_CA W_inv B_CA^T of (27), equilibrated and factorised (see the file
 /// comment), for one (B_CA, W_inv, rcond_threshold).
@@ -106,14 +106,13 @@ class GeneralizedInverseFactor {
 /// W_inv entries finite and >= 0, u_v finite, rcond_threshold in (0, 1).
 /// Never writes NaN or inf into u_T. No heap allocation.
 InverseReport solve_generalized_inverse(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
-                                        const Eigen::Ref<const Eigen::VectorXd>& W_inv,
-                                        const Eigen::Vector4d& u_v, Eigen::Ref<Eigen::VectorXd> u_T,
+                                        const Eigen::Ref<const Eigen::VectorXd>& W_inv, const Eigen::Vector4d& u_v,
+                                        Eigen::Ref<Eigen::VectorXd> u_T,
                                         double rcond_threshold = kDefaultRcondThreshold);
 
 /// Convenience form of solve_generalized_inverse() returning a new vector.
 GeneralizedInverseResult generalized_inverse(const Eigen::Ref<const EffectivenessMatrix>& B_CA,
-                                             const Eigen::Ref<const Eigen::VectorXd>& W_inv,
-                                             const Eigen::Vector4d& u_v,
+                                             const Eigen::Ref<const Eigen::VectorXd>& W_inv, const Eigen::Vector4d& u_v,
                                              double rcond_threshold = kDefaultRcondThreshold);
 
 }  // namespace hamr::allocation

@@ -69,9 +69,9 @@ namespace hamr::allocation {
 
 /// The parameters of (OA).
 struct OptimalAllocationParameters {
-  double weight = 0.5;       ///< w in [0, 1]: 0 the system reliability only, 1 the first maintenance only
-  double authority = 0.0;    ///< kappa >= 0 [u_max]
-  double R_th = 0.6;         ///< maintenance threshold (Table 3)
+  double weight = 0.5;         ///< w in [0, 1]: 0 the system reliability only, 1 the first maintenance only
+  double authority = 0.0;      ///< kappa >= 0 [u_max]
+  double R_th = 0.6;           ///< maintenance threshold (Table 3)
   double concentration = 1.0;  ///< rho >= 0: the Hessian's share of p (the variation kept off the costly rotors)
 };
 
@@ -86,8 +86,7 @@ int protected_rotor(const Eigen::Ref<const Eigen::VectorXd>& R, const Eigen::Ref
 /// The direction p of (OA) into `p` (size n): (1 - w) p_S / max p_S + w e_k,
 /// 0 for unusable rotors; rotors tied with k (the same ln(R_i / R_th) to
 /// 1e-12 relative) are all protected. No heap allocation.
-void predicted_loss_direction(const Eigen::Ref<const Eigen::VectorXd>& I_B,
-                              const Eigen::Ref<const Eigen::VectorXd>& R,
+void predicted_loss_direction(const Eigen::Ref<const Eigen::VectorXd>& I_B, const Eigen::Ref<const Eigen::VectorXd>& R,
                               const Eigen::Ref<const Eigen::VectorXd>& xi, const OptimalAllocationParameters& params,
                               Eigen::Ref<Eigen::VectorXd> p);
 

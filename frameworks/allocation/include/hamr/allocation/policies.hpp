@@ -82,20 +82,18 @@ double sigmoid(double x);
 /// (42): w_i = max(0, 1 - I_B_i). No heap allocation (out must have the size of I_B).
 void weights_case_A(const Eigen::Ref<const Eigen::VectorXd>& I_B, Eigen::Ref<Eigen::VectorXd> out);
 /// (45): w_i = max(0, 1 - I_B_i)^5.
-void weights_case_A_star_2(const Eigen::Ref<const Eigen::VectorXd>& I_B,
-                           Eigen::Ref<Eigen::VectorXd> out);
+void weights_case_A_star_2(const Eigen::Ref<const Eigen::VectorXd>& I_B, Eigen::Ref<Eigen::VectorXd> out);
 /// (43): w_i = 60 sigma(25 (R_i - 0.95)) + 5 R_i.
 void weights_case_B(const Eigen::Ref<const Eigen::VectorXd>& R, Eigen::Ref<Eigen::VectorXd> out);
 /// (46): w_i = 300 sigma(30 (R_i - 0.8)) + 5 R_i.
-void weights_case_B_star_2(const Eigen::Ref<const Eigen::VectorXd>& R,
-                           Eigen::Ref<Eigen::VectorXd> out);
+void weights_case_B_star_2(const Eigen::Ref<const Eigen::VectorXd>& R, Eigen::Ref<Eigen::VectorXd> out);
 
 /// The weights of policy p into `out` (vectors resized to n = I_B.size() if
 /// needed; no heap allocation when already sized). I_B is used by A and A*,
 /// R by B and B*; both must have the same size n >= 1 (the unused one is
 /// still range-checked).
-void policy_weights(Policy p, const Eigen::Ref<const Eigen::VectorXd>& I_B,
-                    const Eigen::Ref<const Eigen::VectorXd>& R, AllocationWeights& out);
+void policy_weights(Policy p, const Eigen::Ref<const Eigen::VectorXd>& I_B, const Eigen::Ref<const Eigen::VectorXd>& R,
+                    AllocationWeights& out);
 
 /// Convenience form returning new storage.
 AllocationWeights policy_weights(Policy p, const Eigen::Ref<const Eigen::VectorXd>& I_B,

@@ -49,10 +49,10 @@ struct Assessment {
   Eigen::VectorXd R0;     ///< initial reliabilities
   Eigen::VectorXd R_tf;   ///< R_i at the last sample
   double R_S_tf = 0.0;
-  std::vector<std::optional<double>> t_m;                 ///< per rotor: first R_i <= R_th [s]; empty: not reached
+  std::vector<std::optional<double>> t_m;                ///< per rotor: first R_i <= R_th [s]; empty: not reached
   std::vector<reliability::FailureIntegralTerms> terms;  ///< Lambda_i(t_f) by term of (37)
-  RotorSet faulty = 0;            ///< rotors the log reports failed (R_i = 0)
-  std::size_t log_samples = 0;    ///< thrust samples of the log's flight (before resampling)
+  RotorSet faulty = 0;                                   ///< rotors the log reports failed (R_i = 0)
+  std::size_t log_samples = 0;                           ///< thrust samples of the log's flight (before resampling)
   std::size_t samples() const { return t.size(); }
 };
 

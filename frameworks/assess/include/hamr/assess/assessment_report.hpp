@@ -29,7 +29,7 @@ struct AirframeSource {
 /// (codegen/autopilot/failure_handling.hpp: with CA_FAILURE_MODE 1 the first
 /// motor the failure detector reports is removed from the allocation).
 struct Px4Handling {
-  std::vector<bool> survives;          ///< per rotor: a controllable hover without it
+  std::vector<bool> survives;           ///< per rotor: a controllable hover without it
   std::optional<int> log_failure_mode;  ///< CA_FAILURE_MODE in the log, when given
 };
 

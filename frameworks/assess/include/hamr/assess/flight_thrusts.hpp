@@ -77,9 +77,9 @@ struct ThrustSource {
   std::string topic;          ///< "actuator_motors" | "actuator_outputs"
   std::vector<int> channels;  ///< 1-based channel of each rotor
   // actuator_outputs only:
-  std::vector<double> pwm_min, pwm_max;         ///< per rotor [us]
+  std::vector<double> pwm_min, pwm_max;                 ///< per rotor [us]
   std::vector<std::string> pwm_min_from, pwm_max_from;  ///< the parameter each came from, or "default"
-  double thrust_model_factor = 0.0;             ///< THR_MDL_FAC
+  double thrust_model_factor = 0.0;                     ///< THR_MDL_FAC
   bool thrust_model_factor_given = false;
 };
 
@@ -93,23 +93,23 @@ struct FlightInterval {
 };
 
 struct SampleStatistics {
-  std::size_t topic_rows = 0;       ///< rows of the thrust topic in the log
-  std::size_t interval_rows = 0;    ///< of them inside the interval
-  std::size_t non_increasing = 0;   ///< dropped: timestamp not after the previous row's
-  std::vector<std::size_t> nan;     ///< per rotor: NaN read as thrust 0
-  std::vector<std::size_t> clamped; ///< per rotor: normalised value outside [0, 1]
+  std::size_t topic_rows = 0;                                      ///< rows of the thrust topic in the log
+  std::size_t interval_rows = 0;                                   ///< of them inside the interval
+  std::size_t non_increasing = 0;                                  ///< dropped: timestamp not after the previous row's
+  std::vector<std::size_t> nan;                                    ///< per rotor: NaN read as thrust 0
+  std::vector<std::size_t> clamped;                                ///< per rotor: normalised value outside [0, 1]
   double median_period = 0.0, min_period = 0.0, max_period = 0.0;  ///< [s]
-  double mean_rate = 0.0;           ///< (samples - 1) / their time span [Hz]
-  double gap_limit = 0.0;           ///< kGapFactor x median period [s]
+  double mean_rate = 0.0;                                          ///< (samples - 1) / their time span [Hz]
+  double gap_limit = 0.0;                                          ///< kGapFactor x median period [s]
   std::size_t gaps = 0;
   double longest_gap = 0.0, gap_time = 0.0;  ///< [s]
-  std::size_t dropouts = 0;         ///< the log's dropouts inside the interval
-  double dropout_time = 0.0;        ///< their total [s]
+  std::size_t dropouts = 0;                  ///< the log's dropouts inside the interval
+  double dropout_time = 0.0;                 ///< their total [s]
 };
 
 struct RotorFailure {
-  int rotor = 0;     ///< 0-based
-  double t = 0.0;    ///< [s] from the start of the interval
+  int rotor = 0;   ///< 0-based
+  double t = 0.0;  ///< [s] from the start of the interval
 };
 
 /// The thrust series of a flight.

@@ -26,7 +26,7 @@ struct LogAirframe {
 
 /// Where the reliability parameters come from.
 struct ReliabilitySource {
-  std::string mission_file;                      ///< the mission file
+  std::string mission_file;                       ///< the mission file
   reliability::ReliabilityParameters parameters;  ///< its `reliability` section
 };
 
@@ -51,7 +51,9 @@ struct LogAssessment {
 /// Reads `log_file` (flightlog::read_ulog_file), `airframe(log)` gives its
 /// airframe, then flight_thrusts and assess. Every refusal is an InputError
 /// naming the file (or the option) before any output exists.
-LogAssessment assess_log(const std::string& log_file, const std::function<LogAirframe(const flightlog::FlightLog&)>& airframe,
-                         const ReliabilitySource& reliability, const ThrustOptions& thrusts, const AssessOptions& options);
+LogAssessment assess_log(const std::string& log_file,
+                         const std::function<LogAirframe(const flightlog::FlightLog&)>& airframe,
+                         const ReliabilitySource& reliability, const ThrustOptions& thrusts,
+                         const AssessOptions& options);
 
 }  // namespace hamr::assess

@@ -43,8 +43,8 @@ struct FaultFreeRuns {
 };
 
 struct CampaignConfig {
-  std::string file;                     ///< the campaign file
-  std::string mission;                  ///< mission file, resolved relative to the campaign file
+  std::string file;     ///< the campaign file
+  std::string mission;  ///< mission file, resolved relative to the campaign file
   /// Fault sets: either every rotor subset of these sizes (`fault_sets:
   /// {sizes: [1, 2]}`, the default) or the explicit list below.
   std::vector<int> fault_set_sizes{1, 2};
@@ -54,15 +54,15 @@ struct CampaignConfig {
   /// Key path of the fault sets in the file: "fault_sets" (also when absent),
   /// "fault_sets.sets" or "fault_sets.sizes".
   std::string fault_sets_key = "fault_sets";
-  std::vector<double> fault_times;      ///< every rotor of a set fails at this time [s]
-  std::vector<double> detection_delays; ///< FDD delays [s]; empty: the mission's fdd.detection_delay
-  double effectiveness = 0.0;           ///< remaining effectiveness of a failed rotor, in [0, 1)
+  std::vector<double> fault_times;       ///< every rotor of a set fails at this time [s]
+  std::vector<double> detection_delays;  ///< FDD delays [s]; empty: the mission's fdd.detection_delay
+  double effectiveness = 0.0;            ///< remaining effectiveness of a failed rotor, in [0, 1)
   /// What failed (`fault_kind`; the thrust is the same, the ESC telemetry is
   /// not: sim/faults.hpp): every fault of the campaign.
   sim::FaultKind fault_kind = sim::FaultKind::Motor;
-  std::vector<std::string> policies;    ///< case names of the mission; empty: all its cases
+  std::vector<std::string> policies;  ///< case names of the mission; empty: all its cases
   RandomInitialReliability random_initial_reliability;
-  FaultFreeRuns fault_free;             ///< `fault_free`
+  FaultFreeRuns fault_free;  ///< `fault_free`
   /// Per-flight settings replacing the mission file's top-level ones (the
   /// keys `sensors`, `plant`, `fdd` of a mission file;
   /// docs/fault_tolerance.md), each one setting or a list of settings: the

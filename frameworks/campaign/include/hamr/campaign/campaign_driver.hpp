@@ -34,8 +34,8 @@ struct Progress {
 };
 
 struct DriveOptions {
-  int threads = 0;     ///< flight threads (per process); 0 = hardware_concurrency()
-  Flight flight;       ///< empty = mission::fly
+  int threads = 0;                            ///< flight threads (per process); 0 = hardware_concurrency()
+  Flight flight;                              ///< empty = mission::fly
   const std::atomic<bool>* cancel = nullptr;  ///< true: start no further run (this process)
   std::function<void(const Progress&)> progress;
   std::size_t total = 0, resumed = 0;  ///< for Progress: the plan's runs, the runs finished earlier

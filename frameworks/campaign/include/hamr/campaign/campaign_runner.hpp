@@ -69,12 +69,13 @@ struct RunOptions {
 /// The same on every rank, except records and summary (rank 0 only).
 struct CampaignStatus {
   std::size_t total = 0, resumed = 0;
-  std::size_t flown = 0;            ///< runs flown by this call, on all ranks
-  int ranks = 1;                    ///< processes that flew
-  bool complete = false;            ///< every run finished: results.csv and summary.json written
-  double seconds = 0.0;             ///< wall time spent flying in this call (until every rank was done)
-  std::vector<RunRecord> records;   ///< all finished runs, sorted by index (rank 0)
-  CampaignSummary summary;          ///< of the records, when complete (rank 0); summary.json: summary_document(c, summary, records)
+  std::size_t flown = 0;           ///< runs flown by this call, on all ranks
+  int ranks = 1;                   ///< processes that flew
+  bool complete = false;           ///< every run finished: results.csv and summary.json written
+  double seconds = 0.0;            ///< wall time spent flying in this call (until every rank was done)
+  std::vector<RunRecord> records;  ///< all finished runs, sorted by index (rank 0)
+  CampaignSummary
+      summary;  ///< of the records, when complete (rank 0); summary.json: summary_document(c, summary, records)
 };
 
 /// Flies the campaign into `dir` (created if needed), resuming from its

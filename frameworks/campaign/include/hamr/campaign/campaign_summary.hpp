@@ -77,7 +77,7 @@ struct DisagreeingRun {
 /// campaign may list every run); pass the same records where asked.
 struct CampaignSummary {
   std::size_t runs = 0, kept_control = 0, lost_control = 0;
-  Grouped<ConfusionMatrix> matrix;          ///< errors(), agreements(), disagreements() of matrix.all
+  Grouped<ConfusionMatrix> matrix;  ///< errors(), agreements(), disagreements() of matrix.all
   Grouped<DetectionSummary> detection;
   std::vector<std::string> case_order;      ///< the cases in the order of their first run
   std::vector<DisagreeingRun> disagreeing;  ///< in the records' order
@@ -109,7 +109,8 @@ nlohmann::json summary_json(const std::vector<RunRecord>& records);
 /// count, the fingerprint and the plan ("plan": fault sets with their
 /// predictions, fault times, delays, effectiveness, fault kind, R^0 samples,
 /// settings, cases, fault-free runs, run count).
-nlohmann::json summary_document(const Campaign& c, const CampaignSummary& summary, const std::vector<RunRecord>& records);
+nlohmann::json summary_document(const Campaign& c, const CampaignSummary& summary,
+                                const std::vector<RunRecord>& records);
 
 /// A short description of a run for reports: {"index", "fault_set" (1-based
 /// list), "fault_time", "detection_delay", "case", "sample", "setting", "sensor_seed", "predicted",

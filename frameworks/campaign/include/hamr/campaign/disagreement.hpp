@@ -46,7 +46,7 @@ enum class DisagreementCause {
 };
 /// Every cause, in the order above (the order of summary.json's counts).
 inline constexpr DisagreementCause kDisagreementCauses[] = {
-    DisagreementCause::KeptWhenUncontrollable, DisagreementCause::BlindInterval, DisagreementCause::DetectionDelay,
+    DisagreementCause::KeptWhenUncontrollable, DisagreementCause::BlindInterval,  DisagreementCause::DetectionDelay,
     DisagreementCause::AllocationPolicy,       DisagreementCause::FailedRecovery, DisagreementCause::Unexplained};
 const char* to_string(DisagreementCause c);
 

@@ -34,9 +34,9 @@ using Flight = std::function<mission::RunResult(const mission::MissionModel&, co
 RunRecord fly_run(const Campaign& c, std::size_t index, const Flight& flight = {});
 
 struct ExecuteOptions {
-  int threads = 0;              ///< worker threads; 0 = std::thread::hardware_concurrency()
-  std::size_t max_runs = 0;     ///< fly at most this many of the indices (the first ones); 0 = all
-  Flight flight;                ///< empty = mission::fly
+  int threads = 0;                            ///< worker threads; 0 = std::thread::hardware_concurrency()
+  std::size_t max_runs = 0;                   ///< fly at most this many of the indices (the first ones); 0 = all
+  Flight flight;                              ///< empty = mission::fly
   const std::atomic<bool>* cancel = nullptr;  ///< when set to true, no further run is started
 };
 

@@ -31,7 +31,7 @@ struct PhaseError {
   int rank = 0;
   bool input_error = false;  ///< a hamr::InputError: file, element and message (= its problem)
   std::string file, element;
-  std::string message;       ///< the problem (input errors) or what() of any other exception
+  std::string message;  ///< the problem (input errors) or what() of any other exception
 };
 
 /// Thrown by ProcessGroup::run_phase() on every rank of a group of several

@@ -31,12 +31,12 @@ struct FlightOutcome {
   std::string lost_control_reason;
   std::optional<double> detection_time, recovered_at;
   double final_time = 0.0;
-  double R_s_tf = 0.0;                      ///< R_S at the end of the run (40)
-  RotorSet declared_faulty = 0;             ///< rotors the FDD reported (t_m "F")
-  std::vector<std::optional<double>> t_m;   ///< maintenance times (R_i <= R_th), one per rotor
+  double R_s_tf = 0.0;                     ///< R_S at the end of the run (40)
+  RotorSet declared_faulty = 0;            ///< rotors the FDD reported (t_m "F")
+  std::vector<std::optional<double>> t_m;  ///< maintenance times (R_i <= R_th), one per rotor
   double rms_position_error = 0.0, max_position_error = 0.0, max_unallocated = 0.0;
   int steps = 0, steps_saturated = 0, steps_singular = 0, steps_redefined = 0;
-  std::string error;                        ///< what() of the exception, Error only
+  std::string error;  ///< what() of the exception, Error only
 
   bool operator==(const FlightOutcome&) const = default;
 };

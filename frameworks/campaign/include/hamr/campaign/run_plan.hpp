@@ -40,13 +40,13 @@ using config::settings_text;
 
 /// One run: indices into the plan's tables.
 struct PlannedRun {
-  std::size_t index = 0;      ///< position in RunPlan::runs
-  std::size_t fault_set = 0;  ///< into RunPlan::fault_sets (and predictions)
-  std::size_t fault_time = 0; ///< into RunPlan::fault_times
-  std::size_t delay = 0;      ///< into RunPlan::detection_delays
-  std::size_t sample = 0;     ///< into RunPlan::initial_reliabilities
-  std::size_t setting = 0;    ///< into RunPlan::settings
-  std::size_t case_index = 0; ///< into RunPlan::cases
+  std::size_t index = 0;       ///< position in RunPlan::runs
+  std::size_t fault_set = 0;   ///< into RunPlan::fault_sets (and predictions)
+  std::size_t fault_time = 0;  ///< into RunPlan::fault_times
+  std::size_t delay = 0;       ///< into RunPlan::detection_delays
+  std::size_t sample = 0;      ///< into RunPlan::initial_reliabilities
+  std::size_t setting = 0;     ///< into RunPlan::settings
+  std::size_t case_index = 0;  ///< into RunPlan::cases
   /// The seed of the run's sensor noise: the flight settings' sensors.seed,
   /// or first_seed + k for fault-free run k; unset when the run flies
   /// without sensors.
@@ -61,16 +61,16 @@ struct RunPlan {
   /// The campaign's own fault sets are fault_sets[0, listed_fault_sets);
   /// the empty set of the fault-free runs may follow.
   std::size_t listed_fault_sets = 0;
-  std::vector<Prediction> predictions;         ///< one per fault set
+  std::vector<Prediction> predictions;  ///< one per fault set
   std::vector<double> fault_times;
   std::vector<double> detection_delays;
-  bool random_initial_reliability = false;     ///< false: the one sample is the mission's R^0
+  bool random_initial_reliability = false;                 ///< false: the one sample is the mission's R^0
   std::vector<std::vector<double>> initial_reliabilities;  ///< one R^0 per sample
   std::vector<mission::CaseConfig> cases;
   /// Every combination sensors x plant x fdd of the campaign's settings
   /// (the mission's where it gives none; fdd fastest); at least one.
   std::vector<FlightSetting> settings;
-  FaultFreeRuns fault_free;                    ///< the fault-free runs at the end of `runs`
+  FaultFreeRuns fault_free;  ///< the fault-free runs at the end of `runs`
   std::vector<PlannedRun> runs;
 
   std::size_t size() const { return runs.size(); }
@@ -87,8 +87,8 @@ struct RunParameters {
   std::string case_name;
   allocation::Policy policy = allocation::Policy::Nominal;
   bool algorithm2 = false;
-  std::size_t sample = 0;                    ///< PlannedRun::sample
-  std::size_t setting = 0;                   ///< PlannedRun::setting
+  std::size_t sample = 0;   ///< PlannedRun::sample
+  std::size_t setting = 0;  ///< PlannedRun::setting
   // That setting's sensors type (with sensors: imu_gnss), plant.motor_dynamics and fdd.type.
   bool sensors = false;
   config::MotorDynamics motor_dynamics = config::MotorDynamics::None;
@@ -110,7 +110,8 @@ RunParameters run_parameters(const RunPlan& plan, std::size_t index);
 /// factor) when the campaign would have more than c.run_limit runs.
 RunPlan make_plan(const CampaignConfig& c, const mission::MissionConfig& m, const CompiledAirframe& ca);
 
-/// The normalised text of the plan: every table, every flight setting and every run, numbers in shortest round-trip form. Two plans fly the same runs iff their texts agree.
+/// The normalised text of the plan: every table, every flight setting and every run, numbers in shortest round-trip
+/// form. Two plans fly the same runs iff their texts agree.
 std::string canonical_text(const RunPlan& plan);
 
 /// 64-bit FNV-1a hash as 16 lowercase hex digits.

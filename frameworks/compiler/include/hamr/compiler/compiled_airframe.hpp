@@ -50,20 +50,20 @@ struct CompileOptions {
 struct CompiledAirframe {
   Airframe airframe;
 
-  controllability::VerdictBand band;                            ///< the band every verdict below used
-  bool margin_overridden = false;                               ///< band from CompileOptions::margin
-  controllability::RotorSymmetry symmetry;                      ///< the symmetry group the enumeration used
+  controllability::VerdictBand band;        ///< the band every verdict below used
+  bool margin_overridden = false;           ///< band from CompileOptions::margin
+  controllability::RotorSymmetry symmetry;  ///< the symmetry group the enumeration used
 
-  controllability::Assessment healthy;                          ///< all rotors
-  std::vector<controllability::Assessment> single_failure;      ///< rotor i removed
-  std::vector<RotorSet> controllable_quadrotors;                ///< lexicographic
-  std::vector<RotorSet> boundary_quadrotors;                    ///< 4-rotor sets on the boundary, lexicographic
-  controllability::StructureSets rated;                         ///< u in [0, u_max]
-  controllability::StructureSets unbounded;                     ///< u in [0, inf)
+  controllability::Assessment healthy;                      ///< all rotors
+  std::vector<controllability::Assessment> single_failure;  ///< rotor i removed
+  std::vector<RotorSet> controllable_quadrotors;            ///< lexicographic
+  std::vector<RotorSet> boundary_quadrotors;                ///< 4-rotor sets on the boundary, lexicographic
+  controllability::StructureSets rated;                     ///< u in [0, u_max]
+  controllability::StructureSets unbounded;                 ///< u in [0, inf)
 
   RbdSource rbd_source = RbdSource::None;
-  std::optional<reliability::StructureFunction> structure;      ///< (39)-(40); empty when None
-  std::vector<reliability::Mesh> meshes;                        ///< series modules of the RBD
+  std::optional<reliability::StructureFunction> structure;  ///< (39)-(40); empty when None
+  std::vector<reliability::Mesh> meshes;                    ///< series modules of the RBD
 
   int rotor_count() const { return airframe.rotor_count(); }
   /// R_S for component reliabilities R (0 when there is no RBD).

@@ -30,12 +30,12 @@ Eigen::Matrix<double, 8, 8> table3_Q_in();
 
 /// Design parameters of the cascade; the defaults are the paper's Table 3.
 struct CascadeGains {
-  Eigen::Matrix<double, 8, 8> Q_in = table3_Q_in();                      ///< inner state weight
-  Eigen::Matrix4d R_in = Eigen::Matrix4d::Identity();                      ///< inner input weight
-  Eigen::Matrix4d Q_o = Eigen::Matrix4d::Identity();                       ///< outer state weight
-  Eigen::Matrix2d R_o = Eigen::Matrix2d::Identity();                       ///< outer input weight
-  double t_s_in = 0.05;  ///< inner-loop sample time [s]
-  double t_s_o = 0.25;   ///< outer-loop sample time [s]
+  Eigen::Matrix<double, 8, 8> Q_in = table3_Q_in();    ///< inner state weight
+  Eigen::Matrix4d R_in = Eigen::Matrix4d::Identity();  ///< inner input weight
+  Eigen::Matrix4d Q_o = Eigen::Matrix4d::Identity();   ///< outer state weight
+  Eigen::Matrix2d R_o = Eigen::Matrix2d::Identity();   ///< outer input weight
+  double t_s_in = 0.05;                                ///< inner-loop sample time [s]
+  double t_s_o = 0.25;                                 ///< outer-loop sample time [s]
   /// Bound on the norm of the tilt reference (phi_ref, theta_ref) [rad]. Not in
   /// the paper (its references stay small); keeps the small-angle model valid.
   double max_tilt = 0.35;

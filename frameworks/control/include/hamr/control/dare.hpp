@@ -45,15 +45,14 @@ namespace hamr::control {
 ///         100 steps, produces non-finite numbers, the relative residual of
 ///         the equation exceeds 1e-8, or A - B K is not Schur stable.
 /// @return P, exactly symmetric.
-Eigen::MatrixXd solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                           const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
+Eigen::MatrixXd solve_dare(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                           const Eigen::MatrixXd& R);
 
 /// The DARE residual A^T P A - P - A^T P B (R + B^T P B)^{-1} B^T P A + Q.
 /// No precondition checks beyond sizes (throws std::invalid_argument on a size
 /// mismatch); intended for verification.
-Eigen::MatrixXd dare_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                              const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
-                              const Eigen::MatrixXd& P);
+Eigen::MatrixXd dare_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                              const Eigen::MatrixXd& R, const Eigen::MatrixXd& P);
 
 /// PBH test: true when rank [lambda I - A, B] = n for every eigenvalue lambda of
 /// A with |lambda| >= 1 - sqrt(eps), i.e. (A, B) is stabilisable in discrete

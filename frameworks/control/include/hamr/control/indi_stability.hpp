@@ -51,8 +51,8 @@ namespace hamr::control {
 /// when partitioned). Throws std::invalid_argument on bad sizes or weights,
 /// hamr::NumericalError when some (27) is singular.
 Eigen::Matrix<double, Eigen::Dynamic, 4> allocation_map(const allocation::EffectivenessMatrix& B_model,
-                                                        const Eigen::VectorXd& W1_inv,
-                                                        const Eigen::VectorXd& W2_inv, bool partitioned);
+                                                        const Eigen::VectorXd& W1_inv, const Eigen::VectorXd& W2_inv,
+                                                        bool partitioned);
 
 /// (S-1): Lambda = B_model diag(xi_true) A.
 Eigen::Matrix4d effectiveness_mismatch(const allocation::EffectivenessMatrix& B_model, const Eigen::VectorXd& xi_true,

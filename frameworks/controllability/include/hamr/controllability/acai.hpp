@@ -51,8 +51,8 @@ namespace hamr::controllability {
 /// u_max only shift the set. Returns 0 when the other columns have rank < 4
 /// (decided exactly). Throws std::invalid_argument on size mismatch,
 /// non-finite data or u_min > u_max.
-double acai(const EffectivenessMatrix& B, const Eigen::VectorXd& u_min,
-            const Eigen::VectorXd& u_max, const Eigen::Vector4d& G);
+double acai(const EffectivenessMatrix& B, const Eigen::VectorXd& u_min, const Eigen::VectorXd& u_max,
+            const Eigen::Vector4d& G);
 
 /// Verdict on one set of healthy rotors.
 struct Assessment {

@@ -90,17 +90,17 @@ class AtomicOutput {
 
  private:
   int staging_subdir_fd(const std::filesystem::path& relative_dir);  // caller holds mutex_
-  void claim(const std::filesystem::path& relative);                  // caller holds mutex_
-  void unclaim(const std::filesystem::path& relative) noexcept;       // takes mutex_
-  int claim_in_staging(const std::filesystem::path& relative);        // takes mutex_: claim, staging dir fd
+  void claim(const std::filesystem::path& relative);                 // caller holds mutex_
+  void unclaim(const std::filesystem::path& relative) noexcept;      // takes mutex_
+  int claim_in_staging(const std::filesystem::path& relative);       // takes mutex_: claim, staging dir fd
   void discard() noexcept;
 
   std::filesystem::path root_, staging_;
   int root_fd_ = -1, staging_fd_ = -1;
-  std::vector<std::filesystem::path> created_;  ///< directories made by the constructor, deepest last
-  std::vector<std::filesystem::path> files_;    ///< staged outputs, in order
+  std::vector<std::filesystem::path> created_;           ///< directories made by the constructor, deepest last
+  std::vector<std::filesystem::path> files_;             ///< staged outputs, in order
   std::map<std::string, std::filesystem::path> folded_;  ///< ASCII-lower-cased path -> the output
-  std::map<std::string, int> staging_dirs_;     ///< relative directory -> fd inside staging
+  std::map<std::string, int> staging_dirs_;              ///< relative directory -> fd inside staging
   mutable std::mutex mutex_;
   bool committed_ = false;
 };

@@ -32,8 +32,8 @@ std::string gnuplot_script_head(const std::string& comment, const std::string& d
                                 const std::string& size);
 
 struct FigureOptions {
-  bool render = true;    ///< run gnuplot on the scripts
-  int threads = 0;       ///< gnuplot processes at once; 0 = hardware concurrency
+  bool render = true;                 ///< run gnuplot on the scripts
+  int threads = 0;                    ///< gnuplot processes at once; 0 = hardware concurrency
   std::chrono::seconds timeout{120};  ///< per script; past it the render fails
 };
 

@@ -28,7 +28,7 @@ namespace hamr {
 
 /// A kind of input file and its largest size (hamr/core/input_limits.hpp).
 struct FileLimit {
-  const char* kind;       ///< "a URDF airframe", ... (in the size message)
+  const char* kind;  ///< "a URDF airframe", ... (in the size message)
   std::size_t max_bytes;
 };
 

@@ -26,13 +26,13 @@ namespace hamr {
 
 /// Why a literal is not a number of the expected kind.
 enum class NumberFault {
-  None,        ///< a number
-  Empty,       ///< nothing (or only blanks where blanks are not trimmed)
-  Syntax,      ///< not in the syntax above ("abc", "1.0abc", "0x10")
-  NotFinite,   ///< "nan", "inf" (also YAML's ".nan", ".inf"), or a real that overflows ("1e999")
-  Underflow,   ///< a non-zero real below the smallest subnormal ("1e-400")
-  NotWhole,    ///< a real where a whole number is expected ("1.5", "1e3")
-  TooLarge,    ///< a whole number outside the range of long long
+  None,       ///< a number
+  Empty,      ///< nothing (or only blanks where blanks are not trimmed)
+  Syntax,     ///< not in the syntax above ("abc", "1.0abc", "0x10")
+  NotFinite,  ///< "nan", "inf" (also YAML's ".nan", ".inf"), or a real that overflows ("1e999")
+  Underflow,  ///< a non-zero real below the smallest subnormal ("1e-400")
+  NotWhole,   ///< a real where a whole number is expected ("1.5", "1e3")
+  TooLarge,   ///< a whole number outside the range of long long
 };
 
 struct RealLiteral {
@@ -79,9 +79,7 @@ struct Bounds {
   bool hi_open = false;
   const char* unit = "";
 
-  constexpr bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
+  constexpr bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
   /// "[0, 1e+06] kg", "(0, 1)".
   std::string text() const;
   /// "must lie in [0, 1e+06] kg, got 2e+06".

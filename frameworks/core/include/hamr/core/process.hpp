@@ -23,20 +23,20 @@
 namespace hamr {
 
 struct ProcessSpec {
-  std::vector<std::string> argv{};  ///< argv[0]: the program, an absolute path or a name looked up on PATH
-  std::filesystem::path cwd{};    ///< working directory of the child; empty: this process's
-  std::string input{};            ///< written to the child's standard input, which is then closed
-  bool capture_output = false;    ///< keep standard output in ProcessResult::out (else /dev/null)
+  std::vector<std::string> argv{};       ///< argv[0]: the program, an absolute path or a name looked up on PATH
+  std::filesystem::path cwd{};           ///< working directory of the child; empty: this process's
+  std::string input{};                   ///< written to the child's standard input, which is then closed
+  bool capture_output = false;           ///< keep standard output in ProcessResult::out (else /dev/null)
   std::chrono::milliseconds timeout{0};  ///< 0: none
 };
 
 struct ProcessResult {
-  int exit_status = -1;   ///< the exit status when the program exited, else -1
-  int signal = 0;         ///< the signal that ended it, else 0
+  int exit_status = -1;  ///< the exit status when the program exited, else -1
+  int signal = 0;        ///< the signal that ended it, else 0
   bool timed_out = false;
-  std::string out;        ///< standard output (capture_output)
-  std::string err;        ///< standard error, at most the first 64 KiB
-  double seconds = 0.0;   ///< wall time from start to exit
+  std::string out;       ///< standard output (capture_output)
+  std::string err;       ///< standard error, at most the first 64 KiB
+  double seconds = 0.0;  ///< wall time from start to exit
   bool ok() const { return exit_status == 0; }
   /// One printable line: "exit status 1: <last line of stderr>", "killed by
   /// signal 11 (Segmentation fault)", "timed out after 60 s (killed)".

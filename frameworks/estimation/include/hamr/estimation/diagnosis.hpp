@@ -13,9 +13,9 @@ namespace hamr::estimation {
 
 /// What the detector believes after a sample.
 struct Diagnosis {
-  Eigen::VectorXd effectiveness;  ///< xi_hat per rotor, in [0, 1]
-  RotorSet declared = 0;          ///< rotors with xi_hat < 1 (reported to the allocator)
-  RotorSet confirmed = 0;         ///< rotors whose diagnosis is final
+  Eigen::VectorXd effectiveness;            ///< xi_hat per rotor, in [0, 1]
+  RotorSet declared = 0;                    ///< rotors with xi_hat < 1 (reported to the allocator)
+  RotorSet confirmed = 0;                   ///< rotors whose diagnosis is final
   std::optional<double> first_declaration;  ///< time of the first declaration [s]
 };
 
@@ -26,7 +26,6 @@ double normal_upper_quantile(double p);
 /// false_alarm_rate [per hour] > 0 and below 1800 / sample_time,
 /// confirmation_samples in [1, 100]. Throws std::invalid_argument whose text
 /// starts with `detector` ("residual detector: ...").
-void validate_confirmation(const char* detector, double false_alarm_rate, int confirmation_samples,
-                           double sample_time);
+void validate_confirmation(const char* detector, double false_alarm_rate, int confirmation_samples, double sample_time);
 
 }  // namespace hamr::estimation

@@ -155,11 +155,11 @@ class ResidualDetector final : public RotorFaultDetector {
   double T_, h_;
   ResidualDetectorParameters p_;
   sim::MultirotorModel model_;
-  std::optional<sim::MotorBank> motors_;  ///< own copy of the plant's motor model, or none
+  std::optional<sim::MotorBank> motors_;                 ///< own copy of the plant's motor model, or none
   Eigen::Matrix<double, 6, Eigen::Dynamic> W_whitened_;  ///< Sigma^{-1/2} W
-  Eigen::Matrix<double, 6, 6> whitening_;                 ///< Sigma^{-1/2}
-  Eigen::Matrix<double, 6, Eigen::Dynamic> columns_;      ///< a~_i of the current sample
-  Eigen::Matrix<double, 3, Eigen::Dynamic> momentum_;     ///< h_i of the current sample
+  Eigen::Matrix<double, 6, 6> whitening_;                ///< Sigma^{-1/2}
+  Eigen::Matrix<double, 6, Eigen::Dynamic> columns_;     ///< a~_i of the current sample
+  Eigen::Matrix<double, 3, Eigen::Dynamic> momentum_;    ///< h_i of the current sample
   // state
   Diagnosis d_;
   Eigen::VectorXd xi0_, ones_, u_bar_, scale_, q_;

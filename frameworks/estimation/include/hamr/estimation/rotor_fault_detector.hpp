@@ -27,7 +27,7 @@ namespace hamr::estimation {
 /// the flight computer's signals (never the plant's truth); the oracle reads
 /// its own copy of the fault injector and only the time from here.
 struct DetectorInputs {
-  double t = 0.0;                               ///< t_k [s]
+  double t = 0.0;                                 ///< t_k [s]
   const sim::Measurement* measurement = nullptr;  ///< the sensors at t_k (gyroscope, accelerometer)
   const Eigen::VectorXd* esc_speed = nullptr;     ///< ESC speed telemetry at t_k [rad/s] (rpm only)
   const Eigen::VectorXd* commanded = nullptr;     ///< thrust commands u_{k-1} held over the last interval [N]

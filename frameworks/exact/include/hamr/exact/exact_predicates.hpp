@@ -59,8 +59,8 @@ struct Verdict {
 /// G relative to the zonotope { B u : u in [0, u_max] } (B is 4 x S,
 /// column-major, S = u_max.size(), u_max >= 0; columns with u_max = 0 are
 /// dropped).
-Verdict zonotope_side(std::span<const double> B_colmajor, std::span<const double> u_max,
-                      std::span<const double, 4> G, Band band = {});
+Verdict zonotope_side(std::span<const double> B_colmajor, std::span<const double> u_max, std::span<const double, 4> G,
+                      Band band = {});
 
 /// G relative to the convex cone { B u : u >= 0 } (no upper thrust limit).
 Verdict cone_side(std::span<const double> B_colmajor, int columns, std::span<const double, 4> G, Band band = {});

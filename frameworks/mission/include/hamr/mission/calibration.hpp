@@ -48,10 +48,10 @@ namespace hamr::mission {
 /// The thrusts of one flight, one column per inner sample.
 struct NominalFlight {
   std::string scenario, case_name;
-  double dt = 0.0;           ///< inner sample [s]
-  double t_f = 0.0;          ///< mission time [s]
-  Eigen::MatrixXd u;         ///< n x steps, delivered thrusts at the end of every step [N]
-  Eigen::VectorXd R0;        ///< initial reliabilities
+  double dt = 0.0;     ///< inner sample [s]
+  double t_f = 0.0;    ///< mission time [s]
+  Eigen::MatrixXd u;   ///< n x steps, delivered thrusts at the end of every step [N]
+  Eigen::VectorXd R0;  ///< initial reliabilities
   /// Per rotor, the step before which the FDD's diagnosis set R_i = 0
   /// (negative: never): replay() calls set_faulty(i) before that step.
   std::vector<Eigen::Index> faulty_from;
@@ -75,20 +75,21 @@ void check_observation(const MissionConfig& m, const Observation& obs);
 /// Outcome of (34)-(37) replayed on a flight.
 struct Replay {
   double R_s_tf = 0.0;
-  std::vector<double> t_m;   ///< per rotor; negative: after t_f
+  std::vector<double> t_m;                               ///< per rotor; negative: after t_f
   std::vector<reliability::FailureIntegralTerms> terms;  ///< Lambda_i(t_f) by term of (37)
   /// Lambda_i by term up to the flight's fault_step() (empty without a fault).
   std::vector<reliability::FailureIntegralTerms> terms_before_fault;
-  double fault_time = -1.0;  ///< time of fault_step() [s] (negative: none)
+  double fault_time = -1.0;   ///< time of fault_step() [s] (negative: none)
   Eigen::VectorXd G_u, G_du;  ///< load terms of (36) at t_f
   Eigen::VectorXd max_G_du;   ///< largest G_du over the flight (after the first second)
 };
 
-Replay replay(const CompiledAirframe& airframe, const NominalFlight& flight, const reliability::ReliabilityParameters& p);
+Replay replay(const CompiledAirframe& airframe, const NominalFlight& flight,
+              const reliability::ReliabilityParameters& p);
 
 /// One row of the residual table.
 struct Residual {
-  std::string quantity;     ///< "R_s(t_f)", "t_m r1", ...
+  std::string quantity;       ///< "R_s(t_f)", "t_m r1", ...
   std::string observed, got;  ///< as printed ("-" after t_f)
   double relative = 0.0;
 };

@@ -21,13 +21,12 @@ namespace hamr::mission {
 /// A constant calibration may fit.
 enum class FreeConstant { c, beta, gamma, tau_u, tau_du };
 /// Their names on the command line (`hamr calibrate --fit c,beta`).
-inline constexpr EnumNames<FreeConstant, 5> kFreeConstantNames{
-    "constant",
-    {{{FreeConstant::c, "c"},
-      {FreeConstant::beta, "beta"},
-      {FreeConstant::gamma, "gamma"},
-      {FreeConstant::tau_u, "tau_u"},
-      {FreeConstant::tau_du, "tau_du"}}}};
+inline constexpr EnumNames<FreeConstant, 5> kFreeConstantNames{"constant",
+                                                               {{{FreeConstant::c, "c"},
+                                                                 {FreeConstant::beta, "beta"},
+                                                                 {FreeConstant::gamma, "gamma"},
+                                                                 {FreeConstant::tau_u, "tau_u"},
+                                                                 {FreeConstant::tau_du, "tau_du"}}}};
 inline const char* to_string(FreeConstant k) { return name_of(kFreeConstantNames, k).data(); }
 /// The constants a reading leaves free: time_average {c}, time_constant {tau_u, tau_du}.
 std::vector<FreeConstant> default_free_constants(reliability::LoadReading reading);

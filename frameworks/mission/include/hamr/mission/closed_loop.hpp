@@ -35,31 +35,31 @@ namespace hamr::mission {
 
 /// The signals of one run at the current sample (the loop's data).
 struct LoopSignals {
-  int k = 0;          ///< sample index
-  double t = 0.0;     ///< t_k = k dt [s]
-  double dt = 0.0;    ///< inner sample [s]
+  int k = 0;        ///< sample index
+  double t = 0.0;   ///< t_k = k dt [s]
+  double dt = 0.0;  ///< inner sample [s]
   // The plant's truth: written by the plant; read only by the sensors and the monitor.
   sim::State x = sim::State::Zero();
   Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();  ///< F_B / m, mean over the last interval
-  Eigen::VectorXd u_delivered;  ///< rotor thrusts at the end of the last interval [N]
+  Eigen::VectorXd u_delivered;                               ///< rotor thrusts at the end of the last interval [N]
   /// Rotor speeds at the end of the last interval [rad/s] (the motor state or
   /// the speed of the held command, times the faults' speed factor).
   Eigen::VectorXd rotor_speed;
   // The flight computer's signals.
-  sim::Measurement y;                        ///< sensors at t_k
-  Eigen::VectorXd esc_speed;                 ///< ESC speed telemetry at t_k [rad/s] (fdd: rpm only)
-  sim::State x_hat = sim::State::Zero();     ///< state estimate at t_k (the controller's input)
-  sim::Reference ref;                        ///< trajectory at t_k
+  sim::Measurement y;                             ///< sensors at t_k
+  Eigen::VectorXd esc_speed;                      ///< ESC speed telemetry at t_k [rad/s] (fdd: rpm only)
+  sim::State x_hat = sim::State::Zero();          ///< state estimate at t_k (the controller's input)
+  sim::Reference ref;                             ///< trajectory at t_k
   Eigen::Vector4d u_v = Eigen::Vector4d::Zero();  ///< virtual control [T tau_x tau_y tau_z]
-  Eigen::VectorXd xi_hat;                    ///< effectiveness the FDD reports (allocator's Xi (28))
-  RotorSet declared = 0;                     ///< rotors the FDD reports faulty now
-  RotorSet diagnosed = 0;                    ///< rotors whose diagnosis is final (prognostics' R_i = 0)
-  const Eigen::VectorXd* R = nullptr;        ///< component reliabilities (34), from prognostics
+  Eigen::VectorXd xi_hat;                         ///< effectiveness the FDD reports (allocator's Xi (28))
+  RotorSet declared = 0;                          ///< rotors the FDD reports faulty now
+  RotorSet diagnosed = 0;                         ///< rotors whose diagnosis is final (prognostics' R_i = 0)
+  const Eigen::VectorXd* R = nullptr;             ///< component reliabilities (34), from prognostics
   /// The allocation of the sample: u_T are the thrust commands held over the
   /// interval; before the allocator's sample() the commands of the last one.
   allocation::AllocationResult allocation;
-  bool stop = false;                         ///< a component ended the run
-  RunResult* result = nullptr;               ///< the run's record, filled by the components
+  bool stop = false;            ///< a component ended the run
+  RunResult* result = nullptr;  ///< the run's record, filled by the components
 };
 
 /// One component of the loop.

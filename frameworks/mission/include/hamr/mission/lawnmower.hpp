@@ -56,22 +56,22 @@ inline const char* to_string(CornerYaw y) { return name_of(kCornerYawNames, y).d
 /// descend to the ground. Every hold lasts `hold`. The horizontal legs share
 /// one cruise speed V, solved so that the total duration equals total_duration.
 struct LawnmowerSpec {
-  double length = 60.0;        ///< field extent along x [m]
-  double width = 50.0;         ///< field extent along y [m] (60 x 50 = 3000 m^2)
-  double lane_spacing = 10.0;  ///< maximum distance between lanes [m]
-  double altitude = 10.0;      ///< flight altitude above the start [m]
+  double length = 60.0;                             ///< field extent along x [m]
+  double width = 50.0;                              ///< field extent along y [m] (60 x 50 = 3000 m^2)
+  double lane_spacing = 10.0;                       ///< maximum distance between lanes [m]
+  double altitude = 10.0;                           ///< flight altitude above the start [m]
   Eigen::Vector3d start = Eigen::Vector3d::Zero();  ///< take-off / landing point = field corner
-  double start_yaw = 0.0;      ///< initial (and final, mod 2 pi) yaw [rad]
-  double total_duration = 684.0;  ///< mission time t_f [s] (Table 3)
-  double max_accel = 0.5;      ///< horizontal and vertical acceleration limit [m/s^2]
-  double max_speed = 5.0;      ///< upper bound on the solved cruise speed [m/s]
-  double climb_speed = 1.0;    ///< climb / descent speed [m/s]
-  double yaw_rate = 0.3;       ///< yaw rate limit [rad/s]
-  double yaw_accel = 0.3;      ///< yaw acceleration limit [rad/s^2]
-  double hold = 1.0;           ///< hold after the climb, after every turn and before the descent [s]
+  double start_yaw = 0.0;                           ///< initial (and final, mod 2 pi) yaw [rad]
+  double total_duration = 684.0;                    ///< mission time t_f [s] (Table 3)
+  double max_accel = 0.5;                           ///< horizontal and vertical acceleration limit [m/s^2]
+  double max_speed = 5.0;                           ///< upper bound on the solved cruise speed [m/s]
+  double climb_speed = 1.0;                         ///< climb / descent speed [m/s]
+  double yaw_rate = 0.3;                            ///< yaw rate limit [rad/s]
+  double yaw_accel = 0.3;                           ///< yaw acceleration limit [rad/s^2]
+  double hold = 1.0;  ///< hold after the climb, after every turn and before the descent [s]
   LawnmowerCorners corners = LawnmowerCorners::Smooth;
   CornerYaw corner_yaw = CornerYaw::Turn;  ///< Step / Ramp corners only
-  double corner_time = 0.0;    ///< Ramp only: each ramp of a corner [s] (> 0)
+  double corner_time = 0.0;                ///< Ramp only: each ramp of a corner [s] (> 0)
 };
 
 /// Cruise speed V of the lawnmower legs such that the mission lasts exactly

@@ -32,13 +32,13 @@ inline constexpr EnumNames<InnerLoop, 2> kInnerLoopNames{"inner loop",
 
 /// Controller of Section 3 (Table 3).
 struct ControllerConfig {
-  double inner_sample = 0.05;   ///< t_s_i [s]
-  double outer_sample = 0.25;   ///< t_s_o [s]
+  double inner_sample = 0.05;  ///< t_s_i [s]
+  double outer_sample = 0.25;  ///< t_s_o [s]
   std::vector<double> Q_in{100.0, 820.7, 820.7, 131.3, 25.0, 8.2, 8.2, 3.6};
   std::vector<double> R_in{1, 1, 1, 1};
   std::vector<double> Q_o{1, 1, 1, 1};
   std::vector<double> R_o{1, 1};
-  double max_tilt = 0.35;       ///< limit of the outer loop's attitude references [rad]
+  double max_tilt = 0.35;            ///< limit of the outer loop's attitude references [rad]
   InnerLoop inner = InnerLoop::Lqr;  ///< `inner`, every case's unless the case says otherwise
   /// `indi_cutoff`: the INDI filter's cutoff with sensors [Hz] (with `sensors: none` the
   /// exact interval means are used unfiltered).
@@ -48,18 +48,18 @@ struct ControllerConfig {
 /// The lawnmower (grid) path over the field (hamr/mission/lawnmower.hpp,
 /// docs/prognostics.md "The path").
 struct TrajectoryConfig {
-  double field_length = 60.0;   ///< along x [m]
-  double field_width = 50.0;    ///< along y [m]
-  double lane_spacing = 10.0;   ///< [m]
-  double altitude = 10.0;       ///< [m]
-  double duration = 684.0;      ///< t_f [s]
+  double field_length = 60.0;     ///< along x [m]
+  double field_width = 50.0;      ///< along y [m]
+  double lane_spacing = 10.0;     ///< [m]
+  double altitude = 10.0;         ///< [m]
+  double duration = 684.0;        ///< t_f [s]
   double max_acceleration = 0.5;  ///< [m/s^2]
-  double yaw_rate = 0.3;        ///< yaw turn rate at the corners (not with corner_yaw: step) [rad/s]
-  double climb_speed = 1.0;     ///< take-off and landing speed [m/s]
-  double hold = 2.0;            ///< hold after the climb, after every turn and before the descent [s]
+  double yaw_rate = 0.3;          ///< yaw turn rate at the corners (not with corner_yaw: step) [rad/s]
+  double climb_speed = 1.0;       ///< take-off and landing speed [m/s]
+  double hold = 2.0;              ///< hold after the climb, after every turn and before the descent [s]
   LawnmowerCorners corners = LawnmowerCorners::Smooth;  ///< the velocity reference at the corners
-  CornerYaw corner_yaw = CornerYaw::Turn;  ///< the yaw at the corners (step / ramp corners only)
-  double corner_time = 0.0;     ///< ramp corners only: duration of each ramp [s]
+  CornerYaw corner_yaw = CornerYaw::Turn;               ///< the yaw at the corners (step / ramp corners only)
+  double corner_time = 0.0;                             ///< ramp corners only: duration of each ramp [s]
 };
 
 /// An optional allocation criterion: the allocator's unallocated virtual
@@ -74,23 +74,24 @@ struct UnallocatedLimit {
 /// Stated loss-of-control criterion, on the vehicle's state: any of these
 /// ends the run (a non-finite state always does).
 struct LossOfControlConfig {
-  double max_attitude = 1.0;            ///< |phi| or |theta| above this [rad]
-  double max_position_error = 10.0;     ///< |position - reference| above this [m]
+  double max_attitude = 1.0;                    ///< |phi| or |theta| above this [rad]
+  double max_position_error = 10.0;             ///< |position - reference| above this [m]
   std::optional<UnallocatedLimit> unallocated;  ///< off unless the mission file gives it
 };
 
 struct FaultConfig {
-  int rotor = 0;                 ///< 1-based rotor number
-  double time = 0.0;             ///< fault time [s]
-  double effectiveness = 0.0;    ///< remaining effectiveness xi (0 = blocked)
+  int rotor = 0;                                ///< 1-based rotor number
+  double time = 0.0;                            ///< fault time [s]
+  double effectiveness = 0.0;                   ///< remaining effectiveness xi (0 = blocked)
   sim::FaultKind kind = sim::FaultKind::Motor;  ///< what the ESC telemetry sees (`kind: motor | propeller`)
 };
 
 /// How one case allocates (paper Section 6, docs/readings.md "Which allocation each case uses").
 struct CaseConfig {
-  std::string name;              ///< e.g. "A*2"
-  allocation::Policy policy = allocation::Policy::Nominal;  ///< Nominal | A | A* | B | B* | optimal (allocation::kPolicyNames)
-  bool algorithm2 = false;       ///< I_B by Algorithm 2 (relaxed meshes)
+  std::string name;  ///< e.g. "A*2"
+  allocation::Policy policy =
+      allocation::Policy::Nominal;  ///< Nominal | A | A* | B | B* | optimal (allocation::kPolicyNames)
+  bool algorithm2 = false;          ///< I_B by Algorithm 2 (relaxed meshes)
   bool redefine_on_bounds = false;  ///< Algorithm 1's weight redefinition when (33) fails
   /// What resolves a violation of (33): paper (default: clamp without the
   /// redefinition, bounded least squares with it) | clamp | least_squares |
@@ -114,7 +115,7 @@ using config::PlantConfig;
 using config::SensorsConfig;
 
 struct ScenarioConfig {
-  std::string name;              ///< "fault_free", "faulty", ...
+  std::string name;  ///< "fault_free", "faulty", ...
   std::vector<FaultConfig> faults;
   std::vector<std::string> cases;  ///< names of CaseConfig entries
   /// Per-scenario settings; unset: the mission's.
@@ -126,12 +127,12 @@ struct ScenarioConfig {
 };
 
 struct MissionConfig {
-  std::string file;              ///< the mission file
-  std::string airframe;          ///< airframe URDF path, resolved relative to the mission file
+  std::string file;      ///< the mission file
+  std::string airframe;  ///< airframe URDF path, resolved relative to the mission file
   double gravity = 9.81;
   double integration_step = 0.005;  ///< RK4 step of the plant [s]
-  double output_sample = 0.25;   ///< CSV / plot sample [s]
-  double detection_delay = 1.0;  ///< FDD delay [s] (fdd.type fixed_delay)
+  double output_sample = 0.25;      ///< CSV / plot sample [s]
+  double detection_delay = 1.0;     ///< FDD delay [s] (fdd.type fixed_delay)
   SensorsConfig sensors;
   PlantConfig plant;
   FddConfig fdd;
@@ -158,7 +159,8 @@ MissionConfig load_mission(const std::string& path);
 /// mission given as a dict): the same checks and limits (the text at most
 /// limits::kYamlFile bytes); `path` names it in messages and a relative
 /// airframe path is relative to `base_dir`.
-MissionConfig load_mission_text(const std::string& text, const std::string& path, const std::filesystem::path& base_dir);
+MissionConfig load_mission_text(const std::string& text, const std::string& path,
+                                const std::filesystem::path& base_dir);
 
 /// The rules of simulation.integration_step for a plant step h [s] of this
 /// mission (the file's own, or one a caller flies instead: Python's
@@ -177,6 +179,5 @@ void validate_for(const MissionConfig& m, int rotor_count);
 /// numbers (the run's CSV text while it is written, or the arrays of a
 /// Python hamr.Run).
 std::uint64_t sample_memory(int rotor_count);
-
 
 }  // namespace hamr::mission

@@ -19,8 +19,8 @@ namespace hamr::mission {
 
 /// What the page shows of the output directory.
 struct MissionPageFiles {
-  std::vector<std::string> run_csv;              ///< run_file_names, in run order
-  std::vector<std::string> run_ulog;             ///< the runs' ULogs that were written (may be empty)
+  std::vector<std::string> run_csv;   ///< run_file_names, in run order
+  std::vector<std::string> run_ulog;  ///< the runs' ULogs that were written (may be empty)
   /// Every figure by stem ("trajectory_faulty"): the SVG gnuplot rendered, or
   /// nullopt when it was not rendered (the script plots/<stem>.gp only).
   std::map<std::string, std::optional<std::string>> figures;

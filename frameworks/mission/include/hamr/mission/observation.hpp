@@ -15,18 +15,18 @@ namespace hamr::mission {
 
 /// What is known of one rotor's maintenance time.
 struct ObservedMaintenance {
-  bool observed = false;        ///< false: not part of the cost
-  std::optional<double> time;   ///< t_m [s]; empty: after t_f (Table 2's "-")
+  bool observed = false;       ///< false: not part of the cost
+  std::optional<double> time;  ///< t_m [s]; empty: after t_f (Table 2's "-")
 };
 
 /// Observed outcome of a flight under a Nominal case.
 struct Observation {
-  std::string source;                   ///< for the printed table
+  std::string source;  ///< for the printed table
   /// The scenario: by name, or (name empty) the first whose faults are
   /// exactly `faults` (empty: the first without faults).
-  std::string scenario, case_name;      ///< case empty: the scenario's first Nominal case
+  std::string scenario, case_name;  ///< case empty: the scenario's first Nominal case
   std::vector<FaultConfig> faults;
-  std::optional<double> R_s_tf;         ///< R_S(t_f), when observed
+  std::optional<double> R_s_tf;          ///< R_S(t_f), when observed
   std::vector<ObservedMaintenance> t_m;  ///< one per rotor (a faulty rotor is not observed)
 };
 

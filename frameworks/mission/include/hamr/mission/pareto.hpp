@@ -34,12 +34,12 @@ namespace hamr::mission {
 /// One run on the axes of the front.
 struct ParetoPoint {
   std::string scenario, case_name;
-  bool swept = false;     ///< a case of the sweep (policy optimal)
-  double weight = 0.0;    ///< w of a swept case
-  double R_S = 0.0;       ///< R_S(t_f)
-  double t_m = 0.0;       ///< t_m of the weakest rotor [s] (t_f when censored)
-  bool censored = false;  ///< the weakest rotor did not reach R_th before t_f
-  bool lost = false;      ///< lost control (not on the front)
+  bool swept = false;               ///< a case of the sweep (policy optimal)
+  double weight = 0.0;              ///< w of a swept case
+  double R_S = 0.0;                 ///< R_S(t_f)
+  double t_m = 0.0;                 ///< t_m of the weakest rotor [s] (t_f when censored)
+  bool censored = false;            ///< the weakest rotor did not reach R_th before t_f
+  bool lost = false;                ///< lost control (not on the front)
   double rms_position_error = 0.0;  ///< [m]
   bool on_front = false;
   double distance = 0.0;  ///< d(P) to the scenario's front (NaN without a front)

@@ -27,8 +27,8 @@
 namespace hamr::mission {
 
 struct ReportOptions {
-  bool render = true;    ///< run gnuplot on the scripts
-  int threads = 0;       ///< formatting and gnuplot processes at once; 0 = hardware concurrency
+  bool render = true;                         ///< run gnuplot on the scripts
+  int threads = 0;                            ///< formatting and gnuplot processes at once; 0 = hardware concurrency
   std::chrono::seconds gnuplot_timeout{120};  ///< per script; past it the render fails
 };
 

@@ -26,11 +26,11 @@ struct Sample {
   sim::State x = sim::State::Zero();
   Eigen::Vector3d position_ref = Eigen::Vector3d::Zero();
   double yaw_ref = 0.0;
-  Eigen::VectorXd u;          ///< delivered rotor thrusts [N]
-  Eigen::VectorXd R;          ///< component reliabilities (34)
-  double R_S = 0.0;           ///< system reliability (40)
+  Eigen::VectorXd u;            ///< delivered rotor thrusts [N]
+  Eigen::VectorXd R;            ///< component reliabilities (34)
+  double R_S = 0.0;             ///< system reliability (40)
   double position_error = 0.0;  ///< |position - reference| [m]
-  double unallocated = 0.0;   ///< |u_v - B_CA u_T| of the allocator
+  double unallocated = 0.0;     ///< |u_v - B_CA u_T| of the allocator
 };
 
 /// The flight at every inner sample, recorded only when asked
@@ -46,11 +46,11 @@ struct RunTrace {
     RotorSet declared = 0;   ///< rotors the FDD reports faulty from then on
     RotorSet diagnosed = 0;  ///< of those, the ones whose diagnosis is final
   };
-  double dt = 0.0;              ///< inner sample [s]
+  double dt = 0.0;  ///< inner sample [s]
   int rotors = 0;
-  std::vector<float> u;         ///< delivered thrusts [N], `rotors` per sample
-  std::vector<float> state;     ///< the 12 states of sim::State per sample
-  std::vector<FddChange> fdd;   ///< every change of the FDD's report, in time order
+  std::vector<float> u;        ///< delivered thrusts [N], `rotors` per sample
+  std::vector<float> state;    ///< the 12 states of sim::State per sample
+  std::vector<FddChange> fdd;  ///< every change of the FDD's report, in time order
   std::size_t samples() const { return state.size() / 12; }
   bool empty() const { return state.empty(); }
 };
@@ -58,17 +58,17 @@ struct RunTrace {
 struct RunResult {
   std::string scenario, case_name;
   std::vector<Sample> samples;
-  double final_time = 0.0;              ///< t_f, or the loss-of-control time
-  double R_s_tf = 0.0;                  ///< R_S at the end of the run
+  double final_time = 0.0;                 ///< t_f, or the loss-of-control time
+  double R_s_tf = 0.0;                     ///< R_S at the end of the run
   std::vector<std::optional<double>> t_m;  ///< first R_i <= R_th; empty when after the end
-  RotorSet faulty = 0;                  ///< rotors declared faulty by the FDD at the end (the isolated rotors)
-  RotorSet diagnosed = 0;               ///< of those, the ones whose diagnosis was final
-  std::optional<double> lost_control_at;  ///< loss of control (criterion in reason)
+  RotorSet faulty = 0;                     ///< rotors declared faulty by the FDD at the end (the isolated rotors)
+  RotorSet diagnosed = 0;                  ///< of those, the ones whose diagnosis was final
+  std::optional<double> lost_control_at;   ///< loss of control (criterion in reason)
   std::string lost_control_reason;
-  double rms_position_error = 0.0, max_position_error = 0.0;   ///< [m], whole run
-  double rms_yaw_error = 0.0, max_yaw_error = 0.0;             ///< [rad]
-  std::optional<double> detection_time;  ///< first fault reported by the FDD (first declaration)
-  std::optional<double> recovered_at;    ///< from then on the position error stays < 1 m
+  double rms_position_error = 0.0, max_position_error = 0.0;  ///< [m], whole run
+  double rms_yaw_error = 0.0, max_yaw_error = 0.0;            ///< [rad]
+  std::optional<double> detection_time;                       ///< first fault reported by the FDD (first declaration)
+  std::optional<double> recovered_at;                         ///< from then on the position error stays < 1 m
   int steps = 0, steps_redefined = 0, steps_saturated = 0, steps_singular = 0;  ///< allocator outcomes
   double max_unallocated = 0.0;
   RunTrace trace;  ///< every inner sample, when FlyOptions::record_trace (else empty)

@@ -87,14 +87,14 @@ inline const char* to_string(LoadReading r) { return name_of(kLoadReadingNames, 
 
 struct ReliabilityParameters {
   LoadReading reading = LoadReading::TimeAverage;
-  double lambda0 = 1.86e-4;     ///< baseline failure rate lambda_i^0 [1/s] (Table 3)
-  double beta = 3.0;            ///< load coefficient (Table 3)
-  double gamma = 323.0;         ///< load-rate coefficient (Table 3)
-  double R_th = 0.6;            ///< maintenance threshold (Table 3)
-  double beta_factor = 10.0;    ///< beta multiplier below R_th (Section 7.1)
+  double lambda0 = 1.86e-4;         ///< baseline failure rate lambda_i^0 [1/s] (Table 3)
+  double beta = 3.0;                ///< load coefficient (Table 3)
+  double gamma = 323.0;             ///< load-rate coefficient (Table 3)
+  double R_th = 0.6;                ///< maintenance threshold (Table 3)
+  double beta_factor = 10.0;        ///< beta multiplier below R_th (Section 7.1)
   double udot_ref_per_umax = 20.0;  ///< c: udot_ref = c u_max [1/s] (both readings)
-  double tau_u = 1.0;           ///< time_constant only: normalisation of int u_norm [s]
-  double tau_du = 1.0;          ///< time_constant only: normalisation of int |du_norm| [s]
+  double tau_u = 1.0;               ///< time_constant only: normalisation of int u_norm [s]
+  double tau_du = 1.0;              ///< time_constant only: normalisation of int |du_norm| [s]
   /// The load-rate signal (load_rate_signal.hpp), both readings: the band
   /// limit f_c [Hz] and the gate h as a fraction of u_max,i. (0, 0) counts
   /// every sample-to-sample change of the thrust (the paper's literal reading).
@@ -119,8 +119,7 @@ class ComponentReliability {
   /// the time_constant reading tau_u, tau_du > 0, rate_cutoff >= 0 and
   /// rate_gate in [0, 1) (all finite).
   /// A rotor with R0_i <= R_th has t_m = 0.
-  ComponentReliability(const ReliabilityParameters& p, const Eigen::VectorXd& R0,
-                       const Eigen::VectorXd& u_max);
+  ComponentReliability(const ReliabilityParameters& p, const Eigen::VectorXd& R0, const Eigen::VectorXd& u_max);
 
   /// Advances by dt > 0 with the thrusts u (size n, finite; expected in
   /// [0, u_max], used as given) reached at the end of the step: the load

@@ -40,9 +40,8 @@ std::vector<Mesh> meshes(const StructureFunction& phi);
 /// nothing. R is copied into scratch, which receives the relaxed
 /// reliabilities. Allocation-free. Throws std::invalid_argument when R,
 /// scratch or I_B do not have size n.
-void relaxed_importance(const StructureFunction& phi, const std::vector<Mesh>& meshes,
-                        std::span<const double> R, RotorSet down, std::span<double> scratch,
-                        std::span<double> I_B);
+void relaxed_importance(const StructureFunction& phi, const std::vector<Mesh>& meshes, std::span<const double> R,
+                        RotorSet down, std::span<double> scratch, std::span<double> I_B);
 
 /// The most rotor boxes (sum of its chains' lengths) a mesh is drawn with;
 /// a larger mesh is drawn grouped. Above every shipped airframe's (456 for
@@ -60,7 +59,6 @@ inline constexpr std::size_t kMaxDrawnMeshBoxes = 600;
 /// number and lengths of its chains, the number and sizes of its minimal cut
 /// sets and its smallest cut sets (at most 8), in the same series. Deterministic. Throws
 /// std::invalid_argument for an empty mesh list or a mesh outside the structure.
-std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshes,
-                    const std::string& title);
+std::string rbd_dot(const StructureFunction& phi, const std::vector<Mesh>& meshes, const std::string& title);
 
 }  // namespace hamr::reliability

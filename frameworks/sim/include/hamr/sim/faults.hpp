@@ -42,9 +42,9 @@ inline const char* to_string(FaultKind k) { return name_of(kFaultKindNames, k).d
 
 /// One rotor fault.
 struct RotorFault {
-  int rotor = 0;              ///< rotor index, 0-based (rotor number rotor + 1)
-  double time = 0.0;          ///< occurrence time [s], >= 0
-  double effectiveness = 0.0; ///< remaining effectiveness xi in [0, 1]; 0 = blocked
+  int rotor = 0;               ///< rotor index, 0-based (rotor number rotor + 1)
+  double time = 0.0;           ///< occurrence time [s], >= 0
+  double effectiveness = 0.0;  ///< remaining effectiveness xi in [0, 1]; 0 = blocked
   FaultKind kind = FaultKind::Motor;
 };
 

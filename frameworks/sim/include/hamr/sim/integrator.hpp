@@ -34,8 +34,8 @@ int step_count(double dt, double h_max);
 /// state is or becomes non-finite; t is t0 plus the time integrated so far, so
 /// pass the absolute time as t0 to get it in the message (x then holds the
 /// last finite state). No heap allocation.
-void advance(const MultirotorModel& model, State& x, const Eigen::VectorXd& u_delivered, double dt,
-             double h_max, double t0 = 0.0);
+void advance(const MultirotorModel& model, State& x, const Eigen::VectorXd& u_delivered, double dt, double h_max,
+             double t0 = 0.0);
 
 /// A thrust that varies within the control interval (rotor dynamics): u(s)
 /// for s in [0, dt] from the interval's start.
@@ -50,16 +50,16 @@ class ThrustProfile {
 /// Runge-Kutta stage time instead of held; `scratch` holds u (resized to n
 /// once). Same preconditions and errors; the thrusts are checked at s = 0.
 /// No heap allocation once scratch has n entries.
-void advance(const MultirotorModel& model, State& x, const ThrustProfile& profile, Eigen::VectorXd& scratch,
-             double dt, double h_max, double t0 = 0.0);
+void advance(const MultirotorModel& model, State& x, const ThrustProfile& profile, Eigen::VectorXd& scratch, double dt,
+             double h_max, double t0 = 0.0);
 
 namespace detail {
 /// The two Odeint state representations, exposed for the benchmark that
 /// picks advance()'s one. Same contract as advance().
-void advance_array_state(const MultirotorModel& model, State& x, const Eigen::VectorXd& u, double dt,
-                         double h_max, double t0);
-void advance_eigen_state(const MultirotorModel& model, State& x, const Eigen::VectorXd& u, double dt,
-                         double h_max, double t0);
+void advance_array_state(const MultirotorModel& model, State& x, const Eigen::VectorXd& u, double dt, double h_max,
+                         double t0);
+void advance_eigen_state(const MultirotorModel& model, State& x, const Eigen::VectorXd& u, double dt, double h_max,
+                         double t0);
 }  // namespace detail
 
 }  // namespace hamr::sim

@@ -49,8 +49,7 @@ class MotorBank {
   /// The rotors of the airframe (k_b, maxRotVelocity, time_constant_up/down),
   /// with the rate limit max_acceleration [rad/s^2] (> 0; infinity for none).
   /// Throws std::invalid_argument for non-positive or non-finite constants.
-  explicit MotorBank(const Airframe& airframe,
-                     double max_acceleration = std::numeric_limits<double>::infinity());
+  explicit MotorBank(const Airframe& airframe, double max_acceleration = std::numeric_limits<double>::infinity());
 
   int rotor_count() const { return static_cast<int>(k_b_.size()); }
   /// Current rotor speeds Omega_i [rad/s] (at the start of the interval).

@@ -91,8 +91,7 @@ class MultirotorModel {
   /// outside [0, 1]. The Ref overload writes into `out` (sized rotor_count())
   /// without allocating.
   void delivered_thrust(const Eigen::Ref<const Eigen::VectorXd>& u_cmd,
-                        const Eigen::Ref<const Eigen::VectorXd>& xi_true,
-                        Eigen::Ref<Eigen::VectorXd> out) const;
+                        const Eigen::Ref<const Eigen::VectorXd>& xi_true, Eigen::Ref<Eigen::VectorXd> out) const;
   Eigen::VectorXd delivered_thrust(const Eigen::VectorXd& u_cmd, const Eigen::VectorXd& xi_true) const;
 
   /// Rotor speeds Omega_i = sqrt(max(u_i, 0) / k_b,i) [rad/s] (u = k_b Omega^2).

@@ -58,10 +58,10 @@ namespace hamr::sim {
 
 /// One IMU channel's noise model (per axis).
 struct ImuNoise {
-  double noise_density = 0.0;      ///< N [unit / sqrt(Hz)]
-  double random_walk = 0.0;        ///< sigma_b [unit / s / sqrt(Hz)]
+  double noise_density = 0.0;          ///< N [unit / sqrt(Hz)]
+  double random_walk = 0.0;            ///< sigma_b [unit / s / sqrt(Hz)]
   double bias_correlation_time = 1.0;  ///< tau_b [s], > 0
-  double turn_on_bias_sigma = 0.0; ///< sigma_on [unit]
+  double turn_on_bias_sigma = 0.0;     ///< sigma_on [unit]
 };
 
 /// RotorS's ADIS16448 gyroscope [rad/s].
@@ -71,15 +71,15 @@ ImuNoise adis16448_accelerometer();
 
 /// A white-noise channel with a turn-on bias (per axis).
 struct WhiteNoise {
-  double sigma = 0.0;              ///< per sample
+  double sigma = 0.0;  ///< per sample
   double turn_on_bias_sigma = 0.0;
 };
 
 struct SensorParameters {
   ImuNoise gyroscope = adis16448_gyroscope();
   ImuNoise accelerometer = adis16448_accelerometer();
-  WhiteNoise position{0.01, 0.0};           ///< [m]   (RTK GNSS, ZED-F9P class)
-  WhiteNoise velocity{0.05, 0.0};           ///< [m/s]
+  WhiteNoise position{0.01, 0.0};                           ///< [m]   (RTK GNSS, ZED-F9P class)
+  WhiteNoise velocity{0.05, 0.0};                           ///< [m/s]
   WhiteNoise tilt{0.5 * std::numbers::pi / 180.0, 0.0};     ///< roll, pitch [rad] (VN-100 class)
   WhiteNoise heading{2.0 * std::numbers::pi / 180.0, 0.0};  ///< yaw [rad]
 };
@@ -90,11 +90,12 @@ void validate(const SensorParameters& p);
 
 /// One sample of every sensor.
 struct Measurement {
-  Eigen::Vector3d gyroscope = Eigen::Vector3d::Zero();      ///< body rates [rad/s] at t
-  Eigen::Vector3d accelerometer = Eigen::Vector3d::Zero();  ///< specific force, body [m/s^2], mean over the last interval
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();       ///< inertial [m]
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();       ///< inertial [m/s]
-  Eigen::Vector3d attitude = Eigen::Vector3d::Zero();       ///< [phi theta psi] [rad]
+  Eigen::Vector3d gyroscope = Eigen::Vector3d::Zero();  ///< body rates [rad/s] at t
+  Eigen::Vector3d accelerometer =
+      Eigen::Vector3d::Zero();                         ///< specific force, body [m/s^2], mean over the last interval
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< inertial [m]
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< inertial [m/s]
+  Eigen::Vector3d attitude = Eigen::Vector3d::Zero();  ///< [phi theta psi] [rad]
 };
 
 /// The exact measurement of a state (no noise): what `sensors: none` feeds.

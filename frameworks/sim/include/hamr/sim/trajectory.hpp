@@ -34,8 +34,8 @@ namespace hamr::sim {
 struct Reference {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m]
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< [m/s]
-  double yaw = 0.0;       ///< psi [rad], unwrapped (continuous, not reduced to (-pi, pi])
-  double yaw_rate = 0.0;  ///< psi_dot [rad/s]
+  double yaw = 0.0;                                    ///< psi [rad], unwrapped (continuous, not reduced to (-pi, pi])
+  double yaw_rate = 0.0;                               ///< psi_dot [rad/s]
 };
 
 /// Rest-to-rest rate profile over a distance (m or rad), see file comment.
