@@ -265,7 +265,9 @@ TEST(MissionConfig, InstantaneousReadingsTakeTheOneConstant) {
       {"instantaneous", reliability::LoadReading::Instantaneous},
       {"instantaneous_load", reliability::LoadReading::InstantaneousLoad},
       {"instantaneous_rate", reliability::LoadReading::InstantaneousRate}};
-  for (const auto& [name, reading] : readings) {
+  for (const auto& entry : readings) {
+    const char* name = entry.first;  // not a structured binding: lambdas below capture it
+    const reliability::LoadReading reading = entry.second;
     const std::string ok =
         write_variant(dir, std::string(name) + ".yaml", [&](YAML::Node& r) { r["reliability"]["reading"] = name; });
     EXPECT_EQ(load_mission(ok).reliability.reading, reading) << name;
