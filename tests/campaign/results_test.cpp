@@ -341,7 +341,7 @@ TEST(Results, SummaryCountsPredictionAgainstOutcome) {
   EXPECT_EQ(s["by_fault_count"]["2"]["uncontrollable"]["lost_control"], 1);
   // The typed summary the JSON is written from: the same counts, the records by position.
   const CampaignSummary t = summarize(rs);
-  EXPECT_EQ(t.runs, 6u);
+  EXPECT_EQ(t.matrix.all.total(), 6u);
   EXPECT_EQ(t.matrix.all.disagreements(), 2u);
   ASSERT_EQ(t.disagreeing.size(), 2u);
   EXPECT_EQ(t.disagreeing[0].record, 1u);

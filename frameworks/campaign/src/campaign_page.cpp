@@ -86,10 +86,9 @@ std::string campaign_page(const Campaign& c, const std::vector<RunRecord>& recor
                      ".</p>\n<p>Files: " + html::link("results.csv", "results.csv") + " (one row per run), " +
                      html::link("summary.json", "summary.json") + " (this page's numbers).</p>\n";
   const ConfusionMatrix& all = summary.matrix.all;
-  body += "<p>" + count(summary.runs) + " runs: " + count(summary.kept_control) + " kept control, " +
-          count(summary.lost_control) + " lost control, " + count(all.errors()) + " errors; " +
-          count(all.agreements()) + " agree with the compiler's prediction at rated thrust, " +
-          count(all.disagreements()) + " disagree.</p>\n";
+  body += "<p>" + count(all.total()) + " runs: " + count(all.kept_control()) + " kept control, " +
+          count(all.lost_control()) + " lost control, " + count(all.errors()) + " errors; " + count(all.agreements()) +
+          " agree with the compiler's prediction at rated thrust, " + count(all.disagreements()) + " disagree.</p>\n";
 
   body +=
       "<h2>Confusion matrix</h2>\n<p>Rows: the compiler's prediction at rated thrust; columns: the flight's "

@@ -139,9 +139,6 @@ CampaignSummary summarize(const std::vector<RunRecord>& records) {
     if (!s.matrix.by_case.count(r.case_name)) s.case_order.push_back(r.case_name);
     s.matrix.add(r);
     s.detection.add(r);
-    ++s.runs;
-    s.kept_control += r.outcome == Outcome::KeptControl;
-    s.lost_control += r.outcome == Outcome::LostControl;
     if (r.outcome == Outcome::Error) {
       s.error_records.push_back(k);
     } else if (!r.agrees()) {
@@ -164,9 +161,9 @@ nlohmann::json to_json(const CampaignSummary& s, const std::vector<RunRecord>& r
   for (const DisagreementCause c : kDisagreementCauses) causes[to_string(c)] = s.count(c);
   const ConfusionMatrix& all = s.matrix.all;
   nlohmann::json j;
-  j["runs"] = s.runs;
-  j["kept_control"] = s.kept_control;
-  j["lost_control"] = s.lost_control;
+  j["runs"] = all.total();
+  j["kept_control"] = all.kept_control();
+  j["lost_control"] = all.lost_control();
   j["errors"] = all.errors();
   j["agreements"] = all.agreements();
   j["disagreements"] = all.disagreements();

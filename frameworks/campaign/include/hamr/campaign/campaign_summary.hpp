@@ -51,6 +51,8 @@ struct ConfusionMatrix {
   std::size_t agreements() const { return counts[0][0] + counts[1][1]; }
   std::size_t disagreements() const { return counts[0][1] + counts[1][0]; }
   std::size_t errors() const { return counts[0][2] + counts[1][2]; }
+  std::size_t kept_control() const { return counts[0][0] + counts[1][0]; }
+  std::size_t lost_control() const { return counts[0][1] + counts[1][1]; }
   /// {"controllable": {"kept_control", "lost_control", "error"}, "uncontrollable": {...}}
   nlohmann::json to_json() const;
 };
@@ -76,7 +78,6 @@ struct DisagreeingRun {
 /// it was made from by their positions (the records are not copied: a
 /// campaign may list every run); pass the same records where asked.
 struct CampaignSummary {
-  std::size_t runs = 0, kept_control = 0, lost_control = 0;
   Grouped<ConfusionMatrix> matrix;  ///< errors(), agreements(), disagreements() of matrix.all
   Grouped<DetectionSummary> detection;
   std::vector<std::string> case_order;      ///< the cases in the order of their first run
