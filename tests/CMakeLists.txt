@@ -70,8 +70,11 @@ add_subdirectory(install)
 # The C++ sources follow .clang-format (tests/style/check_format.cmake); clang-format is one of
 # examples/setup-debian.sh's packages. Its output differs between clang-format versions: the
 # check runs only with the major version the style was applied with (Debian's, 14).
+# The sources are the same for every build: the release suite checks them, the sanitized one not again.
 find_program(HAMR_CLANG_FORMAT NAMES clang-format)
-if(HAMR_CLANG_FORMAT)
+if(HAMR_SANITIZE)
+  message(STATUS "code_format test: run by the release suite, not the sanitized one")
+elseif(HAMR_CLANG_FORMAT)
   execute_process(COMMAND "${HAMR_CLANG_FORMAT}" --version OUTPUT_VARIABLE hamr_clang_format_version)
   if(hamr_clang_format_version MATCHES "version 14\\.")
     add_test(NAME code_format COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${HAMR_CLANG_FORMAT}
